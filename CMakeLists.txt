@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.22)
+project(tcf VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Paths the code needs at run time (configs) are compiled in as defaults; every
+# executable still takes them as flags.
+set(TCF_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+add_compile_definitions(TCF_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+find_package(GTest REQUIRED)
+find_package(CycloneDDS REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(APRILTAG REQUIRED IMPORTED_TARGET apriltag)
+
+enable_testing()
+
+# Libraries first (no DDS in them), then the DDS layer, the processes, the CLI.
+add_subdirectory(common)
+add_subdirectory(idl)
+add_subdirectory(coordinator)
+add_subdirectory(robot_agent)
+add_subdirectory(sim)
+add_subdirectory(tools/tcf)
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,10 @@
+# C types generated from the IDL files by idlc at build time (see idl/README.md).
+file(GLOB idl_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.idl)
+if(idl_files)
+  idlc_generate(TARGET tcf_idl FILES ${idl_files} WARNINGS no-implicit-extensibility)
+endif()
+file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+foreach(child ${children})
+  get_filename_component(dir ${child} DIRECTORY)
+  add_subdirectory(${dir})
+endforeach()

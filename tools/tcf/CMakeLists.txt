@@ -1,0 +1,10 @@
+# The tcf CLI: main.cpp plus every cmd_*.cpp in this folder (each registers itself).
+file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+add_executable(tcf main.cpp ${command_sources})
+target_include_directories(tcf PRIVATE ${TCF_SOURCE_DIR})
+target_link_libraries(tcf PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json tcf_core)
+# A module offers its library to the CLI with
+#   set_property(GLOBAL APPEND PROPERTY TCF_CLI_LIBS <target>)
+# in its own CMakeLists.txt (modules are configured before this folder).
+get_property(cli_libs GLOBAL PROPERTY TCF_CLI_LIBS)
+target_link_libraries(tcf PRIVATE ${cli_libs})

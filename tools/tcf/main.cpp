@@ -1,0 +1,44 @@
+// tcf: the command-line front end to TCF's libraries (no DDS). Sub-commands live in
+// cmd_*.cpp and register themselves (command.hpp).
+#include <iostream>
+#include <vector>
+
+#include "common/core/error.hpp"
+#include "tools/tcf/command.hpp"
+
+namespace tcf::cli {
+namespace {
+std::vector<CommandSetup>& registry() {
+  static std::vector<CommandSetup> commands;
+  return commands;
+}
+int& exit_code() {
+  static int code = 0;
+  return code;
+}
+}  // namespace
+
+bool register_command(CommandSetup setup) {
+  registry().push_back(std::move(setup));
+  return true;
+}
+
+void set_exit_code(int code) { exit_code() = code; }
+
+}  // namespace tcf::cli
+
+int main(int argc, char** argv) {
+  CLI::App app{"tcf: task coordination framework for heterogeneous UAV/UGV fleets"};
+  app.require_subcommand(1);
+  for (const auto& setup : tcf::cli::registry()) setup(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : tcf::kExitBadInput;
+  } catch (const tcf::InputError& e) {
+    std::cerr << "tcf: " << e.what() << "\n";
+    return tcf::kExitBadInput;
+  }
+  return tcf::cli::exit_code();
+}
