@@ -1,0 +1,150 @@
+#include "common/scenario/scenario_io.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "common/core/error.hpp"
+#include "common/scenario/config_tables.hpp"
+#include "common/scenario/scenario_validate.hpp"
+#include "common/scenario/task_cost.hpp"
+#include "common/scenario/yaml_reader.hpp"
+
+namespace tcf {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path resolve(const fs::path& origin, const std::string& relative) {
+  const fs::path path(relative);
+  return path.is_absolute() ? path : origin.parent_path() / path;
+}
+
+Robot read_robot(const YamlField& field) {
+  field.expect_map({"id", "type", "start"}, {"capacity", "yaw_rad"});
+  Robot robot;
+  robot.id = field.child("id").as_int();
+  const YamlField type = field.child("type");
+  const auto parsed = robot_type_from_string(type.as_string());
+  if (!parsed) type.fail(fmt::format("unknown robot type '{}'", type.as_string()));
+  robot.type = *parsed;
+  robot.start = field.child("start").as_point();
+  if (field.has("yaw_rad")) robot.start_yaw_rad = field.child("yaw_rad").as_number();
+  if (field.has("capacity")) robot.capacity = field.child("capacity").as_capacity();
+  return robot;
+}
+
+std::optional<double> optional_non_negative(const YamlField& field, const char* key) {
+  if (!field.has(key)) return std::nullopt;
+  return field.child(key).as_non_negative();
+}
+
+Task read_task(const YamlField& field) {
+  field.expect_map({"id", "type", "location"},
+                   {"cost", "prerequisites", "height_m", "width_m", "side_m", "heading_rad",
+                    "swath_m", "only_robots"});
+  Task task;
+  task.id = field.child("id").as_int();
+  const YamlField type = field.child("type");
+  const auto parsed = task_type_from_string(type.as_string());
+  if (!parsed) type.fail(fmt::format("unknown task type '{}'", type.as_string()));
+  task.type = *parsed;
+  task.location = field.child("location").as_point();
+  if (field.has("prerequisites")) task.prerequisites = field.child("prerequisites").as_int_list();
+  if (field.has("only_robots")) task.only_robots = field.child("only_robots").as_int_list();
+  task.geometry.height_m = optional_non_negative(field, "height_m");
+  task.geometry.width_m = optional_non_negative(field, "width_m");
+  task.geometry.side_m = optional_non_negative(field, "side_m");
+  task.geometry.swath_m = optional_non_negative(field, "swath_m");
+  if (task.geometry.swath_m && *task.geometry.swath_m <= 0.0) {
+    field.child("swath_m").fail("must be > 0");
+  }
+  if (field.has("heading_rad")) task.geometry.heading_rad = field.child("heading_rad").as_number();
+  if (field.has("cost")) {
+    task.cost = field.child("cost").as_non_negative();
+    // Where the geometry fixes the cost (C, D), the two must agree: plan and path are one.
+    const auto from_geometry = actuation_cost(task.type, task.geometry);
+    const bool geometric = task.type == TaskType::kC || task.type == TaskType::kD;
+    if (geometric && from_geometry && std::fabs(*from_geometry - task.cost) > 1e-6) {
+      field.child("cost").fail(fmt::format("{} disagrees with the geometry, which gives {}",
+                                           task.cost, *from_geometry));
+    }
+  } else {
+    std::string missing;
+    const auto cost = actuation_cost(task.type, task.geometry, &missing);
+    if (!cost) field.fail(fmt::format("no 'cost' and no '{}' to compute it from", missing));
+    task.cost = *cost;
+  }
+  return task;
+}
+
+Poi read_poi(const YamlField& field) {
+  field.expect_map({"id", "tag_id", "position"}, {"size_m", "yaw_rad"});
+  Poi poi;
+  poi.id = field.child("id").as_int();
+  poi.tag_id = field.child("tag_id").as_int();
+  poi.position = field.child("position").as_point();
+  if (field.has("size_m")) poi.size_m = field.child("size_m").as_number_in(1e-3, 100.0);
+  if (field.has("yaw_rad")) poi.yaw_rad = field.child("yaw_rad").as_number();
+  return poi;
+}
+
+template <typename Item, typename Reader>
+std::vector<Item> read_list(const YamlField& root, const char* key, Reader reader,
+                            std::vector<int>& lines) {
+  std::vector<Item> items;
+  if (!root.has(key)) return items;
+  const YamlField list = root.child(key);
+  list.expect_sequence();
+  for (std::size_t i = 0; i < list.node.size(); ++i) {
+    const YamlField entry = list.element(i);
+    lines.push_back(entry.line());
+    items.push_back(reader(entry));
+  }
+  return items;
+}
+
+}  // namespace
+
+fs::path default_config_dir() {
+  if (const char* dir = std::getenv("TCF_CONFIG_DIR"); dir && *dir) return dir;
+  return fs::path(TCF_SOURCE_DIR) / "configs";
+}
+
+Scenario parse_scenario(const std::string& yaml_text, const fs::path& origin) {
+  const std::string file = origin.string();
+  const YamlField root{parse_yaml_text(yaml_text, file), file, ""};
+  root.expect_map({"name", "robots"}, {"min_suitability", "suitability", "robot_types", "tasks",
+                                       "pois", "return_to_start"});
+  Scenario scenario;
+  scenario.source_path = file;
+  scenario.name = root.child("name").as_string();
+  if (root.has("min_suitability")) {
+    scenario.min_suitability = root.child("min_suitability").as_number_in(0.0, 1.0);
+  }
+  if (root.has("return_to_start")) scenario.return_to_start = root.child("return_to_start").as_bool();
+  const fs::path suitability = root.has("suitability")
+                                   ? resolve(origin, root.child("suitability").as_string())
+                                   : default_config_dir() / "suitability.yaml";
+  const fs::path robot_types = root.has("robot_types")
+                                   ? resolve(origin, root.child("robot_types").as_string())
+                                   : default_config_dir() / "robot_types.yaml";
+  scenario.suitability = load_suitability(suitability.string());
+  scenario.robot_types = load_robot_types(robot_types.string());
+
+  SourceLines lines;
+  lines.file = file;
+  lines.robots_line = root.child("robots").line();
+  scenario.robots = read_list<Robot>(root, "robots", read_robot, lines.robot_lines);
+  scenario.tasks = read_list<Task>(root, "tasks", read_task, lines.task_lines);
+  scenario.pois = read_list<Poi>(root, "pois", read_poi, lines.poi_lines);
+  validate_scenario(scenario, lines);
+  return scenario;
+}
+
+Scenario load_scenario(const fs::path& path) {
+  return parse_scenario(read_text_file(path.string()), path);
+}
+
+}  // namespace tcf

@@ -1,0 +1,151 @@
+#include "common/scenario/yaml_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "common/core/error.hpp"
+
+namespace tcf {
+
+int YamlField::line() const { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
+
+void YamlField::fail(const std::string& reason) const {
+  throw InputError(fmt::format("{}:{}: {}: {}", file, line(), key, reason));
+}
+
+YamlField YamlField::child(const std::string& name) const {
+  YamlField result{node[name], file, key.empty() ? name : key + "." + name};
+  if (!result.node.IsDefined()) result.node = YAML::Node();  // keep a usable mark
+  return result;
+}
+
+YamlField YamlField::element(std::size_t index) const {
+  return {node[index], file, fmt::format("{}[{}]", key, index)};
+}
+
+bool YamlField::has(const std::string& name) const {
+  return node.IsMap() && node[name].IsDefined() && !node[name].IsNull();
+}
+
+void YamlField::expect_map(std::initializer_list<const char*> required,
+                           std::initializer_list<const char*> allowed) const {
+  if (!node.IsMap()) fail("expected a mapping");
+  for (const auto& entry : node) {
+    const std::string name = entry.first.as<std::string>();
+    const bool known = std::any_of(allowed.begin(), allowed.end(),
+                                   [&](const char* a) { return name == a; }) ||
+                       std::any_of(required.begin(), required.end(),
+                                   [&](const char* a) { return name == a; });
+    if (!known) {
+      YamlField{entry.first, file, key.empty() ? name : key + "." + name}.fail("unknown key");
+    }
+  }
+  for (const char* name : required) {
+    if (!has(name)) fail(fmt::format("missing key '{}'", name));
+  }
+}
+
+void YamlField::expect_sequence() const {
+  if (!node.IsSequence()) fail("expected a list");
+}
+
+double YamlField::as_number() const {
+  if (!node.IsScalar()) fail("expected a number");
+  double value = 0.0;
+  try {
+    value = node.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(fmt::format("expected a number, got '{}'", node.Scalar()));
+  }
+  if (!std::isfinite(value)) fail("must be finite");
+  return value;
+}
+
+double YamlField::as_non_negative() const {
+  const double value = as_number();
+  if (value < 0.0) fail(fmt::format("must be >= 0, got {}", value));
+  return value;
+}
+
+double YamlField::as_number_in(double lo, double hi) const {
+  const double value = as_number();
+  if (value < lo || value > hi) fail(fmt::format("must be in [{}, {}], got {}", lo, hi, value));
+  return value;
+}
+
+double YamlField::as_capacity() const {
+  if (node.IsScalar()) {
+    const std::string text = node.Scalar();
+    if (text == "inf" || text == ".inf" || text == "Infinity" || text == "infinity") {
+      return std::numeric_limits<double>::infinity();
+    }
+  }
+  return as_non_negative();
+}
+
+int YamlField::as_int(int lo) const {
+  const double value = as_number();
+  if (value != std::floor(value) || std::fabs(value) > 1e9) fail("expected an integer");
+  if (value < lo) fail(fmt::format("must be >= {}, got {}", lo, value));
+  return static_cast<int>(value);
+}
+
+bool YamlField::as_bool() const {
+  if (!node.IsScalar()) fail("expected true or false");
+  try {
+    return node.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail(fmt::format("expected true or false, got '{}'", node.Scalar()));
+  }
+}
+
+std::string YamlField::as_string() const {
+  if (!node.IsScalar()) fail("expected a string");
+  return node.Scalar();
+}
+
+Eigen::Vector3d YamlField::as_point() const {
+  if (!node.IsSequence() || (node.size() != 2 && node.size() != 3)) {
+    fail("expected [x, y] or [x, y, z]");
+  }
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < node.size(); ++i) point[static_cast<int>(i)] = element(i).as_number();
+  return point;
+}
+
+std::vector<double> YamlField::as_numbers(std::size_t count) const {
+  if (!node.IsSequence() || node.size() != count) fail(fmt::format("expected {} numbers", count));
+  std::vector<double> values;
+  for (std::size_t i = 0; i < count; ++i) values.push_back(element(i).as_number());
+  return values;
+}
+
+std::vector<int> YamlField::as_int_list() const {
+  if (!node.IsSequence()) fail("expected a list of integers");
+  std::vector<int> values;
+  for (std::size_t i = 0; i < node.size(); ++i) values.push_back(element(i).as_int());
+  return values;
+}
+
+YAML::Node parse_yaml_text(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}:{}: {}", file, e.mark.line + 1, e.msg));
+  }
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{}: cannot read file", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace tcf

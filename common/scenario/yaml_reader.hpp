@@ -1,0 +1,52 @@
+#pragma once
+// Strict YAML field reading with "file:line: key: reason" errors (tcf::InputError).
+// Used by every config reader so messages look the same everywhere.
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+namespace tcf {
+
+/// A YAML node with the file it came from and its key path (e.g. "tasks[3]").
+struct YamlField {
+  YAML::Node node;
+  std::string file;
+  std::string key;
+
+  /// 1-based line of the node (0 if unknown).
+  int line() const;
+  /// Throws InputError "file:line: key: reason".
+  [[noreturn]] void fail(const std::string& reason) const;
+  /// Child of a map; the key path grows by ".name".
+  YamlField child(const std::string& name) const;
+  /// Element of a sequence; the key path grows by "[index]".
+  YamlField element(std::size_t index) const;
+  bool has(const std::string& name) const;
+
+  /// Requires a map holding only `allowed` keys and every `required` one.
+  void expect_map(std::initializer_list<const char*> required,
+                  std::initializer_list<const char*> allowed) const;
+  void expect_sequence() const;
+
+  double as_number() const;                              ///< finite number
+  double as_non_negative() const;                        ///< finite, >= 0
+  double as_number_in(double lo, double hi) const;       ///< finite, in [lo, hi]
+  double as_capacity() const;                            ///< >= 0 or inf/.inf/Infinity
+  int as_int(int lo = 0) const;                          ///< integer >= lo
+  bool as_bool() const;
+  std::string as_string() const;
+  Eigen::Vector3d as_point() const;                      ///< [x, y] or [x, y, z]
+  std::vector<double> as_numbers(std::size_t count) const;
+  std::vector<int> as_int_list() const;
+};
+
+/// Parses YAML text; syntax errors become "file:line: reason".
+YAML::Node parse_yaml_text(const std::string& text, const std::string& file);
+
+/// Reads a whole file; throws InputError "file: cannot read" if it can't.
+std::string read_text_file(const std::string& path);
+
+}  // namespace tcf

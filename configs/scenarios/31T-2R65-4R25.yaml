@@ -1,0 +1,41 @@
+# Thesis Appendix A1, Tables A.3, A.4 with the work capacities of Table 3.16 (31T-2R65-4R25). Capacities unlimited unless given.
+name: 31T-2R65-4R25
+robots:
+  - {id: 0, type: beta, start: [5, -8], capacity: 25}
+  - {id: 1, type: epsilon, start: [6.5, -8], capacity: 65}
+  - {id: 2, type: tau, start: [8, -8], capacity: 25}
+  - {id: 3, type: beta, start: [5, -6.5], capacity: 25}
+  - {id: 4, type: epsilon, start: [6.5, -6.5], capacity: 65}
+  - {id: 5, type: tau, start: [8, -6.5], capacity: 25}
+tasks:
+  - {id: 0, type: F, location: [-4.711, 5.841], cost: 0, prerequisites: [30]}
+  - {id: 1, type: E, location: [-6.616, 6.258], cost: 0, prerequisites: [30]}
+  - {id: 2, type: F, location: [-6.001, 4.576], cost: 0, prerequisites: [30]}
+  - {id: 3, type: E, location: [3.027, 0.691], cost: 0, prerequisites: [0]}
+  - {id: 4, type: F, location: [-2.314, 2.332], cost: 0}
+  - {id: 5, type: E, location: [3.109, 5.388], cost: 0, prerequisites: [16]}
+  - {id: 6, type: F, location: [-1.226, -2.447], cost: 0}
+  - {id: 7, type: E, location: [5.03, -2.214], cost: 0, prerequisites: [28]}
+  - {id: 8, type: F, location: [7.573, 3.331], cost: 0, prerequisites: [29]}
+  - {id: 9, type: F, location: [5.512, 2.319], cost: 0, prerequisites: [29]}
+  - {id: 10, type: E, location: [7.476, 1.469], cost: 0, prerequisites: [29]}
+  - {id: 11, type: F, location: [-6.839, 0.844], cost: 0, prerequisites: [27]}
+  - {id: 12, type: E, location: [-4.949, 0.777], cost: 0, prerequisites: [27]}
+  - {id: 13, type: F, location: [-5.1, -0.626], cost: 0, prerequisites: [27]}
+  - {id: 14, type: E, location: [-1.127, 5.146], cost: 0, prerequisites: [16]}
+  - {id: 15, type: F, location: [0.612, 7.144], cost: 0}
+  - {id: 16, type: D, location: [1.025, 3.758], cost: 16, side_m: 4}
+  - {id: 17, type: F, location: [3.642, -2.163], cost: 0, prerequisites: [28]}
+  - {id: 18, type: E, location: [5.487, -3.395], cost: 0, prerequisites: [28]}
+  - {id: 19, type: F, location: [4.232, 7.428], cost: 0}
+  - {id: 20, type: E, location: [-5.515, 2.709], cost: 0}
+  - {id: 21, type: F, location: [9.653, 6.37], cost: 0}
+  - {id: 22, type: E, location: [1.133, 2.031], cost: 0, prerequisites: [16]}
+  - {id: 23, type: F, location: [-2.649, 7.655], cost: 0}
+  - {id: 24, type: E, location: [7.307, 8.483], cost: 0}
+  - {id: 25, type: F, location: [-3.627, -7.308], cost: 0}
+  - {id: 26, type: E, location: [2.474, -7.203], cost: 0}
+  - {id: 27, type: D, location: [-5.5, 0], cost: 12, side_m: 3}
+  - {id: 28, type: D, location: [4.5, -2.5], cost: 12, side_m: 3}
+  - {id: 29, type: D, location: [6.5, 2.5], cost: 12, side_m: 3}
+  - {id: 30, type: D, location: [-5.5, 5.5], cost: 12, side_m: 3}

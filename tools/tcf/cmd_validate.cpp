@@ -1,0 +1,25 @@
+// tcf validate FILE...: reads and validates scenario files; prints "FILE: ok" or the error.
+#include <iostream>
+
+#include "common/core/error.hpp"
+#include "common/scenario/scenario_io.hpp"
+#include "tools/tcf/command.hpp"
+
+namespace {
+
+void setup(CLI::App& app) {
+  auto* sub = app.add_subcommand("validate", "Validate scenario YAML files (exit 2 on the first bad one)");
+  static std::vector<std::string> files;
+  sub->add_option("files", files, "Scenario YAML files")->required()->check(CLI::ExistingFile);
+  sub->callback([] {
+    for (const auto& file : files) {
+      const tcf::Scenario scenario = tcf::load_scenario(file);
+      std::cout << file << ": ok (" << scenario.robots.size() << " robots, "
+                << scenario.tasks.size() << " tasks, " << scenario.pois.size() << " pois)\n";
+    }
+  });
+}
+
+const bool registered = tcf::cli::register_command(setup);
+
+}  // namespace
