@@ -4,7 +4,7 @@
 
 namespace tcf {
 namespace {
-constexpr std::array<const char*, kRobotTypeCount> kRobotTypeNames = {"alpha", "delta", "rho",
+constexpr std::array<const char*, kRobotTypeCount> kRobotTypeNames = {"alpha", "delta",   "rho",
                                                                       "beta",  "epsilon", "tau"};
 constexpr std::array<const char*, kTaskTypeCount> kTaskTypeNames = {"A1", "A2", "B", "C",
                                                                     "D",  "E",  "F"};

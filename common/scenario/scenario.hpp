@@ -29,31 +29,31 @@ bool is_aerial(RobotType type);
 
 /// Pinhole camera fixed to a robot body (thesis 4.3.1, A.24-A.26).
 struct CameraConfig {
-  int width_px = 640;                            ///< image width, > 0
-  int height_px = 480;                           ///< image height, > 0
-  double focal_px = 500.0;                       ///< focal length f in pixels, > 0
-  double cx_px = 320.0;                          ///< principal point C_x, pixels
-  double cy_px = 240.0;                          ///< principal point C_y, pixels
-  std::array<double, 6> body_to_link{};          ///< ^rS_CL [x y z roll pitch yaw] (m, rad), eq. A.24
-  std::array<double, 6> link_to_image{};         ///< ^CLS_CI [x y z roll pitch yaw] (m, rad), eq. A.25
-  int period_steps = 1;                          ///< a frame every this many sim steps, >= 1
+  int width_px = 640;                     ///< image width, > 0
+  int height_px = 480;                    ///< image height, > 0
+  double focal_px = 500.0;                ///< focal length f in pixels, > 0
+  double cx_px = 320.0;                   ///< principal point C_x, pixels
+  double cy_px = 240.0;                   ///< principal point C_y, pixels
+  std::array<double, 6> body_to_link{};   ///< ^rS_CL [x y z roll pitch yaw] (m, rad), eq. A.24
+  std::array<double, 6> link_to_image{};  ///< ^CLS_CI [x y z roll pitch yaw] (m, rad), eq. A.25
+  int period_steps = 1;                   ///< a frame every this many sim steps, >= 1
 };
 
 /// Constant parameters of one robot type (Table A.2).
 struct RobotTypeParams {
-  double radius_m = 0.3;              ///< inflated radius the planner keeps clear, > 0
-  double body_radius_m = 0.16;        ///< physical radius used to judge collisions, (0, radius_m]
-  double max_speed_mps = 0.26;        ///< V_max, > 0
-  double max_yaw_rate_radps = 1.82;   ///< omega_max, > 0
-  double cruise_height_m = 0.0;       ///< default flight height of go-to-goal tasks (aerial), >= 0
-  std::optional<CameraConfig> camera; ///< downward camera, UAVs only
+  double radius_m = 0.3;               ///< inflated radius the planner keeps clear, > 0
+  double body_radius_m = 0.16;         ///< physical radius used to judge collisions, (0, radius_m]
+  double max_speed_mps = 0.26;         ///< V_max, > 0
+  double max_yaw_rate_radps = 1.82;    ///< omega_max, > 0
+  double cruise_height_m = 0.0;        ///< default flight height of go-to-goal tasks (aerial), >= 0
+  std::optional<CameraConfig> camera;  ///< downward camera, UAVs only
 };
 
 /// Suitability s_ij per robot type and task type (Table A.9), values in [0, 1].
 using SuitabilityTable = std::array<std::array<double, kTaskTypeCount>, kRobotTypeCount>;
 
 struct Robot {
-  int id = 0;                         ///< unique, >= 0
+  int id = 0;  ///< unique, >= 0
   RobotType type = RobotType::kBeta;
   Eigen::Vector3d start = Eigen::Vector3d::Zero();  ///< start position (m); z = 0 if omitted
   double start_yaw_rad = 0.0;
@@ -70,11 +70,11 @@ struct TaskGeometry {
 };
 
 struct Task {
-  int id = 0;                          ///< unique, >= 0
+  int id = 0;  ///< unique, >= 0
   TaskType type = TaskType::kE;
   Eigen::Vector3d location = Eigen::Vector3d::Zero();  ///< (x_j, y_j[, z_j]) (m)
-  double cost = 0.0;                   ///< actuation cost c_j (m), eq. 3.8
-  std::vector<int> prerequisites;      ///< task ids that must be done first, eq. 3.16
+  double cost = 0.0;                                   ///< actuation cost c_j (m), eq. 3.8
+  std::vector<int> prerequisites;  ///< task ids that must be done first, eq. 3.16
   TaskGeometry geometry;
   /// Only these robot ids may take the task (empty: any suitable robot). Used by the
   /// thesis's TSPLIB encoding for per-robot return-to-depot tasks.
@@ -84,22 +84,22 @@ struct Task {
 /// An AprilTag-marked point of interest (issue: aerial observation).
 struct Poi {
   int id = 0;
-  int tag_id = 0;                      ///< tag36h11 code id
+  int tag_id = 0;  ///< tag36h11 code id
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  double size_m = 0.5;                 ///< tag side length (black border), > 0
+  double size_m = 0.5;  ///< tag side length (black border), > 0
   double yaw_rad = 0.0;
 };
 
 struct Scenario {
   std::string name;
-  std::string source_path;             ///< file it was read from (for messages)
-  double min_suitability = 0.65;       ///< s_min (Table A.1), in [0, 1]
+  std::string source_path;        ///< file it was read from (for messages)
+  double min_suitability = 0.65;  ///< s_min (Table A.1), in [0, 1]
   SuitabilityTable suitability{};
   std::array<RobotTypeParams, kRobotTypeCount> robot_types{};
   std::vector<Robot> robots;
   std::vector<Task> tasks;
   std::vector<Poi> pois;
-  bool return_to_start = false;        ///< routes end at each robot's start (mTSP)
+  bool return_to_start = false;  ///< routes end at each robot's start (mTSP)
 
   const RobotTypeParams& params(RobotType type) const {
     return robot_types[static_cast<int>(type)];

@@ -41,9 +41,8 @@ std::optional<double> optional_non_negative(const YamlField& field, const char* 
 }
 
 Task read_task(const YamlField& field) {
-  field.expect_map({"id", "type", "location"},
-                   {"cost", "prerequisites", "height_m", "width_m", "side_m", "heading_rad",
-                    "swath_m", "only_robots"});
+  field.expect_map({"id", "type", "location"}, {"cost", "prerequisites", "height_m", "width_m",
+                                                "side_m", "heading_rad", "swath_m", "only_robots"});
   Task task;
   task.id = field.child("id").as_int();
   const YamlField type = field.child("type");
@@ -67,8 +66,8 @@ Task read_task(const YamlField& field) {
     const auto from_geometry = actuation_cost(task.type, task.geometry);
     const bool geometric = task.type == TaskType::kC || task.type == TaskType::kD;
     if (geometric && from_geometry && std::fabs(*from_geometry - task.cost) > 1e-6) {
-      field.child("cost").fail(fmt::format("{} disagrees with the geometry, which gives {}",
-                                           task.cost, *from_geometry));
+      field.child("cost").fail(
+          fmt::format("{} disagrees with the geometry, which gives {}", task.cost, *from_geometry));
     }
   } else {
     std::string missing;
@@ -123,7 +122,8 @@ Scenario parse_scenario(const std::string& yaml_text, const fs::path& origin) {
   if (root.has("min_suitability")) {
     scenario.min_suitability = root.child("min_suitability").as_number_in(0.0, 1.0);
   }
-  if (root.has("return_to_start")) scenario.return_to_start = root.child("return_to_start").as_bool();
+  if (root.has("return_to_start"))
+    scenario.return_to_start = root.child("return_to_start").as_bool();
   const fs::path suitability = root.has("suitability")
                                    ? resolve(origin, root.child("suitability").as_string())
                                    : default_config_dir() / "suitability.yaml";

@@ -55,10 +55,10 @@ std::string to_yaml(const Scenario& scenario) {
   if (!scenario.pois.empty()) {
     out << "pois:\n";
     for (const Poi& p : scenario.pois) {
-      out << fmt::format("  - {{id: {}, tag_id: {}, position: [{}, {}, {}], size_m: {}, "
-                         "yaw_rad: {}}}\n",
-                         p.id, p.tag_id, p.position.x(), p.position.y(), p.position.z(),
-                         p.size_m, p.yaw_rad);
+      out << fmt::format(
+          "  - {{id: {}, tag_id: {}, position: [{}, {}, {}], size_m: {}, "
+          "yaw_rad: {}}}\n",
+          p.id, p.tag_id, p.position.x(), p.position.y(), p.position.z(), p.size_m, p.yaw_rad);
     }
   }
   return out.str();

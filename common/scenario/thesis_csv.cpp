@@ -89,7 +89,8 @@ double number(const std::string& path, const CsvRow& row, std::size_t col, const
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != text.size() || text.empty()) fail(path, row, name, "expected a number, got '" + text + "'");
+  if (used != text.size() || text.empty())
+    fail(path, row, name, "expected a number, got '" + text + "'");
   if (std::isnan(value)) fail(path, row, name, "must not be NaN");
   return value;
 }
@@ -116,7 +117,9 @@ RobotType robot_type(const std::string& path, const CsvRow& row, std::size_t col
 
 std::vector<int> prerequisites(const std::string& path, const CsvRow& row, std::size_t col) {
   std::string text = row.cells[col];
-  std::replace_if(text.begin(), text.end(), [](char c) { return c == '[' || c == ']' || c == ';' || c == ','; }, ' ');
+  std::replace_if(
+      text.begin(), text.end(), [](char c) { return c == '[' || c == ']' || c == ';' || c == ','; },
+      ' ');
   std::istringstream in(text);
   std::vector<int> ids;
   std::string token;
@@ -150,7 +153,8 @@ Scenario load_thesis_csv(const std::filesystem::path& tasks_csv,
     if (!type) fail(tasks_path, row, "type", "unknown task type '" + row.cells[3] + "'");
     task.type = *type;
     task.cost = number(tasks_path, row, 4, "cost");
-    if (!(task.cost >= 0.0) || std::isinf(task.cost)) fail(tasks_path, row, "cost", "must be finite and >= 0");
+    if (!(task.cost >= 0.0) || std::isinf(task.cost))
+      fail(tasks_path, row, "cost", "must be finite and >= 0");
     task.prerequisites = prerequisites(tasks_path, row, 5);
     scenario.tasks.push_back(task);
     lines.task_lines.push_back(row.line);
@@ -165,7 +169,8 @@ Scenario load_thesis_csv(const std::filesystem::path& tasks_csv,
     scenario.robots.push_back(robot);
     lines.robot_lines.push_back(row.line);
   }
-  if (scenario.robots.empty()) throw InputError(fmt::format("{}:1: robots: no robots", robots_path));
+  if (scenario.robots.empty())
+    throw InputError(fmt::format("{}:1: robots: no robots", robots_path));
   validate_scenario(scenario, lines);
   return scenario;
 }

@@ -37,16 +37,18 @@ void YamlField::expect_map(std::initializer_list<const char*> required,
   if (!node.IsMap()) fail("expected a mapping");
   for (const auto& entry : node) {
     const std::string name = entry.first.as<std::string>();
-    const bool known = std::any_of(allowed.begin(), allowed.end(),
-                                   [&](const char* a) { return name == a; }) ||
-                       std::any_of(required.begin(), required.end(),
-                                   [&](const char* a) { return name == a; });
+    const bool known =
+        std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return name == a; }) ||
+        std::any_of(required.begin(), required.end(), [&](const char* a) { return name == a; });
     if (!known) {
       YamlField{entry.first, file, key.empty() ? name : key + "." + name}.fail("unknown key");
     }
   }
   for (const char* name : required) {
-    if (!has(name)) fail(fmt::format("missing key '{}'", name));
+    if (!has(name)) {
+      throw InputError(fmt::format("{}:{}: {}: missing key", file, line(),
+                                   key.empty() ? name : key + "." + name));
+    }
   }
 }
 

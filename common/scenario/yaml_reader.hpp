@@ -31,14 +31,14 @@ struct YamlField {
                   std::initializer_list<const char*> allowed) const;
   void expect_sequence() const;
 
-  double as_number() const;                              ///< finite number
-  double as_non_negative() const;                        ///< finite, >= 0
-  double as_number_in(double lo, double hi) const;       ///< finite, in [lo, hi]
-  double as_capacity() const;                            ///< >= 0 or inf/.inf/Infinity
-  int as_int(int lo = 0) const;                          ///< integer >= lo
+  double as_number() const;                         ///< finite number
+  double as_non_negative() const;                   ///< finite, >= 0
+  double as_number_in(double lo, double hi) const;  ///< finite, in [lo, hi]
+  double as_capacity() const;                       ///< >= 0 or inf/.inf/Infinity
+  int as_int(int lo = 0) const;                     ///< integer >= lo
   bool as_bool() const;
   std::string as_string() const;
-  Eigen::Vector3d as_point() const;                      ///< [x, y] or [x, y, z]
+  Eigen::Vector3d as_point() const;  ///< [x, y] or [x, y, z]
   std::vector<double> as_numbers(std::size_t count) const;
   std::vector<int> as_int_list() const;
 };

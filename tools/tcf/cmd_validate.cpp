@@ -8,7 +8,8 @@
 namespace {
 
 void setup(CLI::App& app) {
-  auto* sub = app.add_subcommand("validate", "Validate scenario YAML files (exit 2 on the first bad one)");
+  auto* sub =
+      app.add_subcommand("validate", "Validate scenario YAML files (exit 2 on the first bad one)");
   static std::vector<std::string> files;
   sub->add_option("files", files, "Scenario YAML files")->required()->check(CLI::ExistingFile);
   sub->callback([] {

@@ -1,0 +1,3 @@
+name: x
+robots:
+  - {id: 1.5, type: beta, start: [0, 0]}

@@ -1,0 +1,2 @@
+robots:
+  - {id: 0, type: beta, start: [0, 0]}

@@ -1,0 +1,4 @@
+name: x
+colour: red
+robots:
+  - {id: 0, type: beta, start: [0, 0]}
