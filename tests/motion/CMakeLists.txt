@@ -1,0 +1,7 @@
+# Unit and scenario tests of tcf_geometry and tcf_motion (no DDS, no wall-clock).
+include(GoogleTest)
+add_executable(tcf_motion_tests
+  transforms_test.cpp
+  kinematics_test.cpp)
+target_link_libraries(tcf_motion_tests PRIVATE tcf_motion tcf_geometry GTest::gtest_main)
+gtest_discover_tests(tcf_motion_tests PROPERTIES TIMEOUT 120 LABELS "motion;unit")
