@@ -1,0 +1,35 @@
+#pragma once
+// The IDL-generated message types and their topic descriptors. MessageTraits<T> maps a
+// generated C type to the descriptor Cyclone needs to create its topic.
+#include <dds/dds.h>
+
+#include "idl/fleet.h"
+#include "idl/geometry.h"
+#include "idl/mission.h"
+#include "idl/perception.h"
+#include "idl/sim.h"
+
+namespace tcf::dds {
+
+template <class T>
+struct MessageTraits;
+
+#define TCF_DDS_MESSAGE(type)                                                  \
+  template <>                                                                  \
+  struct MessageTraits<type> {                                                 \
+    static const dds_topic_descriptor_t* descriptor() { return &type##_desc; } \
+  };
+
+TCF_DDS_MESSAGE(tcf_msg_RobotAnnounce)
+TCF_DDS_MESSAGE(tcf_msg_RobotState)
+TCF_DDS_MESSAGE(tcf_msg_TaskSequence)
+TCF_DDS_MESSAGE(tcf_msg_TaskStatus)
+TCF_DDS_MESSAGE(tcf_msg_MissionStatus)
+TCF_DDS_MESSAGE(tcf_msg_VelocityCommand)
+TCF_DDS_MESSAGE(tcf_msg_TruthSnapshot)
+TCF_DDS_MESSAGE(tcf_msg_CameraFrame)
+TCF_DDS_MESSAGE(tcf_msg_PoiEstimate)
+
+#undef TCF_DDS_MESSAGE
+
+}  // namespace tcf::dds

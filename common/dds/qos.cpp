@@ -1,0 +1,36 @@
+#include "common/dds/qos.hpp"
+
+#include <cmath>
+
+#include "common/dds/error.hpp"
+
+namespace tcf::dds {
+
+Qos::Qos() : qos_(dds_create_qos()) {
+  if (!qos_) throw DdsError("dds_create_qos: out of memory");
+}
+
+namespace qos {
+namespace {
+Qos reliable_keep_last(int depth, dds_durability_kind_t durability) {
+  Qos qos;
+  dds_qset_reliability(qos.get(), DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
+  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, depth);
+  dds_qset_durability(qos.get(), durability);
+  return qos;
+}
+}  // namespace
+
+Qos latched() { return reliable_keep_last(1, DDS_DURABILITY_TRANSIENT_LOCAL); }
+
+Qos state(double lease_s) {
+  Qos qos = reliable_keep_last(1, DDS_DURABILITY_VOLATILE);
+  dds_qset_liveliness(qos.get(), DDS_LIVELINESS_AUTOMATIC,
+                      static_cast<dds_duration_t>(std::llround(lease_s * 1e9)));
+  return qos;
+}
+
+Qos lockstep() { return reliable_keep_last(1, DDS_DURABILITY_TRANSIENT_LOCAL); }
+
+}  // namespace qos
+}  // namespace tcf::dds

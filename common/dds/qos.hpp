@@ -1,0 +1,40 @@
+#pragma once
+// QoS presets named after their use (DESIGN.md, Topics). Each topic's writer and readers
+// use the same preset, so requested and offered QoS always match.
+#include <dds/dds.h>
+
+#include <memory>
+
+namespace tcf::dds {
+
+/// Owning dds_qos_t.
+class Qos {
+ public:
+  Qos();
+  const dds_qos_t* get() const { return qos_.get(); }
+  dds_qos_t* get() { return qos_.get(); }
+
+ private:
+  struct Deleter {
+    void operator()(dds_qos_t* qos) const { dds_delete_qos(qos); }
+  };
+  std::unique_ptr<dds_qos_t, Deleter> qos_;
+};
+
+namespace qos {
+
+/// Latest value per key for late joiners: reliable, transient-local, keep last 1.
+/// Announces, task sequences, task status, POI estimates, mission status.
+Qos latched();
+
+/// Periodic state: reliable, volatile, keep last 1, automatic liveliness with a lease of
+/// `lease_s` seconds so readers notice a robot that went silent. fleet/state.
+Qos state(double lease_s = 5.0);
+
+/// Lockstep traffic (truth snapshots, velocity commands, camera frames): reliable, keep
+/// last 1, transient-local so a reader that matches after the write still gets the
+/// current step (the lockstep never has more than one step in flight).
+Qos lockstep();
+
+}  // namespace qos
+}  // namespace tcf::dds

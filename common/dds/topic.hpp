@@ -1,0 +1,112 @@
+#pragma once
+// Typed topic, reader and writer over the Cyclone C API. Samples are the IDL-generated C
+// structs; readers lend them to a callback (no copies), writers serialise the struct given.
+#include <dds/dds.h>
+
+#include <array>
+#include <string>
+
+#include "common/dds/entity.hpp"
+#include "common/dds/error.hpp"
+#include "common/dds/messages.hpp"
+#include "common/dds/participant.hpp"
+#include "common/dds/qos.hpp"
+
+namespace tcf::dds {
+
+template <class T>
+class Topic {
+ public:
+  Topic(const Participant& participant, const std::string& name) : name_(name) {
+    const dds_entity_t topic = dds_create_topic(participant.get(), MessageTraits<T>::descriptor(),
+                                                name.c_str(), nullptr, nullptr);
+    check(topic, ("dds_create_topic " + name).c_str());
+    topic_ = Entity(topic);
+  }
+  dds_entity_t get() const { return topic_.get(); }
+  const std::string& name() const { return name_; }
+
+ private:
+  std::string name_;
+  Entity topic_;
+};
+
+template <class T>
+class Writer {
+ public:
+  Writer(const Participant& participant, const Topic<T>& topic, const Qos& qos)
+      : topic_name_(topic.name()) {
+    const dds_entity_t writer =
+        dds_create_writer(participant.get(), topic.get(), qos.get(), nullptr);
+    check(writer, ("dds_create_writer " + topic_name_).c_str());
+    writer_ = Entity(writer);
+  }
+
+  void write(const T& sample) const {
+    check(dds_write(writer_.get(), &sample), ("dds_write " + topic_name_).c_str());
+  }
+
+  /// Readers currently matched with this writer.
+  int matched_readers() const {
+    dds_publication_matched_status_t status{};
+    check(dds_get_publication_matched_status(writer_.get(), &status),
+          "dds_get_publication_matched_status");
+    return static_cast<int>(status.current_count);
+  }
+
+  dds_entity_t get() const { return writer_.get(); }
+  const std::string& topic_name() const { return topic_name_; }
+
+ private:
+  std::string topic_name_;
+  Entity writer_;
+};
+
+template <class T>
+class Reader {
+ public:
+  Reader(const Participant& participant, const Topic<T>& topic, const Qos& qos)
+      : topic_name_(topic.name()) {
+    const dds_entity_t reader =
+        dds_create_reader(participant.get(), topic.get(), qos.get(), nullptr);
+    check(reader, ("dds_create_reader " + topic_name_).c_str());
+    reader_ = Entity(reader);
+    const dds_entity_t condition = dds_create_readcondition(
+        reader, DDS_NOT_READ_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ANY_INSTANCE_STATE);
+    check(condition, "dds_create_readcondition");
+    data_available_ = condition;  // owned by the reader, deleted with it
+  }
+
+  /// Takes every available sample and calls fn(const T&) for each valid one, oldest first.
+  /// The sample is lent: copy what outlives the call. Returns how many were valid.
+  template <class F>
+  int take_each(F&& fn) {
+    constexpr int kBatch = 16;
+    int valid = 0;
+    for (;;) {
+      std::array<void*, kBatch> samples{};
+      std::array<dds_sample_info_t, kBatch> infos{};
+      const dds_return_t n = dds_take(reader_.get(), samples.data(), infos.data(), kBatch, kBatch);
+      check(n, ("dds_take " + topic_name_).c_str());
+      for (int i = 0; i < n; ++i) {
+        if (!infos[i].valid_data) continue;
+        ++valid;
+        fn(*static_cast<const T*>(samples[i]));
+      }
+      if (n > 0) dds_return_loan(reader_.get(), samples.data(), n);
+      if (n < kBatch) return valid;
+    }
+  }
+
+  /// Condition that triggers while unread samples are present (for a WaitSet).
+  dds_entity_t data_available() const { return data_available_; }
+  dds_entity_t get() const { return reader_.get(); }
+  const std::string& topic_name() const { return topic_name_; }
+
+ private:
+  std::string topic_name_;
+  Entity reader_;
+  dds_entity_t data_available_ = 0;
+};
+
+}  // namespace tcf::dds

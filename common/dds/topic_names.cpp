@@ -1,0 +1,12 @@
+#include "common/dds/topic_names.hpp"
+
+#include <fmt/format.h>
+
+namespace tcf::topics {
+
+std::string robot_namespace(int robot_id) { return fmt::format("r{}", robot_id); }
+std::string task_sequence(int robot_id) { return fmt::format("r{}/task_sequence", robot_id); }
+std::string cmd_vel(int robot_id) { return fmt::format("r{}/cmd_vel", robot_id); }
+std::string camera_image(int robot_id) { return fmt::format("r{}/camera/image", robot_id); }
+
+}  // namespace tcf::topics

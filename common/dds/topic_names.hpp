@@ -1,0 +1,24 @@
+#pragma once
+// The one table of topic names (ROS 2 style): fleet-wide topics keyed by robot or task id,
+// per-robot streams under the robot's namespace "r<i>/" (thesis Figure 5.6).
+#include <string>
+
+namespace tcf::topics {
+
+inline constexpr const char* kAnnounce = "fleet/announce";         ///< RobotAnnounce
+inline constexpr const char* kState = "fleet/state";               ///< RobotState
+inline constexpr const char* kTaskStatus = "mission/task_status";  ///< TaskStatus
+inline constexpr const char* kMissionStatus = "mission/status";    ///< MissionStatus
+inline constexpr const char* kTruth = "sim/truth";                 ///< TruthSnapshot
+inline constexpr const char* kPoiEstimates = "poi/estimates";      ///< PoiEstimate
+
+/// Namespace of robot `robot_id`: "r<id>".
+std::string robot_namespace(int robot_id);
+/// "r<id>/task_sequence": TaskSequence, coordinator -> agent.
+std::string task_sequence(int robot_id);
+/// "r<id>/cmd_vel": VelocityCommand, agent -> sim.
+std::string cmd_vel(int robot_id);
+/// "r<id>/camera/image": CameraFrame, sim -> UAV agent.
+std::string camera_image(int robot_id);
+
+}  // namespace tcf::topics

@@ -1,0 +1,7 @@
+# Unit tests of the DDS layer (common/dds): real participants on the loopback
+# configuration, each test binary in its own domain (140-149 belong to this folder).
+add_executable(test_dds dds_roundtrip_test.cpp dds_config_test.cpp)
+target_link_libraries(test_dds PRIVATE tcf_dds GTest::gtest_main)
+gtest_discover_tests(test_dds
+  PROPERTIES TIMEOUT 60 LABELS "dds"
+  ENVIRONMENT "CYCLONEDDS_URI=file://${TCF_SOURCE_DIR}/configs/dds/loopback.xml")

@@ -1,0 +1,105 @@
+// Samples travel between two participants with the QoS presets: a latched sample reaches
+// a reader created after the write; sequences and strings survive the trip.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <vector>
+
+#include "common/dds/participant.hpp"
+#include "common/dds/qos.hpp"
+#include "common/dds/sequence.hpp"
+#include "common/dds/topic.hpp"
+#include "common/dds/waitset.hpp"
+
+namespace tcf::dds {
+namespace {
+
+DdsOptions options_for(int domain) {
+  DdsOptions options;
+  options.domain_id = domain;
+  return options;
+}
+
+TEST(DdsRoundTrip, LatchedSampleReachesLateReaderWithSequenceAndString) {
+  const DdsOptions options = options_for(140);
+  Participant writer_side(options, "test_writer");
+  Topic<tcf_msg_TaskSequence> topic_w(writer_side, "r7/task_sequence");
+  Writer<tcf_msg_TaskSequence> writer(writer_side, topic_w, qos::latched());
+
+  std::vector<int32_t> prerequisites = {3, 5};
+  std::string type = "D";
+  std::vector<tcf_msg_TaskSpec> specs(1);
+  specs[0].id = 11;
+  specs[0].type = borrow(type);
+  specs[0].x = 1.5;
+  specs[0].cost_m = 4.0;
+  borrow(specs[0].prerequisites, prerequisites);
+  tcf_msg_TaskSequence sample{};
+  sample.robot_id = 7;
+  sample.plan_id = 42;
+  sample.planned_usage_m = 12.25;
+  borrow(sample.tasks, specs);
+  writer.write(sample);
+
+  // Reader in another participant, created after the write (transient-local).
+  Participant reader_side(options, "test_reader");
+  Topic<tcf_msg_TaskSequence> topic_r(reader_side, "r7/task_sequence");
+  Reader<tcf_msg_TaskSequence> reader(reader_side, topic_r, qos::latched());
+  WaitSet waitset(reader_side);
+  waitset.attach(reader.data_available());
+  ASSERT_TRUE(waitset.wait(std::chrono::seconds(10)));
+
+  int received = 0;
+  reader.take_each([&](const tcf_msg_TaskSequence& s) {
+    ++received;
+    EXPECT_EQ(s.robot_id, 7);
+    EXPECT_EQ(s.plan_id, 42);
+    EXPECT_DOUBLE_EQ(s.planned_usage_m, 12.25);
+    const auto tasks = view(s.tasks);
+    ASSERT_EQ(tasks.size(), 1u);
+    EXPECT_EQ(tasks[0].id, 11);
+    EXPECT_EQ(text(tasks[0].type), "D");
+    EXPECT_DOUBLE_EQ(tasks[0].x, 1.5);
+    const auto pre = view(tasks[0].prerequisites);
+    ASSERT_EQ(pre.size(), 2u);
+    EXPECT_EQ(pre[0], 3);
+    EXPECT_EQ(pre[1], 5);
+  });
+  EXPECT_EQ(received, 1);
+}
+
+TEST(DdsRoundTrip, KeepLastOnePerKeyDeliversNewestOnly) {
+  const DdsOptions options = options_for(141);
+  Participant participant(options, "test_status");
+  Topic<tcf_msg_TaskStatus> topic(participant, "mission/task_status");
+  Writer<tcf_msg_TaskStatus> writer(participant, topic, qos::latched());
+  for (int state = tcf_msg_TASK_ASSIGNED; state <= tcf_msg_TASK_DONE; ++state) {
+    tcf_msg_TaskStatus status{};
+    status.task_id = 4;
+    status.state = static_cast<tcf_msg_TaskState>(state);
+    writer.write(status);
+  }
+  Reader<tcf_msg_TaskStatus> reader(participant, topic, qos::latched());
+  WaitSet waitset(participant);
+  waitset.attach(reader.data_available());
+  ASSERT_TRUE(waitset.wait(std::chrono::seconds(10)));
+  std::vector<tcf_msg_TaskState> states;
+  reader.take_each([&](const tcf_msg_TaskStatus& s) { states.push_back(s.state); });
+  ASSERT_EQ(states.size(), 1u);
+  EXPECT_EQ(states[0], tcf_msg_TASK_DONE);
+}
+
+TEST(DdsRoundTrip, WaitTimesOutWithoutData) {
+  const DdsOptions options = options_for(142);
+  Participant participant(options, "test_timeout");
+  Topic<tcf_msg_TruthSnapshot> topic(participant, "sim/truth");
+  Reader<tcf_msg_TruthSnapshot> reader(participant, topic, qos::lockstep());
+  WaitSet waitset(participant);
+  waitset.attach(reader.data_available());
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(waitset.wait(std::chrono::milliseconds(300)));
+  EXPECT_GE(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(300));
+}
+
+}  // namespace
+}  // namespace tcf::dds
