@@ -1,0 +1,122 @@
+#include "coordinator/allocation/problem.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <unordered_map>
+
+#include "common/core/error.hpp"
+
+namespace tcf::alloc {
+
+const char* to_string(Objective objective) {
+  return objective == Objective::kMinMax ? "minmax" : "mincost";
+}
+
+std::optional<Objective> objective_from_string(const std::string& name) {
+  if (name == "minmax") return Objective::kMinMax;
+  if (name == "mincost") return Objective::kMinCost;
+  return std::nullopt;
+}
+
+namespace {
+// eq. 3.9: planar distance; heights do not enter Δs (aerial work is in c_j).
+double planar_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::hypot(b.x() - a.x(), b.y() - a.y());
+}
+}  // namespace
+
+AllocationProblem::AllocationProblem(const Scenario& scenario, const ProblemOptions& options)
+    : task_count_(static_cast<int>(scenario.tasks.size())),
+      robot_count_(static_cast<int>(scenario.robots.size())),
+      objective_(options.objective),
+      constraints_(options.constraints),
+      min_suitability_(options.min_suitability.value_or(scenario.min_suitability)),
+      return_to_start_(scenario.return_to_start),
+      scenario_name_(scenario.name) {
+  const int n = task_count_;
+  const int m = robot_count_;
+  if (m == 0) throw InputError(scenario.source_path + ": robots: no robots to allocate to");
+  if (!(min_suitability_ >= 0.0 && min_suitability_ <= 1.0)) {
+    throw InputError("min_suitability: must be in [0, 1]");
+  }
+  std::unordered_map<int, int> task_of_id;
+  std::unordered_map<int, int> robot_of_id;
+  for (int j = 0; j < n; ++j) task_of_id[scenario.tasks[j].id] = j;
+  for (int i = 0; i < m; ++i) robot_of_id[scenario.robots[i].id] = i;
+
+  task_ids_.resize(n);
+  task_cost_.resize(n);
+  task_distance_.resize(static_cast<size_t>(n) * n);
+  for (int a = 0; a < n; ++a) {
+    task_ids_[a] = scenario.tasks[a].id;
+    task_cost_[a] = scenario.tasks[a].cost;
+    for (int b = 0; b < n; ++b) {
+      task_distance_[a * n + b] =
+          planar_distance(scenario.tasks[a].location, scenario.tasks[b].location);
+    }
+  }
+
+  robot_ids_.resize(m);
+  capacity_.resize(m);
+  max_speed_mps_.resize(m);
+  start_distance_.resize(static_cast<size_t>(m) * n);
+  allowed_.assign(static_cast<size_t>(m) * n, 0);
+  suitability_.resize(static_cast<size_t>(m) * n);
+  for (int i = 0; i < m; ++i) {
+    const Robot& robot = scenario.robots[i];
+    robot_ids_[i] = robot.id;
+    capacity_[i] = constraints_.capacity ? robot.capacity : std::numeric_limits<double>::infinity();
+    max_speed_mps_[i] = scenario.params(robot.type).max_speed_mps;
+    for (int j = 0; j < n; ++j) {
+      const Task& task = scenario.tasks[j];
+      start_distance_[i * n + j] = planar_distance(robot.start, task.location);
+      const double s = scenario.suitability_of(robot.type, task.type);
+      suitability_[i * n + j] = s;
+      const bool suitable = !constraints_.suitability || s >= min_suitability_;  // eq. 3.15
+      const bool listed = task.only_robots.empty() ||
+                          std::find(task.only_robots.begin(), task.only_robots.end(), robot.id) !=
+                              task.only_robots.end();
+      allowed_[i * n + j] = (suitable && listed) ? 1 : 0;
+    }
+  }
+
+  allowed_robots_.assign(n, {});
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < m; ++i) {
+      if (allowed(i, j)) allowed_robots_[j].push_back(i);
+    }
+  }
+
+  prerequisites_.assign(n, {});
+  dependants_.assign(n, {});
+  if (constraints_.prerequisites) {
+    for (int j = 0; j < n; ++j) {
+      for (int id : scenario.tasks[j].prerequisites) {
+        const auto it = task_of_id.find(id);
+        if (it == task_of_id.end()) {
+          throw InputError(scenario.source_path + ": tasks: task " + std::to_string(task_ids_[j]) +
+                           " names unknown prerequisite " + std::to_string(id));
+        }
+        if (std::find(prerequisites_[j].begin(), prerequisites_[j].end(), it->second) ==
+            prerequisites_[j].end()) {
+          prerequisites_[j].push_back(it->second);
+          dependants_[it->second].push_back(j);
+        }
+      }
+      has_prerequisites_ = has_prerequisites_ || !prerequisites_[j].empty();
+    }
+    for (auto& list : dependants_) std::sort(list.begin(), list.end());
+  }
+}
+
+int AllocationProblem::task_index(int id) const {
+  const auto it = std::find(task_ids_.begin(), task_ids_.end(), id);
+  return it == task_ids_.end() ? -1 : static_cast<int>(it - task_ids_.begin());
+}
+
+int AllocationProblem::robot_index(int id) const {
+  const auto it = std::find(robot_ids_.begin(), robot_ids_.end(), id);
+  return it == robot_ids_.end() ? -1 : static_cast<int>(it - robot_ids_.begin());
+}
+
+}  // namespace tcf::alloc

@@ -1,0 +1,114 @@
+#pragma once
+// The allocation problem of thesis Section 3.1, prepared once from a tcf::Scenario so that
+// every solver sees only dense indices and precomputed tables:
+//   tasks 0..N-1 (eq. 3.1-3.2) and robots 0..M-1 (eq. 3.3-3.4), in scenario order;
+//   planar distances task-task and robot-start-task (eq. 3.9);
+//   the admissible (robot, task) mask: suitability s_ij >= s_min (eq. 3.15) and Task::only_robots;
+//   prerequisites P_j and dependants as index lists (eq. 3.16);
+//   capacities u_i,max (eq. 3.14); the objective (MinMax eq. 3.12 or MinCost eq. 3.26).
+// Each constraint can be switched off; a switched-off constraint is simply absent from the
+// tables (empty prerequisite lists, all-true suitability, infinite capacities), so solvers
+// never test the switches themselves.
+#include <cmath>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "common/scenario/scenario.hpp"
+
+namespace tcf::alloc {
+
+/// Global objective. MinMax: F = C + max u_i (eq. 3.12), local f = c_ij + u_i (eq. 3.17).
+/// MinCost: F = C (eq. 3.26), local f = c_ij (eq. 3.27).
+enum class Objective { kMinMax, kMinCost };
+
+const char* to_string(Objective objective);
+std::optional<Objective> objective_from_string(const std::string& name);
+
+/// Which constraints of Section 3.1.3 are enforced (the thesis's test cases switch them).
+struct ConstraintSwitches {
+  bool prerequisites = true;  ///< eq. 3.16; off: every task's prerequisite list is empty
+  bool suitability = true;    ///< eq. 3.15; off: every robot may take every task
+  bool capacity = true;       ///< eq. 3.14; off: every capacity is infinite
+};
+
+/// How the problem is built from a scenario.
+struct ProblemOptions {
+  Objective objective = Objective::kMinMax;
+  ConstraintSwitches constraints;
+  /// s_min (Table A.1), in [0, 1]; unset: the scenario's min_suitability.
+  std::optional<double> min_suitability;
+};
+
+class AllocationProblem {
+ public:
+  AllocationProblem(const Scenario& scenario, const ProblemOptions& options);
+
+  int task_count() const { return task_count_; }    ///< N
+  int robot_count() const { return robot_count_; }  ///< M
+  Objective objective() const { return objective_; }
+  const ConstraintSwitches& constraints() const { return constraints_; }
+  double min_suitability() const { return min_suitability_; }
+  /// Routes end at each robot's start: usage includes the final leg home.
+  bool return_to_start() const { return return_to_start_; }
+
+  /// Δs between task locations a and b (eq. 3.9, planar), metres.
+  double task_distance(int a, int b) const { return task_distance_[a * task_count_ + b]; }
+  /// Δs from robot i's start to task j (eq. 3.9, planar), metres.
+  double start_distance(int robot, int task) const {
+    return start_distance_[robot * task_count_ + task];
+  }
+  /// Δs from `from` (a task index, or -1 for the robot's start) to task j.
+  double leg_distance(int robot, int from, int task) const {
+    return from < 0 ? start_distance(robot, task) : task_distance(from, task);
+  }
+  /// c_j: distance travelled while performing task j (eq. 3.8), metres.
+  double task_cost(int task) const { return task_cost_[task]; }
+  /// May robot i take task j: suitability (if enforced) and Task::only_robots (always).
+  bool allowed(int robot, int task) const { return allowed_[robot * task_count_ + task] != 0; }
+  /// Robots allowed to take task j, ascending.
+  std::span<const int> allowed_robots(int task) const { return allowed_robots_[task]; }
+  /// s_ij from Table A.9 (informational; the mask above already applies s_min).
+  double suitability(int robot, int task) const { return suitability_[robot * task_count_ + task]; }
+  /// P_j as task indices (empty when prerequisites are off).
+  std::span<const int> prerequisites(int task) const { return prerequisites_[task]; }
+  /// Tasks that list j as a prerequisite (empty when prerequisites are off).
+  std::span<const int> dependants(int task) const { return dependants_[task]; }
+  bool has_prerequisites() const { return has_prerequisites_; }
+  /// u_i,max in metres; infinity when unlimited or when capacity is off.
+  double capacity(int robot) const { return capacity_[robot]; }
+  /// V_max of robot i's type (Table A.2), m/s; used only by the timeline.
+  double max_speed_mps(int robot) const { return max_speed_mps_[robot]; }
+
+  int task_id(int task) const { return task_ids_[task]; }
+  int robot_id(int robot) const { return robot_ids_[robot]; }
+  /// Index of the task / robot with this scenario id, or -1.
+  int task_index(int id) const;
+  int robot_index(int id) const;
+  const std::string& scenario_name() const { return scenario_name_; }
+
+ private:
+  int task_count_ = 0;
+  int robot_count_ = 0;
+  Objective objective_ = Objective::kMinMax;
+  ConstraintSwitches constraints_;
+  double min_suitability_ = 0.65;
+  bool return_to_start_ = false;
+  bool has_prerequisites_ = false;
+  std::string scenario_name_;
+  std::vector<double> task_distance_;   // N x N
+  std::vector<double> start_distance_;  // M x N
+  std::vector<double> task_cost_;
+  std::vector<char> allowed_;        // M x N
+  std::vector<double> suitability_;  // M x N
+  std::vector<std::vector<int>> allowed_robots_;
+  std::vector<std::vector<int>> prerequisites_;
+  std::vector<std::vector<int>> dependants_;
+  std::vector<double> capacity_;
+  std::vector<double> max_speed_mps_;
+  std::vector<int> task_ids_;
+  std::vector<int> robot_ids_;
+};
+
+}  // namespace tcf::alloc

@@ -1,0 +1,216 @@
+#include "coordinator/allocation/solution.hpp"
+
+#include <algorithm>
+#include <functional>
+
+namespace tcf::alloc {
+
+Solution empty_solution(const AllocationProblem& problem) {
+  Solution solution;
+  solution.sequences.assign(problem.robot_count(), {});
+  evaluate(problem, solution);
+  return solution;
+}
+
+double sequence_usage(const AllocationProblem& problem, int robot, std::span<const int> sequence) {
+  double usage = 0.0;
+  int from = -1;
+  for (int task : sequence) {
+    usage += problem.leg_distance(robot, from, task) + problem.task_cost(task);  // eq. 3.8
+    from = task;
+  }
+  if (problem.return_to_start() && from >= 0) usage += problem.start_distance(robot, from);
+  return usage;
+}
+
+double objective_of(Objective objective, double total_cost, double max_usage) {
+  return objective == Objective::kMinMax ? total_cost + max_usage : total_cost;
+}
+
+void evaluate(const AllocationProblem& problem, Solution& solution) {
+  Evaluation& e = solution.eval;
+  const int m = problem.robot_count();
+  e.usage.resize(m);
+  e.total_cost = 0.0;
+  e.max_usage = 0.0;
+  e.allocated = 0;
+  for (int i = 0; i < m; ++i) {
+    e.usage[i] = sequence_usage(problem, i, solution.sequences[i]);  // eq. 3.10
+    e.total_cost += e.usage[i];                                      // eq. 3.11
+    e.max_usage = std::max(e.max_usage, e.usage[i]);
+    e.allocated += static_cast<int>(solution.sequences[i].size());
+  }
+  e.objective = objective_of(problem.objective(), e.total_cost, e.max_usage);
+}
+
+bool better(const Evaluation& a, const Evaluation& b) {
+  if (a.allocated != b.allocated) return a.allocated > b.allocated;
+  return a.objective < b.objective;
+}
+
+double equality_index(std::span<const double> usage) {
+  const int m = static_cast<int>(usage.size());
+  std::vector<double> sorted(usage.begin(), usage.end());
+  std::sort(sorted.begin(), sorted.end());
+  double sum = 0.0;
+  double weighted = 0.0;
+  for (int k = 0; k < m; ++k) {
+    sum += sorted[k];
+    weighted += (k + 1) * sorted[k];
+  }
+  if (m == 0 || sum <= 0.0) return 1.0;
+  const double gini = 2.0 / m * weighted / sum - (m + 1.0) / m;  // eq. 3.29
+  return 1.0 - gini;                                             // eq. 3.28
+}
+
+std::vector<int> unallocated_tasks(const AllocationProblem& problem, const Solution& solution) {
+  std::vector<char> seen(problem.task_count(), 0);
+  for (const auto& sequence : solution.sequences) {
+    for (int task : sequence) seen[task] = 1;
+  }
+  std::vector<int> missing;
+  for (int j = 0; j < problem.task_count(); ++j) {
+    if (!seen[j]) missing.push_back(j);
+  }
+  return missing;
+}
+
+namespace {
+
+// Kahn's algorithm over the wait-for graph; calls visit(task) for each allocated task in an
+// order where every predecessor (sequence predecessor, allocated prerequisites) comes first.
+// Returns false if some allocated task is never reached (a cycle). Assumes each task appears
+// at most once.
+bool topological_walk(const AllocationProblem& problem, const Solution& solution,
+                      const std::function<void(int)>& visit) {
+  const int n = problem.task_count();
+  thread_local std::vector<int> robot_of, pos_of, indegree, ready;
+  robot_of.assign(n, -1);
+  pos_of.assign(n, -1);
+  indegree.assign(n, 0);
+  ready.clear();
+  int allocated = 0;
+  for (int i = 0; i < problem.robot_count(); ++i) {
+    const auto& sequence = solution.sequences[i];
+    for (int k = 0; k < static_cast<int>(sequence.size()); ++k) {
+      robot_of[sequence[k]] = i;
+      pos_of[sequence[k]] = k;
+    }
+    allocated += static_cast<int>(sequence.size());
+  }
+  for (int j = 0; j < n; ++j) {
+    if (robot_of[j] < 0) continue;
+    int degree = pos_of[j] > 0 ? 1 : 0;
+    for (int p : problem.prerequisites(j)) degree += robot_of[p] >= 0 ? 1 : 0;
+    indegree[j] = degree;
+    if (degree == 0) ready.push_back(j);
+  }
+  int done = 0;
+  while (!ready.empty()) {
+    const int j = ready.back();
+    ready.pop_back();
+    ++done;
+    if (visit) visit(j);
+    const auto& sequence = solution.sequences[robot_of[j]];
+    if (pos_of[j] + 1 < static_cast<int>(sequence.size())) {
+      const int next = sequence[pos_of[j] + 1];
+      if (--indegree[next] == 0) ready.push_back(next);
+    }
+    for (int d : problem.dependants(j)) {
+      if (robot_of[d] >= 0 && --indegree[d] == 0) ready.push_back(d);
+    }
+  }
+  return done == allocated;
+}
+
+}  // namespace
+
+bool deadlock_free(const AllocationProblem& problem, const Solution& solution) {
+  if (!problem.has_prerequisites()) return true;  // only sequence edges: always acyclic
+  return topological_walk(problem, solution, nullptr);
+}
+
+std::optional<std::string> find_violation(const AllocationProblem& problem,
+                                          const Solution& solution) {
+  const int n = problem.task_count();
+  const int m = problem.robot_count();
+  if (static_cast<int>(solution.sequences.size()) != m) return "wrong number of sequences";
+  std::vector<int> robot_of(n, -1), pos_of(n, -1);
+  for (int i = 0; i < m; ++i) {
+    const auto& sequence = solution.sequences[i];
+    const std::string robot = "robot " + std::to_string(problem.robot_id(i));
+    for (int k = 0; k < static_cast<int>(sequence.size()); ++k) {
+      const int j = sequence[k];
+      if (j < 0 || j >= n) return robot + ": task index " + std::to_string(j) + " out of range";
+      const std::string task = "task " + std::to_string(problem.task_id(j));
+      if (robot_of[j] >= 0) return task + " is allocated twice";
+      robot_of[j] = i;
+      pos_of[j] = k;
+      if (!problem.allowed(i, j)) return robot + " may not take " + task + " (eq. 3.15)";
+    }
+    const double usage = sequence_usage(problem, i, sequence);
+    if (usage > problem.capacity(i)) {
+      return robot + ": usage " + std::to_string(usage) + " exceeds capacity " +
+             std::to_string(problem.capacity(i)) + " (eq. 3.14)";
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    if (robot_of[j] < 0) continue;
+    for (int p : problem.prerequisites(j)) {
+      const std::string which = "task " + std::to_string(problem.task_id(j)) +
+                                " needs prerequisite " + std::to_string(problem.task_id(p));
+      if (robot_of[p] < 0) return which + ", which is unallocated (eq. 3.16)";
+      if (robot_of[p] == robot_of[j] && pos_of[p] > pos_of[j]) {
+        return which + ", which its robot does later (eq. 3.25)";
+      }
+    }
+  }
+  if (!deadlock_free(problem, solution)) {
+    return "robots wait on each other forever: the wait-for graph has a cycle";
+  }
+  return std::nullopt;
+}
+
+std::optional<Timeline> compute_timeline(const AllocationProblem& problem,
+                                         const Solution& solution) {
+  const int m = problem.robot_count();
+  Timeline timeline;
+  timeline.tasks.assign(problem.task_count(), TaskTiming{});
+  timeline.robot_finish_s.assign(m, 0.0);
+  std::vector<int> robot_of(problem.task_count(), -1), previous(problem.task_count(), -1);
+  for (int i = 0; i < m; ++i) {
+    int from = -1;
+    for (int j : solution.sequences[i]) {
+      robot_of[j] = i;
+      previous[j] = from;
+      from = j;
+    }
+  }
+  const bool acyclic = topological_walk(problem, solution, [&](int j) {
+    const int i = robot_of[j];
+    const double speed = problem.max_speed_mps(i);
+    const double free_s = previous[j] < 0 ? 0.0 : timeline.tasks[previous[j]].finish_s;
+    TaskTiming& t = timeline.tasks[j];
+    t.robot = i;
+    t.arrive_s = free_s + problem.leg_distance(i, previous[j], j) / speed;
+    t.start_s = t.arrive_s;
+    for (int p : problem.prerequisites(j)) {
+      if (robot_of[p] >= 0) t.start_s = std::max(t.start_s, timeline.tasks[p].finish_s);
+    }
+    t.finish_s = t.start_s + problem.task_cost(j) / speed;
+  });
+  if (!acyclic) return std::nullopt;
+  for (int i = 0; i < m; ++i) {
+    const auto& sequence = solution.sequences[i];
+    if (sequence.empty()) continue;
+    double finish = timeline.tasks[sequence.back()].finish_s;
+    if (problem.return_to_start()) {
+      finish += problem.start_distance(i, sequence.back()) / problem.max_speed_mps(i);
+    }
+    timeline.robot_finish_s[i] = finish;
+    timeline.makespan_s = std::max(timeline.makespan_s, finish);
+  }
+  return timeline;
+}
+
+}  // namespace tcf::alloc

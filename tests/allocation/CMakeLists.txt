@@ -1,0 +1,8 @@
+# Tests of tcf_allocation: golden thesis tables, hand-computed cases, properties.
+file(GLOB allocation_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(allocation_tests ${allocation_test_sources} thesis_scenarios.cpp)
+target_include_directories(allocation_tests PRIVATE ${TCF_SOURCE_DIR})
+target_link_libraries(allocation_tests PRIVATE tcf_allocation GTest::gtest_main)
+target_compile_definitions(allocation_tests PRIVATE
+  TCF_TSPLIB_DIR="${TCF_SOURCE_DIR}/../shared/benchmarks/tsplib")
+gtest_discover_tests(allocation_tests PROPERTIES TIMEOUT 120 LABELS allocation)
