@@ -2,6 +2,8 @@
 include(GoogleTest)
 add_executable(tcf_motion_tests
   transforms_test.cpp
-  kinematics_test.cpp)
-target_link_libraries(tcf_motion_tests PRIVATE tcf_motion tcf_geometry GTest::gtest_main)
+  kinematics_test.cpp
+  task_path_test.cpp
+  waypoint_follower_test.cpp)
+target_link_libraries(tcf_motion_tests PRIVATE tcf_motion tcf_geometry tcf_scenario GTest::gtest_main)
 gtest_discover_tests(tcf_motion_tests PROPERTIES TIMEOUT 120 LABELS "motion;unit")

@@ -1,0 +1,48 @@
+// WaypointFollower: advances through a known path and reports done only at the end.
+#include "robot_agent/motion/waypoint_follower.hpp"
+
+#include <gtest/gtest.h>
+
+namespace tcf::motion {
+namespace {
+
+RobotState at(double x, double y, double z = 0.0, double yaw = 0.0) {
+  RobotState s;
+  s.position_m = {x, y, z};
+  s.yaw_rad = yaw;
+  return s;
+}
+
+TEST(WaypointFollower, PatrolAdvancesCornerByCorner) {
+  TaskPath path;
+  path.type = TaskType::kD;
+  for (const auto& p : patrol_waypoints({0, 0}, 2.0)) path.waypoints.push_back({p, {}});
+  ArrivalTolerance tol;
+  tol.check_height = false;
+  WaypointFollower f(path, tol);
+  EXPECT_EQ(f.index(), 0u);
+  EXPECT_FALSE(f.update(at(0, 0)));
+  EXPECT_EQ(f.index(), 0u);
+  EXPECT_FALSE(f.update(at(-1.05, -0.95, 7.0)));  // at corner 0 (height ignored)
+  EXPECT_EQ(f.index(), 1u);
+  EXPECT_TRUE(f.target().position_m.isApprox(Eigen::Vector3d(-1, 1, 0)));
+  EXPECT_FALSE(f.update(at(-1, 1)));
+  EXPECT_FALSE(f.update(at(1, 1)));
+  EXPECT_FALSE(f.update(at(1, -1)));
+  EXPECT_EQ(f.index(), 4u);
+  EXPECT_TRUE(f.update(at(-1, -1)));
+  EXPECT_TRUE(f.done());
+}
+
+TEST(WaypointFollower, ObservationNeedsHeightAndYaw) {
+  TaskPath path;
+  path.type = TaskType::kB;
+  path.waypoints.push_back({Eigen::Vector3d(1, 1, 1.5), 0.5});
+  WaypointFollower f(path, ArrivalTolerance{});
+  EXPECT_FALSE(f.update(at(1, 1, 1.0, 0.5)));  // too low (0.5 > 0.15)
+  EXPECT_FALSE(f.update(at(1, 1, 1.5, 0.3)));  // yaw off by 0.2 > 0.1
+  EXPECT_TRUE(f.update(at(1.05, 1, 1.45, 0.45)));
+}
+
+}  // namespace
+}  // namespace tcf::motion
