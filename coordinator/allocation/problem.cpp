@@ -9,12 +9,24 @@
 namespace tcf::alloc {
 
 const char* to_string(Objective objective) {
-  return objective == Objective::kMinMax ? "minmax" : "mincost";
+  switch (objective) {
+    case Objective::kMinMax:
+      return "minmax";
+    case Objective::kMinCost:
+      return "mincost";
+    case Objective::kMakespan:
+      return "makespan";
+    case Objective::kSum:
+      return "sum";
+  }
+  return "?";
 }
 
 std::optional<Objective> objective_from_string(const std::string& name) {
-  if (name == "minmax") return Objective::kMinMax;
-  if (name == "mincost") return Objective::kMinCost;
+  for (Objective o :
+       {Objective::kMinMax, Objective::kMinCost, Objective::kMakespan, Objective::kSum}) {
+    if (name == to_string(o)) return o;
+  }
   return std::nullopt;
 }
 

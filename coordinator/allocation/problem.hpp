@@ -21,7 +21,12 @@ namespace tcf::alloc {
 
 /// Global objective. MinMax: F = C + max u_i (eq. 3.12), local f = c_ij + u_i (eq. 3.17).
 /// MinCost: F = C (eq. 3.26), local f = c_ij (eq. 3.27).
-enum class Objective { kMinMax, kMinCost };
+/// Beyond the thesis, the classic multi-robot routing objectives:
+/// Makespan: F = max u_i, the longest robot usage (with return_to_start and zero task costs
+///   this is exactly the min-max mTSP's longest tour).
+/// Sum: F = sum_i u_i = C, every leg and every task cost counted once (MinMax counts the
+///   longest route twice); the min-sum mTSP. Same value as MinCost's F.
+enum class Objective { kMinMax, kMinCost, kMakespan, kSum };
 
 const char* to_string(Objective objective);
 std::optional<Objective> objective_from_string(const std::string& name);

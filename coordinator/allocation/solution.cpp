@@ -24,7 +24,16 @@ double sequence_usage(const AllocationProblem& problem, int robot, std::span<con
 }
 
 double objective_of(Objective objective, double total_cost, double max_usage) {
-  return objective == Objective::kMinMax ? total_cost + max_usage : total_cost;
+  switch (objective) {
+    case Objective::kMinMax:
+      return total_cost + max_usage;  // eq. 3.12
+    case Objective::kMakespan:
+      return max_usage;
+    case Objective::kMinCost:  // eq. 3.26
+    case Objective::kSum:
+      return total_cost;
+  }
+  return total_cost;
 }
 
 void evaluate(const AllocationProblem& problem, Solution& solution) {
