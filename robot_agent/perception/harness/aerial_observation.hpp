@@ -1,0 +1,46 @@
+#pragma once
+// Offline aerial observation (no DDS): for each UAV, every camera period along its
+// trajectory, render the frame its camera sees (sim/camera), detect and localise the tags
+// (PoiLocalizer), then filter per UAV and fuse the UAVs' estimates into one map, as the
+// fleet will. Lets the accuracy targets be checked before the DDS fleet exists.
+#include <cstdint>
+#include <vector>
+
+#include "common/scenario/scenario.hpp"
+#include "robot_agent/perception/harness/synthetic_flight.hpp"
+#include "robot_agent/perception/matching.hpp"
+#include "robot_agent/perception/poi_localizer.hpp"
+#include "sim/camera/camera_renderer.hpp"
+
+namespace tcf::perception {
+
+struct ObservedUav {
+  int robot_id = 0;       ///< robot id, carried into the observations
+  CameraConfig camera;    ///< its camera (intrinsics, extrinsics, period_steps)
+  Trajectory trajectory;  ///< one pose per sim step
+};
+
+struct AerialObservationParams {
+  sim::RenderParams render;        ///< renderer settings (noise, blur, texture)
+  PoiLocalizerParams localizer;    ///< detection, range method, grouping
+  std::uint64_t noise_seed = 7;    ///< seed of the image noise (one Rng per UAV: seed + id)
+  std::uint64_t kmeans_seed = 11;  ///< seed of the thesis k-means filter
+  EvaluationParams evaluation;     ///< matching gate and metric
+};
+
+struct AerialObservationResult {
+  std::vector<PoiEstimate> estimates;             ///< fused map (grouped by tag id)
+  std::vector<std::vector<PoiEstimate>> per_uav;  ///< each UAV's own estimates
+  std::vector<PoiEstimate> kmeans_estimates;      ///< thesis filter, n = number of POIs
+  std::vector<RawObservation> observations;       ///< every raw estimate, all UAVs
+  PoiEvaluation evaluation;                       ///< of the fused map against the POIs
+  PoiEvaluation kmeans_evaluation;                ///< of the k-means centres against the POIs
+  long frames = 0;                                ///< frames rendered and processed
+};
+
+/// Runs the pipeline. The POIs are the world the renderer draws and the ground truth.
+AerialObservationResult run_aerial_observation(const std::vector<ObservedUav>& uavs,
+                                               const std::vector<Poi>& pois,
+                                               const AerialObservationParams& params = {});
+
+}  // namespace tcf::perception

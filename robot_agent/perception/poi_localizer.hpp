@@ -1,0 +1,63 @@
+#pragma once
+// PoiLocalizer: the perception facade a UAV agent uses. Feed it camera frames with the
+// camera pose they were taken from; it detects tags, turns each detection into a raw
+// estimate (thesis Fig. 4.8) and filters them into POI estimates on request.
+#include <Eigen/Geometry>
+#include <map>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "common/core/rng.hpp"
+#include "common/scenario/scenario.hpp"
+#include "robot_agent/perception/kmeans.hpp"
+#include "robot_agent/perception/localization.hpp"
+#include "robot_agent/perception/poi_estimate.hpp"
+#include "robot_agent/perception/pose6.hpp"
+#include "robot_agent/perception/tag_detector.hpp"
+
+namespace tcf::perception {
+
+struct PoiLocalizerParams {
+  TagDetectorParams detector;         ///< apriltag settings
+  LocalizationParams localization;    ///< range method and its constants
+  GroupingParams grouping;            ///< robust grouping by tag id
+  double min_decision_margin = 15.0;  ///< drop weaker decodes (likely false), >= 0
+  /// Side length (m) per tag id for the size-based range; ids not listed use
+  /// localization.tag_size_m.
+  std::map<int, double> tag_sizes_m;
+};
+
+class PoiLocalizer {
+ public:
+  /// Throws InputError if the camera is invalid.
+  explicit PoiLocalizer(const CameraConfig& camera, const PoiLocalizerParams& params = {});
+
+  /// Detects and localises the tags in one 8-bit gray frame taken from `world_from_camera`
+  /// (^G H_CI, eq. 4.38). Returns this frame's raw estimates and keeps them.
+  std::vector<RawObservation> process(const cv::Mat& gray,
+                                      const Eigen::Isometry3d& world_from_camera, long step = 0,
+                                      int robot_id = -1);
+  /// Same, with the camera pose derived from the body pose and the extrinsics (eq. 4.37).
+  std::vector<RawObservation> process(const cv::Mat& gray, const BodyPose& body, long step = 0,
+                                      int robot_id = -1);
+
+  /// Filtered estimates, one per tag id seen often enough (group_by_tag_id).
+  std::vector<PoiEstimate> estimates() const;
+  /// The thesis's filter: k-means over the raw xy estimates with n POIs (eq. 4.46). The
+  /// estimate's z is the mean z of its cluster, tag_id -1.
+  std::vector<PoiEstimate> estimates_kmeans(int n, Rng& rng, const KMeansParams& params = {}) const;
+
+  const std::vector<RawObservation>& observations() const { return observations_; }
+  const CameraConfig& camera() const { return camera_; }
+  long frames() const { return frames_; }
+  void clear();
+
+ private:
+  CameraConfig camera_;
+  PoiLocalizerParams params_;
+  TagDetector detector_;
+  std::vector<RawObservation> observations_;
+  long frames_ = 0;
+};
+
+}  // namespace tcf::perception
