@@ -1,0 +1,56 @@
+#pragma once
+// The sim's side of <robot>/cmd_vel: one reader per robot, validation of every command,
+// and collection of the commands that answer step k. A malformed command (wrong robot,
+// step from the future, non-finite number, unknown task id, other plan) is rejected with
+// a logged error and does not count as an answer.
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "common/dds/participant.hpp"
+#include "common/dds/topic.hpp"
+#include "common/scenario/scenario.hpp"
+#include "robot_agent/motion/kinematics.hpp"
+
+namespace tcf::sim {
+
+/// A validated command, converted from the message.
+struct Command {
+  motion::ControlInput input;
+  int task_id = -1;
+  tcf_msg_AgentPhase phase = tcf_msg_PHASE_IDLE;
+  double usage_m = 0.0;
+  std::vector<int> done_tasks;  ///< the robot's completed tasks so far
+  bool sequence_complete = false;
+};
+
+class CommandInbox {
+ public:
+  /// Readers for every robot of the scenario, in scenario order.
+  CommandInbox(const dds::Participant& participant, const Scenario& scenario);
+
+  /// Conditions to attach to a WaitSet (one per robot).
+  std::vector<dds_entity_t> conditions() const;
+
+  /// Takes everything received; keeps commands stamped `step` of plan `plan_id` in the
+  /// slot of their robot (index in scenario order); drops stale ones; rejects the rest.
+  void collect(long long step, int plan_id);
+
+  /// The command robot `index` sent for the step last collected, if any.
+  const std::optional<Command>& answer(int index) const { return answers_[index]; }
+  /// Forgets all answers (call before waiting for the next step).
+  void clear();
+
+ private:
+  std::optional<std::string> validate(int index, const tcf_msg_VelocityCommand& msg, long long step,
+                                      int plan_id) const;
+
+  std::vector<int> robot_ids_;
+  std::set<int> task_ids_;
+  std::vector<dds::Topic<tcf_msg_VelocityCommand>> topics_;
+  std::vector<dds::Reader<tcf_msg_VelocityCommand>> readers_;
+  std::vector<std::optional<Command>> answers_;
+};
+
+}  // namespace tcf::sim

@@ -1,0 +1,58 @@
+#pragma once
+// The sim's lockstep loop (DESIGN.md, Lockstep time):
+//   1. publish truth for step k (and the camera frames due at k, via the hook);
+//   2. wait for a command stamped k from every live robot, at most step_timeout_s of wall
+//      clock; a robot that does not answer is reported lost and held still from then on;
+//   3. log step k, integrate over dt, k <- k + 1.
+// It starts when the coordinator's mission/status says RUNNING and stops when every live
+// robot reports its sequence complete, the coordinator ends the mission, every robot is
+// lost, max_steps is reached or a stop signal arrives.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "common/dds/participant.hpp"
+#include "common/scenario/scenario.hpp"
+#include "sim/world/trajectory_log.hpp"
+#include "sim/world/world.hpp"
+
+namespace tcf::sim {
+
+struct LockstepParams {
+  double step_timeout_s = 5.0;    ///< wall-clock time a robot has to answer a step, > 0
+  double start_timeout_s = 60.0;  ///< wait for the mission to start and the first answers, > 0
+  long long max_steps = 200000;   ///< hard bound on the number of steps, > 0
+};
+
+/// How a run ended.
+struct LockstepResult {
+  long long steps = 0;  ///< steps integrated
+  std::string end_reason;
+  std::vector<int> lost_robots;
+  double wall_time_s = 0.0;  ///< from the first snapshot to the last
+};
+
+/// Thrown when no mission starts within start_timeout_s.
+class StartTimeout : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Lockstep {
+ public:
+  /// Called before the truth of each step is published (camera frames).
+  using StepHook = std::function<void(const World& world, int plan_id)>;
+
+  Lockstep(const dds::Participant& participant, const Scenario& scenario, World& world,
+           TrajectoryLog& log, const LockstepParams& params, StepHook before_truth = {});
+  ~Lockstep();
+
+  /// Runs the whole mission. Throws StartTimeout when the mission never starts.
+  LockstepResult run();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tcf::sim

@@ -1,0 +1,68 @@
+// sim: owns time. Integrates every robot's kinematic model in lockstep with the agents
+// over Cyclone DDS (DESIGN.md, Lockstep time) and writes the trajectory log.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+
+#include "common/core/error.hpp"
+#include "common/dds/log.hpp"
+#include "common/dds/participant.hpp"
+#include "common/dds/process.hpp"
+#include "sim/lockstep.hpp"
+#include "sim/world/trajectory_log.hpp"
+#include "sim/world/world.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "sim: lockstep world simulation of a TCF fleet (publishes sim/truth, reads "
+      "r<i>/cmd_vel, writes trajectory.jsonl)"};
+  std::string scenario_path;
+  std::string robots_csv;
+  std::string out_dir = ".";
+  double dt_s = 0.1;
+  tcf::sim::LockstepParams params;
+  tcf::dds::DdsOptions dds;
+  app.add_option("--scenario", scenario_path, "Scenario YAML, or thesis CSV task list")->required();
+  app.add_option("--robots-csv", robots_csv, "Robots CSV (Table A.4) when --scenario is a CSV");
+  app.add_option("--out", out_dir, "Folder for trajectory.jsonl")->capture_default_str();
+  app.add_option("--dt", dt_s, "Step length in seconds")
+      ->check(CLI::Range(1e-4, 10.0))
+      ->capture_default_str();
+  app.add_option("--step-timeout-s", params.step_timeout_s,
+                 "Wall-clock seconds a robot has to answer a step before it is reported lost")
+      ->check(CLI::Range(0.01, 3600.0))
+      ->capture_default_str();
+  app.add_option("--start-timeout-s", params.start_timeout_s,
+                 "Wall-clock seconds to wait for the mission to start and the first answers")
+      ->check(CLI::Range(0.01, 3600.0))
+      ->capture_default_str();
+  app.add_option("--max-steps", params.max_steps, "Stop after this many steps")
+      ->check(CLI::Range(1LL, 100000000LL))
+      ->capture_default_str();
+  tcf::dds::add_dds_options(app, dds);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : tcf::kExitBadInput;
+  }
+
+  return tcf::process::run_main("sim", [&] {
+    const tcf::Scenario scenario = tcf::process::load_scenario_arg(scenario_path, robots_csv);
+    std::filesystem::create_directories(out_dir);
+    tcf::sim::World world(scenario, dt_s);
+    tcf::sim::TrajectoryLog log(std::filesystem::path(out_dir) / "trajectory.jsonl");
+    tcf::dds::Participant participant(dds, "sim");
+    tcf::sim::Lockstep lockstep(participant, scenario, world, log, params);
+    tcf::log::info("scenario {}: {} robots, waiting for the mission on domain {}", scenario.name,
+                   scenario.robots.size(), dds.domain_id);
+    try {
+      const tcf::sim::LockstepResult result = lockstep.run();
+      tcf::log::info("stopped at step {} (t = {} s): {}; {:.1f} steps/s", result.steps,
+                     world.time_s(), result.end_reason,
+                     result.wall_time_s > 0 ? result.steps / result.wall_time_s : 0.0);
+    } catch (const tcf::sim::StartTimeout& e) {
+      tcf::log::error("{}", e.what());
+      return tcf::kExitBadInput;
+    }
+    return 0;
+  });
+}

@@ -1,0 +1,42 @@
+#pragma once
+// Publishes the ground-truth snapshot of step k on sim/truth (the motion-capture feed of
+// the thesis's testbed): every robot's pose and velocity, what its agent last reported,
+// the fleet's done tasks and the separation so far.
+#include <string>
+#include <vector>
+
+#include "common/dds/participant.hpp"
+#include "common/dds/topic.hpp"
+#include "sim/world/world.hpp"
+
+namespace tcf::sim {
+
+/// What the sim last heard from a robot's agent.
+struct RobotReport {
+  int task_id = -1;
+  tcf_msg_AgentPhase phase = tcf_msg_PHASE_IDLE;
+  double usage_m = 0.0;
+  bool sequence_complete = false;
+};
+
+/// Trajectory-log name of a phase.
+const char* phase_name(tcf_msg_AgentPhase phase);
+
+class TruthPublisher {
+ public:
+  explicit TruthPublisher(const dds::Participant& participant);
+
+  /// Writes the snapshot of world.step(). `done_tasks` sorted; `finished` marks the last
+  /// snapshot, with `end_reason`.
+  void publish(const World& world, int plan_id, const std::vector<RobotReport>& reports,
+               const std::vector<int>& done_tasks, bool finished, const std::string& end_reason);
+
+  /// Blocks until every matched reader acknowledged what was written, or `timeout_s`.
+  void wait_for_acks(double timeout_s) const;
+
+ private:
+  dds::Topic<tcf_msg_TruthSnapshot> topic_;
+  dds::Writer<tcf_msg_TruthSnapshot> writer_;
+};
+
+}  // namespace tcf::sim

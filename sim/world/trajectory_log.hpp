@@ -1,0 +1,42 @@
+#pragma once
+// The sim's trajectory log, one JSON object per line and step (trajectory.jsonl):
+//   {"step":k,"t":k*dt,"robots":[{"id","x","y","z","yaw","vx","vy","vz","wz","task",
+//    "phase","lost"}...],"done":[task ids reported done at this step]}
+// and a last line {"step":K,"t":..,"end":"<reason>","robots":[...]}. Numbers are printed
+// in shortest round-trip form, so equal runs give byte-identical files.
+#include <cstdio>
+#include <filesystem>
+#include <span>
+#include <string>
+
+#include "sim/world/world.hpp"
+
+namespace tcf::sim {
+
+/// What an agent reported with its command for a step.
+struct AgentReport {
+  int task_id = -1;            ///< current task, -1 when none
+  const char* phase = "idle";  ///< "idle", "waiting" or "active"
+};
+
+class TrajectoryLog {
+ public:
+  /// Creates (truncates) the file; throws tcf::InputError naming it if that fails.
+  explicit TrajectoryLog(const std::filesystem::path& path);
+  ~TrajectoryLog();
+  TrajectoryLog(const TrajectoryLog&) = delete;
+  TrajectoryLog& operator=(const TrajectoryLog&) = delete;
+
+  /// The snapshot of world.step() with the commands that answered it.
+  void write_step(const World& world, std::span<const AgentReport> reports,
+                  std::span<const int> newly_done);
+  /// The final snapshot (no commands answer it) and why the run ended.
+  void write_end(const World& world, std::span<const AgentReport> reports,
+                 const std::string& reason);
+
+ private:
+  void write_robots(std::string& line, const World& world, std::span<const AgentReport> reports);
+  std::FILE* file_ = nullptr;
+};
+
+}  // namespace tcf::sim

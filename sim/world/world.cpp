@@ -1,0 +1,61 @@
+#include "sim/world/world.hpp"
+
+#include <stdexcept>
+
+namespace tcf::sim {
+
+World::World(const Scenario& scenario, double dt_s) : dt_s_(dt_s) {
+  if (!(dt_s > 0.0)) throw std::invalid_argument("World: dt_s must be > 0");
+  bodies_.reserve(scenario.robots.size());
+  for (const Robot& robot : scenario.robots) {
+    const RobotTypeParams& params = scenario.params(robot.type);
+    Body body;
+    body.id = robot.id;
+    body.type = robot.type;
+    body.model = motion::model_for(robot.type);
+    body.limits = motion::limits_from(params);
+    body.state.position_m = robot.start;
+    body.state.yaw_rad = robot.start_yaw_rad;
+    body.radius_m = params.radius_m;
+    body.body_radius_m = params.body_radius_m;
+    bodies_.push_back(body);
+  }
+  separation_.observe(step_, bodies_);
+}
+
+int World::index_of(int robot_id) const {
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    if (bodies_[i].id == robot_id) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void World::set_lost(int index) {
+  Body& body = bodies_.at(static_cast<std::size_t>(index));
+  body.lost = true;
+  body.state.velocity_mps.setZero();
+  body.state.yaw_rate_radps = 0.0;
+}
+
+void World::advance(std::span<const motion::ControlInput> inputs) {
+  if (inputs.size() != bodies_.size()) throw std::invalid_argument("World: one input per body");
+  // Phase 1: every next state from the same snapshot.
+  std::vector<motion::RobotState> next(bodies_.size());
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    const Body& body = bodies_[i];
+    const motion::ControlInput input =
+        body.lost ? motion::ControlInput{}
+                  : motion::clamp_input(body.model, inputs[i], body.limits);
+    next[i] = motion::integrate(body.model, body.state, input, dt_s_);
+  }
+  // Phase 2: apply.
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    Body& body = bodies_[i];
+    body.travelled_m += (next[i].position_m.head<2>() - body.state.position_m.head<2>()).norm();
+    body.state = next[i];
+  }
+  ++step_;
+  separation_.observe(step_, bodies_);
+}
+
+}  // namespace tcf::sim
