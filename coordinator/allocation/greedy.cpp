@@ -86,7 +86,10 @@ Solution greedy_allocate(const AllocationProblem& problem) {
   DependencyCoefficients dependency(problem);
   std::vector<int> eligible;  // open tasks whose prerequisites are all allocated (eq. 3.16)
   std::vector<double> debit_factor(n, 1.0);
-  const bool minmax = problem.objective() == Objective::kMinMax;
+  // Local objective: with a usage term (eq. 3.17) for MinMax and Makespan, cost only
+  // (eq. 3.27) for MinCost and Sum.
+  const bool with_usage =
+      problem.objective() == Objective::kMinMax || problem.objective() == Objective::kMakespan;
 
   while (!open.empty()) {
     eligible.clear();
@@ -114,7 +117,7 @@ Solution greedy_allocate(const AllocationProblem& problem) {
         }
       }
       if (best.task < 0) continue;
-      best.local = minmax ? best.cost + usage[i] : best.cost;  // eq. 3.17 / 3.27
+      best.local = with_usage ? best.cost + usage[i] : best.cost;  // eq. 3.17 / 3.27
       if (best.local < chosen.local || (best.local == chosen.local && best.task < chosen.task)) {
         chosen = best;
       }

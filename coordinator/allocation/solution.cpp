@@ -72,6 +72,18 @@ double equality_index(std::span<const double> usage) {
   return 1.0 - gini;                                             // eq. 3.28
 }
 
+void locate(const AllocationProblem& problem, const Solution& solution, Placement& placement) {
+  placement.robot.assign(problem.task_count(), -1);
+  placement.position.assign(problem.task_count(), -1);
+  for (int i = 0; i < static_cast<int>(solution.sequences.size()); ++i) {
+    const auto& sequence = solution.sequences[i];
+    for (int k = 0; k < static_cast<int>(sequence.size()); ++k) {
+      placement.robot[sequence[k]] = i;
+      placement.position[sequence[k]] = k;
+    }
+  }
+}
+
 std::vector<int> unallocated_tasks(const AllocationProblem& problem, const Solution& solution) {
   std::vector<char> seen(problem.task_count(), 0);
   for (const auto& sequence : solution.sequences) {

@@ -50,6 +50,15 @@ inline bool better(const Solution& a, const Solution& b) { return better(a.eval,
 /// Equality index E = 1 - GC (eq. 3.28-3.29); 1 when every usage is zero.
 double equality_index(std::span<const double> usage);
 
+/// Where every task is: robot index and position in that robot's sequence, -1 if unallocated.
+struct Placement {
+  std::vector<int> robot;
+  std::vector<int> position;
+};
+
+/// Fills `placement` for `solution` (reusing its buffers).
+void locate(const AllocationProblem& problem, const Solution& solution, Placement& placement);
+
 /// Task indices in no sequence, ascending.
 std::vector<int> unallocated_tasks(const AllocationProblem& problem, const Solution& solution);
 
