@@ -4,5 +4,5 @@ add_executable(allocation_tests ${allocation_test_sources} thesis_scenarios.cpp)
 target_include_directories(allocation_tests PRIVATE ${TCF_SOURCE_DIR})
 target_link_libraries(allocation_tests PRIVATE tcf_allocation GTest::gtest_main)
 target_compile_definitions(allocation_tests PRIVATE
-  TCF_TSPLIB_DIR="${TCF_SOURCE_DIR}/../shared/benchmarks/tsplib")
+  TCF_ALLOCATION_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(allocation_tests PROPERTIES TIMEOUT 120 LABELS allocation)

@@ -1,0 +1,253 @@
+#include "coordinator/allocation/memetic_local_search.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace tcf::alloc::memetic {
+namespace {
+
+std::vector<int> nearest(int count, int keep, const auto& distance) {
+  std::vector<int> all(count);
+  std::iota(all.begin(), all.end(), 0);
+  auto closer = [&](int a, int b) {
+    const double da = distance(a), db = distance(b);
+    return da != db ? da < db : a < b;
+  };
+  keep = std::min(keep, count);
+  std::partial_sort(all.begin(), all.begin() + keep, all.end(), closer);
+  all.resize(keep);
+  return all;
+}
+
+}  // namespace
+
+LocalSearch::LocalSearch(const AllocationProblem& problem, const MemeticParams& params)
+    : problem_(problem), params_(params), inserter_(problem) {
+  const int n = problem.task_count();
+  const int m = problem.robot_count();
+  neighbours_.resize(n);
+  start_neighbours_.resize(n);
+  for (int u = 0; u < n; ++u) {
+    std::vector<int> others = nearest(n, params.neighbours + 1, [&](int v) {
+      return v == u ? -1.0 : problem.task_distance(u, v);
+    });
+    others.erase(std::remove(others.begin(), others.end(), u), others.end());
+    neighbours_[u] = std::move(others);
+    const auto robots = problem.allowed_robots(u);
+    std::vector<int> starts = nearest(static_cast<int>(robots.size()), params.start_neighbours,
+                                      [&](int k) { return problem.start_distance(robots[k], u); });
+    for (int& k : starts) k = robots[k];
+    start_neighbours_[u] = std::move(starts);
+    all_allowed_ = all_allowed_ && static_cast<int>(robots.size()) == m;
+  }
+  std::vector<int> all(n);
+  std::iota(all.begin(), all.end(), 0);
+  insertion_order_ = topological_order(problem, all);
+  route_changed_.assign(m, 0);
+  task_tested_.assign(n, -1);
+}
+
+void LocalSearch::refresh_top() {
+  const Routes& routes = *routes_;
+  for (Top& t : top_) t = {-1, -1.0};
+  total_ = 0.0;
+  for (int r = 0; r < routes.route_count(); ++r) {
+    Top entry{r, routes.usage(r)};
+    total_ += entry.usage;
+    for (Top& t : top_) {  // insertion into the sorted three
+      if (entry.usage > t.usage) std::swap(entry, t);
+    }
+  }
+  for (Top& t : top_) t.usage = std::max(t.usage, 0.0);
+}
+
+bool LocalSearch::accepts(int r1, double c1, int r2, double c2) const {
+  const Routes& routes = *routes_;
+  const double o1 = routes.usage(r1);
+  const double o2 = r2 >= 0 ? routes.usage(r2) : 0.0;
+  const double n2 = r2 >= 0 ? c2 : 0.0;
+  const double sum_change = (c1 + n2) - (o1 + o2);
+  double other = 0.0;  // largest usage outside the two routes
+  for (const Top& t : top_) {
+    if (t.route >= 0 && t.route != r1 && t.route != r2) {
+      other = t.usage;
+      break;
+    }
+  }
+  const Objective objective = problem_.objective();
+  const double before = objective_of(objective, total_, top_[0].usage);
+  const double after = objective_of(objective, total_ + sum_change, std::max({other, c1, n2}));
+  const double eps = 1e-10 * std::max(1.0, std::abs(before));
+  if (after < before - eps) return true;
+  if (after > before + eps) return false;
+  const double pair_before = std::max(o1, o2), pair_after = std::max(c1, n2);
+  if (pair_after < pair_before - eps) return true;
+  if (pair_after > pair_before + eps) return false;
+  return sum_change < -eps;
+}
+
+bool LocalSearch::commit(int r1, std::span<const Piece> p1, int r2, std::span<const Piece> p2) {
+  Routes& routes = *routes_;
+  const double c1 = routes.assemble_cost(r1, p1);
+  const double c2 = r2 >= 0 ? routes.assemble_cost(r2, p2) : 0.0;
+  if (!accepts(r1, c1, r2, c2)) return false;
+  if (c1 > problem_.capacity(r1) || (r2 >= 0 && c2 > problem_.capacity(r2))) return false;
+  if (!all_allowed_ && (!routes.allowed(r1, p1) || (r2 >= 0 && !routes.allowed(r2, p2)))) {
+    return false;
+  }
+  routes.assemble(p1, buffer1_);
+  if (r2 >= 0) routes.assemble(p2, buffer2_);
+  const bool check = problem_.has_prerequisites();
+  if (check) {
+    saved1_ = routes.route(r1);
+    if (r2 >= 0) saved2_ = routes.route(r2);
+  }
+  routes.set_route(r1, buffer1_);
+  if (r2 >= 0) routes.set_route(r2, buffer2_);
+  if (check && !deadlock_free(problem_, routes.solution())) {
+    routes.set_route(r1, saved1_);
+    if (r2 >= 0) routes.set_route(r2, saved2_);
+    return false;
+  }
+  route_changed_[r1] = ++stamp_;
+  if (r2 >= 0) route_changed_[r2] = stamp_;
+  ++moves_applied_;
+  ++moves_this_run_;
+  refresh_top();
+  return true;
+}
+
+bool LocalSearch::relocate(int ru, int a, int b, int rv, int p, bool reversed) {
+  const Routes& routes = *routes_;
+  const Piece segment{ru, a, b, reversed};
+  if (ru != rv) {
+    const Piece from[] = {{ru, 0, a - 1}, {ru, b + 1, routes.size(ru) - 1}};
+    const Piece to[] = {{rv, 0, p}, segment, {rv, p + 1, routes.size(rv) - 1}};
+    return commit(ru, from, rv, to);
+  }
+  const int last = routes.size(ru) - 1;
+  if (p < a) {
+    const Piece pieces[] = {{ru, 0, p}, segment, {ru, p + 1, a - 1}, {ru, b + 1, last}};
+    return commit(ru, pieces, -1, {});
+  }
+  const Piece pieces[] = {{ru, 0, a - 1}, {ru, b + 1, p}, segment, {ru, p + 1, last}};
+  return commit(ru, pieces, -1, {});
+}
+
+bool LocalSearch::exchange(int ru, int a1, int b1, int rv, int a2, int b2, bool reversed2) {
+  const Routes& routes = *routes_;
+  const Piece to_u[] = {{ru, 0, a1 - 1}, {rv, a2, b2, reversed2}, {ru, b1 + 1, routes.size(ru) - 1}};
+  const Piece to_v[] = {{rv, 0, a2 - 1}, {ru, a1, b1}, {rv, b2 + 1, routes.size(rv) - 1}};
+  return commit(ru, to_u, rv, to_v);
+}
+
+bool LocalSearch::two_opt_star(int ru, int iu, int rv, int iv, bool reversing) {
+  const Routes& routes = *routes_;
+  const int lu = routes.size(ru) - 1, lv = routes.size(rv) - 1;
+  if (!reversing) {  // new legs u -> succ(v), v -> succ(u)
+    if (iu == lu && iv == lv) return false;
+    const Piece to_u[] = {{ru, 0, iu}, {rv, iv + 1, lv}};
+    const Piece to_v[] = {{rv, 0, iv}, {ru, iu + 1, lu}};
+    return commit(ru, to_u, rv, to_v);
+  }
+  // new legs u -> v, succ(u) -> succ(v)
+  const Piece to_u[] = {{ru, 0, iu}, {rv, 0, iv, true}};
+  const Piece to_v[] = {{ru, iu + 1, lu, true}, {rv, iv + 1, lv}};
+  return commit(ru, to_u, rv, to_v);
+}
+
+bool LocalSearch::two_opt(int r, int i, int j) {
+  const Piece pieces[] = {{r, 0, i - 1}, {r, i, j, true}, {r, j + 1, routes_->size(r) - 1}};
+  return commit(r, pieces, -1, {});
+}
+
+// Moves that bring u next to v (v = the task at position iv of route rv, or rv's start when
+// iv = -1). Returns true after applying the first accepted one.
+bool LocalSearch::improve_pair(int u, int rv, int iv) {
+  const Routes& routes = *routes_;
+  const int ru = routes.route_of(u), iu = routes.position_of(u);
+  const int nu = routes.size(ru), nv = routes.size(rv);
+  // Relocate the segment starting at u to just after v.
+  for (int length = 1; length <= 3 && iu + length - 1 < nu; ++length) {
+    const int b = iu + length - 1;
+    if (ru == rv && iv >= iu - 1 && iv <= b) continue;
+    if (relocate(ru, iu, b, rv, iv, false)) return true;
+    if (length > 1 && relocate(ru, iu, b, rv, iv, true)) return true;
+  }
+  // Relocate the segment ending at u to just before v.
+  if (iv >= 0) {
+    for (int length = 1; length <= 3 && iu - length + 1 >= 0; ++length) {
+      const int a = iu - length + 1;
+      if (ru == rv && iv - 1 >= a - 1 && iv - 1 <= iu) continue;
+      if (relocate(ru, a, iu, rv, iv - 1, false)) return true;
+    }
+  }
+  if (ru != rv) {
+    // Exchange the segment starting at u with the one starting after v (u lands after v).
+    for (int l1 = 1; l1 <= 3 && iu + l1 - 1 < nu; ++l1) {
+      for (int l2 = 1; l2 <= 3 && iv + l2 < nv; ++l2) {
+        if (exchange(ru, iu, iu + l1 - 1, rv, iv + 1, iv + l2, false)) return true;
+        if (l2 > 1 && exchange(ru, iu, iu + l1 - 1, rv, iv + 1, iv + l2, true)) return true;
+      }
+    }
+    if (two_opt_star(ru, iu, rv, iv, false)) return true;
+    return two_opt_star(ru, iu, rv, iv, true);
+  }
+  if (iv < 0) {  // u and its own route's start: reverse the prefix up to u, or the suffix
+    if (iu >= 1 && two_opt(ru, 0, iu)) return true;
+    return iu < nu - 1 && two_opt(ru, iu, nu - 1);
+  }
+  const int i = std::min(iu, iv), j = std::max(iu, iv);
+  if (j - i < 2) return false;
+  if (two_opt(ru, i + 1, j)) return true;  // legs (t_i, t_j), (t_i+1, t_j+1)
+  return two_opt(ru, i, j - 1);            // legs (t_i-1, t_j-1), (t_i, t_j)
+}
+
+bool LocalSearch::insert_unallocated() {
+  if (routes_->allocated() == problem_.task_count()) return false;
+  const bool placed = inserter_.insert_all(*routes_, insertion_order_) > 0;
+  if (placed) {
+    for (long& stamp : route_changed_) stamp = ++stamp_;
+    refresh_top();
+  }
+  return placed;
+}
+
+void LocalSearch::run(Routes& routes, Rng& rng) {
+  routes_ = &routes;
+  moves_this_run_ = 0;
+  refresh_top();
+  insert_unallocated();
+  const int n = problem_.task_count();
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  bool improved = true;
+  for (int loop = 0; improved && moves_this_run_ < params_.max_moves_per_search; ++loop) {
+    improved = false;
+    for (int k = n - 1; k > 0; --k) std::swap(order[k], order[uniform_int(rng, 0, k)]);
+    for (int u : order) {
+      if (routes.route_of(u) < 0) continue;
+      const long tested = task_tested_[u];
+      task_tested_[u] = stamp_;
+      for (int v : neighbours_[u]) {
+        const int rv = routes.route_of(v);
+        if (rv < 0) continue;
+        if (loop > 0 &&
+            std::max(route_changed_[routes.route_of(u)], route_changed_[rv]) <= tested) {
+          continue;
+        }
+        if (improve_pair(u, rv, routes.position_of(v))) improved = true;
+      }
+      for (int r : start_neighbours_[u]) {
+        if (loop > 0 && std::max(route_changed_[routes.route_of(u)], route_changed_[r]) <= tested) {
+          continue;
+        }
+        if (improve_pair(u, r, -1)) improved = true;
+      }
+    }
+    if (insert_unallocated()) improved = true;
+  }
+  routes_ = nullptr;
+}
+
+}  // namespace tcf::alloc::memetic

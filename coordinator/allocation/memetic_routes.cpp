@@ -1,0 +1,108 @@
+#include "coordinator/allocation/memetic_routes.hpp"
+
+namespace tcf::alloc::memetic {
+
+Routes::Routes(const AllocationProblem& problem)
+    : problem_(problem),
+      return_(problem.return_to_start()),
+      route_of_(problem.task_count(), -1),
+      position_of_(problem.task_count(), -1),
+      prefix_(problem.robot_count()),
+      usage_(problem.robot_count(), 0.0) {
+  solution_.sequences.assign(problem.robot_count(), {});
+}
+
+void Routes::assign(const std::vector<std::vector<int>>& sequences) {
+  std::fill(route_of_.begin(), route_of_.end(), -1);
+  std::fill(position_of_.begin(), position_of_.end(), -1);
+  solution_.sequences = sequences;
+  for (int r = 0; r < route_count(); ++r) refresh(r);
+}
+
+void Routes::refresh(int r) {
+  const std::vector<int>& seq = solution_.sequences[r];
+  std::vector<double>& prefix = prefix_[r];
+  prefix.resize(seq.size());
+  double cost = 0.0;
+  int from = kStart;
+  for (int k = 0; k < static_cast<int>(seq.size()); ++k) {
+    cost += leg(r, from, seq[k]) + problem_.task_cost(seq[k]);  // eq. 3.8
+    prefix[k] = cost;
+    route_of_[seq[k]] = r;
+    position_of_[seq[k]] = k;
+    from = seq[k];
+  }
+  usage_[r] = cost + leg(r, from, kEnd);  // eq. 3.10
+  allocated_ = 0;
+  for (const auto& s : solution_.sequences) allocated_ += static_cast<int>(s.size());
+}
+
+double Routes::assemble_cost(int robot, std::span<const Piece> pieces) const {
+  double cost = 0.0;
+  int previous = kStart;
+  for (const Piece& p : pieces) {
+    if (p.first > p.last) continue;
+    const std::vector<int>& seq = solution_.sequences[p.route];
+    const int in = p.reversed ? seq[p.last] : seq[p.first];
+    cost += leg(robot, previous, in) + inner(p.route, p.first, p.last);
+    previous = p.reversed ? seq[p.first] : seq[p.last];
+  }
+  return cost + leg(robot, previous, kEnd);
+}
+
+void Routes::assemble(std::span<const Piece> pieces, std::vector<int>& out) const {
+  out.clear();
+  for (const Piece& p : pieces) {
+    if (p.first > p.last) continue;
+    const std::vector<int>& seq = solution_.sequences[p.route];
+    if (p.reversed) {
+      for (int k = p.last; k >= p.first; --k) out.push_back(seq[k]);
+    } else {
+      for (int k = p.first; k <= p.last; ++k) out.push_back(seq[k]);
+    }
+  }
+}
+
+bool Routes::allowed(int robot, std::span<const Piece> pieces) const {
+  for (const Piece& p : pieces) {
+    if (p.route == robot) continue;
+    const std::vector<int>& seq = solution_.sequences[p.route];
+    for (int k = p.first; k <= p.last; ++k) {
+      if (!problem_.allowed(robot, seq[k])) return false;
+    }
+  }
+  return true;
+}
+
+void Routes::set_route(int r, const std::vector<int>& sequence) {
+  for (int task : solution_.sequences[r]) {
+    route_of_[task] = -1;
+    position_of_[task] = -1;
+  }
+  solution_.sequences[r] = sequence;
+  refresh(r);
+}
+
+void Routes::remove(int task) {
+  const int r = route_of_[task];
+  if (r < 0) return;
+  auto& seq = solution_.sequences[r];
+  seq.erase(seq.begin() + position_of_[task]);
+  route_of_[task] = -1;
+  position_of_[task] = -1;
+  refresh(r);
+}
+
+void Routes::insert(int task, int r, int k) {
+  auto& seq = solution_.sequences[r];
+  seq.insert(seq.begin() + k, task);
+  refresh(r);
+}
+
+Solution Routes::evaluated() const {
+  Solution s = solution_;
+  evaluate(problem_, s);
+  return s;
+}
+
+}  // namespace tcf::alloc::memetic

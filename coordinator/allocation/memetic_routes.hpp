@@ -1,0 +1,94 @@
+#pragma once
+// Working form of an allocation for the memetic search: the task sequences (kept as a
+// Solution, so the foundation's checks such as deadlock_free() apply to it directly), each
+// task's route and position, and per-route prefix costs, so that the usage u_i (eq. 3.10) of
+// any route assembled from pieces of the current routes costs O(pieces) to compute.
+#include <span>
+#include <vector>
+
+#include "coordinator/allocation/problem.hpp"
+#include "coordinator/allocation/solution.hpp"
+
+namespace tcf::alloc::memetic {
+
+/// Pseudo-nodes of a route: its robot's start, and its end (the start again when routes
+/// return to start, else nowhere: the last leg costs nothing).
+inline constexpr int kStart = -1;
+inline constexpr int kEnd = -2;
+
+/// Positions first..last of a route, in order or reversed; empty when first > last.
+struct Piece {
+  int route = 0;
+  int first = 0;
+  int last = -1;
+  bool reversed = false;
+};
+
+class Routes {
+ public:
+  explicit Routes(const AllocationProblem& problem);
+
+  /// Replaces every sequence and recomputes all caches.
+  void assign(const std::vector<std::vector<int>>& sequences);
+
+  const AllocationProblem& problem() const { return problem_; }
+  int route_count() const { return static_cast<int>(solution_.sequences.size()); }
+  const std::vector<int>& route(int r) const { return solution_.sequences[r]; }
+  int size(int r) const { return static_cast<int>(solution_.sequences[r].size()); }
+  /// Route (= robot index) holding `task`, or -1 if it is unallocated.
+  int route_of(int task) const { return route_of_[task]; }
+  int position_of(int task) const { return position_of_[task]; }
+  /// u_i of route r (eq. 3.10).
+  double usage(int r) const { return usage_[r]; }
+  /// The task at position k of route r; kStart for k < 0, kEnd for k >= size.
+  int node(int r, int k) const {
+    return k < 0 ? kStart : (k >= size(r) ? kEnd : solution_.sequences[r][k]);
+  }
+
+  /// Leg length between two nodes of robot `robot`'s route (tasks or its pseudo-nodes).
+  double leg(int robot, int from, int to) const {
+    if (from >= 0 && to >= 0) return problem_.task_distance(from, to);
+    if (from == kStart && to >= 0) return problem_.start_distance(robot, to);
+    if (from >= 0 && to == kEnd) return return_ ? problem_.start_distance(robot, from) : 0.0;
+    return 0.0;  // start straight to end: an empty route
+  }
+  /// Legs and task costs inside positions a..b of route r (0 when a > b).
+  double inner(int r, int a, int b) const {
+    if (a > b) return 0.0;
+    return prefix_[r][b] - prefix_[r][a] + problem_.task_cost(solution_.sequences[r][a]);
+  }
+  /// u_i of a route for `robot` made of `pieces` of the current routes, in order.
+  double assemble_cost(int robot, std::span<const Piece> pieces) const;
+  /// Writes the task sequence made of `pieces` into `out`.
+  void assemble(std::span<const Piece> pieces, std::vector<int>& out) const;
+  /// True if every task in the pieces may be done by `robot` (eq. 3.15, only_robots).
+  bool allowed(int robot, std::span<const Piece> pieces) const;
+
+  /// Sets route r's sequence and refreshes its caches.
+  void set_route(int r, const std::vector<int>& sequence);
+  /// Drops `task` from its route (no-op if unallocated).
+  void remove(int task);
+  /// Inserts `task` into route r before position k (k = size(r) appends).
+  void insert(int task, int r, int k);
+
+  /// The sequences (eval not maintained; use evaluated()).
+  const Solution& solution() const { return solution_; }
+  /// The sequences, evaluated.
+  Solution evaluated() const;
+  /// Number of allocated tasks.
+  int allocated() const { return allocated_; }
+
+ private:
+  void refresh(int r);
+
+  const AllocationProblem& problem_;
+  bool return_;
+  Solution solution_;
+  std::vector<int> route_of_;
+  std::vector<int> position_of_;
+  std::vector<std::vector<double>> prefix_;  // prefix_[r][k]: start through position k
+  std::vector<double> usage_;
+  int allocated_ = 0;
+};
+
+}  // namespace tcf::alloc::memetic
