@@ -4,7 +4,7 @@
 # Camera geometry only (Eigen): shared with the sim's renderer (sim/camera).
 add_library(tcf_camera_geometry camera_model.cpp)
 target_include_directories(tcf_camera_geometry PUBLIC ${TCF_SOURCE_DIR})
-target_link_libraries(tcf_camera_geometry PUBLIC tcf_core Eigen3::Eigen)
+target_link_libraries(tcf_camera_geometry PUBLIC tcf_geometry tcf_core Eigen3::Eigen)
 
 add_library(tcf_perception tag_detector.cpp localization.cpp kmeans.cpp poi_estimate.cpp
             matching.cpp poi_localizer.cpp poi_report.cpp)
@@ -17,4 +17,5 @@ set_property(GLOBAL APPEND PROPERTY TCF_CLI_LIBS tcf_perception)
 # benchmarks before the DDS fleet exists.
 add_library(tcf_perception_harness harness/synthetic_flight.cpp harness/aerial_observation.cpp)
 target_include_directories(tcf_perception_harness PUBLIC ${TCF_SOURCE_DIR})
-target_link_libraries(tcf_perception_harness PUBLIC tcf_perception tcf_sim_camera)
+target_link_libraries(tcf_perception_harness PUBLIC tcf_perception tcf_sim_camera tcf_motion
+                      tcf_scenario)

@@ -1,21 +1,16 @@
 #pragma once
-// Homogeneous transform from a pose [x y z roll pitch yaw] (thesis eq. 4.1):
-// R = Rz(yaw) * Ry(pitch) * Rx(roll), translation (x, y, z).
-// Kept inside perception until common/geometry/transforms.hpp lands; same convention.
+// Poses for perception: HT(S) of eq. 4.1 (common/geometry) as an Eigen isometry, and the
+// body pose a camera frame is taken from.
 #include <Eigen/Geometry>
 #include <array>
 
+#include "common/geometry/transforms.hpp"
+
 namespace tcf::perception {
 
-/// HT(S) of eq. 4.1 for S = [x y z roll pitch yaw] (m, rad).
+/// HT(S) of eq. 4.1 for S = [x y z roll pitch yaw] (m, rad), R = Rz(yaw) Ry(pitch) Rx(roll).
 inline Eigen::Isometry3d ht_from_pose6(const std::array<double, 6>& s) {
-  Eigen::Isometry3d h = Eigen::Isometry3d::Identity();
-  h.linear() = (Eigen::AngleAxisd(s[5], Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(s[4], Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(s[3], Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  h.translation() = Eigen::Vector3d(s[0], s[1], s[2]);
-  return h;
+  return Eigen::Isometry3d(geometry::HT(geometry::pose_from_array(s)));
 }
 
 /// A robot body pose in the world frame: position (m) and roll, pitch, yaw (rad).
