@@ -1,7 +1,6 @@
-#Pictures as standalone SVG(no DDS) : a small SVG writer with axes, ticks, units, legends,
-#markers and arrows; the plan, mission and convergence plots of `tcf plot`.
-file(GLOB plot_sources CONFIGURE_DEPENDS ${
-  CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Pictures as standalone SVG (no DDS): a small SVG writer with axes, ticks, units, legends,
+# markers and arrows; the plan, mission and convergence plots of `tcf plot`.
+file(GLOB plot_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(tcf_plot ${plot_sources})
 target_include_directories(tcf_plot PUBLIC ${TCF_SOURCE_DIR})
 target_link_libraries(tcf_plot PUBLIC tcf_scenario tcf_core Eigen3::Eigen
