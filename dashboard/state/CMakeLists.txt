@@ -1,0 +1,7 @@
+# The dashboard's state model (no DDS): input messages mirroring the IDL topics, the state
+# they build, its tables and JSON views, and JSON-lines recordings.
+add_library(tcf_dashboard_state dashboard_state.cpp message_json.cpp messages.cpp recording.cpp
+                                state_json.cpp tables.cpp)
+target_include_directories(tcf_dashboard_state PUBLIC ${TCF_SOURCE_DIR})
+target_link_libraries(tcf_dashboard_state PUBLIC tcf_scenario tcf_core Eigen3::Eigen
+                      nlohmann_json::nlohmann_json PRIVATE tcf_motion tcf_plot fmt::fmt)

@@ -1,0 +1,143 @@
+#pragma once
+// The dashboard's picture of a mission, built only from the messages it is fed (no DDS):
+// per robot its type, pose, trail, current task, usage vs planned usage, availability and
+// whether it is lost; per task its robot, place in the sequence, state and start / finish
+// steps; the mission's progress and makespan estimate; the POI estimates per tag. An
+// optional scenario supplies what no topic carries: POI ground truth, and task locations
+// before the sequences arrive. tables.hpp turns it into the tables the views show.
+#include <Eigen/Core>
+#include <array>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/scenario/scenario.hpp"
+#include "dashboard/state/messages.hpp"
+
+namespace tcf::dash {
+
+/// A planar point of a trail or task path, metres.
+using Point2 = std::array<double, 2>;
+
+struct RobotEntry {
+  int id = 0;
+  std::string type;           ///< robot type name, empty until known
+  std::optional<Pose> start;  ///< announced (or scenario) start pose
+  double capacity_m = std::numeric_limits<double>::infinity();
+  std::optional<Pose> pose;  ///< latest pose (truth or state, newest step)
+  long long pose_step = -1;  ///< step of `pose`
+  double radius_m = 0.0;     ///< safety (inflated) radius, 0 until a truth arrives
+  double body_radius_m = 0.0;
+  /// u_i reported so far: from the sim's truth once one arrived (as the coordinator's report
+  /// takes it), else from fleet/state.
+  double usage_m = 0.0;
+  bool usage_from_truth = false;
+  double travelled_m = 0.0;               ///< planar distance the sim integrated
+  std::optional<double> planned_usage_m;  ///< from the task sequence
+  std::vector<int> sequence;              ///< task ids in execution order
+  bool available = true;
+  bool lost = false;
+  int current_task = -1;
+  AgentPhase phase = AgentPhase::kIdle;
+  int tasks_done = 0;         ///< as the agent reports it
+  std::vector<Point2> trail;  ///< poses seen, at least trail spacing apart
+};
+
+struct TaskEntry {
+  int id = 0;
+  std::string type;
+  double x = 0.0, y = 0.0, z = 0.0;  ///< location, m
+  double cost_m = 0.0;
+  std::vector<int> prerequisites;
+  TaskGeometry geometry;           ///< Table 4.1 parameters (paths of C, D)
+  int robot = -1;                  ///< assigned robot id, -1 if none
+  int order = 0;                   ///< 1-based position in the robot's sequence, 0 if none
+  std::optional<TaskState> state;  ///< last reported state
+  long long start_step = -1;
+  long long finish_step = -1;
+  std::vector<Point2> path;  ///< path while performing (raster, patrol), may be empty
+};
+
+struct PoiEntry {
+  int tag_id = 0;
+  std::map<int, PoiEstimateMsg> by_robot;  ///< latest estimate of each robot
+  std::optional<Eigen::Vector3d> truth;    ///< ground truth when a scenario was given
+};
+
+/// Latest mission-wide facts.
+struct MissionEntry {
+  std::optional<MissionStatusMsg> status;
+  long long step = -1;  ///< latest truth step
+  double time_s = 0.0;
+  double dt_s = 0.0;
+  double min_separation_m = std::numeric_limits<double>::infinity();
+  double min_clearance_m = std::numeric_limits<double>::infinity();
+  bool sim_finished = false;
+  std::string end_reason;
+};
+
+struct StateOptions {
+  /// Trail points are kept at least this far apart, m, > 0.
+  double trail_spacing_m = 0.02;
+  /// At most this many trail points per robot; beyond it every other point is dropped and
+  /// the spacing doubles. >= 16.
+  int max_trail_points = 600;
+};
+
+class DashboardState {
+ public:
+  explicit DashboardState(const StateOptions& options = {});
+
+  /// Preloads robots, tasks and POI ground truth, and takes the robot type table (speeds for
+  /// the makespan estimate, geometry for task paths) from the scenario.
+  void set_scenario(const Scenario& scenario);
+  /// Robot type table used when no scenario is given (configs/robot_types.yaml).
+  void set_robot_types(const std::array<RobotTypeParams, kRobotTypeCount>& types);
+
+  /// Takes one message in; returns human-readable notes on what changed that matters in a
+  /// log (task state changes, mission state, robots announced or lost, sim finished).
+  std::vector<std::string> apply(const Message& message);
+
+  /// Grows by one with every message applied.
+  long version() const { return version_; }
+  const std::map<int, RobotEntry>& robots() const { return robots_; }
+  const std::map<int, TaskEntry>& tasks() const { return tasks_; }
+  const std::map<int, PoiEntry>& pois() const { return pois_; }
+  const MissionEntry& mission() const { return mission_; }
+
+  /// Tasks reported done.
+  int tasks_done() const;
+  /// Tasks in the scenario: the mission status's count, else the tasks known.
+  int tasks_total() const;
+  /// The mission ended: mission status finished / aborted, or the sim's last snapshot.
+  bool finished() const;
+  /// Finished: last finish step x dt. Running: now + the longest remaining planned
+  /// distance over V_max of its robot. Before any truth: the planned makespan.
+  double makespan_estimate_s() const;
+
+ private:
+  std::vector<std::string> on(const AnnounceMsg& m);
+  std::vector<std::string> on(const StateMsg& m);
+  std::vector<std::string> on(const SequenceMsg& m);
+  std::vector<std::string> on(const TaskStatusMsg& m);
+  std::vector<std::string> on(const MissionStatusMsg& m);
+  std::vector<std::string> on(const PoiEstimateMsg& m);
+  std::vector<std::string> on(const TruthMsg& m);
+  RobotEntry& robot(int id);
+  void add_trail_point(RobotEntry& robot, const Pose& pose);
+  void update_task_path(TaskEntry& task, const RobotEntry& robot, Eigen::Vector3d& position);
+  std::optional<double> max_speed_mps(const std::string& type) const;
+
+  StateOptions options_;
+  std::optional<std::array<RobotTypeParams, kRobotTypeCount>> robot_types_;
+  std::map<int, RobotEntry> robots_;
+  std::map<int, TaskEntry> tasks_;
+  std::map<int, PoiEntry> pois_;
+  std::map<int, double> trail_spacing_;  // robot id -> current spacing
+  MissionEntry mission_;
+  long version_ = 0;
+};
+
+}  // namespace tcf::dash

@@ -1,0 +1,40 @@
+#include "dashboard/state/messages.hpp"
+
+#include <array>
+
+namespace tcf::dash {
+namespace {
+
+constexpr std::array<const char*, 5> kTaskStates = {"assigned", "waiting", "active", "done",
+                                                    "failed"};
+constexpr std::array<const char*, 4> kMissionStates = {"allocating", "running", "finished",
+                                                       "aborted"};
+constexpr std::array<const char*, 3> kPhases = {"idle", "waiting", "active"};
+
+template <class E, std::size_t N>
+bool from_string(const std::array<const char*, N>& names, const std::string& name, E& out) {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (name == names[i]) {
+      out = static_cast<E>(i);
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+const char* to_string(TaskState state) { return kTaskStates[static_cast<int>(state)]; }
+const char* to_string(MissionState state) { return kMissionStates[static_cast<int>(state)]; }
+const char* to_string(AgentPhase phase) { return kPhases[static_cast<int>(phase)]; }
+bool task_state_from_string(const std::string& name, TaskState& out) {
+  return from_string(kTaskStates, name, out);
+}
+bool mission_state_from_string(const std::string& name, MissionState& out) {
+  return from_string(kMissionStates, name, out);
+}
+bool agent_phase_from_string(const std::string& name, AgentPhase& out) {
+  return from_string(kPhases, name, out);
+}
+
+}  // namespace tcf::dash

@@ -1,0 +1,142 @@
+#pragma once
+// What the dashboard is fed: plain C++ mirrors of the IDL topics it subscribes to
+// (idl/fleet.idl, mission.idl, perception.idl, sim.idl). The DDS layer (dashboard/dds)
+// converts received samples into these; a recording (recording.hpp) stores them as JSON
+// lines, so the state model and its tests never need DDS.
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "common/scenario/scenario.hpp"
+
+namespace tcf::dash {
+
+/// Pose in RF_G: metres, yaw in radians (roll and pitch are not shown).
+struct Pose {
+  double x = 0.0;
+  double y = 0.0;
+  double z = 0.0;
+  double yaw_rad = 0.0;
+};
+
+/// fleet/announce (RobotAnnounce).
+struct AnnounceMsg {
+  int robot_id = 0;
+  std::string type;  ///< robot type name (alpha, beta, ...)
+  Pose start;
+  double capacity_m = 0.0;  ///< u_i,max; +inf when unlimited
+};
+
+/// fleet/state (RobotState).
+struct StateMsg {
+  int robot_id = 0;
+  int plan_id = 0;
+  long long step = 0;
+  Pose pose;
+  double usage_m = 0.0;   ///< u_i travelled so far
+  bool available = true;  ///< a_i: not moving to or performing a task
+  int current_task = -1;  ///< task id, -1 when none
+  int tasks_done = 0;
+};
+
+/// One task of a sequence (TaskSpec).
+struct TaskSpecMsg {
+  int id = 0;
+  std::string type;  ///< A1, A2, B, C, D, E, F
+  double x = 0.0;
+  double y = 0.0;
+  double z = 0.0;
+  double cost_m = 0.0;
+  std::vector<int> prerequisites;
+  TaskGeometry geometry;
+};
+
+/// r<i>/task_sequence (TaskSequence).
+struct SequenceMsg {
+  int robot_id = 0;
+  int plan_id = 0;
+  double planned_usage_m = 0.0;
+  std::vector<TaskSpecMsg> tasks;  ///< in execution order
+};
+
+enum class TaskState { kAssigned, kWaiting, kActive, kDone, kFailed };
+
+/// mission/task_status (TaskStatus).
+struct TaskStatusMsg {
+  int task_id = 0;
+  int robot_id = 0;
+  int plan_id = 0;
+  TaskState state = TaskState::kAssigned;
+  long long start_step = -1;   ///< -1 if not started
+  long long finish_step = -1;  ///< -1 if not done
+  double usage_m = 0.0;
+};
+
+enum class MissionState { kAllocating, kRunning, kFinished, kAborted };
+
+/// mission/status (MissionStatus).
+struct MissionStatusMsg {
+  int plan_id = 0;
+  MissionState state = MissionState::kAllocating;
+  std::string scenario;
+  std::string algorithm;
+  int tasks_total = 0;
+  int tasks_assigned = 0;
+  int tasks_done = 0;
+  double planned_makespan_s = 0.0;
+  double total_cost_m = 0.0;
+  std::string reason;  ///< why the mission ended, empty while running
+};
+
+/// poi/estimates (PoiEstimate): one robot's estimate of one tag.
+struct PoiEstimateMsg {
+  int robot_id = 0;
+  int tag_id = 0;
+  double x = 0.0;
+  double y = 0.0;
+  double z = 0.0;
+  int observations = 0;
+  long long step = 0;
+};
+
+enum class AgentPhase { kIdle, kWaiting, kActive };
+
+/// One robot in a truth snapshot (RobotTruth).
+struct RobotTruthMsg {
+  int robot_id = 0;
+  std::string type;
+  Pose pose;
+  double radius_m = 0.0;       ///< inflated (safety) radius
+  double body_radius_m = 0.0;  ///< physical radius
+  bool lost = false;
+  int task_id = -1;
+  AgentPhase phase = AgentPhase::kIdle;
+  double usage_m = 0.0;
+  double travelled_m = 0.0;
+};
+
+/// sim/truth (TruthSnapshot).
+struct TruthMsg {
+  long long step = 0;
+  double time_s = 0.0;
+  double dt_s = 0.0;
+  int plan_id = 0;
+  std::vector<RobotTruthMsg> robots;
+  std::vector<int> done_tasks;
+  double min_separation_m = 0.0;
+  double min_clearance_m = 0.0;
+  bool finished = false;
+  std::string end_reason;
+};
+
+using Message = std::variant<AnnounceMsg, StateMsg, SequenceMsg, TaskStatusMsg, MissionStatusMsg,
+                             PoiEstimateMsg, TruthMsg>;
+
+const char* to_string(TaskState state);     ///< "assigned", "waiting", ...
+const char* to_string(MissionState state);  ///< "allocating", "running", ...
+const char* to_string(AgentPhase phase);    ///< "idle", "waiting", "active"
+bool task_state_from_string(const std::string& name, TaskState& out);
+bool mission_state_from_string(const std::string& name, MissionState& out);
+bool agent_phase_from_string(const std::string& name, AgentPhase& out);
+
+}  // namespace tcf::dash

@@ -1,0 +1,29 @@
+#pragma once
+// JSON views of the dashboard state: the tables (web side panel), the map (web SVG map),
+// the snapshot the web page receives, and the final state in the keys of the coordinator's
+// mission report (report.json), so the two can be compared key by key.
+#include <nlohmann/json.hpp>
+
+#include "dashboard/state/dashboard_state.hpp"
+#include "dashboard/state/tables.hpp"
+
+namespace tcf::dash {
+
+/// {"mission": {...}, "robots": [...], "tasks": [...], "pois": [...]}; unknown values are null.
+nlohmann::json tables_json(const Tables& tables);
+
+/// Geometry for the map: robots (pose, heading, safety and body radius, colour, trail),
+/// tasks (location, type, robot, order, state, path while performing), POIs (fused and
+/// per-robot estimates, ground truth), and the bounds of everything, metres.
+nlohmann::json map_json(const DashboardState& state);
+
+/// {"version": n, "tables": tables_json, "map": map_json}.
+nlohmann::json snapshot_json(const DashboardState& state);
+
+/// The final state in report.json's keys: scenario, algorithm, completed, steps, dt_s,
+/// makespan_s, min_separation_m, lost_robots, tasks_total, tasks_done,
+/// robots [{id, type, sequence, planned_usage, actual_usage, travelled_m, tasks_done, lost}],
+/// tasks [{id, robot, state, start_step, finish_step}], pois [{tag_id, x, y, z, observations}].
+nlohmann::json final_state_json(const DashboardState& state);
+
+}  // namespace tcf::dash
