@@ -5,3 +5,8 @@ foreach(child ${children})
   get_filename_component(dir ${child} DIRECTORY)
   add_subdirectory(${dir})
 endforeach()
+
+# The coordinator process.
+add_executable(coordinator main.cpp)
+target_include_directories(coordinator PRIVATE ${TCF_SOURCE_DIR})
+target_link_libraries(coordinator PRIVATE tcf_mission tcf_dds CLI11::CLI11)

@@ -10,6 +10,8 @@ namespace tcf::sim {
 
 const char* phase_name(tcf_msg_AgentPhase phase) {
   switch (phase) {
+    case tcf_msg_PHASE_TRAVELLING:
+      return "travelling";
     case tcf_msg_PHASE_WAITING:
       return "waiting";
     case tcf_msg_PHASE_ACTIVE:

@@ -1,0 +1,69 @@
+// coordinator: the thesis's command interface, system monitor and mission planner
+// (Table 5.1) as one process over Cyclone DDS. Writes <out>/report.json.
+#include <CLI/CLI.hpp>
+
+#include "common/core/error.hpp"
+#include "common/dds/participant.hpp"
+#include "common/dds/process.hpp"
+#include "coordinator/allocation/allocator.hpp"
+#include "coordinator/mission/coordinator.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "coordinator: waits for the robots to announce, allocates the scenario's tasks, "
+      "publishes the sequences, follows the mission and writes report.json. Exit 0 when "
+      "every task is done, 1 when the mission ended incomplete, 2 on bad input or "
+      "robots that never announced"};
+  tcf::mission::CoordinatorConfig config;
+  std::string scenario_path;
+  std::string robots_csv;
+  std::string algorithm = "grdgenta";
+  std::string objective = tcf::alloc::to_string(config.allocation.problem.objective);
+  tcf::dds::DdsOptions dds;
+  app.add_option("--scenario", scenario_path, "Scenario YAML, or thesis CSV task list")->required();
+  app.add_option("--robots-csv", robots_csv, "Robots CSV (Table A.4) when --scenario is a CSV");
+  app.add_option("--algorithm", algorithm, "Allocation algorithm")
+      ->check(CLI::IsMember(tcf::alloc::algorithm_names()))
+      ->capture_default_str();
+  app.add_option("--objective", objective, "Allocation objective")->capture_default_str();
+  app.add_option("--iterations", config.allocation.search.iterations,
+                 "Iterations of the metaheuristic (HCTA / GenTA)")
+      ->check(CLI::Range(0L, 100000000L))
+      ->capture_default_str();
+  app.add_option("--seed", config.seed, "Seed of the allocation's random generator")
+      ->capture_default_str();
+  app.add_option("--out", config.out_dir, "Folder for report.json")->capture_default_str();
+  app.add_option("--announce-timeout-s", config.announce_timeout_s,
+                 "Wait this long for every robot to announce")
+      ->check(CLI::Range(0.1, 86400.0))
+      ->capture_default_str();
+  app.add_option("--mission-timeout-s", config.mission_timeout_s,
+                 "End the mission after this much wall-clock time")
+      ->check(CLI::Range(1.0, 864000.0))
+      ->capture_default_str();
+  app.add_option("--silence-timeout-s", config.silence_timeout_s,
+                 "End the mission when the sim sends nothing new for this long")
+      ->check(CLI::Range(1.0, 86400.0))
+      ->capture_default_str();
+  app.add_option("--progress-period-s", config.progress_period_s, "Progress line period")
+      ->check(CLI::Range(0.05, 3600.0))
+      ->capture_default_str();
+  tcf::dds::add_dds_options(app, dds);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : tcf::kExitBadInput;
+  }
+
+  return tcf::process::run_main("coordinator", [&] {
+    config.allocation.algorithm = *tcf::alloc::algorithm_from_string(algorithm);
+    const auto parsed_objective = tcf::alloc::objective_from_string(objective);
+    if (!parsed_objective)
+      throw tcf::InputError("--objective: unknown objective '" + objective + "'");
+    config.allocation.problem.objective = *parsed_objective;
+    const tcf::Scenario scenario = tcf::process::load_scenario_arg(scenario_path, robots_csv);
+    tcf::dds::Participant participant(dds, "coordinator");
+    tcf::mission::Coordinator coordinator(participant, scenario, config);
+    return coordinator.run();
+  });
+}

@@ -1,0 +1,44 @@
+#pragma once
+// The coordinator process's recipe (thesis Table 5.1: command interface, system monitor,
+// mission planner): wait for every robot of the scenario to announce, allocate, publish
+// the sequences, follow the mission until the sim's last snapshot, write report.json.
+#include <cstdint>
+#include <string>
+
+#include "common/dds/participant.hpp"
+#include "common/scenario/scenario.hpp"
+#include "coordinator/allocation/allocator.hpp"
+
+namespace tcf::mission {
+
+struct CoordinatorConfig {
+  std::string out_dir = ".";           ///< report.json goes here
+  alloc::AllocatorOptions allocation;  ///< algorithm, objective, search parameters
+  std::uint64_t seed = 1;              ///< seed of the allocation's generator
+  int plan_id = 1;                     ///< id of the plan published, > 0
+  double announce_timeout_s = 60.0;    ///< wait for the announces, > 0
+  double mission_timeout_s = 3600.0;   ///< end the mission after this much wall time, > 0
+  double silence_timeout_s = 60.0;     ///< end when the sim sends nothing for this long, > 0
+  double progress_period_s = 1.0;      ///< progress line period on stdout, > 0
+};
+
+/// Exit codes of run().
+inline constexpr int kExitCompleted = 0;   ///< every task done
+inline constexpr int kExitIncomplete = 1;  ///< the mission ended with tasks not done
+
+class Coordinator {
+ public:
+  Coordinator(const dds::Participant& participant, const Scenario& scenario,
+              const CoordinatorConfig& config);
+  ~Coordinator();
+
+  /// Runs the mission; returns kExitCompleted, kExitIncomplete, or tcf::kExitBadInput when
+  /// robots did not announce in time.
+  int run();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tcf::mission

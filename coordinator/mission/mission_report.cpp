@@ -1,0 +1,131 @@
+#include "coordinator/mission/mission_report.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "common/core/error.hpp"
+#include "coordinator/mission/path_usage.hpp"
+
+namespace tcf::mission {
+namespace {
+using nlohmann::json;
+
+// F from usages: C + max u_i (eq. 3.12) or C (eq. 3.26) as the allocation's objective says.
+double objective(const alloc::AllocationResult& a, double total, double max_usage) {
+  return alloc::objective_of(a.objective, total, max_usage);
+}
+}  // namespace
+
+json make_report(const ReportInputs& in) {
+  const Scenario& scenario = *in.scenario;
+  const alloc::AllocationResult& allocation = *in.allocation;
+  const MissionTracker& tracker = *in.tracker;
+  const double dt = in.truth != nullptr ? in.truth->dt_s : 0.0;
+  const long long steps = in.truth != nullptr ? in.truth->step : 0;
+
+  json robots = json::array();
+  double actual_total = 0.0;
+  double actual_max = 0.0;
+  for (const alloc::RobotPlan& plan : allocation.robots) {
+    const Robot& robot =
+        scenario.robots[static_cast<std::size_t>(scenario.robot_index(plan.robot_id))];
+    double actual = 0.0;
+    double travelled = 0.0;
+    if (in.truth != nullptr && in.truth->usage_m.contains(plan.robot_id)) {
+      actual = in.truth->usage_m.at(plan.robot_id);
+      travelled = in.truth->travelled_m.at(plan.robot_id);
+    } else if (in.robots->contains(plan.robot_id)) {
+      actual = in.robots->at(plan.robot_id).usage_m;
+    }
+    int done = 0;
+    for (const int id : plan.task_ids) {
+      const TaskRecord* record = tracker.find(id);
+      if (record != nullptr && record->phase == TaskPhase::kDone) ++done;
+    }
+    actual_total += actual;
+    actual_max = std::max(actual_max, actual);
+    const bool lost =
+        std::binary_search(in.lost_robots.begin(), in.lost_robots.end(), plan.robot_id);
+    robots.push_back({{"id", plan.robot_id},
+                      {"type", to_string(robot.type)},
+                      {"sequence", plan.task_ids},
+                      {"planned_usage", plan.usage},
+                      {"planned_path_usage", path_usage(scenario, plan.robot_id, plan.task_ids)},
+                      {"actual_usage", actual},
+                      {"travelled_m", travelled},
+                      {"tasks_done", done},
+                      {"lost", lost},
+                      {"unfinished_tasks", tracker.unfinished_of(plan.robot_id)},
+                      {"planned_finish_s", plan.finish_s}});
+  }
+
+  json tasks = json::array();
+  double makespan = 0.0;
+  for (const TaskRecord& record : tracker.tasks()) {
+    json planned_start = nullptr;
+    json planned_finish = nullptr;
+    for (const alloc::TaskTime& t : allocation.timeline) {
+      if (t.task_id == record.id) {
+        planned_start = t.start_s;
+        planned_finish = t.finish_s;
+      }
+    }
+    if (record.phase == TaskPhase::kDone && record.finish_step >= 0) {
+      makespan = std::max(makespan, static_cast<double>(record.finish_step) * dt);
+    }
+    tasks.push_back({{"id", record.id},
+                     {"robot", record.robot},
+                     {"state", to_string(record.phase)},
+                     {"start_step", record.start_step},
+                     {"finish_step", record.finish_step},
+                     {"start_s", record.start_step >= 0 ? json(record.start_step * dt) : json()},
+                     {"finish_s", record.finish_step >= 0 ? json(record.finish_step * dt) : json()},
+                     {"planned_start_s", planned_start},
+                     {"planned_finish_s", planned_finish}});
+  }
+
+  json report;
+  report["scenario"] = scenario.name;
+  report["algorithm"] = alloc::to_string(allocation.algorithm);
+  report["objective"] = alloc::to_string(allocation.objective);
+  report["seed"] = in.seed;
+  report["completed"] = tracker.completed();
+  report["end_reason"] = in.end_reason;
+  report["steps"] = steps;
+  report["dt_s"] = dt;
+  report["sim_time_s"] = in.truth != nullptr ? in.truth->time_s : 0.0;
+  report["makespan_s"] = makespan;
+  report["planned_makespan_s"] = allocation.makespan_s;
+  report["wall_time_s"] = in.wall_time_s;
+  report["step_rate_hz"] = in.wall_time_s > 0 ? static_cast<double>(steps) / in.wall_time_s : 0.0;
+  report["min_separation_m"] = in.truth != nullptr ? in.truth->min_separation_m : 0.0;
+  report["min_clearance_m"] = in.truth != nullptr ? in.truth->min_clearance_m : 0.0;
+  report["lost_robots"] = in.lost_robots;
+  report["tasks_total"] = scenario.tasks.size();
+  report["tasks_assigned"] = tracker.assigned_count();
+  report["tasks_done"] = tracker.done_count();
+  report["tasks_unassigned"] = allocation.unallocated;
+  report["planned_total_cost_m"] = allocation.total_cost;
+  report["actual_total_cost_m"] = actual_total;
+  report["planned_objective"] = allocation.objective_value;
+  report["actual_objective"] = objective(allocation, actual_total, actual_max);
+  report["allocation_runtime_s"] = allocation.runtime_s;
+  report["robots"] = robots;
+  report["tasks"] = tasks;
+  report["pois"] = json::array();
+  return report;
+}
+
+void write_report(const nlohmann::json& report, const std::string& path) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary);
+    if (!out) throw InputError(path + ": cannot write the mission report");
+    out << report.dump(2) << '\n';
+    if (!out) throw InputError(path + ": cannot write the mission report");
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+}  // namespace tcf::mission

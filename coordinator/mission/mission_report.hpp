@@ -1,0 +1,36 @@
+#pragma once
+// The mission report (report.json), as thesis Tables 6.6-6.11 report a run: per robot its
+// sequence, planned and actual usage u_i and tasks done; per task its robot, state and
+// start / finish steps; the system's total cost C and objective F planned vs actual,
+// makespan, separation, lost robots.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "common/scenario/scenario.hpp"
+#include "coordinator/allocation/allocator.hpp"
+#include "coordinator/mission/mission_tracker.hpp"
+#include "coordinator/mission/system_monitor.hpp"
+
+namespace tcf::mission {
+
+/// Everything the report is made of.
+struct ReportInputs {
+  const Scenario* scenario = nullptr;
+  const alloc::AllocationResult* allocation = nullptr;
+  const MissionTracker* tracker = nullptr;
+  const TruthView* truth = nullptr;                  ///< the sim's last snapshot; null if none came
+  const std::map<int, RobotView>* robots = nullptr;  ///< latest fleet/state per robot
+  std::vector<int> lost_robots;                      ///< ascending
+  std::uint64_t seed = 0;
+  double wall_time_s = 0.0;  ///< sequences published -> mission ended
+  std::string end_reason;
+};
+
+nlohmann::json make_report(const ReportInputs& in);
+
+/// Writes `report` to `path` (pretty, one key per line) via a temporary file and rename,
+/// so a reader never sees half a report. Throws InputError naming the path on failure.
+void write_report(const nlohmann::json& report, const std::string& path);
+
+}  // namespace tcf::mission

@@ -1,0 +1,33 @@
+#include "coordinator/mission/path_usage.hpp"
+
+#include <algorithm>
+
+#include "robot_agent/motion/task_path.hpp"
+
+namespace tcf::mission {
+
+double path_usage(const Scenario& scenario, int robot_id, const std::vector<int>& task_ids) {
+  const Robot& robot = scenario.robots[static_cast<std::size_t>(scenario.robot_index(robot_id))];
+  const RobotTypeParams& params = scenario.params(robot.type);
+  Eigen::Vector3d position = robot.start;
+  double usage = 0.0;
+  for (const int id : task_ids) {
+    const Task& task = scenario.tasks[static_cast<std::size_t>(scenario.task_index(id))];
+    const motion::TaskPath path = motion::plan_task_path(task, robot.type, params, position);
+    usage += (path.waypoints.front().position_m.head<2>() - position.head<2>()).norm();
+    double length = 0.0;
+    for (std::size_t i = 1; i < path.waypoints.size(); ++i) {
+      length +=
+          (path.waypoints[i].position_m.head<2>() - path.waypoints[i - 1].position_m.head<2>())
+              .norm();
+    }
+    usage += length + std::max(0.0, task.cost - length);
+    position = path.waypoints.back().position_m;
+  }
+  if (scenario.return_to_start && !task_ids.empty()) {
+    usage += (robot.start.head<2>() - position.head<2>()).norm();
+  }
+  return usage;
+}
+
+}  // namespace tcf::mission

@@ -1,0 +1,164 @@
+#include "coordinator/mission/system_monitor.hpp"
+
+#include <cmath>
+
+#include "common/dds/log.hpp"
+#include "common/dds/qos.hpp"
+#include "common/dds/sequence.hpp"
+#include "common/dds/topic_names.hpp"
+
+namespace tcf::mission {
+namespace {
+bool finite_pose(const tcf_msg_Pose& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.roll) &&
+         std::isfinite(p.pitch) && std::isfinite(p.yaw);
+}
+
+std::optional<TaskPhase> phase_of(tcf_msg_TaskState state) {
+  switch (state) {
+    case tcf_msg_TASK_ASSIGNED:
+      return TaskPhase::kAssigned;
+    case tcf_msg_TASK_TRAVELLING:
+      return TaskPhase::kTravelling;
+    case tcf_msg_TASK_WAITING:
+      return TaskPhase::kWaiting;
+    case tcf_msg_TASK_ACTIVE:
+      return TaskPhase::kActive;
+    case tcf_msg_TASK_DONE:
+      return TaskPhase::kDone;
+    case tcf_msg_TASK_FAILED:
+      return TaskPhase::kFailed;
+  }
+  return std::nullopt;
+}
+}  // namespace
+
+SystemMonitor::SystemMonitor(const dds::Participant& participant, const Scenario& scenario)
+    : scenario_(scenario),
+      announce_topic_(participant, topics::kAnnounce),
+      announce_reader_(participant, announce_topic_, dds::qos::latched()),
+      state_topic_(participant, topics::kState),
+      state_reader_(participant, state_topic_, dds::qos::state()),
+      status_topic_(participant, topics::kTaskStatus),
+      status_reader_(participant, status_topic_, dds::qos::latched()),
+      truth_topic_(participant, topics::kTruth),
+      truth_reader_(participant, truth_topic_, dds::qos::lockstep()) {}
+
+std::vector<dds_entity_t> SystemMonitor::conditions() const {
+  return {announce_reader_.data_available(), state_reader_.data_available(),
+          status_reader_.data_available(), truth_reader_.data_available()};
+}
+
+void SystemMonitor::poll(MissionTracker* tracker, int plan_id) {
+  take_announces();
+  take_states();
+  take_statuses(tracker, plan_id);
+  take_truth(tracker, plan_id);
+}
+
+void SystemMonitor::take_announces() {
+  announce_reader_.take_each([&](const tcf_msg_RobotAnnounce& msg) {
+    const int index = scenario_.robot_index(msg.robot_id);
+    if (index < 0) {
+      log::error("rejected fleet/announce: unknown robot id {}", msg.robot_id);
+      return;
+    }
+    const Robot& robot = scenario_.robots[static_cast<std::size_t>(index)];
+    if (dds::text(msg.type) != to_string(robot.type)) {
+      log::error("rejected fleet/announce of robot {}: type '{}' but the scenario says '{}'",
+                 msg.robot_id, dds::text(msg.type), to_string(robot.type));
+      return;
+    }
+    if (!finite_pose(msg.start) || std::isnan(msg.capacity_m)) {
+      log::error("rejected fleet/announce of robot {}: non-finite pose or capacity", msg.robot_id);
+      return;
+    }
+    if (announced_.insert(msg.robot_id).second) {
+      log::info("robot {} ({}) announced", msg.robot_id, dds::text(msg.type));
+    }
+  });
+}
+
+void SystemMonitor::take_states() {
+  state_reader_.take_each([&](const tcf_msg_RobotState& msg) {
+    if (scenario_.robot_index(msg.robot_id) < 0) {
+      log::error("rejected fleet/state: unknown robot id {}", msg.robot_id);
+      return;
+    }
+    if (!finite_pose(msg.pose) || !std::isfinite(msg.usage_m)) {
+      log::error("rejected fleet/state of robot {}: non-finite pose or usage", msg.robot_id);
+      return;
+    }
+    RobotView& view = robots_[msg.robot_id];
+    view.step = msg.step;
+    view.position_m = Eigen::Vector3d(msg.pose.x, msg.pose.y, msg.pose.z);
+    view.usage_m = msg.usage_m;
+    view.available = msg.available;
+    view.current_task = msg.current_task;
+  });
+}
+
+void SystemMonitor::take_statuses(MissionTracker* tracker, int plan_id) {
+  status_reader_.take_each([&](const tcf_msg_TaskStatus& msg) {
+    if (scenario_.task_index(msg.task_id) < 0) {
+      log::error("rejected mission/task_status: unknown task id {}", msg.task_id);
+      return;
+    }
+    if (tracker == nullptr || msg.plan_id != plan_id) return;  // not for this plan
+    const auto phase = phase_of(msg.state);
+    if (!phase) {
+      log::error("rejected mission/task_status of task {}: unknown state", msg.task_id);
+      return;
+    }
+    if (auto reason = tracker->on_status(msg.task_id, msg.robot_id, *phase, msg.start_step,
+                                         msg.finish_step)) {
+      log::error("rejected mission/task_status from robot {}: {}", msg.robot_id, *reason);
+    }
+  });
+}
+
+void SystemMonitor::take_truth(MissionTracker* tracker, int plan_id) {
+  truth_reader_.take_each([&](const tcf_msg_TruthSnapshot& msg) {
+    if (msg.plan_id != plan_id) return;
+    TruthView view;
+    view.step = msg.step;
+    view.time_s = msg.time_s;
+    view.dt_s = msg.dt_s;
+    for (const tcf_msg_RobotTruth& r : dds::view(msg.robots)) {
+      if (!finite_pose(r.pose) || !std::isfinite(r.usage_m) || !std::isfinite(r.travelled_m)) {
+        log::error("rejected sim/truth step {}: robot {} has a non-finite pose", msg.step,
+                   r.robot_id);
+        return;
+      }
+      if (r.lost) view.lost.insert(r.robot_id);
+      view.usage_m[r.robot_id] = r.usage_m;
+      view.travelled_m[r.robot_id] = r.travelled_m;
+    }
+    view.min_separation_m = msg.min_separation_m;
+    view.min_clearance_m = msg.min_clearance_m;
+    view.finished = msg.finished;
+    view.end_reason = dds::text(msg.end_reason);
+    if (tracker != nullptr) {
+      for (const int32_t id : dds::view(msg.done_tasks)) {
+        if (auto reason = tracker->on_done(id)) {
+          log::error("rejected done task in sim/truth step {}: {}", msg.step, *reason);
+        }
+      }
+    }
+    // Keep the newest; the last snapshot wins over anything older.
+    if (!truth_ || view.step >= truth_->step || view.finished) {
+      if (truth_ && truth_->finished && !view.finished) return;
+      truth_ = std::move(view);
+    }
+  });
+}
+
+std::vector<int> SystemMonitor::missing_announces() const {
+  std::vector<int> missing;
+  for (const Robot& robot : scenario_.robots) {
+    if (!announced_.contains(robot.id)) missing.push_back(robot.id);
+  }
+  return missing;
+}
+
+}  // namespace tcf::mission

@@ -1,0 +1,76 @@
+#pragma once
+// SystemMonitor (Table 5.1 system_monitor): follows the fleet over DDS - announces, each
+// robot's pose S_i, usage u_i and availability a_i, task status, and the sim's truth
+// (step, lost robots, separation, the last snapshot). Malformed messages (unknown robot or
+// task id, non-finite pose, wrong robot type) are rejected with a logged error.
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "common/dds/participant.hpp"
+#include "common/dds/topic.hpp"
+#include "common/scenario/scenario.hpp"
+#include "coordinator/mission/mission_tracker.hpp"
+
+namespace tcf::mission {
+
+/// The latest fleet/state of a robot.
+struct RobotView {
+  long long step = -1;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  double usage_m = 0.0;
+  bool available = true;
+  int current_task = -1;
+};
+
+/// The latest truth snapshot, summarised.
+struct TruthView {
+  long long step = 0;
+  double time_s = 0.0;
+  double dt_s = 0.1;
+  std::set<int> lost;
+  std::map<int, double> usage_m;      ///< agent-reported usage per robot
+  std::map<int, double> travelled_m;  ///< sim-integrated planar distance per robot
+  double min_separation_m = 0.0;
+  double min_clearance_m = 0.0;
+  bool finished = false;
+  std::string end_reason;
+};
+
+class SystemMonitor {
+ public:
+  SystemMonitor(const dds::Participant& participant, const Scenario& scenario);
+
+  std::vector<dds_entity_t> conditions() const;
+
+  /// Takes everything received. Task status and done sets go to `tracker` when given.
+  void poll(MissionTracker* tracker, int plan_id);
+
+  /// Scenario robots that have not announced yet, ascending.
+  std::vector<int> missing_announces() const;
+  const std::map<int, RobotView>& robots() const { return robots_; }
+  const std::optional<TruthView>& truth() const { return truth_; }
+
+ private:
+  void take_announces();
+  void take_states();
+  void take_statuses(MissionTracker* tracker, int plan_id);
+  void take_truth(MissionTracker* tracker, int plan_id);
+
+  const Scenario& scenario_;
+  dds::Topic<tcf_msg_RobotAnnounce> announce_topic_;
+  dds::Reader<tcf_msg_RobotAnnounce> announce_reader_;
+  dds::Topic<tcf_msg_RobotState> state_topic_;
+  dds::Reader<tcf_msg_RobotState> state_reader_;
+  dds::Topic<tcf_msg_TaskStatus> status_topic_;
+  dds::Reader<tcf_msg_TaskStatus> status_reader_;
+  dds::Topic<tcf_msg_TruthSnapshot> truth_topic_;
+  dds::Reader<tcf_msg_TruthSnapshot> truth_reader_;
+  std::set<int> announced_;
+  std::map<int, RobotView> robots_;
+  std::optional<TruthView> truth_;
+};
+
+}  // namespace tcf::mission

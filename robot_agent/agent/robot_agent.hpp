@@ -1,0 +1,36 @@
+#pragma once
+// One robot's agent (thesis Table 5.2 as classes): announces itself, receives its task
+// sequence, and answers every lockstep truth snapshot with a velocity command:
+//   PoseReporter -> RobotUsage -> StatusTaskManager (+ TaskListSubscriber)
+//   -> RvoPlanner -> VelocityPublisher.
+#include <memory>
+
+#include "common/dds/participant.hpp"
+#include "common/scenario/scenario.hpp"
+#include "robot_agent/motion/crowd_planner.hpp"
+
+namespace tcf::agent {
+
+struct AgentConfig {
+  int robot_id = 0;                                  ///< r_i, must be in the scenario
+  motion::Planner planner = motion::Planner::kOrca;  ///< collision avoidance method
+  double idle_timeout_s = 120.0;  ///< give up when no truth arrives for this long, > 0
+  double plan_timeout_s = 30.0;   ///< wait this long for the sequence the truth names, > 0
+};
+
+class RobotAgent {
+ public:
+  /// Throws InputError when the robot id is not in the scenario.
+  RobotAgent(const dds::Participant& participant, const Scenario& scenario,
+             const AgentConfig& config);
+  ~RobotAgent();
+
+  /// Runs until the sim's last snapshot (exit code 0) or a failure (1).
+  int run();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tcf::agent

@@ -1,0 +1,67 @@
+#include "robot_agent/agent/rvo_planner.hpp"
+
+#include <cmath>
+
+#include "robot_agent/motion/kinematics.hpp"
+
+namespace tcf::agent {
+namespace {
+// Where a neighbour that cannot interact is parked (beyond any neighbour distance).
+const Eigen::Vector2d kFarAway(1e7, 1e7);
+}  // namespace
+
+RvoPlanner::RvoPlanner(RobotType type, const RobotTypeParams& params, motion::Planner planner)
+    : type_(type), params_(params), planner_kind_(planner) {}
+
+int RvoPlanner::planner_id(const Neighbour& neighbour) {
+  const auto it = neighbour_ids_.find(neighbour.id);
+  if (it != neighbour_ids_.end()) return it->second;
+  motion::AgentParams agent;
+  agent.planner = planner_kind_;
+  agent.model = motion::KinematicModel::kHolonomic;  // only its position and velocity matter
+  agent.radius_m = neighbour.radius_m;
+  agent.max_speed_mps = std::max(params_.max_speed_mps, 1e-3);
+  agent.pref_speed_mps = agent.max_speed_mps;
+  const int id = crowd_->add_agent(neighbour.position_m.head<2>(), agent, neighbour.yaw_rad);
+  neighbour_ids_[neighbour.id] = id;
+  return id;
+}
+
+Eigen::Vector2d RvoPlanner::compute(const Observation& observation,
+                                    const std::optional<motion::Waypoint>& target) {
+  const motion::RobotState& self = observation.self;
+  if (!crowd_) {
+    motion::CrowdParams crowd;
+    crowd.dt_s = observation.dt_s;
+    crowd_ = std::make_unique<motion::CrowdPlanner>(crowd);
+    motion::AgentParams agent;
+    agent.planner = planner_kind_;
+    agent.model = motion::model_for(type_);
+    agent.radius_m = params_.radius_m;
+    agent.max_speed_mps = params_.max_speed_mps;
+    agent.pref_speed_mps = params_.max_speed_mps;
+    agent.max_yaw_rate_radps = params_.max_yaw_rate_radps;
+    self_ = crowd_->add_agent(self.position_m.head<2>(), agent, self.yaw_rad);
+  }
+  crowd_->set_state(self_, self.position_m.head<2>(), self.velocity_mps.head<2>(), self.yaw_rad);
+  for (const Neighbour& n : observation.neighbours) {
+    const int id = planner_id(n);
+    const bool can_meet =
+        std::abs(n.position_m.z() - self.position_m.z()) < n.radius_m + params_.radius_m;
+    if (can_meet) {
+      crowd_->set_state(id, n.position_m.head<2>(), n.velocity_mps.head<2>(), n.yaw_rad);
+    } else {
+      crowd_->set_state(id, kFarAway, Eigen::Vector2d::Zero(), 0.0);
+    }
+  }
+  if (target) {
+    crowd_->set_goal(self_, target->position_m.head<2>());
+  } else {
+    crowd_->set_preferred_velocity(self_, Eigen::Vector2d::Zero());
+  }
+  return crowd_->compute_velocity(self_);
+}
+
+motion::ControlInput RvoPlanner::control_input() const { return crowd_->control_input(self_); }
+
+}  // namespace tcf::agent

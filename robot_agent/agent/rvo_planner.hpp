@@ -1,0 +1,40 @@
+#pragma once
+// RvoPlanner (Table 5.2 RVO_planner): the robot's collision-free velocity v_opt from its
+// goal and the poses and velocities of the robots around it, through the motion library's
+// CrowdPlanner (thesis RVO of Appendix A3, or ORCA). Robots far apart in height (a UAV
+// above a UGV) cannot collide and are left out.
+#include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "common/scenario/scenario.hpp"
+#include "robot_agent/agent/observation.hpp"
+#include "robot_agent/motion/crowd_planner.hpp"
+#include "robot_agent/motion/task_path.hpp"
+
+namespace tcf::agent {
+
+class RvoPlanner {
+ public:
+  RvoPlanner(RobotType type, const RobotTypeParams& params, motion::Planner planner);
+
+  /// v_opt for step k towards `target` (hold position when nullopt).
+  Eigen::Vector2d compute(const Observation& observation,
+                          const std::optional<motion::Waypoint>& target);
+
+  /// The planner's control input for the last v_opt (ground robots).
+  motion::ControlInput control_input() const;
+
+ private:
+  int planner_id(const Neighbour& neighbour);
+
+  RobotType type_;
+  RobotTypeParams params_;
+  motion::Planner planner_kind_;
+  std::unique_ptr<motion::CrowdPlanner> crowd_;  // made at the first step (needs dt)
+  int self_ = -1;
+  std::map<int, int> neighbour_ids_;  // robot id -> planner agent id
+};
+
+}  // namespace tcf::agent

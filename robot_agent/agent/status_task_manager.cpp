@@ -1,0 +1,200 @@
+#include "robot_agent/agent/status_task_manager.hpp"
+
+#include "common/core/error.hpp"
+#include "common/dds/log.hpp"
+#include "common/dds/qos.hpp"
+#include "common/dds/topic_names.hpp"
+#include "robot_agent/motion/task_path.hpp"
+
+namespace tcf::agent {
+namespace {
+motion::ArrivalTolerance tolerance_for(RobotType type) {
+  motion::ArrivalTolerance tolerance;
+  tolerance.check_height = is_aerial(type);
+  return tolerance;
+}
+}  // namespace
+
+StatusTaskManager::StatusTaskManager(const dds::Participant& participant, int robot_id,
+                                     RobotType type, const RobotTypeParams& params,
+                                     const Eigen::Vector3d& home_m, TaskListSubscriber& tasks)
+    : robot_id_(robot_id),
+      type_(type),
+      params_(params),
+      home_m_(home_m),
+      tasks_(tasks),
+      topic_(participant, topics::kTaskStatus),
+      writer_(participant, topic_, dds::qos::latched()),
+      reader_(participant, topic_, dds::qos::latched()) {}
+
+void StatusTaskManager::publish(int task_id, tcf_msg_TaskState state, long long start_step,
+                                long long finish_step, double usage_m) {
+  tcf_msg_TaskStatus msg{};
+  msg.task_id = task_id;
+  msg.robot_id = robot_id_;
+  msg.plan_id = plan_id_;
+  msg.state = state;
+  msg.start_step = start_step;
+  msg.finish_step = finish_step;
+  msg.usage_m = usage_m;
+  writer_.write(msg);
+}
+
+void StatusTaskManager::start_plan(const Observation& observation) {
+  const TaskSequence& sequence = *tasks_.sequence();
+  plan_id_ = sequence.plan_id;
+  for (const Task& task : sequence.tasks) publish(task.id, tcf_msg_TASK_ASSIGNED, -1, -1, 0.0);
+  stage_ = Stage::kIdle;
+  current_.reset();
+  follower_.reset();
+  returned_ = false;
+  own_done_.clear();
+  progress_ = Progress{};
+  log::info("plan {} at step {}: {} tasks", plan_id_, observation.step, sequence.tasks.size());
+}
+
+void StatusTaskManager::read_failures() {
+  reader_.take_each([&](const tcf_msg_TaskStatus& msg) {
+    if (msg.state == tcf_msg_TASK_FAILED && msg.plan_id == plan_id_) failed_.insert(msg.task_id);
+  });
+}
+
+void StatusTaskManager::fail_current(const char* why, int cause, double usage_m) {
+  log::error("task {} fails: {} {}", current_->id, why, cause);
+  failed_.insert(current_->id);
+  publish(current_->id, tcf_msg_TASK_FAILED, -1, -1, usage_m);
+  current_.reset();
+  follower_.reset();
+  stage_ = Stage::kIdle;
+}
+
+std::optional<int> StatusTaskManager::failed_prerequisite() const {
+  for (const int p : current_->prerequisites) {
+    if (failed_.contains(p)) return p;
+  }
+  return std::nullopt;
+}
+
+bool StatusTaskManager::prerequisites_done(const Observation& observation) const {
+  for (const int p : current_->prerequisites) {
+    if (!own_done_.contains(p) && !observation.done_tasks.contains(p)) return false;
+  }
+  return true;
+}
+
+bool StatusTaskManager::begin_next(const Observation& observation, double usage_m) {
+  current_ = tasks_.next_task();
+  if (!current_) {
+    if (returned_ || !tasks_.sequence() || !tasks_.sequence()->return_to_start) return false;
+    motion::TaskPath home;
+    home.task_id = -1;
+    home.type = is_aerial(type_) ? TaskType::kA2 : TaskType::kA1;
+    home.waypoints.push_back({home_m_, std::nullopt});
+    follower_.emplace(std::move(home), tolerance_for(type_));
+    stage_ = Stage::kReturning;
+    return true;
+  }
+  try {
+    follower_.emplace(
+        motion::plan_task_path(*current_, type_, params_, observation.self.position_m),
+        tolerance_for(type_));
+  } catch (const InputError& e) {
+    log::error("task {}: {}", current_->id, e.what());
+    fail_current("no path for it, task", current_->id, usage_m);
+    return true;
+  }
+  stage_ = Stage::kTravel;
+  publish(current_->id, tcf_msg_TASK_TRAVELLING, -1, -1, usage_m);
+  return true;
+}
+
+bool StatusTaskManager::advance(const Observation& observation, RobotUsage& usage) {
+  const double usage_m = usage.usage_m();
+  switch (stage_) {
+    case Stage::kIdle:
+      return begin_next(observation, usage_m);
+    case Stage::kTravel:
+      if (const auto p = failed_prerequisite()) {
+        fail_current("its prerequisite failed:", *p, usage_m);
+        return true;
+      }
+      if (!follower_->reached(follower_->path().waypoints.front(), observation.self)) return false;
+      stage_ = Stage::kWaiting;
+      if (!prerequisites_done(observation)) {
+        publish(current_->id, tcf_msg_TASK_WAITING, -1, -1, usage_m);
+      }
+      return true;
+    case Stage::kWaiting:
+      if (const auto p = failed_prerequisite()) {
+        fail_current("its prerequisite failed:", *p, usage_m);
+        return true;
+      }
+      if (!prerequisites_done(observation)) return false;
+      start_step_ = observation.step;
+      stage_ = Stage::kActive;
+      publish(current_->id, tcf_msg_TASK_ACTIVE, start_step_, -1, usage_m);
+      return true;
+    case Stage::kActive:
+      if (!follower_->update(observation.self)) return false;
+      own_done_.insert(current_->id);
+      progress_.done_tasks.push_back(current_->id);
+      {
+        std::vector<Eigen::Vector3d> points;
+        for (const motion::Waypoint& w : follower_->path().waypoints)
+          points.push_back(w.position_m);
+        usage.add_task(current_->cost, planar_length(points));
+      }
+      publish(current_->id, tcf_msg_TASK_DONE, start_step_, observation.step, usage.usage_m());
+      current_.reset();
+      follower_.reset();
+      stage_ = Stage::kIdle;
+      return true;
+    case Stage::kReturning:
+      if (!follower_->update(observation.self)) return false;
+      returned_ = true;
+      follower_.reset();
+      stage_ = Stage::kIdle;
+      return true;
+  }
+  return false;
+}
+
+void StatusTaskManager::update(const Observation& observation, RobotUsage& usage) {
+  read_failures();
+  // Every transition either consumes a task or moves one stage on, so this ends.
+  while (advance(observation, usage)) {
+  }
+  progress_.task_id = current_ ? current_->id : -1;
+  switch (stage_) {
+    case Stage::kTravel:
+      progress_.phase = tcf_msg_PHASE_TRAVELLING;
+      break;
+    case Stage::kWaiting:
+      progress_.phase = tcf_msg_PHASE_WAITING;
+      break;
+    case Stage::kActive:
+    case Stage::kReturning:
+      progress_.phase = tcf_msg_PHASE_ACTIVE;
+      break;
+    case Stage::kIdle:
+      progress_.phase = tcf_msg_PHASE_IDLE;
+      break;
+  }
+  progress_.sequence_complete = stage_ == Stage::kIdle && tasks_.remaining() == 0;
+}
+
+std::optional<motion::Waypoint> StatusTaskManager::target() const {
+  switch (stage_) {
+    case Stage::kTravel:
+    case Stage::kWaiting:
+      return follower_->path().waypoints.front();
+    case Stage::kActive:
+    case Stage::kReturning:
+      return follower_->target();
+    case Stage::kIdle:
+      break;
+  }
+  return std::nullopt;
+}
+
+}  // namespace tcf::agent

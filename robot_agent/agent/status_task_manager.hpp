@@ -1,0 +1,82 @@
+#pragma once
+// StatusTaskManager (Table 5.2 status_task_manager): turns the next task of the sequence
+// into goal poses (the motion library's task path and waypoint follower), keeps the
+// robot's availability a_i, and reports every task's status on mission/task_status.
+//
+// Each task goes: travel to its first goal pose -> wait there until every prerequisite is
+// done (as the allocation's timeline assumes) -> perform it along its path -> done. The
+// fleet's done set comes from the lockstep truth, so every agent sees a prerequisite done
+// at the same step; a task whose prerequisite failed fails too.
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "common/dds/participant.hpp"
+#include "common/dds/topic.hpp"
+#include "robot_agent/agent/observation.hpp"
+#include "robot_agent/agent/robot_usage.hpp"
+#include "robot_agent/agent/task_list_subscriber.hpp"
+#include "robot_agent/motion/waypoint_follower.hpp"
+
+namespace tcf::agent {
+
+/// What the robot is doing, as reported with each command.
+struct Progress {
+  int task_id = -1;  ///< current task, -1 when none
+  tcf_msg_AgentPhase phase = tcf_msg_PHASE_IDLE;
+  std::vector<int> done_tasks;     ///< this robot's completed tasks, in order
+  bool sequence_complete = false;  ///< nothing left to do in the plan
+};
+
+class StatusTaskManager {
+ public:
+  /// `home_m` is where the robot returns after its last task when the plan asks for it.
+  StatusTaskManager(const dds::Participant& participant, int robot_id, RobotType type,
+                    const RobotTypeParams& params, const Eigen::Vector3d& home_m,
+                    TaskListSubscriber& tasks);
+
+  /// A new plan arrived: reports every task ASSIGNED and starts from its first task.
+  void start_plan(const Observation& observation);
+
+  /// Advances with step k (possibly through several tasks at once); completed tasks add
+  /// their non-motion cost to `usage`.
+  void update(const Observation& observation, RobotUsage& usage);
+
+  /// The waypoint to drive to now; nullopt when idle (hold position).
+  std::optional<motion::Waypoint> target() const;
+  const Progress& progress() const { return progress_; }
+  bool available() const { return stage_ == Stage::kIdle; }  ///< a_i
+
+ private:
+  enum class Stage { kIdle, kTravel, kWaiting, kActive, kReturning };
+
+  void publish(int task_id, tcf_msg_TaskState state, long long start_step, long long finish_step,
+               double usage_m);
+  void read_failures();
+  void fail_current(const char* why, int cause, double usage_m);
+  /// One transition; false when nothing more can happen this step.
+  bool advance(const Observation& observation, RobotUsage& usage);
+  bool begin_next(const Observation& observation, double usage_m);
+  std::optional<int> failed_prerequisite() const;
+  bool prerequisites_done(const Observation& observation) const;
+
+  int robot_id_;
+  RobotType type_;
+  RobotTypeParams params_;
+  Eigen::Vector3d home_m_;
+  TaskListSubscriber& tasks_;
+  dds::Topic<tcf_msg_TaskStatus> topic_;
+  dds::Writer<tcf_msg_TaskStatus> writer_;
+  dds::Reader<tcf_msg_TaskStatus> reader_;
+  int plan_id_ = 0;
+  Stage stage_ = Stage::kIdle;
+  std::optional<Task> current_;
+  std::optional<motion::WaypointFollower> follower_;
+  long long start_step_ = -1;
+  bool returned_ = false;
+  std::set<int> own_done_;
+  std::set<int> failed_;  // tasks known to have failed (any robot)
+  Progress progress_;
+};
+
+}  // namespace tcf::agent

@@ -1,0 +1,55 @@
+#pragma once
+// TaskListSubscriber (Table 5.2 task_list_subscriber): receives the robot's task sequence
+// TS_i from the mission planner on r<i>/task_sequence and hands out its tasks in order,
+// one at a time, when the robot is available (a_i = 1). A malformed sequence (other robot,
+// unknown task type, non-finite number, duplicate task id) is rejected with a logged error.
+#include <optional>
+#include <vector>
+
+#include "common/dds/participant.hpp"
+#include "common/dds/topic.hpp"
+#include "common/dds/waitset.hpp"
+#include "common/scenario/scenario.hpp"
+
+namespace tcf::agent {
+
+/// A received, validated sequence.
+struct TaskSequence {
+  int plan_id = 0;               ///< > 0
+  double planned_usage_m = 0.0;  ///< u_i predicted by the allocation
+  bool return_to_start = false;  ///< drive back to the start after the last task
+  std::vector<Task> tasks;       ///< in execution order
+};
+
+class TaskListSubscriber {
+ public:
+  TaskListSubscriber(const dds::Participant& participant, int robot_id);
+
+  dds_entity_t data_available() const { return reader_.data_available(); }
+
+  /// Takes what arrived; a valid sequence with a new plan id replaces the current one and
+  /// restarts the cursor.
+  void poll();
+
+  /// Blocks (polling) until the sequence of `plan_id` is here, at most `timeout_s`.
+  bool wait_for_plan(int plan_id, double timeout_s);
+
+  const std::optional<TaskSequence>& sequence() const { return sequence_; }
+
+  /// The next task of the sequence, advancing the cursor; nullopt when none is left.
+  std::optional<Task> next_task();
+  /// Tasks not handed out yet.
+  int remaining() const;
+
+ private:
+  std::optional<TaskSequence> convert(const tcf_msg_TaskSequence& msg) const;
+
+  int robot_id_;
+  dds::Topic<tcf_msg_TaskSequence> topic_;
+  dds::Reader<tcf_msg_TaskSequence> reader_;
+  dds::WaitSet waitset_;  // wakes wait_for_plan
+  std::optional<TaskSequence> sequence_;
+  std::size_t cursor_ = 0;
+};
+
+}  // namespace tcf::agent

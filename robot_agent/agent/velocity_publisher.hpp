@@ -1,0 +1,40 @@
+#pragma once
+// VelocityPublisher (Table 5.2 velocity_publisher): converts v_opt into the control input
+// v_in of the robot's kinematic model (quadcopter eq. 4.9-4.16 with the waypoint's height
+// and heading; differential drive eq. 4.21-4.25 through the planner) and publishes it on
+// r<i>/cmd_vel stamped with the step it answers, with the robot's progress.
+#include <Eigen/Core>
+#include <optional>
+
+#include "common/dds/participant.hpp"
+#include "common/dds/topic.hpp"
+#include "robot_agent/agent/observation.hpp"
+#include "robot_agent/agent/status_task_manager.hpp"
+#include "robot_agent/motion/kinematics.hpp"
+#include "robot_agent/motion/task_path.hpp"
+
+namespace tcf::agent {
+
+class VelocityPublisher {
+ public:
+  VelocityPublisher(const dds::Participant& participant, int robot_id, RobotType type,
+                    const RobotTypeParams& params);
+
+  /// v_in for v_opt; `planner_input` is the planner's own input for ground robots.
+  motion::ControlInput to_input(const Observation& observation, const Eigen::Vector2d& v_opt,
+                                const std::optional<motion::Waypoint>& target,
+                                const motion::ControlInput& planner_input) const;
+
+  /// Publishes the command answering step `step`.
+  void publish(long long step, int plan_id, const motion::ControlInput& input,
+               const Progress& progress, double usage_m);
+
+ private:
+  int robot_id_;
+  motion::KinematicModel model_;
+  motion::KinematicLimits limits_;
+  dds::Topic<tcf_msg_VelocityCommand> topic_;
+  dds::Writer<tcf_msg_VelocityCommand> writer_;
+};
+
+}  // namespace tcf::agent

@@ -1,0 +1,48 @@
+// robot_agent --id N: one robot's agent process (thesis Table 5.2) over Cyclone DDS.
+#include <CLI/CLI.hpp>
+
+#include "common/core/error.hpp"
+#include "common/dds/participant.hpp"
+#include "common/dds/process.hpp"
+#include "robot_agent/agent/robot_agent.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "robot_agent: announces robot N, receives its task sequence and drives it in "
+      "lockstep with the sim (reads sim/truth, writes r<N>/cmd_vel)"};
+  tcf::agent::AgentConfig config;
+  std::string scenario_path;
+  std::string robots_csv;
+  std::string planner = "orca";
+  tcf::dds::DdsOptions dds;
+  app.add_option("--id", config.robot_id, "Robot id r_i in the scenario")->required();
+  app.add_option("--scenario", scenario_path,
+                 "Scenario YAML or thesis CSV task list (the robot's own type and start)")
+      ->required();
+  app.add_option("--robots-csv", robots_csv, "Robots CSV (Table A.4) when --scenario is a CSV");
+  app.add_option("--planner", planner, "Collision avoidance: orca or rvo (Appendix A3)")
+      ->check(CLI::IsMember({"orca", "rvo"}))
+      ->capture_default_str();
+  app.add_option("--idle-timeout-s", config.idle_timeout_s,
+                 "Give up when no truth snapshot arrives for this many seconds")
+      ->check(CLI::Range(0.1, 86400.0))
+      ->capture_default_str();
+  app.add_option("--plan-timeout-s", config.plan_timeout_s,
+                 "Wait this long for the task sequence a snapshot names")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  tcf::dds::add_dds_options(app, dds);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : tcf::kExitBadInput;
+  }
+  config.planner = *tcf::motion::planner_from_string(planner);
+
+  return tcf::process::run_main("r" + std::to_string(config.robot_id), [&] {
+    const tcf::Scenario scenario = tcf::process::load_scenario_arg(scenario_path, robots_csv);
+    tcf::dds::Participant participant(dds, "robot_agent r" + std::to_string(config.robot_id));
+    tcf::agent::RobotAgent agent(participant, scenario, config);
+    return agent.run();
+  });
+}
