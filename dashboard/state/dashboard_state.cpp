@@ -26,6 +26,7 @@ void DashboardState::set_scenario(const Scenario& scenario) {
     entry.start = Pose{r.start.x(), r.start.y(), r.start.z(), r.start_yaw_rad};
     if (!entry.pose) entry.pose = entry.start;
     entry.capacity_m = r.capacity;
+    entry.return_to_start = scenario.return_to_start;
   }
   for (const Task& t : scenario.tasks) {
     TaskEntry& entry = tasks_[t.id];
@@ -141,6 +142,7 @@ std::vector<std::string> DashboardState::on(const SequenceMsg& m) {
   }
   r.sequence.clear();
   r.planned_usage_m = m.planned_usage_m;
+  r.return_to_start = m.return_to_start;
   Eigen::Vector3d position =
       r.start ? Eigen::Vector3d(r.start->x, r.start->y, r.start->z) : Eigen::Vector3d::Zero();
   for (std::size_t k = 0; k < m.tasks.size(); ++k) {

@@ -37,6 +37,7 @@ struct RobotEntry {
   double travelled_m = 0.0;               ///< planar distance the sim integrated
   std::optional<double> planned_usage_m;  ///< from the task sequence
   std::vector<int> sequence;              ///< task ids in execution order
+  bool return_to_start = false;           ///< route ends back at the start
   bool available = true;
   bool lost = false;
   int current_task = -1;

@@ -100,6 +100,7 @@ json body(const SequenceMsg& m) {
   return {{"robot_id", m.robot_id},
           {"plan_id", m.plan_id},
           {"planned_usage_m", m.planned_usage_m},
+          {"return_to_start", m.return_to_start},
           {"tasks", tasks}};
 }
 json body(const TaskStatusMsg& m) {
@@ -158,8 +159,11 @@ Message parse(const std::string& kind, const json& j) {
                     get<int>(j, "current_task"), get<int>(j, "tasks_done")};
   }
   if (kind == "sequence") {
-    SequenceMsg m{
-        get<int>(j, "robot_id"), get<int>(j, "plan_id"), get<double>(j, "planned_usage_m"), {}};
+    SequenceMsg m{get<int>(j, "robot_id"),
+                  get<int>(j, "plan_id"),
+                  get<double>(j, "planned_usage_m"),
+                  get<bool>(j, "return_to_start"),
+                  {}};
     const json& tasks = field(j, "tasks");
     if (!tasks.is_array()) throw InputError("tasks: expected an array");
     for (const json& t : tasks) {

@@ -5,11 +5,11 @@
 namespace tcf::dash {
 namespace {
 
-constexpr std::array<const char*, 5> kTaskStates = {"assigned", "waiting", "active", "done",
-                                                    "failed"};
+constexpr std::array<const char*, 6> kTaskStates = {"assigned", "travelling", "waiting",
+                                                    "active",   "done",       "failed"};
 constexpr std::array<const char*, 4> kMissionStates = {"allocating", "running", "finished",
                                                        "aborted"};
-constexpr std::array<const char*, 3> kPhases = {"idle", "waiting", "active"};
+constexpr std::array<const char*, 4> kPhases = {"idle", "travelling", "waiting", "active"};
 
 template <class E, std::size_t N>
 bool from_string(const std::array<const char*, N>& names, const std::string& name, E& out) {

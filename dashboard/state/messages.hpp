@@ -56,10 +56,13 @@ struct SequenceMsg {
   int robot_id = 0;
   int plan_id = 0;
   double planned_usage_m = 0.0;
+  bool return_to_start = false;    ///< drives back to its start after the last task
   std::vector<TaskSpecMsg> tasks;  ///< in execution order
 };
 
-enum class TaskState { kAssigned, kWaiting, kActive, kDone, kFailed };
+/// Task life cycle (idl TaskState): travelling to it, waiting at it for a prerequisite,
+/// performing it.
+enum class TaskState { kAssigned, kTravelling, kWaiting, kActive, kDone, kFailed };
 
 /// mission/task_status (TaskStatus).
 struct TaskStatusMsg {
@@ -99,7 +102,7 @@ struct PoiEstimateMsg {
   long long step = 0;
 };
 
-enum class AgentPhase { kIdle, kWaiting, kActive };
+enum class AgentPhase { kIdle, kTravelling, kWaiting, kActive };
 
 /// One robot in a truth snapshot (RobotTruth).
 struct RobotTruthMsg {
@@ -132,9 +135,9 @@ struct TruthMsg {
 using Message = std::variant<AnnounceMsg, StateMsg, SequenceMsg, TaskStatusMsg, MissionStatusMsg,
                              PoiEstimateMsg, TruthMsg>;
 
-const char* to_string(TaskState state);     ///< "assigned", "waiting", ...
+const char* to_string(TaskState state);     ///< "assigned", "travelling", ...
 const char* to_string(MissionState state);  ///< "allocating", "running", ...
-const char* to_string(AgentPhase phase);    ///< "idle", "waiting", "active"
+const char* to_string(AgentPhase phase);    ///< "idle", "travelling", "waiting", "active"
 bool task_state_from_string(const std::string& name, TaskState& out);
 bool mission_state_from_string(const std::string& name, MissionState& out);
 bool agent_phase_from_string(const std::string& name, AgentPhase& out);

@@ -165,6 +165,7 @@ json map_json(const DashboardState& state) {
       const auto it = state.tasks().find(task);
       if (it != state.tasks().end()) route.push_back({it->second.x, it->second.y});
     }
+    if (r.return_to_start && r.start && route.size() > 1) route.push_back({r.start->x, r.start->y});
     routes.push_back({{"robot", id}, {"colour", colours.at(id)}, {"points", route}});
   }
   json bounds = nullptr;

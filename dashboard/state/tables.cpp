@@ -29,7 +29,7 @@ RobotRow robot_row(const RobotEntry& r, const DashboardState& state) {
     row.status = "done";
   } else if (r.phase == AgentPhase::kWaiting) {
     row.status = "waiting";
-  } else if (!r.available || r.phase == AgentPhase::kActive) {
+  } else if (!r.available || r.phase == AgentPhase::kActive || r.phase == AgentPhase::kTravelling) {
     row.status = "busy";
   } else {
     row.status = "idle";

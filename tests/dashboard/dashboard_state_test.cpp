@@ -136,7 +136,7 @@ TEST(DashboardState, NotesNameTaskStateChangesOnce) {
 
 TEST(DashboardState, NewPlanUnassignsTasksTheRobotNoLongerHolds) {
   auto messages = test::fixture_messages();
-  messages.push_back(SequenceMsg{0, 2, 5.0, {{0, "F", 2.0, 0.0, 0.0, 0.0, {}, {}}}});
+  messages.push_back(SequenceMsg{0, 2, 5.0, false, {{0, "F", 2.0, 0.0, 0.0, 0.0, {}, {}}}});
   const Tables t = make_tables(fed(messages));
   EXPECT_EQ(t.tasks[2].robot, -1);
   EXPECT_EQ(t.tasks[2].state, "unassigned");

@@ -41,8 +41,9 @@ inline std::vector<Message> fixture_messages() {
       0,
       1,
       10.0,
+      false,
       {{0, "F", 2.0, 0.0, 0.0, 0.0, {}, {}}, {2, "D", 4.0, 4.0, 0.0, 2.0, {1}, patrol}}});
-  m.push_back(SequenceMsg{1, 1, 3.0, {{1, "F", 5.0, 3.0, 0.0, 0.0, {}, {}}}});
+  m.push_back(SequenceMsg{1, 1, 3.0, false, {{1, "F", 5.0, 3.0, 0.0, 0.0, {}, {}}}});
   m.push_back(
       MissionStatusMsg{1, MissionState::kRunning, "fixture", "grdta", 3, 3, 0, 20.0, 13.0, ""});
   m.push_back(truth(0, 0.0, 5.0));

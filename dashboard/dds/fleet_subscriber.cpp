@@ -1,0 +1,66 @@
+#include "dashboard/dds/fleet_subscriber.hpp"
+
+#include "common/dds/qos.hpp"
+#include "common/dds/topic_names.hpp"
+#include "dashboard/dds/convert.hpp"
+
+namespace tcf::dash {
+
+FleetSubscriber::FleetSubscriber(const dds::DdsOptions& options)
+    : participant_(options, "dashboard"),
+      waitset_(participant_),
+      announce_(participant_, topics::kAnnounce, dds::qos::latched()),
+      state_(participant_, topics::kState, dds::qos::state()),
+      task_status_(participant_, topics::kTaskStatus, dds::qos::latched()),
+      mission_status_(participant_, topics::kMissionStatus, dds::qos::latched()),
+      truth_(participant_, topics::kTruth, dds::qos::lockstep()),
+      poi_(participant_, topics::kPoiEstimates, dds::qos::latched()) {
+  waitset_.attach(announce_.reader.data_available());
+  waitset_.attach(state_.reader.data_available());
+  waitset_.attach(task_status_.reader.data_available());
+  waitset_.attach(mission_status_.reader.data_available());
+  waitset_.attach(truth_.reader.data_available());
+  waitset_.attach(poi_.reader.data_available());
+}
+
+FleetSubscriber::~FleetSubscriber() = default;
+
+void FleetSubscriber::watch_robot(int robot_id) {
+  if (sequences_.count(robot_id) != 0) return;
+  auto stream = std::make_unique<Stream<tcf_msg_TaskSequence>>(
+      participant_, topics::task_sequence(robot_id), dds::qos::latched());
+  waitset_.attach(stream->reader.data_available());
+  sequences_[robot_id] = std::move(stream);
+}
+
+int FleetSubscriber::poll(std::chrono::duration<double> timeout, const Sink& sink) {
+  waitset_.wait(timeout);
+  int delivered = 0;
+  auto deliver = [&](const Message& m) {
+    ++delivered;
+    sink(m);
+  };
+  // Announcements first: they name the robots whose sequences to read.
+  announce_.reader.take_each([&](const tcf_msg_RobotAnnounce& m) {
+    watch_robot(m.robot_id);
+    deliver(from_dds(m));
+  });
+  mission_status_.reader.take_each([&](const tcf_msg_MissionStatus& m) { deliver(from_dds(m)); });
+  for (auto& [id, stream] : sequences_) {
+    stream->reader.take_each([&](const tcf_msg_TaskSequence& m) { deliver(from_dds(m)); });
+  }
+  truth_.reader.take_each([&](const tcf_msg_TruthSnapshot& m) {
+    TruthMsg truth = from_dds(m);
+    for (const RobotTruthMsg& r : truth.robots) watch_robot(r.robot_id);
+    deliver(truth);
+  });
+  state_.reader.take_each([&](const tcf_msg_RobotState& m) {
+    watch_robot(m.robot_id);
+    deliver(from_dds(m));
+  });
+  task_status_.reader.take_each([&](const tcf_msg_TaskStatus& m) { deliver(from_dds(m)); });
+  poi_.reader.take_each([&](const tcf_msg_PoiEstimate& m) { deliver(from_dds(m)); });
+  return delivered;
+}
+
+}  // namespace tcf::dash

@@ -1,0 +1,53 @@
+#pragma once
+// The dashboard's only DDS participant: readers (never writers) on every fleet topic of the
+// topic table (common/dds/topic_names.hpp) with the writers' QoS presets, and one
+// r<i>/task_sequence reader per robot id it learns of (announce, state, truth, scenario).
+// Each received sample is converted (convert.hpp) and handed to a callback.
+#include <chrono>
+#include <functional>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "common/dds/participant.hpp"
+#include "common/dds/topic.hpp"
+#include "common/dds/waitset.hpp"
+#include "dashboard/state/messages.hpp"
+
+namespace tcf::dash {
+
+class FleetSubscriber {
+ public:
+  using Sink = std::function<void(const Message&)>;
+
+  explicit FleetSubscriber(const dds::DdsOptions& options);
+  ~FleetSubscriber();
+
+  /// Also reads r<id>/task_sequence (idempotent).
+  void watch_robot(int robot_id);
+
+  /// Waits up to `timeout` for data, then takes every available sample, oldest first per
+  /// reader, and calls sink for each. Returns how many messages were delivered.
+  int poll(std::chrono::duration<double> timeout, const Sink& sink);
+
+ private:
+  template <class T>
+  struct Stream {
+    Stream(const dds::Participant& p, const std::string& name, const dds::Qos& qos)
+        : topic(p, name), reader(p, topic, qos) {}
+    dds::Topic<T> topic;
+    dds::Reader<T> reader;
+  };
+
+  dds::Participant participant_;
+  dds::WaitSet waitset_;
+  Stream<tcf_msg_RobotAnnounce> announce_;
+  Stream<tcf_msg_RobotState> state_;
+  Stream<tcf_msg_TaskStatus> task_status_;
+  Stream<tcf_msg_MissionStatus> mission_status_;
+  Stream<tcf_msg_TruthSnapshot> truth_;
+  Stream<tcf_msg_PoiEstimate> poi_;
+  std::map<int, std::unique_ptr<Stream<tcf_msg_TaskSequence>>> sequences_;
+};
+
+}  // namespace tcf::dash

@@ -1,0 +1,199 @@
+// dashboard: watches a mission. Subscribes to every fleet topic over DDS (it never writes a
+// topic) or replays a recording, and shows robots, tasks, mission progress and POI
+// estimates in the terminal (80x24 screen, or plain lines for logs) and, with --http, as a
+// live web page with an SVG map served on 127.0.0.1.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "common/core/error.hpp"
+#include "common/dds/participant.hpp"
+#include "common/dds/shutdown.hpp"
+#include "common/scenario/config_tables.hpp"
+#include "common/scenario/scenario_io.hpp"
+#include "dashboard/dds/fleet_subscriber.hpp"
+#include "dashboard/replay_source.hpp"
+#include "dashboard/state/recording.hpp"
+#include "dashboard/state/state_json.hpp"
+#include "dashboard/view_driver.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Flags {
+  tcf::dds::DdsOptions dds;
+  std::string http;
+  bool plain = false;
+  bool quiet = false;
+  std::string record;
+  std::string replay;
+  double replay_speed = 1.0;
+  std::string scenario;
+  std::string state_out;
+  std::string port_file;
+  bool exit_when_done = false;
+  double linger_s = 1.0;
+  double timeout_s = 0.0;
+  double refresh_hz = 10.0;
+  double plain_period_s = 5.0;
+};
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  if (!out) throw tcf::InputError(path + ": cannot open for writing");
+  out << text;
+}
+
+int run(const Flags& flags) {
+  tcf::dash::DashboardState state;
+  const auto types_path = tcf::default_config_dir() / "robot_types.yaml";
+  if (std::filesystem::exists(types_path)) {
+    state.set_robot_types(tcf::load_robot_types(types_path.string()));
+  }
+  std::optional<tcf::Scenario> scenario;
+  if (!flags.scenario.empty()) {
+    scenario = tcf::load_scenario(flags.scenario);
+    state.set_scenario(*scenario);
+  }
+
+  std::unique_ptr<tcf::dash::WebServer> web;
+  if (!flags.http.empty()) {
+    web = std::make_unique<tcf::dash::WebServer>(tcf::dash::parse_http_address(flags.http));
+    std::fprintf(stderr, "[dashboard] web view at %s\n", web->url().c_str());
+    if (!flags.port_file.empty()) write_file(flags.port_file, std::to_string(web->port()) + "\n");
+  }
+  tcf::dash::ViewOptions view_options;
+  view_options.refresh_hz = flags.refresh_hz;
+  view_options.plain_period_s = flags.plain_period_s;
+  view_options.terminal = flags.quiet ? tcf::dash::TerminalMode::kNone
+                          : (flags.plain || !::isatty(STDOUT_FILENO))
+                              ? tcf::dash::TerminalMode::kPlain
+                              : tcf::dash::TerminalMode::kScreen;
+  tcf::dash::ViewDriver views(view_options, web.get(), stdout);
+
+  std::unique_ptr<tcf::dash::Recorder> recorder;
+  if (!flags.record.empty()) recorder = std::make_unique<tcf::dash::Recorder>(flags.record);
+  const auto start = Clock::now();
+  auto sink = [&](const tcf::dash::Message& m) {
+    if (recorder) recorder->write(m, seconds_since(start));
+    for (const auto& text : state.apply(m)) views.note(state, text);
+  };
+
+  std::unique_ptr<tcf::dash::ReplaySource> replay;
+  std::unique_ptr<tcf::dash::FleetSubscriber> fleet;
+  if (!flags.replay.empty()) {
+    replay = std::make_unique<tcf::dash::ReplaySource>(flags.replay, flags.replay_speed);
+  } else {
+    fleet = std::make_unique<tcf::dash::FleetSubscriber>(flags.dds);
+    if (scenario) {
+      for (const tcf::Robot& r : scenario->robots) fleet->watch_robot(r.id);
+    }
+  }
+  auto progress = [&]() -> std::optional<tcf::dash::ReplayProgress> {
+    if (!replay) return std::nullopt;
+    return tcf::dash::ReplayProgress{replay->delivered(), replay->total(), replay->done()};
+  };
+
+  int exit_code = 0;
+  std::optional<Clock::time_point> finished_at;
+  while (!tcf::dds::stop_requested()) {
+    if (replay) {
+      replay->deliver_due(sink);
+      const auto wait = std::min(replay->until_next(), std::chrono::duration<double>(0.05));
+      if (replay->done() && flags.exit_when_done) break;
+      std::this_thread::sleep_for(replay->done() ? std::chrono::duration<double>(0.05) : wait);
+    } else {
+      fleet->poll(std::chrono::milliseconds(50), sink);
+    }
+    views.update(state, progress());
+    if (fleet && flags.exit_when_done && state.finished()) {
+      if (!finished_at) finished_at = Clock::now();
+      if (seconds_since(*finished_at) >= flags.linger_s) break;
+    }
+    if (flags.timeout_s > 0.0 && seconds_since(start) > flags.timeout_s) {
+      std::fprintf(stderr, "[dashboard] timeout after %.1f s without the mission ending\n",
+                   flags.timeout_s);
+      exit_code = flags.exit_when_done ? 1 : 0;
+      break;
+    }
+  }
+  views.update(state, progress(), true);
+  if (!flags.state_out.empty()) {
+    write_file(flags.state_out, tcf::dash::final_state_json(state).dump(2) + "\n");
+  }
+  if (web) web->stop();
+  return exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "dashboard: live view of a TCF mission (subscribes to the fleet's DDS topics, never "
+      "writes one). Terminal table by default, plain lines when stdout is not a terminal, "
+      "a web page with --http 127.0.0.1:PORT."};
+  Flags flags;
+  tcf::dds::add_dds_options(app, flags.dds);
+  app.add_option("--http", flags.http,
+                 "Serve the web view on 127.0.0.1:PORT (port 0 picks a free one); no other "
+                 "address is accepted");
+  app.add_flag("--plain", flags.plain, "Plain log lines instead of the refreshing screen");
+  app.add_flag("--quiet", flags.quiet, "No terminal output");
+  app.add_option("--record", flags.record, "Write every message seen to FILE (JSON lines)");
+  app.add_option("--replay", flags.replay, "Play a recording instead of joining DDS")
+      ->check(CLI::ExistingFile);
+  app.add_option("--replay-speed", flags.replay_speed,
+                 "Replay pace: 1 as recorded, 2 twice as fast, 0 without waiting")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--scenario", flags.scenario,
+                 "Scenario YAML: POI ground truth and task locations before sequences arrive")
+      ->check(CLI::ExistingFile);
+  app.add_option("--state-out", flags.state_out,
+                 "On exit, write the final state as JSON in report.json's keys");
+  app.add_option("--port-file", flags.port_file, "Write the bound HTTP port to FILE");
+  app.add_flag("--exit-when-done", flags.exit_when_done,
+               "Exit when the mission ends (live: after --linger-s; replay: when played)");
+  app.add_option("--linger-s", flags.linger_s, "Seconds to keep reading after the mission ends")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--timeout-s", flags.timeout_s,
+                 "Give up after this many seconds (exit 1 with --exit-when-done); 0: never")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--refresh-hz", flags.refresh_hz, "Screen and web updates per second at most")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--plain-period-s", flags.plain_period_s,
+                 "Plain mode: seconds between summary lines")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : tcf::kExitBadInput;
+  }
+  tcf::dds::install_stop_handlers();
+  try {
+    return run(flags);
+  } catch (const tcf::InputError& e) {
+    std::cerr << "dashboard: " << e.what() << "\n";
+    return tcf::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "dashboard: " << e.what() << "\n";
+    return 1;
+  }
+}

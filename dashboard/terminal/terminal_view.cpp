@@ -1,0 +1,163 @@
+#include "dashboard/terminal/terminal_view.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace tcf::dash {
+namespace {
+
+std::string fit(std::string line, int width) {
+  if (static_cast<int>(line.size()) > width) line.resize(static_cast<std::size_t>(width));
+  return line;
+}
+
+std::string number_or_dash(bool known, double v, int width, int decimals) {
+  if (!known || !std::isfinite(v)) return fmt::format("{:>{}}", "-", width);
+  return fmt::format("{:>{}.{}f}", v, width, decimals);
+}
+std::string number_or_dash(const std::optional<double>& v, int width, int decimals) {
+  return number_or_dash(v.has_value(), v.value_or(0.0), width, decimals);
+}
+
+std::string header_line(const MissionRow& m) {
+  std::string state = m.state;
+  std::transform(state.begin(), state.end(), state.begin(), ::toupper);
+  return fmt::format("TCF fleet | {} {} plan {} | {} | step {} t={:.1f} s",
+                     m.scenario.empty() ? "?" : m.scenario, m.algorithm, m.plan_id, state,
+                     std::max<long long>(0, m.step), m.time_s);
+}
+
+std::string progress_line(const MissionRow& m) {
+  std::string sep = std::isfinite(m.min_separation_m) ? fmt::format("{:.2f} m", m.min_separation_m)
+                                                      : std::string("-");
+  return fmt::format(
+      "tasks {}/{} done ({} assigned) | makespan est {:.1f} s (plan {:.1f}) | "
+      "min sep {}",
+      m.tasks_done, m.tasks_total, m.tasks_assigned, m.makespan_estimate_s, m.planned_makespan_s,
+      sep);
+}
+
+std::string robot_line(const RobotRow& r) {
+  const bool known = r.pose.has_value();
+  const Pose pose = r.pose.value_or(Pose{});
+  const std::string task = r.current_task >= 0 ? fmt::format("T{}", r.current_task) : "-";
+  return fmt::format("r{:<4} {:<8}{}{}{} {:<5}{:>8.2f} /{} {:>3}/{:<3} {}", r.id, r.type,
+                     number_or_dash(known, pose.x, 8, 2), number_or_dash(known, pose.y, 8, 2),
+                     number_or_dash(known, pose.yaw_rad * 180.0 / std::numbers::pi, 5, 0), task,
+                     r.usage_m, number_or_dash(r.planned_usage_m, 8, 2), r.tasks_done,
+                     r.tasks_total, r.status);
+}
+
+std::string task_cell(const TaskRow& t) {
+  const std::string robot = t.robot >= 0 ? fmt::format("r{}", t.robot) : "-";
+  long long step = -1;
+  if (t.state == "done" || t.state == "failed") {
+    step = t.finish_step;
+  } else if (t.state == "active" || t.state == "waiting" || t.state == "travelling") {
+    step = t.start_step;
+  }
+  const std::string when = step >= 0 ? fmt::format("{}", step) : "";
+  return fmt::format("T{:<3}{:<4}{} {:>5}", t.id, robot, short_state(t.state), when);
+}
+
+std::string poi_line(const PoiRow& p) {
+  std::string est = p.estimate ? fmt::format("({:7.2f},{:7.2f})", p.estimate->x(), p.estimate->y())
+                               : std::string("(      -,      -)");
+  std::string truth =
+      p.truth ? fmt::format("({:7.2f},{:7.2f})", p.truth->x(), p.truth->y()) : std::string("-");
+  return fmt::format("tag {:<4} est {} obs {:<5} truth {} err {}", p.tag_id, est, p.observations,
+                     truth, number_or_dash(p.error_m, 5, 2));
+}
+
+}  // namespace
+
+std::string short_state(const std::string& state) {
+  if (state == "unassigned") return "unas";
+  if (state == "assigned") return "asgn";
+  if (state == "travelling") return "trav";
+  if (state == "waiting") return "wait";
+  if (state == "active") return "actv";
+  if (state == "done") return "done";
+  if (state == "failed") return "FAIL";
+  return fmt::format("{:<4}", state.substr(0, 4));
+}
+
+std::vector<std::string> render_screen(const Tables& tables, const ScreenSize& size) {
+  const int width = std::max(size.width, 40);
+  const int height = std::max(size.height, 8);
+  std::vector<std::string> lines;
+  lines.push_back(header_line(tables.mission));
+  lines.push_back(progress_line(tables.mission));
+
+  // Budget: robots first, then tasks, then POIs (each section has a header line).
+  const int poi_lines = tables.pois.empty() ? 0 : 1 + std::min<int>(3, tables.pois.size());
+  int left = height - static_cast<int>(lines.size());
+  const int robot_rows = std::min<int>(tables.robots.size(), std::max(1, left - 2 - poi_lines - 2));
+  lines.push_back("ROBOT TYPE           X       Y  YAW TASK  USAGE / PLAN (m)  DONE    STATE");
+  for (int i = 0; i < robot_rows; ++i) lines.push_back(robot_line(tables.robots[i]));
+  if (robot_rows < static_cast<int>(tables.robots.size())) {
+    lines.back() = fmt::format("+{} more robots", tables.robots.size() - robot_rows + 1);
+  }
+
+  left = height - static_cast<int>(lines.size()) - poi_lines;
+  if (left >= 2 && !tables.tasks.empty()) {
+    const int cell_width = 19;
+    const int per_line = std::max(1, (width + 2) / cell_width);
+    const int task_lines = (static_cast<int>(tables.tasks.size()) + per_line - 1) / per_line;
+    const int shown_lines = std::min(task_lines, left - 1);
+    lines.push_back("TASKS (id robot state step: start if active, finish if done)");
+    for (int l = 0; l < shown_lines; ++l) {
+      std::string line;
+      for (int c = 0; c < per_line; ++c) {
+        const std::size_t i = static_cast<std::size_t>(l * per_line + c);
+        if (i >= tables.tasks.size()) break;
+        if (c > 0) line += "  ";
+        line += task_cell(tables.tasks[i]);
+      }
+      lines.push_back(line);
+    }
+    if (shown_lines < task_lines) {
+      const int shown = (shown_lines - 1) * per_line;
+      lines.back() = fmt::format("+{} more tasks", tables.tasks.size() - shown);
+    }
+  }
+
+  left = height - static_cast<int>(lines.size());
+  if (poi_lines > 0 && left >= 2) {
+    lines.push_back("POIS (fused estimate vs ground truth, m)");
+    const int rows = std::min<int>(tables.pois.size(), left - 1);
+    for (int i = 0; i < rows; ++i) lines.push_back(poi_line(tables.pois[i]));
+    if (rows < static_cast<int>(tables.pois.size())) {
+      lines.back() = fmt::format("+{} more tags", tables.pois.size() - rows + 1);
+    }
+  }
+  for (auto& line : lines) line = fit(line, width);
+  if (static_cast<int>(lines.size()) > height) lines.resize(static_cast<std::size_t>(height));
+  return lines;
+}
+
+std::string ansi_frame(const std::vector<std::string>& lines) {
+  std::string out = "\x1b[H";
+  for (const auto& line : lines) out += line + "\x1b[K\n";
+  out += "\x1b[J";
+  return out;
+}
+
+std::string plain_summary(const Tables& tables) {
+  const MissionRow& m = tables.mission;
+  std::string out =
+      fmt::format("step {} t={:.1f}s {} tasks {}/{} est {:.1f}s", std::max<long long>(0, m.step),
+                  m.time_s, m.state, m.tasks_done, m.tasks_total, m.makespan_estimate_s);
+  for (const RobotRow& r : tables.robots) {
+    const std::string task = r.current_task >= 0 ? fmt::format("T{}", r.current_task) : "-";
+    out +=
+        fmt::format(" | r{} {} {:.2f}/{} m {}", r.id, task, r.usage_m,
+                    r.planned_usage_m ? fmt::format("{:.2f}", *r.planned_usage_m) : "-", r.status);
+  }
+  return out;
+}
+
+}  // namespace tcf::dash

@@ -1,0 +1,57 @@
+#pragma once
+// Drives the views from the state at a throttled rate: the terminal screen (ANSI, redrawn
+// in place) or plain log lines, and the web view's snapshots (Server-Sent Events).
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include "dashboard/state/dashboard_state.hpp"
+#include "dashboard/terminal/terminal_view.hpp"
+#include "dashboard/web/web_server.hpp"
+
+namespace tcf::dash {
+
+enum class TerminalMode { kScreen, kPlain, kNone };
+
+struct ViewOptions {
+  TerminalMode terminal = TerminalMode::kScreen;
+  double refresh_hz = 10.0;     ///< at most this many screen / web updates per second, > 0
+  double plain_period_s = 5.0;  ///< plain mode: a summary line at most this often, > 0
+  ScreenSize screen;            ///< terminal size for the screen mode
+};
+
+/// Extra facts a replay adds to the web snapshot ({"replay": {...}}).
+struct ReplayProgress {
+  std::size_t delivered = 0;
+  std::size_t total = 0;
+  bool done = false;
+};
+
+class ViewDriver {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  /// `web` may be null (no --http). Output goes to `out` (stdout).
+  ViewDriver(const ViewOptions& options, WebServer* web, std::FILE* out);
+
+  /// Notes from DashboardState::apply: printed at once in plain mode.
+  void note(const DashboardState& state, const std::string& text);
+  /// Redraws whatever is due; `force` redraws now (final frame).
+  void update(const DashboardState& state, const std::optional<ReplayProgress>& replay,
+              bool force = false);
+
+ private:
+  ViewOptions options_;
+  WebServer* web_;
+  std::FILE* out_;
+  Clock::time_point last_screen_{};
+  Clock::time_point last_web_{};
+  Clock::time_point last_plain_{};
+  long screen_version_ = -1;
+  long web_version_ = -1;
+  long plain_version_ = -1;
+  bool replay_done_published_ = false;
+};
+
+}  // namespace tcf::dash

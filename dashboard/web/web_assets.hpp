@@ -1,0 +1,24 @@
+#pragma once
+// The web page's files (dashboard/web/assets/), compiled into the dashboard at build time.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace tcf::dash {
+
+struct WebAsset {
+  const char* name;           ///< file name, e.g. "index.html"
+  const unsigned char* data;  ///< its bytes
+  std::size_t size;           ///< number of bytes
+};
+
+/// Every asset, in the order the build listed them.
+const std::vector<WebAsset>& web_assets();
+
+/// The asset with this file name, or nullptr.
+const WebAsset* find_asset(const std::string& name);
+
+/// MIME type from the file extension (html, js, css, svg; else octet-stream).
+const char* mime_type(const std::string& name);
+
+}  // namespace tcf::dash

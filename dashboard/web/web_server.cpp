@@ -1,0 +1,120 @@
+#include "dashboard/web/web_server.hpp"
+
+#include <httplib.h>
+
+#include <chrono>
+
+#include "common/core/error.hpp"
+#include "dashboard/web/web_assets.hpp"
+
+namespace tcf::dash {
+
+const WebAsset* find_asset(const std::string& name) {
+  for (const WebAsset& a : web_assets()) {
+    if (name == a.name) return &a;
+  }
+  return nullptr;
+}
+
+const char* mime_type(const std::string& name) {
+  const auto ends_with = [&](const char* ext) {
+    const std::string e(ext);
+    return name.size() >= e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0;
+  };
+  if (ends_with(".html")) return "text/html; charset=utf-8";
+  if (ends_with(".js")) return "text/javascript; charset=utf-8";
+  if (ends_with(".css")) return "text/css; charset=utf-8";
+  if (ends_with(".svg")) return "image/svg+xml";
+  return "application/octet-stream";
+}
+
+WebServer::WebServer(const HttpAddress& address) : server_(std::make_unique<httplib::Server>()) {
+  if (address.host != "127.0.0.1") throw InputError("--http: the dashboard binds 127.0.0.1 only");
+  install_routes();
+  if (address.port == 0) {
+    port_ = server_->bind_to_any_port("127.0.0.1");
+  } else {
+    port_ = server_->bind_to_port("127.0.0.1", address.port) ? address.port : -1;
+  }
+  if (port_ <= 0) {
+    throw InputError("--http: cannot bind 127.0.0.1:" + std::to_string(address.port) +
+                     " (port in use?)");
+  }
+  thread_ = std::thread([this] { server_->listen_after_bind(); });
+}
+
+WebServer::~WebServer() { stop(); }
+
+std::string WebServer::url() const { return "http://127.0.0.1:" + std::to_string(port_) + "/"; }
+
+void WebServer::publish(std::string snapshot_json) {
+  {
+    std::lock_guard lock(mutex_);
+    snapshot_ = std::move(snapshot_json);
+    ++sequence_;
+  }
+  changed_.notify_all();
+}
+
+long WebServer::published() const {
+  std::lock_guard lock(mutex_);
+  return sequence_;
+}
+
+void WebServer::stop() {
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_ && !thread_.joinable()) return;
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  if (server_) server_->stop();
+  if (thread_.joinable()) thread_.join();
+}
+
+void WebServer::install_routes() {
+  auto serve_asset = [](const std::string& name) {
+    return [name](const httplib::Request&, httplib::Response& res) {
+      const WebAsset* asset = find_asset(name);
+      if (asset == nullptr) {
+        res.status = 404;
+        return;
+      }
+      res.set_content(reinterpret_cast<const char*>(asset->data), asset->size, mime_type(name));
+      res.set_header("Cache-Control", "no-store");
+    };
+  };
+  server_->Get("/", serve_asset("index.html"));
+  server_->Get("/index.html", serve_asset("index.html"));
+  server_->Get("/dashboard.js", serve_asset("dashboard.js"));
+  server_->Get("/dashboard.css", serve_asset("dashboard.css"));
+  server_->Get("/api/state", [this](const httplib::Request&, httplib::Response& res) {
+    std::lock_guard lock(mutex_);
+    res.set_content(snapshot_, "application/json");
+    res.set_header("Cache-Control", "no-store");
+  });
+  server_->Get("/events", [this](const httplib::Request&, httplib::Response& res) {
+    res.set_header("Cache-Control", "no-store");
+    // Each stream remembers the last sequence number it sent; -1 sends the current one.
+    auto sent = std::make_shared<long>(-1);
+    res.set_chunked_content_provider(
+        "text/event-stream", [this, sent](std::size_t, httplib::DataSink& sink) {
+          std::string data;
+          {
+            std::unique_lock lock(mutex_);
+            changed_.wait_for(lock, std::chrono::seconds(1),
+                              [&] { return stopping_ || sequence_ != *sent; });
+            if (stopping_) return false;
+            if (sequence_ != *sent) {
+              *sent = sequence_;
+              data = "data: " + snapshot_ + "\n\n";
+            }
+          }
+          // A comment line keeps the stream alive and detects closed pages.
+          if (data.empty()) data = ": keep-alive\n\n";
+          return sink.write(data.data(), data.size());
+        });
+  });
+}
+
+}  // namespace tcf::dash

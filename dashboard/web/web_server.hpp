@@ -1,0 +1,54 @@
+#pragma once
+// The dashboard's web view: an HTTP server on 127.0.0.1 that serves the page (index.html,
+// dashboard.js, dashboard.css, compiled in), the latest snapshot at /api/state, and every
+// new snapshot as a Server-Sent Event on /events. The caller decides when to publish (it
+// throttles); the server only fans the latest snapshot out to every open page.
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "dashboard/web/http_address.hpp"
+
+namespace httplib {
+class Server;
+}
+
+namespace tcf::dash {
+
+class WebServer {
+ public:
+  /// Binds address (127.0.0.1 only) and starts serving on a background thread. Throws
+  /// tcf::InputError naming the address if the port cannot be bound.
+  explicit WebServer(const HttpAddress& address);
+  ~WebServer();
+  WebServer(const WebServer&) = delete;
+  WebServer& operator=(const WebServer&) = delete;
+
+  /// The bound port (the chosen one when the address asked for port 0).
+  int port() const { return port_; }
+  /// "http://127.0.0.1:PORT/".
+  std::string url() const;
+
+  /// Makes `snapshot_json` the current snapshot and wakes every event stream.
+  void publish(std::string snapshot_json);
+  /// Snapshots published so far.
+  long published() const;
+  /// Stops serving and closes every event stream; the destructor calls it.
+  void stop();
+
+ private:
+  void install_routes();
+
+  std::unique_ptr<httplib::Server> server_;
+  std::thread thread_;
+  int port_ = 0;
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::string snapshot_ = "{}";
+  long sequence_ = 0;
+  bool stopping_ = false;
+};
+
+}  // namespace tcf::dash
