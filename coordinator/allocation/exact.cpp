@@ -54,9 +54,8 @@ Solution exact_allocate(const AllocationProblem& problem, const ExactLimits& lim
   }
   if (n > limits.max_subset_tasks || plan.work > limits.max_subset_work) {
     throw InputError("exact: " + size + " needs about " + format_count(plan.work) +
-                     " steps (limits: " + std::to_string(limits.max_subset_tasks) +
-                     " tasks, " + format_count(limits.max_subset_work) +
-                     " steps); use --algorithm memetic");
+                     " steps (limits: " + std::to_string(limits.max_subset_tasks) + " tasks, " +
+                     format_count(limits.max_subset_work) + " steps); use --algorithm memetic");
   }
   return detail::exact_by_subsets(problem);
 }

@@ -67,9 +67,8 @@ class ConstructionSearch {
 
  private:
   double closed_usage(int i) const {
-    return open_[i] + (p_.return_to_start() && last_[i] >= 0
-                           ? p_.start_distance(i, last_[i])
-                           : 0.0);
+    return open_[i] +
+           (p_.return_to_start() && last_[i] >= 0 ? p_.start_distance(i, last_[i]) : 0.0);
   }
 
   bool improves(int count, double value) const {
@@ -122,8 +121,8 @@ class ConstructionSearch {
     seen.push_back(open_);
     if (++stored_ > max_states_) {
       throw InputError("exact: the prerequisite search stored more than " +
-                       std::to_string(max_states_) + " states (" + std::to_string(n_) +
-                       " tasks, " + std::to_string(m_) +
+                       std::to_string(max_states_) + " states (" + std::to_string(n_) + " tasks, " +
+                       std::to_string(m_) +
                        " robots); the instance is too large, use --algorithm memetic");
     }
     return false;
@@ -144,7 +143,7 @@ class ConstructionSearch {
     const int previous_task = last_robot >= 0 ? last_[last_robot] : -1;
     for (int t = 0; t < n_; ++t) {
       if ((done_ >> t & 1) || (prerequisites_[t] & ~done_)) continue;  // eq. 3.16
-      for (int i : p_.allowed_robots(t)) {                                // eq. 3.15
+      for (int i : p_.allowed_robots(t)) {                             // eq. 3.15
         // Canonical order: a lower robot only for a task that needs the previous append.
         if (i < last_robot && !(prerequisites_[t] >> previous_task & 1)) continue;
         const double added = p_.leg_distance(i, last_[i], t) + p_.task_cost(t);

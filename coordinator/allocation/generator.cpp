@@ -73,9 +73,9 @@ std::optional<std::string> validate(const GeneratorParams& p) {
 Scenario generate_scenario(const GeneratorParams& params, Rng& rng) {
   if (const auto error = validate(params)) throw InputError("generate: " + *error);
   Scenario s;
-  s.name = params.name.empty() ? "gen-" + std::to_string(params.tasks) + "T-" +
-                                     std::to_string(params.robots) + "R"
-                               : params.name;
+  s.name = params.name.empty()
+               ? "gen-" + std::to_string(params.tasks) + "T-" + std::to_string(params.robots) + "R"
+               : params.name;
   s.source_path = "generated:" + s.name;
   s.suitability = load_suitability((default_config_dir() / "suitability.yaml").string());
   s.robot_types = load_robot_types((default_config_dir() / "robot_types.yaml").string());
@@ -88,8 +88,9 @@ Scenario generate_scenario(const GeneratorParams& params, Rng& rng) {
     Robot r;
     r.id = i;
     r.type = i < ground ? kGround[i % 3] : kAerial[(i - ground) % 3];
-    r.start = params.common_start ? Eigen::Vector3d(side / 2, side / 2, 0.0)
-                                  : Eigen::Vector3d(uniform(rng, 0, side), uniform(rng, 0, side), 0);
+    r.start = params.common_start
+                  ? Eigen::Vector3d(side / 2, side / 2, 0.0)
+                  : Eigen::Vector3d(uniform(rng, 0, side), uniform(rng, 0, side), 0);
     s.robots.push_back(r);
   }
 
@@ -108,14 +109,16 @@ Scenario generate_scenario(const GeneratorParams& params, Rng& rng) {
     if (takeable) types.push_back(t);
   }
   if (types.empty()) {
-    throw InputError("generate: mixed_types: false needs a fleet of one kind (all ground or "
-                     "all aerial) so that every robot may take the go-to-goal tasks");
+    throw InputError(
+        "generate: mixed_types: false needs a fleet of one kind (all ground or "
+        "all aerial) so that every robot may take the go-to-goal tasks");
   }
 
   const int clusters = std::max(1, params.tasks / 50);
   std::vector<Eigen::Vector2d> centres;
   for (int c = 0; c < clusters; ++c) {
-    centres.emplace_back(uniform(rng, 0.1 * side, 0.9 * side), uniform(rng, 0.1 * side, 0.9 * side));
+    centres.emplace_back(uniform(rng, 0.1 * side, 0.9 * side),
+                         uniform(rng, 0.1 * side, 0.9 * side));
   }
   double cost_sum = 0.0;
   for (int j = 0; j < params.tasks; ++j) {

@@ -49,8 +49,8 @@ class Memetic {
     report();
     work_.assign(best_.sequences);
     educate_and_add();
-    const long initial = params_.initial_population > 0 ? params_.initial_population
-                                                        : 4L * params_.population_size;
+    const long initial =
+        params_.initial_population > 0 ? params_.initial_population : 4L * params_.population_size;
     long since_best = 0;
     while (keep_going()) {
       if (population_.size() < 2 || made_ < initial - 1 || since_best >= params_.restart_after) {
@@ -110,8 +110,8 @@ class Memetic {
     const memetic::Individual& b = population_.select(rng_);
     if (interchangeable_ || uniform01(rng_) < 0.5) {
       from_tour(memetic::order_crossover(memetic::giant_tour(a.solution),
-                                         memetic::giant_tour(b.solution),
-                                         problem_.task_count(), rng_));
+                                         memetic::giant_tour(b.solution), problem_.task_count(),
+                                         rng_));
       return;
     }
     work_.assign(memetic::route_crossover(a.solution, b.solution, problem_.task_count(), rng_));

@@ -15,9 +15,9 @@
 namespace tcf::alloc {
 
 struct MemeticResult {
-  Solution best;         ///< evaluated, admissible
-  long iterations = 0;   ///< individuals made after the greedy one (see MemeticParams)
-  long moves = 0;        ///< local search moves applied
+  Solution best;        ///< evaluated, admissible
+  long iterations = 0;  ///< individuals made after the greedy one (see MemeticParams)
+  long moves = 0;       ///< local search moves applied
 };
 
 /// Runs the memetic search. `progress` (optional) is called on every new best. Throws

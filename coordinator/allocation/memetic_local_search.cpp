@@ -1,6 +1,9 @@
 #include "coordinator/allocation/memetic_local_search.hpp"
 
 #include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdlib>
 #include <numeric>
 
 namespace tcf::alloc::memetic {
@@ -22,7 +25,12 @@ std::vector<int> nearest(int count, int keep, const auto& distance) {
 }  // namespace
 
 LocalSearch::LocalSearch(const AllocationProblem& problem, const MemeticParams& params)
-    : problem_(problem), params_(params), inserter_(problem) {
+    : problem_(problem),
+      params_(params),
+      inserter_(problem),
+      uses_max_(problem.objective() == Objective::kMinMax ||
+                problem.objective() == Objective::kMakespan),
+      uses_sum_(problem.objective() != Objective::kMakespan) {
   const int n = problem.task_count();
   const int m = problem.robot_count();
   neighbours_.resize(n);
@@ -59,6 +67,8 @@ void LocalSearch::refresh_top() {
     }
   }
   for (Top& t : top_) t.usage = std::max(t.usage, 0.0);
+  before_ = objective_of(problem_.objective(), total_, top_[0].usage);
+  eps_ = 1e-10 * std::max(1.0, std::abs(before_));
 }
 
 bool LocalSearch::accepts(int r1, double c1, int r2, double c2) const {
@@ -67,30 +77,30 @@ bool LocalSearch::accepts(int r1, double c1, int r2, double c2) const {
   const double o2 = r2 >= 0 ? routes.usage(r2) : 0.0;
   const double n2 = r2 >= 0 ? c2 : 0.0;
   const double sum_change = (c1 + n2) - (o1 + o2);
-  double other = 0.0;  // largest usage outside the two routes
+  const double eps = eps_;
+  if (!uses_max_) return sum_change < -eps;  // F = C: MinCost, Sum
+  double other = 0.0;                        // largest usage outside the two routes
   for (const Top& t : top_) {
     if (t.route >= 0 && t.route != r1 && t.route != r2) {
       other = t.usage;
       break;
     }
   }
-  const Objective objective = problem_.objective();
-  const double before = objective_of(objective, total_, top_[0].usage);
-  const double after = objective_of(objective, total_ + sum_change, std::max({other, c1, n2}));
-  const double eps = 1e-10 * std::max(1.0, std::abs(before));
-  if (after < before - eps) return true;
-  if (after > before + eps) return false;
+  const double top = std::max({other, c1, n2});
+  const double after = uses_sum_ ? total_ + sum_change + top : top;
+  if (after < before_ - eps) return true;
+  if (after > before_ + eps) return false;
   const double pair_before = std::max(o1, o2), pair_after = std::max(c1, n2);
   if (pair_after < pair_before - eps) return true;
   if (pair_after > pair_before + eps) return false;
   return sum_change < -eps;
 }
 
-bool LocalSearch::commit(int r1, std::span<const Piece> p1, int r2, std::span<const Piece> p2) {
+bool LocalSearch::commit(int r1, double c1, std::span<const Piece> p1, int r2, double c2,
+                         std::span<const Piece> p2) {
   Routes& routes = *routes_;
-  const double c1 = routes.assemble_cost(r1, p1);
-  const double c2 = r2 >= 0 ? routes.assemble_cost(r2, p2) : 0.0;
-  if (!accepts(r1, c1, r2, c2)) return false;
+  assert(std::abs(c1 - routes.assemble_cost(r1, p1)) < 1e-7 * (1.0 + c1));
+  assert(r2 < 0 || std::abs(c2 - routes.assemble_cost(r2, p2)) < 1e-7 * (1.0 + c2));
   if (c1 > problem_.capacity(r1) || (r2 >= 0 && c2 > problem_.capacity(r2))) return false;
   if (!all_allowed_ && (!routes.allowed(r1, p1) || (r2 >= 0 && !routes.allowed(r2, p2)))) {
     return false;
@@ -117,48 +127,107 @@ bool LocalSearch::commit(int r1, std::span<const Piece> p1, int r2, std::span<co
   return true;
 }
 
+// Each move first computes the new usages with O(1) leg arithmetic (legs are symmetric, so a
+// reversed segment keeps its inner cost), asks accepts(), and only then builds the pieces
+// for commit(), which checks capacity, suitability and prerequisites on the real sequences.
+
 bool LocalSearch::relocate(int ru, int a, int b, int rv, int p, bool reversed) {
-  const Routes& routes = *routes_;
+  const Routes& R = *routes_;
+  const int xa = R.route(ru)[a], xb = R.route(ru)[b];
+  const int in = reversed ? xb : xa, out = reversed ? xa : xb;
+  const int before = R.node(ru, a - 1), after = R.node(ru, b + 1);
+  const int y = R.node(rv, p), z = R.node(rv, p + 1);
+  const double removed = R.leg(before, after) - R.leg(before, xa) - R.leg(xb, after);
   const Piece segment{ru, a, b, reversed};
   if (ru != rv) {
-    const Piece from[] = {{ru, 0, a - 1}, {ru, b + 1, routes.size(ru) - 1}};
-    const Piece to[] = {{rv, 0, p}, segment, {rv, p + 1, routes.size(rv) - 1}};
-    return commit(ru, from, rv, to);
+    const double inner = R.inner(ru, a, b);
+    const double c1 = R.usage(ru) + removed - inner;
+    const double c2 = R.usage(rv) - R.leg(y, z) + R.leg(y, in) + inner + R.leg(out, z);
+    if (!accepts(ru, c1, rv, c2)) return false;
+    const Piece from[] = {{ru, 0, a - 1}, {ru, b + 1, R.size(ru) - 1}};
+    const Piece to[] = {{rv, 0, p}, segment, {rv, p + 1, R.size(rv) - 1}};
+    return commit(ru, c1, from, rv, c2, to);
   }
-  const int last = routes.size(ru) - 1;
+  const double c = R.usage(ru) + removed - R.leg(y, z) + R.leg(y, in) + R.leg(out, z);
+  if (!accepts(ru, c, -1, 0.0)) return false;
+  const int last = R.size(ru) - 1;
   if (p < a) {
     const Piece pieces[] = {{ru, 0, p}, segment, {ru, p + 1, a - 1}, {ru, b + 1, last}};
-    return commit(ru, pieces, -1, {});
+    return commit(ru, c, pieces, -1, 0.0, {});
   }
   const Piece pieces[] = {{ru, 0, a - 1}, {ru, b + 1, p}, segment, {ru, p + 1, last}};
-  return commit(ru, pieces, -1, {});
+  return commit(ru, c, pieces, -1, 0.0, {});
 }
 
 bool LocalSearch::exchange(int ru, int a1, int b1, int rv, int a2, int b2, bool reversed2) {
-  const Routes& routes = *routes_;
-  const Piece to_u[] = {{ru, 0, a1 - 1}, {rv, a2, b2, reversed2}, {ru, b1 + 1, routes.size(ru) - 1}};
-  const Piece to_v[] = {{rv, 0, a2 - 1}, {ru, a1, b1}, {rv, b2 + 1, routes.size(rv) - 1}};
-  return commit(ru, to_u, rv, to_v);
+  const Routes& R = *routes_;
+  const int u1 = R.route(ru)[a1], u2 = R.route(ru)[b1];
+  const int v1 = R.route(rv)[a2], v2 = R.route(rv)[b2];
+  const int in2 = reversed2 ? v2 : v1, out2 = reversed2 ? v1 : v2;
+  const int pu = R.node(ru, a1 - 1), nu = R.node(ru, b1 + 1);
+  const int pv = R.node(rv, a2 - 1), nv = R.node(rv, b2 + 1);
+  const double i1 = R.inner(ru, a1, b1), i2 = R.inner(rv, a2, b2);
+  const double c1 =
+      R.usage(ru) - R.leg(pu, u1) - i1 - R.leg(u2, nu) + R.leg(pu, in2) + i2 + R.leg(out2, nu);
+  const double c2 =
+      R.usage(rv) - R.leg(pv, v1) - i2 - R.leg(v2, nv) + R.leg(pv, u1) + i1 + R.leg(u2, nv);
+  if (!accepts(ru, c1, rv, c2)) return false;
+  const Piece to_u[] = {{ru, 0, a1 - 1}, {rv, a2, b2, reversed2}, {ru, b1 + 1, R.size(ru) - 1}};
+  const Piece to_v[] = {{rv, 0, a2 - 1}, {ru, a1, b1}, {rv, b2 + 1, R.size(rv) - 1}};
+  return commit(ru, c1, to_u, rv, c2, to_v);
+}
+
+// Usage for `robot` of: prefix of route r up to position k, then optionally positions
+// first..last of route s (reversed or not).
+double LocalSearch::prefix_then(int robot, int r, int k, int s, int first, int last,
+                                bool reversed) const {
+  const Routes& R = *routes_;
+  const double head = k >= 0 ? R.inner(r, 0, k) + R.leg(R.start_node(robot), R.route(r)[0]) : 0.0;
+  const int from = R.node(r, k);
+  if (first > last) return head + R.leg(from, R.end_node(robot));
+  const int in = R.route(s)[reversed ? last : first], out = R.route(s)[reversed ? first : last];
+  return head + R.leg(from, in) + R.inner(s, first, last) + R.leg(out, R.end_node(robot));
 }
 
 bool LocalSearch::two_opt_star(int ru, int iu, int rv, int iv, bool reversing) {
-  const Routes& routes = *routes_;
-  const int lu = routes.size(ru) - 1, lv = routes.size(rv) - 1;
+  const Routes& R = *routes_;
+  const int lu = R.size(ru) - 1, lv = R.size(rv) - 1;
   if (!reversing) {  // new legs u -> succ(v), v -> succ(u)
     if (iu == lu && iv == lv) return false;
+    const double c1 = prefix_then(ru, ru, iu, rv, iv + 1, lv, false);
+    const double c2 = prefix_then(rv, rv, iv, ru, iu + 1, lu, false);
+    if (!accepts(ru, c1, rv, c2)) return false;
     const Piece to_u[] = {{ru, 0, iu}, {rv, iv + 1, lv}};
     const Piece to_v[] = {{rv, 0, iv}, {ru, iu + 1, lu}};
-    return commit(ru, to_u, rv, to_v);
+    return commit(ru, c1, to_u, rv, c2, to_v);
   }
-  // new legs u -> v, succ(u) -> succ(v)
+  // new legs u -> v, succ(u) -> succ(v): ru = ru[..iu] + rev(rv[..iv]),
+  // rv = rev(ru[iu+1..]) + rv[iv+1..]
+  const double c1 = prefix_then(ru, ru, iu, rv, 0, iv, true);
+  double c2;
+  if (iu == lu) {
+    c2 = prefix_then(rv, rv, -1, rv, iv + 1, lv, false);
+  } else {
+    const int head_in = R.route(ru)[lu], head_out = R.route(ru)[iu + 1];
+    const int next = R.node(rv, iv + 1);
+    c2 = R.leg(R.start_node(rv), head_in) + R.inner(ru, iu + 1, lu) + R.leg(head_out, next) +
+         (iv + 1 <= lv ? R.inner(rv, iv + 1, lv) + R.leg(R.route(rv)[lv], R.end_node(rv)) : 0.0);
+  }
+  if (!accepts(ru, c1, rv, c2)) return false;
   const Piece to_u[] = {{ru, 0, iu}, {rv, 0, iv, true}};
   const Piece to_v[] = {{ru, iu + 1, lu, true}, {rv, iv + 1, lv}};
-  return commit(ru, to_u, rv, to_v);
+  return commit(ru, c1, to_u, rv, c2, to_v);
 }
 
 bool LocalSearch::two_opt(int r, int i, int j) {
-  const Piece pieces[] = {{r, 0, i - 1}, {r, i, j, true}, {r, j + 1, routes_->size(r) - 1}};
-  return commit(r, pieces, -1, {});
+  const Routes& R = *routes_;
+  const int before = R.node(r, i - 1), after = R.node(r, j + 1);
+  const int xi = R.route(r)[i], xj = R.route(r)[j];
+  const double c =
+      R.usage(r) - R.leg(before, xi) - R.leg(xj, after) + R.leg(before, xj) + R.leg(xi, after);
+  if (!accepts(r, c, -1, 0.0)) return false;
+  const Piece pieces[] = {{r, 0, i - 1}, {r, i, j, true}, {r, j + 1, R.size(r) - 1}};
+  return commit(r, c, pieces, -1, 0.0, {});
 }
 
 // Moves that bring u next to v (v = the task at position iv of route rv, or rv's start when
@@ -168,7 +237,8 @@ bool LocalSearch::improve_pair(int u, int rv, int iv) {
   const int ru = routes.route_of(u), iu = routes.position_of(u);
   const int nu = routes.size(ru), nv = routes.size(rv);
   // Relocate the segment starting at u to just after v.
-  for (int length = 1; length <= 3 && iu + length - 1 < nu; ++length) {
+  const int longest = params_.max_relocate_segment;
+  for (int length = 1; length <= longest && iu + length - 1 < nu; ++length) {
     const int b = iu + length - 1;
     if (ru == rv && iv >= iu - 1 && iv <= b) continue;
     if (relocate(ru, iu, b, rv, iv, false)) return true;
@@ -176,7 +246,7 @@ bool LocalSearch::improve_pair(int u, int rv, int iv) {
   }
   // Relocate the segment ending at u to just before v.
   if (iv >= 0) {
-    for (int length = 1; length <= 3 && iu - length + 1 >= 0; ++length) {
+    for (int length = 1; length <= longest && iu - length + 1 >= 0; ++length) {
       const int a = iu - length + 1;
       if (ru == rv && iv - 1 >= a - 1 && iv - 1 <= iu) continue;
       if (relocate(ru, a, iu, rv, iv - 1, false)) return true;
@@ -184,8 +254,9 @@ bool LocalSearch::improve_pair(int u, int rv, int iv) {
   }
   if (ru != rv) {
     // Exchange the segment starting at u with the one starting after v (u lands after v).
-    for (int l1 = 1; l1 <= 3 && iu + l1 - 1 < nu; ++l1) {
-      for (int l2 = 1; l2 <= 3 && iv + l2 < nv; ++l2) {
+    const int longest_swap = params_.max_exchange_segment;
+    for (int l1 = 1; l1 <= longest_swap && iu + l1 - 1 < nu; ++l1) {
+      for (int l2 = 1; l2 <= longest_swap && iv + l2 < nv; ++l2) {
         if (exchange(ru, iu, iu + l1 - 1, rv, iv + 1, iv + l2, false)) return true;
         if (l2 > 1 && exchange(ru, iu, iu + l1 - 1, rv, iv + 1, iv + l2, true)) return true;
       }

@@ -38,8 +38,10 @@ class LocalSearch {
   bool exchange(int ru, int a1, int b1, int rv, int a2, int b2, bool reversed2);
   bool two_opt_star(int ru, int iu, int rv, int iv, bool reversing);
   bool two_opt(int r, int i, int j);
+  double prefix_then(int robot, int r, int k, int s, int first, int last, bool reversed) const;
   /// Applies the move giving route r1 (and r2 >= 0) the pieces, if admissible and accepted.
-  bool commit(int r1, std::span<const Piece> p1, int r2, std::span<const Piece> p2);
+  bool commit(int r1, double c1, std::span<const Piece> p1, int r2, double c2,
+              std::span<const Piece> p2);
   bool accepts(int r1, double c1, int r2, double c2) const;
   void refresh_top();
   bool insert_unallocated();
@@ -51,6 +53,10 @@ class LocalSearch {
   std::vector<std::vector<int>> start_neighbours_;  // robots whose start is nearest
   std::vector<int> insertion_order_;                // a topological order of all tasks
   bool all_allowed_ = true;
+  bool uses_max_;        // F has a max u_i term (MinMax, Makespan)
+  bool uses_sum_;        // F has the C term (MinMax, MinCost, Sum)
+  double before_ = 0.0;  // F of the current routes
+  double eps_ = 0.0;     // tolerance on F comparisons
   Routes* routes_ = nullptr;
   // Bookkeeping to skip pairs whose routes did not change since the last test (HGS).
   long stamp_ = 0;

@@ -24,9 +24,13 @@ struct MemeticParams {
   /// Closest individuals averaged in an individual's diversity contribution. >= 1.
   int close = 5;
   /// Granular neighbourhood: nearest tasks considered as move partners per task. >= 1.
-  int neighbours = 25;
+  int neighbours = 16;
   /// Route starts considered as move partners per task (inserting at a route's front). >= 1.
   int start_neighbours = 10;
+  /// Longest segment moved by relocate (or-opt). [1, 5].
+  int max_relocate_segment = 3;
+  /// Longest segment swapped by exchange / cross-exchange. [1, 5].
+  int max_exchange_segment = 2;
   /// Generations without a new best before the population restarts (best kept). >= 1.
   long restart_after = 8000;
   /// Cap on applied moves per local search run, a guard against slow convergence. >= 1.
@@ -47,6 +51,12 @@ inline std::optional<std::string> validate(const MemeticParams& p) {
   if (p.close < 1) return "close: must be >= 1";
   if (p.neighbours < 1) return "neighbours: must be >= 1";
   if (p.start_neighbours < 1) return "start_neighbours: must be >= 1";
+  if (p.max_relocate_segment < 1 || p.max_relocate_segment > 5) {
+    return "max_relocate_segment: must be in [1, 5]";
+  }
+  if (p.max_exchange_segment < 1 || p.max_exchange_segment > 5) {
+    return "max_exchange_segment: must be in [1, 5]";
+  }
   if (p.restart_after < 1) return "restart_after: must be >= 1";
   if (p.max_moves_per_search < 1) return "max_moves_per_search: must be >= 1";
   return std::nullopt;

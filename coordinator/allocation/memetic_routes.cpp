@@ -5,11 +5,24 @@ namespace tcf::alloc::memetic {
 Routes::Routes(const AllocationProblem& problem)
     : problem_(problem),
       return_(problem.return_to_start()),
+      task_count_(problem.task_count()),
+      width_(problem.task_count() + problem.robot_count() + 1),
       route_of_(problem.task_count(), -1),
       position_of_(problem.task_count(), -1),
       prefix_(problem.robot_count()),
       usage_(problem.robot_count(), 0.0) {
   solution_.sequences.assign(problem.robot_count(), {});
+  const int n = task_count_, m = problem.robot_count();
+  legs_.assign(static_cast<std::size_t>(width_) * width_, 0.0);
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) legs_[a * width_ + b] = problem.task_distance(a, b);
+  }
+  for (int r = 0; r < m; ++r) {
+    for (int t = 0; t < n; ++t) {
+      legs_[(n + r) * width_ + t] = problem.start_distance(r, t);
+      legs_[t * width_ + n + r] = problem.start_distance(r, t);
+    }
+  }
 }
 
 void Routes::assign(const std::vector<std::vector<int>>& sequences) {
@@ -24,30 +37,30 @@ void Routes::refresh(int r) {
   std::vector<double>& prefix = prefix_[r];
   prefix.resize(seq.size());
   double cost = 0.0;
-  int from = kStart;
+  int from = start_node(r);
   for (int k = 0; k < static_cast<int>(seq.size()); ++k) {
-    cost += leg(r, from, seq[k]) + problem_.task_cost(seq[k]);  // eq. 3.8
+    cost += leg(from, seq[k]) + problem_.task_cost(seq[k]);  // eq. 3.8
     prefix[k] = cost;
     route_of_[seq[k]] = r;
     position_of_[seq[k]] = k;
     from = seq[k];
   }
-  usage_[r] = cost + leg(r, from, kEnd);  // eq. 3.10
+  usage_[r] = cost + leg(from, end_node(r));  // eq. 3.10
   allocated_ = 0;
   for (const auto& s : solution_.sequences) allocated_ += static_cast<int>(s.size());
 }
 
 double Routes::assemble_cost(int robot, std::span<const Piece> pieces) const {
   double cost = 0.0;
-  int previous = kStart;
+  int previous = start_node(robot);
   for (const Piece& p : pieces) {
     if (p.first > p.last) continue;
     const std::vector<int>& seq = solution_.sequences[p.route];
     const int in = p.reversed ? seq[p.last] : seq[p.first];
-    cost += leg(robot, previous, in) + inner(p.route, p.first, p.last);
+    cost += leg(previous, in) + inner(p.route, p.first, p.last);
     previous = p.reversed ? seq[p.first] : seq[p.last];
   }
-  return cost + leg(robot, previous, kEnd);
+  return cost + leg(previous, end_node(robot));
 }
 
 void Routes::assemble(std::span<const Piece> pieces, std::vector<int>& out) const {
@@ -76,6 +89,7 @@ bool Routes::allowed(int robot, std::span<const Piece> pieces) const {
 
 void Routes::set_route(int r, const std::vector<int>& sequence) {
   for (int task : solution_.sequences[r]) {
+    if (route_of_[task] != r) continue;  // already claimed by another route
     route_of_[task] = -1;
     position_of_[task] = -1;
   }

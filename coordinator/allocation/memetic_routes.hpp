@@ -11,11 +11,6 @@
 
 namespace tcf::alloc::memetic {
 
-/// Pseudo-nodes of a route: its robot's start, and its end (the start again when routes
-/// return to start, else nowhere: the last leg costs nothing).
-inline constexpr int kStart = -1;
-inline constexpr int kEnd = -2;
-
 /// Positions first..last of a route, in order or reversed; empty when first > last.
 struct Piece {
   int route = 0;
@@ -40,18 +35,16 @@ class Routes {
   int position_of(int task) const { return position_of_[task]; }
   /// u_i of route r (eq. 3.10).
   double usage(int r) const { return usage_[r]; }
-  /// The task at position k of route r; kStart for k < 0, kEnd for k >= size.
+  /// Node ids: tasks 0..N-1; N + r is robot r's start; a route ends at its start when
+  /// routes return to start, else at N + M, a node at distance 0 from everything.
+  int start_node(int r) const { return task_count_ + r; }
+  int end_node(int r) const { return return_ ? task_count_ + r : task_count_ + route_count(); }
+  /// The node at position k of route r: its start for k < 0, its end for k >= size.
   int node(int r, int k) const {
-    return k < 0 ? kStart : (k >= size(r) ? kEnd : solution_.sequences[r][k]);
+    return k < 0 ? start_node(r) : (k >= size(r) ? end_node(r) : solution_.sequences[r][k]);
   }
-
-  /// Leg length between two nodes of robot `robot`'s route (tasks or its pseudo-nodes).
-  double leg(int robot, int from, int to) const {
-    if (from >= 0 && to >= 0) return problem_.task_distance(from, to);
-    if (from == kStart && to >= 0) return problem_.start_distance(robot, to);
-    if (from >= 0 && to == kEnd) return return_ ? problem_.start_distance(robot, from) : 0.0;
-    return 0.0;  // start straight to end: an empty route
-  }
+  /// Leg length between two nodes (eq. 3.9), one table lookup.
+  double leg(int from, int to) const { return legs_[from * width_ + to]; }
   /// Legs and task costs inside positions a..b of route r (0 when a > b).
   double inner(int r, int a, int b) const {
     if (a > b) return 0.0;
@@ -83,6 +76,9 @@ class Routes {
 
   const AllocationProblem& problem_;
   bool return_;
+  int task_count_;
+  int width_;                 // N + M + 1
+  std::vector<double> legs_;  // width_ x width_ leg lengths between nodes
   Solution solution_;
   std::vector<int> route_of_;
   std::vector<int> position_of_;
