@@ -49,16 +49,23 @@ PoiEstimate robust_average(const std::vector<Eigen::Vector3d>& points,
   PoiEstimate e;
   e.position_m = center;
   e.observations = static_cast<int>(n);
+  for (double w : weight) e.inlier_weight += w;
+  // Spread of the inliers (within 3 robust standard deviations) around the estimate; the
+  // covariance of the estimate is that spread over the inlier count.
+  for (std::size_t i = 0; i < n; ++i) dist[i] = (points[i] - center).norm();
+  const double scale = std::max(params.min_scale_m, 1.4826 * median(dist));
   Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
-  double wsum = 0.0;
+  int inliers = 0;
   for (std::size_t i = 0; i < n; ++i) {
+    if (dist[i] > 3.0 * scale) continue;
     const Eigen::Vector3d d = points[i] - center;
-    spread += weight[i] * d * d.transpose();
-    wsum += weight[i];
+    spread += d * d.transpose();
+    ++inliers;
   }
-  e.inlier_weight = wsum;
-  spread /= wsum;
-  e.covariance_m2 = spread / wsum + params.floor_m * params.floor_m * Eigen::Matrix3d::Identity();
+  inliers = std::max(inliers, 1);
+  spread /= inliers;
+  e.covariance_m2 =
+      spread / inliers + params.floor_m * params.floor_m * Eigen::Matrix3d::Identity();
   return e;
 }
 

@@ -14,8 +14,8 @@ struct PoiEstimate {
   int id = -1;      ///< estimate id: the tag id when grouped by id, else the cluster index
   int tag_id = -1;  ///< decoded tag36h11 id; -1 when unknown (k-means clusters)
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
-  /// Covariance of the estimated position (m^2): the robust spread of the observations
-  /// divided by the effective number of observations, plus floor_m^2 on the diagonal.
+  /// Covariance of the estimated position (m^2): the spread of the inlier observations
+  /// (within 3 robust standard deviations) over their count, plus floor_m^2 on the diagonal.
   Eigen::Matrix3d covariance_m2 = Eigen::Matrix3d::Zero();
   int observations = 0;        ///< raw estimates that went into it
   double inlier_weight = 0.0;  ///< sum of the robust weights (effective observation count)
