@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+
 #include "common/scenario/yaml_reader.hpp"
 
 namespace tcf {
@@ -29,7 +31,19 @@ CameraConfig read_camera(const YamlField& field) {
   return camera;
 }
 
-RobotTypeParams read_robot_type(const YamlField& field) {
+/// A camera given inline, or by name of an entry of cameras.yaml beside the robot types file.
+CameraConfig read_camera_or_name(const YamlField& field, const std::string& robot_types_path) {
+  if (!field.node.IsScalar()) return read_camera(field);
+  const std::string name = field.as_string();
+  const std::string cameras_path =
+      (std::filesystem::path(robot_types_path).parent_path() / "cameras.yaml").string();
+  const YamlField cameras{parse_yaml_text(read_text_file(cameras_path), cameras_path), cameras_path,
+                          ""};
+  if (!cameras.has(name)) field.fail(fmt::format("no camera '{}' in {}", name, cameras_path));
+  return read_camera(cameras.child(name));
+}
+
+RobotTypeParams read_robot_type(const YamlField& field, const std::string& path) {
   field.expect_map({"radius_m", "body_radius_m", "max_speed_mps", "max_yaw_rate_radps"},
                    {"cruise_height_m", "camera"});
   RobotTypeParams params;
@@ -40,7 +54,7 @@ RobotTypeParams read_robot_type(const YamlField& field) {
   if (field.has("cruise_height_m")) {
     params.cruise_height_m = field.child("cruise_height_m").as_non_negative();
   }
-  if (field.has("camera")) params.camera = read_camera(field.child("camera"));
+  if (field.has("camera")) params.camera = read_camera_or_name(field.child("camera"), path);
   return params;
 }
 
@@ -61,7 +75,7 @@ std::array<RobotTypeParams, kRobotTypeCount> load_robot_types(const std::string&
   for (const auto& entry : root.node) {
     const YamlField key{entry.first, path, entry.first.as<std::string>()};
     const RobotType type = robot_type_key(key);
-    table[static_cast<int>(type)] = read_robot_type(root.child(key.key));
+    table[static_cast<int>(type)] = read_robot_type(root.child(key.key), path);
     seen[static_cast<int>(type)] = true;
   }
   for (int i = 0; i < kRobotTypeCount; ++i) {

@@ -32,6 +32,16 @@ TEST(Scenario, loads_16T_3R_as_tables_a5_a6) {
   EXPECT_DOUBLE_EQ(s.params(RobotType::kTau).max_yaw_rate_radps, 1.82);
 }
 
+TEST(Scenario, aerial_types_carry_their_camera_by_name) {
+  const Scenario s = load_scenario(scenario_file("16T-3R"));
+  const auto& camera = s.params(RobotType::kAlpha).camera;
+  ASSERT_TRUE(camera.has_value());
+  EXPECT_EQ(camera->width_px, 640);
+  EXPECT_DOUBLE_EQ(camera->focal_px, 268.51);  // configs/cameras.yaml hector_downward
+  EXPECT_DOUBLE_EQ(camera->body_to_link[4], 1.5707963267948966);
+  EXPECT_FALSE(s.params(RobotType::kBeta).camera.has_value());
+}
+
 TEST(Scenario, loads_capacity_variants_of_table_3_16) {
   const Scenario s = load_scenario(scenario_file("31T-2R65-4R25"));
   ASSERT_EQ(s.robots.size(), 6u);
