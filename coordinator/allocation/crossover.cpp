@@ -33,27 +33,32 @@ void cm_pmx(const AllocationProblem& problem, const Solution& p, const Solution&
             Solution& child_p, Solution& child_q) {
   child_p.sequences = p.sequences;
   child_q.sequences = q.sequences;
-  thread_local Placement in_p, in_q, original_p, original_q;
+  thread_local Placement in_p, in_q;  // placements in child_p / child_q as they change
   locate(problem, p, in_p);
   locate(problem, q, in_q);
-  original_p = in_p;
-  original_q = in_q;
-  for (int i = 0; i < problem.robot_count(); ++i) {
-    // Step 3: identical OIATA are the tasks of TS_p,i that r_i also does in TA_q.
+  const int m = problem.robot_count();
+  // Steps 3-7 for child_p: for each task of TS_p,i that r_i also does in TA_q (an identical
+  // OIATA, step 3), move it to its order k_q in TS_q,i. in_q is still q's placement here.
+  for (int i = 0; i < m; ++i) {
+    auto& sequence = child_p.sequences[i];
+    const int length = static_cast<int>(sequence.size());
     for (int j : p.sequences[i]) {
-      if (original_q.robot[j] != i) continue;
-      const int k_p = original_p.position[j];
-      const int k_q = original_q.position[j];
-      if (k_p == k_q) continue;
-      // Steps 4-6 in child_p: T_j to order k_q (if TS_p,i is that long), and in child_q to k_p.
-      auto& seq_p = child_p.sequences[i];
-      if (k_q < static_cast<int>(seq_p.size())) {
-        try_swap(problem, i, seq_p, in_p.position[j], k_q, in_p.position, in_p.robot);
-      }
-      auto& seq_q = child_q.sequences[i];
-      if (k_p < static_cast<int>(seq_q.size())) {
-        try_swap(problem, i, seq_q, in_q.position[j], k_p, in_q.position, in_q.robot);
-      }
+      if (in_q.robot[j] != i) continue;
+      const int k_q = in_q.position[j];
+      if (k_q < length)
+        try_swap(problem, i, sequence, in_p.position[j], k_q, in_p.position, in_p.robot);
+    }
+  }
+  // The same for child_q, moving each identical OIATA to its order k_p in TS_p,i.
+  for (int i = 0; i < m; ++i) {
+    auto& sequence = child_q.sequences[i];
+    const int length = static_cast<int>(sequence.size());
+    const auto& tasks_p = p.sequences[i];
+    for (int k_p = 0; k_p < static_cast<int>(tasks_p.size()); ++k_p) {
+      const int j = tasks_p[k_p];
+      if (in_q.robot[j] != i) continue;
+      if (k_p < length)
+        try_swap(problem, i, sequence, in_q.position[j], k_p, in_q.position, in_q.robot);
     }
   }
   evaluate(problem, child_p);

@@ -8,6 +8,7 @@
 #include "coordinator/allocation/crossover.hpp"
 #include "coordinator/allocation/mutation.hpp"
 #include "coordinator/allocation/random_allocation.hpp"
+#include "coordinator/allocation/random_pick.hpp"
 
 namespace tcf::alloc {
 namespace {
@@ -35,14 +36,20 @@ void replace_worst(const AllocationProblem& problem, std::vector<Solution>& popu
 }
 
 // Step 6 for members n and k: of the parents and their CM-PMX children, the two fittest
-// admissible allocations are kept in slots n and k.
+// admissible allocations are kept in slots n and k (by swapping, never copying).
 void crossover_pair(const AllocationProblem& problem, std::vector<Solution>& population, int n,
                     int k) {
-  thread_local Solution child_n, child_k, keep_a, keep_b;
+  // Identical parents have identical children: nothing would change.
+  if (population[n].sequences == population[k].sequences) return;
+  thread_local Solution child_n, child_k;
   cm_pmx(problem, population[n], population[k], child_n, child_k);
+  // Rank the four; on ties parents first, then children (insertion sort, stable).
   std::array<Solution*, 4> ranked{&population[n], &population[k], &child_n, &child_k};
-  std::stable_sort(ranked.begin(), ranked.end(),
-                   [](const Solution* a, const Solution* b) { return better(*a, *b); });
+  for (int a = 1; a < 4; ++a) {
+    for (int b = a; b > 0 && better(*ranked[b], *ranked[b - 1]); --b) {
+      std::swap(ranked[b], ranked[b - 1]);
+    }
+  }
   std::array<Solution*, 2> kept{};
   int found = 0;
   for (Solution* candidate : ranked) {
@@ -51,10 +58,18 @@ void crossover_pair(const AllocationProblem& problem, std::vector<Solution>& pop
     kept[found++] = candidate;
     if (found == 2) break;
   }
-  keep_a = *kept[0];
-  keep_b = *kept[1];
-  std::swap(population[n], keep_a);
-  std::swap(population[k], keep_b);
+  const bool keeps_n = kept[0] == &population[n] || kept[1] == &population[n];
+  const bool keeps_k = kept[0] == &population[k] || kept[1] == &population[k];
+  if (keeps_n && keeps_k) return;
+  Solution* const child_a = (kept[0] == &child_n || kept[0] == &child_k) ? kept[0] : kept[1];
+  if (keeps_n) {
+    std::swap(population[k], *child_a);
+  } else if (keeps_k) {
+    std::swap(population[n], *child_a);
+  } else {  // both children
+    std::swap(population[n], *kept[0]);
+    std::swap(population[k], *kept[1]);
+  }
 }
 
 }  // namespace
@@ -65,12 +80,12 @@ void genetic_iteration(const AllocationProblem& problem, std::vector<Solution>& 
   replace_worst(problem, population, params, rng);  // steps 3-4
   for (int n = 0; n < size; ++n) {                  // step 5
     if (uniform01(rng) <= params.mutation_probability) {
-      mutate(problem, population[n], rng, Acceptance::kImprovementOnly);
+      mutate(problem, population[n], rng, Acceptance::kImprovementOnly, target_robots(params));
     }
   }
   for (int n = 0; n < size; ++n) {  // step 6
     if (uniform01(rng) <= params.crossover_probability) {
-      int k = uniform_int(rng, 0, size - 2);
+      int k = pick(rng, size - 1);
       if (k >= n) ++k;
       crossover_pair(problem, population, n, k);
     }

@@ -13,7 +13,7 @@ SearchResult hill_climb_from(const AllocationProblem& problem, Solution start,
   const StopRule stop(params);
   while (stop.keep_going(result.iterations)) {
     // Steps 2-3: a mutated allocation replaces the current one only if it is better.
-    mutate(problem, result.best, rng, Acceptance::kImprovementOnly);
+    mutate(problem, result.best, rng, Acceptance::kImprovementOnly, target_robots(params));
     ++result.iterations;  // step 4
   }
   return result;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "coordinator/allocation/random_pick.hpp"
+
 namespace tcf::alloc {
 namespace {
 
@@ -24,7 +26,8 @@ Evaluation evaluate_with(const AllocationProblem& problem, const Solution& solut
 
 }  // namespace
 
-bool mutate(const AllocationProblem& problem, Solution& solution, Rng& rng, Acceptance acceptance) {
+bool mutate(const AllocationProblem& problem, Solution& solution, Rng& rng, Acceptance acceptance,
+            TargetRobot target_rule) {
   const int n = problem.task_count();
   const int m = problem.robot_count();
   thread_local std::vector<int> sources, pool, targets, source_seq, target_seq;
@@ -36,8 +39,9 @@ bool mutate(const AllocationProblem& problem, Solution& solution, Rng& rng, Acce
     if (!solution.sequences[i].empty()) sources.push_back(i);
   }
   const bool has_pool = solution.eval.allocated < n;
-  const int choice = uniform_int(rng, 0, static_cast<int>(sources.size()) - (has_pool ? 0 : 1));
-  if (choice < 0) return false;  // nothing allocated and nothing to allocate
+  const int choices = static_cast<int>(sources.size()) + (has_pool ? 1 : 0);
+  if (choices == 0) return false;  // nothing allocated and nothing to allocate
+  const int choice = pick(rng, choices);
   const bool from_pool = choice == static_cast<int>(sources.size());
   mark.assign(n, 0);
 
@@ -52,25 +56,25 @@ bool mutate(const AllocationProblem& problem, Solution& solution, Rng& rng, Acce
     for (int j = 0; j < n; ++j) {
       if (!mark[j]) pool.push_back(j);
     }
-    task = pool[uniform_int(rng, 0, static_cast<int>(pool.size()) - 1)];
+    task = pool[pick(rng, static_cast<int>(pool.size()))];
     for (int p : problem.prerequisites(task)) {
       if (!mark[p]) return false;  // eq. 3.16: a prerequisite is unallocated
     }
     std::fill(mark.begin(), mark.end(), 0);
   } else {
-    source = sources[uniform_int(rng, 0, static_cast<int>(sources.size()) - 1)];
+    source = sources[choice];
     const auto& sequence = solution.sequences[source];
-    task = sequence[uniform_int(rng, 0, static_cast<int>(sequence.size()) - 1)];
+    task = sequence[pick(rng, static_cast<int>(sequence.size()))];
   }
 
-  // Step 3: another robot r_h allowed to take T_j (eq. 3.15 and only_robots).
+  // Step 3: another robot r_h allowed to take T_j (eq. 3.15 and only_robots), or any.
   targets.clear();
   for (int h : problem.allowed_robots(task)) {
-    if (h != source) targets.push_back(h);
+    if (h != source || target_rule == TargetRobot::kAny) targets.push_back(h);
   }
   int target = -1;
   if (!targets.empty()) {
-    target = targets[uniform_int(rng, 0, static_cast<int>(targets.size()) - 1)];
+    target = targets[pick(rng, static_cast<int>(targets.size()))];
   } else if (source >= 0) {
     target = source;  // beyond the thesis: re-order within its own sequence
   } else {
@@ -98,7 +102,7 @@ bool mutate(const AllocationProblem& problem, Solution& solution, Rng& rng, Acce
   if (k1 >= k2) return false;  // TS_h itself orders a dependant before a prerequisite
 
   // Step 5: insert T_j at a random order q with k1 < q <= k2 (before the task now at q).
-  const int q = uniform_int(rng, k1 + 1, k2);
+  const int q = pick_between(rng, k1 + 1, k2);
   target_seq.assign(base.begin(), base.begin() + q);
   target_seq.push_back(task);
   target_seq.insert(target_seq.end(), base.begin() + q, base.end());

@@ -22,6 +22,10 @@ struct SearchParams {
   /// Share of the population replaced by random admissible allocations each iteration
   /// (Algorithm 3 step 4: the worst 40 %). [0, 1); at least one member always survives.
   double replace_fraction = 0.4;
+  /// Mutation step 3 (Algorithm 4) may pick the task's own robot, re-ordering the task within
+  /// its sequence. Beyond the thesis, which picks another robot; on eil51-m5 it lowers
+  /// GrdGenTA's 2 s result by about 25 (docs/benchmarks/allocation.md). false: as the thesis.
+  bool mutation_within_robot = true;
   /// G of Algorithm 7: how many members of GrdGenTA's first population are mutated copies of
   /// the GrdTA solution (the rest are random). The thesis leaves G open. [0, n_p - 1].
   int greedy_mutants = 4;

@@ -24,7 +24,7 @@ SearchResult greedy_genetic(const AllocationProblem& problem, const SearchParams
   for (int n = 1; n < params.population_size; ++n) {
     if (n <= params.greedy_mutants) {
       population[n] = population[0];
-      mutate(problem, population[n], rng, Acceptance::kAnyAdmissible);
+      mutate(problem, population[n], rng, Acceptance::kAnyAdmissible, target_robots(params));
     } else {
       random_allocation(problem, rng, population[n]);
     }

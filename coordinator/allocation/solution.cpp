@@ -1,7 +1,6 @@
 #include "coordinator/allocation/solution.hpp"
 
 #include <algorithm>
-#include <functional>
 
 namespace tcf::alloc {
 
@@ -98,47 +97,53 @@ std::vector<int> unallocated_tasks(const AllocationProblem& problem, const Solut
 
 namespace {
 
-// Kahn's algorithm over the wait-for graph; calls visit(task) for each allocated task in an
-// order where every predecessor (sequence predecessor, allocated prerequisites) comes first.
-// Returns false if some allocated task is never reached (a cycle). Assumes each task appears
-// at most once.
-bool topological_walk(const AllocationProblem& problem, const Solution& solution,
-                      const std::function<void(int)>& visit) {
+// Walks the wait-for graph in an order where every task comes after its sequence
+// predecessor and its allocated prerequisites: each robot advances through its sequence while
+// its next task has no prerequisite left undone; rounds repeat until nobody can advance.
+// Calls visit(task) in that order; returns false if some allocated task is never reached
+// (the graph has a cycle). Assumes each task appears at most once.
+template <typename Visit>
+bool walk_wait_for_graph(const AllocationProblem& problem, const Solution& solution,
+                         Visit&& visit) {
   const int n = problem.task_count();
-  thread_local std::vector<int> robot_of, pos_of, indegree, ready;
-  robot_of.assign(n, -1);
-  pos_of.assign(n, -1);
-  indegree.assign(n, 0);
-  ready.clear();
+  const int m = problem.robot_count();
+  thread_local std::vector<int> missing_buffer, next_buffer;
+  missing_buffer.resize(n);
+  next_buffer.assign(m, 0);
+  int* const missing = missing_buffer.data();  // undone allocated prerequisites per task
+  int* const next = next_buffer.data();        // per robot: first undone order
   int allocated = 0;
-  for (int i = 0; i < problem.robot_count(); ++i) {
-    const auto& sequence = solution.sequences[i];
-    for (int k = 0; k < static_cast<int>(sequence.size()); ++k) {
-      robot_of[sequence[k]] = i;
-      pos_of[sequence[k]] = k;
+  for (const auto& sequence : solution.sequences) allocated += static_cast<int>(sequence.size());
+  for (int j = 0; j < n; ++j) missing[j] = static_cast<int>(problem.prerequisites(j).size());
+  if (allocated < n) {  // unallocated prerequisites are not waited for
+    thread_local std::vector<char> in_buffer;
+    in_buffer.assign(n, 0);
+    for (const auto& sequence : solution.sequences) {
+      for (int t : sequence) in_buffer[t] = 1;
     }
-    allocated += static_cast<int>(sequence.size());
-  }
-  for (int j = 0; j < n; ++j) {
-    if (robot_of[j] < 0) continue;
-    int degree = pos_of[j] > 0 ? 1 : 0;
-    for (int p : problem.prerequisites(j)) degree += robot_of[p] >= 0 ? 1 : 0;
-    indegree[j] = degree;
-    if (degree == 0) ready.push_back(j);
+    for (int j = 0; j < n; ++j) {
+      if (in_buffer[j]) continue;
+      for (int d : problem.dependants(j)) --missing[d];
+    }
   }
   int done = 0;
-  while (!ready.empty()) {
-    const int j = ready.back();
-    ready.pop_back();
-    ++done;
-    if (visit) visit(j);
-    const auto& sequence = solution.sequences[robot_of[j]];
-    if (pos_of[j] + 1 < static_cast<int>(sequence.size())) {
-      const int next = sequence[pos_of[j] + 1];
-      if (--indegree[next] == 0) ready.push_back(next);
-    }
-    for (int d : problem.dependants(j)) {
-      if (robot_of[d] >= 0 && --indegree[d] == 0) ready.push_back(d);
+  bool progress = true;
+  while (progress) {
+    progress = false;
+    for (int i = 0; i < m; ++i) {
+      const auto& sequence = solution.sequences[i];
+      const int length = static_cast<int>(sequence.size());
+      int k = next[i];
+      while (k < length && missing[sequence[k]] == 0) {
+        const int j = sequence[k++];
+        visit(j);
+        for (int d : problem.dependants(j)) --missing[d];
+      }
+      if (k != next[i]) {
+        done += k - next[i];
+        next[i] = k;
+        progress = true;
+      }
     }
   }
   return done == allocated;
@@ -148,7 +153,7 @@ bool topological_walk(const AllocationProblem& problem, const Solution& solution
 
 bool deadlock_free(const AllocationProblem& problem, const Solution& solution) {
   if (!problem.has_prerequisites()) return true;  // only sequence edges: always acyclic
-  return topological_walk(problem, solution, nullptr);
+  return walk_wait_for_graph(problem, solution, [](int) {});
 }
 
 std::optional<std::string> find_violation(const AllocationProblem& problem,
@@ -207,7 +212,7 @@ std::optional<Timeline> compute_timeline(const AllocationProblem& problem,
       from = j;
     }
   }
-  const bool acyclic = topological_walk(problem, solution, [&](int j) {
+  const bool acyclic = walk_wait_for_graph(problem, solution, [&](int j) {
     const int i = robot_of[j];
     const double speed = problem.max_speed_mps(i);
     const double free_s = previous[j] < 0 ? 0.0 : timeline.tasks[previous[j]].finish_s;
