@@ -41,18 +41,24 @@ bool Inserter::insert(Routes& routes, int task) {
       options_.push_back({f, added, r, k});
     }
   }
-  std::sort(options_.begin(), options_.end(), [](const Option& a, const Option& b) {
+  const auto order = [](const Option& a, const Option& b) {
     if (a.objective != b.objective) return a.objective < b.objective;
     if (a.added != b.added) return a.added < b.added;
     return a.route != b.route ? a.route < b.route : a.position < b.position;
-  });
+  };
+  if (options_.empty()) return false;
+  // The best option first; only if the wait-for graph rejects it, the next ones in order.
+  std::iter_swap(options_.begin(), std::min_element(options_.begin(), options_.end(), order));
   constexpr int kMaxDeadlockTries = 32;
-  int tries = 0;
-  for (const Option& o : options_) {
+  for (int k = 0; k < static_cast<int>(options_.size()) && k < kMaxDeadlockTries; ++k) {
+    if (k == 1) {
+      const int keep = std::min<int>(kMaxDeadlockTries, static_cast<int>(options_.size()));
+      std::partial_sort(options_.begin() + 1, options_.begin() + keep, options_.end(), order);
+    }
+    const Option& o = options_[k];
     routes.insert(task, o.route, o.position);
     if (!problem_.has_prerequisites() || deadlock_free(problem_, routes.solution())) return true;
     routes.remove(task);
-    if (++tries == kMaxDeadlockTries) break;
   }
   return false;
 }
