@@ -103,6 +103,7 @@ void Axes::draw(SvgDocument& svg) const {
   const double x_step = nice_step(x_.min, x_.max, options_.x_ticks);
   const double y_step = nice_step(y_.min, y_.max, options_.y_ticks);
   for (const double v : nice_ticks(x_.min, x_.max, options_.x_ticks)) {
+    if (!options_.x_tick_labels) break;
     const double px = to_px(v, y_.min).x;
     if (options_.grid) svg.line({px, area_.y}, {px, bottom}, grid);
     svg.line({px, bottom}, {px, bottom + 5.0}, tick);

@@ -59,6 +59,7 @@ struct AxesOptions {
   double padding = 0.05;      ///< data range widened by this fraction on each side, >= 0
   bool y_from_zero = false;   ///< the y range starts at 0 (bar charts)
   int x_ticks = 7;            ///< about this many ticks, >= 2
+  bool x_tick_labels = true;  ///< false for categories the caller labels itself
   int y_ticks = 6;
 };
 

@@ -2,15 +2,21 @@
 //   tcf plot plan SCENARIO --algorithm A [--seed N] [--iterations N] [--out FILE.svg]
 //   tcf plot mission REPORT [--trajectory FILE] [--out FILE.svg]
 //   tcf plot convergence PROGRESS.jsonl... [--out FILE.svg]
-// Without --out the SVG goes to stdout.
+// Without --out the SVG goes to stdout. Progress logs are JSON lines
+// {"time_s": t, "objective": F[, "algorithm": name]}, one per improvement.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/core/error.hpp"
 #include "common/core/rng.hpp"
+#include "common/plot/convergence_plot.hpp"
+#include "common/plot/mission_data.hpp"
+#include "common/plot/mission_plot.hpp"
 #include "common/plot/plan_plot.hpp"
 #include "common/scenario/scenario_io.hpp"
 #include "coordinator/allocation/allocator.hpp"
@@ -89,6 +95,52 @@ void run_plan(const PlanFlags& flags) {
   emit(tcf::plot::plan_plot(input), flags.out);
 }
 
+struct MissionFlags {
+  std::string report;
+  std::string trajectory;
+  std::string scenario;
+  std::string out;
+};
+
+/// The scenario a report belongs to: --scenario, else the report's scenario_file, else
+/// configs/scenarios/<name>.yaml when it exists; none means no task locations or POI truth.
+std::optional<tcf::Scenario> report_scenario(const MissionFlags& flags,
+                                             const tcf::plot::MissionReport& report) {
+  if (!flags.scenario.empty()) return tcf::load_scenario(flags.scenario);
+  if (!report.scenario_file.empty()) return tcf::load_scenario(report.scenario_file);
+  const auto guess = tcf::default_config_dir() / "scenarios" / (report.scenario + ".yaml");
+  if (std::filesystem::exists(guess)) return tcf::load_scenario(guess);
+  std::cerr << "tcf plot: no scenario for '" << report.scenario
+            << "' (use --scenario): task locations and POI ground truth left out\n";
+  return std::nullopt;
+}
+
+void run_mission(const MissionFlags& flags) {
+  const tcf::plot::MissionReport report = tcf::plot::read_mission_report(flags.report);
+  const std::optional<tcf::Scenario> scenario = report_scenario(flags, report);
+  std::string trajectory = flags.trajectory;
+  if (trajectory.empty()) {
+    const auto beside = std::filesystem::path(flags.report).parent_path() / "trajectory.jsonl";
+    if (std::filesystem::exists(beside)) trajectory = beside.string();
+  }
+  tcf::plot::MissionPlotInput input;
+  input.report = &report;
+  input.scenario = scenario ? &*scenario : nullptr;
+  if (!trajectory.empty()) input.trajectories = tcf::plot::read_trajectory(trajectory);
+  emit(tcf::plot::mission_plot(input), flags.out);
+}
+
+struct ConvergenceFlags {
+  std::vector<std::string> files;
+  std::string out;
+};
+
+void run_convergence(const ConvergenceFlags& flags) {
+  tcf::plot::ConvergencePlotInput input;
+  for (const auto& file : flags.files) input.series.push_back(tcf::plot::read_progress(file));
+  emit(tcf::plot::convergence_plot(input), flags.out);
+}
+
 void setup(CLI::App& app) {
   auto* plot = app.add_subcommand("plot", "Pictures (SVG) of plans, missions and convergence");
   plot->require_subcommand(1);
@@ -105,6 +157,34 @@ void setup(CLI::App& app) {
       ->capture_default_str();
   plan_cmd->add_option("--out", plan.out, "Output SVG file (default: stdout)");
   plan_cmd->callback([] { run_plan(plan); });
+
+  static MissionFlags mission;
+  auto* mission_cmd = plot->add_subcommand(
+      "mission", "Trajectories, usage and POI estimates of a mission (Fig. 6.3, 6.4, 6.7)");
+  mission_cmd->add_option("report", mission.report, "report.json of the coordinator")
+      ->required()
+      ->check(CLI::ExistingFile);
+  mission_cmd
+      ->add_option("--trajectory", mission.trajectory,
+                   "trajectory.jsonl of the sim (default: next to the report)")
+      ->check(CLI::ExistingFile);
+  mission_cmd
+      ->add_option("--scenario", mission.scenario,
+                   "Scenario YAML (default: configs/scenarios/<report scenario>.yaml)")
+      ->check(CLI::ExistingFile);
+  mission_cmd->add_option("--out", mission.out, "Output SVG file (default: stdout)");
+  mission_cmd->callback([] { run_mission(mission); });
+
+  static ConvergenceFlags convergence;
+  auto* convergence_cmd = plot->add_subcommand(
+      "convergence", "Best objective over computation time, one line per run (Fig. 3.6)");
+  convergence_cmd
+      ->add_option("progress", convergence.files,
+                   "Progress logs: JSON lines {\"time_s\", \"objective\"[, \"algorithm\"]}")
+      ->required()
+      ->check(CLI::ExistingFile);
+  convergence_cmd->add_option("--out", convergence.out, "Output SVG file (default: stdout)");
+  convergence_cmd->callback([] { run_convergence(convergence); });
 }
 
 const bool registered = tcf::cli::register_command(setup);
