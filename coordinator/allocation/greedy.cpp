@@ -44,7 +44,8 @@ class DependencyCoefficients {
     return 1.0 - static_cast<double>(n_d) / open_count * (1.0 - share);
   }
 
-  /// Task t has been allocated: it no longer counts for the tasks in `open`.
+  /// Task t has been allocated: it no longer counts for the tasks in `open` (only tasks
+  /// with dependants need their sums; the others have K_p = 1).
   void remove(int t, const std::vector<int>& open) {
     for (int j : open) sum_to_others_[j] -= problem_.task_distance(j, t);
     for (int p : problem_.prerequisites(t)) {
@@ -64,7 +65,37 @@ struct Matching {  // T_ij of eq. 3.18, the part the selection needs
   int robot = -1;
   int task = -1;
   double cost = 0.0;                                       // c_ij
+  double debit = std::numeric_limits<double>::infinity();  // c'_ij
   double local = std::numeric_limits<double>::infinity();  // f
+};
+
+// True if (debit, task) beats the matching: lower debit, ties to the lower task index.
+bool beats(double debit, int task, const Matching& m) {
+  return debit < m.debit || (debit == m.debit && m.task >= 0 && task < m.task);
+}
+
+// A set of task indices with O(1) insert and erase (order irrelevant: ties are broken by
+// index explicitly).
+class TaskSet {
+ public:
+  explicit TaskSet(int n) : slot_(n, -1) {}
+  void insert(int j) {
+    slot_[j] = static_cast<int>(items_.size());
+    items_.push_back(j);
+  }
+  void erase(int j) {
+    const int k = slot_[j];
+    slot_[items_.back()] = k;
+    items_[k] = items_.back();
+    items_.pop_back();
+    slot_[j] = -1;
+  }
+  bool contains(int j) const { return slot_[j] >= 0; }
+  const std::vector<int>& items() const { return items_; }
+
+ private:
+  std::vector<int> slot_;
+  std::vector<int> items_;
 };
 
 }  // namespace
@@ -77,44 +108,65 @@ Solution greedy_allocate(const AllocationProblem& problem) {
   solution.sequences.assign(m, {});
   std::vector<double> usage(m, 0.0);
   std::vector<int> position(m, -1);  // last task done, -1: at the start
-  std::vector<int> open(n);          // unallocated tasks, ascending
-  for (int j = 0; j < n; ++j) open[j] = j;
   std::vector<int> missing_prerequisites(n);
   for (int j = 0; j < n; ++j) {
     missing_prerequisites[j] = static_cast<int>(problem.prerequisites(j).size());
   }
   DependencyCoefficients dependency(problem);
-  std::vector<int> eligible;  // open tasks whose prerequisites are all allocated (eq. 3.16)
+  // A task without dependants has K_p = 1 for the whole run (eq. 3.20, N_d = 0), so its debit
+  // is its cost, which changes only when the robot moves: each robot caches its best such
+  // "plain" task. Tasks with dependants ("weighted") are re-scored at every iteration. Both
+  // sets hold only eligible tasks: unallocated, every prerequisite allocated (eq. 3.16).
+  TaskSet plain(n), weighted(n);
+  std::vector<int> open_weighted;  // unallocated tasks with dependants, for K_p's sums
   std::vector<double> debit_factor(n, 1.0);
+  int open_count = n;
   // Local objective: with a usage term (eq. 3.17) for MinMax and Makespan, cost only
   // (eq. 3.27) for MinCost and Sum.
   const bool with_usage =
       problem.objective() == Objective::kMinMax || problem.objective() == Objective::kMakespan;
 
-  while (!open.empty()) {
-    eligible.clear();
-    for (int j : open) {
-      if (missing_prerequisites[j] > 0) continue;
-      eligible.push_back(j);
-      debit_factor[j] = dependency.coefficient(j, static_cast<int>(open.size()));  // eq. 3.20
+  // c_ij if robot i may take task j now (eq. 3.14, 3.15), else a negative value.
+  auto admissible_cost = [&](int i, int j) {
+    if (!problem.allowed(i, j)) return -1.0;
+    const double cost = problem.leg_distance(i, position[i], j) + problem.task_cost(j);
+    const double home = problem.return_to_start() ? problem.start_distance(i, j) : 0.0;
+    return usage[i] + cost + home <= problem.capacity(i) ? cost : -1.0;
+  };
+  std::vector<Matching> cache(m);  // per robot: least-debit admissible plain task
+  auto offer = [&](int i, int j) {
+    const double cost = admissible_cost(i, j);
+    if (cost >= 0.0 && beats(cost, j, cache[i])) cache[i] = {i, j, cost, cost};
+  };
+  auto rescan = [&](int i) {
+    cache[i] = Matching{i};
+    for (int j : plain.items()) offer(i, j);
+  };
+  auto make_eligible = [&](int j) {
+    if (problem.dependants(j).empty()) {
+      plain.insert(j);
+      for (int i = 0; i < m; ++i) offer(i, j);
+    } else {
+      weighted.insert(j);
     }
+  };
+  for (int j = 0; j < n; ++j) {
+    if (!problem.dependants(j).empty()) open_weighted.push_back(j);
+    if (missing_prerequisites[j] == 0) make_eligible(j);
+  }
+
+  while (open_count > 0) {
+    for (int j : weighted.items()) debit_factor[j] = dependency.coefficient(j, open_count);
     // Steps 2-5: per robot the admissible matching of least debit (T^min, eq. 3.22), then
     // the one of least local objective (eq. 3.23).
     Matching chosen;
     for (int i = 0; i < m; ++i) {
-      Matching best{i, -1, 0.0, 0.0};
-      double best_debit = std::numeric_limits<double>::infinity();
-      for (int j : eligible) {
-        if (!problem.allowed(i, j)) continue;  // eq. 3.15
-        const double cost = problem.leg_distance(i, position[i], j) + problem.task_cost(j);
-        const double home = problem.return_to_start() ? problem.start_distance(i, j) : 0.0;
-        if (usage[i] + cost + home > problem.capacity(i)) continue;  // eq. 3.14
-        const double debit = debit_factor[j] * cost;                 // eq. 3.19
-        if (debit < best_debit) {
-          best_debit = debit;
-          best.task = j;
-          best.cost = cost;
-        }
+      Matching best = cache[i];
+      for (int j : weighted.items()) {
+        const double cost = admissible_cost(i, j);
+        if (cost < 0.0) continue;
+        const double debit = debit_factor[j] * cost;  // eq. 3.19
+        if (beats(debit, j, best)) best = {i, j, cost, debit};
       }
       if (best.task < 0) continue;
       best.local = with_usage ? best.cost + usage[i] : best.cost;  // eq. 3.17 / 3.27
@@ -124,12 +176,24 @@ Solution greedy_allocate(const AllocationProblem& problem) {
     }
     if (chosen.task < 0) break;  // step 9: constraints can no longer be satisfied
     // Steps 6-8: allocate, mark allocated, simulate the robot doing the task.
-    solution.sequences[chosen.robot].push_back(chosen.task);
+    const int t = chosen.task;
+    solution.sequences[chosen.robot].push_back(t);
     usage[chosen.robot] += chosen.cost;
-    position[chosen.robot] = chosen.task;
-    open.erase(std::find(open.begin(), open.end(), chosen.task));
-    dependency.remove(chosen.task, open);
-    for (int d : problem.dependants(chosen.task)) --missing_prerequisites[d];
+    position[chosen.robot] = t;
+    --open_count;
+    if (plain.contains(t)) {
+      plain.erase(t);
+    } else {
+      weighted.erase(t);
+      open_weighted.erase(std::find(open_weighted.begin(), open_weighted.end(), t));
+    }
+    dependency.remove(t, open_weighted);
+    for (int d : problem.dependants(t)) {
+      if (--missing_prerequisites[d] == 0) make_eligible(d);
+    }
+    for (int i = 0; i < m; ++i) {
+      if (i == chosen.robot || cache[i].task == t) rescan(i);
+    }
   }
   evaluate(problem, solution);
   return solution;
