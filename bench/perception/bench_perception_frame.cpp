@@ -1,13 +1,18 @@
 // bench_perception_frame: time of detection + localisation (PoiLocalizer::process) of one
 // 640x480 8-bit frame, and of rendering it (CameraRenderer::render). Frames come from the
 // offline flights of 16T-3R (Hector downward camera) and the RB5 replica (45 deg tracking
-// camera); only frames with at least one whole tag in view are timed. Prints JSON.
+// camera); only frames with at least one whole tag in view are timed. Both wall time and
+// the thread's CPU time are reported (the CPU time is robust to other load on a shared
+// machine); OpenCV runs single-threaded here so both measure one core. Prints JSON.
+#include <time.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <opencv2/core/utility.hpp>
 
 #include "common/core/error.hpp"
 #include "common/scenario/scenario_io.hpp"
@@ -23,6 +28,12 @@ namespace {
 using namespace tcf;
 using namespace tcf::perception;
 using Clock = std::chrono::steady_clock;
+
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
 
 struct Case {
   std::string name;
@@ -57,24 +68,28 @@ nlohmann::json run_case(const Case& c, int max_frames, int reps, double noise) {
   Rng rng(3);
   std::vector<cv::Mat> frames;
   std::vector<Eigen::Isometry3d> poses;
-  std::vector<double> render_ms;
+  std::vector<double> render_ms, render_cpu_ms;
   for (const auto& traj : trajectories) {
     for (std::size_t k = 0; k < traj.size() && int(frames.size()) < max_frames; k += 5) {
       const Eigen::Isometry3d pose = camera_pose_in_world(traj[k].pose, camera);
       if (renderer.visible_pois(pose).empty()) continue;
       const auto t0 = Clock::now();
+      const double c0 = thread_cpu_ms();
       frames.push_back(renderer.render(pose, &rng));
+      render_cpu_ms.push_back(thread_cpu_ms() - c0);
       render_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
       poses.push_back(pose);
     }
   }
   if (frames.empty()) throw InputError(c.name + ": no frame with a tag in view");
-  std::vector<double> perceive_ms;
+  std::vector<double> perceive_ms, perceive_cpu_ms;
   long detections = 0;
   for (int r = 0; r < reps; ++r) {
     for (std::size_t i = 0; i < frames.size(); ++i) {
       const auto t0 = Clock::now();
+      const double c0 = thread_cpu_ms();
       detections += static_cast<long>(localizer.process(frames[i], poses[i]).size());
+      perceive_cpu_ms.push_back(thread_cpu_ms() - c0);
       perceive_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     }
   }
@@ -83,8 +98,10 @@ nlohmann::json run_case(const Case& c, int max_frames, int reps, double noise) {
           {"noise_sigma_gray", noise},
           {"frames", frames.size()},
           {"detections_per_frame", double(detections) / double(perceive_ms.size())},
-          {"detect_and_localise", stats_ms(perceive_ms)},
-          {"render", stats_ms(render_ms)}};
+          {"detect_and_localise_wall", stats_ms(perceive_ms)},
+          {"detect_and_localise_cpu", stats_ms(perceive_cpu_ms)},
+          {"render_wall", stats_ms(render_ms)},
+          {"render_cpu", stats_ms(render_cpu_ms)}};
 }
 
 }  // namespace
@@ -95,6 +112,7 @@ int main(int argc, char** argv) {
   app.add_option("--frames", max_frames, "frames per case (with a tag in view)");
   app.add_option("--reps", reps, "passes over the frames");
   CLI11_PARSE(app, argc, argv);
+  cv::setNumThreads(1);
   const std::vector<Case> cases = {
       {"16T-3R hector_downward",
        "configs/scenarios/16T-3R.yaml",

@@ -71,11 +71,14 @@ int main(int argc, char** argv) {
   app.add_option("--seed", run.observation.noise_seed, "image noise seed");
   app.add_option("--gate", run.observation.evaluation.gate_m, "match gate (m)");
   app.add_option("--report", report, "write the estimates as a mission report JSON here");
+  bool all_frames = false;
+  app.add_flag("--all-frames", all_frames, "also render and process frames with no tag in view");
   app.add_flag("--json", json_out, "print one JSON object");
   app.add_flag("--kmeans-detail", kmeans_detail, "include the k-means per-POI matches");
   try {
     app.parse(argc, argv);
     run.scenario = scenario;
+    run.observation.skip_empty_frames = !all_frames;
     run.pois = pois;
     if (!camera_name.empty()) run.camera = load_camera(cameras_file, camera_name);
     if (!sequences.empty()) run.sequences = parse_sequences(sequences);
@@ -97,6 +100,7 @@ int main(int argc, char** argv) {
                           {"noise_sigma_gray", run.observation.render.noise_sigma_gray},
                           {"blur_sigma_px", run.observation.render.blur_sigma_px},
                           {"frames", r.observation.frames},
+                          {"skipped_empty_frames", r.observation.skipped_frames},
                           {"raw_observations", r.observation.observations.size()},
                           {"wall_s", wall_s},
                           {"tag_id_grouping", evaluation_to_json(r.observation.evaluation)},

@@ -36,12 +36,15 @@ CameraRenderer::CameraRenderer(const CameraConfig& camera, std::vector<Poi> pois
   }
   Rng texture_rng(params.texture_seed);
   ground_ = make_ground_texture(params.ground, texture_rng);
+  cv::repeat(ground_.tile, 2, 2, tiled_texture_);
   for (const Poi& poi : pois_) {
     if (!(poi.size_m > 0.0)) throw std::invalid_argument("POI size_m must be > 0");
     cv::Mat bits = tag36h11_bitmap(poi.tag_id), levels;
     const double span = params.tag_white_gray - params.tag_black_gray;
     bits.convertTo(levels, CV_32F, span / 255.0, params.tag_black_gray);
-    bitmaps_.push_back(levels);
+    cv::Mat channels[2] = {levels, cv::Mat::ones(levels.size(), CV_32F)}, pair;
+    cv::merge(channels, 2, pair);  // (gray level, coverage)
+    bitmaps_.push_back(pair);
   }
 }
 
@@ -88,11 +91,22 @@ void CameraRenderer::draw_ground(cv::Mat& image, const Eigen::Isometry3d& world_
   const Eigen::Vector3d& t = camera_from_world.translation();
   const double f = camera_.focal_px, cx = camera_.cx_px, cy = camera_.cy_px;
   const cv::Matx33d k(f, 0, cx, 0, f, cy, 0, 0, 1);
-  // Plane z = 0 to image: K [r1 r2 t]; texel (a, b) sits at world (a, b) * metres_per_px.
+  // Plane z = 0 to image: K [r1 r2 t]; texel (a, b) of the 2 x 2 tiled texture sits at
+  // world origin_m + (a, b) * metres_per_px. The origin is a whole number of tiles (the
+  // texture is periodic) chosen so the centre of view lands in the middle tile: then the
+  // warp rarely leaves the texture (OpenCV's wrap-around path is several times slower).
+  const double tile_m = ground_.metres_per_px * ground_.tile.cols;
+  Eigen::Vector3d centre = world_from_camera.translation();
+  const Eigen::Vector3d axis = world_from_camera.linear().col(2);
+  if (axis.z() < -kMinRayDown && centre.z() > 0.0) centre += (-centre.z() / axis.z()) * axis;
+  const double ox = (std::floor(centre.x() / tile_m) - 0.5) * tile_m;
+  const double oy = (std::floor(centre.y() / tile_m) - 0.5) * tile_m;
+  const double res = ground_.metres_per_px;
+  const cv::Matx33d texel_to_world(res, 0, ox, 0, res, oy, 0, 0, 1);
   const cv::Matx33d plane(r(0, 0), r(0, 1), t.x(), r(1, 0), r(1, 1), t.y(), r(2, 0), r(2, 1),
                           t.z());
-  const cv::Matx33d h = kToOpenCv * k * plane * scaling(ground_.metres_per_px);
-  cv::warpPerspective(ground_.tile, image, h, image.size(), cv::INTER_LINEAR, cv::BORDER_WRAP);
+  const cv::Matx33d h = kToOpenCv * k * plane * texel_to_world;
+  cv::warpPerspective(tiled_texture_, image, h, image.size(), cv::INTER_LINEAR, cv::BORDER_WRAP);
 
   // Sky: pixels whose ray does not come down steeply enough. The ray's world dz is linear
   // in (u, v): dz = a (u - cx) + b (v - cy) + c f, with (a b c) the last row of ^G R_CI.
@@ -145,17 +159,37 @@ void CameraRenderer::draw_tag(cv::Mat& image, const Eigen::Isometry3d& world_fro
   const cv::Matx33d grid_to_image = cv::getPerspectiveTransform(src, dst);
   const cv::Matx33d h =
       kToOpenCv * scaling(s) * translation(-x0, -y0) * grid_to_image * translation(0.5, 0.5);
-  const cv::Size hi_size(w * s, hgt * s);
-  cv::Mat hi_tag, hi_mask, tag, alpha;
-  cv::warpPerspective(bitmaps_[i], hi_tag, h, hi_size, cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
-  cv::warpPerspective(cv::Mat::ones(bitmaps_[i].size(), CV_32F), hi_mask, h, hi_size,
-                      cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
-  cv::resize(hi_tag, tag, cv::Size(w, hgt), 0, 0, cv::INTER_AREA);  // premultiplied
-  cv::resize(hi_mask, alpha, cv::Size(w, hgt), 0, 0, cv::INTER_AREA);
-  cv::Mat roi = image(cv::Rect(x0, y0, w, hgt)), ground;
-  roi.convertTo(ground, CV_32F);
-  cv::Mat out = ground.mul(1.0 - alpha) + tag;
-  out.convertTo(roi, CV_8U);
+  // One warp of the 2-channel (gray level, coverage) bitmap at s x s samples per pixel,
+  // then box-averaging: channel 0 is the premultiplied level, channel 1 the alpha.
+  cv::Mat hi, lo;
+  cv::warpPerspective(bitmaps_[i], hi, h, cv::Size(w * s, hgt * s), cv::INTER_NEAREST,
+                      cv::BORDER_CONSTANT, cv::Scalar(0, 0));
+  cv::resize(hi, lo, cv::Size(w, hgt), 0, 0, cv::INTER_AREA);
+  cv::Mat roi = image(cv::Rect(x0, y0, w, hgt));
+  for (int y = 0; y < hgt; ++y) {
+    auto* px = roi.ptr<std::uint8_t>(y);
+    const auto* src = lo.ptr<cv::Vec2f>(y);
+    for (int x = 0; x < w; ++x) {
+      const float v = px[x] * (1.0f - src[x][1]) + src[x][0];
+      px[x] = cv::saturate_cast<std::uint8_t>(v);
+    }
+  }
+}
+
+bool CameraRenderer::any_poi_in_view(const Eigen::Isometry3d& world_from_camera) const {
+  for (std::size_t i = 0; i < pois_.size(); ++i) {
+    const auto corners = bitmap_corners(i, tag36h11_layout().total_width);
+    std::vector<Eigen::Vector3d> points(corners.begin(), corners.end());
+    points.push_back(pois_[i].position);
+    for (const auto& p : points) {
+      const auto px = project_to_pixel(camera_, world_from_camera, p, 0.05);
+      if (px && px->x() >= 0 && px->y() >= 0 && px->x() <= camera_.width_px &&
+          px->y() <= camera_.height_px) {
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 std::vector<int> CameraRenderer::visible_pois(const Eigen::Isometry3d& world_from_camera) const {

@@ -39,6 +39,10 @@ class CameraRenderer {
   /// Same, from the body pose and the camera's extrinsics (eq. 4.37).
   cv::Mat render(const perception::BodyPose& body, Rng* noise_rng = nullptr) const;
 
+  /// Whether any part of any marker may appear in the frame seen from this pose (a corner
+  /// or the centre projects inside the image).
+  bool any_poi_in_view(const Eigen::Isometry3d& world_from_camera) const;
+
   /// Ids of the POIs whose whole marker lies inside the frame seen from this pose.
   std::vector<int> visible_pois(const Eigen::Isometry3d& world_from_camera) const;
 
@@ -56,7 +60,8 @@ class CameraRenderer {
   std::vector<Poi> pois_;
   RenderParams params_;
   GroundTexture ground_;
-  std::vector<cv::Mat> bitmaps_;  ///< CV_32F gray levels per POI
+  cv::Mat tiled_texture_;         ///< ground_.tile repeated 2 x 2
+  std::vector<cv::Mat> bitmaps_;  ///< CV_32FC2 (gray level, 1) per POI
 };
 
 }  // namespace tcf::sim

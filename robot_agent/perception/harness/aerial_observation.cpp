@@ -19,6 +19,10 @@ AerialObservationResult run_aerial_observation(const std::vector<ObservedUav>& u
     for (const TimedPose& sample : uav.trajectory) {
       if (sample.step % period != 0) continue;
       const Eigen::Isometry3d camera_pose = camera_pose_in_world(sample.pose, uav.camera);
+      if (params.skip_empty_frames && !renderer.any_poi_in_view(camera_pose)) {
+        ++result.skipped_frames;
+        continue;
+      }
       const cv::Mat frame = renderer.render(camera_pose, &noise);
       localizer.process(frame, camera_pose, sample.step, uav.robot_id);
       ++result.frames;

@@ -26,6 +26,9 @@ struct AerialObservationParams {
   std::uint64_t noise_seed = 7;    ///< seed of the image noise (one Rng per UAV: seed + id)
   std::uint64_t kmeans_seed = 11;  ///< seed of the thesis k-means filter
   EvaluationParams evaluation;     ///< matching gate and metric
+  /// Skip frames in which no part of any marker can appear (they could only add false
+  /// detections on bare ground, which tests check separately); saves most transit frames.
+  bool skip_empty_frames = true;
 };
 
 struct AerialObservationResult {
@@ -36,6 +39,7 @@ struct AerialObservationResult {
   PoiEvaluation evaluation;                       ///< of the fused map against the POIs
   PoiEvaluation kmeans_evaluation;                ///< of the k-means centres against the POIs
   long frames = 0;                                ///< frames rendered and processed
+  long skipped_frames = 0;  ///< camera-due frames with no marker in view (not rendered)
 };
 
 /// Runs the pipeline. The POIs are the world the renderer draws and the ground truth.
