@@ -4,15 +4,19 @@
 #include <chrono>
 
 #include "common/core/error.hpp"
+#include "coordinator/allocation/exact.hpp"
 #include "coordinator/allocation/genetic.hpp"
 #include "coordinator/allocation/greedy.hpp"
 #include "coordinator/allocation/hill_climbing.hpp"
+#include "coordinator/allocation/memetic.hpp"
 #include "coordinator/allocation/refine.hpp"
 
 namespace tcf::alloc {
 namespace {
-constexpr Algorithm kAlgorithms[] = {Algorithm::kGrdTA, Algorithm::kHCTA, Algorithm::kGenTA,
-                                     Algorithm::kGrdHCTA, Algorithm::kGrdGenTA};
+constexpr Algorithm kAlgorithms[] = {Algorithm::kGrdTA,    Algorithm::kHCTA,
+                                     Algorithm::kGenTA,    Algorithm::kGrdHCTA,
+                                     Algorithm::kGrdGenTA, Algorithm::kExact,
+                                     Algorithm::kMemetic};
 }  // namespace
 
 const char* to_string(Algorithm algorithm) {
@@ -27,6 +31,10 @@ const char* to_string(Algorithm algorithm) {
       return "grdhcta";
     case Algorithm::kGrdGenTA:
       return "grdgenta";
+    case Algorithm::kExact:
+      return "exact";
+    case Algorithm::kMemetic:
+      return "memetic";
   }
   return "?";
 }
@@ -45,7 +53,7 @@ std::vector<std::string> algorithm_names() {
 }
 
 SolveOutcome solve(const AllocationProblem& problem, Algorithm algorithm,
-                   const SearchParams& params, Rng& rng) {
+                   const SearchParams& params, Rng& rng, const ProgressCallback& progress) {
   if (const auto error = validate(params)) throw InputError(*error);
   SearchResult r;
   switch (algorithm) {
@@ -64,6 +72,17 @@ SolveOutcome solve(const AllocationProblem& problem, Algorithm algorithm,
     case Algorithm::kGrdGenTA:
       r = greedy_genetic(problem, params, rng);
       break;
+    case Algorithm::kExact:
+      r = {exact_allocate(problem), 1};
+      break;
+    case Algorithm::kMemetic: {
+      MemeticParams memetic;
+      memetic.iterations = params.iterations;
+      memetic.time_limit_s = params.time_limit_s;
+      MemeticResult m = memetic_allocate(problem, memetic, rng, progress);
+      r = {std::move(m.best), m.iterations};
+      break;
+    }
   }
   return {std::move(r.best), r.iterations};
 }
@@ -108,7 +127,7 @@ AllocationResult describe(const AllocationProblem& problem, const Solution& solu
 AllocationResult allocate(const Scenario& scenario, const AllocatorOptions& options, Rng& rng) {
   const auto started = std::chrono::steady_clock::now();
   const AllocationProblem problem(scenario, options.problem);
-  SolveOutcome outcome = solve(problem, options.algorithm, options.search, rng);
+  SolveOutcome outcome = solve(problem, options.algorithm, options.search, rng, options.progress);
   const auto stopped = std::chrono::steady_clock::now();
   AllocationResult result = describe(problem, outcome.solution, options.algorithm);
   result.iterations = outcome.iterations;

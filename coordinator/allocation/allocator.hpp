@@ -8,6 +8,7 @@
 
 #include "common/core/rng.hpp"
 #include "common/scenario/scenario.hpp"
+#include "coordinator/allocation/memetic_params.hpp"
 #include "coordinator/allocation/params.hpp"
 #include "coordinator/allocation/problem.hpp"
 #include "coordinator/allocation/solution.hpp"
@@ -20,6 +21,8 @@ enum class Algorithm {
   kGenTA,     ///< genetic from a random population, Algorithm 3
   kGrdHCTA,   ///< greedy then hill climbing, Algorithm 6
   kGrdGenTA,  ///< greedy then genetic, Algorithm 7
+  kExact,     ///< optimal, small instances only (exact.hpp); refuses larger ones
+  kMemetic,   ///< HGS-style memetic search (memetic.hpp)
 };
 
 const char* to_string(Algorithm algorithm);  ///< "grdta", "hcta", ...
@@ -31,6 +34,7 @@ struct AllocatorOptions {
   Algorithm algorithm = Algorithm::kGrdGenTA;
   ProblemOptions problem;  ///< objective, constraint switches, s_min
   SearchParams search;     ///< iterations, time limit, GA parameters (unused by GrdTA)
+  ProgressCallback progress;  ///< memetic only: called on every new best (time, F)
 };
 
 struct RobotPlan {
@@ -74,8 +78,10 @@ struct SolveOutcome {
   Solution solution;
   long iterations = 0;
 };
+/// The memetic search takes iterations and time limit from `params` (its other parameters
+/// keep their MemeticParams defaults) and reports new bests to `progress`.
 SolveOutcome solve(const AllocationProblem& problem, Algorithm algorithm,
-                   const SearchParams& params, Rng& rng);
+                   const SearchParams& params, Rng& rng, const ProgressCallback& progress = {});
 
 /// Describes `solution` by scenario ids (costs, E, timeline); runtime and iterations unset.
 AllocationResult describe(const AllocationProblem& problem, const Solution& solution,

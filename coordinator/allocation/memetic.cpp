@@ -2,6 +2,7 @@
 // per generation selection, crossover, education (local search), insertion, restart.
 #include "coordinator/allocation/memetic.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <numeric>
 
@@ -58,7 +59,11 @@ class Memetic {
           population_.clear();
           since_best = 0;
         }
-        random_individual();
+        if (problem_.task_count() <= params_.random_start_max_tasks) {
+          random_individual();
+        } else {
+          perturbed_best();
+        }
       } else {
         crossover();
       }
@@ -97,6 +102,29 @@ class Memetic {
       std::swap(tour[k], tour[uniform_int(rng_, 0, k)]);
     }
     from_tour(tour);
+  }
+
+  // Ruin and recreate of the best: a random task and its nearest tasks are taken out (with
+  // their dependants) and put back by cheapest insertion. On large instances this starts the
+  // local search near a good solution instead of from a random one.
+  void perturbed_best() {
+    work_.assign(best_.sequences);
+    const int n = problem_.task_count();
+    const int centre = uniform_int(rng_, 0, n - 1);
+    const int count = std::max(5, n / 10);
+    std::vector<int> nearest = all_tasks_;
+    std::nth_element(nearest.begin(), nearest.begin() + std::min(count, n - 1), nearest.end(),
+                     [&](int a, int b) {
+                       const double da = problem_.task_distance(centre, a);
+                       const double db = problem_.task_distance(centre, b);
+                       return da != db ? da < db : a < b;
+                     });
+    for (int k = 0; k < std::min(count, n); ++k) {
+      memetic::drop_with_dependants(problem_, work_, nearest[k]);
+    }
+    std::vector<int> order = all_tasks_;
+    for (int k = n - 1; k > 0; --k) std::swap(order[k], order[uniform_int(rng_, 0, k)]);
+    inserter_.insert_all(work_, memetic::topological_order(problem_, order));
   }
 
   void from_tour(std::vector<int> tour) {

@@ -19,6 +19,10 @@ struct MemeticParams {
   int generation_size = 40;
   /// Individuals of the initial population (the greedy one included); 0: 4 * mu. >= 0.
   int initial_population = 0;
+  /// Largest task count for which initial (and restart) individuals are random giant tours
+  /// cut by Split; above it they are ruin-and-recreate copies of the best, which the local
+  /// search finishes much faster. >= 0.
+  int random_start_max_tasks = 400;
   /// Elite individuals protected from the diversity term of the biased fitness. >= 0.
   int elite = 4;
   /// Closest individuals averaged in an individual's diversity contribution. >= 1.
@@ -47,6 +51,7 @@ inline std::optional<std::string> validate(const MemeticParams& p) {
   if (p.population_size < 2) return "population_size: must be >= 2";
   if (p.generation_size < 1) return "generation_size: must be >= 1";
   if (p.initial_population < 0) return "initial_population: must be >= 0";
+  if (p.random_start_max_tasks < 0) return "random_start_max_tasks: must be >= 0";
   if (p.elite < 0) return "elite: must be >= 0";
   if (p.close < 1) return "close: must be >= 1";
   if (p.neighbours < 1) return "neighbours: must be >= 1";

@@ -95,9 +95,6 @@ void Splitter::split(const std::vector<int>& tour, Routes& routes) {
   if (problem_.has_prerequisites()) repair_prerequisites(problem_, routes);
 }
 
-namespace {
-
-// Removes `task` and, transitively, every allocated task that depends on it.
 void drop_with_dependants(const AllocationProblem& problem, Routes& routes, int task) {
   std::vector<int> stack{task};
   while (!stack.empty()) {
@@ -110,8 +107,6 @@ void drop_with_dependants(const AllocationProblem& problem, Routes& routes, int 
     }
   }
 }
-
-}  // namespace
 
 void repair_prerequisites(const AllocationProblem& problem, Routes& routes) {
   const int n = problem.task_count();

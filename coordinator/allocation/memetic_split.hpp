@@ -44,4 +44,7 @@ class Splitter {
 /// allocation is admissible again. Dropped tasks are left for the inserter.
 void repair_prerequisites(const AllocationProblem& problem, Routes& routes);
 
+/// Removes `task` and, transitively, every allocated task that depends on it (eq. 3.16).
+void drop_with_dependants(const AllocationProblem& problem, Routes& routes, int task);
+
 }  // namespace tcf::alloc::memetic

@@ -1,5 +1,5 @@
 // tcf allocate SCENARIO --algorithm A [--objective O] [--ignore LIST] [--seed N]
-//              [--iterations N] [--time-limit S] [--json]
+//              [--iterations N] [--time-limit S] [--return-to-start] [--progress] [--json]
 // Runs one of the thesis's task allocation algorithms (Chapter 3) on a scenario and prints
 // the allocation as a table, or as exactly one JSON object with --json.
 #include <cstdio>
@@ -29,6 +29,8 @@ struct Flags {
   double time_limit_s = 0.0;
   double min_suitability = -1.0;  // < 0: the scenario's
   bool json = false;
+  bool progress = false;         // memetic: a JSON line per new best on stderr
+  bool return_to_start = false;  // routes end at their start (mTSP)
 };
 
 tcf::alloc::ConstraintSwitches parse_ignore(const std::vector<std::string>& items) {
@@ -129,7 +131,21 @@ void run(const Flags& flags) {
   } else if (flags.time_limit_s > 0.0) {
     options.search.iterations = std::numeric_limits<long>::max();
   }
-  const tcf::Scenario scenario = tcf::load_scenario(flags.scenario);
+  tcf::Scenario scenario = tcf::load_scenario(flags.scenario);
+  if (flags.return_to_start) scenario.return_to_start = true;
+  if (flags.progress) {
+    if (options.algorithm != tcf::alloc::Algorithm::kMemetic) {
+      throw tcf::InputError("--progress: only --algorithm memetic reports its progress");
+    }
+    options.progress = [](double time_s, double objective, int allocated) {
+      std::cerr << nlohmann::json{{"algorithm", "memetic"},
+                                  {"time_s", time_s},
+                                  {"objective", objective},
+                                  {"allocated_tasks", allocated}}
+                       .dump()
+                << std::endl;
+    };
+  }
   tcf::Rng rng(flags.seed);
   const AllocationResult result = tcf::alloc::allocate(scenario, options, rng);
   if (flags.json) {
@@ -148,7 +164,8 @@ void setup(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sub->add_option("--algorithm,-a", flags.algorithm,
                   "grdta (greedy, Alg. 1), hcta (Alg. 2), genta (Alg. 3), grdhcta (Alg. 6), "
-                  "grdgenta (Alg. 7)")
+                  "grdgenta (Alg. 7), exact (optimal; small instances only), memetic "
+                  "(HGS-style memetic search)")
       ->required()
       ->check(CLI::IsMember(tcf::alloc::algorithm_names()));
   sub->add_option("--objective", flags.objective,
@@ -171,6 +188,12 @@ void setup(CLI::App& app) {
                   "s_min in [0, 1] (default: the scenario's, Table A.1: 0.65)")
       ->check(CLI::Range(0.0, 1.0));
   sub->add_flag("--json", flags.json, "Print exactly one JSON object");
+  sub->add_flag("--progress", flags.progress,
+                "memetic: print one JSON line {time_s, objective, allocated_tasks} per new "
+                "best to stderr (for convergence plots)");
+  sub->add_flag("--return-to-start", flags.return_to_start,
+                "Routes end at each robot's start (as scenario key return_to_start: true); "
+                "usage includes the way back");
   sub->callback([] { run(flags); });
 }
 

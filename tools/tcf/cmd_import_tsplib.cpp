@@ -1,4 +1,4 @@
-// tcf import-tsplib FILE.tsp --robots M [--encoding thesis|mtsp]
+// tcf import-tsplib FILE.tsp --robots M [--encoding thesis|mtsp|depot]
 // Writes a TSPLIB instance as scenario YAML on stdout: the thesis's encoding of the
 // single-depot min-max multiple TSP (Section 3.3.1), or a plain mTSP with return_to_start.
 #include <iostream>
@@ -29,8 +29,10 @@ void setup(CLI::App& app) {
   sub->add_option("--encoding", flags.encoding,
                   "thesis: city 1 is the depot, one go-to-goal task per other city, one "
                   "return-to-depot task per robot (only that robot, after every city; "
-                  "Section 3.3.1). mtsp: city tasks only, routes return to start")
-      ->check(CLI::IsMember({"thesis", "mtsp"}))
+                  "Section 3.3.1). mtsp (alias depot): the standard min-max mTSP, city 1 the "
+                  "depot, city tasks only, unrounded distances, routes return to start, so "
+                  "--objective makespan is the longest tour")
+      ->check(CLI::IsMember({"thesis", "mtsp", "depot"}))
       ->capture_default_str();
   sub->callback([] {
     const tcf::alloc::TsplibInstance instance = tcf::alloc::read_tsplib(flags.file);
