@@ -2,6 +2,8 @@
 // evaluate over synthetic flights, asserting the accuracy targets of the issue.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "robot_agent/perception/camera_library.hpp"
 #include "robot_agent/perception/harness/offline_run.hpp"
 #include "tests/perception/test_cameras.hpp"
@@ -43,6 +45,32 @@ TEST(OfflineHarness, ShortRasterFlightFindsEveryTag) {
     EXPECT_LE(r.evaluation.max_error_m, 0.02);   // target 0.15
     for (const auto& e : r.estimates) EXPECT_GE(e.observations, 3);
   }
+}
+
+TEST(OfflineHarness, CameraPoseErrorPropagatesAndAveragesDown) {
+  // 5 cm per-axis error on the pose the localiser is given (the renderer uses the truth):
+  // each raw estimate inherits it, the grouped estimate averages it over many frames.
+  RobotTypeParams params;
+  params.cruise_height_m = 2.0;
+  params.camera = testing::down_camera();
+  Task raster;
+  raster.type = TaskType::kC;
+  raster.location = {0.0, 0.0, 0.0};
+  raster.geometry.side_m = 2.0;
+  raster.geometry.swath_m = 1.0;
+  raster.geometry.height_m = 2.0;
+  const std::vector<Poi> pois = {{1, 21, {0.1, -0.2, 0}, 0.4, 0.0}};
+  ObservedUav uav{0, *params.camera,
+                  fly_tasks(BodyPose{{-1, -1, 0}, 0, 0, 0}, {raster}, RobotType::kAlpha, params)};
+  AerialObservationParams op;
+  op.pose_noise_position_m = 0.05;
+  const auto r = run_aerial_observation({uav}, pois, op);
+  ASSERT_EQ(r.evaluation.found, 1);
+  double raw_sq = 0.0;
+  for (const auto& o : r.observations) raw_sq += (o.position_m - pois[0].position).squaredNorm();
+  const double raw_rms = std::sqrt(raw_sq / r.observations.size());
+  EXPECT_GT(raw_rms, 0.04);  // ~0.05 sqrt(2) in xy
+  EXPECT_LT(r.evaluation.mean_error_m, raw_rms / 3.0);
 }
 
 TEST(OfflineHarness, Rb5ReplicaMeetsTheTarget) {

@@ -29,6 +29,11 @@ struct AerialObservationParams {
   /// Skip frames in which no part of any marker can appear (they could only add false
   /// detections on bare ground, which tests check separately); saves most transit frames.
   bool skip_empty_frames = true;
+  /// Error of the camera pose the localiser is given (the renderer uses the truth), to
+  /// emulate onboard pose estimates (Appendix A6.1): Gaussian per frame, 0 = exact.
+  double pose_noise_position_m = 0.0;  ///< standard deviation per axis (m), >= 0
+  double pose_noise_angle_rad = 0.0;   ///< standard deviation of roll, pitch, yaw (rad), >= 0
+  std::uint64_t pose_noise_seed = 13;  ///< seed of the pose error (one Rng per UAV: seed + id)
 };
 
 struct AerialObservationResult {
