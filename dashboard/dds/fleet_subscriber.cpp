@@ -5,15 +5,29 @@
 #include "dashboard/dds/convert.hpp"
 
 namespace tcf::dash {
+namespace {
+
+/// A preset with a deeper reader history: the sim can run thousands of steps a second, and
+/// the dashboard wants every snapshot it can get for the trails (history depth is not part
+/// of QoS matching, so the writer's preset still matches).
+dds::Qos with_history(dds::Qos qos, int depth) {
+  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, depth);
+  return qos;
+}
+
+constexpr int kTruthHistory = 4096;  ///< snapshots buffered between two polls
+constexpr int kStateHistory = 256;   ///< robot states per robot between two polls
+
+}  // namespace
 
 FleetSubscriber::FleetSubscriber(const dds::DdsOptions& options)
     : participant_(options, "dashboard"),
       waitset_(participant_),
       announce_(participant_, topics::kAnnounce, dds::qos::latched()),
-      state_(participant_, topics::kState, dds::qos::state()),
+      state_(participant_, topics::kState, with_history(dds::qos::state(), kStateHistory)),
       task_status_(participant_, topics::kTaskStatus, dds::qos::latched()),
       mission_status_(participant_, topics::kMissionStatus, dds::qos::latched()),
-      truth_(participant_, topics::kTruth, dds::qos::lockstep()),
+      truth_(participant_, topics::kTruth, with_history(dds::qos::lockstep(), kTruthHistory)),
       poi_(participant_, topics::kPoiEstimates, dds::qos::latched()) {
   waitset_.attach(announce_.reader.data_available());
   waitset_.attach(state_.reader.data_available());

@@ -10,7 +10,7 @@ add_custom_command(
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
   DEPENDS ${asset_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
   COMMENT "Embedding the dashboard web assets" VERBATIM)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 add_library(tcf_dashboard_web http_address.cpp web_server.cpp ${assets_cpp})
 target_include_directories(tcf_dashboard_web PUBLIC ${TCF_SOURCE_DIR})
 target_link_libraries(tcf_dashboard_web PUBLIC tcf_core Threads::Threads

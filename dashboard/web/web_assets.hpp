@@ -18,6 +18,10 @@ const std::vector<WebAsset>& web_assets();
 /// The asset with this file name, or nullptr.
 const WebAsset* find_asset(const std::string& name);
 
+/// `page` with its "<!--TCF_SNAPSHOT-->" placeholder replaced by a JSON script element
+/// (id "initial-snapshot") holding `snapshot_json`, safe to embed in HTML.
+std::string inline_snapshot(const std::string& page, const std::string& snapshot_json);
+
 /// MIME type from the file extension (html, js, css, svg; else octet-stream).
 const char* mime_type(const std::string& name);
 

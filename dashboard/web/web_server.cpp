@@ -16,6 +16,23 @@ const WebAsset* find_asset(const std::string& name) {
   return nullptr;
 }
 
+std::string inline_snapshot(const std::string& page, const std::string& snapshot_json) {
+  static const std::string kPlaceholder = "<!--TCF_SNAPSHOT-->";
+  const auto at = page.find(kPlaceholder);
+  if (at == std::string::npos) return page;
+  // "</" cannot appear inside a <script> element; "<\/" is the same JSON string.
+  std::string safe;
+  safe.reserve(snapshot_json.size());
+  for (std::size_t i = 0; i < snapshot_json.size(); ++i) {
+    safe += snapshot_json[i];
+    if (snapshot_json[i] == '<' && i + 1 < snapshot_json.size() && snapshot_json[i + 1] == '/') {
+      safe += '\\';
+    }
+  }
+  return page.substr(0, at) + "<script id=\"initial-snapshot\" type=\"application/json\">" +
+         safe + "</script>" + page.substr(at + kPlaceholder.size());
+}
+
 const char* mime_type(const std::string& name) {
   const auto ends_with = [&](const char* ext) {
     const std::string e(ext);
@@ -30,6 +47,12 @@ const char* mime_type(const std::string& name) {
 
 WebServer::WebServer(const HttpAddress& address) : server_(std::make_unique<httplib::Server>()) {
   if (address.host != "127.0.0.1") throw InputError("--http: the dashboard binds 127.0.0.1 only");
+  // SO_REUSEADDR only: httplib's default also sets SO_REUSEPORT, which would let a second
+  // server bind the same port and silently take half of the connections.
+  server_->set_socket_options([](int sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   install_routes();
   if (address.port == 0) {
     port_ = server_->bind_to_any_port("127.0.0.1");
@@ -41,6 +64,10 @@ WebServer::WebServer(const HttpAddress& address) : server_(std::make_unique<http
                      " (port in use?)");
   }
   thread_ = std::thread([this] { server_->listen_after_bind(); });
+  // stop() is a no-op until the accept loop runs: wait for it, so stopping never races.
+  for (int i = 0; i < 5000 && !server_->is_running(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
 }
 
 WebServer::~WebServer() { stop(); }
@@ -84,8 +111,20 @@ void WebServer::install_routes() {
       res.set_header("Cache-Control", "no-store");
     };
   };
-  server_->Get("/", serve_asset("index.html"));
-  server_->Get("/index.html", serve_asset("index.html"));
+  // The page, with the current snapshot inlined so the map is drawn while it loads.
+  auto serve_page = [this](const httplib::Request&, httplib::Response& res) {
+    const WebAsset* asset = find_asset("index.html");
+    std::string page(reinterpret_cast<const char*>(asset->data), asset->size);
+    std::string snapshot;
+    {
+      std::lock_guard lock(mutex_);
+      snapshot = snapshot_;
+    }
+    res.set_content(inline_snapshot(page, snapshot), mime_type("index.html"));
+    res.set_header("Cache-Control", "no-store");
+  };
+  server_->Get("/", serve_page);
+  server_->Get("/index.html", serve_page);
   server_->Get("/dashboard.js", serve_asset("dashboard.js"));
   server_->Get("/dashboard.css", serve_asset("dashboard.css"));
   server_->Get("/api/state", [this](const httplib::Request&, httplib::Response& res) {

@@ -4,5 +4,5 @@ file(GLOB dashboard_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_executable(dashboard_tests ${dashboard_test_sources})
 target_include_directories(dashboard_tests PRIVATE ${TCF_SOURCE_DIR})
 target_link_libraries(dashboard_tests PRIVATE tcf_dashboard_state tcf_dashboard_terminal
-                      GTest::gtest_main)
+                      tcf_dashboard_web PkgConfig::HTTPLIB GTest::gtest_main)
 gtest_discover_tests(dashboard_tests PROPERTIES TIMEOUT 120 LABELS dashboard)

@@ -3,8 +3,20 @@
 'use strict';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
-const MAP_W = 900, MAP_H = 700, PAD = 46;
+const PAD = 46;
+let MAP_W = 900, MAP_H = 700;  // the map's viewBox, matched to the panel's shape
 let view = null;  // data-to-pixel mapping, kept while the content fits
+
+// Follows the map element's size so the map fills its panel; a new shape resets the view.
+function fitViewBox(svg) {
+  const w = Math.round(svg.clientWidth), h = Math.round(svg.clientHeight);
+  if (w < 200 || h < 200) return;
+  const width = 900, height = Math.round(900 * h / w);
+  if (width !== MAP_W || height !== MAP_H) {
+    MAP_W = width; MAP_H = height; view = null;
+    svg.setAttribute('viewBox', `0 0 ${MAP_W} ${MAP_H}`);
+  }
+}
 
 function esc(s) {
   return String(s).replace(/[&<>"']/g, c => ({'&': '&amp;', '<': '&lt;', '>': '&gt;',
@@ -87,8 +99,9 @@ function arrowHead(x0, y0, x1, y1, colour) {
 }
 
 function drawMap(map) {
-  updateView(map.bounds);
   const svg = document.getElementById('map');
+  fitViewBox(svg);
+  updateView(map.bounds);
   if (!view) { svg.innerHTML = ''; return; }
   let s = grid();
   s += '<g class="task-paths">';
@@ -190,7 +203,9 @@ function drawTables(t, colours) {
     [p3(p.truth), 'num'], [fmt(p.error_m, 3), 'num']])).join('');
 }
 
+let latest = null;
 function render(snapshot) {
+  latest = snapshot;
   const colours = {};
   for (const r of snapshot.map.robots) colours[r.id] = r.colour;
   drawMap(snapshot.map);
@@ -208,15 +223,31 @@ function setConnection(text, cls) {
 }
 
 let lastVersion = -1;
+let replaying = null;  // null when live, else the replay progress of the latest snapshot
+function showConnection(open) {
+  if (replaying) {
+    setConnection(replaying.done ? 'replay done' : 'replay', 'conn-replay');
+  } else {
+    setConnection(open ? 'live' : 'disconnected', open ? 'conn-live' : 'conn-lost');
+  }
+}
 function accept(snapshot) {
-  if (snapshot.version <= lastVersion) return;
+  if (!snapshot || !snapshot.map) return;
+  const replayFinished = snapshot.replay && snapshot.replay.done && !(replaying && replaying.done);
+  if (snapshot.version <= lastVersion && !replayFinished) return;
   lastVersion = snapshot.version;
+  replaying = snapshot.replay || null;
   render(snapshot);
-  if (snapshot.replay) setConnection(snapshot.replay.done ? 'replay done' : 'replay', 'conn-replay');
+  if (replaying) showConnection(true);
 }
 
+// The server inlines the snapshot current when the page was requested, so the map is drawn
+// during page load; the event stream then keeps it live.
+const initial = document.getElementById('initial-snapshot');
+if (initial) accept(JSON.parse(initial.textContent));
 fetch('/api/state').then(r => r.json()).then(accept).catch(() => setConnection('no data', 'conn-lost'));
+window.addEventListener('resize', () => { view = null; if (latest) render(latest); });
 const events = new EventSource('/events');
-events.onopen = () => setConnection('live', 'conn-live');
-events.onerror = () => setConnection('disconnected', 'conn-lost');
+events.onopen = () => showConnection(true);
+events.onerror = () => showConnection(false);
 events.onmessage = e => { accept(JSON.parse(e.data)); };
