@@ -4,6 +4,10 @@ add_executable(tcf_motion_tests
   transforms_test.cpp
   kinematics_test.cpp
   task_path_test.cpp
-  waypoint_follower_test.cpp)
+  waypoint_follower_test.cpp
+  kd_tree_test.cpp
+  linear_program_test.cpp
+  rvo_test.cpp
+  crowd_planner_test.cpp)
 target_link_libraries(tcf_motion_tests PRIVATE tcf_motion tcf_geometry tcf_scenario GTest::gtest_main)
 gtest_discover_tests(tcf_motion_tests PROPERTIES TIMEOUT 120 LABELS "motion;unit")

@@ -1,0 +1,156 @@
+#include "robot_agent/motion/crowd_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "robot_agent/motion/orca.hpp"
+#include "robot_agent/motion/worker_pool.hpp"
+
+namespace tcf::motion {
+
+namespace {
+constexpr double kTiny = 1e-12;
+constexpr int kChunk = 64;         // agents per work item of the parallel loop
+constexpr double kAnchor_m = 1e-3;  // this close to its goal an agent counts as anchored
+}  // namespace
+
+const char* to_string(Planner planner) { return planner == Planner::kRvo ? "rvo" : "orca"; }
+
+std::optional<Planner> planner_from_string(const std::string& name) {
+  if (name == "rvo") return Planner::kRvo;
+  if (name == "orca") return Planner::kOrca;
+  return std::nullopt;
+}
+
+CrowdPlanner::CrowdPlanner(const CrowdParams& params)
+    : params_crowd_(params),
+      scratch_(static_cast<std::size_t>(std::max(1, params.threads))),
+      pool_(std::make_unique<WorkerPool>(std::max(1, params.threads))) {
+  if (!(params.dt_s > 0.0)) throw std::invalid_argument("CrowdParams: dt_s must be > 0");
+  bias_cos_ = std::cos(params.symmetry_bias_rad);
+  bias_sin_ = std::sin(params.symmetry_bias_rad);
+}
+
+CrowdPlanner::~CrowdPlanner() = default;
+
+std::size_t CrowdPlanner::at(int id) const {
+  if (id < 0 || id >= size())
+    throw std::out_of_range("CrowdPlanner: no agent " + std::to_string(id));
+  return static_cast<std::size_t>(id);
+}
+
+int CrowdPlanner::add_agent(const Eigen::Vector2d& position_m, const AgentParams& params,
+                            double yaw_rad) {
+  if (!(params.radius_m > 0.0 && params.max_speed_mps > 0.0 && params.time_horizon_s > 0.0 &&
+        params.neighbor_dist_m > 0.0 && params.max_neighbors >= 0 &&
+        params.goal_tolerance_m > 0.0)) {
+    throw std::invalid_argument("CrowdPlanner::add_agent: parameter out of range");
+  }
+  params_.push_back(params);
+  pos_.push_back(position_m);
+  vel_.emplace_back(0.0, 0.0);
+  goal_.push_back(position_m);
+  pref_.emplace_back(0.0, 0.0);
+  new_vel_.emplace_back(0.0, 0.0);
+  heading_vel_.emplace_back(0.0, 0.0);
+  yaw_.push_back(yaw_rad);
+  radius_.push_back(0.0);
+  has_goal_.push_back(0);
+  at_goal_.push_back(0);
+  settled_.push_back(0);
+  blocked_.push_back(0);
+  anchored_.push_back(0);
+  cooperative_.push_back(params.cooperative ? 1 : 0);
+  arrived_.push_back(1);
+  for (Scratch& s : scratch_) {
+    s.neighbors.resize(
+        std::max(s.neighbors.size(), static_cast<std::size_t>(params.max_neighbors)));
+  }
+  return size() - 1;
+}
+
+void CrowdPlanner::set_goal(int id, const Eigen::Vector2d& goal_m) {
+  goal_[at(id)] = goal_m;
+  has_goal_[at(id)] = 1;
+  arrived_[at(id)] = 0;
+  blocked_[at(id)] = 0;
+}
+
+void CrowdPlanner::set_preferred_velocity(int id, const Eigen::Vector2d& velocity_mps) {
+  pref_[at(id)] = velocity_mps;
+  has_goal_[at(id)] = 0;
+}
+
+void CrowdPlanner::set_state(int id, const Eigen::Vector2d& position_m,
+                             const Eigen::Vector2d& velocity_mps, double yaw_rad) {
+  pos_[at(id)] = position_m;
+  vel_[at(id)] = velocity_mps;
+  yaw_[at(id)] = yaw_rad;
+}
+
+std::optional<Eigen::Vector2d> CrowdPlanner::goal(int id) const {
+  if (!has_goal_[at(id)]) return std::nullopt;
+  return goal_[at(id)];
+}
+
+bool CrowdPlanner::all_arrived() const {
+  return std::all_of(arrived_.begin(), arrived_.end(), [](char a) { return a != 0; });
+}
+
+void CrowdPlanner::prepare() {
+  const int interval = std::max(1, params_crowd_.tree_rebuild_interval);
+  if (tree_.size() != pos_.size() || computes_ % interval == 0) {
+    tree_.build(pos_);
+  } else {
+    tree_.refit(pos_);
+  }
+  ++computes_;
+  for (std::size_t i = 0; i < pos_.size(); ++i) {
+    radius_[i] = effective_radius(i);
+    at_goal_[i] = has_goal_[i] && (goal_[i] - pos_[i]).squaredNorm() <=
+                                      params_[i].goal_tolerance_m * params_[i].goal_tolerance_m;
+    // Settled: at the goal, or arrived before and pushed off it by less than its radius.
+    const double band = params_[i].radius_m + params_[i].goal_tolerance_m;
+    const double dist_sq = (goal_[i] - pos_[i]).squaredNorm();
+    settled_[i] = at_goal_[i] || (has_goal_[i] && arrived_[i] && !blocked_[i] &&
+                                  dist_sq <= band * band);
+    // Anchored: standing on the goal itself. Passers-by avoid it like a static obstacle.
+    anchored_[i] = has_goal_[i] && cooperative_[i] && dist_sq <= kAnchor_m * kAnchor_m;
+  }
+}
+
+void CrowdPlanner::compute_velocities() {
+  prepare();
+  const std::vector<int>& order = tree_.order();  // spatially coherent work items
+  pool_->parallel_for(size(), kChunk, [&](int begin, int end, int thread) {
+    Scratch& s = scratch_[static_cast<std::size_t>(thread)];
+    for (int k = begin; k < end; ++k) {
+      compute_one(static_cast<std::size_t>(order[static_cast<std::size_t>(k)]), s);
+    }
+  });
+}
+
+Eigen::Vector2d CrowdPlanner::compute_velocity(int id) {
+  prepare();
+  compute_one(at(id), scratch_[0]);
+  return new_vel_[at(id)];
+}
+
+Eigen::Vector2d CrowdPlanner::preferred(std::size_t i) const {
+  if (!has_goal_[i]) return pref_[i];
+  const Eigen::Vector2d d = goal_[i] - pos_[i];
+  const double dist = d.norm();
+  if (dist <= kTiny) return Eigen::Vector2d::Zero();
+  // eq. A.4 at the preferred speed, slowed so the last step lands on the goal.
+  const double speed = std::min(params_[i].pref_speed_mps, dist / params_crowd_.dt_s);
+  return d * (speed / dist);
+}
+
+double CrowdPlanner::effective_radius(std::size_t i) const {
+  const AgentParams& a = params_[i];
+  const bool ddr = a.planner == Planner::kOrca && a.model == KinematicModel::kDifferentialDrive;
+  return a.radius_m + (ddr ? params_crowd_.ddr_tracking_error_m : 0.0);
+}
+
+}  // namespace tcf::motion

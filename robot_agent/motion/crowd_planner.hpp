@@ -1,0 +1,144 @@
+#pragma once
+// CrowdPlanner: the collision-avoidance facade (like RVO2's simulator). Add agents by id,
+// give them goals (or preferred velocities), then per step
+//   compute_velocities()  every agent's new velocity from the same snapshot (phase 1),
+//   apply()               every agent moves by its kinematic model over dt (phase 2).
+// A robot agent that only plans for itself calls set_state() for everyone it sees and
+// compute_velocity(its id). Planners: the thesis's sampled RVO (rvo.hpp) or ORCA (orca.hpp),
+// selectable per agent; neighbours come from a k-d tree.
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "robot_agent/motion/kd_tree.hpp"
+#include "robot_agent/motion/kinematics.hpp"
+#include "robot_agent/motion/linear_program.hpp"
+#include "robot_agent/motion/rvo.hpp"
+
+namespace tcf::motion {
+
+enum class Planner { kRvo, kOrca };
+const char* to_string(Planner planner);
+std::optional<Planner> planner_from_string(const std::string& name);
+
+/// Per-agent parameters.
+struct AgentParams {
+  Planner planner = Planner::kOrca;                   ///< collision avoidance method
+  KinematicModel model = KinematicModel::kHolonomic;  ///< how apply() moves the agent
+  double radius_m = 0.3;             ///< inflated radius R_i kept clear, > 0 (Table A.2)
+  double max_speed_mps = 0.26;       ///< V_max, > 0
+  double pref_speed_mps = 0.26;      ///< speed of the ideal velocity towards the goal, (0, V_max]
+  double max_yaw_rate_radps = 1.82;  ///< omega_max (differential drive, quadcopter), > 0
+  double neighbor_dist_m = 15.0;     ///< neighbours farther than this are ignored, > 0
+  int max_neighbors = 10;            ///< at most this many nearest neighbours, >= 0
+  double time_horizon_s = 10.0;      ///< ORCA tau, > 0
+  double goal_tolerance_m = 0.05;    ///< arrived when this close to the goal, > 0
+  bool cooperative = true;           ///< false: keeps its preferred velocity, others avoid it fully
+};
+
+/// Parameters shared by all agents.
+struct CrowdParams {
+  double dt_s = 0.25;                  ///< time step Delta t, > 0 (Table A.18)
+  int threads = 1;                     ///< threads of compute_velocities(), >= 1
+  RvoParams rvo;                       ///< sampling of the thesis RVO
+  int tree_rebuild_interval = 4;  ///< rebuild the k-d tree every this many computes, refit its
+                                  ///< boxes in between (results identical), >= 1
+  double symmetry_bias_rad = 0.6;      ///< rotate the preferred velocity right (clockwise) by this
+                                       ///< while on a collision course, [0, pi/4]; 0 disables
+  double orca_buffer_ratio = 0.05;  ///< ORCA: soft half-planes use (r_i + r_j)(1 + this), >= 0
+  double priority_skew = 0.1;       ///< ORCA: lower id takes 0.5 - this of a pair's avoidance,
+                                    ///< the higher 0.5 + this, [0, 0.5)
+  bool step_barrier = true;         ///< ORCA: hard one-step separation constraints (orca.hpp)
+  double fallback_slack_mps = 0.1;  ///< ORCA: slack of the infeasible-case fallback, >= 0
+  double ddr_tracking_error_m = 0.05;  ///< ORCA differential drive: lateral error bound E, > 0
+  double blocked_goal_margin_m = 0.1;  ///< an agent whose goal is covered by a settled agent stops
+                                       ///< once within this gap of it (leaves at twice the gap)
+};
+
+class CrowdPlanner {
+ public:
+  explicit CrowdPlanner(const CrowdParams& params = {});
+  ~CrowdPlanner();
+  CrowdPlanner(const CrowdPlanner&) = delete;
+  CrowdPlanner& operator=(const CrowdPlanner&) = delete;
+
+  /// Adds an agent at rest; returns its id (0, 1, 2, ... in order of addition).
+  int add_agent(const Eigen::Vector2d& position_m, const AgentParams& params, double yaw_rad = 0);
+  int size() const { return static_cast<int>(pos_.size()); }
+
+  /// Drive towards a goal: ideal velocity of eq. A.4 at pref_speed, slowed to land on it.
+  /// Within goal_tolerance the agent counts as arrived (kept while it stays within radius +
+  /// tolerance); an agent whose goal it covers stops next to it. Standing on the goal it is
+  /// anchored: an agent that wants the same spot avoids it without its help, so the anchored
+  /// one is not pushed off.
+  void set_goal(int id, const Eigen::Vector2d& goal_m);
+  /// No goal: the preferred velocity is used as given (default zero).
+  void set_preferred_velocity(int id, const Eigen::Vector2d& velocity_mps);
+  /// Overwrites an agent's state (from a sensor or the sim).
+  void set_state(int id, const Eigen::Vector2d& position_m, const Eigen::Vector2d& velocity_mps,
+                 double yaw_rad);
+
+  /// Phase 1: new velocities of all agents from the current snapshot.
+  void compute_velocities();
+  /// Phase 1 for one agent only; returns its new velocity.
+  Eigen::Vector2d compute_velocity(int id);
+  /// Phase 2: every agent applies its control input over dt.
+  void apply();
+  void step() {
+    compute_velocities();
+    apply();
+  }
+
+  /// The planner's collision-free velocity v_opt of the last compute.
+  const Eigen::Vector2d& new_velocity(int id) const { return new_vel_[at(id)]; }
+  /// The control input for new_velocity (eq. 4.24-4.25 for RVO; heading-constrained for ORCA).
+  ControlInput control_input(int id) const;
+
+  const Eigen::Vector2d& position(int id) const { return pos_[at(id)]; }
+  const Eigen::Vector2d& velocity(int id) const { return vel_[at(id)]; }
+  double yaw(int id) const { return yaw_[at(id)]; }
+  const AgentParams& params(int id) const { return params_[at(id)]; }
+  std::optional<Eigen::Vector2d> goal(int id) const;
+  /// At the goal, or stopped next to an agent settled on it (as of the last compute).
+  bool arrived(int id) const { return arrived_[at(id)] != 0; }
+  bool all_arrived() const;
+  /// Neighbour search of the last compute (also usable for metrics).
+  const KdTree& tree() const { return tree_; }
+  const CrowdParams& crowd_params() const { return params_crowd_; }
+
+ private:
+  /// Per-thread working storage of phase 1.
+  struct Scratch {
+    std::vector<KdTree::Neighbor> neighbors;
+    std::vector<HalfPlane> lines, soft, lp3;
+    std::vector<RvoNeighbor> rvo;
+  };
+  std::size_t at(int id) const;
+  void prepare();
+  void compute_one(std::size_t i, Scratch& s);
+  Eigen::Vector2d preferred(std::size_t i) const;
+  bool blocked(std::size_t i, const Scratch& s, int count) const;
+  /// i is anchored on its goal and covers k's goal: k yields fully, i does not yield to k.
+  bool holds_goal_against(std::size_t i, std::size_t k) const;
+  bool on_collision_course(std::size_t i, const Eigen::Vector2d& pref, const Scratch& s,
+                           int count) const;
+  Eigen::Vector2d orca(std::size_t i, const Eigen::Vector2d& pref, Scratch& s, int count,
+                       bool heading_strip) const;
+  Eigen::Vector2d rvo(std::size_t i, const Eigen::Vector2d& pref, Scratch& s, int count) const;
+  double effective_radius(std::size_t i) const;
+
+  CrowdParams params_crowd_;
+  std::vector<AgentParams> params_;
+  std::vector<Eigen::Vector2d> pos_, vel_, goal_, pref_, new_vel_, heading_vel_;
+  std::vector<double> yaw_, radius_;  ///< radius_: effective planning radius
+  std::vector<char> has_goal_, at_goal_, settled_, blocked_, anchored_, arrived_, cooperative_;
+  double bias_cos_ = 1.0, bias_sin_ = 0.0;
+  long computes_ = 0;  ///< calls of prepare(), for the tree rebuild schedule
+  KdTree tree_;
+  std::vector<Scratch> scratch_;
+  std::unique_ptr<class WorkerPool> pool_;
+};
+
+}  // namespace tcf::motion

@@ -1,0 +1,204 @@
+#include "robot_agent/motion/crowd_scenarios.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "common/core/error.hpp"
+
+namespace tcf::motion {
+
+std::vector<std::string> crowd_scenario_names() {
+  return {"circle",      "table-a17-1", "table-a17-2", "table-a17-3",
+          "table-a22-1", "table-a22-2", "table-a22-3"};
+}
+
+CrowdScenario circle_scenario(int n, Planner planner) {
+  if (n < 2)
+    throw InputError("circle scenario: --agents must be >= 2 (got " + std::to_string(n) + ")");
+  CrowdScenario s;
+  s.name = "circle";
+  s.crowd.dt_s = 0.25;
+  const double radius = 0.8 * n;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / n;
+    CrowdAgentSpec agent;
+    agent.start_m = radius * Eigen::Vector2d(std::cos(a), std::sin(a));
+    agent.goal_m = -agent.start_m;
+    agent.body_radius_m = 1.5;
+    agent.params.planner = planner;
+    agent.params.radius_m = 1.5;
+    agent.params.max_speed_mps = 2.0;
+    agent.params.pref_speed_mps = 1.0;
+    agent.params.neighbor_dist_m = 15.0;
+    agent.params.max_neighbors = 10;
+    agent.params.time_horizon_s = 10.0;
+    agent.params.goal_tolerance_m = 1.5;
+    s.agents.push_back(agent);
+  }
+  // Straight-line time is 2 r / (1 m/s) = 1.6 n s = 6.4 n steps; allow four times that.
+  s.default_steps_max = std::max(1000, 26 * n);
+  return s;
+}
+
+namespace {
+
+CrowdScenario small_scenario(const std::string& name, Planner planner,
+                             const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& legs,
+                             double radius, double yaw_rate, KinematicModel model) {
+  CrowdScenario s;
+  s.name = name;
+  s.crowd.dt_s = 0.25;
+  for (const auto& [start, goal] : legs) {
+    CrowdAgentSpec agent;
+    agent.start_m = start;
+    agent.goal_m = goal;
+    const Eigen::Vector2d d = goal - start;
+    agent.yaw_rad = std::atan2(d.y(), d.x());
+    agent.body_radius_m = 0.16;
+    agent.params.planner = planner;
+    agent.params.model = model;
+    agent.params.radius_m = radius;
+    agent.params.max_speed_mps = 0.26;
+    agent.params.pref_speed_mps = 0.26;
+    agent.params.max_yaw_rate_radps = yaw_rate;
+    agent.params.neighbor_dist_m = 1e6;  // every robot sees every other (Appendix A3)
+    agent.params.max_neighbors = static_cast<int>(legs.size()) - 1;
+    agent.params.time_horizon_s = 10.0;
+    agent.params.goal_tolerance_m = 0.05;
+    s.agents.push_back(agent);
+  }
+  s.default_steps_max = 2000;
+  return s;
+}
+
+using Leg = std::pair<Eigen::Vector2d, Eigen::Vector2d>;
+
+}  // namespace
+
+CrowdScenario table_a17_scenario(int which, Planner planner) {
+  static const std::vector<Leg> legs[3] = {
+      {{{2, 2}, {-2, 2}}, {{-2, -2}, {2, 2}}, {{-2, 2}, {0, 0}}, {{2, -2}, {-2, 2}}},
+      {{{0, 0}, {3, 3}}, {{2, 0}, {0, 6}}, {{4, 0}, {0, 4}}, {{6, 0}, {0, 2}}},
+      {{{0, 0}, {4, 0}}, {{2, 0}, {6, 0}}, {{4, 0}, {0, 0}}, {{6, 0}, {2, 0}}}};
+  if (which < 1 || which > 3) throw InputError("table A.17 has scenarios 1-3");
+  return small_scenario("table-a17-" + std::to_string(which), planner, legs[which - 1], 0.21, 1.82,
+                        KinematicModel::kHolonomic);
+}
+
+CrowdScenario table_a22_scenario(int which, Planner planner) {
+  static const std::vector<Leg> legs[3] = {{{{-2, 1}, {-2, -1}}, {{-2, -1}, {-2, 1}}},
+                                           {{{-2, -1}, {2, 1}}, {{-2, 1}, {2, -1}}},
+                                           {{{2, 1}, {2, -1}}, {{2, -1}, {2, 0}}}};
+  if (which < 1 || which > 3) throw InputError("table A.22 has scenarios 1-3");
+  return small_scenario("table-a22-" + std::to_string(which), planner, legs[which - 1], 0.3, 1.82,
+                        KinematicModel::kDifferentialDrive);
+}
+
+CrowdScenario make_crowd_scenario(const std::string& name, int n, Planner planner) {
+  if (name == "circle") return circle_scenario(n, planner);
+  for (int k = 1; k <= 3; ++k) {
+    if (name == "table-a17-" + std::to_string(k)) return table_a17_scenario(k, planner);
+    if (name == "table-a22-" + std::to_string(k)) return table_a22_scenario(k, planner);
+  }
+  throw InputError("unknown crowd scenario '" + name +
+                   "' (circle, table-a17-1..3, table-a22-1..3)");
+}
+
+namespace {
+
+// Collisions and the smallest centre distance of the current positions.
+void measure(const CrowdPlanner& planner, const CrowdScenario& s, KdTree& tree,
+             std::vector<Eigen::Vector2d>& pos, CrowdRunResult& r) {
+  const int n = planner.size();
+  double max_body = 0.0;
+  for (int i = 0; i < n; ++i) {
+    pos[static_cast<std::size_t>(i)] = planner.position(i);
+    max_body = std::max(max_body, s.agents[static_cast<std::size_t>(i)].body_radius_m);
+  }
+  tree.build(pos);
+  KdTree::Neighbor nearest{};
+  for (int i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (tree.nearest(pos[ui], i, std::numeric_limits<double>::infinity(), 1, &nearest) == 1) {
+      r.min_separation_m = std::min(r.min_separation_m, std::sqrt(nearest.dist_sq));
+    }
+    const double bi = s.agents[ui].body_radius_m;
+    tree.within(pos[ui], bi + max_body, [&](int j, double d2) {
+      if (j <= i) return;
+      const double b = bi + s.agents[static_cast<std::size_t>(j)].body_radius_m;
+      if (d2 < b * b) ++r.collisions;
+    });
+  }
+}
+
+}  // namespace
+
+CrowdRunResult run_crowd(const CrowdScenario& scenario, const CrowdRunOptions& options) {
+  CrowdParams crowd = scenario.crowd;
+  crowd.threads = std::max(1, options.threads);
+  CrowdPlanner planner(crowd);
+  for (const CrowdAgentSpec& a : scenario.agents) {
+    const int id = planner.add_agent(a.start_m, a.params, a.yaw_rad);
+    planner.set_goal(id, a.goal_m);
+  }
+  CrowdRunResult r;
+  r.scenario = scenario.name;
+  r.planner = scenario.agents.empty() ? "" : to_string(scenario.agents[0].params.planner);
+  r.agents = planner.size();
+  r.threads = crowd.threads;
+  r.min_separation_m = std::numeric_limits<double>::infinity();
+  r.arrival_step.assign(scenario.agents.size(), -1);
+  const int steps_max = options.steps_max >= 0 ? options.steps_max : scenario.default_steps_max;
+  KdTree metric_tree;
+  std::vector<Eigen::Vector2d> pos(scenario.agents.size());
+  measure(planner, scenario, metric_tree, pos, r);
+  if (options.record) r.trajectory.push_back(pos);
+
+  using Clock = std::chrono::steady_clock;
+  Clock::duration busy{};
+  int settle_left = -1;  // counts down once everyone arrived
+  std::vector<Eigen::Vector2d> settled_at;
+  for (int step = 0;; ++step) {
+    const auto t0 = Clock::now();
+    planner.compute_velocities();
+    for (int i = 0; i < planner.size(); ++i) {
+      if (planner.arrived(i) && r.arrival_step[static_cast<std::size_t>(i)] < 0) {
+        r.arrival_step[static_cast<std::size_t>(i)] = step;
+      }
+    }
+    if (settle_left < 0 && planner.all_arrived()) {
+      r.all_arrived = true;
+      r.steps = step;
+      settle_left = options.settle_steps;
+      settled_at = pos;
+    }
+    if (settle_left == 0 || (settle_left < 0 && step >= steps_max)) {
+      if (settle_left < 0) r.steps = step;
+      break;
+    }
+    if (settle_left > 0) --settle_left;
+    planner.apply();
+    const auto t2 = Clock::now();
+    if (settle_left < 0) busy += (t2 - t0);
+    measure(planner, scenario, metric_tree, pos, r);
+    if (options.record) r.trajectory.push_back(pos);
+    if (settle_left >= 0) {
+      for (std::size_t i = 0; i < pos.size(); ++i) {
+        r.settle_motion_m = std::max(r.settle_motion_m, (pos[i] - settled_at[i]).norm());
+      }
+    }
+  }
+  for (int i = 0; i < planner.size(); ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    r.max_goal_error_m =
+        std::max(r.max_goal_error_m, (planner.position(i) - scenario.agents[ui].goal_m).norm());
+  }
+  r.ms_per_step =
+      r.steps > 0 ? std::chrono::duration<double, std::milli>(busy).count() / r.steps : 0.0;
+  return r;
+}
+
+}  // namespace tcf::motion
