@@ -1,7 +1,7 @@
 // bench_allocation: the speed and quality targets of issue 2 against the thesis's Python
 // (Section 3.3.1: GrdTA 1.71 s on eil51-m5, 12.3 ms per GA iteration, best GrdGenTA 698.19
-// after 120 s). Reports wall time and process CPU time (CPU time is robust to other load on
-// a shared machine). Prints one JSON object.
+// after 120 s; Table 3.2 for the other algorithms). Reports wall time and process CPU time (CPU
+// time is robust to other load on a shared machine). Prints one JSON object.
 #include <time.h>
 
 #include <CLI/CLI.hpp>
@@ -12,6 +12,7 @@
 #include <numeric>
 #include <vector>
 
+#include "coordinator/allocation/allocator.hpp"
 #include "coordinator/allocation/genetic.hpp"
 #include "coordinator/allocation/greedy.hpp"
 #include "coordinator/allocation/random_allocation.hpp"
@@ -82,10 +83,12 @@ int main(int argc, char** argv) {
   int seeds = 10;
   double limit_s = 2.0;
   bool skip_quality = false;
+  bool compare = false;
   app.add_option("--seeds", seeds, "GrdGenTA runs (seeds 1..N)")->check(CLI::PositiveNumber);
   app.add_option("--time-limit", limit_s, "GrdGenTA time limit per run, s")
       ->check(CLI::PositiveNumber);
   app.add_flag("--skip-quality", skip_quality, "Only the timings");
+  app.add_flag("--compare", compare, "Also run GenTA, HCTA, GrdHCTA like GrdGenTA (Table 3.2)");
   CLI11_PARSE(app, argc, argv);
 
   const Scenario eil51 = tsplib_scenario(read_tsplib(TCF_EIL51_PATH), 5, TsplibEncoding::kThesis);
@@ -113,28 +116,39 @@ int main(int argc, char** argv) {
   out["genta_iteration_eil51_m5"]["thesis_us"] = 12300;
 
   if (!skip_quality) {
+    std::vector<Algorithm> algorithms{Algorithm::kGrdGenTA};
+    if (compare) {
+      algorithms.insert(algorithms.end(),
+                        {Algorithm::kGenTA, Algorithm::kHCTA, Algorithm::kGrdHCTA});
+    }
     SearchParams timed;
     timed.iterations = std::numeric_limits<long>::max();
     timed.time_limit_s = limit_s;
-    std::vector<double> values;
-    nlohmann::json runs = nlohmann::json::array();
-    for (int seed = 1; seed <= seeds; ++seed) {
-      Rng run_rng(seed);
-      const SearchResult r = greedy_genetic(problem, timed, run_rng);
-      values.push_back(r.best.eval.objective);
-      runs.push_back({{"seed", seed},
-                      {"objective", r.best.eval.objective},
-                      {"total_cost", r.best.eval.total_cost},
-                      {"iterations", r.iterations}});
+    for (Algorithm algorithm : algorithms) {
+      std::vector<double> values;
+      double iterations = 0.0;
+      nlohmann::json runs = nlohmann::json::array();
+      for (int seed = 1; seed <= seeds; ++seed) {
+        Rng run_rng(seed);
+        const SolveOutcome r = solve(problem, algorithm, timed, run_rng);
+        values.push_back(r.solution.eval.objective);
+        iterations += static_cast<double>(r.iterations) / seeds;
+        runs.push_back({{"seed", seed},
+                        {"objective", r.solution.eval.objective},
+                        {"total_cost", r.solution.eval.total_cost},
+                        {"iterations", r.iterations}});
+      }
+      const double mean = std::accumulate(values.begin(), values.end(), 0.0) / values.size();
+      nlohmann::json summary = {
+          {"time_limit_s", limit_s},
+          {"runs", runs},
+          {"mean_iterations", iterations},
+          {"mean_objective", mean},
+          {"best_objective", *std::min_element(values.begin(), values.end())},
+          {"worst_objective", *std::max_element(values.begin(), values.end())}};
+      if (algorithm == Algorithm::kGrdGenTA) summary["target_mean_at_most"] = 698.19;
+      out[std::string(to_string(algorithm)) + "_eil51_m5"] = summary;
     }
-    const double mean = std::accumulate(values.begin(), values.end(), 0.0) / values.size();
-    out["grdgenta_eil51_m5"] = {
-        {"time_limit_s", limit_s},
-        {"runs", runs},
-        {"mean_objective", mean},
-        {"best_objective", *std::min_element(values.begin(), values.end())},
-        {"worst_objective", *std::max_element(values.begin(), values.end())},
-        {"target_mean_at_most", 698.19}};
   }
   std::cout << out.dump(2) << "\n";
   return 0;

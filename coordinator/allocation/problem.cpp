@@ -117,6 +117,7 @@ AllocationProblem::AllocationProblem(const Scenario& scenario, const ProblemOpti
       }
       has_prerequisites_ = has_prerequisites_ || !prerequisites_[j].empty();
     }
+    for (auto& list : prerequisites_) std::sort(list.begin(), list.end());
     for (auto& list : dependants_) std::sort(list.begin(), list.end());
   }
 }

@@ -76,9 +76,9 @@ class AllocationProblem {
   std::span<const int> allowed_robots(int task) const { return allowed_robots_[task]; }
   /// s_ij from Table A.9 (informational; the mask above already applies s_min).
   double suitability(int robot, int task) const { return suitability_[robot * task_count_ + task]; }
-  /// P_j as task indices (empty when prerequisites are off).
+  /// P_j as task indices, ascending (empty when prerequisites are off).
   std::span<const int> prerequisites(int task) const { return prerequisites_[task]; }
-  /// Tasks that list j as a prerequisite (empty when prerequisites are off).
+  /// Tasks that list j as a prerequisite, ascending (empty when prerequisites are off).
   std::span<const int> dependants(int task) const { return dependants_[task]; }
   bool has_prerequisites() const { return has_prerequisites_; }
   /// u_i,max in metres; infinity when unlimited or when capacity is off.
