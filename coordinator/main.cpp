@@ -1,6 +1,7 @@
 // coordinator: the thesis's command interface, system monitor and mission planner
 // (Table 5.1) as one process over Cyclone DDS. Writes <out>/report.json.
 #include <CLI/CLI.hpp>
+#include <cstdio>
 
 #include "common/core/error.hpp"
 #include "common/dds/participant.hpp"
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   std::string algorithm = "grdgenta";
   std::string objective = tcf::alloc::to_string(config.allocation.problem.objective);
   tcf::dds::DdsOptions dds;
+  bool print_robots = false;
   app.add_option("--scenario", scenario_path, "Scenario YAML, or thesis CSV task list")->required();
   app.add_option("--robots-csv", robots_csv, "Robots CSV (Table A.4) when --scenario is a CSV");
   app.add_option("--algorithm", algorithm, "Allocation algorithm")
@@ -48,6 +50,8 @@ int main(int argc, char** argv) {
   app.add_option("--progress-period-s", config.progress_period_s, "Progress line period")
       ->check(CLI::Range(0.05, 3600.0))
       ->capture_default_str();
+  app.add_flag("--print-robots", print_robots,
+               "Print the scenario's robot ids (one line, space separated) and exit");
   tcf::dds::add_dds_options(app, dds);
   try {
     app.parse(argc, argv);
@@ -62,6 +66,13 @@ int main(int argc, char** argv) {
       throw tcf::InputError("--objective: unknown objective '" + objective + "'");
     config.allocation.problem.objective = *parsed_objective;
     const tcf::Scenario scenario = tcf::process::load_scenario_arg(scenario_path, robots_csv);
+    if (print_robots) {
+      for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+        std::printf(i == 0 ? "%d" : " %d", scenario.robots[i].id);
+      }
+      std::printf("\n");
+      return 0;
+    }
     tcf::dds::Participant participant(dds, "coordinator");
     tcf::mission::Coordinator coordinator(participant, scenario, config);
     return coordinator.run();

@@ -1,4 +1,6 @@
 // robot_agent --id N: one robot's agent process (thesis Table 5.2) over Cyclone DDS.
+#include <fmt/format.h>
+
 #include <CLI/CLI.hpp>
 
 #include "common/core/error.hpp"
@@ -23,6 +25,9 @@ int main(int argc, char** argv) {
   app.add_option("--planner", planner, "Collision avoidance: orca or rvo (Appendix A3)")
       ->check(CLI::IsMember({"orca", "rvo"}))
       ->capture_default_str();
+  app.add_option("--time-horizon-s", config.time_horizon_s, "ORCA time horizon tau in seconds")
+      ->check(CLI::Range(0.1, 100.0))
+      ->capture_default_str();
   app.add_option("--idle-timeout-s", config.idle_timeout_s,
                  "Give up when no truth snapshot arrives for this many seconds")
       ->check(CLI::Range(0.1, 86400.0))
@@ -39,9 +44,9 @@ int main(int argc, char** argv) {
   }
   config.planner = *tcf::motion::planner_from_string(planner);
 
-  return tcf::process::run_main("r" + std::to_string(config.robot_id), [&] {
+  return tcf::process::run_main(fmt::format("r{}", config.robot_id), [&] {
     const tcf::Scenario scenario = tcf::process::load_scenario_arg(scenario_path, robots_csv);
-    tcf::dds::Participant participant(dds, "robot_agent r" + std::to_string(config.robot_id));
+    tcf::dds::Participant participant(dds, fmt::format("robot_agent r{}", config.robot_id));
     tcf::agent::RobotAgent agent(participant, scenario, config);
     return agent.run();
   });

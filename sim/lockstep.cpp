@@ -97,28 +97,36 @@ struct Lockstep::Impl {
 
   // Applies the answers of step k: reports, done set, log line, inputs for the step.
   std::vector<motion::ControlInput> apply_answers() {
-    std::vector<motion::ControlInput> inputs(world.bodies().size());
-    std::vector<int> newly_done;
-    for (std::size_t i = 0; i < world.bodies().size(); ++i) {
+    const std::size_t n = world.bodies().size();
+    std::vector<motion::ControlInput> inputs(n);
+    std::vector<std::vector<int>> done_now(n);
+    for (std::size_t i = 0; i < n; ++i) {
       const auto& answer = inbox.answer(static_cast<int>(i));
       if (!answer || world.bodies()[i].lost) continue;
       inputs[i] = answer->input;
       reports[i] = {answer->task_id, answer->phase, answer->usage_m, answer->sequence_complete};
       for (const int id : answer->done_tasks) {
-        if (!std::binary_search(done.begin(), done.end(), id)) newly_done.push_back(id);
+        if (!std::binary_search(done.begin(), done.end(), id)) done_now[i].push_back(id);
       }
     }
-    std::sort(newly_done.begin(), newly_done.end());
-    newly_done.erase(std::unique(newly_done.begin(), newly_done.end()), newly_done.end());
-    done.insert(done.end(), newly_done.begin(), newly_done.end());
-    std::sort(done.begin(), done.end());
-    log.write_step(world, log_reports(), newly_done);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (const int id : done_now[i]) {
+        if (!std::binary_search(done.begin(), done.end(), id)) {
+          done.insert(std::upper_bound(done.begin(), done.end(), id), id);
+        }
+      }
+    }
+    log.write_step(world, log_reports(done_now));
     return inputs;
   }
 
-  std::vector<AgentReport> log_reports() const {
+  std::vector<AgentReport> log_reports(std::vector<std::vector<int>> done_now = {}) const {
     std::vector<AgentReport> out;
-    for (const RobotReport& r : reports) out.push_back({r.task_id, phase_name(r.phase)});
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+      AgentReport report{reports[i].task_id, phase_name(reports[i].phase), {}};
+      if (i < done_now.size()) report.done_now = std::move(done_now[i]);
+      out.push_back(std::move(report));
+    }
     return out;
   }
 

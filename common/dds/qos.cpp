@@ -10,6 +10,22 @@ Qos::Qos() : qos_(dds_create_qos()) {
   if (!qos_) throw DdsError("dds_create_qos: out of memory");
 }
 
+Qos::Qos(const Qos& other) : qos_(dds_create_qos()) {
+  if (!qos_) throw DdsError("dds_create_qos: out of memory");
+  dds_copy_qos(qos_.get(), other.get());
+}
+
+Qos reader_qos(const Qos& qos) {
+  Qos copy(qos);
+  dds_history_kind_t kind = DDS_HISTORY_KEEP_LAST;
+  int32_t depth = 1;
+  if (dds_qget_history(copy.get(), &kind, &depth) && kind == DDS_HISTORY_KEEP_LAST &&
+      depth < kReaderDepth) {
+    dds_qset_history(copy.get(), DDS_HISTORY_KEEP_LAST, kReaderDepth);
+  }
+  return copy;
+}
+
 namespace qos {
 namespace {
 Qos reliable_keep_last(int depth, dds_durability_kind_t durability) {

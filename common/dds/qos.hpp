@@ -11,6 +11,9 @@ namespace tcf::dds {
 class Qos {
  public:
   Qos();
+  Qos(const Qos& other);
+  Qos& operator=(const Qos&) = delete;
+  Qos(Qos&&) noexcept = default;
   const dds_qos_t* get() const { return qos_.get(); }
   dds_qos_t* get() { return qos_.get(); }
 
@@ -20,6 +23,15 @@ class Qos {
   };
   std::unique_ptr<dds_qos_t, Deleter> qos_;
 };
+
+/// History depth every reader keeps per instance (see reader_qos).
+inline constexpr int kReaderDepth = 8;
+
+/// The QoS a reader uses for a preset: the same, with keep-last history of at least
+/// kReaderDepth, so that a second writer of the same instance (a stray or malformed
+/// publisher) cannot overwrite a sample before the reader takes it. Writers keep the
+/// preset's depth (late joiners get only the newest sample per instance).
+Qos reader_qos(const Qos& qos);
 
 namespace qos {
 

@@ -65,10 +65,12 @@ class Writer {
 template <class T>
 class Reader {
  public:
+  /// `qos` is the topic's preset; the reader keeps a deeper history (reader_qos).
   Reader(const Participant& participant, const Topic<T>& topic, const Qos& qos)
       : topic_name_(topic.name()) {
+    const Qos deep = reader_qos(qos);
     const dds_entity_t reader =
-        dds_create_reader(participant.get(), topic.get(), qos.get(), nullptr);
+        dds_create_reader(participant.get(), topic.get(), deep.get(), nullptr);
     check(reader, ("dds_create_reader " + topic_name_).c_str());
     reader_ = Entity(reader);
     const dds_entity_t condition = dds_create_readcondition(

@@ -25,7 +25,10 @@ double seconds_since(Clock::time_point start) {
 
 std::string join(const std::vector<int>& ids) {
   std::string out;
-  for (const int id : ids) out += (out.empty() ? "" : ", ") + std::to_string(id);
+  for (const int id : ids) {
+    if (!out.empty()) out += ", ";
+    out += fmt::format("{}", id);
+  }
   return out;
 }
 }  // namespace

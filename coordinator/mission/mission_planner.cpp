@@ -1,5 +1,8 @@
 #include "coordinator/mission/mission_planner.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/sequence.hpp"
@@ -7,8 +10,30 @@
 
 namespace tcf::mission {
 namespace {
+// Does `task` lie in the working area of one of its prerequisites: the L x L square of a
+// raster (C) or patrol (D) task, grown by two of the largest robot radius?
+bool in_prerequisite_area(const Scenario& scenario, const Task& task) {
+  double margin = 0.0;
+  for (const Robot& robot : scenario.robots) {
+    margin = std::max(margin, 2.0 * scenario.params(robot.type).radius_m);
+  }
+  for (const int id : task.prerequisites) {
+    const int index = scenario.task_index(id);
+    if (index < 0) continue;
+    const Task& p = scenario.tasks[static_cast<std::size_t>(index)];
+    if ((p.type != TaskType::kC && p.type != TaskType::kD) || !p.geometry.side_m) continue;
+    const double half = *p.geometry.side_m / 2.0 + margin;
+    if (std::abs(task.location.x() - p.location.x()) <= half &&
+        std::abs(task.location.y() - p.location.y()) <= half) {
+      return true;
+    }
+  }
+  return false;
+}
+
 // The task's parameters as the agent needs them; strings point into the scenario.
-tcf_msg_TaskSpec to_spec(const Task& task, std::vector<int32_t>& prerequisites) {
+tcf_msg_TaskSpec to_spec(const Scenario& scenario, const Task& task,
+                         std::vector<int32_t>& prerequisites) {
   tcf_msg_TaskSpec spec{};
   spec.id = task.id;
   spec.type = const_cast<char*>(to_string(task.type));  // static string, only read
@@ -18,6 +43,7 @@ tcf_msg_TaskSpec to_spec(const Task& task, std::vector<int32_t>& prerequisites) 
   spec.cost_m = task.cost;
   prerequisites.assign(task.prerequisites.begin(), task.prerequisites.end());
   dds::borrow(spec.prerequisites, prerequisites);
+  spec.wait_before_travel = in_prerequisite_area(scenario, task);
   const TaskGeometry& g = task.geometry;
   spec.geometry.has_height = g.height_m.has_value();
   spec.geometry.height_m = g.height_m.value_or(0.0);
@@ -75,7 +101,7 @@ void MissionPlanner::publish_sequences() {
       for (std::size_t i = 0; i < plan->task_ids.size(); ++i) {
         const Task& task =
             scenario_.tasks[static_cast<std::size_t>(scenario_.task_index(plan->task_ids[i]))];
-        specs.push_back(to_spec(task, prerequisites[i]));
+        specs.push_back(to_spec(scenario_, task, prerequisites[i]));
       }
     }
     tcf_msg_TaskSequence msg{};

@@ -38,7 +38,7 @@ struct RobotAgent::Impl {
         reporter(participant, robot.id),
         tasks(participant, robot.id),
         manager(participant, robot.id, robot.type, params, robot.start, tasks),
-        planner(robot.type, params, config.planner),
+        planner(robot.type, params, config.planner, config.time_horizon_s),
         velocity(participant, robot.id, robot.type, params),
         waitset(participant) {
     waitset.attach(reporter.data_available());

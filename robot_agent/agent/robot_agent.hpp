@@ -14,6 +14,10 @@ namespace tcf::agent {
 struct AgentConfig {
   int robot_id = 0;                                  ///< r_i, must be in the scenario
   motion::Planner planner = motion::Planner::kOrca;  ///< collision avoidance method
+  /// ORCA time horizon tau, > 0. 2 s: at V_max = 0.26 m/s a robot reacts 0.5 m ahead, about
+  /// the combined inflated radii; the library default of 10 s (2.6 m) makes robots in the
+  /// thesis's 3 m x 3 m 11T-2R arena swerve for each other from across it.
+  double time_horizon_s = 2.0;
   double idle_timeout_s = 120.0;  ///< give up when no truth arrives for this long, > 0
   double plan_timeout_s = 30.0;   ///< wait this long for the sequence the truth names, > 0
 };

@@ -10,8 +10,9 @@ namespace {
 const Eigen::Vector2d kFarAway(1e7, 1e7);
 }  // namespace
 
-RvoPlanner::RvoPlanner(RobotType type, const RobotTypeParams& params, motion::Planner planner)
-    : type_(type), params_(params), planner_kind_(planner) {}
+RvoPlanner::RvoPlanner(RobotType type, const RobotTypeParams& params, motion::Planner planner,
+                       double time_horizon_s)
+    : type_(type), params_(params), planner_kind_(planner), time_horizon_s_(time_horizon_s) {}
 
 int RvoPlanner::planner_id(const Neighbour& neighbour) {
   const auto it = neighbour_ids_.find(neighbour.id);
@@ -22,6 +23,7 @@ int RvoPlanner::planner_id(const Neighbour& neighbour) {
   agent.radius_m = neighbour.radius_m;
   agent.max_speed_mps = std::max(params_.max_speed_mps, 1e-3);
   agent.pref_speed_mps = agent.max_speed_mps;
+  agent.time_horizon_s = time_horizon_s_;
   const int id = crowd_->add_agent(neighbour.position_m.head<2>(), agent, neighbour.yaw_rad);
   neighbour_ids_[neighbour.id] = id;
   return id;
@@ -41,6 +43,7 @@ Eigen::Vector2d RvoPlanner::compute(const Observation& observation,
     agent.max_speed_mps = params_.max_speed_mps;
     agent.pref_speed_mps = params_.max_speed_mps;
     agent.max_yaw_rate_radps = params_.max_yaw_rate_radps;
+    agent.time_horizon_s = time_horizon_s_;
     self_ = crowd_->add_agent(self.position_m.head<2>(), agent, self.yaw_rad);
   }
   crowd_->set_state(self_, self.position_m.head<2>(), self.velocity_mps.head<2>(), self.yaw_rad);

@@ -17,7 +17,9 @@ namespace tcf::agent {
 
 class RvoPlanner {
  public:
-  RvoPlanner(RobotType type, const RobotTypeParams& params, motion::Planner planner);
+  /// `time_horizon_s` is ORCA's tau (how far ahead collisions are avoided), > 0.
+  RvoPlanner(RobotType type, const RobotTypeParams& params, motion::Planner planner,
+             double time_horizon_s);
 
   /// v_opt for step k towards `target` (hold position when nullopt).
   Eigen::Vector2d compute(const Observation& observation,
@@ -32,6 +34,7 @@ class RvoPlanner {
   RobotType type_;
   RobotTypeParams params_;
   motion::Planner planner_kind_;
+  double time_horizon_s_;
   std::unique_ptr<motion::CrowdPlanner> crowd_;  // made at the first step (needs dt)
   int self_ = -1;
   std::map<int, int> neighbour_ids_;  // robot id -> planner agent id

@@ -94,6 +94,16 @@ bool StatusTaskManager::begin_next(const Observation& observation, double usage_
     stage_ = Stage::kReturning;
     return true;
   }
+  if (!prerequisites_done(observation) &&
+      tasks_.sequence()->wait_before_travel.contains(current_->id)) {
+    stage_ = Stage::kWaitingInPlace;
+    publish(current_->id, tcf_msg_TASK_WAITING, -1, -1, usage_m);
+    return true;
+  }
+  return start_travel(observation, usage_m);
+}
+
+bool StatusTaskManager::start_travel(const Observation& observation, double usage_m) {
   try {
     follower_.emplace(
         motion::plan_task_path(*current_, type_, params_, observation.self.position_m),
@@ -108,31 +118,38 @@ bool StatusTaskManager::begin_next(const Observation& observation, double usage_
   return true;
 }
 
+void StatusTaskManager::start_performing(const Observation& observation, double usage_m) {
+  start_step_ = observation.step;
+  stage_ = Stage::kActive;
+  publish(current_->id, tcf_msg_TASK_ACTIVE, start_step_, -1, usage_m);
+}
+
 bool StatusTaskManager::advance(const Observation& observation, RobotUsage& usage) {
   const double usage_m = usage.usage_m();
+  if (current_ && stage_ != Stage::kActive) {
+    if (const auto p = failed_prerequisite()) {
+      fail_current("its prerequisite failed:", *p, usage_m);
+      return true;
+    }
+  }
   switch (stage_) {
     case Stage::kIdle:
       return begin_next(observation, usage_m);
+    case Stage::kWaitingInPlace:
+      if (!prerequisites_done(observation)) return false;
+      return start_travel(observation, usage_m);
     case Stage::kTravel:
-      if (const auto p = failed_prerequisite()) {
-        fail_current("its prerequisite failed:", *p, usage_m);
-        return true;
-      }
       if (!follower_->reached(follower_->path().waypoints.front(), observation.self)) return false;
-      stage_ = Stage::kWaiting;
-      if (!prerequisites_done(observation)) {
+      if (prerequisites_done(observation)) {
+        start_performing(observation, usage_m);
+      } else {
+        stage_ = Stage::kWaitingAtTask;
         publish(current_->id, tcf_msg_TASK_WAITING, -1, -1, usage_m);
       }
       return true;
-    case Stage::kWaiting:
-      if (const auto p = failed_prerequisite()) {
-        fail_current("its prerequisite failed:", *p, usage_m);
-        return true;
-      }
+    case Stage::kWaitingAtTask:
       if (!prerequisites_done(observation)) return false;
-      start_step_ = observation.step;
-      stage_ = Stage::kActive;
-      publish(current_->id, tcf_msg_TASK_ACTIVE, start_step_, -1, usage_m);
+      start_performing(observation, usage_m);
       return true;
     case Stage::kActive:
       if (!follower_->update(observation.self)) return false;
@@ -140,8 +157,7 @@ bool StatusTaskManager::advance(const Observation& observation, RobotUsage& usag
       progress_.done_tasks.push_back(current_->id);
       {
         std::vector<Eigen::Vector3d> points;
-        for (const motion::Waypoint& w : follower_->path().waypoints)
-          points.push_back(w.position_m);
+        for (const motion::Waypoint& w : follower_->path().waypoints) points.push_back(w.position_m);
         usage.add_task(current_->cost, planar_length(points));
       }
       publish(current_->id, tcf_msg_TASK_DONE, start_step_, observation.step, usage.usage_m());
@@ -169,7 +185,8 @@ void StatusTaskManager::update(const Observation& observation, RobotUsage& usage
     case Stage::kTravel:
       progress_.phase = tcf_msg_PHASE_TRAVELLING;
       break;
-    case Stage::kWaiting:
+    case Stage::kWaitingInPlace:
+    case Stage::kWaitingAtTask:
       progress_.phase = tcf_msg_PHASE_WAITING;
       break;
     case Stage::kActive:
@@ -186,11 +203,13 @@ void StatusTaskManager::update(const Observation& observation, RobotUsage& usage
 std::optional<motion::Waypoint> StatusTaskManager::target() const {
   switch (stage_) {
     case Stage::kTravel:
-    case Stage::kWaiting:
       return follower_->path().waypoints.front();
     case Stage::kActive:
     case Stage::kReturning:
       return follower_->target();
+    case Stage::kWaitingInPlace:
+    case Stage::kWaitingAtTask:
+      // Hold without a goal, yielding to robots at work.
     case Stage::kIdle:
       break;
   }

@@ -4,9 +4,12 @@
 // robot's availability a_i, and reports every task's status on mission/task_status.
 //
 // Each task goes: travel to its first goal pose -> wait there until every prerequisite is
-// done (as the allocation's timeline assumes) -> perform it along its path -> done. The
-// fleet's done set comes from the lockstep truth, so every agent sees a prerequisite done
-// at the same step; a task whose prerequisite failed fails too.
+// done, as the allocation's timeline assumes -> perform it along its path -> done. A task
+// that lies in a prerequisite's working area (its raster or patrol square; the sequence
+// flags it) is waited for where the robot is instead, so that dependants do not crowd the
+// square the prerequisite's robot is patrolling. Prerequisites of other robots are known
+// from the lockstep truth, so every agent sees a completion at the same step. A task whose
+// prerequisite failed fails too.
 #include <optional>
 #include <set>
 #include <vector>
@@ -42,13 +45,13 @@ class StatusTaskManager {
   /// their non-motion cost to `usage`.
   void update(const Observation& observation, RobotUsage& usage);
 
-  /// The waypoint to drive to now; nullopt when idle (hold position).
+  /// The waypoint to drive to now; nullopt when idle or waiting (hold position, yielding).
   std::optional<motion::Waypoint> target() const;
   const Progress& progress() const { return progress_; }
   bool available() const { return stage_ == Stage::kIdle; }  ///< a_i
 
  private:
-  enum class Stage { kIdle, kTravel, kWaiting, kActive, kReturning };
+  enum class Stage { kIdle, kWaitingInPlace, kTravel, kWaitingAtTask, kActive, kReturning };
 
   void publish(int task_id, tcf_msg_TaskState state, long long start_step, long long finish_step,
                double usage_m);
@@ -57,6 +60,8 @@ class StatusTaskManager {
   /// One transition; false when nothing more can happen this step.
   bool advance(const Observation& observation, RobotUsage& usage);
   bool begin_next(const Observation& observation, double usage_m);
+  bool start_travel(const Observation& observation, double usage_m);
+  void start_performing(const Observation& observation, double usage_m);
   std::optional<int> failed_prerequisite() const;
   bool prerequisites_done(const Observation& observation) const;
 

@@ -59,6 +59,7 @@ std::optional<TaskSequence> TaskListSubscriber::convert(const tcf_msg_TaskSequen
     task.geometry.side_m = flagged(g.has_side, g.side_m);
     task.geometry.heading_rad = flagged(g.has_heading, g.heading_rad);
     task.geometry.swath_m = flagged(g.has_swath, g.swath_m);
+    if (spec.wait_before_travel) sequence.wait_before_travel.insert(task.id);
     sequence.tasks.push_back(std::move(task));
   }
   return sequence;

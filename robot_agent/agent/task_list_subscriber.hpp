@@ -4,6 +4,7 @@
 // one at a time, when the robot is available (a_i = 1). A malformed sequence (other robot,
 // unknown task type, non-finite number, duplicate task id) is rejected with a logged error.
 #include <optional>
+#include <set>
 #include <vector>
 
 #include "common/dds/participant.hpp"
@@ -19,6 +20,7 @@ struct TaskSequence {
   double planned_usage_m = 0.0;  ///< u_i predicted by the allocation
   bool return_to_start = false;  ///< drive back to the start after the last task
   std::vector<Task> tasks;       ///< in execution order
+  std::set<int> wait_before_travel;  ///< tasks to wait for where the robot is, not at them
 };
 
 class TaskListSubscriber {

@@ -40,28 +40,28 @@ void TrajectoryLog::write_robots(std::string& line, const World& world,
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const Body& b = bodies[i];
     const auto& s = b.state;
-    const AgentReport report = i < reports.size() ? reports[i] : AgentReport{};
+    const AgentReport empty;
+    const AgentReport& report = i < reports.size() ? reports[i] : empty;
     if (i > 0) line += ',';
     fmt::format_to(out,
                    "{{\"id\":{},\"x\":{},\"y\":{},\"z\":{},\"yaw\":{},\"vx\":{},\"vy\":{},"
-                   "\"vz\":{},\"wz\":{},\"task\":{},\"phase\":\"{}\",\"lost\":{}}}",
+                   "\"vz\":{},\"wz\":{},\"task\":{},\"phase\":\"{}\",\"lost\":{},\"done\":[",
                    b.id, s.position_m.x(), s.position_m.y(), s.position_m.z(), s.yaw_rad,
                    s.velocity_mps.x(), s.velocity_mps.y(), s.velocity_mps.z(), s.yaw_rate_radps,
                    report.task_id, report.phase, b.lost ? "true" : "false");
+    for (std::size_t d = 0; d < report.done_now.size(); ++d) {
+      if (d > 0) line += ',';
+      fmt::format_to(out, "{}", report.done_now[d]);
+    }
+    line += "]}";
   }
   line += ']';
 }
 
-void TrajectoryLog::write_step(const World& world, std::span<const AgentReport> reports,
-                               std::span<const int> newly_done) {
+void TrajectoryLog::write_step(const World& world, std::span<const AgentReport> reports) {
   std::string line = fmt::format("{{\"step\":{},\"t\":{},", world.step(), world.time_s());
   write_robots(line, world, reports);
-  line += ",\"done\":[";
-  for (std::size_t i = 0; i < newly_done.size(); ++i) {
-    if (i > 0) line += ',';
-    line += fmt::format("{}", newly_done[i]);
-  }
-  line += "]}\n";
+  line += "}\n";
   std::fwrite(line.data(), 1, line.size(), file_);
 }
 

@@ -1,13 +1,14 @@
 #pragma once
 // The sim's trajectory log, one JSON object per line and step (trajectory.jsonl):
 //   {"step":k,"t":k*dt,"robots":[{"id","x","y","z","yaw","vx","vy","vz","wz","task",
-//    "phase","lost"}...],"done":[task ids reported done at this step]}
+//    "phase","lost","done":[task ids this robot reported done at step k]}...]}
 // and a last line {"step":K,"t":..,"end":"<reason>","robots":[...]}. Numbers are printed
 // in shortest round-trip form, so equal runs give byte-identical files.
 #include <cstdio>
 #include <filesystem>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "sim/world/world.hpp"
 
@@ -16,7 +17,8 @@ namespace tcf::sim {
 /// What an agent reported with its command for a step.
 struct AgentReport {
   int task_id = -1;            ///< current task, -1 when none
-  const char* phase = "idle";  ///< "idle", "waiting" or "active"
+  const char* phase = "idle";  ///< "idle", "travelling", "waiting" or "active"
+  std::vector<int> done_now;   ///< tasks it reported done at this step
 };
 
 class TrajectoryLog {
@@ -28,8 +30,7 @@ class TrajectoryLog {
   TrajectoryLog& operator=(const TrajectoryLog&) = delete;
 
   /// The snapshot of world.step() with the commands that answered it.
-  void write_step(const World& world, std::span<const AgentReport> reports,
-                  std::span<const int> newly_done);
+  void write_step(const World& world, std::span<const AgentReport> reports);
   /// The final snapshot (no commands answer it) and why the run ended.
   void write_end(const World& world, std::span<const AgentReport> reports,
                  const std::string& reason);

@@ -1,0 +1,166 @@
+#!/usr/bin/env bash
+# Runs a whole TCF mission on this machine: the sim, one robot_agent per robot of the
+# scenario and the coordinator, each its own process on Cyclone DDS (loopback only).
+# Shows the coordinator's progress, waits for DIR/report.json and stops every process it
+# started (by pid) on exit, error or Ctrl-C. Exit 0 only when every task is done.
+#
+#   scripts/launch.sh [SCENARIO] [--algorithm A] [--out DIR] [--domain N] [options]
+#
+# SCENARIO  scenario YAML (default configs/scenarios/16T-3R.yaml), or the thesis's CSV
+#           task list together with --robots-csv FILE
+# --algorithm A        allocation algorithm (grdta, hcta, genta, grdhcta, grdgenta, ...)
+# --out DIR            report.json, trajectory.jsonl, logs/ (default out/<scenario name>/)
+# --domain N           DDS domain id (default 0)
+# --seed S             allocation seed (default 1)
+# --iterations N       metaheuristic iterations (coordinator default if omitted)
+# --dt S               sim step in seconds (default 0.1)
+# --step-timeout-s S   wall-clock seconds a robot has to answer a step (default 5)
+# --timeout S          give up (and stop everything) after S seconds (default 900)
+# --coordinator-first  start the coordinator before the agents (default: after)
+# --bin DIR            folder with the sim, robot_agent, coordinator executables
+#                      (default $TCF_BIN_DIR, else build/bin; built with scripts/build.sh
+#                      when missing)
+set -euo pipefail
+
+repo="$(cd "$(dirname "$0")/.." && pwd)"
+scenario="$repo/configs/scenarios/16T-3R.yaml"
+robots_csv=""
+algorithm=""
+out=""
+domain=0
+seed=1
+iterations=""
+dt=0.1
+step_timeout=5
+overall_timeout=900
+coordinator_first=0
+bin="${TCF_BIN_DIR:-$repo/build/bin}"
+
+usage() { sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; }
+die() { echo "launch: $*" >&2; exit 2; }
+
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -h|--help) usage; exit 0 ;;
+    --algorithm) algorithm="${2:?--algorithm needs a value}"; shift 2 ;;
+    --out) out="${2:?--out needs a value}"; shift 2 ;;
+    --domain) domain="${2:?--domain needs a value}"; shift 2 ;;
+    --seed) seed="${2:?--seed needs a value}"; shift 2 ;;
+    --iterations) iterations="${2:?--iterations needs a value}"; shift 2 ;;
+    --dt) dt="${2:?--dt needs a value}"; shift 2 ;;
+    --step-timeout-s) step_timeout="${2:?--step-timeout-s needs a value}"; shift 2 ;;
+    --timeout) overall_timeout="${2:?--timeout needs a value}"; shift 2 ;;
+    --robots-csv) robots_csv="${2:?--robots-csv needs a value}"; shift 2 ;;
+    --coordinator-first) coordinator_first=1; shift ;;
+    --bin) bin="${2:?--bin needs a value}"; shift 2 ;;
+    -*) die "unknown option $1 (see --help)" ;;
+    *) scenario="$1"; shift ;;
+  esac
+done
+
+[ -f "$scenario" ] || die "$scenario: scenario file not found"
+[[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 230 ] || die "--domain: $domain is not in 0..230"
+[[ "$overall_timeout" =~ ^[0-9]+$ ]] || die "--timeout: $overall_timeout is not a whole number"
+
+# Every DDS process of ours runs with the loopback configuration unless told otherwise.
+export CYCLONEDDS_URI="${CYCLONEDDS_URI:-file://$repo/configs/dds/loopback.xml}"
+
+if [ ! -x "$bin/sim" ] || [ ! -x "$bin/robot_agent" ] || [ ! -x "$bin/coordinator" ]; then
+  echo "launch: executables missing in $bin, building (scripts/build.sh)"
+  bash "$repo/scripts/build.sh"
+  bin="$repo/build/bin"
+fi
+
+scenario_args=(--scenario "$scenario")
+[ -n "$robots_csv" ] && scenario_args+=(--robots-csv "$robots_csv")
+robots="$("$bin/coordinator" "${scenario_args[@]}" --print-robots)" || exit 2
+name="$(basename "$scenario")"
+name="${name%.*}"
+[ -n "$out" ] || out="$repo/out/$name"
+mkdir -p "$out/logs"
+rm -f "$out/report.json" "$out/trajectory.jsonl" "$out/pids"
+
+pids=()
+cleanup() {
+  local status=$?
+  trap - EXIT INT TERM
+  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
+  for _ in $(seq 20); do
+    local alive=0
+    for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null && alive=1; done
+    [ "$alive" -eq 0 ] && break
+    sleep 0.1
+  done
+  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
+  wait 2>/dev/null || true
+  exit "$status"
+}
+trap cleanup EXIT
+trap 'echo "launch: interrupted, stopping every process" >&2; exit 130' INT TERM
+
+dds_args=(--domain "$domain")
+start_process() {  # name, command...
+  local label="$1"
+  shift
+  "$@" >"$out/logs/$label.log" 2>&1 &
+  pids+=("$!")
+  echo "$label $!" >>"$out/pids"
+}
+
+start_agents() {
+  for id in $robots; do
+    start_process "r$id" "$bin/robot_agent" --id "$id" "${scenario_args[@]}" "${dds_args[@]}"
+  done
+}
+
+coordinator_args=("${scenario_args[@]}" "${dds_args[@]}" --out "$out" --seed "$seed")
+[ -n "$algorithm" ] && coordinator_args+=(--algorithm "$algorithm")
+[ -n "$iterations" ] && coordinator_args+=(--iterations "$iterations")
+
+echo "launch: $name, robots [$robots], domain $domain, output $out"
+start_process sim "$bin/sim" "${scenario_args[@]}" "${dds_args[@]}" --out "$out" --dt "$dt" \
+  --step-timeout-s "$step_timeout"
+[ "$coordinator_first" -eq 0 ] && start_agents
+start_process coordinator "$bin/coordinator" "${coordinator_args[@]}"
+coordinator_pid="${pids[-1]}"
+# Show the coordinator's progress (and errors) while it runs.
+tail -n +1 -s 0.2 -f --pid="$coordinator_pid" "$out/logs/coordinator.log" &
+tail_pid=$!
+pids+=("$tail_pid")
+[ "$coordinator_first" -eq 1 ] && start_agents
+
+# Wait for the coordinator (it ends when the sim sends its last snapshot), bounded.
+deadline=$((SECONDS + overall_timeout))
+while kill -0 "$coordinator_pid" 2>/dev/null; do
+  if [ "$SECONDS" -ge "$deadline" ]; then
+    echo "launch: no report after $overall_timeout s, stopping" >&2
+    exit 1
+  fi
+  sleep 0.2
+done
+coordinator_status=0
+wait "$coordinator_pid" || coordinator_status=$?
+wait "$tail_pid" 2>/dev/null || true
+# The sim and the agents stop by themselves after the last snapshot; give them a moment.
+for _ in $(seq 30); do
+  alive=0
+  for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null && alive=1; done
+  [ "$alive" -eq 0 ] && break
+  sleep 0.1
+done
+
+report="$out/report.json"
+if [ ! -f "$report" ]; then
+  echo "launch: the coordinator ended (exit $coordinator_status) without $report" >&2
+  exit 1
+fi
+steps="$(sed -n 's/^  "steps": \([0-9]*\),*$/\1/p' "$report")"
+wall="$(sed -n 's/^  "wall_time_s": \([0-9.eE+-]*\),*$/\1/p' "$report")"
+rate="$(awk -v s="$steps" -v w="$wall" 'BEGIN { if (w > 0) printf "%.0f", s / w; else print 0 }')"
+echo "launch: step rate $rate steps/s ($steps steps in $wall s); report $report"
+if grep -q '^  "completed": true' "$report"; then
+  echo "launch: mission completed"
+  exit 0
+fi
+echo "launch: mission NOT completed (see $report)" >&2
+exit 1
