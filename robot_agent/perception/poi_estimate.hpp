@@ -22,7 +22,7 @@ struct PoiEstimate {
 };
 
 struct GroupingParams {
-  int min_observations = 3;    ///< drop tag ids seen fewer times (spurious decodes), >= 1
+  int min_observations = 2;    ///< drop tag ids seen fewer times (spurious decodes), >= 1
   double huber_k = 1.5;        ///< Huber threshold in robust standard deviations, > 0
   double min_scale_m = 0.002;  ///< floor of the robust scale, so tight groups stay stable, > 0
   double floor_m = 0.001;      ///< standard deviation added to every covariance axis, >= 0

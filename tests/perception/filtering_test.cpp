@@ -89,8 +89,9 @@ TEST(Filtering, RobustAverageIgnoresOutliersAndReportsCovariance) {
 }
 
 TEST(Filtering, GroupingDropsRarelySeenIds) {
-  std::vector<RawObservation> obs(2);
-  obs[0].tag_id = obs[1].tag_id = 99;  // a decode seen twice: below min_observations = 3
+  std::vector<RawObservation> obs;
+  obs.resize(1);
+  obs[0].tag_id = 99;  // a decode seen once: below min_observations = 2
   EXPECT_TRUE(group_by_tag_id(obs).empty());
 }
 

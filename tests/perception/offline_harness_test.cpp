@@ -43,7 +43,7 @@ TEST(OfflineHarness, ShortRasterFlightFindsEveryTag) {
     EXPECT_EQ(r.evaluation.tag_id_mismatches, 0);
     EXPECT_LE(r.evaluation.mean_error_m, 0.01);  // target 0.05; measured ~1 mm
     EXPECT_LE(r.evaluation.max_error_m, 0.02);   // target 0.15
-    for (const auto& e : r.estimates) EXPECT_GE(e.observations, 3);
+    for (const auto& e : r.estimates) EXPECT_GE(e.observations, 2);
   }
 }
 
