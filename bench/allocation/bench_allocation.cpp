@@ -84,11 +84,14 @@ int main(int argc, char** argv) {
   double limit_s = 2.0;
   bool skip_quality = false;
   bool compare = false;
+  bool thesis_mutation = false;
   app.add_option("--seeds", seeds, "GrdGenTA runs (seeds 1..N)")->check(CLI::PositiveNumber);
   app.add_option("--time-limit", limit_s, "GrdGenTA time limit per run, s")
       ->check(CLI::PositiveNumber);
   app.add_flag("--skip-quality", skip_quality, "Only the timings");
   app.add_flag("--compare", compare, "Also run GenTA, HCTA, GrdHCTA like GrdGenTA (Table 3.2)");
+  app.add_flag("--thesis-mutation", thesis_mutation,
+               "Mutation moves a task to another robot only (Algorithm 4 as printed)");
   CLI11_PARSE(app, argc, argv);
 
   const Scenario eil51 = tsplib_scenario(read_tsplib(TCF_EIL51_PATH), 5, TsplibEncoding::kThesis);
@@ -124,6 +127,7 @@ int main(int argc, char** argv) {
     SearchParams timed;
     timed.iterations = std::numeric_limits<long>::max();
     timed.time_limit_s = limit_s;
+    timed.mutation_within_robot = !thesis_mutation;
     for (Algorithm algorithm : algorithms) {
       std::vector<double> values;
       double iterations = 0.0;
@@ -141,6 +145,7 @@ int main(int argc, char** argv) {
       const double mean = std::accumulate(values.begin(), values.end(), 0.0) / values.size();
       nlohmann::json summary = {
           {"time_limit_s", limit_s},
+          {"mutation_within_robot", timed.mutation_within_robot},
           {"runs", runs},
           {"mean_iterations", iterations},
           {"mean_objective", mean},
