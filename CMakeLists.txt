@@ -28,6 +28,17 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(APRILTAG REQUIRED IMPORTED_TARGET apriltag)
 
+# Adds every subfolder of the current folder that has its own CMakeLists.txt (one module
+# each), so a new module needs no edit of its parent.
+function(tcf_add_module_subdirectories)
+  file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+  list(SORT children)
+  foreach(child ${children})
+    get_filename_component(dir ${child} DIRECTORY)
+    add_subdirectory(${dir})
+  endforeach()
+endfunction()
+
 enable_testing()
 
 # Libraries first (no DDS in them), then the DDS layer, the processes, the CLI.

@@ -1,10 +1,4 @@
-# Adds every subfolder that has its own CMakeLists.txt (one module each).
-file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
-list(SORT children)
-foreach(child ${children})
-  get_filename_component(dir ${child} DIRECTORY)
-  add_subdirectory(${dir})
-endforeach()
+tcf_add_module_subdirectories()
 
 # The coordinator process.
 add_executable(coordinator main.cpp)
