@@ -164,8 +164,9 @@ struct Lockstep::Impl {
       }
       world.advance(inputs);
     }
-    truth.publish(world, plan_id, reports, done, true, reason);
+    // The log is complete on disk before anyone learns that the mission ended.
     log.write_end(world, log_reports(), reason);
+    truth.publish(world, plan_id, reports, done, true, reason);
     LockstepResult result;
     result.steps = world.step();
     result.end_reason = reason;

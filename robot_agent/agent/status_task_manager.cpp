@@ -157,7 +157,8 @@ bool StatusTaskManager::advance(const Observation& observation, RobotUsage& usag
       progress_.done_tasks.push_back(current_->id);
       {
         std::vector<Eigen::Vector3d> points;
-        for (const motion::Waypoint& w : follower_->path().waypoints) points.push_back(w.position_m);
+        for (const motion::Waypoint& w : follower_->path().waypoints)
+          points.push_back(w.position_m);
         usage.add_task(current_->cost, planar_length(points));
       }
       publish(current_->id, tcf_msg_TASK_DONE, start_step_, observation.step, usage.usage_m());

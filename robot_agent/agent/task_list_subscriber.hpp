@@ -16,10 +16,10 @@ namespace tcf::agent {
 
 /// A received, validated sequence.
 struct TaskSequence {
-  int plan_id = 0;               ///< > 0
-  double planned_usage_m = 0.0;  ///< u_i predicted by the allocation
-  bool return_to_start = false;  ///< drive back to the start after the last task
-  std::vector<Task> tasks;       ///< in execution order
+  int plan_id = 0;                   ///< > 0
+  double planned_usage_m = 0.0;      ///< u_i predicted by the allocation
+  bool return_to_start = false;      ///< drive back to the start after the last task
+  std::vector<Task> tasks;           ///< in execution order
   std::set<int> wait_before_travel;  ///< tasks to wait for where the robot is, not at them
 };
 
