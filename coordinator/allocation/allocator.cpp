@@ -13,9 +13,8 @@
 
 namespace tcf::alloc {
 namespace {
-constexpr Algorithm kAlgorithms[] = {Algorithm::kGrdTA,    Algorithm::kHCTA,
-                                     Algorithm::kGenTA,    Algorithm::kGrdHCTA,
-                                     Algorithm::kGrdGenTA, Algorithm::kExact,
+constexpr Algorithm kAlgorithms[] = {Algorithm::kGrdTA,   Algorithm::kHCTA,     Algorithm::kGenTA,
+                                     Algorithm::kGrdHCTA, Algorithm::kGrdGenTA, Algorithm::kExact,
                                      Algorithm::kMemetic};
 }  // namespace
 

@@ -32,8 +32,8 @@ std::vector<std::string> algorithm_names();
 
 struct AllocatorOptions {
   Algorithm algorithm = Algorithm::kGrdGenTA;
-  ProblemOptions problem;  ///< objective, constraint switches, s_min
-  SearchParams search;     ///< iterations, time limit, GA parameters (unused by GrdTA)
+  ProblemOptions problem;     ///< objective, constraint switches, s_min
+  SearchParams search;        ///< iterations, time limit, GA parameters (unused by GrdTA)
   ProgressCallback progress;  ///< memetic only: called on every new best (time, F)
 };
 
