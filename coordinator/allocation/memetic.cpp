@@ -22,17 +22,18 @@ using Clock = std::chrono::steady_clock;
 class Memetic {
  public:
   Memetic(const AllocationProblem& problem, const MemeticParams& params, Rng& rng,
-          const ProgressCallback& progress)
+          const ProgressCallback& progress, Clock::time_point started, Solution greedy)
       : problem_(problem),
         params_(params),
         rng_(rng),
         progress_(progress),
-        started_(Clock::now()),
+        started_(started),
         search_(problem, params),
         splitter_(problem),
         inserter_(problem),
         population_(problem.task_count(), params),
-        work_(problem) {
+        work_(problem),
+        greedy_(std::move(greedy)) {
     const int m = problem.robot_count();
     // Robots are interchangeable for Split when each may take the same tasks.
     for (int i = 1; i < m && interchangeable_; ++i) {
@@ -46,8 +47,7 @@ class Memetic {
 
   MemeticResult run() {
     // The greedy allocation (Algorithm 1) first: admissible at once, then educated.
-    best_ = greedy_allocate(problem_);
-    report();
+    best_ = std::move(greedy_);
     work_.assign(best_.sequences);
     educate_and_add();
     const long initial =
@@ -87,7 +87,18 @@ class Memetic {
 
   // Local search on work_, then into the population; true if it is a new best.
   bool educate_and_add() {
-    search_.run(work_, rng_);
+    memetic::LocalSearch::Hooks hooks;
+    if (params_.time_limit_s > 0.0) {
+      hooks.deadline = started_ + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(params_.time_limit_s));
+    }
+    hooks.checkpoint = [this](const memetic::Routes& routes) {
+      Solution snapshot = routes.evaluated();  // the search never makes it worse
+      if (!better(snapshot, best_)) return;
+      best_ = std::move(snapshot);
+      report();
+    };
+    search_.run(work_, rng_, hooks);
     Solution child = work_.evaluated();
     population_.add(child);
     if (!better(child, best_)) return false;
@@ -152,6 +163,7 @@ class Memetic {
   Rng& rng_;
   ProgressCallback progress_;
   Clock::time_point started_;
+  Solution greedy_;
   memetic::LocalSearch search_;
   memetic::Splitter splitter_;
   memetic::Inserter inserter_;
@@ -168,7 +180,15 @@ class Memetic {
 MemeticResult memetic_allocate(const AllocationProblem& problem, const MemeticParams& params,
                                Rng& rng, const ProgressCallback& progress) {
   if (const auto error = validate(params)) throw InputError("memetic: " + *error);
-  return Memetic(problem, params, rng, progress).run();
+  // The greedy allocation (Algorithm 1) first, reported before the search's set-up (neighbour
+  // lists, leg table) so that a feasible answer is out at once even on large instances.
+  const Clock::time_point started = Clock::now();
+  Solution greedy = greedy_allocate(problem);
+  if (progress) {
+    progress(std::chrono::duration<double>(Clock::now() - started).count(), greedy.eval.objective,
+             greedy.eval.allocated);
+  }
+  return Memetic(problem, params, rng, progress, started, std::move(greedy)).run();
 }
 
 }  // namespace tcf::alloc

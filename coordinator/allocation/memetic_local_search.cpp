@@ -10,16 +10,13 @@ namespace tcf::alloc::memetic {
 namespace {
 
 std::vector<int> nearest(int count, int keep, const auto& distance) {
-  std::vector<int> all(count);
-  std::iota(all.begin(), all.end(), 0);
-  auto closer = [&](int a, int b) {
-    const double da = distance(a), db = distance(b);
-    return da != db ? da < db : a < b;
-  };
+  std::vector<std::pair<double, int>> all(count);
+  for (int k = 0; k < count; ++k) all[k] = {distance(k), k};
   keep = std::min(keep, count);
-  std::partial_sort(all.begin(), all.begin() + keep, all.end(), closer);
-  all.resize(keep);
-  return all;
+  std::partial_sort(all.begin(), all.begin() + keep, all.end());  // ties: lower index
+  std::vector<int> out(keep);
+  for (int k = 0; k < keep; ++k) out[k] = all[k].second;
+  return out;
 }
 
 }  // namespace
@@ -284,7 +281,7 @@ bool LocalSearch::insert_unallocated() {
   return placed;
 }
 
-void LocalSearch::run(Routes& routes, Rng& rng) {
+void LocalSearch::run(Routes& routes, Rng& rng, const Hooks& hooks) {
   routes_ = &routes;
   moves_this_run_ = 0;
   refresh_top();
@@ -292,11 +289,22 @@ void LocalSearch::run(Routes& routes, Rng& rng) {
   const int n = problem_.task_count();
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
-  bool improved = true;
-  for (int loop = 0; improved && moves_this_run_ < params_.max_moves_per_search; ++loop) {
+  long reported_at = 0;
+  bool improved = true, timed_out = false;
+  for (int loop = 0; improved && !timed_out && moves_this_run_ < params_.max_moves_per_search;
+       ++loop) {
     improved = false;
     for (int k = n - 1; k > 0; --k) std::swap(order[k], order[uniform_int(rng, 0, k)]);
-    for (int u : order) {
+    for (int step = 0; step < n; ++step) {
+      const int u = order[step];
+      if ((step & 63) == 0 && Clock::now() > hooks.deadline) {
+        timed_out = true;  // the routes are admissible as they stand
+        break;
+      }
+      if (hooks.checkpoint && moves_this_run_ - reported_at >= hooks.checkpoint_moves) {
+        reported_at = moves_this_run_;
+        hooks.checkpoint(routes);
+      }
       if (routes.route_of(u) < 0) continue;
       const long tested = task_tested_[u];
       task_tested_[u] = stamp_;
@@ -316,7 +324,7 @@ void LocalSearch::run(Routes& routes, Rng& rng) {
         if (improve_pair(u, r, -1)) improved = true;
       }
     }
-    if (insert_unallocated()) improved = true;
+    if (!timed_out && insert_unallocated()) improved = true;
   }
   routes_ = nullptr;
 }

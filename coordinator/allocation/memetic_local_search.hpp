@@ -12,6 +12,8 @@
 // max-based objectives) when it lowers the larger of the two routes' usages, then their sum,
 // so that non-critical routes keep improving. Each step strictly lowers (F, sorted usages),
 // so the search ends. Unallocated tasks are inserted whenever a feasible place exists.
+#include <chrono>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -26,8 +28,19 @@ class LocalSearch {
  public:
   LocalSearch(const AllocationProblem& problem, const MemeticParams& params);
 
-  /// Improves `routes` in place until no move improves it (or the move cap is hit).
-  void run(Routes& routes, Rng& rng);
+  using Clock = std::chrono::steady_clock;
+  struct Hooks {
+    /// Stop (leaving the routes admissible) once this time has passed.
+    Clock::time_point deadline = Clock::time_point::max();
+    /// Called with the current routes every `checkpoint_moves` applied moves (they only get
+    /// better as the search goes on), e.g. to report progress during a long first search.
+    std::function<void(const Routes&)> checkpoint;
+    long checkpoint_moves = 2000;
+  };
+
+  /// Improves `routes` in place until no move improves it (or the move cap or the deadline
+  /// is hit).
+  void run(Routes& routes, Rng& rng, const Hooks& hooks);
 
   /// Applied moves over all runs (for statistics).
   long moves_applied() const { return moves_applied_; }
