@@ -11,7 +11,7 @@ namespace tcf::motion {
 
 namespace {
 constexpr double kTiny = 1e-12;
-constexpr int kChunk = 64;         // agents per work item of the parallel loop
+constexpr int kChunk = 64;          // agents per work item of the parallel loop
 constexpr double kAnchor_m = 1e-3;  // this close to its goal an agent counts as anchored
 }  // namespace
 
@@ -113,8 +113,8 @@ void CrowdPlanner::prepare() {
     // Settled: at the goal, or arrived before and pushed off it by less than its radius.
     const double band = params_[i].radius_m + params_[i].goal_tolerance_m;
     const double dist_sq = (goal_[i] - pos_[i]).squaredNorm();
-    settled_[i] = at_goal_[i] || (has_goal_[i] && arrived_[i] && !blocked_[i] &&
-                                  dist_sq <= band * band);
+    settled_[i] =
+        at_goal_[i] || (has_goal_[i] && arrived_[i] && !blocked_[i] && dist_sq <= band * band);
     // Anchored: standing on the goal itself. Passers-by avoid it like a static obstacle.
     anchored_[i] = has_goal_[i] && cooperative_[i] && dist_sq <= kAnchor_m * kAnchor_m;
   }
@@ -139,6 +139,9 @@ Eigen::Vector2d CrowdPlanner::compute_velocity(int id) {
 
 Eigen::Vector2d CrowdPlanner::preferred(std::size_t i) const {
   if (!has_goal_[i]) return pref_[i];
+  // A differential-drive robot stops once it has arrived: creeping onto the exact point
+  // would mean turning on the spot.
+  if (settled_[i] && params_[i].model == KinematicModel::kDifferentialDrive) return {0.0, 0.0};
   const Eigen::Vector2d d = goal_[i] - pos_[i];
   const double dist = d.norm();
   if (dist <= kTiny) return Eigen::Vector2d::Zero();

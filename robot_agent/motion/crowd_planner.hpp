@@ -43,15 +43,15 @@ struct CrowdParams {
   double dt_s = 0.25;                  ///< time step Delta t, > 0 (Table A.18)
   int threads = 1;                     ///< threads of compute_velocities(), >= 1
   RvoParams rvo;                       ///< sampling of the thesis RVO
-  int tree_rebuild_interval = 4;  ///< rebuild the k-d tree every this many computes, refit its
-                                  ///< boxes in between (results identical), >= 1
+  int tree_rebuild_interval = 4;       ///< rebuild the k-d tree every this many computes, refit its
+                                       ///< boxes in between (results identical), >= 1
   double symmetry_bias_rad = 0.6;      ///< rotate the preferred velocity right (clockwise) by this
                                        ///< while on a collision course, [0, pi/4]; 0 disables
-  double orca_buffer_ratio = 0.05;  ///< ORCA: soft half-planes use (r_i + r_j)(1 + this), >= 0
-  double priority_skew = 0.1;       ///< ORCA: lower id takes 0.5 - this of a pair's avoidance,
-                                    ///< the higher 0.5 + this, [0, 0.5)
-  bool step_barrier = true;         ///< ORCA: hard one-step separation constraints (orca.hpp)
-  double fallback_slack_mps = 0.1;  ///< ORCA: slack of the infeasible-case fallback, >= 0
+  double orca_buffer_ratio = 0.05;     ///< ORCA: soft half-planes use (r_i + r_j)(1 + this), >= 0
+  double priority_skew = 0.1;          ///< ORCA: lower id takes 0.5 - this of a pair's avoidance,
+                                       ///< the higher 0.5 + this, [0, 0.5)
+  bool step_barrier = true;            ///< ORCA: hard one-step separation constraints (orca.hpp)
+  double fallback_slack_mps = 0.1;     ///< ORCA: slack of the infeasible-case fallback, >= 0
   double ddr_tracking_error_m = 0.05;  ///< ORCA differential drive: lateral error bound E, > 0
   double blocked_goal_margin_m = 0.1;  ///< an agent whose goal is covered by a settled agent stops
                                        ///< once within this gap of it (leaves at twice the gap)

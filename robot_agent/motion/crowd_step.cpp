@@ -76,8 +76,8 @@ bool CrowdPlanner::blocked(std::size_t i, const Scratch& s, int count) const {
   return false;
 }
 
-bool CrowdPlanner::on_collision_course(std::size_t i, const Eigen::Vector2d& pref,
-                                       const Scratch& s, int count) const {
+bool CrowdPlanner::on_collision_course(std::size_t i, const Eigen::Vector2d& pref, const Scratch& s,
+                                       int count) const {
   // Would the preferred velocity hit a neighbour (within the neighbour distance) that keeps
   // its current velocity? No time limit: agents that ORCA has slowed to a stop in a
   // symmetric standoff must still see the conflict.
@@ -127,8 +127,8 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref, S
     // avoidance (responsibilities of a pair still add up to 1).
     const double responsibility =
         cooperative ? 0.5 + (i < k ? -1.0 : 1.0) * params_crowd_.priority_skew : 1.0;
-    if (params_crowd_.step_barrier &&
-        s.neighbors[static_cast<std::size_t>(n)].dist_sq < (r + barrier_reach) * (r + barrier_reach)) {
+    if (params_crowd_.step_barrier && s.neighbors[static_cast<std::size_t>(n)].dist_sq <
+                                          (r + barrier_reach) * (r + barrier_reach)) {
       HalfPlane barrier;
       if (step_barrier(rel, r, vel_[k], cooperative, 1.0 - responsibility, dt, a.max_speed_mps,
                        barrier)) {

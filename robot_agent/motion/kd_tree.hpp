@@ -64,7 +64,7 @@ class KdTree {
 
   std::vector<Node> nodes_;
   std::vector<Leaf> leaves_;
-  int root_ = 0;       ///< code of the root
+  int root_ = 0;  ///< code of the root
   Box root_box_{};
   std::vector<int> index_;  ///< tree order -> point index
   std::vector<int> slot_;   ///< point index -> tree order

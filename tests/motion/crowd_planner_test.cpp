@@ -57,7 +57,9 @@ TEST_P(BothPlanners, HeadOnAgentsPassWithoutTouching) {
   ASSERT_GE(r.steps, 0) << "did not arrive";
   EXPECT_GE(r.steps, 61);       // 4 m at 0.065 m per step is at least 62 steps
   EXPECT_GT(r.min_dist, 0.32);  // bodies (0.16 m each) never touch
-  if (GetParam() == Planner::kOrca) EXPECT_GE(r.min_dist, 0.42 - 1e-6);  // inflated radii
+  if (GetParam() == Planner::kOrca) {
+    EXPECT_GE(r.min_dist, 0.42 - 1e-6);  // inflated radii
+  }
   EXPECT_GT(r.max_abs_y, 0.1);  // they went round each other
   EXPECT_LT((p.position(0) - Eigen::Vector2d(2, 0)).norm(), 0.05);
   EXPECT_LT((p.position(1) - Eigen::Vector2d(-2, 0)).norm(), 0.05);

@@ -115,16 +115,16 @@ TEST(Orca, ReciprocalHalfPlanesGuaranteeNoCollisionWithinTau) {
 }
 
 TEST(Orca, StepBarrierBoundsTheClosingSpeed) {
-  // Gap 1 m, dt 0.25: a cooperative pair may each close at 1 / (2 * 0.25) = 2 m/s.
+  // Gap 1 m, dt 0.25, equal shares: each of a cooperative pair may close at 0.5 / 0.25 = 2 m/s.
   HalfPlane h;
-  ASSERT_TRUE(step_barrier({4.0, 0.0}, 3.0, {0, 0}, true, 0.25, 5.0, h));
+  ASSERT_TRUE(step_barrier({4.0, 0.0}, 3.0, {0, 0}, true, 0.5, 0.25, 5.0, h));
   EXPECT_NEAR(h.point.x(), (1.0 - 1e-6) / 0.5, 1e-12);  // 1e-6 m rounding margin
   EXPECT_LE(violation(h, {1.99, 3.0}), 0.0);            // sideways motion is free
   EXPECT_GT(violation(h, {2.01, 0.0}), 0.0);
   EXPECT_LE(violation(h, {-5.0, 3.0}), 0.0);
-  EXPECT_FALSE(step_barrier({4.0, 0.0}, 3.0, {0, 0}, true, 0.25, 1.5, h));  // cannot bind
+  EXPECT_FALSE(step_barrier({4.0, 0.0}, 3.0, {0, 0}, true, 0.5, 0.25, 1.5, h));  // cannot bind
   // A neighbour that does not yield and comes at 1 m/s leaves 1 / 0.25 - 1 = 3 m/s.
-  ASSERT_TRUE(step_barrier({4.0, 0.0}, 3.0, {-1.0, 0}, false, 0.25, 5.0, h));
+  ASSERT_TRUE(step_barrier({4.0, 0.0}, 3.0, {-1.0, 0}, false, 1.0, 0.25, 5.0, h));
   EXPECT_NEAR(h.point.x(), -1.0 + (1.0 - 1e-6) / 0.25, 1e-9);
 }
 
