@@ -29,8 +29,8 @@ std::string inline_snapshot(const std::string& page, const std::string& snapshot
       safe += '\\';
     }
   }
-  return page.substr(0, at) + "<script id=\"initial-snapshot\" type=\"application/json\">" +
-         safe + "</script>" + page.substr(at + kPlaceholder.size());
+  return page.substr(0, at) + "<script id=\"initial-snapshot\" type=\"application/json\">" + safe +
+         "</script>" + page.substr(at + kPlaceholder.size());
 }
 
 const char* mime_type(const std::string& name) {

@@ -1,0 +1,136 @@
+// The web view in a real browser: a recorded 16T-3R mission is served with --replay, Debian's
+// headless Chromium loads the page; every robot marker and task marker must be in the DOM
+// and the screenshot must be a 1600x1000 PNG (docs/dashboard.png is this screenshot).
+// Skipped only when chromium is not installed (scripts/setup.sh installs it).
+// The fleet fixture (Eigen, via the scenario model) comes before httplib.h: the OpenSSL
+// headers httplib pulls in define macros that break Eigen's headers included after them.
+#include "tests/dashboard/fleet_fixture.hpp"
+// clang-format off
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <unistd.h>
+// clang-format on
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace tcf::dash {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string find_chromium() {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path == nullptr ? "" : path);
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    for (const char* name : {"chromium", "chromium-browser"}) {
+      const fs::path candidate = fs::path(dir) / name;
+      if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
+    }
+  }
+  return "";
+}
+
+std::vector<std::string> chromium_argv(const std::string& chromium, const std::string& profile) {
+  return {chromium,
+          "--headless",
+          "--no-sandbox",
+          "--disable-gpu",
+          "--disable-quic",
+          "--no-first-run",
+          "--disable-background-networking",
+          "--disable-component-update",
+          "--disable-sync",
+          "--user-data-dir=" + profile};
+}
+
+/// Waits (bounded) for the port file the dashboard writes once it listens.
+int read_port(const std::string& path) {
+  for (int i = 0; i < 200; ++i) {
+    std::ifstream in(path);
+    int port = 0;
+    if (in >> port && port > 0) return port;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return 0;
+}
+
+TEST(DashboardBrowser, ReplayOf16T3RShowsEveryRobotAndTaskMarker) {
+  const std::string chromium = find_chromium();
+  if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (scripts/setup.sh installs it)";
+
+  tcf::test::ProcessGroup group;
+  const auto run = test::run_watched_mission(group, "16T-3R", "dashboard_browser_16T-3R", 181);
+  ASSERT_EQ(run.launcher_exit, 0) << "see " << run.out << "/mission.launch.log";
+  ASSERT_TRUE(run.dashboard_exit.has_value() && *run.dashboard_exit == 0)
+      << "see " << run.out << ".dashboard.log";
+  const json report = tcf::test::read_json(run.out + "/mission/report.json");
+
+  // Serve the recording (no DDS) on a free loopback port.
+  const std::string port_file = run.out + "/port";
+  const pid_t server = group.start(
+      {test::dashboard_bin(), "--replay", run.out + "/dashboard.jsonl", "--replay-speed", "0",
+       "--http", "127.0.0.1:0", "--port-file", port_file, "--quiet"},
+      run.out + ".replay.log");
+  const int port = read_port(port_file);
+  ASSERT_GT(port, 0) << "see " << run.out << ".replay.log";
+  httplib::Client client("127.0.0.1", port);
+  client.set_read_timeout(5, 0);
+  bool replayed = false;
+  for (int i = 0; i < 300 && !replayed; ++i) {
+    if (auto res = client.Get("/api/state"); res && res->status == 200) {
+      const json snapshot = json::parse(res->body, nullptr, false);
+      replayed = snapshot.contains("replay") && snapshot["replay"]["done"] == true;
+    }
+    if (!replayed) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ASSERT_TRUE(replayed) << "the replay did not finish";
+  const std::string url = "http://127.0.0.1:" + std::to_string(port) + "/";
+
+  // The DOM after load: the page draws the inlined snapshot while loading.
+  const std::string dom = run.out + "/dom.html";
+  auto dump = chromium_argv(chromium, run.out + "/profile-dom");
+  dump.insert(dump.end(), {"--dump-dom", url});
+  ASSERT_EQ(tcf::test::run_command(dump, dom, std::chrono::seconds(90)), 0);
+  const std::string html = tcf::test::read_text(dom);
+  ASSERT_EQ(report["robots"].size(), 3u);
+  for (const json& r : report["robots"]) {
+    const std::string marker =
+        "class=\"robot-marker\" id=\"robot-" + std::to_string(r["id"].get<int>()) + "\"";
+    EXPECT_NE(html.find(marker), std::string::npos) << marker;
+  }
+  ASSERT_EQ(report["tasks"].size(), 16u);
+  for (const json& t : report["tasks"]) {
+    const std::string marker = "id=\"task-" + std::to_string(t["id"].get<int>()) + "\"";
+    EXPECT_NE(html.find(marker), std::string::npos) << marker;
+  }
+  EXPECT_NE(html.find("16 / 16 tasks done"), std::string::npos);
+
+  // The screenshot: a 1600 x 1000 PNG (IHDR width and height, big-endian).
+  const std::string png = run.out + "/dashboard.png";
+  auto shot = chromium_argv(chromium, run.out + "/profile-shot");
+  shot.insert(shot.end(), {"--window-size=1600,1000", "--screenshot=" + png, url});
+  ASSERT_EQ(tcf::test::run_command(shot, run.out + "/screenshot.log", std::chrono::seconds(90)), 0);
+  const std::string bytes = tcf::test::read_text(png);
+  ASSERT_GT(bytes.size(), 24u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  const auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(bytes[at]) << 24) |
+           (static_cast<unsigned char>(bytes[at + 1]) << 16) |
+           (static_cast<unsigned char>(bytes[at + 2]) << 8) |
+           static_cast<unsigned char>(bytes[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 1600u);
+  EXPECT_EQ(be32(20), 1000u);
+  EXPECT_GT(bytes.size(), 50000u);  // a drawn map, not a blank page
+  group.signal(server, SIGTERM);
+  EXPECT_EQ(group.wait(server, std::chrono::seconds(10)), std::optional<int>(0));
+}
+
+}  // namespace
+}  // namespace tcf::dash
