@@ -1,0 +1,165 @@
+// Faults: a robot_agent killed mid-mission, malformed messages, and the coordinator
+// started before or after the agents.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <fstream>
+#include <map>
+#include <thread>
+
+#include "common/scenario/scenario_io.hpp"
+#include "tests/integration/harness.hpp"
+
+namespace tcf::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::map<std::string, pid_t> read_pids(const std::string& out) {
+  std::map<std::string, pid_t> pids;
+  std::ifstream in(out + "/pids");
+  std::string label;
+  pid_t pid = 0;
+  while (in >> label >> pid) pids[label] = pid;
+  return pids;
+}
+
+long long count_lines(const std::string& path) {
+  std::ifstream in(path);
+  long long n = 0;
+  std::string line;
+  while (std::getline(in, line)) ++n;
+  return n;
+}
+
+std::vector<std::string> launcher_argv(const std::string& scenario, const std::string& out,
+                                       int domain, const std::vector<std::string>& extra) {
+  std::vector<std::string> argv = {"/bin/bash",
+                                   source_dir() + "/scripts/launch.sh",
+                                   scenario_path(scenario),
+                                   "--out",
+                                   out,
+                                   "--domain",
+                                   std::to_string(domain),
+                                   "--bin",
+                                   bin_dir(),
+                                   "--timeout",
+                                   "120"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return argv;
+}
+
+TEST(Faults, KilledAgentIsReportedLostAndTheMissionEndsInBoundedTime) {
+  const std::string out = fresh_dir("fault_kill");
+  ProcessGroup group;
+  const pid_t launcher = group.start(launcher_argv("31T-6R50", out, 167, {"--step-timeout-s", "2"}),
+                                     out + ".launch.log", {dds_env()});
+  // Mid-mission: wait for a few hundred steps in the log.
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (count_lines(out + "/trajectory.jsonl") < 400 &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(20ms);
+  }
+  std::map<std::string, pid_t> pids = read_pids(out);
+  for (const auto& [label, pid] : pids) group.adopt(pid);
+  ASSERT_TRUE(pids.contains("r1")) << read_text(out + ".launch.log");
+  ASSERT_GE(count_lines(out + "/trajectory.jsonl"), 400) << "mission did not start";
+  const auto killed_at = std::chrono::steady_clock::now();
+  group.signal(pids["r1"], SIGKILL);
+
+  const std::optional<int> code = group.wait(launcher, 60s);
+  ASSERT_TRUE(code.has_value()) << "launcher did not end within 60 s of the kill";
+  EXPECT_EQ(*code, 1) << "an incomplete mission must not exit 0";
+  EXPECT_LT(std::chrono::steady_clock::now() - killed_at, 30s);
+  // No process hangs: all of them ended (the launcher also stops stragglers).
+  for (const auto& [label, pid] : pids) EXPECT_FALSE(group.running(pid)) << label;
+
+  const nlohmann::json report = read_json(out + "/report.json");
+  EXPECT_FALSE(report["completed"].get<bool>());
+  ASSERT_EQ(report["lost_robots"], nlohmann::json::array({1}));
+  for (const auto& robot : report["robots"]) {
+    if (robot["id"] != 1) continue;
+    EXPECT_TRUE(robot["lost"].get<bool>());
+    ASSERT_FALSE(robot["unfinished_tasks"].empty());
+    for (const int id : robot["unfinished_tasks"]) {
+      for (const auto& task : report["tasks"]) {
+        if (task["id"] == id) {
+          EXPECT_EQ(task["state"], "failed") << "task " << id;
+        }
+      }
+    }
+  }
+  EXPECT_NE(read_text(out + "/logs/sim.log").find("robot 1 did not answer step"),
+            std::string::npos);
+}
+
+TEST(Faults, MalformedMessagesAreRejectedAndChangeNothing) {
+  const std::string clean_out = fresh_dir("fault_clean");
+  ASSERT_EQ(run_launcher(scenario_path("11T-2R"), clean_out, 168), 0);
+
+  const std::string out = fresh_dir("fault_malformed");
+  ProcessGroup group;
+  group.start({TCF_INJECT_BIN, "--domain", "169", "--robot", "0", "--linger-s", "60"},
+              out + "/inject.log", {dds_env()});
+  std::this_thread::sleep_for(500ms);  // its latched samples are waiting for readers
+  ASSERT_EQ(run_launcher(scenario_path("11T-2R"), out, 169), 0) << read_text(out + ".launch.log");
+  group.kill_all();
+
+  const std::string coordinator = read_text(out + "/logs/coordinator.log");
+  const std::string sim = read_text(out + "/logs/sim.log");
+  const std::string r0 = read_text(out + "/logs/r0.log");
+  EXPECT_NE(coordinator.find("rejected mission/task_status: unknown task id 999"),
+            std::string::npos);
+  EXPECT_NE(coordinator.find("rejected fleet/announce: unknown robot id 77"), std::string::npos);
+  EXPECT_NE(coordinator.find("rejected fleet/state of robot 0: non-finite"), std::string::npos);
+  EXPECT_NE(sim.find("rejected command on r0/cmd_vel: non-finite"), std::string::npos);
+  EXPECT_NE(r0.find("rejected r0/task_sequence plan 5: task 0: non-finite"), std::string::npos);
+  EXPECT_NE(r0.find("rejected sim/truth step 1000000: robot 0 has a non-finite pose"),
+            std::string::npos);
+  // Nothing else broke: the mission is the same, bit for bit.
+  EXPECT_TRUE(read_text(clean_out + "/trajectory.jsonl") == read_text(out + "/trajectory.jsonl"));
+  EXPECT_TRUE(read_json(out + "/report.json")["completed"].get<bool>());
+}
+
+// Starts sim, agents and coordinator by hand with a pause between agents and coordinator.
+std::string mission_with_order(bool coordinator_first, const std::string& name, int domain) {
+  const std::string scenario = scenario_path("6T-2R");
+  const std::string out = fresh_dir(name);
+  const std::vector<std::string> env = {dds_env()};
+  const std::string d = std::to_string(domain);
+  ProcessGroup group;
+  group.start({bin_dir() + "/sim", "--scenario", scenario, "--out", out, "--domain", d},
+              out + "/sim.log", env);
+  std::vector<pid_t> agents;
+  const auto start_agents = [&] {
+    for (const int id : {0, 1}) {
+      agents.push_back(group.start({bin_dir() + "/robot_agent", "--id", std::to_string(id),
+                                    "--scenario", scenario, "--domain", d},
+                                   fmt::format("{}/r{}.log", out, id), env));
+    }
+  };
+  if (!coordinator_first) start_agents();
+  std::this_thread::sleep_for(1500ms);
+  const pid_t coordinator = group.start({bin_dir() + "/coordinator", "--scenario", scenario,
+                                         "--algorithm", "grdta", "--out", out, "--domain", d},
+                                        out + "/coordinator.log", env);
+  if (coordinator_first) {
+    std::this_thread::sleep_for(1500ms);
+    start_agents();
+  }
+  const std::optional<int> code = group.wait(coordinator, 90s);
+  EXPECT_EQ(code, std::optional<int>(0)) << read_text(out + "/coordinator.log");
+  for (const pid_t agent : agents) EXPECT_EQ(group.wait(agent, 10s), std::optional<int>(0));
+  return read_text(out + "/trajectory.jsonl");
+}
+
+TEST(Faults, CoordinatorBeforeOrAfterAgentsGivesTheSameMission) {
+  const std::string after = mission_with_order(false, "order_agents_first", 170);
+  const std::string before = mission_with_order(true, "order_coordinator_first", 171);
+  ASSERT_GT(after.size(), 1000u);
+  EXPECT_TRUE(after == before) << "trajectory logs differ with the start order";
+}
+
+}  // namespace
+}  // namespace tcf::test
