@@ -66,7 +66,8 @@ done
 export CYCLONEDDS_URI="${CYCLONEDDS_URI:-file://$repo/configs/dds/loopback.xml}"
 
 if [ ! -x "$bin/sim" ] || [ ! -x "$bin/robot_agent" ] || [ ! -x "$bin/coordinator" ]; then
-  echo "launch: executables missing in $bin, building (scripts/build.sh)"
+  echo "launch: executables missing in $bin, installing and building (scripts/setup.sh, build.sh)"
+  bash "$repo/scripts/setup.sh"
   bash "$repo/scripts/build.sh"
   bin="$repo/build/bin"
 fi
