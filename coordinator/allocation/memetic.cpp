@@ -163,12 +163,12 @@ class Memetic {
   Rng& rng_;
   ProgressCallback progress_;
   Clock::time_point started_;
-  Solution greedy_;
   memetic::LocalSearch search_;
   memetic::Splitter splitter_;
   memetic::Inserter inserter_;
   memetic::Population population_;
   memetic::Routes work_;
+  Solution greedy_;
   bool interchangeable_ = true;
   std::vector<int> all_tasks_;
   Solution best_;

@@ -7,6 +7,8 @@
 //   thesis (Section 3.3.1 encoding, --objective minmax): GrdGenTA's F of Tables 3.3/3.4,
 //     target at least 10 % lower.
 // Prints one JSON object (or writes it to --json-out) and optionally a markdown table.
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -72,8 +74,25 @@ struct Run {
   double runtime_s = 0.0;
   double time_to_best_s = 0.0;
   double time_to_target_s = -1.0;  // first time the target was met, -1 if never
+  double cpu_s = 0.0;              // process CPU time of the run
+  double cpu_to_target_s = -1.0;   // CPU time when the target was first met
   long iterations = 0;
 };
+
+// Process CPU time: on a loaded machine the wall-clock figures overstate the solver's time.
+double cpu_now_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+// The 1-minute load average (Linux), to tell whether the machine was shared.
+double load_average() {
+  std::ifstream file("/proc/loadavg");
+  double load = -1.0;
+  file >> load;
+  return load;
+}
 
 std::vector<Reference> selected(const Flags& flags) {
   const bool depot = flags.encoding == "depot";
@@ -130,10 +149,14 @@ Run run_one(const Flags& flags, const Reference& ref, unsigned long long seed, d
     progress.open(file);
     if (!progress) throw tcf::InputError("--progress-dir: cannot write " + file);
   }
+  const double cpu_start = cpu_now_s();
   if (options.algorithm == alloc::Algorithm::kMemetic) {
     options.progress = [&](double time_s, double objective, int) {
       run.time_to_best_s = time_s;
-      if (run.time_to_target_s < 0.0 && objective <= target) run.time_to_target_s = time_s;
+      if (run.time_to_target_s < 0.0 && objective <= target) {
+        run.time_to_target_s = time_s;
+        run.cpu_to_target_s = cpu_now_s() - cpu_start;
+      }
       if (progress) {
         progress << json{{"algorithm", flags.algorithm},
                          {"time_s", time_s},
@@ -145,12 +168,14 @@ Run run_one(const Flags& flags, const Reference& ref, unsigned long long seed, d
   }
   tcf::Rng rng(seed);
   const alloc::AllocationResult result = alloc::allocate(scenario, options, rng);
+  run.cpu_s = cpu_now_s() - cpu_start;
   run.value = result.objective_value;
   run.runtime_s = result.runtime_s;
   run.iterations = result.iterations;
   if (options.algorithm != alloc::Algorithm::kMemetic) {
     run.time_to_best_s = result.runtime_s;
-    if (run.value <= target) run.time_to_target_s = result.runtime_s;
+    if (run.value <= target)
+      run.time_to_target_s = result.runtime_s, run.cpu_to_target_s = run.cpu_s;
   }
   return run;
 }
@@ -173,14 +198,16 @@ void run(Flags flags) {
   if (!std::filesystem::is_directory(flags.dir)) {
     throw tcf::InputError("--dir: " + flags.dir + " is not a directory");
   }
+  const double load_before = load_average();
   json runs = json::array(), summary = json::array();
   std::ostringstream table;
   table << "| instance | m | reference | target | best | mean | worst | mean gap | "
-           "mean time to best (s) | target met |\n|---|---|---|---|---|---|---|---|---|---|\n";
+           "time to best (s) | time to target (s) | CPU to target (s) | target met |\n"
+           "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Reference& ref : selected(flags)) {
     const double target = target_of(flags, ref.value);
     double best = std::numeric_limits<double>::infinity(), worst = -best, sum = 0.0;
-    double time_sum = 0.0;
+    double time_sum = 0.0, target_sum = 0.0, cpu_sum = 0.0;
     int met = 0;
     for (unsigned long long seed : flags.seeds) {
       const Run r = run_one(flags, ref, seed, target);
@@ -202,7 +229,11 @@ void run(Flags flags) {
       worst = std::max(worst, r.value);
       sum += r.value;
       time_sum += r.time_to_best_s;
-      met += r.value <= target ? 1 : 0;
+      if (r.value <= target) {
+        ++met;
+        target_sum += r.time_to_target_s;
+        cpu_sum += r.cpu_to_target_s;
+      }
     }
     const int n = static_cast<int>(flags.seeds.size());
     const double mean = sum / n;
@@ -215,6 +246,8 @@ void run(Flags flags) {
                        {"worst", worst},
                        {"mean_gap_percent", std::isnan(gap) ? json() : json(gap)},
                        {"mean_time_to_best_s", time_sum / n},
+                       {"mean_time_to_target_s", met ? json(target_sum / met) : json()},
+                       {"mean_cpu_to_target_s", met ? json(cpu_sum / met) : json()},
                        {"runs_meeting_target", met},
                        {"runs", n}});
     const int d = 2;
@@ -223,7 +256,8 @@ void run(Flags flags) {
           << (std::isnan(target) ? "-" : fixed(target, d)) << " | " << fixed(best, d) << " | "
           << fixed(mean, d) << " | " << fixed(worst, d) << " | "
           << (std::isnan(gap) ? "-" : fixed(gap, 2) + " %") << " | " << fixed(time_sum / n, 2)
-          << " | " << met << "/" << n << " |\n";
+          << " | " << (met ? fixed(target_sum / met, 2) : "-") << " | "
+          << (met ? fixed(cpu_sum / met, 2) : "-") << " | " << met << "/" << n << " |\n";
   }
   const json out = {{"benchmark", "tsplib"},
                     {"encoding", flags.encoding},
@@ -232,6 +266,8 @@ void run(Flags flags) {
                     {"time_limit_s", flags.time_limit_s},
                     {"iterations", flags.iterations},
                     {"seeds", flags.seeds},
+                    {"load_average_before", load_before},
+                    {"load_average_after", load_average()},
                     {"summary", summary},
                     {"runs", runs}};
   if (flags.json_out.empty()) {
