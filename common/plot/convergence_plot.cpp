@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <map>
 
 #include "common/core/error.hpp"
 #include "common/plot/axes.hpp"
@@ -24,7 +25,7 @@ SvgDocument convergence_plot(const ConvergencePlotInput& input) {
   }
   bounds.add(0.0, bounds.y().min);
   const Rect area{90.0, 60.0, 640.0, 420.0};
-  SvgDocument svg(1000.0, 560.0, input.title);
+  SvgDocument svg(1130.0, 560.0, input.title);
   svg.text({area.x, 30.0}, input.title, TextStyle{16.0, "#111", Anchor::kStart, true},
            {{"class", "title"}});
   const AxesOptions options{.x_label = "computation time",
@@ -34,6 +35,10 @@ SvgDocument convergence_plot(const ConvergencePlotInput& input) {
                             .padding = 0.04};
   const Axes axes(area, bounds.x(), bounds.y(), options);
   axes.draw(svg);
+  // Runs that share a label (same algorithm, other seeds) are told apart as "(run k)".
+  std::map<std::string, int> label_count;
+  for (const ProgressSeries& s : input.series) ++label_count[s.label];
+  std::map<std::string, int> label_seen;
   std::vector<LegendEntry> legend;
   svg.begin_group({{"class", "series-group"}});
   for (std::size_t k = 0; k < input.series.size(); ++k) {
@@ -47,13 +52,15 @@ SvgDocument convergence_plot(const ConvergencePlotInput& input) {
       points.push_back(axes.to_px(s.time_s[i], s.objective[i]));
     }
     points.push_back(axes.to_px(t_max, s.objective.back()));
-    svg.path(points, Style{colour, "none", 2.0}, {{"class", "series"}, {"data-label", s.label}});
+    std::string label = s.label;
+    if (label_count[s.label] > 1) label += fmt::format(" (run {})", ++label_seen[s.label]);
+    svg.path(points, Style{colour, "none", 2.0}, {{"class", "series"}, {"data-label", label}});
     legend.emplace_back(
-        fmt::format("{}: F = {:.2f} m at {:.2f} s", s.label, s.objective.back(), s.time_s.back()),
+        fmt::format("{}: F = {:.2f} m at {:.2f} s", label, s.objective.back(), s.time_s.back()),
         Style{colour, "none", 2.0});
   }
   svg.end_group();
-  draw_legend(svg, {area.x + area.width + 20.0, area.y}, 230.0, legend, "Runs (best so far)");
+  draw_legend(svg, {area.x + area.width + 20.0, area.y}, 360.0, legend, "Runs (best so far)");
   return svg;
 }
 

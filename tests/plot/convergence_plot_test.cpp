@@ -55,6 +55,19 @@ TEST(Convergence, OneStepLinePerRun) {
   EXPECT_STREQ(titles[1]->GetText(), "objective F (m)");
 }
 
+TEST(Convergence, RunsWithTheSameLabelAreNumbered) {
+  ConvergencePlotInput input;
+  input.series.push_back({"memetic", {0.1}, {300}});
+  input.series.push_back({"memetic", {0.2}, {290}});
+  input.series.push_back({"grdgenta", {0.3}, {310}});
+  const auto svg = test::parse_svg(convergence_plot(input).str());
+  const auto lines = test::find_all(svg, "path", "series");
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_STREQ(lines[0]->Attribute("data-label"), "memetic (run 1)");
+  EXPECT_STREQ(lines[1]->Attribute("data-label"), "memetic (run 2)");
+  EXPECT_STREQ(lines[2]->Attribute("data-label"), "grdgenta");
+}
+
 TEST(Convergence, BadInputIsRejected) {
   const auto path = write("bad.jsonl", "{\"time_s\":0.1,\"objective\":900}\n{\"time_s\":1}\n");
   try {
