@@ -75,7 +75,8 @@ TEST_P(FullMission, CompletesSafelyWithPlannedUsageAndPrerequisiteOrder) {
 INSTANTIATE_TEST_SUITE_P(Thesis, FullMission,
                          ::testing::Values(MissionCase{"6T-2R", "grdta", 160, true},
                                            MissionCase{"11T-2R", "grdta", 161, true},
-                                           MissionCase{"16T-3R", "grdgenta", 162, false}),
+                                           MissionCase{"16T-3R", "grdgenta", 162, false},
+                                           MissionCase{"31T-6R50", "grdgenta", 163, true}),
                          // 31T-6R50 (domain 163) still misses its checks; it returns here
                          // once it passes (see the closing note).
                          [](const auto& info) {
