@@ -56,6 +56,7 @@ int CrowdPlanner::add_agent(const Eigen::Vector2d& position_m, const AgentParams
   heading_vel_.emplace_back(0.0, 0.0);
   yaw_.push_back(yaw_rad);
   radius_.push_back(0.0);
+  body_.push_back({});
   has_goal_.push_back(0);
   at_goal_.push_back(0);
   settled_.push_back(0);
@@ -117,23 +118,39 @@ void CrowdPlanner::prepare() {
         at_goal_[i] || (has_goal_[i] && arrived_[i] && !blocked_[i] && dist_sq <= band * band);
     // Anchored: standing on the goal itself. Passers-by avoid it like a static obstacle.
     anchored_[i] = has_goal_[i] && cooperative_[i] && dist_sq <= kAnchor_m * kAnchor_m;
+    body_[i] = {pos_[i].x(), pos_[i].y(),
+                vel_[i].x(), vel_[i].y(),
+                radius_[i],  (cooperative_[i] ? kCooperative : 0) | (anchored_[i] ? kAnchored : 0)};
   }
 }
 
 void CrowdPlanner::compute_velocities() {
   prepare();
-  const std::vector<int>& order = tree_.order();  // spatially coherent work items
-  pool_->parallel_for(size(), kChunk, [&](int begin, int end, int thread) {
-    Scratch& s = scratch_[static_cast<std::size_t>(thread)];
-    for (int k = begin; k < end; ++k) {
-      compute_one(static_cast<std::size_t>(order[static_cast<std::size_t>(k)]), s);
-    }
-  });
+  // Work items are k-d tree leaves: their agents are neighbours of each other, so they share
+  // one search for the leaves they can see (KdTree::leaf_candidates).
+  const std::vector<int>& order = tree_.order();
+  pool_->parallel_for(
+      tree_.leaf_count(), kChunk / KdTree::kLeafSize, [&](int begin, int end, int thread) {
+        Scratch& s = scratch_[static_cast<std::size_t>(thread)];
+        for (int l = begin; l < end; ++l) {
+          const auto [first, last] = tree_.leaf_slots(l);
+          double reach = 0.0;
+          for (int k = first; k < last; ++k) {
+            reach = std::max(reach,
+                             params_[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])]
+                                 .neighbor_dist_m);
+          }
+          tree_.leaf_candidates(l, reach, s.leaves);
+          for (int k = first; k < last; ++k) {
+            compute_one(static_cast<std::size_t>(order[static_cast<std::size_t>(k)]), s, &s.leaves);
+          }
+        }
+      });
 }
 
 Eigen::Vector2d CrowdPlanner::compute_velocity(int id) {
   prepare();
-  compute_one(at(id), scratch_[0]);
+  compute_one(at(id), scratch_[0], nullptr);
   return new_vel_[at(id)];
 }
 

@@ -109,15 +109,23 @@ class CrowdPlanner {
   const CrowdParams& crowd_params() const { return params_crowd_; }
 
  private:
+  /// The snapshot of one agent that neighbours read (one cache line).
+  struct Body {
+    double x, y, vx, vy, radius;
+    int flags;
+  };
+  static constexpr int kCooperative = 1, kAnchored = 2;
   /// Per-thread working storage of phase 1.
   struct Scratch {
     std::vector<KdTree::Neighbor> neighbors;
     std::vector<HalfPlane> lines, soft, lp3;
     std::vector<RvoNeighbor> rvo;
+    std::vector<int> leaves;  ///< candidate k-d tree leaves of the current work item
   };
   std::size_t at(int id) const;
   void prepare();
-  void compute_one(std::size_t i, Scratch& s);
+  /// Phase 1 for agent i; `leaves` (or nullptr: full search) restricts the neighbour search.
+  void compute_one(std::size_t i, Scratch& s, const std::vector<int>* leaves);
   Eigen::Vector2d preferred(std::size_t i) const;
   bool blocked(std::size_t i, const Scratch& s, int count) const;
   /// i is anchored on its goal and covers k's goal: k yields fully, i does not yield to k.
@@ -137,6 +145,7 @@ class CrowdPlanner {
   double bias_cos_ = 1.0, bias_sin_ = 0.0;
   long computes_ = 0;  ///< calls of prepare(), for the tree rebuild schedule
   KdTree tree_;
+  std::vector<Body> body_;  ///< built by prepare()
   std::vector<Scratch> scratch_;
   std::unique_ptr<class WorkerPool> pool_;
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <numbers>
 
@@ -109,6 +110,12 @@ CrowdScenario make_crowd_scenario(const std::string& name, int n, Planner planne
 
 namespace {
 
+double process_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
 // Collisions and the smallest centre distance of the current positions.
 void measure(const CrowdPlanner& planner, const CrowdScenario& s, KdTree& tree,
              std::vector<Eigen::Vector2d>& pos, CrowdRunResult& r) {
@@ -159,10 +166,12 @@ CrowdRunResult run_crowd(const CrowdScenario& scenario, const CrowdRunOptions& o
 
   using Clock = std::chrono::steady_clock;
   Clock::duration busy{};
+  double cpu_ms = 0.0;
   int settle_left = -1;  // counts down once everyone arrived
   std::vector<Eigen::Vector2d> settled_at;
   for (int step = 0;; ++step) {
     const auto t0 = Clock::now();
+    const double c0 = process_cpu_ms();
     planner.compute_velocities();
     for (int i = 0; i < planner.size(); ++i) {
       if (planner.arrived(i) && r.arrival_step[static_cast<std::size_t>(i)] < 0) {
@@ -182,7 +191,10 @@ CrowdRunResult run_crowd(const CrowdScenario& scenario, const CrowdRunOptions& o
     if (settle_left > 0) --settle_left;
     planner.apply();
     const auto t2 = Clock::now();
-    if (settle_left < 0) busy += (t2 - t0);
+    if (settle_left < 0) {
+      busy += (t2 - t0);
+      cpu_ms += process_cpu_ms() - c0;
+    }
     measure(planner, scenario, metric_tree, pos, r);
     if (options.record) r.trajectory.push_back(pos);
     if (settle_left >= 0) {
@@ -198,6 +210,7 @@ CrowdRunResult run_crowd(const CrowdScenario& scenario, const CrowdRunOptions& o
   }
   r.ms_per_step =
       r.steps > 0 ? std::chrono::duration<double, std::milli>(busy).count() / r.steps : 0.0;
+  r.cpu_ms_per_step = r.steps > 0 ? cpu_ms / r.steps : 0.0;
   return r;
 }
 

@@ -64,6 +64,7 @@ struct CrowdRunResult {
   double max_goal_error_m = 0.0;  ///< largest final distance to the goal
   double settle_motion_m = 0.0;   ///< largest displacement of an agent during settle_steps
   double ms_per_step = 0.0;       ///< mean wall time of compute + apply over the run
+  double cpu_ms_per_step = 0.0;   ///< mean process CPU time of the same (all threads)
   int threads = 1;
   std::vector<int> arrival_step;  ///< first step each agent counted as arrived (-1: never)
   std::vector<std::vector<Eigen::Vector2d>> trajectory;  ///< [step][agent], if recorded

@@ -17,7 +17,7 @@ Eigen::Vector2d clamp_speed(const Eigen::Vector2d& v, double max_speed) {
 
 }  // namespace
 
-void CrowdPlanner::compute_one(std::size_t i, Scratch& s) {
+void CrowdPlanner::compute_one(std::size_t i, Scratch& s, const std::vector<int>* leaves) {
   const AgentParams& a = params_[i];
   Eigen::Vector2d pref = preferred(i);
   if (!a.cooperative) {
@@ -25,10 +25,13 @@ void CrowdPlanner::compute_one(std::size_t i, Scratch& s) {
     arrived_[i] = !has_goal_[i] || at_goal_[i];
     return;
   }
-  const int count = a.max_neighbors > 0
-                        ? tree_.nearest(pos_[i], static_cast<int>(i), a.neighbor_dist_m,
-                                        a.max_neighbors, s.neighbors.data())
-                        : 0;
+  int count = 0;
+  if (a.max_neighbors > 0) {
+    count = leaves ? tree_.nearest_in(*leaves, pos_[i], static_cast<int>(i), a.neighbor_dist_m,
+                                      a.max_neighbors, s.neighbors.data())
+                   : tree_.nearest(pos_[i], static_cast<int>(i), a.neighbor_dist_m, a.max_neighbors,
+                                   s.neighbors.data());
+  }
   bool arrived = !has_goal_[i] || settled_[i];  // settled: at the goal, with hysteresis
   const bool is_blocked = !arrived && blocked(i, s, count);
   if (is_blocked) {
@@ -41,12 +44,12 @@ void CrowdPlanner::compute_one(std::size_t i, Scratch& s) {
     new_vel_[i] = heading_vel_[i] = clamp_speed(pref, a.max_speed_mps);
     return;
   }
-  if (params_crowd_.symmetry_bias_rad > 0.0 && pref.squaredNorm() > kTiny &&
-      on_collision_course(i, pref, s, count)) {
-    pref = Eigen::Vector2d(bias_cos_ * pref.x() + bias_sin_ * pref.y(),
-                           -bias_sin_ * pref.x() + bias_cos_ * pref.y());  // keep right
-  }
   if (a.planner == Planner::kRvo) {
+    if (params_crowd_.symmetry_bias_rad > 0.0 && pref.squaredNorm() > kTiny &&
+        on_collision_course(i, pref, s, count)) {
+      pref = Eigen::Vector2d(bias_cos_ * pref.x() + bias_sin_ * pref.y(),
+                             -bias_sin_ * pref.x() + bias_cos_ * pref.y());  // keep right
+    }
     new_vel_[i] = heading_vel_[i] = rvo(i, pref, s, count);
   } else if (a.model == KinematicModel::kDifferentialDrive) {
     heading_vel_[i] = orca(i, pref, s, count, false);
@@ -94,58 +97,76 @@ bool CrowdPlanner::on_collision_course(std::size_t i, const Eigen::Vector2d& pre
   return false;
 }
 
-Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref, Scratch& s,
+Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in, Scratch& s,
                                    int count, bool heading_strip) const {
   const AgentParams& a = params_[i];
+  const Body& me = body_[i];
   const double dt = params_crowd_.dt_s;
-  s.lines.clear();
-  s.soft.clear();
+  // Hard half-planes go to the front of s.lines, soft ones to s.soft, then after the hard.
+  s.lines.resize(static_cast<std::size_t>(2 * count + 2));
+  s.soft.resize(static_cast<std::size_t>(count));
+  std::size_t hard = 0, soft = 0;
   if (heading_strip) {
     // Differential drive: the robot moves (v . h) h, so |v . n| dt <= E keeps it within E of
     // the holonomic path; the strip |v . n| <= E / dt is kept as two hard half-planes.
     const Eigen::Vector2d h(std::cos(yaw_[i]), std::sin(yaw_[i]));
     const Eigen::Vector2d n(-h.y(), h.x());
     const double c = params_crowd_.ddr_tracking_error_m / dt;
-    s.lines.push_back({c * n, -h});
-    s.lines.push_back({-c * n, h});
+    s.lines[hard++] = {c * n, -h};
+    s.lines[hard++] = {-c * n, h};
   }
   const double inv_tau = 1.0 / a.time_horizon_s;
   const double inv_dt = 1.0 / dt;
-  const double r_i = radius_[i];
-  const double barrier_reach = 2.0 * dt * (a.max_speed_mps + a.max_speed_mps);
+  const double buffer = 1.0 + params_crowd_.orca_buffer_ratio;
+  const double barrier_reach = 4.0 * dt * a.max_speed_mps;
+  const double skew = params_crowd_.priority_skew;
+  const Eigen::Vector2d v_i(me.vx, me.vy);
+  const bool bias = params_crowd_.symmetry_bias_rad > 0.0 && pref_in.squaredNorm() > kTiny;
+  bool conflict = false;
   for (int n = 0; n < count; ++n) {
-    const auto k = static_cast<std::size_t>(s.neighbors[static_cast<std::size_t>(n)].index);
-    const Eigen::Vector2d rel = pos_[k] - pos_[i];
-    const double r = r_i + radius_[k];
+    const KdTree::Neighbor& nbr = s.neighbors[static_cast<std::size_t>(n)];
+    const auto k = static_cast<std::size_t>(nbr.index);
+    const Body& other = body_[k];
+    const Eigen::Vector2d rel(other.x - me.x, other.y - me.y);
+    const Eigen::Vector2d v_k(other.vx, other.vy);
+    const double r = me.radius + other.radius;
+    if (bias && !conflict) {
+      // Keep-right trigger: would the preferred velocity hit k if k kept its velocity?
+      const Eigen::Vector2d w = pref_in - v_k;
+      const double along = rel.dot(w);
+      const double r_soft = r * buffer + 1e-6;
+      conflict = along > 0.0 &&
+                 nbr.dist_sq * w.squaredNorm() - along * along < r_soft * r_soft * w.squaredNorm();
+    }
     // An agent anchored on a goal that the other one also wants holds it: the other takes
     // all of the avoidance (and then stops next to it), the anchored one keeps only its
     // barrier, so it is not pushed off its goal.
-    const bool k_settled_for_i = holds_goal_against(k, i);
-    const bool i_settled_for_k = holds_goal_against(i, k) && cooperative_[k];
-    const bool cooperative = cooperative_[k] != 0 && !k_settled_for_i;
+    const bool k_holds = (other.flags & kAnchored) && holds_goal_against(k, i);
+    const bool i_holds =
+        (me.flags & kAnchored) && (other.flags & kCooperative) && holds_goal_against(i, k);
+    const bool cooperative = (other.flags & kCooperative) && !k_holds;
     // Right of way by id breaks symmetric standoffs: the lower id takes less of the
-    // avoidance (responsibilities of a pair still add up to 1).
-    const double responsibility =
-        cooperative ? 0.5 + (i < k ? -1.0 : 1.0) * params_crowd_.priority_skew : 1.0;
-    if (params_crowd_.step_barrier && s.neighbors[static_cast<std::size_t>(n)].dist_sq <
-                                          (r + barrier_reach) * (r + barrier_reach)) {
-      HalfPlane barrier;
-      if (step_barrier(rel, r, vel_[k], cooperative, 1.0 - responsibility, dt, a.max_speed_mps,
-                       barrier)) {
-        s.lines.push_back(barrier);
+    // avoidance (the responsibilities of a pair still add up to 1).
+    const double responsibility = cooperative ? 0.5 + (i < k ? -skew : skew) : 1.0;
+    if (params_crowd_.step_barrier && nbr.dist_sq < (r + barrier_reach) * (r + barrier_reach)) {
+      if (step_barrier(rel, r, v_k, cooperative, 1.0 - responsibility, dt, a.max_speed_mps,
+                       s.lines[hard])) {
+        ++hard;
       }
     }
-    if (i_settled_for_k) continue;
-    OrcaNeighbor nb;
-    nb.relative_position_m = rel;
-    nb.relative_velocity_mps = vel_[i] - vel_[k];
-    nb.combined_radius_m = r * (1.0 + params_crowd_.orca_buffer_ratio);
-    nb.responsibility = responsibility;
-    s.soft.push_back(orca_half_plane(nb, vel_[i], inv_tau, inv_dt));
+    if (i_holds) continue;
+    s.soft[soft++] =
+        orca_half_plane({rel, v_i - v_k, r * buffer, responsibility}, v_i, inv_tau, inv_dt);
   }
-  const std::size_t hard = s.lines.size();
-  s.lines.insert(s.lines.end(), s.soft.begin(), s.soft.end());
-  return solve_velocity(s.lines, hard, a.max_speed_mps, pref, params_crowd_.fallback_slack_mps,
+  Eigen::Vector2d pref = pref_in;
+  if (conflict) {
+    pref = Eigen::Vector2d(bias_cos_ * pref.x() + bias_sin_ * pref.y(),
+                           -bias_sin_ * pref.x() + bias_cos_ * pref.y());  // keep right
+  }
+  std::copy(s.soft.begin(), s.soft.begin() + static_cast<std::ptrdiff_t>(soft),
+            s.lines.begin() + static_cast<std::ptrdiff_t>(hard));
+  const std::span<const HalfPlane> lines(s.lines.data(), hard + soft);
+  return solve_velocity(lines, hard, a.max_speed_mps, pref, params_crowd_.fallback_slack_mps,
                         s.lp3);
 }
 

@@ -36,6 +36,7 @@ void KdTree::build(std::span<const Eigen::Vector2d> points) {
   std::iota(index_.begin(), index_.end(), 0);
   nodes_.clear();
   leaves_.clear();
+  leaf_box_.clear();
   xs_.resize(points.size());
   ys_.resize(points.size());
   slot_.resize(points.size());
@@ -76,17 +77,18 @@ void KdTree::refit(std::span<const Eigen::Vector2d> points) {
     return Box{std::min(a.min_x, b.min_x), std::max(a.max_x, b.max_x), std::min(a.min_y, b.min_y),
                std::max(a.max_y, b.max_y)};
   };
+  for (std::size_t l = 0; l < leaves_.size(); ++l) leaf_box_[l] = leaf_box(leaves_[l]);
   // Nodes are stored parent before children: walk backwards so children are done first.
   for (std::size_t n = nodes_.size(); n-- > 0;) {
     Node& node = nodes_[n];
     for (int c = 0; c < 2; ++c) {
       const int code = node.child[c];
-      node.box[c] = code < 0 ? leaf_box(leaves_[static_cast<std::size_t>(~code)])
+      node.box[c] = code < 0 ? leaf_box_[static_cast<std::size_t>(~code)]
                              : merge(nodes_[static_cast<std::size_t>(code)].box[0],
                                      nodes_[static_cast<std::size_t>(code)].box[1]);
     }
   }
-  root_box_ = root_ < 0 ? leaf_box(leaves_[static_cast<std::size_t>(~root_)])
+  root_box_ = root_ < 0 ? leaf_box_[static_cast<std::size_t>(~root_)]
                         : merge(nodes_[static_cast<std::size_t>(root_)].box[0],
                                 nodes_[static_cast<std::size_t>(root_)].box[1]);
 }
@@ -95,6 +97,7 @@ int KdTree::build_range(int begin, int end, const Box& box,
                         std::span<const Eigen::Vector2d> points) {
   if (end - begin <= kLeafSize) {
     leaves_.push_back({begin, end});
+    leaf_box_.push_back(box);
     return ~static_cast<int>(leaves_.size() - 1);
   }
   const int axis = (box.max_x - box.min_x) >= (box.max_y - box.min_y) ? 0 : 1;
@@ -134,21 +137,8 @@ int KdTree::nearest(const Eigen::Vector2d& query, int self, double radius_m, int
     const Entry e = stack[--top];
     if (e.dist_sq >= bound) continue;
     if (e.code < 0) {
-      const Leaf& leaf = leaves_[static_cast<std::size_t>(~e.code)];
-      for (int i = leaf.begin; i < leaf.end; ++i) {
-        const double dx = xs_[static_cast<std::size_t>(i)] - qx;
-        const double dy = ys_[static_cast<std::size_t>(i)] - qy;
-        const double d2 = dx * dx + dy * dy;
-        if (d2 >= bound || i == self_slot) continue;
-        const int idx = index_[static_cast<std::size_t>(i)];
-        if (count < max_k) {  // unsorted until full
-          out[count++] = {d2, idx};
-          if (count == max_k) bound = worst_of(out, max_k, worst);
-        } else {  // replace the farthest kept one
-          out[worst] = {d2, idx};
-          bound = worst_of(out, max_k, worst);
-        }
-      }
+      scan_leaf(leaves_[static_cast<std::size_t>(~e.code)], qx, qy, self_slot, max_k, out, count,
+                worst, bound);
       continue;
     }
     const Node& n = nodes_[static_cast<std::size_t>(e.code)];
@@ -161,6 +151,29 @@ int KdTree::nearest(const Eigen::Vector2d& query, int self, double radius_m, int
     if (d_far < bound) stack[top++] = {n.child[1 - near], d_far};
     if (d_near < bound) stack[top++] = {n.child[near], d_near};
   }
+  sort_neighbors(out, count);
+  return count;
+}
+
+void KdTree::scan_leaf(const Leaf& leaf, double qx, double qy, int self_slot, int max_k,
+                       Neighbor* out, int& count, int& worst, double& bound) const {
+  for (int i = leaf.begin; i < leaf.end; ++i) {
+    const double dx = xs_[static_cast<std::size_t>(i)] - qx;
+    const double dy = ys_[static_cast<std::size_t>(i)] - qy;
+    const double d2 = dx * dx + dy * dy;
+    if (d2 >= bound || i == self_slot) continue;
+    const int idx = index_[static_cast<std::size_t>(i)];
+    if (count < max_k) {  // unsorted until full
+      out[count++] = {d2, idx};
+      if (count == max_k) bound = worst_of(out, max_k, worst);
+    } else {  // replace the farthest kept one
+      out[worst] = {d2, idx};
+      bound = worst_of(out, max_k, worst);
+    }
+  }
+}
+
+void KdTree::sort_neighbors(Neighbor* out, int count) {
   for (int j = 1; j < count; ++j) {  // insertion sort by (distance, index); count is small
     const Neighbor x = out[j];
     int p = j;
@@ -171,6 +184,47 @@ int KdTree::nearest(const Eigen::Vector2d& query, int self, double radius_m, int
     }
     out[p] = x;
   }
+}
+
+void KdTree::leaf_candidates(int l, double radius_m, std::vector<int>& out) const {
+  out.clear();
+  if (leaves_.empty()) return;
+  const Box& box = leaf_box_[static_cast<std::size_t>(l)];
+  const double r2 = radius_m * radius_m;
+  thread_local std::vector<std::pair<double, int>> found;
+  found.clear();
+  int stack[128];
+  int top = 0;
+  if (box_box_dist_sq(box, root_box_) < r2) stack[top++] = root_;
+  while (top > 0) {
+    const int code = stack[--top];
+    if (code < 0) {
+      const int leaf = ~code;
+      found.emplace_back(box_box_dist_sq(box, leaf_box_[static_cast<std::size_t>(leaf)]), leaf);
+      continue;
+    }
+    const Node& n = nodes_[static_cast<std::size_t>(code)];
+    for (int c = 0; c < 2; ++c) {
+      if (box_box_dist_sq(box, n.box[c]) < r2) stack[top++] = n.child[c];
+    }
+  }
+  std::sort(found.begin(), found.end());
+  for (const auto& f : found) out.push_back(f.second);
+}
+
+int KdTree::nearest_in(std::span<const int> leaves, const Eigen::Vector2d& query, int self,
+                       double radius_m, int max_k, Neighbor* out) const {
+  if (max_k <= 0) return 0;
+  const double qx = query.x(), qy = query.y();
+  const int self_slot = self >= 0 ? slot_[static_cast<std::size_t>(self)] : -1;
+  double bound = radius_m * radius_m;
+  int count = 0, worst = 0;
+  for (const int l : leaves) {
+    if (box_dist_sq(leaf_box_[static_cast<std::size_t>(l)], qx, qy) >= bound) continue;
+    scan_leaf(leaves_[static_cast<std::size_t>(l)], qx, qy, self_slot, max_k, out, count, worst,
+              bound);
+  }
+  sort_neighbors(out, count);
   return count;
 }
 

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace tcf::motion {
@@ -33,6 +34,21 @@ class KdTree {
   int nearest(const Eigen::Vector2d& query, int self, double radius_m, int max_k,
               Neighbor* out) const;
 
+  /// Batched queries: the tree's leaves (buckets of <= kLeafSize points in tree order).
+  int leaf_count() const { return static_cast<int>(leaves_.size()); }
+  /// Tree-order slots [first, second) of leaf l; order()[slot] is the point index.
+  std::pair<int, int> leaf_slots(int l) const {
+    const Leaf& leaf = leaves_[static_cast<std::size_t>(l)];
+    return {leaf.begin, leaf.end};
+  }
+  /// The leaves whose box is closer than radius_m to the box of leaf l, nearest first.
+  void leaf_candidates(int l, double radius_m, std::vector<int>& out) const;
+  /// nearest() over the given leaves only: exact for a query point in leaf l when `leaves`
+  /// came from leaf_candidates(l, r) with r >= radius_m. The traversal is shared by the
+  /// points of one leaf.
+  int nearest_in(std::span<const int> leaves, const Eigen::Vector2d& query, int self,
+                 double radius_m, int max_k, Neighbor* out) const;
+
   /// Calls visit(index, dist_sq) for every point with distance < radius_m (any order).
   template <typename Visit>
   void within(const Eigen::Vector2d& query, double radius_m, Visit&& visit) const;
@@ -56,6 +72,15 @@ class KdTree {
   };
   int build_range(int begin, int end, const Box& box, std::span<const Eigen::Vector2d> points);
   static Box bounds(const int* begin, const int* end, std::span<const Eigen::Vector2d> points);
+  static double box_box_dist_sq(const Box& a, const Box& b) {
+    const double dx = std::max(0.0, std::max(b.min_x - a.max_x, a.min_x - b.max_x));
+    const double dy = std::max(0.0, std::max(b.min_y - a.max_y, a.min_y - b.max_y));
+    return dx * dx + dy * dy;
+  }
+  /// Scans one leaf into the k-best list `out` (see nearest()).
+  void scan_leaf(const Leaf& leaf, double qx, double qy, int self_slot, int max_k, Neighbor* out,
+                 int& count, int& worst, double& bound) const;
+  static void sort_neighbors(Neighbor* out, int count);
   static double box_dist_sq(const Box& b, double x, double y) {
     const double dx = std::max(0.0, std::max(b.min_x - x, x - b.max_x));
     const double dy = std::max(0.0, std::max(b.min_y - y, y - b.max_y));
@@ -64,7 +89,8 @@ class KdTree {
 
   std::vector<Node> nodes_;
   std::vector<Leaf> leaves_;
-  int root_ = 0;  ///< code of the root
+  std::vector<Box> leaf_box_;  ///< box of each leaf
+  int root_ = 0;               ///< code of the root
   Box root_box_{};
   std::vector<int> index_;  ///< tree order -> point index
   std::vector<int> slot_;   ///< point index -> tree order

@@ -31,7 +31,8 @@ nlohmann::json to_json(const tcf::motion::CrowdRunResult& r) {
           {"min_separation_m", r.min_separation_m},
           {"max_goal_error_m", r.max_goal_error_m},
           {"settle_motion_m", r.settle_motion_m},
-          {"ms_per_step", r.ms_per_step}};
+          {"ms_per_step", r.ms_per_step},
+          {"cpu_ms_per_step", r.cpu_ms_per_step}};
 }
 
 void run(const CrowdFlags& f) {
