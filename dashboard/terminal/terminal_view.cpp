@@ -33,11 +33,9 @@ std::string header_line(const MissionRow& m) {
 std::string progress_line(const MissionRow& m) {
   std::string sep = std::isfinite(m.min_separation_m) ? fmt::format("{:.2f} m", m.min_separation_m)
                                                       : std::string("-");
-  return fmt::format(
-      "tasks {}/{} done ({} assigned) | makespan est {:.1f} s (plan {:.1f}) | "
-      "min sep {}",
-      m.tasks_done, m.tasks_total, m.tasks_assigned, m.makespan_estimate_s, m.planned_makespan_s,
-      sep);
+  return fmt::format("done {}/{} ({} assigned) | makespan est {:.1f} s, plan {:.1f} s | min sep {}",
+                     m.tasks_done, m.tasks_total, m.tasks_assigned, m.makespan_estimate_s,
+                     m.planned_makespan_s, sep);
 }
 
 std::string robot_line(const RobotRow& r) {

@@ -26,8 +26,7 @@ TEST(TerminalView, FixtureScreenShowsEveryRow) {
   expect_fits(lines, 80, 24);
   ASSERT_GE(lines.size(), 8u);
   EXPECT_EQ(lines[0], "TCF fleet | fixture grdta plan 1 | RUNNING | step 30 t=3.0 s");
-  EXPECT_EQ(lines[1],
-            "tasks 2/3 done (3 assigned) | makespan est 15.0 s (plan 20.0) | min sep 2.50 m");
+  EXPECT_EQ(lines[1], "done 2/3 (3 assigned) | makespan est 15.0 s, plan 20.0 s | min sep 2.50 m");
   // r0: x 2, y 0, yaw 0.5 rad = 29 deg, task T0, usage 4 of 10 m, 1 of 2 tasks done.
   EXPECT_EQ(lines[3], "r0    beta        2.00    0.00   29 T0       4.00 /   10.00   1/2   busy");
   EXPECT_EQ(lines[4], "r1    epsilon     5.00    3.00   57 -        3.00 /    3.00   1/1   done");
