@@ -116,15 +116,22 @@ int main(int argc, char** argv) {
                                 {"peak_rss_mb", rss_mb}};
     std::cout << out.dump(2) << "\n";
     if (!markdown_row.empty()) {
+      // Gain: F lower by this much, or (thesis order) this many more tasks allocated.
+      char gain[64];
+      if (best.allocated > greedy.eval.allocated) {
+        std::snprintf(gain, sizeof gain, "+%d tasks", best.allocated - greedy.eval.allocated);
+      } else {
+        std::snprintf(gain, sizeof gain, "%.1f %%",
+                      (greedy.eval.objective - best.objective) / greedy.eval.objective * 100.0);
+      }
       char row[512];
       std::snprintf(
           row, sizeof row,
-          "| %d x %d | %.3f | %.1f | %.2f (%d) | %.3f | %.2f (%d) | %.2f (%d) | %.1f %% | "
-          "%ld | %.0f | %s |\n",
+          "| %d x %d | %.3f | %.1f | %.1f (%d) | %.3f | %.1f (%d) | %.1f (%d) | %s | %ld | "
+          "%.0f | %s |\n",
           g.tasks, g.robots, setup_s, greedy_s * 1e3, greedy.eval.objective, greedy.eval.allocated,
-          first_s, at_1s, allocated_1s, best.objective, best.allocated,
-          (greedy.eval.objective - best.objective) / greedy.eval.objective * 100.0,
-          result.iterations, rss_mb, admissible ? "yes" : "NO");
+          first_s, at_1s, allocated_1s, best.objective, best.allocated, gain, result.iterations,
+          rss_mb, admissible ? "yes" : "NO");
       std::ofstream(markdown_row, std::ios::app) << row;
     }
     return admissible ? 0 : 1;

@@ -47,6 +47,8 @@ bool Inserter::insert(Routes& routes, int task) {
     return a.route != b.route ? a.route < b.route : a.position < b.position;
   };
   if (options_.empty()) return false;
+  bool has_allocated_dependant = false;
+  for (int d : problem_.dependants(task)) has_allocated_dependant |= routes.route_of(d) >= 0;
   // The best option first; only if the wait-for graph rejects it, the next ones in order.
   std::iter_swap(options_.begin(), std::min_element(options_.begin(), options_.end(), order));
   constexpr int kMaxDeadlockTries = 32;
@@ -56,8 +58,14 @@ bool Inserter::insert(Routes& routes, int task) {
       std::partial_sort(options_.begin() + 1, options_.begin() + keep, options_.end(), order);
     }
     const Option& o = options_[k];
+    const bool at_end = o.position == routes.size(o.route);
     routes.insert(task, o.route, o.position);
-    if (!problem_.has_prerequisites() || deadlock_free(problem_, routes.solution())) return true;
+    // No allocated dependant: the task has no edge out but to its successor, so a cycle
+    // through it needs a prerequisite edge into it and a successor (not at the end).
+    const bool safe =
+        !problem_.has_prerequisites() ||
+        (!has_allocated_dependant && (problem_.prerequisites(task).empty() || at_end));
+    if (safe || deadlock_free(problem_, routes.solution())) return true;
     routes.remove(task);
   }
   return false;

@@ -104,7 +104,9 @@ bool LocalSearch::commit(int r1, double c1, std::span<const Piece> p1, int r2, d
   }
   routes.assemble(p1, buffer1_);
   if (r2 >= 0) routes.assemble(p2, buffer2_);
-  const bool check = problem_.has_prerequisites();
+  const bool check =
+      problem_.has_prerequisites() && !(routes.keeps_constrained_order(r1, p1) &&
+                                        (r2 < 0 || routes.keeps_constrained_order(r2, p2)));
   if (check) {
     saved1_ = routes.route(r1);
     if (r2 >= 0) saved2_ = routes.route(r2);
@@ -289,7 +291,9 @@ void LocalSearch::run(Routes& routes, Rng& rng, const Hooks& hooks) {
   const int n = problem_.task_count();
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
-  long reported_at = 0;
+  const auto interval = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(hooks.checkpoint_s));
+  Clock::time_point reported_at = Clock::now();
   bool improved = true, timed_out = false;
   for (int loop = 0; improved && !timed_out && moves_this_run_ < params_.max_moves_per_search;
        ++loop) {
@@ -297,13 +301,16 @@ void LocalSearch::run(Routes& routes, Rng& rng, const Hooks& hooks) {
     for (int k = n - 1; k > 0; --k) std::swap(order[k], order[uniform_int(rng, 0, k)]);
     for (int step = 0; step < n; ++step) {
       const int u = order[step];
-      if ((step & 63) == 0 && Clock::now() > hooks.deadline) {
-        timed_out = true;  // the routes are admissible as they stand
-        break;
-      }
-      if (hooks.checkpoint && moves_this_run_ - reported_at >= hooks.checkpoint_moves) {
-        reported_at = moves_this_run_;
-        hooks.checkpoint(routes);
+      if ((step & 31) == 0) {
+        const Clock::time_point now = Clock::now();
+        if (now > hooks.deadline) {
+          timed_out = true;  // the routes are admissible as they stand
+          break;
+        }
+        if (hooks.checkpoint && now - reported_at >= interval) {
+          reported_at = now;
+          hooks.checkpoint(routes);
+        }
       }
       if (routes.route_of(u) < 0) continue;
       const long tested = task_tested_[u];

@@ -32,10 +32,10 @@ class LocalSearch {
   struct Hooks {
     /// Stop (leaving the routes admissible) once this time has passed.
     Clock::time_point deadline = Clock::time_point::max();
-    /// Called with the current routes every `checkpoint_moves` applied moves (they only get
-    /// better as the search goes on), e.g. to report progress during a long first search.
+    /// Called with the current routes every `checkpoint_s` seconds (they only get better as
+    /// the search goes on), e.g. to report progress during a long first search.
     std::function<void(const Routes&)> checkpoint;
-    long checkpoint_moves = 2000;
+    double checkpoint_s = 0.2;
   };
 
   /// Improves `routes` in place until no move improves it (or the move cap or the deadline

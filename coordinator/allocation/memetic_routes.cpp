@@ -10,9 +10,14 @@ Routes::Routes(const AllocationProblem& problem)
       route_of_(problem.task_count(), -1),
       position_of_(problem.task_count(), -1),
       prefix_(problem.robot_count()),
+      constrained_(problem.task_count(), 0),
+      constrained_before_(problem.robot_count(), std::vector<int>(1, 0)),
       usage_(problem.robot_count(), 0.0) {
   solution_.sequences.assign(problem.robot_count(), {});
   const int n = task_count_, m = problem.robot_count();
+  for (int t = 0; t < n; ++t) {
+    constrained_[t] = !problem.prerequisites(t).empty() || !problem.dependants(t).empty();
+  }
   legs_.assign(static_cast<std::size_t>(width_) * width_, 0.0);
   for (int a = 0; a < n; ++a) {
     for (int b = 0; b < n; ++b) legs_[a * width_ + b] = problem.task_distance(a, b);
@@ -36,11 +41,15 @@ void Routes::refresh(int r) {
   const std::vector<int>& seq = solution_.sequences[r];
   std::vector<double>& prefix = prefix_[r];
   prefix.resize(seq.size());
+  std::vector<int>& before = constrained_before_[r];
+  before.resize(seq.size() + 1);
+  before[0] = 0;
   double cost = 0.0;
   int from = start_node(r);
   for (int k = 0; k < static_cast<int>(seq.size()); ++k) {
     cost += leg(from, seq[k]) + problem_.task_cost(seq[k]);  // eq. 3.8
     prefix[k] = cost;
+    before[k + 1] = before[k] + constrained_[seq[k]];
     route_of_[seq[k]] = r;
     position_of_[seq[k]] = k;
     from = seq[k];
@@ -83,6 +92,17 @@ bool Routes::allowed(int robot, std::span<const Piece> pieces) const {
     for (int k = p.first; k <= p.last; ++k) {
       if (!problem_.allowed(robot, seq[k])) return false;
     }
+  }
+  return true;
+}
+
+bool Routes::keeps_constrained_order(int robot, std::span<const Piece> pieces) const {
+  int last = -1;  // last position of this route's own constrained tasks placed so far
+  for (const Piece& p : pieces) {
+    const int count = constrained_count(p.route, p.first, p.last);
+    if (count == 0) continue;
+    if (p.route != robot || (p.reversed && count > 1) || p.first <= last) return false;
+    last = p.last;
   }
   return true;
 }

@@ -57,6 +57,19 @@ class Routes {
   /// True if every task in the pieces may be done by `robot` (eq. 3.15, only_robots).
   bool allowed(int robot, std::span<const Piece> pieces) const;
 
+  /// True if the task has prerequisites or dependants (eq. 3.16), i.e. takes part in the
+  /// wait-for graph beyond its own route's order.
+  bool constrained(int task) const { return constrained_[task] != 0; }
+  /// Constrained tasks among positions a..b of route r (0 when a > b).
+  int constrained_count(int r, int a, int b) const {
+    return a > b ? 0 : constrained_before_[r][b + 1] - constrained_before_[r][a];
+  }
+  /// True if giving `robot` the route made of `pieces` cannot create a wait-for cycle: the
+  /// pieces bring no constrained task from another route and keep the order of this route's
+  /// constrained tasks. (Wait-for reachability between constrained tasks is then unchanged,
+  /// and a cycle needs a prerequisite edge, hence constrained tasks.)
+  bool keeps_constrained_order(int robot, std::span<const Piece> pieces) const;
+
   /// Sets route r's sequence and refreshes its caches.
   void set_route(int r, const std::vector<int>& sequence);
   /// Drops `task` from its route (no-op if unallocated).
@@ -82,7 +95,9 @@ class Routes {
   Solution solution_;
   std::vector<int> route_of_;
   std::vector<int> position_of_;
-  std::vector<std::vector<double>> prefix_;  // prefix_[r][k]: start through position k
+  std::vector<std::vector<double>> prefix_;           // prefix_[r][k]: start through position k
+  std::vector<char> constrained_;                     // per task
+  std::vector<std::vector<int>> constrained_before_;  // [r][k]: constrained in 0..k-1
   std::vector<double> usage_;
   int allocated_ = 0;
 };
