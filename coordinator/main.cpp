@@ -8,6 +8,7 @@
 #include "common/dds/process.hpp"
 #include "coordinator/allocation/allocator.hpp"
 #include "coordinator/mission/coordinator.hpp"
+#include "robot_agent/perception/poi_report.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -47,9 +48,18 @@ int main(int argc, char** argv) {
                  "End the mission when the sim sends nothing new for this long")
       ->check(CLI::Range(1.0, 86400.0))
       ->capture_default_str();
+  app.add_option("--stall-timeout-s", config.stall_timeout_s,
+                 "Abort when no task is completed for this much simulated time")
+      ->check(CLI::Range(1.0, 1e9))
+      ->capture_default_str();
   app.add_option("--progress-period-s", config.progress_period_s, "Progress line period")
       ->check(CLI::Range(0.05, 3600.0))
       ->capture_default_str();
+  std::string pois_path;
+  app.add_option("--pois", pois_path,
+                 "Ground-truth POIs (YAML with a pois: list) to evaluate the estimates against; "
+                 "default: the scenario's")
+      ->check(CLI::ExistingFile);
   app.add_flag("--print-robots", print_robots,
                "Print the scenario's robot ids (one line, space separated) and exit");
   tcf::dds::add_dds_options(app, dds);
@@ -73,6 +83,8 @@ int main(int argc, char** argv) {
       std::printf("\n");
       return 0;
     }
+    if (!pois_path.empty())
+      config.ground_truth_pois = tcf::perception::load_ground_truth_pois(pois_path);
     tcf::dds::Participant participant(dds, "coordinator");
     tcf::mission::Coordinator coordinator(participant, scenario, config);
     return coordinator.run();

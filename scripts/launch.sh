@@ -16,6 +16,10 @@
 # --dt S               sim step in seconds (default 0.1)
 # --step-timeout-s S   wall-clock seconds a robot has to answer a step (default 5)
 # --timeout S          give up (and stop everything) after S seconds (default 900)
+# --pois FILE          POIs for the UAV cameras to see and the report to be scored
+#                      against (YAML with a pois: list; default: the scenario's)
+# --image-noise-gray S Gaussian image noise of the camera frames (gray levels)
+# --camera MODE        UAV camera frames: auto (when there are POIs), on, off
 # --coordinator-first  start the coordinator before the agents (default: after)
 # --bin DIR            folder with the sim, robot_agent, coordinator executables
 #                      (default $TCF_BIN_DIR, else build/bin; built with scripts/build.sh
@@ -34,9 +38,12 @@ dt=0.1
 step_timeout=5
 overall_timeout=900
 coordinator_first=0
+pois=""
+image_noise=""
+camera=""
 bin="${TCF_BIN_DIR:-$repo/build/bin}"
 
-usage() { sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "launch: $*" >&2; exit 2; }
 
 while [ $# -gt 0 ]; do
@@ -51,6 +58,9 @@ while [ $# -gt 0 ]; do
     --step-timeout-s) step_timeout="${2:?--step-timeout-s needs a value}"; shift 2 ;;
     --timeout) overall_timeout="${2:?--timeout needs a value}"; shift 2 ;;
     --robots-csv) robots_csv="${2:?--robots-csv needs a value}"; shift 2 ;;
+    --pois) pois="${2:?--pois needs a value}"; shift 2 ;;
+    --image-noise-gray) image_noise="${2:?--image-noise-gray needs a value}"; shift 2 ;;
+    --camera) camera="${2:?--camera needs a value}"; shift 2 ;;
     --coordinator-first) coordinator_first=1; shift ;;
     --bin) bin="${2:?--bin needs a value}"; shift 2 ;;
     -*) die "unknown option $1 (see --help)" ;;
@@ -117,10 +127,17 @@ start_agents() {
 coordinator_args=("${scenario_args[@]}" "${dds_args[@]}" --out "$out" --seed "$seed")
 [ -n "$algorithm" ] && coordinator_args+=(--algorithm "$algorithm")
 [ -n "$iterations" ] && coordinator_args+=(--iterations "$iterations")
+sim_args=("${scenario_args[@]}" "${dds_args[@]}" --out "$out" --dt "$dt" --step-timeout-s "$step_timeout")
+if [ -n "$pois" ]; then
+  [ -f "$pois" ] || die "--pois: $pois: file not found"
+  coordinator_args+=(--pois "$pois")
+  sim_args+=(--pois "$pois")
+fi
+[ -n "$image_noise" ] && sim_args+=(--image-noise-gray "$image_noise")
+[ -n "$camera" ] && sim_args+=(--camera "$camera")
 
 echo "launch: $name, robots [$robots], domain $domain, output $out"
-start_process sim "$bin/sim" "${scenario_args[@]}" "${dds_args[@]}" --out "$out" --dt "$dt" \
-  --step-timeout-s "$step_timeout"
+start_process sim "$bin/sim" "${sim_args[@]}"
 [ "$coordinator_first" -eq 0 ] && start_agents
 start_process coordinator "$bin/coordinator" "${coordinator_args[@]}"
 coordinator_pid="${pids[-1]}"

@@ -146,8 +146,8 @@ struct Lockstep::Impl {
     std::string reason;
     for (;;) {
       const long long k = world.step();
-      if (hook) hook(world, plan_id);
-      truth.publish(world, plan_id, reports, done, false, "");
+      const std::vector<bool> frames = hook ? hook(world) : std::vector<bool>();
+      truth.publish(world, plan_id, reports, done, frames, false, "");
       const double timeout = k == 0 ? params.start_timeout_s : params.step_timeout_s;
       if (auto ended = gather(k, timeout)) {
         reason = *ended;
@@ -166,7 +166,7 @@ struct Lockstep::Impl {
     }
     // The log is complete on disk before anyone learns that the mission ended.
     log.write_end(world, log_reports(), reason);
-    truth.publish(world, plan_id, reports, done, true, reason);
+    truth.publish(world, plan_id, reports, done, {}, true, reason);
     LockstepResult result;
     result.steps = world.step();
     result.end_reason = reason;

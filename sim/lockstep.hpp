@@ -40,8 +40,9 @@ class StartTimeout : public std::runtime_error {
 
 class Lockstep {
  public:
-  /// Called before the truth of each step is published (camera frames).
-  using StepHook = std::function<void(const World& world, int plan_id)>;
+  /// Called before the truth of each step is published (camera frames); returns, per
+  /// body, whether a camera frame stamped with the step was published for it.
+  using StepHook = std::function<std::vector<bool>(const World& world)>;
 
   Lockstep(const dds::Participant& participant, const Scenario& scenario, World& world,
            TrajectoryLog& log, const LockstepParams& params, StepHook before_truth = {});

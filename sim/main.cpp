@@ -2,11 +2,14 @@
 // over Cyclone DDS (DESIGN.md, Lockstep time) and writes the trajectory log.
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <memory>
 
 #include "common/core/error.hpp"
 #include "common/dds/log.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/process.hpp"
+#include "robot_agent/perception/poi_report.hpp"
+#include "sim/camera_publisher.hpp"
 #include "sim/lockstep.hpp"
 #include "sim/world/trajectory_log.hpp"
 #include "sim/world/world.hpp"
@@ -21,6 +24,10 @@ int main(int argc, char** argv) {
   double dt_s = 0.1;
   tcf::sim::LockstepParams params;
   tcf::dds::DdsOptions dds;
+  std::string camera = "auto";
+  std::string pois_path;
+  tcf::sim::RenderParams render;
+  std::uint64_t camera_seed = 7;
   app.add_option("--scenario", scenario_path, "Scenario YAML, or thesis CSV task list")->required();
   app.add_option("--robots-csv", robots_csv, "Robots CSV (Table A.4) when --scenario is a CSV");
   app.add_option("--out", out_dir, "Folder for trajectory.jsonl")->capture_default_str();
@@ -38,6 +45,22 @@ int main(int argc, char** argv) {
   app.add_option("--max-steps", params.max_steps, "Stop after this many steps")
       ->check(CLI::Range(1LL, 100000000LL))
       ->capture_default_str();
+  app.add_option("--camera", camera,
+                 "UAV camera frames: on, off, or auto (on when there are POIs to see)")
+      ->check(CLI::IsMember({"auto", "on", "off"}))
+      ->capture_default_str();
+  app.add_option("--pois", pois_path,
+                 "POIs to draw (YAML with a pois: list); default: the scenario's")
+      ->check(CLI::ExistingFile);
+  app.add_option("--image-noise-gray", render.noise_sigma_gray,
+                 "Gaussian image noise, standard deviation in gray levels")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  app.add_option("--image-blur-px", render.blur_sigma_px, "Gaussian blur of the frames (px)")
+      ->check(CLI::Range(0.0, 20.0))
+      ->capture_default_str();
+  app.add_option("--camera-seed", camera_seed, "Seed of the image noise (plus the robot id)")
+      ->capture_default_str();
   tcf::dds::add_dds_options(app, dds);
   try {
     app.parse(argc, argv);
@@ -51,14 +74,25 @@ int main(int argc, char** argv) {
     tcf::sim::World world(scenario, dt_s);
     tcf::sim::TrajectoryLog log(std::filesystem::path(out_dir) / "trajectory.jsonl");
     tcf::dds::Participant participant(dds, "sim");
-    tcf::sim::Lockstep lockstep(participant, scenario, world, log, params);
+    const std::vector<tcf::Poi> pois =
+        pois_path.empty() ? scenario.pois : tcf::perception::load_ground_truth_pois(pois_path);
+    std::unique_ptr<tcf::sim::CameraPublisher> cameras;
+    if (camera == "on" || (camera == "auto" && !pois.empty())) {
+      cameras = std::make_unique<tcf::sim::CameraPublisher>(participant, scenario, pois, render,
+                                                            camera_seed);
+      tcf::log::info("{} UAV cameras, {} POIs drawn", cameras->cameras(), pois.size());
+    }
+    tcf::sim::Lockstep::StepHook hook;
+    if (cameras) hook = [&](const tcf::sim::World& w) { return cameras->publish_due(w); };
+    tcf::sim::Lockstep lockstep(participant, scenario, world, log, params, hook);
     tcf::log::info("scenario {}: {} robots, waiting for the mission on domain {}", scenario.name,
                    scenario.robots.size(), dds.domain_id);
     try {
       const tcf::sim::LockstepResult result = lockstep.run();
-      tcf::log::info("stopped at step {} (t = {} s): {}; {:.1f} steps/s", result.steps,
-                     world.time_s(), result.end_reason,
-                     result.wall_time_s > 0 ? result.steps / result.wall_time_s : 0.0);
+      tcf::log::info("stopped at step {} (t = {} s): {}; {:.1f} steps/s, {} camera frames",
+                     result.steps, world.time_s(), result.end_reason,
+                     result.wall_time_s > 0 ? result.steps / result.wall_time_s : 0.0,
+                     cameras ? cameras->frames_published() : 0);
     } catch (const tcf::sim::StartTimeout& e) {
       tcf::log::error("{}", e.what());
       return tcf::kExitBadInput;

@@ -27,7 +27,8 @@ TruthPublisher::TruthPublisher(const dds::Participant& participant)
 
 void TruthPublisher::publish(const World& world, int plan_id,
                              const std::vector<RobotReport>& reports,
-                             const std::vector<int>& done_tasks, bool finished,
+                             const std::vector<int>& done_tasks,
+                             const std::vector<bool>& camera_frames, bool finished,
                              const std::string& end_reason) {
   const auto& bodies = world.bodies();
   std::vector<tcf_msg_RobotTruth> robots(bodies.size());
@@ -51,6 +52,7 @@ void TruthPublisher::publish(const World& world, int plan_id,
     r.phase = reports[i].phase;
     r.usage_m = reports[i].usage_m;
     r.travelled_m = b.travelled_m;
+    r.camera_frame = i < camera_frames.size() && camera_frames[i];
   }
   std::vector<int32_t> done(done_tasks.begin(), done_tasks.end());
   const auto& separation = world.separation().record();

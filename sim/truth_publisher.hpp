@@ -28,8 +28,11 @@ class TruthPublisher {
 
   /// Writes the snapshot of world.step(). `done_tasks` sorted; `finished` marks the last
   /// snapshot, with `end_reason`.
+  /// `camera_frames[i]`: a camera frame of this step was published for body i (may be
+  /// shorter than the bodies: false).
   void publish(const World& world, int plan_id, const std::vector<RobotReport>& reports,
-               const std::vector<int>& done_tasks, bool finished, const std::string& end_reason);
+               const std::vector<int>& done_tasks, const std::vector<bool>& camera_frames,
+               bool finished, const std::string& end_reason);
 
   /// Blocks until every matched reader acknowledged what was written, or `timeout_s`.
   void wait_for_acks(double timeout_s) const;

@@ -101,6 +101,8 @@ struct Coordinator::Impl {
     auto last_truth_change = Clock::now();
     long long last_step = -1;
     bool aborted = false;
+    int last_done = -1;
+    double last_done_time_s = 0.0;
     for (;;) {
       waitset.wait(std::chrono::duration<double>(0.2));
       monitor.poll(&tracker, planner.plan_id());
@@ -111,6 +113,17 @@ struct Coordinator::Impl {
         last_truth_change = Clock::now();
       }
       if (truth && truth->finished) return "sim stopped: " + truth->end_reason;
+      if (truth && tracker.done_count() != last_done) {
+        last_done = tracker.done_count();
+        last_done_time_s = truth->time_s;
+      }
+      if (!aborted && truth && truth->time_s - last_done_time_s >= config.stall_timeout_s) {
+        aborted = true;
+        const std::string reason = fmt::format(
+            "stalled: no task completed in {} s of simulated time", config.stall_timeout_s);
+        log::error("{}", reason);
+        planner.publish_status({tcf_msg_MISSION_ABORTED, tracker.done_count(), reason});
+      }
       if (!aborted && tracker.resolved() && tracker.failed_count() > 0) {
         aborted = true;
         const std::string reason =
@@ -139,6 +152,10 @@ struct Coordinator::Impl {
     const auto start = Clock::now();
     while (seconds_since(start) < 2.0) {
       monitor.poll(&tracker, planner.plan_id());
+      if (seconds_since(start) < 0.3) {  // estimates and statuses still in flight
+        waitset.wait(std::chrono::duration<double>(0.05));
+        continue;
+      }
       bool missing = false;
       for (const TaskRecord& r : tracker.tasks()) {
         if (r.phase == TaskPhase::kDone && (r.finish_step < 0 || r.start_step < 0)) missing = true;
@@ -170,6 +187,10 @@ struct Coordinator::Impl {
     in.seed = config.seed;
     in.wall_time_s = wall_time_s;
     in.end_reason = reason;
+    for (const auto& [key, estimate] : monitor.poi_estimates())
+      in.poi_estimates.push_back(estimate);
+    in.ground_truth_pois =
+        config.ground_truth_pois.empty() ? scenario.pois : config.ground_truth_pois;
     const nlohmann::json report = make_report(in);
     std::filesystem::create_directories(config.out_dir);
     const std::string path = (std::filesystem::path(config.out_dir) / "report.json").string();

@@ -4,6 +4,7 @@
 // the sequences, follow the mission until the sim's last snapshot, write report.json.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "common/dds/participant.hpp"
 #include "common/scenario/scenario.hpp"
@@ -12,14 +13,18 @@
 namespace tcf::mission {
 
 struct CoordinatorConfig {
-  std::string out_dir = ".";           ///< report.json goes here
+  std::string out_dir = ".";  ///< report.json goes here
+  /// Ground-truth POIs the fused estimates are evaluated against (default: the scenario's).
+  std::vector<Poi> ground_truth_pois;
   alloc::AllocatorOptions allocation;  ///< algorithm, objective, search parameters
   std::uint64_t seed = 1;              ///< seed of the allocation's generator
   int plan_id = 1;                     ///< id of the plan published, > 0
   double announce_timeout_s = 60.0;    ///< wait for the announces, > 0
   double mission_timeout_s = 3600.0;   ///< end the mission after this much wall time, > 0
   double silence_timeout_s = 60.0;     ///< end when the sim sends nothing for this long, > 0
-  double progress_period_s = 1.0;      ///< progress line period on stdout, > 0
+  /// Abort when no task is completed for this much simulated time (robots stuck), s, > 0.
+  double stall_timeout_s = 600.0;
+  double progress_period_s = 1.0;  ///< progress line period on stdout, > 0
 };
 
 /// Exit codes of run().

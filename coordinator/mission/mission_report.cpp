@@ -6,6 +6,8 @@
 
 #include "common/core/error.hpp"
 #include "coordinator/mission/path_usage.hpp"
+#include "robot_agent/perception/matching.hpp"
+#include "robot_agent/perception/poi_report.hpp"
 
 namespace tcf::mission {
 namespace {
@@ -113,7 +115,12 @@ json make_report(const ReportInputs& in) {
   report["allocation_runtime_s"] = allocation.runtime_s;
   report["robots"] = robots;
   report["tasks"] = tasks;
-  report["pois"] = json::array();
+  const std::vector<perception::PoiEstimate> fused = perception::fuse_estimates(in.poi_estimates);
+  report["pois"] = perception::estimates_to_json(fused);
+  if (!in.ground_truth_pois.empty()) {
+    report["poi_evaluation"] =
+        perception::evaluation_to_json(perception::evaluate(fused, in.ground_truth_pois));
+  }
   return report;
 }
 

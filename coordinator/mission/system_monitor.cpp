@@ -42,11 +42,14 @@ SystemMonitor::SystemMonitor(const dds::Participant& participant, const Scenario
       status_topic_(participant, topics::kTaskStatus),
       status_reader_(participant, status_topic_, dds::qos::latched()),
       truth_topic_(participant, topics::kTruth),
-      truth_reader_(participant, truth_topic_, dds::qos::lockstep()) {}
+      truth_reader_(participant, truth_topic_, dds::qos::lockstep()),
+      poi_topic_(participant, topics::kPoiEstimates),
+      poi_reader_(participant, poi_topic_, dds::qos::latched()) {}
 
 std::vector<dds_entity_t> SystemMonitor::conditions() const {
   return {announce_reader_.data_available(), state_reader_.data_available(),
-          status_reader_.data_available(), truth_reader_.data_available()};
+          status_reader_.data_available(), truth_reader_.data_available(),
+          poi_reader_.data_available()};
 }
 
 void SystemMonitor::poll(MissionTracker* tracker, int plan_id) {
@@ -54,6 +57,32 @@ void SystemMonitor::poll(MissionTracker* tracker, int plan_id) {
   take_states();
   take_statuses(tracker, plan_id);
   take_truth(tracker, plan_id);
+  take_poi_estimates();
+}
+
+void SystemMonitor::take_poi_estimates() {
+  poi_reader_.take_each([&](const tcf_msg_PoiEstimate& msg) {
+    if (scenario_.robot_index(msg.robot_id) < 0) {
+      log::error("rejected poi/estimates: unknown robot id {}", msg.robot_id);
+      return;
+    }
+    bool finite = std::isfinite(msg.x) && std::isfinite(msg.y) && std::isfinite(msg.z);
+    for (const double c : msg.covariance_m2) finite = finite && std::isfinite(c);
+    if (!finite || msg.observations < 1) {
+      log::error("rejected poi/estimates of robot {} tag {}: non-finite or no observations",
+                 msg.robot_id, msg.tag_id);
+      return;
+    }
+    perception::PoiEstimate e;
+    e.id = msg.tag_id;
+    e.tag_id = msg.tag_id;
+    e.position_m = Eigen::Vector3d(msg.x, msg.y, msg.z);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) e.covariance_m2(r, c) = msg.covariance_m2[3 * r + c];
+    }
+    e.observations = msg.observations;
+    poi_estimates_[{msg.robot_id, msg.tag_id}] = e;
+  });
 }
 
 void SystemMonitor::take_announces() {

@@ -1,8 +1,9 @@
 #pragma once
 // SystemMonitor (Table 5.1 system_monitor): follows the fleet over DDS - announces, each
 // robot's pose S_i, usage u_i and availability a_i, task status, and the sim's truth
-// (step, lost robots, separation, the last snapshot). Malformed messages (unknown robot or
-// task id, non-finite pose, wrong robot type) are rejected with a logged error.
+// (step, lost robots, separation, the last snapshot) and the UAVs' POI estimates. Malformed
+// messages (unknown robot or task id, non-finite pose, wrong robot type) are rejected with a logged
+// error.
 #include <map>
 #include <optional>
 #include <set>
@@ -13,6 +14,7 @@
 #include "common/dds/topic.hpp"
 #include "common/scenario/scenario.hpp"
 #include "coordinator/mission/mission_tracker.hpp"
+#include "robot_agent/perception/poi_estimate.hpp"
 
 namespace tcf::mission {
 
@@ -52,12 +54,17 @@ class SystemMonitor {
   std::vector<int> missing_announces() const;
   const std::map<int, RobotView>& robots() const { return robots_; }
   const std::optional<TruthView>& truth() const { return truth_; }
+  /// Each robot's latest estimate of each tag it saw, keyed (robot id, tag id).
+  const std::map<std::pair<int, int>, perception::PoiEstimate>& poi_estimates() const {
+    return poi_estimates_;
+  }
 
  private:
   void take_announces();
   void take_states();
   void take_statuses(MissionTracker* tracker, int plan_id);
   void take_truth(MissionTracker* tracker, int plan_id);
+  void take_poi_estimates();
 
   const Scenario& scenario_;
   dds::Topic<tcf_msg_RobotAnnounce> announce_topic_;
@@ -68,9 +75,12 @@ class SystemMonitor {
   dds::Reader<tcf_msg_TaskStatus> status_reader_;
   dds::Topic<tcf_msg_TruthSnapshot> truth_topic_;
   dds::Reader<tcf_msg_TruthSnapshot> truth_reader_;
+  dds::Topic<tcf_msg_PoiEstimate> poi_topic_;
+  dds::Reader<tcf_msg_PoiEstimate> poi_reader_;
   std::set<int> announced_;
   std::map<int, RobotView> robots_;
   std::optional<TruthView> truth_;
+  std::map<std::pair<int, int>, perception::PoiEstimate> poi_estimates_;
 };
 
 }  // namespace tcf::mission

@@ -21,12 +21,13 @@ struct Neighbour {
 };
 
 struct Observation {
-  long long step = 0;       ///< k
-  double time_s = 0.0;      ///< k * dt
-  double dt_s = 0.1;        ///< step length, s
-  int plan_id = 0;          ///< plan being executed
-  motion::RobotState self;  ///< this robot's pose and velocity, RF_G
-  bool self_lost = false;   ///< the sim has given up on this robot
+  long long step = 0;         ///< k
+  double time_s = 0.0;        ///< k * dt
+  double dt_s = 0.1;          ///< step length, s
+  int plan_id = 0;            ///< plan being executed
+  motion::RobotState self;    ///< this robot's pose and velocity, RF_G
+  bool self_lost = false;     ///< the sim has given up on this robot
+  bool camera_frame = false;  ///< a camera frame of step k was published for this robot
   std::vector<Neighbour> neighbours;
   std::set<int> done_tasks;  ///< tasks reported done by any robot before step k
   bool finished = false;     ///< the sim has stopped

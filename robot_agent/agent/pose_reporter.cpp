@@ -59,6 +59,7 @@ std::optional<Observation> PoseReporter::convert(const tcf_msg_TruthSnapshot& ms
       obs.self.velocity_mps = velocity;
       obs.self.yaw_rate_radps = r.velocity.yaw_rate;
       obs.self_lost = r.lost;
+      obs.camera_frame = r.camera_frame;
     } else {
       obs.neighbours.push_back({r.robot_id, position, velocity, r.pose.yaw, r.radius_m, r.lost});
     }

@@ -9,6 +9,7 @@
 #include "common/dds/topic.hpp"
 #include "common/dds/topic_names.hpp"
 #include "common/dds/waitset.hpp"
+#include "robot_agent/agent/poi_observer.hpp"
 #include "robot_agent/agent/pose_reporter.hpp"
 #include "robot_agent/agent/robot_usage.hpp"
 #include "robot_agent/agent/rvo_planner.hpp"
@@ -42,6 +43,10 @@ struct RobotAgent::Impl {
         velocity(participant, robot.id, robot.type, params),
         waitset(participant) {
     waitset.attach(reporter.data_available());
+    if (params.camera) {
+      observer =
+          std::make_unique<PoiObserver>(participant, robot.id, *params.camera, scenario.pois);
+    }
   }
 
   void announce() {
@@ -66,6 +71,10 @@ struct RobotAgent::Impl {
       }
       plan_id = obs.plan_id;
       manager.start_plan(obs);
+    }
+    // The frame of step k is processed before step k is answered (lockstep).
+    if (obs.camera_frame && observer) {
+      observer->process(obs, std::chrono::duration<double>(config.frame_timeout_s));
     }
     usage.update(obs.self.position_m);
     manager.update(obs, usage);
@@ -102,8 +111,9 @@ struct RobotAgent::Impl {
       }
       last_truth = Clock::now();
       if (obs->finished) {
-        log::info("sim stopped at step {}: {}; usage {:.3f} m, {} tasks done", obs->step,
-                  obs->end_reason, usage.usage_m(), manager.progress().done_tasks.size());
+        log::info("sim stopped at step {}: {}; usage {:.3f} m, {} tasks done, {} camera frames",
+                  obs->step, obs->end_reason, usage.usage_m(), manager.progress().done_tasks.size(),
+                  observer ? observer->frames() : 0);
         return 0;
       }
       if (obs->self_lost) {
@@ -127,6 +137,7 @@ struct RobotAgent::Impl {
   VelocityPublisher velocity;
   RobotUsage usage;
   dds::WaitSet waitset;
+  std::unique_ptr<PoiObserver> observer;  // UAVs with a camera
   int plan_id = 0;
 };
 

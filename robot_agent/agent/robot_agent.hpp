@@ -20,6 +20,7 @@ struct AgentConfig {
   double time_horizon_s = 2.0;
   double idle_timeout_s = 120.0;  ///< give up when no truth arrives for this long, > 0
   double plan_timeout_s = 30.0;   ///< wait this long for the sequence the truth names, > 0
+  double frame_timeout_s = 10.0;  ///< wait this long for a camera frame the truth announces
 };
 
 class RobotAgent {

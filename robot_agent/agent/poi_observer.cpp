@@ -1,0 +1,99 @@
+#include "robot_agent/agent/poi_observer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/dds/log.hpp"
+#include "common/dds/qos.hpp"
+#include "common/dds/sequence.hpp"
+#include "common/dds/topic_names.hpp"
+#include "robot_agent/perception/camera_model.hpp"
+
+namespace tcf::agent {
+namespace {
+perception::PoiLocalizerParams localizer_params(const std::vector<Poi>& pois) {
+  perception::PoiLocalizerParams params;
+  for (const Poi& poi : pois) params.tag_sizes_m.emplace(poi.tag_id, poi.size_m);
+  return params;
+}
+}  // namespace
+
+PoiObserver::PoiObserver(const dds::Participant& participant, int robot_id,
+                         const CameraConfig& camera, const std::vector<Poi>& pois)
+    : robot_id_(robot_id),
+      camera_(camera),
+      localizer_(camera, localizer_params(pois)),
+      frame_topic_(participant, topics::camera_image(robot_id)),
+      frame_reader_(participant, frame_topic_, dds::qos::lockstep()),
+      waitset_(participant),
+      estimate_topic_(participant, topics::kPoiEstimates),
+      estimate_writer_(participant, estimate_topic_, dds::qos::latched()) {
+  waitset_.attach(frame_reader_.data_available());
+}
+
+bool PoiObserver::valid(const tcf_msg_CameraFrame& frame) const {
+  const auto reject = [&](const char* reason) {
+    log::error("rejected {} step {}: {}", frame_topic_.name(), frame.step, reason);
+    return false;
+  };
+  if (frame.robot_id != robot_id_) return reject("addressed to another robot");
+  if (dds::text(frame.encoding) != "mono8") return reject("encoding is not mono8");
+  if (frame.width != camera_.width_px || frame.height != camera_.height_px) {
+    return reject("image size differs from the camera's");
+  }
+  if (frame.pixels._length != static_cast<std::uint32_t>(frame.width * frame.height)) {
+    return reject("pixel count is not width * height");
+  }
+  return true;
+}
+
+bool PoiObserver::process(const Observation& observation, std::chrono::duration<double> timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    bool processed = false;
+    frame_reader_.take_each([&](const tcf_msg_CameraFrame& frame) {
+      if (processed || frame.step != observation.step || !valid(frame)) return;
+      // The lent pixels, viewed as an 8-bit image without a copy.
+      const cv::Mat gray(frame.height, frame.width, CV_8UC1,
+                         const_cast<std::uint8_t*>(frame.pixels._buffer));
+      perception::BodyPose body;
+      body.position_m = observation.self.position_m;
+      body.yaw_rad = observation.self.yaw_rad;
+      const std::vector<perception::RawObservation> seen = localizer_.process(
+          gray, perception::camera_pose_in_world(body, camera_), observation.step, robot_id_);
+      std::vector<int> tags;
+      for (const auto& o : seen) tags.push_back(o.tag_id);
+      std::sort(tags.begin(), tags.end());
+      tags.erase(std::unique(tags.begin(), tags.end()), tags.end());
+      publish_estimates(tags, observation.step);
+      processed = true;
+    });
+    if (processed) return true;
+    if (std::chrono::steady_clock::now() >= deadline) {
+      log::error("no camera frame for step {} within {} s", observation.step, timeout.count());
+      return false;
+    }
+    waitset_.wait(deadline - std::chrono::steady_clock::now());
+  }
+}
+
+void PoiObserver::publish_estimates(const std::vector<int>& tag_ids, long long step) {
+  if (tag_ids.empty()) return;
+  for (const perception::PoiEstimate& e : localizer_.estimates()) {
+    if (!std::binary_search(tag_ids.begin(), tag_ids.end(), e.tag_id)) continue;
+    tcf_msg_PoiEstimate msg{};
+    msg.robot_id = robot_id_;
+    msg.tag_id = e.tag_id;
+    msg.x = e.position_m.x();
+    msg.y = e.position_m.y();
+    msg.z = e.position_m.z();
+    msg.observations = e.observations;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) msg.covariance_m2[3 * r + c] = e.covariance_m2(r, c);
+    }
+    msg.step = step;
+    estimate_writer_.write(msg);
+  }
+}
+
+}  // namespace tcf::agent

@@ -1,0 +1,46 @@
+#pragma once
+// PoiObserver (the thesis's uav_camera and target_localization nodes, Table 5.3): takes the
+// UAV's camera frame of step k from r<i>/camera/image, detects and localises the tags in it
+// with the perception library (PoiLocalizer, thesis 4.3), and publishes this robot's
+// filtered estimate of every tag it saw on poi/estimates. The camera pose is the robot's
+// own pose from the truth composed with its camera's extrinsics (eq. 4.37). A malformed
+// frame (size, encoding, stamp) is rejected with a logged error.
+#include <chrono>
+#include <vector>
+
+#include "common/dds/participant.hpp"
+#include "common/dds/topic.hpp"
+#include "common/dds/waitset.hpp"
+#include "common/scenario/scenario.hpp"
+#include "robot_agent/agent/observation.hpp"
+#include "robot_agent/perception/poi_localizer.hpp"
+
+namespace tcf::agent {
+
+class PoiObserver {
+ public:
+  /// `camera` is the robot type's camera; `pois` give the known marker sizes.
+  PoiObserver(const dds::Participant& participant, int robot_id, const CameraConfig& camera,
+              const std::vector<Poi>& pois);
+
+  /// Waits (at most `timeout`) for the frame of observation.step, processes it and publishes
+  /// the estimates of the tags it saw. False when no valid frame came in time.
+  bool process(const Observation& observation, std::chrono::duration<double> timeout);
+
+  long frames() const { return localizer_.frames(); }
+
+ private:
+  bool valid(const tcf_msg_CameraFrame& frame) const;
+  void publish_estimates(const std::vector<int>& tag_ids, long long step);
+
+  int robot_id_;
+  CameraConfig camera_;
+  perception::PoiLocalizer localizer_;
+  dds::Topic<tcf_msg_CameraFrame> frame_topic_;
+  dds::Reader<tcf_msg_CameraFrame> frame_reader_;
+  dds::WaitSet waitset_;
+  dds::Topic<tcf_msg_PoiEstimate> estimate_topic_;
+  dds::Writer<tcf_msg_PoiEstimate> estimate_writer_;
+};
+
+}  // namespace tcf::agent

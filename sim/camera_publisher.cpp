@@ -1,0 +1,83 @@
+#include "sim/camera_publisher.hpp"
+
+#include "common/core/rng.hpp"
+#include "common/dds/qos.hpp"
+#include "common/dds/sequence.hpp"
+#include "common/dds/topic_names.hpp"
+#include "robot_agent/perception/camera_model.hpp"
+
+namespace tcf::sim {
+
+struct CameraPublisher::Camera {
+  Camera(const dds::Participant& participant, int robot_id, const CameraConfig& config,
+         const std::vector<Poi>& pois, const RenderParams& render, std::uint64_t seed)
+      : config(config),
+        renderer(config, pois, render),
+        noise(seed),
+        topic(participant, topics::camera_image(robot_id)),
+        writer(participant, topic, dds::qos::lockstep()) {}
+
+  CameraConfig config;
+  CameraRenderer renderer;
+  Rng noise;
+  dds::Topic<tcf_msg_CameraFrame> topic;
+  dds::Writer<tcf_msg_CameraFrame> writer;
+};
+
+CameraPublisher::CameraPublisher(const dds::Participant& participant, const Scenario& scenario,
+                                 const std::vector<Poi>& pois, const RenderParams& render,
+                                 std::uint64_t noise_seed) {
+  for (const Robot& robot : scenario.robots) {
+    const auto& camera = scenario.params(robot.type).camera;
+    if (!camera) {
+      cameras_.push_back(nullptr);
+      continue;
+    }
+    cameras_.push_back(std::make_unique<Camera>(participant, robot.id, *camera, pois, render,
+                                                noise_seed + static_cast<std::uint64_t>(robot.id)));
+  }
+}
+
+CameraPublisher::~CameraPublisher() = default;
+
+int CameraPublisher::cameras() const {
+  int n = 0;
+  for (const auto& c : cameras_) n += c != nullptr;
+  return n;
+}
+
+std::vector<bool> CameraPublisher::publish_due(const World& world) {
+  std::vector<bool> published(world.bodies().size(), false);
+  for (std::size_t i = 0; i < world.bodies().size() && i < cameras_.size(); ++i) {
+    Camera* camera = cameras_[i].get();
+    const Body& body = world.bodies()[i];
+    if (camera == nullptr || body.lost) continue;
+    if (world.step() % std::max(1, camera->config.period_steps) != 0) continue;
+    perception::BodyPose pose;
+    pose.position_m = body.state.position_m;
+    pose.yaw_rad = body.state.yaw_rad;
+    const Eigen::Isometry3d world_from_camera =
+        perception::camera_pose_in_world(pose, camera->config);
+    if (!camera->renderer.any_poi_in_view(world_from_camera)) continue;  // bare ground only
+    const cv::Mat image = camera->renderer.render(world_from_camera, &camera->noise);
+    std::vector<std::uint8_t> pixels(image.begin<std::uint8_t>(), image.end<std::uint8_t>());
+    const std::string encoding = "mono8";
+    tcf_msg_CameraFrame frame{};
+    frame.robot_id = body.id;
+    frame.step = world.step();
+    frame.width = image.cols;
+    frame.height = image.rows;
+    frame.encoding = dds::borrow(encoding);
+    frame.camera_pose.x = pose.position_m.x();
+    frame.camera_pose.y = pose.position_m.y();
+    frame.camera_pose.z = pose.position_m.z();
+    frame.camera_pose.yaw = pose.yaw_rad;
+    dds::borrow(frame.pixels, pixels);
+    camera->writer.write(frame);
+    published[i] = true;
+    ++frames_;
+  }
+  return published;
+}
+
+}  // namespace tcf::sim

@@ -1,0 +1,42 @@
+#pragma once
+// The sim's synthetic cameras in the lockstep: at each step, for every UAV whose camera is
+// due (every period_steps steps) and that can see at least one marker, render the frame
+// (sim/camera CameraRenderer) and publish it on r<i>/camera/image stamped with the step,
+// before the truth of that step. The truth flags which robots got a frame, and their
+// agents answer the step only after processing it (DESIGN.md, Lockstep time).
+#include <memory>
+#include <vector>
+
+#include "common/dds/participant.hpp"
+#include "common/dds/topic.hpp"
+#include "common/scenario/scenario.hpp"
+#include "sim/camera/camera_renderer.hpp"
+#include "sim/world/world.hpp"
+
+namespace tcf::sim {
+
+class CameraPublisher {
+ public:
+  /// Cameras for every robot whose type has one; `pois` are the markers drawn.
+  /// `noise_seed` seeds each UAV's image noise (seed + robot id) when render adds noise.
+  CameraPublisher(const dds::Participant& participant, const Scenario& scenario,
+                  const std::vector<Poi>& pois, const RenderParams& render,
+                  std::uint64_t noise_seed);
+  ~CameraPublisher();
+
+  /// Robots (scenario order) that have a camera.
+  int cameras() const;
+
+  /// Renders and publishes the frames due at world.step(); returns, per body, whether a
+  /// frame was published.
+  std::vector<bool> publish_due(const World& world);
+
+  long frames_published() const { return frames_; }
+
+ private:
+  struct Camera;
+  std::vector<std::unique_ptr<Camera>> cameras_;  // per body, null without a camera
+  long frames_ = 0;
+};
+
+}  // namespace tcf::sim

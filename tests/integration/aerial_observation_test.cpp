@@ -1,0 +1,59 @@
+// Aerial observation in the running fleet (thesis 6.1.2, 6.1.3): the sim renders the UAVs'
+// camera frames in lockstep, the agents localise the AprilTags, the coordinator fuses the
+// estimates into the report. Targets of issue 6: 16T-3R all 30 tags found, none spurious,
+// mean error <= 0.05 m, none above 0.15 m; RB5 replica mean <= 0.03 m; deterministic.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "common/scenario/scenario_io.hpp"
+#include "tests/integration/harness.hpp"
+
+namespace tcf::test {
+namespace {
+
+// The scenario's own POIs, else the ground-truth file beside it (configs/pois/<name>.yaml).
+std::vector<std::string> pois_args(const std::string& name) {
+  if (!load_scenario(scenario_path(name)).pois.empty()) return {};
+  const std::string file = source_dir() + "/configs/pois/" + name + ".yaml";
+  if (!std::filesystem::exists(file)) return {};
+  return {"--pois", file};
+}
+
+TEST(AerialObservation, MultiUav16T3RFindsEveryTagAccurately) {
+  const std::string out = fresh_dir("aerial_16T-3R");
+  std::vector<std::string> extra = pois_args("16T-3R");
+  extra.insert(extra.end(), {"--algorithm", "grdgenta"});
+  ASSERT_EQ(run_launcher(scenario_path("16T-3R"), out, 172, extra), 0)
+      << read_text(out + ".launch.log");
+  const nlohmann::json report = read_json(out + "/report.json");
+  ASSERT_TRUE(report.contains("poi_evaluation")) << "no ground truth for 16T-3R";
+  const nlohmann::json& e = report["poi_evaluation"];
+  EXPECT_EQ(e["pois"], 30);
+  EXPECT_EQ(e["found"], 30);
+  EXPECT_EQ(e["spurious"], 0);
+  EXPECT_LE(e["mean_error_m"].get<double>(), 0.05);
+  EXPECT_LE(e["max_error_m"].get<double>(), 0.15);
+  EXPECT_EQ(report["pois"].size(), 30u);
+}
+
+TEST(AerialObservation, Rb5ReplicaIsAccurateAndDeterministic) {
+  const std::string a = fresh_dir("aerial_rb5_a");
+  const std::string b = fresh_dir("aerial_rb5_b");
+  ASSERT_EQ(run_launcher(scenario_path("rb5-replica"), a, 173, pois_args("rb5-replica")), 0)
+      << read_text(a + ".launch.log");
+  ASSERT_EQ(run_launcher(scenario_path("rb5-replica"), b, 173, pois_args("rb5-replica")), 0)
+      << read_text(b + ".launch.log");
+  const nlohmann::json report = read_json(a + "/report.json");
+  const nlohmann::json& e = report["poi_evaluation"];
+  EXPECT_EQ(e["found"], e["pois"]);
+  EXPECT_GT(e["pois"].get<int>(), 0);
+  EXPECT_EQ(e["spurious"], 0);
+  EXPECT_LE(e["mean_error_m"].get<double>(), 0.03);
+  // Frames in lockstep: the same flight and the same estimates, bit for bit.
+  EXPECT_TRUE(read_text(a + "/trajectory.jsonl") == read_text(b + "/trajectory.jsonl"));
+  EXPECT_EQ(report["pois"], read_json(b + "/report.json")["pois"]);
+}
+
+}  // namespace
+}  // namespace tcf::test
