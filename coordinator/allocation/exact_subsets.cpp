@@ -215,6 +215,23 @@ class SubsetSearch {
       }
       return;
     }
+    if (k == m_ - 2) {  // the last robot takes the rest: every split is evaluated exactly
+      const Mask a = u & allowed_[k];
+      for (Mask t = a;; t = (t - 1) & a) {
+        const double gt = g_[k][t], last = g_[k + 1][u ^ t];
+        if (gt < kInf && last < kInf) {
+          const double f = objective_of(objective_, sum + gt + last, std::max({mx, gt, last}));
+          if (beats_best(f)) {
+            best_ = f;
+            choice_[k] = t;
+            choice_[k + 1] = u ^ t;
+            best_choice_ = choice_;
+          }
+        }
+        if (t == 0) break;
+      }
+      return;
+    }
     struct Candidate {
       double bound;
       Mask subset;
