@@ -5,3 +5,22 @@ add_executable(test_fleet world_test.cpp trajectory_log_test.cpp mission_tracker
                           path_usage_test.cpp robot_usage_test.cpp)
 target_link_libraries(test_fleet PRIVATE tcf_sim_world tcf_mission tcf_agent GTest::gtest_main)
 gtest_discover_tests(test_fleet PROPERTIES TIMEOUT 60 LABELS "fleet")
+
+# Every process answers --help with exit 0, and bad input with exit 2 naming the file at fault.
+set(bad_input ${CMAKE_CURRENT_SOURCE_DIR}/expect_bad_input.sh)
+set(missing /nonexistent/scenario.yaml)
+add_test(NAME sim_missing_scenario_exits_2
+         COMMAND bash ${bad_input} ${missing} $<TARGET_FILE:sim> --scenario ${missing})
+add_test(NAME coordinator_missing_scenario_exits_2
+         COMMAND bash ${bad_input} ${missing} $<TARGET_FILE:coordinator> --scenario ${missing})
+add_test(NAME robot_agent_missing_scenario_exits_2
+         COMMAND bash ${bad_input} ${missing} $<TARGET_FILE:robot_agent> --id 0 --scenario ${missing})
+add_test(NAME robot_agent_bad_id_exits_2
+         COMMAND bash ${bad_input} --id $<TARGET_FILE:robot_agent> --id -3
+                 --scenario ${TCF_SOURCE_DIR}/configs/scenarios/6T-2R.yaml)
+foreach(exe sim robot_agent coordinator)
+  add_test(NAME ${exe}_help COMMAND $<TARGET_FILE:${exe}> --help)
+  set_tests_properties(${exe}_help ${exe}_missing_scenario_exits_2 PROPERTIES LABELS "fleet"
+                       TIMEOUT 20)
+endforeach()
+set_tests_properties(robot_agent_bad_id_exits_2 PROPERTIES LABELS "fleet" TIMEOUT 20)

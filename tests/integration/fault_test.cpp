@@ -161,5 +161,22 @@ TEST(Faults, CoordinatorBeforeOrAfterAgentsGivesTheSameMission) {
   EXPECT_TRUE(after == before) << "trajectory logs differ with the start order";
 }
 
+TEST(Faults, RobotsThatNeverAnnounceAreNamedAndTheCoordinatorExitsTwo) {
+  const std::string out = fresh_dir("fault_no_announce");
+  const std::string scenario = scenario_path("6T-2R");
+  ProcessGroup group;
+  // Only robot 0 comes up.
+  group.start({bin_dir() + "/robot_agent", "--id", "0", "--scenario", scenario, "--domain", "174",
+               "--idle-timeout-s", "20"},
+              out + "/r0.log", {dds_env()});
+  const pid_t coordinator =
+      group.start({bin_dir() + "/coordinator", "--scenario", scenario, "--domain", "174", "--out",
+                   out, "--announce-timeout-s", "3"},
+                  out + "/coordinator.log", {dds_env()});
+  EXPECT_EQ(group.wait(coordinator, 30s), std::optional<int>(2));
+  EXPECT_NE(read_text(out + "/coordinator.log").find("robots 1 did not announce"), std::string::npos)
+      << read_text(out + "/coordinator.log");
+}
+
 }  // namespace
 }  // namespace tcf::test

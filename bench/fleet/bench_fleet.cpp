@@ -1,0 +1,90 @@
+// bench_fleet: runs whole missions over DDS through scripts/launch.sh (the README's main
+// job) and prints one JSON object with, per mission, the launcher's wall time (process
+// start to exit, discovery included), the mission's wall time from the report (sequences
+// published to the sim's last snapshot), the steps and the step rate; median and range
+// over --rounds runs. Each run uses its own DDS domain.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "common/core/error.hpp"
+#include "tests/integration/harness.hpp"
+
+namespace {
+
+struct Mission {
+  std::string label;
+  std::string scenario;
+  std::vector<std::string> extra;  ///< launcher options
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"bench_fleet: whole missions over DDS (launch.sh), wall time and step rate"};
+  int rounds = 3;
+  int domain = 190;
+  bool camera = true;
+  app.add_option("--rounds", rounds, "Runs per mission")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  app.add_option("--domain", domain, "First DDS domain id (one per run)")->capture_default_str();
+  app.add_flag("!--no-camera", camera, "Skip the 16T-3R mission with camera frames");
+  CLI11_PARSE(app, argc, argv);
+
+  using tcf::test::scenario_path;
+  std::vector<Mission> missions = {
+      {"6T-2R grdta", "6T-2R", {"--algorithm", "grdta"}},
+      {"11T-2R grdta", "11T-2R", {"--algorithm", "grdta"}},
+      {"16T-3R grdgenta", "16T-3R", {"--algorithm", "grdgenta", "--camera", "off"}},
+      {"31T-6R50 grdgenta", "31T-6R50", {"--algorithm", "grdgenta"}},
+  };
+  if (camera) {
+    missions.push_back({"16T-3R grdgenta + cameras (30 POIs)",
+                        "16T-3R",
+                        {"--algorithm", "grdgenta", "--camera", "on", "--pois",
+                         tcf::test::source_dir() + "/configs/pois/16T-3R.yaml"}});
+  }
+  nlohmann::json out;
+  out["rounds"] = rounds;
+  out["missions"] = nlohmann::json::array();
+  int run = 0;
+  for (const Mission& m : missions) {
+    std::vector<double> launcher_s, mission_s, rate;
+    long long steps = 0;
+    bool completed = true;
+    for (int r = 0; r < rounds; ++r) {
+      const std::string dir = tcf::test::fresh_dir("bench_fleet_" + std::to_string(run));
+      const auto start = std::chrono::steady_clock::now();
+      const int code =
+          tcf::test::run_launcher(scenario_path(m.scenario), dir, domain + run, m.extra, 300.0);
+      launcher_s.push_back(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      ++run;
+      const nlohmann::json report = tcf::test::read_json(dir + "/report.json");
+      completed = completed && code == 0 && report["completed"].get<bool>();
+      steps = report["steps"];
+      mission_s.push_back(report["wall_time_s"]);
+      rate.push_back(report["step_rate_hz"]);
+    }
+    out["missions"].push_back(
+        {{"mission", m.label},
+         {"completed", completed},
+         {"steps", steps},
+         {"launcher_wall_s_median", median(launcher_s)},
+         {"launcher_wall_s_max", *std::max_element(launcher_s.begin(), launcher_s.end())},
+         {"mission_wall_s_median", median(mission_s)},
+         {"mission_wall_s_max", *std::max_element(mission_s.begin(), mission_s.end())},
+         {"step_rate_hz_median", median(rate)}});
+  }
+  std::cout << out.dump(2) << std::endl;
+  return 0;
+}
