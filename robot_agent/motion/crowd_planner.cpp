@@ -64,9 +64,13 @@ int CrowdPlanner::add_agent(const Eigen::Vector2d& position_m, const AgentParams
   anchored_.push_back(0);
   cooperative_.push_back(params.cooperative ? 1 : 0);
   arrived_.push_back(1);
+  // Scratch buffers are sized once here, never inside the step.
+  const auto k = static_cast<std::size_t>(params.max_neighbors);
   for (Scratch& s : scratch_) {
-    s.neighbors.resize(
-        std::max(s.neighbors.size(), static_cast<std::size_t>(params.max_neighbors)));
+    s.neighbors.resize(std::max(s.neighbors.size(), k));
+    s.lines.resize(std::max(s.lines.size(), 2 * k + 2));
+    s.soft.resize(std::max(s.soft.size(), k));
+    s.lp3.reserve(2 * k + 2);
   }
   return size() - 1;
 }

@@ -101,27 +101,31 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
                                    int count, bool heading_strip) const {
   const AgentParams& a = params_[i];
   const Body& me = body_[i];
-  const double dt = params_crowd_.dt_s;
-  // Hard half-planes go to the front of s.lines, soft ones to s.soft, then after the hard.
-  s.lines.resize(static_cast<std::size_t>(2 * count + 2));
-  s.soft.resize(static_cast<std::size_t>(count));
+  // Locals, so that writing half-planes does not force the compiler to reload them.
+  const CrowdParams& cp = params_crowd_;
+  const double dt = cp.dt_s;
+  const double inv_tau = 1.0 / a.time_horizon_s;
+  const double inv_dt = 1.0 / dt;
+  const double buffer = 1.0 + cp.orca_buffer_ratio;
+  const double barrier_reach = 4.0 * dt * a.max_speed_mps;
+  const double skew = cp.priority_skew;
+  const double max_speed = a.max_speed_mps;
+  const bool use_barrier = cp.step_barrier;
+  const bool bias = cp.symmetry_bias_rad > 0.0 && pref_in.squaredNorm() > kTiny;
+  const Eigen::Vector2d v_i(me.vx, me.vy);
+  // Hard half-planes go to the front of `lines`, soft ones to `soft`, then after the hard.
+  HalfPlane* lines = s.lines.data();
+  HalfPlane* soft_lines = s.soft.data();
   std::size_t hard = 0, soft = 0;
   if (heading_strip) {
     // Differential drive: the robot moves (v . h) h, so |v . n| dt <= E keeps it within E of
     // the holonomic path; the strip |v . n| <= E / dt is kept as two hard half-planes.
     const Eigen::Vector2d h(std::cos(yaw_[i]), std::sin(yaw_[i]));
     const Eigen::Vector2d n(-h.y(), h.x());
-    const double c = params_crowd_.ddr_tracking_error_m / dt;
-    s.lines[hard++] = {c * n, -h};
-    s.lines[hard++] = {-c * n, h};
+    const double c = cp.ddr_tracking_error_m / dt;
+    lines[hard++] = {c * n, -h};
+    lines[hard++] = {-c * n, h};
   }
-  const double inv_tau = 1.0 / a.time_horizon_s;
-  const double inv_dt = 1.0 / dt;
-  const double buffer = 1.0 + params_crowd_.orca_buffer_ratio;
-  const double barrier_reach = 4.0 * dt * a.max_speed_mps;
-  const double skew = params_crowd_.priority_skew;
-  const Eigen::Vector2d v_i(me.vx, me.vy);
-  const bool bias = params_crowd_.symmetry_bias_rad > 0.0 && pref_in.squaredNorm() > kTiny;
   bool conflict = false;
   for (int n = 0; n < count; ++n) {
     const KdTree::Neighbor& nbr = s.neighbors[static_cast<std::size_t>(n)];
@@ -134,28 +138,30 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
       // Keep-right trigger: would the preferred velocity hit k if k kept its velocity?
       const Eigen::Vector2d w = pref_in - v_k;
       const double along = rel.dot(w);
+      const double w_sq = w.squaredNorm();
       const double r_soft = r * buffer + 1e-6;
-      conflict = along > 0.0 &&
-                 nbr.dist_sq * w.squaredNorm() - along * along < r_soft * r_soft * w.squaredNorm();
+      conflict = along > 0.0 && nbr.dist_sq * w_sq - along * along < r_soft * r_soft * w_sq;
     }
     // An agent anchored on a goal that the other one also wants holds it: the other takes
     // all of the avoidance (and then stops next to it), the anchored one keeps only its
     // barrier, so it is not pushed off its goal.
-    const bool k_holds = (other.flags & kAnchored) && holds_goal_against(k, i);
-    const bool i_holds =
-        (me.flags & kAnchored) && (other.flags & kCooperative) && holds_goal_against(i, k);
+    bool k_holds = false, i_holds = false;
+    if ((me.flags | other.flags) & kAnchored) {
+      k_holds = holds_goal_against(k, i);
+      i_holds = (other.flags & kCooperative) && holds_goal_against(i, k);
+    }
     const bool cooperative = (other.flags & kCooperative) && !k_holds;
     // Right of way by id breaks symmetric standoffs: the lower id takes less of the
     // avoidance (the responsibilities of a pair still add up to 1).
     const double responsibility = cooperative ? 0.5 + (i < k ? -skew : skew) : 1.0;
-    if (params_crowd_.step_barrier && nbr.dist_sq < (r + barrier_reach) * (r + barrier_reach)) {
-      if (step_barrier(rel, r, v_k, cooperative, 1.0 - responsibility, dt, a.max_speed_mps,
-                       s.lines[hard])) {
-        ++hard;
-      }
+    const double reach = r + barrier_reach;
+    if (use_barrier && nbr.dist_sq < reach * reach &&
+        step_barrier(rel, r, v_k, cooperative, 1.0 - responsibility, dt, max_speed,
+                     lines[hard])) {
+      ++hard;
     }
     if (i_holds) continue;
-    s.soft[soft++] =
+    soft_lines[soft++] =
         orca_half_plane({rel, v_i - v_k, r * buffer, responsibility}, v_i, inv_tau, inv_dt);
   }
   Eigen::Vector2d pref = pref_in;
@@ -163,11 +169,9 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
     pref = Eigen::Vector2d(bias_cos_ * pref.x() + bias_sin_ * pref.y(),
                            -bias_sin_ * pref.x() + bias_cos_ * pref.y());  // keep right
   }
-  std::copy(s.soft.begin(), s.soft.begin() + static_cast<std::ptrdiff_t>(soft),
-            s.lines.begin() + static_cast<std::ptrdiff_t>(hard));
-  const std::span<const HalfPlane> lines(s.lines.data(), hard + soft);
-  return solve_velocity(lines, hard, a.max_speed_mps, pref, params_crowd_.fallback_slack_mps,
-                        s.lp3);
+  std::copy(soft_lines, soft_lines + soft, lines + hard);
+  return solve_velocity(std::span<const HalfPlane>(lines, hard + soft), hard, max_speed, pref,
+                        cp.fallback_slack_mps, s.lp3);
 }
 
 Eigen::Vector2d CrowdPlanner::rvo(std::size_t i, const Eigen::Vector2d& pref, Scratch& s,
