@@ -156,8 +156,7 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
     const double responsibility = cooperative ? 0.5 + (i < k ? -skew : skew) : 1.0;
     const double reach = r + barrier_reach;
     if (use_barrier && nbr.dist_sq < reach * reach &&
-        step_barrier(rel, r, v_k, cooperative, 1.0 - responsibility, dt, max_speed,
-                     lines[hard])) {
+        step_barrier(rel, r, v_k, cooperative, 1.0 - responsibility, dt, max_speed, lines[hard])) {
       ++hard;
     }
     if (i_holds) continue;
