@@ -29,6 +29,7 @@ TCF_DDS_MESSAGE(tcf_msg_VelocityCommand)
 TCF_DDS_MESSAGE(tcf_msg_TruthSnapshot)
 TCF_DDS_MESSAGE(tcf_msg_CameraFrame)
 TCF_DDS_MESSAGE(tcf_msg_PoiEstimate)
+TCF_DDS_MESSAGE(tcf_msg_PoiDetections)
 
 #undef TCF_DDS_MESSAGE
 

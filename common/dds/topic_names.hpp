@@ -11,6 +11,7 @@ inline constexpr const char* kTaskStatus = "mission/task_status";  ///< TaskStat
 inline constexpr const char* kMissionStatus = "mission/status";    ///< MissionStatus
 inline constexpr const char* kTruth = "sim/truth";                 ///< TruthSnapshot
 inline constexpr const char* kPoiEstimates = "poi/estimates";      ///< PoiEstimate
+inline constexpr const char* kPoiDetections = "poi/detections";    ///< PoiDetections
 
 /// Namespace of robot `robot_id`: "r<id>".
 std::string robot_namespace(int robot_id);

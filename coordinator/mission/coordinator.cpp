@@ -160,6 +160,12 @@ struct Coordinator::Impl {
       for (const TaskRecord& r : tracker.tasks()) {
         if (r.phase == TaskPhase::kDone && (r.finish_step < 0 || r.start_step < 0)) missing = true;
       }
+      // An estimate counts the robot's detections of its tag: all must have come in.
+      for (const auto& [key, estimate] : monitor.poi_estimates()) {
+        const auto it = monitor.detection_counts().find(key);
+        const int seen = it == monitor.detection_counts().end() ? 0 : it->second;
+        if (seen < estimate.observations) missing = true;
+      }
       if (!missing) return;
       waitset.wait(std::chrono::duration<double>(0.05));
     }
@@ -189,6 +195,7 @@ struct Coordinator::Impl {
     in.end_reason = reason;
     for (const auto& [key, estimate] : monitor.poi_estimates())
       in.poi_estimates.push_back(estimate);
+    in.poi_detections = monitor.poi_detections();
     in.ground_truth_pois =
         config.ground_truth_pois.empty() ? scenario.pois : config.ground_truth_pois;
     const nlohmann::json report = make_report(in);

@@ -17,6 +17,22 @@ using nlohmann::json;
 double objective(const alloc::AllocationResult& a, double total, double max_usage) {
   return alloc::objective_of(a.objective, total, max_usage);
 }
+
+// [{robot, step, tag_id, position: [x, y, z]}] by step, then robot (stable: a robot's
+// detections of one frame keep their order).
+json detections_to_json(std::vector<perception::RawObservation> detections) {
+  std::stable_sort(detections.begin(), detections.end(), [](const auto& a, const auto& b) {
+    return a.step != b.step ? a.step < b.step : a.robot_id < b.robot_id;
+  });
+  json out = json::array();
+  for (const perception::RawObservation& d : detections) {
+    out.push_back({{"robot", d.robot_id},
+                   {"step", d.step},
+                   {"tag_id", d.tag_id},
+                   {"position", {d.position_m.x(), d.position_m.y(), d.position_m.z()}}});
+  }
+  return out;
+}
 }  // namespace
 
 json make_report(const ReportInputs& in) {
@@ -117,6 +133,7 @@ json make_report(const ReportInputs& in) {
   report["tasks"] = tasks;
   const std::vector<perception::PoiEstimate> fused = perception::fuse_estimates(in.poi_estimates);
   report["pois"] = perception::estimates_to_json(fused);
+  report["poi_detections"] = detections_to_json(in.poi_detections);
   if (!in.ground_truth_pois.empty()) {
     report["poi_evaluation"] =
         perception::evaluation_to_json(perception::evaluate(fused, in.ground_truth_pois));

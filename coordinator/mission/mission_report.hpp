@@ -2,8 +2,9 @@
 // The mission report (report.json), as thesis Tables 6.6-6.11 report a run: per robot its
 // sequence, planned and actual usage u_i and tasks done; per task its robot, state and
 // start / finish steps; the system's total cost C and objective F planned vs actual,
-// makespan, separation, lost robots; and the UAVs' POI estimates fused into one map
-// (`pois`), evaluated against the ground truth when it is known (`poi_evaluation`).
+// makespan, separation, lost robots; the UAVs' raw POI detections (`poi_detections`) and
+// their estimates fused into one map (`pois`), evaluated against the ground truth when it
+// is known (`poi_evaluation`).
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -27,6 +28,8 @@ struct ReportInputs {
   double wall_time_s = 0.0;  ///< sequences published -> mission ended
   std::string end_reason;
   std::vector<perception::PoiEstimate> poi_estimates;  ///< every robot's, all tags
+  /// Every raw detection (robot_id, step, tag_id, position_m); reported by step, then robot.
+  std::vector<perception::RawObservation> poi_detections;
   std::vector<Poi> ground_truth_pois;  ///< to evaluate the fused map against (may be empty)
 };
 

@@ -31,6 +31,14 @@ std::optional<TaskPhase> phase_of(tcf_msg_TaskState state) {
   }
   return std::nullopt;
 }
+
+// poi/detections: reliable, transient-local, keep all, as the agents' writer
+// (robot_agent/agent/poi_observer.cpp): no raw detection may be lost.
+dds::Qos detections_qos() {
+  dds::Qos qos = dds::qos::latched();
+  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
+  return qos;
+}
 }  // namespace
 
 SystemMonitor::SystemMonitor(const dds::Participant& participant, const Scenario& scenario)
@@ -44,12 +52,14 @@ SystemMonitor::SystemMonitor(const dds::Participant& participant, const Scenario
       truth_topic_(participant, topics::kTruth),
       truth_reader_(participant, truth_topic_, dds::qos::lockstep()),
       poi_topic_(participant, topics::kPoiEstimates),
-      poi_reader_(participant, poi_topic_, dds::qos::latched()) {}
+      poi_reader_(participant, poi_topic_, dds::qos::latched()),
+      detection_topic_(participant, topics::kPoiDetections),
+      detection_reader_(participant, detection_topic_, detections_qos()) {}
 
 std::vector<dds_entity_t> SystemMonitor::conditions() const {
   return {announce_reader_.data_available(), state_reader_.data_available(),
-          status_reader_.data_available(), truth_reader_.data_available(),
-          poi_reader_.data_available()};
+          status_reader_.data_available(),   truth_reader_.data_available(),
+          poi_reader_.data_available(),      detection_reader_.data_available()};
 }
 
 void SystemMonitor::poll(MissionTracker* tracker, int plan_id) {
@@ -58,6 +68,35 @@ void SystemMonitor::poll(MissionTracker* tracker, int plan_id) {
   take_statuses(tracker, plan_id);
   take_truth(tracker, plan_id);
   take_poi_estimates();
+  take_poi_detections();
+}
+
+void SystemMonitor::take_poi_detections() {
+  detection_reader_.take_each([&](const tcf_msg_PoiDetections& msg) {
+    if (scenario_.robot_index(msg.robot_id) < 0) {
+      log::error("rejected poi/detections: unknown robot id {}", msg.robot_id);
+      return;
+    }
+    const auto detections = dds::view(msg.detections);
+    for (const tcf_msg_PoiDetection& d : detections) {
+      if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z) ||
+          !std::isfinite(d.range_m)) {
+        log::error("rejected poi/detections of robot {} step {}: non-finite position", msg.robot_id,
+                   msg.step);
+        return;
+      }
+    }
+    for (const tcf_msg_PoiDetection& d : detections) {
+      perception::RawObservation o;
+      o.tag_id = d.tag_id;
+      o.position_m = Eigen::Vector3d(d.x, d.y, d.z);
+      o.range_m = d.range_m;
+      o.step = static_cast<long>(msg.step);
+      o.robot_id = msg.robot_id;
+      poi_detections_.push_back(o);
+      ++detection_counts_[{msg.robot_id, d.tag_id}];
+    }
+  });
 }
 
 void SystemMonitor::take_poi_estimates() {

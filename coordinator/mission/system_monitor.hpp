@@ -1,7 +1,8 @@
 #pragma once
 // SystemMonitor (Table 5.1 system_monitor): follows the fleet over DDS - announces, each
 // robot's pose S_i, usage u_i and availability a_i, task status, and the sim's truth
-// (step, lost robots, separation, the last snapshot) and the UAVs' POI estimates. Malformed
+// (step, lost robots, separation, the last snapshot), the UAVs' POI estimates and their raw
+// detections. Malformed
 // messages (unknown robot or task id, non-finite pose, wrong robot type) are rejected with a logged
 // error.
 #include <map>
@@ -58,6 +59,11 @@ class SystemMonitor {
   const std::map<std::pair<int, int>, perception::PoiEstimate>& poi_estimates() const {
     return poi_estimates_;
   }
+  /// Every raw detection received (poi/detections), in arrival order; each robot's in step
+  /// order.
+  const std::vector<perception::RawObservation>& poi_detections() const { return poi_detections_; }
+  /// Raw detections received per (robot id, tag id).
+  const std::map<std::pair<int, int>, int>& detection_counts() const { return detection_counts_; }
 
  private:
   void take_announces();
@@ -65,6 +71,7 @@ class SystemMonitor {
   void take_statuses(MissionTracker* tracker, int plan_id);
   void take_truth(MissionTracker* tracker, int plan_id);
   void take_poi_estimates();
+  void take_poi_detections();
 
   const Scenario& scenario_;
   dds::Topic<tcf_msg_RobotAnnounce> announce_topic_;
@@ -77,10 +84,14 @@ class SystemMonitor {
   dds::Reader<tcf_msg_TruthSnapshot> truth_reader_;
   dds::Topic<tcf_msg_PoiEstimate> poi_topic_;
   dds::Reader<tcf_msg_PoiEstimate> poi_reader_;
+  dds::Topic<tcf_msg_PoiDetections> detection_topic_;
+  dds::Reader<tcf_msg_PoiDetections> detection_reader_;
   std::set<int> announced_;
   std::map<int, RobotView> robots_;
   std::optional<TruthView> truth_;
   std::map<std::pair<int, int>, perception::PoiEstimate> poi_estimates_;
+  std::vector<perception::RawObservation> poi_detections_;
+  std::map<std::pair<int, int>, int> detection_counts_;
 };
 
 }  // namespace tcf::mission

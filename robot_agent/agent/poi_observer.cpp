@@ -16,6 +16,14 @@ perception::PoiLocalizerParams localizer_params(const std::vector<Poi>& pois) {
   for (const Poi& poi : pois) params.tag_sizes_m.emplace(poi.tag_id, poi.size_m);
   return params;
 }
+
+// poi/detections: reliable, transient-local, keep all - a stream of which no sample may be
+// lost (the report lists every raw detection); the coordinator's reader uses the same.
+dds::Qos detections_qos() {
+  dds::Qos qos = dds::qos::latched();
+  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
+  return qos;
+}
 }  // namespace
 
 PoiObserver::PoiObserver(const dds::Participant& participant, int robot_id,
@@ -27,7 +35,9 @@ PoiObserver::PoiObserver(const dds::Participant& participant, int robot_id,
       frame_reader_(participant, frame_topic_, dds::qos::lockstep()),
       waitset_(participant),
       estimate_topic_(participant, topics::kPoiEstimates),
-      estimate_writer_(participant, estimate_topic_, dds::qos::latched()) {
+      estimate_writer_(participant, estimate_topic_, dds::qos::latched()),
+      detection_topic_(participant, topics::kPoiDetections),
+      detection_writer_(participant, detection_topic_, detections_qos()) {
   waitset_.attach(frame_reader_.data_available());
 }
 
@@ -61,6 +71,7 @@ bool PoiObserver::process(const Observation& observation, std::chrono::duration<
       body.yaw_rad = observation.self.yaw_rad;
       const std::vector<perception::RawObservation> seen = localizer_.process(
           gray, perception::camera_pose_in_world(body, camera_), observation.step, robot_id_);
+      publish_detections(seen, observation.step);
       std::vector<int> tags;
       for (const auto& o : seen) tags.push_back(o.tag_id);
       std::sort(tags.begin(), tags.end());
@@ -75,6 +86,22 @@ bool PoiObserver::process(const Observation& observation, std::chrono::duration<
     }
     waitset_.wait(deadline - std::chrono::steady_clock::now());
   }
+}
+
+void PoiObserver::publish_detections(const std::vector<perception::RawObservation>& seen,
+                                     long long step) {
+  if (seen.empty()) return;
+  std::vector<tcf_msg_PoiDetection> detections;
+  detections.reserve(seen.size());
+  for (const perception::RawObservation& o : seen) {
+    detections.push_back(
+        {o.tag_id, o.position_m.x(), o.position_m.y(), o.position_m.z(), o.range_m});
+  }
+  tcf_msg_PoiDetections msg{};
+  msg.robot_id = robot_id_;
+  msg.step = step;
+  dds::borrow(msg.detections, detections);
+  detection_writer_.write(msg);
 }
 
 void PoiObserver::publish_estimates(const std::vector<int>& tag_ids, long long step) {

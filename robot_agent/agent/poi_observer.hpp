@@ -3,8 +3,10 @@
 // UAV's camera frame of step k from r<i>/camera/image, detects and localises the tags in it
 // with the perception library (PoiLocalizer, thesis 4.3), and publishes this robot's
 // filtered estimate of every tag it saw on poi/estimates. The camera pose is the robot's
-// own pose from the truth composed with its camera's extrinsics (eq. 4.37). A malformed
-// frame (size, encoding, stamp) is rejected with a logged error.
+// own pose from the truth composed with its camera's extrinsics (eq. 4.37). Every raw
+// detection of the frame goes out on poi/detections (before the estimates, and before the
+// agent answers the step). A malformed frame (size, encoding, stamp) is rejected with a
+// logged error.
 #include <chrono>
 #include <vector>
 
@@ -31,6 +33,7 @@ class PoiObserver {
 
  private:
   bool valid(const tcf_msg_CameraFrame& frame) const;
+  void publish_detections(const std::vector<perception::RawObservation>& seen, long long step);
   void publish_estimates(const std::vector<int>& tag_ids, long long step);
 
   int robot_id_;
@@ -41,6 +44,8 @@ class PoiObserver {
   dds::WaitSet waitset_;
   dds::Topic<tcf_msg_PoiEstimate> estimate_topic_;
   dds::Writer<tcf_msg_PoiEstimate> estimate_writer_;
+  dds::Topic<tcf_msg_PoiDetections> detection_topic_;
+  dds::Writer<tcf_msg_PoiDetections> detection_writer_;
 };
 
 }  // namespace tcf::agent
