@@ -21,3 +21,37 @@ tasks:
   - {id: 13, type: B, location: [1.98, -8.3], cost: 0, width_m: 2}
   - {id: 14, type: B, location: [7.7, -6.4], cost: 0, prerequisites: [5], width_m: 2}
   - {id: 15, type: B, location: [12.56, -9.37], cost: 0, prerequisites: [5], width_m: 2}
+
+# Ground truth of the 30 AprilTag POIs (thesis Table 6.4); the same list as
+# configs/pois/16T-3R.yaml, whose header explains the tag codes, sizes and yaws.
+pois:
+  - {id: 1, tag_id: 1, position: [5.150, 8.107, 0.0], size_m: 0.5, yaw_rad: 0.6458}
+  - {id: 2, tag_id: 2, position: [-4.956, 3.953, 0.0], size_m: 0.5, yaw_rad: 1.2915}
+  - {id: 3, tag_id: 3, position: [10.287, 7.040, 0.0], size_m: 0.5, yaw_rad: 1.9373}
+  - {id: 4, tag_id: 4, position: [-11.835, 0.486, 0.0], size_m: 0.5, yaw_rad: 2.5831}
+  - {id: 5, tag_id: 5, position: [-10.611, 6.472, 0.0], size_m: 0.5, yaw_rad: 3.2289}
+  - {id: 6, tag_id: 6, position: [-8.020, 9.599, 0.0], size_m: 0.5, yaw_rad: 3.8746}
+  - {id: 7, tag_id: 7, position: [-9.529, 6.877, 0.0], size_m: 0.5, yaw_rad: 4.5204}
+  - {id: 8, tag_id: 8, position: [10.007, 7.886, 0.0], size_m: 0.5, yaw_rad: 5.1662}
+  - {id: 9, tag_id: 9, position: [1.983, -8.319, 0.0], size_m: 0.5, yaw_rad: 5.8119}
+  - {id: 10, tag_id: 10, position: [4.386, -3.442, 0.0], size_m: 0.5, yaw_rad: 0.1745}
+  - {id: 11, tag_id: 11, position: [-0.411, 8.602, 0.0], size_m: 0.5, yaw_rad: 0.8203}
+  - {id: 12, tag_id: 12, position: [10.512, -0.098, 0.0], size_m: 0.5, yaw_rad: 1.4661}
+  - {id: 13, tag_id: 13, position: [10.000, -12.000, 0.0], size_m: 0.5, yaw_rad: 2.1118}
+  - {id: 14, tag_id: 14, position: [7.733, -6.557, 0.0], size_m: 0.5, yaw_rad: 2.7576}
+  - {id: 15, tag_id: 15, position: [3.496, 0.018, 0.0], size_m: 0.5, yaw_rad: 3.4034}
+  - {id: 16, tag_id: 16, position: [12.562, -9.375, 0.0], size_m: 0.5, yaw_rad: 4.0492}
+  - {id: 17, tag_id: 17, position: [7.696, -7.267, 0.0], size_m: 0.5, yaw_rad: 4.6949}
+  - {id: 18, tag_id: 18, position: [1.019, 2.128, 0.0], size_m: 0.5, yaw_rad: 5.3407}
+  - {id: 19, tag_id: 19, position: [3.164, 1.916, 0.0], size_m: 0.5, yaw_rad: 5.9865}
+  - {id: 20, tag_id: 20, position: [-3.422, 8.525, 0.0], size_m: 0.5, yaw_rad: 0.3491}
+  - {id: 21, tag_id: 21, position: [-1.936, 6.925, 0.0], size_m: 0.5, yaw_rad: 0.9948}
+  - {id: 22, tag_id: 22, position: [-1.946, -3.613, 0.0], size_m: 0.5, yaw_rad: 1.6406}
+  - {id: 23, tag_id: 23, position: [13.294, 3.813, 0.0], size_m: 0.5, yaw_rad: 2.2864}
+  - {id: 24, tag_id: 24, position: [5.397, 6.601, 0.0], size_m: 0.5, yaw_rad: 2.9322}
+  - {id: 25, tag_id: 25, position: [-4.213, -2.219, 0.0], size_m: 0.5, yaw_rad: 3.5779}
+  - {id: 26, tag_id: 26, position: [11.708, 4.217, 0.0], size_m: 0.5, yaw_rad: 4.2237}
+  - {id: 27, tag_id: 27, position: [1.303, 0.044, 0.0], size_m: 0.5, yaw_rad: 4.8695}
+  - {id: 28, tag_id: 28, position: [4.075, 6.223, 0.0], size_m: 0.5, yaw_rad: 5.5152}
+  - {id: 29, tag_id: 29, position: [12.561, 5.161, 0.0], size_m: 0.5, yaw_rad: 6.1610}
+  - {id: 30, tag_id: 30, position: [-4.527, -5.099, 0.0], size_m: 0.5, yaw_rad: 0.5236}

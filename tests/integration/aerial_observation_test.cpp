@@ -4,30 +4,24 @@
 // mean error <= 0.05 m, none above 0.15 m; RB5 replica mean <= 0.03 m; deterministic.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
 #include "common/scenario/scenario_io.hpp"
 #include "tests/integration/harness.hpp"
 
 namespace tcf::test {
 namespace {
 
-// The scenario's own POIs, else the ground-truth file beside it (configs/pois/<name>.yaml).
-std::vector<std::string> pois_args(const std::string& name) {
-  if (!load_scenario(scenario_path(name)).pois.empty()) return {};
-  const std::string file = source_dir() + "/configs/pois/" + name + ".yaml";
-  if (!std::filesystem::exists(file)) return {};
-  return {"--pois", file};
-}
-
-TEST(AerialObservation, MultiUav16T3RFindsEveryTagAccurately) {
-  const std::string out = fresh_dir("aerial_16T-3R");
-  std::vector<std::string> extra = pois_args("16T-3R");
-  extra.insert(extra.end(), {"--algorithm", "grdgenta"});
-  ASSERT_EQ(run_launcher(scenario_path("16T-3R"), out, 172, extra), 0)
+// The 16T-3R targets with Gaussian image noise on (sigma 8 gray levels, seeded): the
+// noise costs detections, so this is the harder case; the clean mission is checked by
+// full_mission_test. The scenario carries its 30 POIs (Table 6.4), so the cameras are on.
+TEST(AerialObservation, MultiUav16T3RFindsEveryTagAccuratelyWithImageNoise) {
+  const std::string out = fresh_dir("aerial_16T-3R_noise");
+  ASSERT_EQ(load_scenario(scenario_path("16T-3R")).pois.size(), 30u);
+  ASSERT_EQ(run_launcher(scenario_path("16T-3R"), out, 172,
+                         {"--algorithm", "grdgenta", "--image-noise-gray", "8"}),
+            0)
       << read_text(out + ".launch.log");
   const nlohmann::json report = read_json(out + "/report.json");
-  ASSERT_TRUE(report.contains("poi_evaluation")) << "no ground truth for 16T-3R";
+  ASSERT_TRUE(report.contains("poi_evaluation"));
   const nlohmann::json& e = report["poi_evaluation"];
   EXPECT_EQ(e["pois"], 30);
   EXPECT_EQ(e["found"], 30);
@@ -40,10 +34,8 @@ TEST(AerialObservation, MultiUav16T3RFindsEveryTagAccurately) {
 TEST(AerialObservation, Rb5ReplicaIsAccurateAndDeterministic) {
   const std::string a = fresh_dir("aerial_rb5_a");
   const std::string b = fresh_dir("aerial_rb5_b");
-  ASSERT_EQ(run_launcher(scenario_path("rb5-replica"), a, 173, pois_args("rb5-replica")), 0)
-      << read_text(a + ".launch.log");
-  ASSERT_EQ(run_launcher(scenario_path("rb5-replica"), b, 173, pois_args("rb5-replica")), 0)
-      << read_text(b + ".launch.log");
+  ASSERT_EQ(run_launcher(scenario_path("rb5-replica"), a, 173), 0) << read_text(a + ".launch.log");
+  ASSERT_EQ(run_launcher(scenario_path("rb5-replica"), b, 173), 0) << read_text(b + ".launch.log");
   const nlohmann::json report = read_json(a + "/report.json");
   const nlohmann::json& e = report["poi_evaluation"];
   EXPECT_EQ(e["found"], e["pois"]);

@@ -22,6 +22,9 @@ struct MissionCase {
   bool check_total_cost;
 };
 
+// Keeps ctest's test names readable (gtest would print the struct's bytes).
+void PrintTo(const MissionCase& c, std::ostream* os) { *os << c.scenario << " " << c.algorithm; }
+
 class FullMission : public ::testing::TestWithParam<MissionCase> {};
 
 TEST_P(FullMission, CompletesSafelyWithPlannedUsageAndPrerequisiteOrder) {
@@ -66,6 +69,15 @@ TEST_P(FullMission, CompletesSafelyWithPlannedUsageAndPrerequisiteOrder) {
     }
     EXPECT_NEAR(actual, path_planned, 0.10 * path_planned) << "robot " << robot["id"];
   }
+  // Aerial observation (issue 6 targets): a scenario with POIs flies its UAV cameras.
+  if (!scenario.pois.empty()) {
+    ASSERT_TRUE(report.contains("poi_evaluation"));
+    const nlohmann::json& e = report["poi_evaluation"];
+    EXPECT_EQ(e["found"], e["pois"]);
+    EXPECT_EQ(e["spurious"], 0);
+    EXPECT_LE(e["mean_error_m"].get<double>(), 0.05);
+    EXPECT_LE(e["max_error_m"].get<double>(), 0.15);
+  }
   if (c.check_total_cost) {
     const double planned_total = report["planned_total_cost_m"];
     EXPECT_NEAR(report["actual_total_cost_m"].get<double>(), planned_total, 0.10 * planned_total);
@@ -77,8 +89,6 @@ INSTANTIATE_TEST_SUITE_P(Thesis, FullMission,
                                            MissionCase{"11T-2R", "grdta", 161, true},
                                            MissionCase{"16T-3R", "grdgenta", 162, false},
                                            MissionCase{"31T-6R50", "grdgenta", 163, true}),
-                         // 31T-6R50 (domain 163) still misses its checks; it returns here
-                         // once it passes (see the issue's closing note).
                          [](const auto& info) {
                            std::string name = info.param.scenario;
                            for (char& ch : name) {
