@@ -85,7 +85,8 @@ TEST_P(SmallCircle, OrcaHasZeroCollisionsAndEveryoneArrives) {
   EXPECT_LE(r.steps, 4 * static_cast<int>(6.4 * n) + 400);
 }
 
-INSTANTIATE_TEST_SUITE_P(Sizes, SmallCircle, ::testing::Values(8, 20, 50));
+// 100 and 250 are the scale benchmark's first sizes (bench/motion), cheap enough for ctest.
+INSTANTIATE_TEST_SUITE_P(Sizes, SmallCircle, ::testing::Values(8, 20, 50, 100, 250));
 
 TEST(CrowdScenarios, CircleGeometryAndBadNames) {
   const CrowdScenario s = circle_scenario(100, Planner::kOrca);
