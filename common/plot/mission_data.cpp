@@ -94,6 +94,19 @@ MissionReport read_mission_report(const std::string& path) {
                         pois[i].value("observations", 0)});
     }
   }
+  if (j.contains("poi_detections")) {
+    const json& detections = j.at("poi_detections");
+    if (!detections.is_array()) throw InputError(path + ": poi_detections: not a list");
+    for (std::size_t i = 0; i < detections.size(); ++i) {
+      const std::string where = fmt::format("{}: poi_detections[{}]", path, i);
+      const auto p = get<std::vector<double>>(detections[i], "position", where);
+      if (p.size() < 2) throw InputError(where + ": position: needs [x, y(, z)]");
+      r.poi_detections.push_back({get<int>(detections[i], "robot", where),
+                                  get<long long>(detections[i], "step", where),
+                                  get<int>(detections[i], "tag_id", where),
+                                  Eigen::Vector3d(p[0], p[1], p.size() > 2 ? p[2] : 0.0)});
+    }
+  }
   return r;
 }
 

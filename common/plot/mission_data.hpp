@@ -1,9 +1,9 @@
 #pragma once
 // What the mission and convergence plots read from disk: the coordinator's report.json
-// (keys of issue 4: robots, tasks, pois, makespan_s, ...), the sim's trajectory.jsonl (one
-// line per step: {"step", "t", "robots": [{"id", "x", "y", ...}]}), and allocation
-// progress logs (JSON lines {"time_s", "objective"[, "allocated", "algorithm"]}).
-// Every reader throws tcf::InputError "file[:line]: key: reason".
+// (keys of issue 4: robots, tasks, pois, poi_detections, makespan_s, ...), the sim's
+// trajectory.jsonl (one line per step: {"step", "t", "robots": [{"id", "x", "y", ...}]}), and
+// allocation progress logs (JSON lines {"time_s", "objective"[, "allocated", "algorithm"]}). Every
+// reader throws tcf::InputError "file[:line]: key: reason".
 #include <Eigen/Core>
 #include <map>
 #include <optional>
@@ -37,6 +37,14 @@ struct ReportPoi {
   int observations = 0;
 };
 
+/// A raw POI detection of the report's `poi_detections` list (one tag seen in one frame).
+struct ReportDetection {
+  int robot = -1;                                      ///< robot whose camera saw the tag
+  long long step = 0;                                  ///< step of the frame
+  int tag_id = 0;                                      ///< decoded tag id
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< raw estimate, m (RF_G)
+};
+
 struct MissionReport {
   std::string scenario;
   std::string scenario_file;  ///< "scenario_file" if the report names one (resolved), else ""
@@ -49,6 +57,7 @@ struct MissionReport {
   std::vector<ReportRobot> robots;
   std::vector<ReportTask> tasks;
   std::vector<ReportPoi> pois;
+  std::vector<ReportDetection> poi_detections;  ///< empty when the report has none
 };
 
 MissionReport read_mission_report(const std::string& path);

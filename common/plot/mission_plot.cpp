@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <functional>
 #include <set>
 
 #include "common/core/error.hpp"
@@ -19,6 +20,13 @@ constexpr Rect kMapArea{80.0, 70.0, 620.0, 560.0};
 constexpr Rect kUsageArea{820.0, 70.0, 420.0, 220.0};
 constexpr Rect kPoiArea{820.0, 400.0, 420.0, 170.0};
 const char* const kPoiColour = "#6a1b9a";
+constexpr double kDetectionRadiusPx = 1.8;
+
+const std::vector<Poi>& truth_pois(const MissionPlotInput& in) {
+  static const std::vector<Poi> none;
+  if (in.ground_truth != nullptr) return *in.ground_truth;
+  return in.scenario != nullptr ? in.scenario->pois : none;
+}
 
 Bounds map_bounds(const MissionPlotInput& in) {
   Bounds b;
@@ -28,22 +36,32 @@ Bounds map_bounds(const MissionPlotInput& in) {
   if (in.scenario != nullptr) {
     for (const Robot& r : in.scenario->robots) b.add(r.start.x(), r.start.y());
     for (const Task& t : in.scenario->tasks) b.add(t.location.x(), t.location.y());
-    for (const Poi& p : in.scenario->pois) b.add(p.position.x(), p.position.y());
   }
+  for (const Poi& p : truth_pois(in)) b.add(p.position.x(), p.position.y());
   for (const ReportPoi& p : in.report->pois) b.add(p.position.x(), p.position.y());
+  for (const ReportDetection& d : in.report->poi_detections) b.add(d.position.x(), d.position.y());
   return b;
 }
 
-void draw_pois(SvgDocument& svg, const Axes& axes, const MissionPlotInput& in) {
+// Raw detections (small dots in the robot's colour) under the filtered estimates (circles)
+// and the ground truth (crosses), like thesis Figures 6.3 and 6.4.
+void draw_pois(SvgDocument& svg, const Axes& axes, const MissionPlotInput& in,
+               const std::function<std::string(int)>& colour_of) {
   svg.begin_group({{"class", "pois"}});
+  for (const ReportDetection& d : in.report->poi_detections) {
+    const std::string colour = colour_of(d.robot);
+    svg.circle(axes.to_px(d.position.x(), d.position.y()), kDetectionRadiusPx,
+               Style{"none", colour, 0.0, "", 0.7},
+               {{"class", "poi-detection"},
+                {"data-robot", std::to_string(d.robot)},
+                {"data-tag", std::to_string(d.tag_id)}});
+  }
   std::map<int, Eigen::Vector3d> truth;
-  if (in.scenario != nullptr) {
-    for (const Poi& p : in.scenario->pois) {
-      truth[p.tag_id] = p.position;
-      draw_marker(svg, axes.to_px(p.position.x(), p.position.y()), MarkerShape::kCross, 12.0,
-                  Style{"#111", "#111", 2.0},
-                  {{"class", "poi-truth"}, {"data-tag", std::to_string(p.tag_id)}});
-    }
+  for (const Poi& p : truth_pois(in)) {
+    truth[p.tag_id] = p.position;
+    draw_marker(svg, axes.to_px(p.position.x(), p.position.y()), MarkerShape::kCross, 12.0,
+                Style{"#111", "#111", 2.0},
+                {{"class", "poi-truth"}, {"data-tag", std::to_string(p.tag_id)}});
   }
   for (const ReportPoi& p : in.report->pois) {
     const Px at = axes.to_px(p.position.x(), p.position.y());
@@ -60,7 +78,7 @@ void draw_pois(SvgDocument& svg, const Axes& axes, const MissionPlotInput& in) {
 }
 
 void draw_poi_errors(SvgDocument& svg, const MissionPlotInput& in) {
-  if (in.scenario == nullptr || in.report->pois.empty()) return;
+  if (truth_pois(in).empty() || in.report->pois.empty()) return;
   BarChartInput chart{.area = kPoiArea,
                       .categories = {},
                       .series = {},
@@ -69,7 +87,7 @@ void draw_poi_errors(SvgDocument& svg, const MissionPlotInput& in) {
                       .bar_class = "poi-error"};
   BarSeries errors{"error", {}, {kPoiColour}, 0.8};
   for (const ReportPoi& p : in.report->pois) {
-    for (const Poi& truth : in.scenario->pois) {
+    for (const Poi& truth : truth_pois(in)) {
       if (truth.tag_id != p.tag_id) continue;
       chart.categories.push_back(fmt::format("tag {}", p.tag_id));
       errors.values.push_back((p.position.head<2>() - truth.position.head<2>()).norm());
@@ -152,7 +170,7 @@ SvgDocument mission_plot(const MissionPlotInput& in) {
              TextStyle{11.0, "#111", Anchor::kStart, true});
   }
   svg.end_group();
-  draw_pois(svg, axes, in);
+  draw_pois(svg, axes, in, colour_of);
 
   // Usage: planned (light) vs actual (solid) per robot.
   svg.text({kUsageArea.x, kUsageArea.y - 12.0}, "Usage u_i per robot: planned vs actual",
@@ -189,13 +207,26 @@ SvgDocument mission_plot(const MissionPlotInput& in) {
     entries.emplace_back(fmt::format("task {} (filled: done)", to_string(t)),
                          Style{"#222", "#bbb", 1.0}, LegendSymbol::kMarker, task_marker(t));
   }
-  if (in.scenario != nullptr && !in.scenario->pois.empty()) {
-    entries.emplace_back("POI ground truth", Style{"#111", "#111", 2.0}, LegendSymbol::kMarker,
-                         MarkerShape::kCross);
-    entries.emplace_back("POI estimate (filtered)", Style{kPoiColour, "none", 2.0},
-                         LegendSymbol::kMarker, MarkerShape::kCircle);
+  // POI entries come right after the robots, so a long legend cuts task types first.
+  std::vector<LegendEntry> poi_entries;
+  if (!truth_pois(in).empty()) {
+    poi_entries.emplace_back("POI ground truth", Style{"#111", "#111", 2.0}, LegendSymbol::kMarker,
+                             MarkerShape::kCross);
   }
-  const double legend_y = report.pois.empty() || in.scenario == nullptr ? 350.0 : 600.0;
+  if (!report.pois.empty()) {
+    poi_entries.emplace_back("POI estimate (filtered)", Style{kPoiColour, "none", 2.0},
+                             LegendSymbol::kMarker, MarkerShape::kCircle);
+  }
+  if (!report.poi_detections.empty()) {
+    poi_entries.emplace_back(fmt::format("raw detections ({}, dots in the robot's colour)",
+                                         report.poi_detections.size()),
+                             Style{"none", "#777", 0.0}, LegendSymbol::kMarker,
+                             MarkerShape::kCircle);
+  }
+  entries.insert(entries.begin() + static_cast<long>(report.robots.size()), poi_entries.begin(),
+                 poi_entries.end());
+  const bool poi_chart = !report.pois.empty() && !truth_pois(in).empty();
+  const double legend_y = poi_chart ? 600.0 : 350.0;
   const double max_rows = (kHeightPx - legend_y - 10.0) / kLegendRowPx - 1.0;
   if (static_cast<double>(entries.size()) > max_rows) {
     entries.erase(entries.begin() + static_cast<long>(max_rows), entries.end());

@@ -2,7 +2,8 @@
 // Picture of an executed mission, like thesis Figures 6.3, 6.4, 6.7 and 6.10: the robots'
 // trajectories from the sim log (one <path class="trajectory"> per robot) over the task
 // locations, planned vs actual usage per robot as bars, and, when the mission estimated
-// POIs, the filtered estimates against the ground truth with their errors.
+// POIs, the raw detections (one <circle class="poi-detection"> each, in the robot's
+// colour), the filtered estimates and the ground truth (crosses) with their errors.
 #include <Eigen/Core>
 #include <map>
 #include <string>
@@ -20,6 +21,8 @@ struct MissionPlotInput {
   std::map<int, std::vector<Eigen::Vector2d>> trajectories;
   /// Task locations, robot starts and POI ground truth; null: not drawn.
   const Scenario* scenario = nullptr;
+  /// POI ground truth; null: the scenario's pois (if any).
+  const std::vector<Poi>* ground_truth = nullptr;
   std::string title;  ///< empty: "<scenario>: <algorithm> mission"
 };
 

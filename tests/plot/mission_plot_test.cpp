@@ -3,10 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include "common/core/error.hpp"
+#include "common/plot/markers.hpp"
 #include "common/plot/mission_data.hpp"
 #include "tests/plot/svg_xml.hpp"
 
@@ -131,6 +133,94 @@ TEST(MissionPlot, WithoutScenarioOrTrajectoryStillValid) {
   ASSERT_EQ(svg.error, tinyxml2::XML_SUCCESS) << svg.error_text;
   EXPECT_EQ(test::find_all(svg, "path", "trajectory").size(), 0u);
   EXPECT_EQ(test::find_all(svg, "rect", "usage-bar").size(), 4u);
+}
+
+// Raw detections of tag 7 by both robots: 3 of r0, 2 of r1 (the filtered estimate above
+// counts 12 observations; the plot draws what the list holds, one dot each).
+constexpr const char* kDetections = R"(,
+  "poi_detections": [
+    {"robot": 0, "step": 3, "tag_id": 7, "position": [1.05, 2.01, 0.0]},
+    {"robot": 0, "step": 4, "tag_id": 7, "position": [1.12, 1.98, 0.0]},
+    {"robot": 1, "step": 4, "tag_id": 7, "position": [1.09, 2.03, 0.0]},
+    {"robot": 0, "step": 5, "tag_id": 7, "position": [1.15, 2.02]},
+    {"robot": 1, "step": 6, "tag_id": 7, "position": [0.9, 1.9, 0.1]}]
+})";
+
+std::string report_with_detections() {
+  std::string text = kReport;
+  text.erase(text.rfind('}'));
+  return text + kDetections;
+}
+
+TEST(MissionData, ReadsRawDetections) {
+  const TempDir dir;
+  const MissionReport r = read_mission_report(dir.write("report.json", report_with_detections()));
+  ASSERT_EQ(r.poi_detections.size(), 5u);
+  EXPECT_EQ(r.poi_detections[2].robot, 1);
+  EXPECT_EQ(r.poi_detections[2].step, 4);
+  EXPECT_EQ(r.poi_detections[2].tag_id, 7);
+  EXPECT_DOUBLE_EQ(r.poi_detections[4].position.z(), 0.1);
+  EXPECT_DOUBLE_EQ(r.poi_detections[3].position.z(), 0.0);  // [x, y] allowed
+  try {
+    std::string bad = kReport;
+    bad.erase(bad.rfind('}'));
+    read_mission_report(dir.write("bad.json", bad + R"(, "poi_detections": [{"robot": 0}]})"));
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (dir.path / "bad.json").string() + ": poi_detections[0]: position: missing");
+  }
+}
+
+TEST(MissionPlot, OneDotPerRawDetectionInTheRobotsColour) {
+  const TempDir dir;
+  const MissionReport report =
+      read_mission_report(dir.write("report.json", report_with_detections()));
+  const Scenario scenario = fixture_scenario();
+  MissionPlotInput input;
+  input.report = &report;
+  input.scenario = &scenario;
+  const auto svg = test::parse_svg(mission_plot(input).str());
+  ASSERT_EQ(svg.error, tinyxml2::XML_SUCCESS) << svg.error_text;
+  const auto dots = test::find_all(svg, "circle", "poi-detection");
+  ASSERT_EQ(dots.size(), report.poi_detections.size());
+  int of_r0 = 0;
+  for (const auto* dot : dots) {
+    const int robot = dot->IntAttribute("data-robot", -1);
+    EXPECT_STREQ(dot->Attribute("fill"), robot_colour(robot).c_str());  // report order 0, 1
+    EXPECT_STREQ(dot->Attribute("data-tag"), "7");
+    of_r0 += robot == 0 ? 1 : 0;
+  }
+  EXPECT_EQ(of_r0, 3);
+  EXPECT_EQ(test::find_all(svg, "circle", "poi-estimate").size(), 1u);
+  EXPECT_EQ(test::find_all(svg, "g", "poi-truth").size(), 1u);
+  // Legend rows for the truth, the filtered estimate and the raw detections.
+  std::vector<std::string> legend;
+  for (const auto* text : test::find_all(svg, "text", "")) {
+    if (text->GetText() != nullptr) legend.emplace_back(text->GetText());
+  }
+  const auto has = [&](const std::string& prefix) {
+    return std::any_of(legend.begin(), legend.end(),
+                       [&](const std::string& t) { return t.rfind(prefix, 0) == 0; });
+  };
+  EXPECT_TRUE(has("POI ground truth"));
+  EXPECT_TRUE(has("POI estimate (filtered)"));
+  EXPECT_TRUE(has("raw detections (5,"));
+}
+
+TEST(MissionPlot, GroundTruthGivenApartFromTheScenario) {
+  const TempDir dir;
+  const MissionReport report =
+      read_mission_report(dir.write("report.json", report_with_detections()));
+  const std::vector<Poi> truth = {{0, 7, Eigen::Vector3d(1.0, 2.0, 0.0), 0.5, 0.0},
+                                  {1, 8, Eigen::Vector3d(3.0, 2.0, 0.0), 0.5, 0.0}};
+  MissionPlotInput input;
+  input.report = &report;
+  input.ground_truth = &truth;
+  const auto svg = test::parse_svg(mission_plot(input).str());
+  ASSERT_EQ(svg.error, tinyxml2::XML_SUCCESS) << svg.error_text;
+  EXPECT_EQ(test::find_all(svg, "g", "poi-truth").size(), 2u);
+  EXPECT_EQ(test::find_all(svg, "rect", "poi-error").size(), 1u);  // only tag 7 was estimated
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // tcf plot: pictures as standalone SVG.
 //   tcf plot plan SCENARIO --algorithm A [--seed N] [--iterations N] [--out FILE.svg]
-//   tcf plot mission REPORT [--trajectory FILE] [--out FILE.svg]
+//   tcf plot mission REPORT [--trajectory FILE] [--scenario FILE] [--pois FILE] [--out FILE.svg]
 //   tcf plot convergence PROGRESS.jsonl... [--out FILE.svg]
 // Without --out the SVG goes to stdout. Progress logs are JSON lines
 // {"time_s": t, "objective": F[, "algorithm": name]}, one per improvement.
@@ -21,6 +21,7 @@
 #include "common/scenario/scenario_io.hpp"
 #include "coordinator/allocation/allocator.hpp"
 #include "robot_agent/motion/task_path.hpp"
+#include "robot_agent/perception/poi_report.hpp"
 #include "tools/tcf/command.hpp"
 
 namespace {
@@ -99,6 +100,7 @@ struct MissionFlags {
   std::string report;
   std::string trajectory;
   std::string scenario;
+  std::string pois;  // ground-truth POIs (YAML pois: list); empty: the scenario's
   std::string out;
 };
 
@@ -126,6 +128,11 @@ void run_mission(const MissionFlags& flags) {
   tcf::plot::MissionPlotInput input;
   input.report = &report;
   input.scenario = scenario ? &*scenario : nullptr;
+  std::vector<tcf::Poi> truth;
+  if (!flags.pois.empty()) {
+    truth = tcf::perception::load_ground_truth_pois(flags.pois);
+    input.ground_truth = &truth;
+  }
   if (!trajectory.empty()) input.trajectories = tcf::plot::read_trajectory(trajectory);
   emit(tcf::plot::mission_plot(input), flags.out);
 }
@@ -171,6 +178,10 @@ void setup(CLI::App& app) {
   mission_cmd
       ->add_option("--scenario", mission.scenario,
                    "Scenario YAML (default: configs/scenarios/<report scenario>.yaml)")
+      ->check(CLI::ExistingFile);
+  mission_cmd
+      ->add_option("--pois", mission.pois,
+                   "Ground-truth POIs, YAML with a pois: list (default: the scenario's)")
       ->check(CLI::ExistingFile);
   mission_cmd->add_option("--out", mission.out, "Output SVG file (default: stdout)");
   mission_cmd->callback([] { run_mission(mission); });
