@@ -32,7 +32,7 @@ struct Flags {
   double time_limit_s = 10.0;
   unsigned long long seed = 1;
   std::string out_dir = std::string(TCF_SOURCE_DIR) + "/docs/benchmarks";
-  std::string tsplib = std::string(TCF_SOURCE_DIR) + "/../shared/benchmarks/tsplib";
+  std::string tsplib = std::string(TCF_SOURCE_DIR) + "/bench/tsplib";
 };
 
 tcf::plot::ProgressSeries run(const tcf::alloc::AllocationProblem& problem, Algorithm algorithm,

@@ -60,7 +60,7 @@ struct Flags {
   double time_limit_s = -1.0;  // < 0: 10 (depot) / 5 (thesis)
   long iterations = -1;
   std::vector<unsigned long long> seeds{1};
-  std::string dir = std::string(TCF_SOURCE_DIR) + "/../shared/benchmarks/tsplib";
+  std::string dir = std::string(TCF_SOURCE_DIR) + "/bench/tsplib";
   std::string json_out;
   std::string markdown_out;
   std::string progress_dir;
