@@ -9,6 +9,7 @@
 #include "coordinator/allocation/greedy.hpp"
 #include "coordinator/allocation/hill_climbing.hpp"
 #include "coordinator/allocation/memetic.hpp"
+#include "coordinator/allocation/progress.hpp"
 #include "coordinator/allocation/refine.hpp"
 
 namespace tcf::alloc {
@@ -54,25 +55,28 @@ std::vector<std::string> algorithm_names() {
 SolveOutcome solve(const AllocationProblem& problem, Algorithm algorithm,
                    const SearchParams& params, Rng& rng, const ProgressCallback& progress) {
   if (const auto error = validate(params)) throw InputError(*error);
+  ProgressReporter reporter(progress);
   SearchResult r;
   switch (algorithm) {
     case Algorithm::kGrdTA:
       r = {greedy_allocate(problem), 1};
+      reporter.offer(r.best.eval);  // one line: the only solution
       break;
     case Algorithm::kHCTA:
-      r = hill_climb(problem, params, rng);
+      r = hill_climb(problem, params, rng, &reporter);
       break;
     case Algorithm::kGenTA:
-      r = genetic(problem, params, rng);
+      r = genetic(problem, params, rng, &reporter);
       break;
     case Algorithm::kGrdHCTA:
-      r = greedy_hill_climb(problem, params, rng);
+      r = greedy_hill_climb(problem, params, rng, &reporter);
       break;
     case Algorithm::kGrdGenTA:
-      r = greedy_genetic(problem, params, rng);
+      r = greedy_genetic(problem, params, rng, &reporter);
       break;
     case Algorithm::kExact:
       r = {exact_allocate(problem), 1};
+      reporter.offer(r.best.eval);  // one line: the optimum
       break;
     case Algorithm::kMemetic: {
       MemeticParams memetic;

@@ -32,9 +32,11 @@ std::vector<std::string> algorithm_names();
 
 struct AllocatorOptions {
   Algorithm algorithm = Algorithm::kGrdGenTA;
-  ProblemOptions problem;     ///< objective, constraint switches, s_min
-  SearchParams search;        ///< iterations, time limit, GA parameters (unused by GrdTA)
-  ProgressCallback progress;  ///< memetic only: called on every new best (time, F)
+  ProblemOptions problem;  ///< objective, constraint switches, s_min
+  SearchParams search;     ///< iterations, time limit, GA parameters (unused by GrdTA)
+  /// Called on every new best (seconds, F, allocated tasks) of every algorithm; GrdTA and
+  /// exact call it once. Empty: no reports (and no cost).
+  ProgressCallback progress;
 };
 
 struct RobotPlan {
@@ -79,7 +81,8 @@ struct SolveOutcome {
   long iterations = 0;
 };
 /// The memetic search takes iterations and time limit from `params` (its other parameters
-/// keep their MemeticParams defaults) and reports new bests to `progress`.
+/// keep their MemeticParams defaults). Every algorithm reports its new bests to `progress`
+/// (times from the call; memetic's from its own start).
 SolveOutcome solve(const AllocationProblem& problem, Algorithm algorithm,
                    const SearchParams& params, Rng& rng, const ProgressCallback& progress = {});
 

@@ -93,21 +93,25 @@ void genetic_iteration(const AllocationProblem& problem, std::vector<Solution>& 
 }
 
 SearchResult genetic_from(const AllocationProblem& problem, std::vector<Solution> population,
-                          const SearchParams& params, Rng& rng) {
+                          const SearchParams& params, Rng& rng, ProgressReporter* progress) {
   const StopRule stop(params);
+  const bool report = progress != nullptr && progress->active();
+  if (report) progress->offer(population[best_index(population)].eval);
   long iterations = 0;
   while (stop.keep_going(iterations)) {  // step 7
     genetic_iteration(problem, population, params, rng);
     ++iterations;
+    if (report) progress->offer(population[best_index(population)].eval);
   }
   // Step 8: the best admissible allocation of the final population.
   return SearchResult{std::move(population[best_index(population)]), iterations};
 }
 
-SearchResult genetic(const AllocationProblem& problem, const SearchParams& params, Rng& rng) {
+SearchResult genetic(const AllocationProblem& problem, const SearchParams& params, Rng& rng,
+                     ProgressReporter* progress) {
   std::vector<Solution> population(params.population_size);  // step 2
   for (Solution& member : population) random_allocation(problem, rng, member);
-  return genetic_from(problem, std::move(population), params, rng);
+  return genetic_from(problem, std::move(population), params, rng, progress);
 }
 
 }  // namespace tcf::alloc

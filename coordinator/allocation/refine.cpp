@@ -12,12 +12,12 @@
 namespace tcf::alloc {
 
 SearchResult greedy_hill_climb(const AllocationProblem& problem, const SearchParams& params,
-                               Rng& rng) {
-  return hill_climb_from(problem, greedy_allocate(problem), params, rng);  // steps 1-2
+                               Rng& rng, ProgressReporter* progress) {
+  return hill_climb_from(problem, greedy_allocate(problem), params, rng, progress);  // steps 1-2
 }
 
-SearchResult greedy_genetic(const AllocationProblem& problem, const SearchParams& params,
-                            Rng& rng) {
+SearchResult greedy_genetic(const AllocationProblem& problem, const SearchParams& params, Rng& rng,
+                            ProgressReporter* progress) {
   // Step 1: TA_0 from GrdTA. Step 2: TA_1..TA_G mutated copies, the rest random.
   std::vector<Solution> population(params.population_size);
   population[0] = greedy_allocate(problem);
@@ -29,7 +29,7 @@ SearchResult greedy_genetic(const AllocationProblem& problem, const SearchParams
       random_allocation(problem, rng, population[n]);
     }
   }
-  return genetic_from(problem, std::move(population), params, rng);  // step 3
+  return genetic_from(problem, std::move(population), params, rng, progress);  // step 3
 }
 
 }  // namespace tcf::alloc

@@ -23,9 +23,9 @@ set_tests_properties(cli_allocate_exact_refuses PROPERTIES
   LABELS allocation_advanced)
 add_test(NAME cli_allocate_memetic_progress
          COMMAND tcf allocate ${scenarios}/16T-3R.yaml --algorithm memetic --iterations 50
-                 --ignore prerequisites,suitability,capacity --progress)
+                 --ignore prerequisites,suitability,capacity --progress -)
 set_tests_properties(cli_allocate_memetic_progress PROPERTIES
-  PASS_REGULAR_EXPRESSION "\\{\"algorithm\":\"memetic\",\"allocated_tasks\":16,\"objective\":320\\.90"
+  PASS_REGULAR_EXPRESSION "\\{\"algorithm\":\"memetic\",\"allocated\":16,\"objective\":320\\.90"
   LABELS allocation_advanced)
 add_test(NAME cli_generate
          COMMAND tcf generate --tasks 40 --robots 4 --seed 3 --chained-share 0.3

@@ -10,6 +10,10 @@ gtest_discover_tests(plot_tests PROPERTIES TIMEOUT 120 LABELS plot)
 add_test(NAME plot_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_plot_test.sh $<TARGET_FILE:tcf>
          ${TCF_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
 set_tests_properties(plot_cli PROPERTIES TIMEOUT 120 LABELS plot)
+# tcf allocate --progress FILE (every algorithm) into tcf plot convergence; xmllint parses.
+add_test(NAME plot_cli_progress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_progress_test.sh
+         $<TARGET_FILE:tcf> ${TCF_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_progress_work)
+set_tests_properties(plot_cli_progress PROPERTIES TIMEOUT 120 LABELS "plot;allocation")
 
 # A live RB5-replica mission (labels integration, plot; DDS domain 186): raw POI detections
 # in the report and one dot per detection in `tcf plot mission`.

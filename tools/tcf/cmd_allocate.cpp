@@ -1,8 +1,11 @@
 // tcf allocate SCENARIO --algorithm A [--objective O] [--ignore LIST] [--seed N]
-//              [--iterations N] [--time-limit S] [--return-to-start] [--progress] [--json]
+//              [--iterations N] [--time-limit S] [--return-to-start] [--progress FILE] [--json]
 // Runs one of the thesis's task allocation algorithms (Chapter 3) on a scenario and prints
-// the allocation as a table, or as exactly one JSON object with --json.
+// the allocation as a table, or as exactly one JSON object with --json. --progress FILE
+// writes one JSON line {"time_s", "objective", "allocated", "algorithm"} per new best
+// ("-": stderr), the input of `tcf plot convergence`.
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -29,7 +32,7 @@ struct Flags {
   double time_limit_s = 0.0;
   double min_suitability = -1.0;  // < 0: the scenario's
   bool json = false;
-  bool progress = false;         // memetic: a JSON line per new best on stderr
+  std::string progress;          // file for a JSON line per new best; "-": stderr
   bool return_to_start = false;  // routes end at their start (mTSP)
 };
 
@@ -133,17 +136,24 @@ void run(const Flags& flags) {
   }
   tcf::Scenario scenario = tcf::load_scenario(flags.scenario);
   if (flags.return_to_start) scenario.return_to_start = true;
-  if (flags.progress) {
-    if (options.algorithm != tcf::alloc::Algorithm::kMemetic) {
-      throw tcf::InputError("--progress: only --algorithm memetic reports its progress");
-    }
-    options.progress = [](double time_s, double objective, int allocated) {
-      std::cerr << nlohmann::json{{"algorithm", "memetic"},
-                                  {"time_s", time_s},
-                                  {"objective", objective},
-                                  {"allocated_tasks", allocated}}
-                       .dump()
-                << std::endl;
+  std::ofstream progress_file;
+  std::ostream* progress_out = nullptr;
+  if (flags.progress == "-") {
+    progress_out = &std::cerr;
+  } else if (!flags.progress.empty()) {
+    progress_file.open(flags.progress);
+    if (!progress_file) throw tcf::InputError("--progress: " + flags.progress + ": cannot write");
+    progress_out = &progress_file;
+  }
+  if (progress_out != nullptr) {
+    const std::string algorithm = tcf::alloc::to_string(options.algorithm);
+    options.progress = [progress_out, algorithm](double time_s, double objective, int allocated) {
+      *progress_out << nlohmann::json{{"time_s", time_s},
+                                      {"objective", objective},
+                                      {"allocated", allocated},
+                                      {"algorithm", algorithm}}
+                           .dump()
+                    << std::endl;  // flushed: a cut-off run keeps its lines
     };
   }
   tcf::Rng rng(flags.seed);
@@ -188,9 +198,9 @@ void setup(CLI::App& app) {
                   "s_min in [0, 1] (default: the scenario's, Table A.1: 0.65)")
       ->check(CLI::Range(0.0, 1.0));
   sub->add_flag("--json", flags.json, "Print exactly one JSON object");
-  sub->add_flag("--progress", flags.progress,
-                "memetic: print one JSON line {time_s, objective, allocated_tasks} per new "
-                "best to stderr (for convergence plots)");
+  sub->add_option("--progress", flags.progress,
+                  "Write one JSON line {time_s, objective, allocated, algorithm} per new best "
+                  "to FILE ('-': stderr), for tcf plot convergence; grdta and exact write one");
   sub->add_flag("--return-to-start", flags.return_to_start,
                 "Routes end at each robot's start (as scenario key return_to_start: true); "
                 "usage includes the way back");
