@@ -5,13 +5,13 @@ add_executable(allocation_advanced_tests ${allocation_advanced_test_sources} bru
 target_include_directories(allocation_advanced_tests PRIVATE ${TCF_SOURCE_DIR})
 target_link_libraries(allocation_advanced_tests PRIVATE tcf_allocation GTest::gtest_main)
 target_compile_definitions(allocation_advanced_tests PRIVATE
-  TCF_TSPLIB_DIR="${TCF_SOURCE_DIR}/../shared/benchmarks/tsplib")
+  TCF_TSPLIB_DIR="${TCF_SOURCE_DIR}/bench/tsplib")
 gtest_discover_tests(allocation_advanced_tests PROPERTIES TIMEOUT 120 LABELS allocation_advanced)
 
 # The CLI end to end: exact through tcf allocate (6T-2R optimum, MinMax, every constraint),
 # the size refusal message, generate, import-tsplib --encoding depot and bench-tsplib.
 set(scenarios ${TCF_SOURCE_DIR}/configs/scenarios)
-set(tsplib ${TCF_SOURCE_DIR}/../shared/benchmarks/tsplib)
+set(tsplib ${TCF_SOURCE_DIR}/bench/tsplib)
 add_test(NAME cli_allocate_exact
          COMMAND tcf allocate ${scenarios}/6T-2R.yaml --algorithm exact --json)
 set_tests_properties(cli_allocate_exact PROPERTIES
