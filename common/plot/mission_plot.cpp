@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <functional>
 #include <set>
 
@@ -79,25 +80,65 @@ void draw_pois(SvgDocument& svg, const Axes& axes, const MissionPlotInput& in,
 
 void draw_poi_errors(SvgDocument& svg, const MissionPlotInput& in) {
   if (truth_pois(in).empty() || in.report->pois.empty()) return;
-  BarChartInput chart{.area = kPoiArea,
-                      .categories = {},
-                      .series = {},
-                      .y_label = "planar error |estimate - truth|",
-                      .y_unit = "m",
-                      .bar_class = "poi-error"};
-  BarSeries errors{"error", {}, {kPoiColour}, 0.8};
+  std::vector<int> tags;
+  std::vector<double> errors_m;
   for (const ReportPoi& p : in.report->pois) {
     for (const Poi& truth : truth_pois(in)) {
       if (truth.tag_id != p.tag_id) continue;
-      chart.categories.push_back(fmt::format("tag {}", p.tag_id));
-      errors.values.push_back((p.position.head<2>() - truth.position.head<2>()).norm());
+      tags.push_back(p.tag_id);
+      errors_m.push_back((p.position.head<2>() - truth.position.head<2>()).norm());
     }
   }
-  if (chart.categories.empty()) return;
+  if (tags.empty()) return;
+  // Sub-centimetre errors read better in mm; many tags get bare ids and no value labels.
+  const bool in_mm = *std::max_element(errors_m.begin(), errors_m.end()) < 0.01;
+  const bool crowded = tags.size() > 12;
+  BarChartInput chart{.area = kPoiArea,
+                      .categories = {},
+                      .series = {},
+                      .y_label = crowded ? "planar error per tag id" : "planar error",
+                      .y_unit = in_mm ? "mm" : "m",
+                      .bar_class = "poi-error",
+                      .value_labels = !crowded};
+  BarSeries errors{"error", {}, {kPoiColour}, 0.8};
+  for (std::size_t k = 0; k < tags.size(); ++k) {
+    chart.categories.push_back(crowded ? std::to_string(tags[k]) : fmt::format("tag {}", tags[k]));
+    errors.values.push_back(in_mm ? 1000.0 * errors_m[k] : errors_m[k]);
+  }
   chart.series.push_back(errors);
   svg.text({kPoiArea.x, kPoiArea.y - 12.0}, "POI estimates vs ground truth",
            TextStyle{13.0, "#111", Anchor::kStart, true});
   draw_bar_chart(svg, chart);
+}
+
+// Legend rows of the POI layer: ground truth, filtered estimate, and the raw detections -
+// one row per robot in its colour when they fit in `max_rows`, else one summary row.
+std::vector<LegendEntry> poi_legend(const MissionPlotInput& in,
+                                    const std::function<std::string(int)>& colour_of,
+                                    std::size_t max_rows) {
+  std::vector<LegendEntry> rows;
+  if (!truth_pois(in).empty()) {
+    rows.emplace_back("POI ground truth", Style{"#111", "#111", 2.0}, LegendSymbol::kMarker,
+                      MarkerShape::kCross);
+  }
+  if (!in.report->pois.empty()) {
+    rows.emplace_back("POI estimate (filtered)", Style{kPoiColour, "none", 2.0},
+                      LegendSymbol::kMarker, MarkerShape::kCircle);
+  }
+  std::map<int, int> per_robot;
+  for (const ReportDetection& d : in.report->poi_detections) ++per_robot[d.robot];
+  if (rows.size() + per_robot.size() <= max_rows) {
+    for (const auto& [robot, n] : per_robot) {
+      rows.emplace_back(fmt::format("r{} raw detections ({})", robot, n),
+                        Style{"none", colour_of(robot), 0.0}, LegendSymbol::kMarker,
+                        MarkerShape::kCircle);
+    }
+  } else if (!per_robot.empty()) {
+    rows.emplace_back(fmt::format("raw detections ({})", in.report->poi_detections.size()),
+                      Style{"none", "#777", 0.0}, LegendSymbol::kMarker, MarkerShape::kCircle);
+  }
+  if (rows.size() > max_rows) rows.resize(max_rows, rows.front());
+  return rows;
 }
 
 }  // namespace
@@ -115,9 +156,12 @@ SvgDocument mission_plot(const MissionPlotInput& in) {
   for (const int id : report.lost_robots) lost += fmt::format(" r{}", id);
   svg.text(
       {kMapArea.x, 48.0},
-      fmt::format("{} | {} steps | makespan {:.1f} s | min separation {:.2f} m{}",
+      fmt::format("{} | {} steps | makespan {:.1f} s | min separation {}{}",
                   report.completed ? "completed" : "NOT completed", report.steps, report.makespan_s,
-                  report.min_separation_m, lost.empty() ? "" : " | lost:" + lost),
+                  // the sim reports 1e9 m when there is no pair of robots
+                  report.min_separation_m < 1e8 ? fmt::format("{:.2f} m", report.min_separation_m)
+                                                : std::string("- (one robot)"),
+                  lost.empty() ? "" : " | lost:" + lost),
       TextStyle{12.0, "#444"}, {{"class", "subtitle"}});
 
   std::map<int, int> colour_index;  // robot id -> position in the report
@@ -207,31 +251,18 @@ SvgDocument mission_plot(const MissionPlotInput& in) {
     entries.emplace_back(fmt::format("task {} (filled: done)", to_string(t)),
                          Style{"#222", "#bbb", 1.0}, LegendSymbol::kMarker, task_marker(t));
   }
-  // POI entries come right after the robots, so a long legend cuts task types first.
-  std::vector<LegendEntry> poi_entries;
-  if (!truth_pois(in).empty()) {
-    poi_entries.emplace_back("POI ground truth", Style{"#111", "#111", 2.0}, LegendSymbol::kMarker,
-                             MarkerShape::kCross);
-  }
-  if (!report.pois.empty()) {
-    poi_entries.emplace_back("POI estimate (filtered)", Style{kPoiColour, "none", 2.0},
-                             LegendSymbol::kMarker, MarkerShape::kCircle);
-  }
-  if (!report.poi_detections.empty()) {
-    poi_entries.emplace_back(fmt::format("raw detections ({}, dots in the robot's colour)",
-                                         report.poi_detections.size()),
-                             Style{"none", "#777", 0.0}, LegendSymbol::kMarker,
-                             MarkerShape::kCircle);
-  }
-  entries.insert(entries.begin() + static_cast<long>(report.robots.size()), poi_entries.begin(),
-                 poi_entries.end());
   const bool poi_chart = !report.pois.empty() && !truth_pois(in).empty();
   const double legend_y = poi_chart ? 600.0 : 350.0;
-  const double max_rows = (kHeightPx - legend_y - 10.0) / kLegendRowPx - 1.0;
-  if (static_cast<double>(entries.size()) > max_rows) {
-    entries.erase(entries.begin() + static_cast<long>(max_rows), entries.end());
+  const auto max_rows =
+      static_cast<std::size_t>((kHeightPx - legend_y - 10.0) / kLegendRowPx - 1.0);
+  const std::vector<LegendEntry> poi_entries = poi_legend(in, colour_of, max_rows);
+  // With POIs: two columns, the robots, usage and task types left, the POIs right.
+  const double width = poi_entries.empty() ? 420.0 : 205.0;
+  if (entries.size() > max_rows) entries.resize(max_rows, entries.front());
+  draw_legend(svg, {kUsageArea.x, legend_y}, width, entries);
+  if (!poi_entries.empty()) {
+    draw_legend(svg, {kUsageArea.x + 215.0, legend_y}, width, poi_entries);
   }
-  draw_legend(svg, {kUsageArea.x, legend_y}, 420.0, entries);
   return svg;
 }
 

@@ -194,7 +194,7 @@ TEST(MissionPlot, OneDotPerRawDetectionInTheRobotsColour) {
   EXPECT_EQ(of_r0, 3);
   EXPECT_EQ(test::find_all(svg, "circle", "poi-estimate").size(), 1u);
   EXPECT_EQ(test::find_all(svg, "g", "poi-truth").size(), 1u);
-  // Legend rows for the truth, the filtered estimate and the raw detections.
+  // Legend rows for the truth, the filtered estimate and each robot's raw detections.
   std::vector<std::string> legend;
   for (const auto* text : test::find_all(svg, "text", "")) {
     if (text->GetText() != nullptr) legend.emplace_back(text->GetText());
@@ -205,7 +205,8 @@ TEST(MissionPlot, OneDotPerRawDetectionInTheRobotsColour) {
   };
   EXPECT_TRUE(has("POI ground truth"));
   EXPECT_TRUE(has("POI estimate (filtered)"));
-  EXPECT_TRUE(has("raw detections (5,"));
+  EXPECT_TRUE(has("r0 raw detections (3)"));
+  EXPECT_TRUE(has("r1 raw detections (2)"));
 }
 
 TEST(MissionPlot, GroundTruthGivenApartFromTheScenario) {
