@@ -36,6 +36,17 @@ int main(int argc, char** argv) {
                  "Wait this long for the task sequence a snapshot names")
       ->check(CLI::Range(0.1, 3600.0))
       ->capture_default_str();
+  app.add_option("--pose-noise-m", config.pose_noise.position_m,
+                 "UAV cameras: error (standard deviation per axis, m) of the pose the tags are "
+                 "localised from, per frame")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  app.add_option("--pose-noise-rad", config.pose_noise.angle_rad,
+                 "UAV cameras: error (standard deviation of roll, pitch, yaw, rad) of that pose")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--pose-noise-seed", config.pose_noise_seed, "Seed of that error (plus the id)")
+      ->capture_default_str();
   tcf::dds::add_dds_options(app, dds);
   try {
     app.parse(argc, argv);

@@ -20,6 +20,8 @@
 #                      against (YAML with a pois: list; default: the scenario's)
 # --image-noise-gray S Gaussian image noise of the camera frames (gray levels)
 # --camera MODE        UAV camera frames: auto (when there are POIs), on, off
+# --pose-noise-m S     UAVs localise tags from a pose with this Gaussian error per axis (m)
+# --pose-noise-rad S   ... and this error of roll, pitch and yaw (rad); default 0: exact
 # --coordinator-first  start the coordinator before the agents (default: after)
 # --bin DIR            folder with the sim, robot_agent, coordinator executables
 #                      (default $TCF_BIN_DIR, else build/bin; built with scripts/build.sh
@@ -41,6 +43,8 @@ coordinator_first=0
 pois=""
 image_noise=""
 camera=""
+pose_noise_m=""
+pose_noise_rad=""
 bin="${TCF_BIN_DIR:-$repo/build/bin}"
 
 usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; }
@@ -61,6 +65,8 @@ while [ $# -gt 0 ]; do
     --pois) pois="${2:?--pois needs a value}"; shift 2 ;;
     --image-noise-gray) image_noise="${2:?--image-noise-gray needs a value}"; shift 2 ;;
     --camera) camera="${2:?--camera needs a value}"; shift 2 ;;
+    --pose-noise-m) pose_noise_m="${2:?--pose-noise-m needs a value}"; shift 2 ;;
+    --pose-noise-rad) pose_noise_rad="${2:?--pose-noise-rad needs a value}"; shift 2 ;;
     --coordinator-first) coordinator_first=1; shift ;;
     --bin) bin="${2:?--bin needs a value}"; shift 2 ;;
     -*) die "unknown option $1 (see --help)" ;;
@@ -120,7 +126,8 @@ start_process() {  # name, command...
 
 start_agents() {
   for id in $robots; do
-    start_process "r$id" "$bin/robot_agent" --id "$id" "${scenario_args[@]}" "${dds_args[@]}"
+    start_process "r$id" "$bin/robot_agent" --id "$id" "${scenario_args[@]}" "${dds_args[@]}" \
+      "${agent_args[@]}"
   done
 }
 
@@ -135,6 +142,9 @@ if [ -n "$pois" ]; then
 fi
 [ -n "$image_noise" ] && sim_args+=(--image-noise-gray "$image_noise")
 [ -n "$camera" ] && sim_args+=(--camera "$camera")
+agent_args=()
+[ -n "$pose_noise_m" ] && agent_args+=(--pose-noise-m "$pose_noise_m")
+[ -n "$pose_noise_rad" ] && agent_args+=(--pose-noise-rad "$pose_noise_rad")
 
 echo "launch: $name, robots [$robots], domain $domain, output $out"
 start_process sim "$bin/sim" "${sim_args[@]}"

@@ -69,9 +69,9 @@ int main(int argc, char** argv) {
   app.add_option("--noise", run.observation.render.noise_sigma_gray, "image noise sigma (gray)");
   app.add_option("--blur", run.observation.render.blur_sigma_px, "image blur sigma (px)");
   app.add_option("--seed", run.observation.noise_seed, "image noise seed");
-  app.add_option("--pose-noise-m", run.observation.pose_noise_position_m,
+  app.add_option("--pose-noise-m", run.observation.pose_noise.position_m,
                  "std dev of the camera position the localiser is given (m)");
-  app.add_option("--pose-noise-rad", run.observation.pose_noise_angle_rad,
+  app.add_option("--pose-noise-rad", run.observation.pose_noise.angle_rad,
                  "std dev of its roll, pitch, yaw (rad)");
   app.add_option("--gate", run.observation.evaluation.gate_m, "match gate (m)");
   app.add_option("--report", report, "write the estimates as a mission report JSON here");
@@ -103,8 +103,8 @@ int main(int argc, char** argv) {
                           {"method", method},
                           {"noise_sigma_gray", run.observation.render.noise_sigma_gray},
                           {"blur_sigma_px", run.observation.render.blur_sigma_px},
-                          {"pose_noise_m", run.observation.pose_noise_position_m},
-                          {"pose_noise_rad", run.observation.pose_noise_angle_rad},
+                          {"pose_noise_m", run.observation.pose_noise.position_m},
+                          {"pose_noise_rad", run.observation.pose_noise.angle_rad},
                           {"frames", r.observation.frames},
                           {"skipped_empty_frames", r.observation.skipped_frames},
                           {"raw_observations", r.observation.observations.size()},

@@ -21,13 +21,6 @@ constexpr TaskType kTaskTypes[] = {TaskType::kA1, TaskType::kA2, TaskType::kB, T
 
 double uniform(Rng& rng, double lo, double hi) { return lo + (hi - lo) * uniform01(rng); }
 
-// Standard normal by Box-Muller (portable: built on uniform01 only).
-double normal(Rng& rng) {
-  const double u = 1.0 - uniform01(rng);
-  const double v = uniform01(rng);
-  return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * M_PI * v);
-}
-
 // Geometry of Table 4.1 for a task type, drawn at random; its cost follows (Table 6.1).
 TaskGeometry random_geometry(TaskType type, Rng& rng) {
   TaskGeometry g;
@@ -128,8 +121,8 @@ Scenario generate_scenario(const GeneratorParams& params, Rng& rng) {
     double x, y;
     if (uniform01(rng) < params.clustered_share) {
       const Eigen::Vector2d& c = centres[uniform_int(rng, 0, clusters - 1)];
-      x = std::clamp(c.x() + 0.05 * side * normal(rng), 0.0, side);
-      y = std::clamp(c.y() + 0.05 * side * normal(rng), 0.0, side);
+      x = std::clamp(c.x() + 0.05 * side * standard_normal(rng), 0.0, side);
+      y = std::clamp(c.y() + 0.05 * side * standard_normal(rng), 0.0, side);
     } else {
       x = uniform(rng, 0, side);
       y = uniform(rng, 0, side);

@@ -27,10 +27,13 @@ dds::Qos detections_qos() {
 }  // namespace
 
 PoiObserver::PoiObserver(const dds::Participant& participant, int robot_id,
-                         const CameraConfig& camera, const std::vector<Poi>& pois)
+                         const CameraConfig& camera, const std::vector<Poi>& pois,
+                         const perception::PoseNoise& pose_noise, std::uint64_t pose_noise_seed)
     : robot_id_(robot_id),
       camera_(camera),
       localizer_(camera, localizer_params(pois)),
+      pose_noise_(pose_noise),
+      pose_rng_(pose_noise_seed + static_cast<std::uint64_t>(robot_id)),
       frame_topic_(participant, topics::camera_image(robot_id)),
       frame_reader_(participant, frame_topic_, dds::qos::lockstep()),
       waitset_(participant),
@@ -69,6 +72,7 @@ bool PoiObserver::process(const Observation& observation, std::chrono::duration<
       perception::BodyPose body;
       body.position_m = observation.self.position_m;
       body.yaw_rad = observation.self.yaw_rad;
+      body = perception::perturbed(body, pose_noise_, pose_rng_);  // the pose it believes
       const std::vector<perception::RawObservation> seen = localizer_.process(
           gray, perception::camera_pose_in_world(body, camera_), observation.step, robot_id_);
       publish_detections(seen, observation.step);

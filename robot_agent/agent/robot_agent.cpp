@@ -44,8 +44,8 @@ struct RobotAgent::Impl {
         waitset(participant) {
     waitset.attach(reporter.data_available());
     if (params.camera) {
-      observer =
-          std::make_unique<PoiObserver>(participant, robot.id, *params.camera, scenario.pois);
+      observer = std::make_unique<PoiObserver>(participant, robot.id, *params.camera, scenario.pois,
+                                               config.pose_noise, config.pose_noise_seed);
     }
   }
 

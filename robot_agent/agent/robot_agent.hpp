@@ -8,6 +8,7 @@
 #include "common/dds/participant.hpp"
 #include "common/scenario/scenario.hpp"
 #include "robot_agent/motion/crowd_planner.hpp"
+#include "robot_agent/perception/pose_noise.hpp"
 
 namespace tcf::agent {
 
@@ -21,6 +22,9 @@ struct AgentConfig {
   double idle_timeout_s = 120.0;  ///< give up when no truth arrives for this long, > 0
   double plan_timeout_s = 30.0;   ///< wait this long for the sequence the truth names, > 0
   double frame_timeout_s = 10.0;  ///< wait this long for a camera frame the truth announces
+  /// Error of the camera pose used to localise tags (none by default: the truth's pose).
+  perception::PoseNoise pose_noise;
+  std::uint64_t pose_noise_seed = 13;  ///< seed of that error (plus the robot id)
 };
 
 class RobotAgent {

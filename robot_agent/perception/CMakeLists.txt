@@ -7,7 +7,7 @@ target_include_directories(tcf_camera_geometry PUBLIC ${TCF_SOURCE_DIR})
 target_link_libraries(tcf_camera_geometry PUBLIC tcf_geometry tcf_core Eigen3::Eigen)
 
 add_library(tcf_perception tag_detector.cpp localization.cpp kmeans.cpp poi_estimate.cpp
-            matching.cpp poi_localizer.cpp poi_report.cpp camera_library.cpp)
+            matching.cpp poi_localizer.cpp poi_report.cpp camera_library.cpp pose_noise.cpp)
 target_include_directories(tcf_perception PUBLIC ${TCF_SOURCE_DIR})
 target_link_libraries(tcf_perception PUBLIC tcf_camera_geometry tcf_core opencv_core
                       opencv_calib3d nlohmann_json::nlohmann_json PRIVATE PkgConfig::APRILTAG yaml-cpp)

@@ -10,14 +10,17 @@
 namespace tcf::test {
 namespace {
 
-// The 16T-3R targets with Gaussian image noise on (sigma 8 gray levels, seeded): the
-// noise costs detections, so this is the harder case; the clean mission is checked by
-// full_mission_test. The scenario carries its 30 POIs (Table 6.4), so the cameras are on.
-TEST(AerialObservation, MultiUav16T3RFindsEveryTagAccuratelyWithImageNoise) {
+// The 16T-3R targets with Gaussian image noise (sigma 8 gray levels) and an onboard
+// pose error (5 cm per axis, 0.02 rad, per frame), both seeded: image noise costs detections,
+// pose error moves the estimates, so this is the realistic case (the thesis's Gazebo run:
+// mean 0.241 m). The clean mission is checked by full_mission_test. The scenario carries its
+// 30 POIs (Table 6.4), so the cameras are on.
+TEST(AerialObservation, MultiUav16T3RFindsEveryTagAccuratelyWithImageAndPoseNoise) {
   const std::string out = fresh_dir("aerial_16T-3R_noise");
   ASSERT_EQ(load_scenario(scenario_path("16T-3R")).pois.size(), 30u);
   ASSERT_EQ(run_launcher(scenario_path("16T-3R"), out, 172,
-                         {"--algorithm", "grdgenta", "--image-noise-gray", "8"}),
+                         {"--algorithm", "grdgenta", "--image-noise-gray", "8", "--pose-noise-m",
+                          "0.05", "--pose-noise-rad", "0.02"}),
             0)
       << read_text(out + ".launch.log");
   const nlohmann::json report = read_json(out + "/report.json");
@@ -28,6 +31,8 @@ TEST(AerialObservation, MultiUav16T3RFindsEveryTagAccuratelyWithImageNoise) {
   EXPECT_EQ(e["spurious"], 0);
   EXPECT_LE(e["mean_error_m"].get<double>(), 0.05);
   EXPECT_LE(e["max_error_m"].get<double>(), 0.15);
+  // The pose error reached the agents: without it the error is sub-millimetre.
+  EXPECT_GT(e["mean_error_m"].get<double>(), 0.005);
   EXPECT_EQ(report["pois"].size(), 30u);
 }
 

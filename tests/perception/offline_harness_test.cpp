@@ -63,7 +63,7 @@ TEST(OfflineHarness, CameraPoseErrorPropagatesAndAveragesDown) {
   ObservedUav uav{0, *params.camera,
                   fly_tasks(BodyPose{{-1, -1, 0}, 0, 0, 0}, {raster}, RobotType::kAlpha, params)};
   AerialObservationParams op;
-  op.pose_noise_position_m = 0.05;
+  op.pose_noise.position_m = 0.05;
   const auto r = run_aerial_observation({uav}, pois, op);
   ASSERT_EQ(r.evaluation.found, 1);
   double raw_sq = 0.0;

@@ -1,30 +1,10 @@
 #include "robot_agent/perception/harness/aerial_observation.hpp"
 
-#include <cmath>
-#include <numbers>
+#include <algorithm>
 
 #include "robot_agent/perception/camera_model.hpp"
 
 namespace tcf::perception {
-namespace {
-
-// Standard normal draw from two uniforms (Box-Muller), so results do not depend on the
-// standard library's distributions.
-double gaussian(Rng& rng) {
-  const double u1 = 1.0 - uniform01(rng), u2 = uniform01(rng);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-}
-
-BodyPose perturbed(BodyPose pose, const AerialObservationParams& p, Rng& rng) {
-  if (p.pose_noise_position_m <= 0.0 && p.pose_noise_angle_rad <= 0.0) return pose;
-  for (int k = 0; k < 3; ++k) pose.position_m[k] += p.pose_noise_position_m * gaussian(rng);
-  pose.roll_rad += p.pose_noise_angle_rad * gaussian(rng);
-  pose.pitch_rad += p.pose_noise_angle_rad * gaussian(rng);
-  pose.yaw_rad += p.pose_noise_angle_rad * gaussian(rng);
-  return pose;
-}
-
-}  // namespace
 
 AerialObservationResult run_aerial_observation(const std::vector<ObservedUav>& uavs,
                                                const std::vector<Poi>& pois,
@@ -48,7 +28,7 @@ AerialObservationResult run_aerial_observation(const std::vector<ObservedUav>& u
       }
       const cv::Mat frame = renderer.render(camera_pose, &noise);
       const Eigen::Isometry3d believed =
-          camera_pose_in_world(perturbed(sample.pose, params, pose_noise), uav.camera);
+          camera_pose_in_world(perturbed(sample.pose, params.pose_noise, pose_noise), uav.camera);
       localizer.process(frame, believed, sample.step, uav.robot_id);
       ++result.frames;
     }

@@ -10,6 +10,7 @@
 #include "robot_agent/perception/harness/synthetic_flight.hpp"
 #include "robot_agent/perception/matching.hpp"
 #include "robot_agent/perception/poi_localizer.hpp"
+#include "robot_agent/perception/pose_noise.hpp"
 #include "sim/camera/camera_renderer.hpp"
 
 namespace tcf::perception {
@@ -31,8 +32,7 @@ struct AerialObservationParams {
   bool skip_empty_frames = true;
   /// Error of the camera pose the localiser is given (the renderer uses the truth), to
   /// emulate onboard pose estimates (Appendix A6.1): Gaussian per frame, 0 = exact.
-  double pose_noise_position_m = 0.0;  ///< standard deviation per axis (m), >= 0
-  double pose_noise_angle_rad = 0.0;   ///< standard deviation of roll, pitch, yaw (rad), >= 0
+  PoseNoise pose_noise;
   std::uint64_t pose_noise_seed = 13;  ///< seed of the pose error (one Rng per UAV: seed + id)
 };
 
