@@ -117,6 +117,10 @@ TEST(Faults, MalformedMessagesAreRejectedAndChangeNothing) {
   EXPECT_NE(r0.find("rejected r0/task_sequence plan 5: task 0: non-finite"), std::string::npos);
   EXPECT_NE(r0.find("rejected sim/truth step 1000000: robot 0 has a non-finite pose"),
             std::string::npos);
+  EXPECT_NE(coordinator.find("rejected poi/estimates of robot 0 tag 3: non-finite"),
+            std::string::npos);
+  EXPECT_NE(coordinator.find("rejected poi/detections: unknown robot id 77"), std::string::npos);
+  EXPECT_TRUE(read_json(out + "/report.json")["pois"].empty());
   // Nothing else broke: the mission is the same, bit for bit.
   EXPECT_TRUE(read_text(clean_out + "/trajectory.jsonl") == read_text(out + "/trajectory.jsonl"));
   EXPECT_TRUE(read_json(out + "/report.json")["completed"].get<bool>());
@@ -174,7 +178,8 @@ TEST(Faults, RobotsThatNeverAnnounceAreNamedAndTheCoordinatorExitsTwo) {
                    out, "--announce-timeout-s", "3"},
                   out + "/coordinator.log", {dds_env()});
   EXPECT_EQ(group.wait(coordinator, 30s), std::optional<int>(2));
-  EXPECT_NE(read_text(out + "/coordinator.log").find("robots 1 did not announce"), std::string::npos)
+  EXPECT_NE(read_text(out + "/coordinator.log").find("robots 1 did not announce"),
+            std::string::npos)
       << read_text(out + "/coordinator.log");
 }
 

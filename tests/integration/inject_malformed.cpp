@@ -1,6 +1,6 @@
 // tcf_inject_malformed: test tool that joins a TCF domain and publishes one malformed
 // message of every kind the fleet must reject (unknown task id, unknown robot id,
-// non-finite poses and commands), then stays until --linger-s has passed so that
+// non-finite poses, commands and POI estimates), then stays until --linger-s has passed so that
 // late-joining readers still receive them (all are latched or transient-local).
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -97,6 +97,26 @@ int main(int argc, char** argv) {
     truth.plan_id = 1;
     dds::borrow(truth.robots, robots);
     truth_writer.write(truth);
+
+    dds::Topic<tcf_msg_PoiEstimate> estimate_topic(participant, topics::kPoiEstimates);
+    dds::Writer<tcf_msg_PoiEstimate> estimate_writer(participant, estimate_topic,
+                                                     dds::qos::latched());
+    tcf_msg_PoiEstimate estimate{};
+    estimate.robot_id = robot;
+    estimate.tag_id = 3;
+    estimate.x = kNaN;  // non-finite POI position
+    estimate.observations = 2;
+    estimate_writer.write(estimate);
+
+    dds::Topic<tcf_msg_PoiDetections> detections_topic(participant, topics::kPoiDetections);
+    dds::Writer<tcf_msg_PoiDetections> detections_writer(participant, detections_topic,
+                                                         dds::qos::latched());
+    std::vector<tcf_msg_PoiDetection> seen = {{5, 1.0, 2.0, 0.0, 1.5}};
+    tcf_msg_PoiDetections detections{};
+    detections.robot_id = 77;  // no such robot
+    detections.step = 10;
+    dds::borrow(detections.detections, seen);
+    detections_writer.write(detections);
 
     // fleet/state is volatile: repeat it while lingering so the coordinator sees it.
     tcf_msg_RobotState state{};
