@@ -116,12 +116,36 @@ trap cleanup EXIT
 trap 'echo "launch: interrupted, stopping every process" >&2; exit 130' INT TERM
 
 dds_args=(--domain "$domain")
+# Each process gets SIGTERM from the kernel when this script dies, even by SIGKILL (a test
+# timeout), so no fleet process outlives its launcher.
+pdeathsig=()
+command -v setpriv >/dev/null && pdeathsig=(setpriv --pdeathsig TERM)
+labels=()
 start_process() {  # name, command...
   local label="$1"
   shift
-  "$@" >"$out/logs/$label.log" 2>&1 &
+  "${pdeathsig[@]}" "$@" >"$out/logs/$label.log" 2>&1 &
   pids+=("$!")
+  labels+=("$label")
   echo "$label $!" >>"$out/pids"
+}
+
+# A process that exited 2 was given bad input (named in its log): stop the mission now with
+# exit 2 rather than letting the others wait for it. Other exits (a killed agent) are the
+# sim's and the coordinator's to handle: they report the robot lost.
+check_bad_input() {
+  local i status
+  for i in "${!pids[@]}"; do
+    [ "${labels[$i]}" = tail ] && continue
+    kill -0 "${pids[$i]}" 2>/dev/null && continue
+    status=0
+    wait "${pids[$i]}" 2>/dev/null || status=$?
+    if [ "$status" -eq 2 ]; then
+      echo "launch: ${labels[$i]} rejected its input (exit 2):" >&2
+      tail -n 5 "$out/logs/${labels[$i]}.log" >&2
+      exit 2
+    fi
+  done
 }
 
 start_agents() {
@@ -155,11 +179,13 @@ coordinator_pid="${pids[-1]}"
 tail -n +1 -s 0.2 -f --pid="$coordinator_pid" "$out/logs/coordinator.log" &
 tail_pid=$!
 pids+=("$tail_pid")
+labels+=(tail)
 [ "$coordinator_first" -eq 1 ] && start_agents
 
 # Wait for the coordinator (it ends when the sim sends its last snapshot), bounded.
 deadline=$((SECONDS + overall_timeout))
 while kill -0 "$coordinator_pid" 2>/dev/null; do
+  check_bad_input
   if [ "$SECONDS" -ge "$deadline" ]; then
     echo "launch: no report after $overall_timeout s, stopping" >&2
     exit 1
@@ -180,6 +206,7 @@ done
 report="$out/report.json"
 if [ ! -f "$report" ]; then
   echo "launch: the coordinator ended (exit $coordinator_status) without $report" >&2
+  [ "$coordinator_status" -eq 2 ] && exit 2
   exit 1
 fi
 steps="$(sed -n 's/^  "steps": \([0-9]*\),*$/\1/p' "$report")"

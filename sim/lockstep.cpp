@@ -56,7 +56,8 @@ struct Lockstep::Impl {
     while (plan_id == 0) {
       poll_mission();
       if (plan_id != 0) break;
-      if (dds::stop_requested() || Clock::now() >= deadline) {
+      if (dds::stop_requested()) throw StartTimeout("stopped before a mission started");
+      if (Clock::now() >= deadline) {
         throw StartTimeout(fmt::format(
             "no mission started on mission/status within {} s (is the coordinator running "
             "in this DDS domain?)",

@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
                      cameras ? cameras->frames_published() : 0);
     } catch (const tcf::sim::StartTimeout& e) {
       tcf::log::error("{}", e.what());
-      return tcf::kExitBadInput;
+      return 1;  // no mission (a missing peer or a stop signal), not bad input
     }
     return 0;
   });

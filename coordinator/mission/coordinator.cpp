@@ -150,7 +150,7 @@ struct Coordinator::Impl {
   // Statuses travel separately from the sim's snapshot: give the last ones a moment.
   void drain(MissionTracker& tracker) {
     const auto start = Clock::now();
-    while (seconds_since(start) < 2.0) {
+    while (seconds_since(start) < 2.0 && !dds::stop_requested()) {
       monitor.poll(&tracker, planner.plan_id());
       if (seconds_since(start) < 0.3) {  // estimates and statuses still in flight
         waitset.wait(std::chrono::duration<double>(0.05));

@@ -21,7 +21,10 @@ struct CoordinatorConfig {
   int plan_id = 1;                     ///< id of the plan published, > 0
   double announce_timeout_s = 60.0;    ///< wait for the announces, > 0
   double mission_timeout_s = 3600.0;   ///< end the mission after this much wall time, > 0
-  double silence_timeout_s = 60.0;     ///< end when the sim sends nothing for this long, > 0
+  /// End when the sim sends nothing for this long, > 0. Longer than the sim's own waits
+  /// (60 s for the first answers, 5 s per step), so that a robot that never answers is
+  /// reported lost by the sim before the coordinator gives up on the sim.
+  double silence_timeout_s = 90.0;
   /// Abort when no task is completed for this much simulated time (robots stuck), s, > 0.
   double stall_timeout_s = 600.0;
   double progress_period_s = 1.0;  ///< progress line period on stdout, > 0

@@ -6,6 +6,7 @@
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/sequence.hpp"
+#include "common/dds/shutdown.hpp"
 #include "common/dds/topic_names.hpp"
 #include "robot_agent/perception/camera_model.hpp"
 
@@ -84,6 +85,7 @@ bool PoiObserver::process(const Observation& observation, std::chrono::duration<
       processed = true;
     });
     if (processed) return true;
+    if (dds::stop_requested()) return false;  // the waitset no longer waits: do not spin
     if (std::chrono::steady_clock::now() >= deadline) {
       log::error("no camera frame for step {} within {} s", observation.step, timeout.count());
       return false;

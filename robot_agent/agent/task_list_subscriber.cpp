@@ -7,6 +7,7 @@
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/sequence.hpp"
+#include "common/dds/shutdown.hpp"
 #include "common/dds/topic_names.hpp"
 #include "common/dds/waitset.hpp"
 
@@ -81,7 +82,8 @@ bool TaskListSubscriber::wait_for_plan(int plan_id, double timeout_s) {
   const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
   poll();
   while (!sequence_ || sequence_->plan_id != plan_id) {
-    if (Clock::now() >= deadline) return false;
+    // After a stop signal the waitset returns at once: leave instead of spinning.
+    if (Clock::now() >= deadline || dds::stop_requested()) return false;
     waitset_.wait(deadline - Clock::now());
     poll();
   }

@@ -24,3 +24,17 @@ foreach(exe sim robot_agent coordinator)
                        TIMEOUT 20)
 endforeach()
 set_tests_properties(robot_agent_bad_id_exits_2 PROPERTIES LABELS "fleet" TIMEOUT 20)
+
+# The launcher passes a process's bad-input exit on at once (exit 2, the flag named) instead
+# of leaving the others to time out: an agent's flag (domain 178) and the sim's (domain 179).
+set(launch bash ${TCF_SOURCE_DIR}/scripts/launch.sh ${TCF_SOURCE_DIR}/configs/scenarios/6T-2R.yaml
+    --bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+add_test(NAME launch_agent_bad_input_exits_2
+         COMMAND bash ${bad_input} --pose-noise-m ${launch} --pose-noise-m 20 --domain 178
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/launch_bad_agent)
+add_test(NAME launch_sim_bad_input_exits_2
+         COMMAND bash ${bad_input} --dt ${launch} --dt 0 --domain 179
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/launch_bad_sim)
+set_tests_properties(launch_agent_bad_input_exits_2 launch_sim_bad_input_exits_2 PROPERTIES
+  LABELS "fleet" TIMEOUT 60
+  ENVIRONMENT "CYCLONEDDS_URI=file://${TCF_SOURCE_DIR}/configs/dds/loopback.xml")

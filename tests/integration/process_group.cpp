@@ -15,6 +15,18 @@ extern char** environ;
 
 namespace tcf::test {
 
+namespace {
+int exit_code(int status) {
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return -1;
+}
+
+// A child's process group outlives the child while anything it started still runs (a
+// launcher's sim and agents); the pid cannot be reused while the group exists.
+bool group_alive(pid_t leader) { return ::kill(-leader, 0) == 0; }
+}  // namespace
+
 ProcessGroup::~ProcessGroup() { kill_all(); }
 
 pid_t ProcessGroup::start(const std::vector<std::string>& argv, const std::string& log_path,
@@ -47,13 +59,12 @@ pid_t ProcessGroup::start(const std::vector<std::string>& argv, const std::strin
 std::optional<int> ProcessGroup::wait(pid_t pid, std::chrono::duration<double> timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
+    if (const auto it = reaped_.find(pid); it != reaped_.end()) return it->second;
     int status = 0;
     const pid_t r = waitpid(pid, &status, WNOHANG);
     if (r == pid) {
-      reaped_.push_back(pid);
-      if (WIFEXITED(status)) return WEXITSTATUS(status);
-      if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-      return -1;
+      reaped_[pid] = exit_code(status);
+      return reaped_[pid];
     }
     if (r < 0) return -1;  // not our child or already reaped
     if (std::chrono::steady_clock::now() >= deadline) return std::nullopt;
@@ -66,11 +77,11 @@ void ProcessGroup::signal(pid_t pid, int signal) { ::kill(pid, signal); }
 void ProcessGroup::adopt(pid_t pid) { adopted_.push_back(pid); }
 
 bool ProcessGroup::running(pid_t pid) {
-  if (std::find(reaped_.begin(), reaped_.end(), pid) != reaped_.end()) return false;
+  if (reaped_.count(pid) != 0) return false;
   int status = 0;
   const pid_t r = waitpid(pid, &status, WNOHANG);
   if (r == pid) {
-    reaped_.push_back(pid);
+    reaped_[pid] = exit_code(status);
     return false;
   }
   if (r == 0) return true;
@@ -79,31 +90,33 @@ bool ProcessGroup::running(pid_t pid) {
 
 void ProcessGroup::kill_all(std::chrono::duration<double> grace) {
   const auto live = [&](pid_t pid) { return running(pid); };
+  // A child or its group (what it started, even after the child itself has exited).
+  const auto child_live = [&](pid_t pid) { return running(pid) || group_alive(pid); };
   for (const pid_t pid : children_) {
-    if (!live(pid)) continue;
-    ::kill(-pid, SIGTERM);
-    ::kill(pid, SIGTERM);
+    if (group_alive(pid)) ::kill(-pid, SIGTERM);
+    if (live(pid)) ::kill(pid, SIGTERM);
   }
   for (const pid_t pid : adopted_) {
     if (live(pid)) ::kill(pid, SIGTERM);
   }
   const auto deadline = std::chrono::steady_clock::now() + grace;
   while (std::chrono::steady_clock::now() < deadline &&
-         (std::any_of(children_.begin(), children_.end(), live) ||
+         (std::any_of(children_.begin(), children_.end(), child_live) ||
           std::any_of(adopted_.begin(), adopted_.end(), live))) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   for (const pid_t pid : children_) {
-    ::kill(-pid, SIGKILL);  // the group too: whatever the child started
+    if (group_alive(pid)) ::kill(-pid, SIGKILL);  // the group too: whatever the child started
     if (live(pid)) ::kill(pid, SIGKILL);
   }
   for (const pid_t pid : adopted_) {
     if (live(pid)) ::kill(pid, SIGKILL);
   }
   for (const pid_t pid : children_) {
-    if (std::find(reaped_.begin(), reaped_.end(), pid) == reaped_.end()) {
-      waitpid(pid, nullptr, 0);
-      reaped_.push_back(pid);
+    if (reaped_.count(pid) == 0) {
+      int status = 0;
+      waitpid(pid, &status, 0);
+      reaped_[pid] = exit_code(status);
     }
   }
   children_.clear();

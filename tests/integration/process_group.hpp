@@ -5,6 +5,7 @@
 #include <sys/types.h>
 
 #include <chrono>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,7 +43,7 @@ class ProcessGroup {
  private:
   std::vector<pid_t> children_;  // started here, each leads its own process group
   std::vector<pid_t> adopted_;   // started elsewhere, killed by pid
-  std::vector<pid_t> reaped_;
+  std::map<pid_t, int> reaped_;  // exit code (128 + signal when killed) of each reaped child
 };
 
 /// Runs a command to completion (bounded), returning its exit code; output to log_path.
