@@ -76,7 +76,15 @@ std::optional<Observation> PoseReporter::poll(long long after_step) {
   std::optional<Observation> newest;
   truth_reader_.take_each([&](const tcf_msg_TruthSnapshot& msg) {
     if (msg.step <= after_step && !msg.finished) return;
-    std::optional<Observation> obs = convert(msg);
+    std::optional<Observation> obs = convert(msg);  // logs what it rejects
+    if (!obs) return;
+    // Lockstep: the sim starts at step 0 and after step k only k + 1 can come; anything
+    // further ahead is not from the sim this agent follows, and taking it would make the
+    // agent ignore the real next steps.
+    if (msg.step > after_step + 1 && !msg.finished) {
+      log::error("rejected sim/truth step {}: the next step is {}", msg.step, after_step + 1);
+      return;
+    }
     if (obs && (!newest || obs->step >= newest->step)) newest = std::move(obs);
   });
   return newest;

@@ -25,7 +25,8 @@ class PoseReporter {
 
   dds_entity_t data_available() const { return truth_reader_.data_available(); }
 
-  /// Takes the snapshots received; returns the newest valid one with step > after_step.
+  /// Takes the snapshots received; returns step after_step + 1 (the sim starts at 0) or the
+  /// final snapshot, when valid; logs and drops steps further ahead.
   std::optional<Observation> poll(long long after_step);
 
   /// Publishes fleet/state for the observation.
