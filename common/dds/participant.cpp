@@ -30,7 +30,16 @@ std::string resolve_config(const DdsOptions& options) {
   std::string path = options.config_path;
   if (path.empty()) {
     const char* env = std::getenv("CYCLONEDDS_URI");
-    if (env != nullptr && *env != '\0') return env;
+    if (env != nullptr && *env != '\0') {
+      // A file:// URI must name a readable file (inline XML is passed on as it is).
+      const std::string uri = env;
+      const std::string prefix = "file://";
+      if (uri.rfind(prefix, 0) == 0 && !std::ifstream(uri.substr(prefix.size()))) {
+        throw InputError(uri.substr(prefix.size()) +
+                         ": CYCLONEDDS_URI: cannot open DDS configuration file");
+      }
+      return uri;
+    }
     path = default_config_path();
   }
   if (!std::ifstream(path)) {

@@ -41,6 +41,27 @@ TEST(DdsConfig, MissingFileIsInputErrorNamingIt) {
   }
 }
 
+TEST(DdsConfig, EnvironmentFileUriMustExist) {
+  const char* saved = std::getenv("CYCLONEDDS_URI");
+  const std::string keep = saved ? saved : "";
+  setenv("CYCLONEDDS_URI", "file:///nonexistent/cyclone.xml", 1);
+  std::string message;
+  try {
+    resolve_config(DdsOptions{});
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  setenv("CYCLONEDDS_URI", ("file://" + default_config_path()).c_str(), 1);
+  EXPECT_EQ(resolve_config(DdsOptions{}), "file://" + default_config_path());
+  if (keep.empty()) {
+    unsetenv("CYCLONEDDS_URI");
+  } else {
+    setenv("CYCLONEDDS_URI", keep.c_str(), 1);
+  }
+  EXPECT_EQ(message,
+            "/nonexistent/cyclone.xml: CYCLONEDDS_URI: cannot open DDS configuration file");
+}
+
 TEST(TopicNames, Ros2StyleNamespaces) {
   EXPECT_EQ(topics::task_sequence(0), "r0/task_sequence");
   EXPECT_EQ(topics::cmd_vel(12), "r12/cmd_vel");
