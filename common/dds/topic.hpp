@@ -62,6 +62,21 @@ class Writer {
   Entity writer_;
 };
 
+namespace detail {
+// Returns a dds_take loan when it goes out of scope.
+struct LoanGuard {
+  LoanGuard(dds_entity_t r, void** s, dds_return_t n) : reader(r), samples(s), count(n) {}
+  dds_entity_t reader;
+  void** samples;
+  dds_return_t count;
+  LoanGuard(const LoanGuard&) = delete;
+  LoanGuard& operator=(const LoanGuard&) = delete;
+  ~LoanGuard() {
+    if (count > 0) dds_return_loan(reader, samples, count);
+  }
+};
+}  // namespace detail
+
 template <class T>
 class Reader {
  public:
@@ -90,12 +105,15 @@ class Reader {
       std::array<dds_sample_info_t, kBatch> infos{};
       const dds_return_t n = dds_take(reader_.get(), samples.data(), infos.data(), kBatch, kBatch);
       check(n, ("dds_take " + topic_name_).c_str());
-      for (int i = 0; i < n; ++i) {
-        if (!infos[i].valid_data) continue;
-        ++valid;
-        fn(*static_cast<const T*>(samples[i]));
+      {
+        // The loan goes back also when fn throws.
+        const detail::LoanGuard loan{reader_.get(), samples.data(), n};
+        for (int i = 0; i < n; ++i) {
+          if (!infos[i].valid_data) continue;
+          ++valid;
+          fn(*static_cast<const T*>(samples[i]));
+        }
       }
-      if (n > 0) dds_return_loan(reader_.get(), samples.data(), n);
       if (n < kBatch) return valid;
     }
   }
