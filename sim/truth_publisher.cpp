@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/sequence.hpp"
 #include "common/dds/topic_names.hpp"
@@ -72,7 +73,13 @@ void TruthPublisher::publish(const World& world, int plan_id,
 }
 
 void TruthPublisher::wait_for_acks(double timeout_s) const {
-  dds_wait_for_acks(writer_.get(), static_cast<dds_duration_t>(timeout_s * 1e9));
+  const dds_return_t rc =
+      dds_wait_for_acks(writer_.get(), static_cast<dds_duration_t>(timeout_s * 1e9));
+  // Not fatal (the readers may be gone already), but a reader may have missed the end.
+  if (rc != DDS_RETCODE_OK) {
+    log::warn("final sim/truth not acknowledged by every reader within {} s: {}", timeout_s,
+              dds_strretcode(rc));
+  }
 }
 
 }  // namespace tcf::sim
