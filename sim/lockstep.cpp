@@ -54,7 +54,9 @@ struct Lockstep::Impl {
   void wait_for_start() {
     const auto deadline = Clock::now() + std::chrono::duration<double>(params.start_timeout_s);
     while (plan_id == 0) {
-      poll_mission();
+      // RUNNING and ABORTED may come in one batch: keep the end, or the sim would run a
+      // mission its coordinator has already given up.
+      ended_before_start = poll_mission();
       if (plan_id != 0) break;
       if (dds::stop_requested()) throw StartTimeout("stopped before a mission started");
       if (Clock::now() >= deadline) {
@@ -145,7 +147,8 @@ struct Lockstep::Impl {
     wait_for_start();
     const auto start = Clock::now();
     std::string reason;
-    for (;;) {
+    if (ended_before_start) reason = *ended_before_start;
+    while (!ended_before_start) {
       const long long k = world.step();
       const std::vector<bool> frames = hook ? hook(world) : std::vector<bool>();
       truth.publish(world, plan_id, reports, done, frames, false, "");
@@ -191,6 +194,7 @@ struct Lockstep::Impl {
   std::vector<RobotReport> reports;  // per body index
   std::vector<int> done;             // sorted task ids reported done
   int plan_id = 0;
+  std::optional<std::string> ended_before_start;  // the mission ended as it started
 };
 
 Lockstep::Lockstep(const dds::Participant& participant, const Scenario& scenario, World& world,
