@@ -82,7 +82,7 @@ class LocalSearch {
     int route;
     double usage;
   };
-  Top top_[3];
+  Top top_[3] = {};
   double total_ = 0.0;
   std::vector<int> buffer1_, buffer2_, saved1_, saved2_;
 };

@@ -88,8 +88,9 @@ void Population::update_biased_fitness() {
 }
 
 void Population::remove_worst() {
-  update_biased_fitness();
   const int n = size();
+  if (n == 0) return;
+  update_biased_fitness();
   int worst = -1;
   bool worst_clone = false;
   for (int i = 0; i < n; ++i) {
