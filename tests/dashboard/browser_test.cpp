@@ -75,6 +75,7 @@ TEST(DashboardBrowser, ReplayOf16T3RShowsEveryRobotAndTaskMarker) {
   const std::string port_file = run.out + "/port";
   const pid_t server = group.start(
       {test::dashboard_bin(), "--replay", run.out + "/dashboard.jsonl", "--replay-speed", "0",
+       "--scenario", tcf::test::scenario_path("16T-3R"),  // POI ground truth beside estimates
        "--http", "127.0.0.1:0", "--port-file", port_file, "--quiet"},
       run.out + ".replay.log");
   const int port = read_port(port_file);
