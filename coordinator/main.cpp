@@ -29,6 +29,12 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(tcf::alloc::algorithm_names()))
       ->capture_default_str();
   app.add_option("--objective", objective, "Allocation objective")->capture_default_str();
+  std::vector<std::string> ignore;
+  app.add_option("--ignore", ignore,
+                 "Constraints the allocation switches off, comma-separated: "
+                 "prerequisites,suitability,capacity (ignored prerequisites are not sent to the "
+                 "robots either)")
+      ->delimiter(',');
   app.add_option("--iterations", config.allocation.search.iterations,
                  "Iterations of the metaheuristic (HCTA / GenTA)")
       ->check(CLI::Range(0L, 100000000L))
@@ -75,7 +81,13 @@ int main(int argc, char** argv) {
     if (!parsed_objective)
       throw tcf::InputError("--objective: unknown objective '" + objective + "'");
     config.allocation.problem.objective = *parsed_objective;
-    const tcf::Scenario scenario = tcf::process::load_scenario_arg(scenario_path, robots_csv);
+    config.allocation.problem.constraints = tcf::alloc::constraints_ignoring(ignore);
+    tcf::Scenario scenario = tcf::process::load_scenario_arg(scenario_path, robots_csv);
+    // A plan made without prerequisites is executed without them: waiting for them could
+    // deadlock robots whose orders were never checked against each other.
+    if (!config.allocation.problem.constraints.prerequisites) {
+      for (tcf::Task& task : scenario.tasks) task.prerequisites.clear();
+    }
     if (print_robots) {
       for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
         std::printf(i == 0 ? "%d" : " %d", scenario.robots[i].id);

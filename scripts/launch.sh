@@ -12,6 +12,8 @@
 # --out DIR            report.json, trajectory.jsonl, logs/ (default out/<scenario name>/)
 # --domain N           DDS domain id (default 0)
 # --seed S             allocation seed (default 1)
+# --ignore LIST        constraints the allocation switches off: prerequisites,suitability,
+#                      capacity (the thesis ran 6T-2R and 11T-2R without suitability)
 # --iterations N       metaheuristic iterations (coordinator default if omitted)
 # --dt S               sim step in seconds (default 0.1)
 # --step-timeout-s S   wall-clock seconds a robot has to answer a step (default 5)
@@ -36,6 +38,7 @@ out=""
 domain=0
 seed=1
 iterations=""
+ignore=""
 dt=0.1
 step_timeout=5
 overall_timeout=900
@@ -58,6 +61,7 @@ while [ $# -gt 0 ]; do
     --domain) domain="${2:?--domain needs a value}"; shift 2 ;;
     --seed) seed="${2:?--seed needs a value}"; shift 2 ;;
     --iterations) iterations="${2:?--iterations needs a value}"; shift 2 ;;
+    --ignore) ignore="${2:?--ignore needs a value}"; shift 2 ;;
     --dt) dt="${2:?--dt needs a value}"; shift 2 ;;
     --step-timeout-s) step_timeout="${2:?--step-timeout-s needs a value}"; shift 2 ;;
     --timeout) overall_timeout="${2:?--timeout needs a value}"; shift 2 ;;
@@ -158,6 +162,7 @@ start_agents() {
 coordinator_args=("${scenario_args[@]}" "${dds_args[@]}" --out "$out" --seed "$seed")
 [ -n "$algorithm" ] && coordinator_args+=(--algorithm "$algorithm")
 [ -n "$iterations" ] && coordinator_args+=(--iterations "$iterations")
+[ -n "$ignore" ] && coordinator_args+=(--ignore "$ignore")
 sim_args=("${scenario_args[@]}" "${dds_args[@]}" --out "$out" --dt "$dt" --step-timeout-s "$step_timeout")
 if [ -n "$pois" ]; then
   [ -f "$pois" ] || die "--pois: $pois: file not found"

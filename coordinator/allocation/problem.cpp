@@ -30,6 +30,23 @@ std::optional<Objective> objective_from_string(const std::string& name) {
   return std::nullopt;
 }
 
+ConstraintSwitches constraints_ignoring(const std::vector<std::string>& ignored) {
+  ConstraintSwitches on;
+  for (const std::string& item : ignored) {
+    if (item == "prerequisites") {
+      on.prerequisites = false;
+    } else if (item == "suitability") {
+      on.suitability = false;
+    } else if (item == "capacity") {
+      on.capacity = false;
+    } else {
+      throw InputError("--ignore: unknown constraint '" + item +
+                       "' (expected prerequisites, suitability, capacity)");
+    }
+  }
+  return on;
+}
+
 namespace {
 // eq. 3.9: planar distance; heights do not enter Δs (aerial work is in c_j).
 double planar_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {

@@ -38,6 +38,10 @@ struct ConstraintSwitches {
   bool capacity = true;       ///< eq. 3.14; off: every capacity is infinite
 };
 
+/// Every constraint on but the named ones ("prerequisites", "suitability", "capacity"), as
+/// the thesis's test cases switch them; throws InputError naming an unknown name.
+ConstraintSwitches constraints_ignoring(const std::vector<std::string>& ignored);
+
 /// How the problem is built from a scenario.
 struct ProblemOptions {
   Objective objective = Objective::kMinMax;

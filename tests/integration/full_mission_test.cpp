@@ -20,24 +20,48 @@ struct MissionCase {
   /// raster tasks start away from (x_j, y_j), so eq. 3.10 overestimates what any execution
   /// travels (Table 6.3: 250.41 planned, 218.04 in Gazebo, -13 %).
   bool check_total_cost;
+  /// Constraints the allocation ignores (launcher --ignore), as the thesis's run did.
+  std::string ignore = "";
+  /// The thesis's planned F of this run (Tables 6.7-6.11), checked when > 0.
+  double thesis_planned_objective = 0.0;
+
+  /// Test and output folder name: the scenario, plus "_as_thesis" when constraints are off.
+  std::string label() const {
+    std::string name = scenario + (ignore.empty() ? "" : "_as_thesis");
+    for (char& ch : name) ch = ch == '-' ? '_' : ch;
+    return name;
+  }
 };
 
 // Keeps ctest's test names readable (gtest would print the struct's bytes).
-void PrintTo(const MissionCase& c, std::ostream* os) { *os << c.scenario << " " << c.algorithm; }
+void PrintTo(const MissionCase& c, std::ostream* os) {
+  std::string ignore = c.ignore;  // no commas: ctest's test list splits on them
+  for (char& ch : ignore) ch = ch == ',' ? '+' : ch;
+  *os << c.scenario << " " << c.algorithm << (ignore.empty() ? "" : " ignoring " + ignore);
+}
 
 class FullMission : public ::testing::TestWithParam<MissionCase> {};
 
 TEST_P(FullMission, CompletesSafelyWithPlannedUsageAndPrerequisiteOrder) {
   const MissionCase& c = GetParam();
-  const Scenario scenario = load_scenario(scenario_path(c.scenario));
-  const std::string out = fresh_dir("mission_" + c.scenario);
-  ASSERT_EQ(run_launcher(scenario_path(c.scenario), out, c.domain, {"--algorithm", c.algorithm}), 0)
+  Scenario scenario = load_scenario(scenario_path(c.scenario));
+  // A mission allocated without prerequisites runs without them (coordinator --ignore).
+  if (c.ignore.find("prerequisites") != std::string::npos) {
+    for (Task& task : scenario.tasks) task.prerequisites.clear();
+  }
+  const std::string out = fresh_dir("mission_" + c.label());
+  std::vector<std::string> args = {"--algorithm", c.algorithm};
+  if (!c.ignore.empty()) args.insert(args.end(), {"--ignore", c.ignore});
+  ASSERT_EQ(run_launcher(scenario_path(c.scenario), out, c.domain, args), 0)
       << read_text(out + ".launch.log");
 
   const nlohmann::json report = read_json(out + "/report.json");
   EXPECT_TRUE(report["completed"].get<bool>());
   EXPECT_EQ(report["scenario"], c.scenario);
   EXPECT_EQ(report["algorithm"], c.algorithm);
+  if (c.thesis_planned_objective > 0.0) {  // the same allocation as the thesis printed
+    EXPECT_NEAR(report["planned_objective"].get<double>(), c.thesis_planned_objective, 0.005);
+  }
   EXPECT_EQ(report["tasks_done"].get<int>(), static_cast<int>(scenario.tasks.size()));
   EXPECT_TRUE(report["lost_robots"].empty());
   for (const auto& task : report["tasks"]) {
@@ -86,16 +110,14 @@ TEST_P(FullMission, CompletesSafelyWithPlannedUsageAndPrerequisiteOrder) {
 
 INSTANTIATE_TEST_SUITE_P(Thesis, FullMission,
                          ::testing::Values(MissionCase{"6T-2R", "grdta", 160, true},
+                                           // Section 6.2.2: no suitability, no prerequisites;
+                                           // Tables 6.8 and 6.10: F = 27.85.
+                                           MissionCase{"6T-2R", "grdta", 166, true,
+                                                       "suitability,prerequisites", 27.85},
                                            MissionCase{"11T-2R", "grdta", 161, true},
                                            MissionCase{"16T-3R", "grdgenta", 162, false},
                                            MissionCase{"31T-6R50", "grdgenta", 163, true}),
-                         [](const auto& info) {
-                           std::string name = info.param.scenario;
-                           for (char& ch : name) {
-                             if (ch == '-') ch = '_';
-                           }
-                           return name;
-                         });
+                         [](const auto& info) { return info.param.label(); });
 
 }  // namespace
 }  // namespace tcf::test

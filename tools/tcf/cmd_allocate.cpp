@@ -36,23 +36,6 @@ struct Flags {
   bool return_to_start = false;  // routes end at their start (mTSP)
 };
 
-tcf::alloc::ConstraintSwitches parse_ignore(const std::vector<std::string>& items) {
-  tcf::alloc::ConstraintSwitches on;
-  for (const std::string& item : items) {
-    if (item == "prerequisites") {
-      on.prerequisites = false;
-    } else if (item == "suitability") {
-      on.suitability = false;
-    } else if (item == "capacity") {
-      on.capacity = false;
-    } else {
-      throw tcf::InputError("--ignore: unknown constraint '" + item +
-                            "' (expected prerequisites, suitability, capacity)");
-    }
-  }
-  return on;
-}
-
 nlohmann::json to_json(const AllocationResult& r, const Flags& flags) {
   nlohmann::json robots = nlohmann::json::array();
   for (const auto& plan : r.robots) {
@@ -126,7 +109,7 @@ void run(const Flags& flags) {
   tcf::alloc::AllocatorOptions options;
   options.algorithm = *tcf::alloc::algorithm_from_string(flags.algorithm);
   options.problem.objective = *tcf::alloc::objective_from_string(flags.objective);
-  options.problem.constraints = parse_ignore(flags.ignore);
+  options.problem.constraints = tcf::alloc::constraints_ignoring(flags.ignore);
   if (flags.min_suitability >= 0.0) options.problem.min_suitability = flags.min_suitability;
   options.search.time_limit_s = flags.time_limit_s;
   if (flags.iterations >= 0) {
