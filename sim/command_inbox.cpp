@@ -38,10 +38,7 @@ std::optional<std::string> CommandInbox::validate(int index, const tcf_msg_Veloc
   }
   if (msg.step > step) return fmt::format("stamped step {} while the sim is at {}", msg.step, step);
   if (msg.plan_id != plan_id) return fmt::format("plan {} instead of {}", msg.plan_id, plan_id);
-  for (const double v :
-       {msg.v_forward_mps, msg.v_left_mps, msg.v_up_mps, msg.yaw_rate_radps, msg.usage_m}) {
-    if (!std::isfinite(v)) return "non-finite control input or usage";
-  }
+  if (!finite(msg)) return "non-finite control input or usage";
   if (msg.phase < tcf_msg_PHASE_IDLE || msg.phase > tcf_msg_PHASE_ACTIVE) return "unknown phase";
   if (msg.task_id != -1 && !task_ids_.contains(msg.task_id)) {
     return fmt::format("unknown task id {}", msg.task_id);
@@ -52,10 +49,19 @@ std::optional<std::string> CommandInbox::validate(int index, const tcf_msg_Veloc
   return std::nullopt;
 }
 
+bool CommandInbox::finite(const tcf_msg_VelocityCommand& msg) {
+  for (const double v :
+       {msg.v_forward_mps, msg.v_left_mps, msg.v_up_mps, msg.yaw_rate_radps, msg.usage_m}) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
 void CommandInbox::collect(long long step, int plan_id) {
   for (std::size_t i = 0; i < readers_.size(); ++i) {
     readers_[i].take_each([&](const tcf_msg_VelocityCommand& msg) {
-      if (msg.step < step && msg.robot_id == robot_ids_[i]) return;  // stale duplicate
+      // A non-finite command is reported whatever its step (a stale one is dropped quietly).
+      if (msg.step < step && msg.robot_id == robot_ids_[i] && finite(msg)) return;
       if (auto reason = validate(static_cast<int>(i), msg, step, plan_id)) {
         log::error("rejected command on {}: {}", readers_[i].topic_name(), *reason);
         return;

@@ -43,6 +43,7 @@ class CommandInbox {
   void clear();
 
  private:
+  static bool finite(const tcf_msg_VelocityCommand& msg);  ///< every number finite
   std::optional<std::string> validate(int index, const tcf_msg_VelocityCommand& msg, long long step,
                                       int plan_id) const;
 

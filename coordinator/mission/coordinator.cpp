@@ -191,6 +191,7 @@ struct Coordinator::Impl {
     in.robots = &monitor.robots();
     in.lost_robots.assign(lost.begin(), lost.end());
     in.seed = config.seed;
+    in.constraints = config.allocation.problem.constraints;
     in.wall_time_s = wall_time_s;
     in.end_reason = reason;
     for (const auto& [key, estimate] : monitor.poi_estimates())

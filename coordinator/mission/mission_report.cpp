@@ -108,6 +108,13 @@ json make_report(const ReportInputs& in) {
   report["algorithm"] = alloc::to_string(allocation.algorithm);
   report["objective"] = alloc::to_string(allocation.objective);
   report["seed"] = in.seed;
+  // The constraints the allocation switched off (coordinator --ignore), so a report says how
+  // its plan was made.
+  json ignored = json::array();
+  if (!in.constraints.prerequisites) ignored.push_back("prerequisites");
+  if (!in.constraints.suitability) ignored.push_back("suitability");
+  if (!in.constraints.capacity) ignored.push_back("capacity");
+  report["ignored_constraints"] = ignored;
   report["completed"] = tracker.completed();
   report["end_reason"] = in.end_reason;
   report["steps"] = steps;

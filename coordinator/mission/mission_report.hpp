@@ -25,7 +25,8 @@ struct ReportInputs {
   const std::map<int, RobotView>* robots = nullptr;  ///< latest fleet/state per robot
   std::vector<int> lost_robots;                      ///< ascending
   std::uint64_t seed = 0;
-  double wall_time_s = 0.0;  ///< sequences published -> mission ended
+  alloc::ConstraintSwitches constraints;  ///< which constraints the allocation honoured
+  double wall_time_s = 0.0;               ///< sequences published -> mission ended
   std::string end_reason;
   std::vector<perception::PoiEstimate> poi_estimates;  ///< every robot's, all tags
   /// Every raw detection (robot_id, step, tag_id, position_m); reported by step, then robot.

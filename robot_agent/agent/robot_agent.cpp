@@ -64,6 +64,7 @@ struct RobotAgent::Impl {
 
   // Answers one snapshot; false when the agent must stop with a failure.
   bool answer(const Observation& obs) {
+    tasks.poll();  // sequences that arrive mid-mission are checked (and logged) at once
     if (obs.plan_id != plan_id) {
       if (!tasks.wait_for_plan(obs.plan_id, config.plan_timeout_s)) {
         log::error("no task sequence for plan {} within {} s", obs.plan_id, config.plan_timeout_s);

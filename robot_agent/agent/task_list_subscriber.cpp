@@ -72,22 +72,26 @@ void TaskListSubscriber::poll() {
     if (!sequence) return;
     if (sequence_ && sequence_->plan_id == sequence->plan_id) return;  // repeat of the same plan
     log::info("received plan {}: {} tasks", sequence->plan_id, sequence->tasks.size());
-    sequence_ = std::move(sequence);
-    cursor_ = 0;
+    received_[sequence->plan_id] = std::move(*sequence);
   });
 }
 
 bool TaskListSubscriber::wait_for_plan(int plan_id, double timeout_s) {
   using Clock = std::chrono::steady_clock;
   const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
-  poll();
-  while (!sequence_ || sequence_->plan_id != plan_id) {
+  for (;;) {
+    poll();
+    if (sequence_ && sequence_->plan_id == plan_id) return true;
+    if (auto it = received_.find(plan_id); it != received_.end()) {
+      sequence_ = std::move(it->second);
+      cursor_ = 0;
+      received_.erase(it);
+      return true;
+    }
     // After a stop signal the waitset returns at once: leave instead of spinning.
     if (Clock::now() >= deadline || dds::stop_requested()) return false;
     waitset_.wait(deadline - Clock::now());
-    poll();
   }
-  return true;
 }
 
 std::optional<Task> TaskListSubscriber::next_task() {

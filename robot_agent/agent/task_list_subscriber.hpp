@@ -3,6 +3,7 @@
 // TS_i from the mission planner on r<i>/task_sequence and hands out its tasks in order,
 // one at a time, when the robot is available (a_i = 1). A malformed sequence (other robot,
 // unknown task type, non-finite number, duplicate task id) is rejected with a logged error.
+#include <map>
 #include <optional>
 #include <set>
 #include <vector>
@@ -29,11 +30,13 @@ class TaskListSubscriber {
 
   dds_entity_t data_available() const { return reader_.data_available(); }
 
-  /// Takes what arrived; a valid sequence with a new plan id replaces the current one and
-  /// restarts the cursor.
+  /// Takes what arrived (logging what it rejects) and keeps each valid sequence by plan id;
+  /// none replaces the one being executed. Cheap: the agent calls it every step.
   void poll();
 
-  /// Blocks (polling) until the sequence of `plan_id` is here, at most `timeout_s`.
+  /// Blocks (polling) until the sequence of `plan_id` is here, at most `timeout_s`; it then
+  /// becomes the current sequence with the cursor at its start. The plan the sim's truth
+  /// names is the one adopted, not whatever arrived last.
   bool wait_for_plan(int plan_id, double timeout_s);
 
   const std::optional<TaskSequence>& sequence() const { return sequence_; }
@@ -52,6 +55,7 @@ class TaskListSubscriber {
   dds::WaitSet waitset_;  // wakes wait_for_plan
   std::optional<TaskSequence> sequence_;
   std::size_t cursor_ = 0;
+  std::map<int, TaskSequence> received_;  // valid sequences not adopted yet, by plan id
 };
 
 }  // namespace tcf::agent

@@ -3,6 +3,7 @@
 // close to planned, cross-robot prerequisites respected in the trajectory log.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/scenario/scenario_io.hpp"
@@ -59,6 +60,10 @@ TEST_P(FullMission, CompletesSafelyWithPlannedUsageAndPrerequisiteOrder) {
   EXPECT_TRUE(report["completed"].get<bool>());
   EXPECT_EQ(report["scenario"], c.scenario);
   EXPECT_EQ(report["algorithm"], c.algorithm);
+  EXPECT_EQ(report["ignored_constraints"].size(),
+            c.ignore.empty()
+                ? 0u
+                : static_cast<std::size_t>(1 + std::count(c.ignore.begin(), c.ignore.end(), ',')));
   if (c.thesis_planned_objective > 0.0) {  // the same allocation as the thesis printed
     EXPECT_NEAR(report["planned_objective"].get<double>(), c.thesis_planned_objective, 0.005);
   }

@@ -118,7 +118,8 @@ int main(int argc, char** argv) {
     dds::borrow(detections.detections, seen);
     detections_writer.write(detections);
 
-    // fleet/state is volatile: repeat it while lingering so the coordinator sees it.
+    // fleet/state is volatile: repeat it while lingering so the coordinator sees it. The
+    // command too: the sim may take its latched copy only after it has left step 0.
     tcf_msg_RobotState state{};
     state.robot_id = robot;
     state.pose.y = kNaN;  // non-finite pose
@@ -126,6 +127,7 @@ int main(int argc, char** argv) {
         std::chrono::steady_clock::now() + std::chrono::duration<double>(linger_s);
     while (std::chrono::steady_clock::now() < deadline && !dds::stop_requested()) {
       state_writer.write(state);
+      cmd_writer.write(cmd);  // also while the sim steps, whenever it joined
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
     return 0;
