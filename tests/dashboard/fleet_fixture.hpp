@@ -2,6 +2,8 @@
 // Shared by the dashboard's fleet tests: start the dashboard (as a process of the group),
 // run a mission with scripts/launch.sh in the same DDS domain, wait for the dashboard to
 // see the mission end. Uses the integration harness (tests/integration) for processes.
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <string>
 #include <vector>
@@ -35,6 +37,23 @@ inline MissionRun run_watched_mission(tcf::test::ProcessGroup& group, const std:
                                               run.out + "/mission", domain, {}, 150.0);
   run.dashboard_exit = group.wait(dashboard, std::chrono::seconds(30));
   return run;
+}
+
+/// Success when the mission completed (launcher exit 0) and the dashboard saw it end and
+/// exited 0; the failure message names the log to read.
+inline ::testing::AssertionResult watched_run_ok(const MissionRun& run) {
+  if (run.launcher_exit != 0) {
+    return ::testing::AssertionFailure()
+           << "launcher exit " << run.launcher_exit << ", see " << run.out << "/mission.launch.log";
+  }
+  if (!run.dashboard_exit) {
+    return ::testing::AssertionFailure() << "the dashboard did not see the mission end";
+  }
+  if (*run.dashboard_exit != 0) {
+    return ::testing::AssertionFailure()
+           << "dashboard exit " << *run.dashboard_exit << ", see " << run.out << ".dashboard.log";
+  }
+  return ::testing::AssertionSuccess();
 }
 
 }  // namespace tcf::dash::test

@@ -16,9 +16,7 @@ using nlohmann::json;
 TEST(DashboardPoiMission, LivePoiTableOfRb5ReplicaEqualsTheReport) {
   tcf::test::ProcessGroup group;
   const auto run = test::run_watched_mission(group, "rb5-replica", "dashboard_rb5_pois", 188);
-  ASSERT_EQ(run.launcher_exit, 0) << "see " << run.out << "/mission.launch.log";
-  ASSERT_TRUE(run.dashboard_exit.has_value()) << "dashboard did not see the mission end";
-  ASSERT_EQ(*run.dashboard_exit, 0) << "see " << run.out << ".dashboard.log";
+  ASSERT_TRUE(test::watched_run_ok(run));
 
   const json report = tcf::test::read_json(run.out + "/mission/report.json");
   const json state = tcf::test::read_json(run.out + "/dashboard_state.json");
