@@ -2,7 +2,8 @@
 // job) and prints one JSON object with, per mission, the launcher's wall time (process
 // start to exit, discovery included), the mission's wall time from the report (sequences
 // published to the sim's last snapshot), the steps and the step rate; median and range
-// over --rounds runs. Each run uses its own DDS domain.
+// over --rounds runs, and the planned and flown total cost C and objective F (the thesis's
+// Tables 6.3, 6.7, 6.10, 6.11 compare the same). Each run uses its own DDS domain.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -43,6 +44,10 @@ int main(int argc, char** argv) {
   using tcf::test::scenario_path;
   std::vector<Mission> missions = {
       {"6T-2R grdta", "6T-2R", {"--algorithm", "grdta"}},
+      // As the thesis ran it (Section 6.2.2, Tables 6.8 and 6.10).
+      {"6T-2R grdta, no suitability or prerequisites",
+       "6T-2R",
+       {"--algorithm", "grdta", "--ignore", "suitability,prerequisites"}},
       {"11T-2R grdta", "11T-2R", {"--algorithm", "grdta"}},
       {"16T-3R grdgenta", "16T-3R", {"--algorithm", "grdgenta", "--camera", "off"}},
       {"31T-6R50 grdgenta", "31T-6R50", {"--algorithm", "grdgenta"}},
@@ -61,6 +66,7 @@ int main(int argc, char** argv) {
     std::vector<double> launcher_s, mission_s, rate;
     long long steps = 0;
     bool completed = true;
+    nlohmann::json costs;  // planned and flown C and F (deterministic: any round's)
     for (int r = 0; r < rounds; ++r) {
       const std::string dir = tcf::test::fresh_dir("bench_fleet_" + std::to_string(run));
       const auto start = std::chrono::steady_clock::now();
@@ -74,6 +80,10 @@ int main(int argc, char** argv) {
       steps = report["steps"];
       mission_s.push_back(report["wall_time_s"]);
       rate.push_back(report["step_rate_hz"]);
+      costs = {{"planned_total_cost_m", report["planned_total_cost_m"]},
+               {"flown_total_cost_m", report["actual_total_cost_m"]},
+               {"planned_objective", report["planned_objective"]},
+               {"flown_objective", report["actual_objective"]}};
     }
     out["missions"].push_back(
         {{"mission", m.label},
@@ -83,7 +93,8 @@ int main(int argc, char** argv) {
          {"launcher_wall_s_max", *std::max_element(launcher_s.begin(), launcher_s.end())},
          {"mission_wall_s_median", median(mission_s)},
          {"mission_wall_s_max", *std::max_element(mission_s.begin(), mission_s.end())},
-         {"step_rate_hz_median", median(rate)}});
+         {"step_rate_hz_median", median(rate)},
+         {"costs", costs}});
   }
   std::cout << out.dump(2) << std::endl;
   return 0;
