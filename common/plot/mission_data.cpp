@@ -44,6 +44,27 @@ json parse_file(const std::string& path) {
   }
 }
 
+// Calls fn(object, "path:line") for each non-blank line of a JSON-lines file.
+template <class F>
+void for_each_json_line(const std::string& path, F&& fn) {
+  std::ifstream file(path);
+  if (!file) throw InputError(path + ": cannot open");
+  std::string text;
+  int line = 0;
+  while (std::getline(file, text)) {
+    ++line;
+    if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = fmt::format("{}:{}", path, line);
+    json j;
+    try {
+      j = json::parse(text);
+    } catch (const json::parse_error& e) {
+      throw InputError(fmt::format("{}: not JSON ({})", where, e.what()));
+    }
+    fn(j, where);
+  }
+}
+
 }  // namespace
 
 MissionReport read_mission_report(const std::string& path) {
@@ -112,22 +133,9 @@ MissionReport read_mission_report(const std::string& path) {
 
 std::map<int, std::vector<Eigen::Vector2d>> read_trajectory(const std::string& path,
                                                             double min_spacing_m) {
-  std::ifstream file(path);
-  if (!file) throw InputError(path + ": cannot open");
   std::map<int, std::vector<Eigen::Vector2d>> out;
   std::map<int, Eigen::Vector2d> newest;
-  std::string text;
-  int line = 0;
-  while (std::getline(file, text)) {
-    ++line;
-    if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = fmt::format("{}:{}", path, line);
-    json j;
-    try {
-      j = json::parse(text);
-    } catch (const json::parse_error& e) {
-      throw InputError(fmt::format("{}: not JSON ({})", where, e.what()));
-    }
+  for_each_json_line(path, [&](const json& j, const std::string& where) {
     for (const json& r : need(j, "robots", where)) {
       const int id = get<int>(r, "id", where);
       const Eigen::Vector2d p(get<double>(r, "x", where), get<double>(r, "y", where));
@@ -135,7 +143,7 @@ std::map<int, std::vector<Eigen::Vector2d>> read_trajectory(const std::string& p
       newest[id] = p;
       if (points.empty() || (p - points.back()).norm() >= min_spacing_m) points.push_back(p);
     }
-  }
+  });
   for (auto& [id, points] : out) {
     if ((points.back() - newest[id]).norm() > 0.0) points.push_back(newest[id]);
   }
@@ -143,30 +151,17 @@ std::map<int, std::vector<Eigen::Vector2d>> read_trajectory(const std::string& p
 }
 
 ProgressSeries read_progress(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError(path + ": cannot open");
   ProgressSeries series;
   series.label = std::filesystem::path(path).stem().string();
-  std::string text;
-  int line = 0;
   bool labelled = false;
-  while (std::getline(file, text)) {
-    ++line;
-    if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = fmt::format("{}:{}", path, line);
-    json j;
-    try {
-      j = json::parse(text);
-    } catch (const json::parse_error& e) {
-      throw InputError(fmt::format("{}: not JSON ({})", where, e.what()));
-    }
+  for_each_json_line(path, [&](const json& j, const std::string& where) {
     if (!labelled && j.contains("algorithm") && j["algorithm"].is_string()) {
       series.label = j["algorithm"].get<std::string>();
       labelled = true;
     }
     series.time_s.push_back(get<double>(j, "time_s", where));
     series.objective.push_back(get<double>(j, "objective", where));
-  }
+  });
   if (series.time_s.empty()) throw InputError(path + ": no progress lines");
   return series;
 }
