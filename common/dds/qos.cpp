@@ -39,6 +39,12 @@ Qos reliable_keep_last(int depth, dds_durability_kind_t durability) {
 
 Qos latched() { return reliable_keep_last(1, DDS_DURABILITY_TRANSIENT_LOCAL); }
 
+Qos latched_keep_all() {
+  Qos qos = latched();
+  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
+  return qos;
+}
+
 Qos state(double lease_s) {
   Qos qos = reliable_keep_last(1, DDS_DURABILITY_VOLATILE);
   dds_qset_liveliness(qos.get(), DDS_LIVELINESS_AUTOMATIC,

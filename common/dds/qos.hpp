@@ -39,6 +39,10 @@ namespace qos {
 /// Announces, task sequences, task status, POI estimates, mission status.
 Qos latched();
 
+/// A stream of which no sample may be lost, also for late joiners: reliable,
+/// transient-local, keep all. poi/detections (every raw detection goes into the report).
+Qos latched_keep_all();
+
 /// Periodic state: reliable, volatile, keep last 1, automatic liveliness with a lease of
 /// `lease_s` seconds so readers notice a robot that went silent. fleet/state.
 Qos state(double lease_s = 5.0);

@@ -25,6 +25,7 @@ class DependencyCoefficients {
         dependant_count_(problem.task_count(), 0) {
     const int n = problem.task_count();
     for (int j = 0; j < n; ++j) {
+      if (problem.dependants(j).empty()) continue;  // K_p = 1 throughout: no sums needed
       for (int k = 0; k < n; ++k) {
         if (k != j) sum_to_others_[j] += problem.task_distance(j, k);
       }

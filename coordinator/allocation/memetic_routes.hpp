@@ -59,7 +59,6 @@ class Routes {
 
   /// True if the task has prerequisites or dependants (eq. 3.16), i.e. takes part in the
   /// wait-for graph beyond its own route's order.
-  bool constrained(int task) const { return constrained_[task] != 0; }
   /// Constrained tasks among positions a..b of route r (0 when a > b).
   int constrained_count(int r, int a, int b) const {
     return a > b ? 0 : constrained_before_[r][b + 1] - constrained_before_[r][a];

@@ -32,13 +32,6 @@ std::optional<TaskPhase> phase_of(tcf_msg_TaskState state) {
   return std::nullopt;
 }
 
-// poi/detections: reliable, transient-local, keep all, as the agents' writer
-// (robot_agent/agent/poi_observer.cpp): no raw detection may be lost.
-dds::Qos detections_qos() {
-  dds::Qos qos = dds::qos::latched();
-  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
-  return qos;
-}
 }  // namespace
 
 SystemMonitor::SystemMonitor(const dds::Participant& participant, const Scenario& scenario)
@@ -54,7 +47,7 @@ SystemMonitor::SystemMonitor(const dds::Participant& participant, const Scenario
       poi_topic_(participant, topics::kPoiEstimates),
       poi_reader_(participant, poi_topic_, dds::qos::latched()),
       detection_topic_(participant, topics::kPoiDetections),
-      detection_reader_(participant, detection_topic_, detections_qos()) {}
+      detection_reader_(participant, detection_topic_, dds::qos::latched_keep_all()) {}
 
 std::vector<dds_entity_t> SystemMonitor::conditions() const {
   return {announce_reader_.data_available(), state_reader_.data_available(),

@@ -18,13 +18,6 @@ perception::PoiLocalizerParams localizer_params(const std::vector<Poi>& pois) {
   return params;
 }
 
-// poi/detections: reliable, transient-local, keep all - a stream of which no sample may be
-// lost (the report lists every raw detection); the coordinator's reader uses the same.
-dds::Qos detections_qos() {
-  dds::Qos qos = dds::qos::latched();
-  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
-  return qos;
-}
 }  // namespace
 
 PoiObserver::PoiObserver(const dds::Participant& participant, int robot_id,
@@ -41,7 +34,7 @@ PoiObserver::PoiObserver(const dds::Participant& participant, int robot_id,
       estimate_topic_(participant, topics::kPoiEstimates),
       estimate_writer_(participant, estimate_topic_, dds::qos::latched()),
       detection_topic_(participant, topics::kPoiDetections),
-      detection_writer_(participant, detection_topic_, detections_qos()) {
+      detection_writer_(participant, detection_topic_, dds::qos::latched_keep_all()) {
   waitset_.attach(frame_reader_.data_available());
 }
 
@@ -112,8 +105,7 @@ void PoiObserver::publish_detections(const std::vector<perception::RawObservatio
 
 void PoiObserver::publish_estimates(const std::vector<int>& tag_ids, long long step) {
   if (tag_ids.empty()) return;
-  for (const perception::PoiEstimate& e : localizer_.estimates()) {
-    if (!std::binary_search(tag_ids.begin(), tag_ids.end(), e.tag_id)) continue;
+  for (const perception::PoiEstimate& e : localizer_.estimates(tag_ids)) {
     tcf_msg_PoiEstimate msg{};
     msg.robot_id = robot_id_;
     msg.tag_id = e.tag_id;

@@ -85,7 +85,7 @@ std::optional<Observation> PoseReporter::poll(long long after_step) {
       log::error("rejected sim/truth step {}: the next step is {}", msg.step, after_step + 1);
       return;
     }
-    if (obs && (!newest || obs->step >= newest->step)) newest = std::move(obs);
+    if (!newest || obs->step >= newest->step) newest = std::move(obs);
   });
   return newest;
 }

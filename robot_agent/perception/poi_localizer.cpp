@@ -27,6 +27,7 @@ std::vector<RawObservation> PoiLocalizer::process(const cv::Mat& gray,
     frame.push_back(*obs);
   }
   observations_.insert(observations_.end(), frame.begin(), frame.end());
+  for (const RawObservation& o : frame) by_tag_[o.tag_id].push_back(o);
   return frame;
 }
 
@@ -37,6 +38,15 @@ std::vector<RawObservation> PoiLocalizer::process(const cv::Mat& gray, const Bod
 
 std::vector<PoiEstimate> PoiLocalizer::estimates() const {
   return group_by_tag_id(observations_, params_.grouping);
+}
+
+std::vector<PoiEstimate> PoiLocalizer::estimates(const std::vector<int>& tag_ids) const {
+  std::vector<RawObservation> selected;
+  for (const int id : tag_ids) {
+    const auto it = by_tag_.find(id);
+    if (it != by_tag_.end()) selected.insert(selected.end(), it->second.begin(), it->second.end());
+  }
+  return group_by_tag_id(selected, params_.grouping);
 }
 
 std::vector<PoiEstimate> PoiLocalizer::estimates_kmeans(int n, Rng& rng,
@@ -74,6 +84,7 @@ std::vector<PoiEstimate> PoiLocalizer::estimates_kmeans(int n, Rng& rng,
 
 void PoiLocalizer::clear() {
   observations_.clear();
+  by_tag_.clear();
   frames_ = 0;
 }
 

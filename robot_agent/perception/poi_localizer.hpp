@@ -43,6 +43,9 @@ class PoiLocalizer {
 
   /// Filtered estimates, one per tag id seen often enough (group_by_tag_id).
   std::vector<PoiEstimate> estimates() const;
+  /// The same for the given tag ids only (those seen often enough), at the cost of their own
+  /// observations: the fleet's agent asks after each frame for the tags in that frame.
+  std::vector<PoiEstimate> estimates(const std::vector<int>& tag_ids) const;
   /// The thesis's filter: k-means over the raw xy estimates with n POIs (eq. 4.46). The
   /// estimate's z is the mean z of its cluster, tag_id -1.
   std::vector<PoiEstimate> estimates_kmeans(int n, Rng& rng, const KMeansParams& params = {}) const;
@@ -57,6 +60,7 @@ class PoiLocalizer {
   PoiLocalizerParams params_;
   TagDetector detector_;
   std::vector<RawObservation> observations_;
+  std::map<int, std::vector<RawObservation>> by_tag_;  // observations_ again, by tag id
   long frames_ = 0;
 };
 
