@@ -170,7 +170,8 @@ Solution greedy_allocate(const AllocationProblem& problem) {
         if (beats(debit, j, best)) best = {i, j, cost, debit};
       }
       if (best.task < 0) continue;
-      best.local = with_usage ? best.cost + usage[i] : best.cost;  // eq. 3.17 / 3.27
+      // eq. 3.17 / 3.27; u_i includes committed usage when re-planning (0 otherwise)
+      best.local = with_usage ? best.cost + usage[i] + problem.committed_usage(i) : best.cost;
       if (best.local < chosen.local || (best.local == chosen.local && best.task < chosen.task)) {
         chosen = best;
       }

@@ -15,9 +15,10 @@ bool Inserter::insert(Routes& routes, int task) {
   }
   const int m = routes.route_count();
   double total = 0.0, top = 0.0;
-  for (int r = 0; r < m; ++r) {
-    total += routes.usage(r);
-    top = std::max(top, routes.usage(r));
+  for (int r = 0; r < m; ++r) {  // u_i with committed usage (0 unless re-planning)
+    const double u = routes.usage(r) + problem_.committed_usage(r);
+    total += u;
+    top = std::max(top, u);
   }
   options_.clear();
   for (int r : problem_.allowed_robots(task)) {  // eq. 3.15
@@ -30,14 +31,15 @@ bool Inserter::insert(Routes& routes, int task) {
       if (routes.route_of(d) == r) hi = std::min(hi, routes.position_of(d));
     }
     const double usage = routes.usage(r);
+    const double committed = problem_.committed_usage(r);
     for (int k = lo; k <= hi; ++k) {
       const int before = routes.node(r, k - 1);
       const int after = routes.node(r, k);
       const double added = routes.leg(before, task) + problem_.task_cost(task) +
                            routes.leg(task, after) - routes.leg(before, after);
       if (usage + added > problem_.capacity(r)) continue;  // eq. 3.14
-      const double f =
-          objective_of(problem_.objective(), total + added, std::max(top, usage + added));
+      const double f = objective_of(problem_.objective(), total + added,
+                                    std::max(top, usage + committed + added));
       options_.push_back({f, added, r, k});
     }
   }

@@ -57,7 +57,7 @@ void LocalSearch::refresh_top() {
   for (Top& t : top_) t = {-1, -1.0};
   total_ = 0.0;
   for (int r = 0; r < routes.route_count(); ++r) {
-    Top entry{r, routes.usage(r)};
+    Top entry{r, routes.usage(r) + problem_.committed_usage(r)};  // 0 unless re-planning
     total_ += entry.usage;
     for (Top& t : top_) {  // insertion into the sorted three
       if (entry.usage > t.usage) std::swap(entry, t);
@@ -70,10 +70,15 @@ void LocalSearch::refresh_top() {
 
 bool LocalSearch::accepts(int r1, double c1, int r2, double c2) const {
   const Routes& routes = *routes_;
-  const double o1 = routes.usage(r1);
-  const double o2 = r2 >= 0 ? routes.usage(r2) : 0.0;
-  const double n2 = r2 >= 0 ? c2 : 0.0;
-  const double sum_change = (c1 + n2) - (o1 + o2);
+  const double sum_change =
+      (c1 + (r2 >= 0 ? c2 : 0.0)) - (routes.usage(r1) + (r2 >= 0 ? routes.usage(r2) : 0.0));
+  // u_i with committed usage (0 unless re-planning); c1, c2 are the routes' own parts.
+  const double k1 = problem_.committed_usage(r1);
+  const double k2 = r2 >= 0 ? problem_.committed_usage(r2) : 0.0;
+  const double o1 = routes.usage(r1) + k1;
+  const double o2 = r2 >= 0 ? routes.usage(r2) + k2 : 0.0;
+  const double n1 = c1 + k1;
+  const double n2 = r2 >= 0 ? c2 + k2 : 0.0;
   const double eps = eps_;
   if (!uses_max_) return sum_change < -eps;  // F = C: MinCost, Sum
   double other = 0.0;                        // largest usage outside the two routes
@@ -83,11 +88,11 @@ bool LocalSearch::accepts(int r1, double c1, int r2, double c2) const {
       break;
     }
   }
-  const double top = std::max({other, c1, n2});
+  const double top = std::max({other, n1, n2});
   const double after = uses_sum_ ? total_ + sum_change + top : top;
   if (after < before_ - eps) return true;
   if (after > before_ + eps) return false;
-  const double pair_before = std::max(o1, o2), pair_after = std::max(c1, n2);
+  const double pair_before = std::max(o1, o2), pair_after = std::max(n1, n2);
   if (pair_after < pair_before - eps) return true;
   if (pair_after > pair_before + eps) return false;
   return sum_change < -eps;

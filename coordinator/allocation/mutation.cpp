@@ -15,12 +15,8 @@ Evaluation evaluate_with(const AllocationProblem& problem, const Solution& solut
   e.usage = solution.eval.usage;
   e.usage[a] = usage_a;
   e.usage[b] = usage_b;
-  for (double u : e.usage) {
-    e.total_cost += u;
-    e.max_usage = std::max(e.max_usage, u);
-  }
   e.allocated = allocated;
-  e.objective = objective_of(problem.objective(), e.total_cost, e.max_usage);
+  total_up(problem, e);
   return e;
 }
 

@@ -52,6 +52,22 @@ namespace {
 double planar_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::hypot(b.x() - a.x(), b.y() - a.y());
 }
+
+// One CommittedWork vector: `count` zeros when empty, else checked (size, finite, >= 0).
+std::vector<double> committed_values(const std::vector<double>& values, int count,
+                                     const std::string& name) {
+  if (values.empty()) return std::vector<double>(count, 0.0);
+  if (static_cast<int>(values.size()) != count) {
+    throw InputError("committed." + name + ": " + std::to_string(values.size()) +
+                     " values for " + std::to_string(count) + " entries");
+  }
+  for (double v : values) {
+    if (!(std::isfinite(v) && v >= 0.0)) {
+      throw InputError("committed." + name + ": values must be finite and >= 0");
+    }
+  }
+  return values;
+}
 }  // namespace
 
 AllocationProblem::AllocationProblem(const Scenario& scenario, const ProblemOptions& options)
@@ -108,6 +124,10 @@ AllocationProblem::AllocationProblem(const Scenario& scenario, const ProblemOpti
       allowed_[i * n + j] = (suitable && listed) ? 1 : 0;
     }
   }
+
+  committed_usage_ = committed_values(options.committed.usage_m, m, "usage_m");
+  ready_s_ = committed_values(options.committed.ready_s, m, "ready_s");
+  release_s_ = committed_values(options.committed.release_s, n, "release_s");
 
   allowed_robots_.assign(n, {});
   for (int j = 0; j < n; ++j) {

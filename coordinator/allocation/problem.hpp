@@ -42,12 +42,29 @@ struct ConstraintSwitches {
 /// the thesis's test cases switch them; throws InputError naming an unknown name.
 ConstraintSwitches constraints_ignoring(const std::vector<std::string>& ignored);
 
+/// Beyond the thesis: work a running mission has already committed when its remainder is
+/// re-planned (replan.hpp). Each vector is empty (all zero: a mission not yet started) or has
+/// one entry per robot / task in scenario order. The scenario's robot starts and capacities
+/// are then those of the remainder (where each robot starts it, what capacity is left).
+struct CommittedWork {
+  /// Per robot: usage already spent, m (>= 0). Counts in u_i of the objective (eq. 3.10-3.12)
+  /// but not against capacity(), which is already the remaining one.
+  std::vector<double> usage_m;
+  /// Per robot: when it is free to begin its sequence, s from now (>= 0); timeline only.
+  std::vector<double> ready_s;
+  /// Per task: earliest start, s from now (>= 0), e.g. the end of a prerequisite in
+  /// progress that is not part of the problem; timeline only.
+  std::vector<double> release_s;
+};
+
 /// How the problem is built from a scenario.
 struct ProblemOptions {
   Objective objective = Objective::kMinMax;
   ConstraintSwitches constraints;
   /// s_min (Table A.1), in [0, 1]; unset: the scenario's min_suitability.
   std::optional<double> min_suitability;
+  /// Work committed before this problem's sequences begin (re-planning); default none.
+  CommittedWork committed;
 };
 
 class AllocationProblem {
@@ -89,6 +106,12 @@ class AllocationProblem {
   double capacity(int robot) const { return capacity_[robot]; }
   /// V_max of robot i's type (Table A.2), m/s; used only by the timeline.
   double max_speed_mps(int robot) const { return max_speed_mps_[robot]; }
+  /// Usage robot i has committed before its sequence (CommittedWork), m; 0 normally.
+  double committed_usage(int robot) const { return committed_usage_[robot]; }
+  /// When robot i may begin its sequence (CommittedWork), s; 0 normally. Timeline only.
+  double ready_s(int robot) const { return ready_s_[robot]; }
+  /// Earliest start of task j (CommittedWork), s; 0 normally. Timeline only.
+  double release_s(int task) const { return release_s_[task]; }
 
   int task_id(int task) const { return task_ids_[task]; }
   int robot_id(int robot) const { return robot_ids_[robot]; }
@@ -116,6 +139,9 @@ class AllocationProblem {
   std::vector<std::vector<int>> dependants_;
   std::vector<double> capacity_;
   std::vector<double> max_speed_mps_;
+  std::vector<double> committed_usage_;
+  std::vector<double> ready_s_;
+  std::vector<double> release_s_;
   std::vector<int> task_ids_;
   std::vector<int> robot_ids_;
 };

@@ -35,20 +35,27 @@ double objective_of(Objective objective, double total_cost, double max_usage) {
   return total_cost;
 }
 
+void total_up(const AllocationProblem& problem, Evaluation& e) {
+  e.total_cost = 0.0;
+  e.max_usage = 0.0;
+  for (int i = 0; i < static_cast<int>(e.usage.size()); ++i) {
+    const double u = problem.committed_usage(i) + e.usage[i];  // 0 + u_i unless re-planning
+    e.total_cost += u;                                         // eq. 3.11
+    e.max_usage = std::max(e.max_usage, u);
+  }
+  e.objective = objective_of(problem.objective(), e.total_cost, e.max_usage);
+}
+
 void evaluate(const AllocationProblem& problem, Solution& solution) {
   Evaluation& e = solution.eval;
   const int m = problem.robot_count();
   e.usage.resize(m);
-  e.total_cost = 0.0;
-  e.max_usage = 0.0;
   e.allocated = 0;
   for (int i = 0; i < m; ++i) {
     e.usage[i] = sequence_usage(problem, i, solution.sequences[i]);  // eq. 3.10
-    e.total_cost += e.usage[i];                                      // eq. 3.11
-    e.max_usage = std::max(e.max_usage, e.usage[i]);
     e.allocated += static_cast<int>(solution.sequences[i].size());
   }
-  e.objective = objective_of(problem.objective(), e.total_cost, e.max_usage);
+  total_up(problem, e);
 }
 
 bool better(const Evaluation& a, const Evaluation& b) {
@@ -215,11 +222,12 @@ std::optional<Timeline> compute_timeline(const AllocationProblem& problem,
   const bool acyclic = walk_wait_for_graph(problem, solution, [&](int j) {
     const int i = robot_of[j];
     const double speed = problem.max_speed_mps(i);
-    const double free_s = previous[j] < 0 ? 0.0 : timeline.tasks[previous[j]].finish_s;
+    const double free_s =
+        previous[j] < 0 ? problem.ready_s(i) : timeline.tasks[previous[j]].finish_s;
     TaskTiming& t = timeline.tasks[j];
     t.robot = i;
     t.arrive_s = free_s + problem.leg_distance(i, previous[j], j) / speed;
-    t.start_s = t.arrive_s;
+    t.start_s = std::max(t.arrive_s, problem.release_s(j));  // release: 0 unless re-planning
     for (int p : problem.prerequisites(j)) {
       if (robot_of[p] >= 0) t.start_s = std::max(t.start_s, timeline.tasks[p].finish_s);
     }
@@ -228,7 +236,11 @@ std::optional<Timeline> compute_timeline(const AllocationProblem& problem,
   if (!acyclic) return std::nullopt;
   for (int i = 0; i < m; ++i) {
     const auto& sequence = solution.sequences[i];
-    if (sequence.empty()) continue;
+    if (sequence.empty()) {  // busy with committed work until ready_s (0 unless re-planning)
+      timeline.robot_finish_s[i] = problem.ready_s(i);
+      timeline.makespan_s = std::max(timeline.makespan_s, problem.ready_s(i));
+      continue;
+    }
     double finish = timeline.tasks[sequence.back()].finish_s;
     if (problem.return_to_start()) {
       finish += problem.start_distance(i, sequence.back()) / problem.max_speed_mps(i);

@@ -15,10 +15,12 @@
 namespace tcf::alloc {
 
 /// Result of evaluating a solution; filled by evaluate().
+/// With committed work (CommittedWork, re-planning) usage[i] is the sequence's own part
+/// (what capacity() bounds) and the totals add each robot's committed usage to it.
 struct Evaluation {
-  std::vector<double> usage;  ///< u_i per robot (eq. 3.10), metres
-  double total_cost = 0.0;    ///< C (eq. 3.11)
-  double max_usage = 0.0;     ///< max u_i
+  std::vector<double> usage;  ///< u_i per robot (eq. 3.10) of its sequence, metres
+  double total_cost = 0.0;    ///< C (eq. 3.11), committed usage included
+  double max_usage = 0.0;     ///< max u_i, committed usage included
   double objective = 0.0;     ///< F: C + max u_i (eq. 3.12) or C (eq. 3.26)
   int allocated = 0;          ///< number of tasks in some sequence
 };
@@ -41,6 +43,10 @@ double objective_of(Objective objective, double total_cost, double max_usage);
 
 /// Recomputes solution.eval from solution.sequences.
 void evaluate(const AllocationProblem& problem, Solution& solution);
+
+/// Recomputes e.total_cost, e.max_usage and e.objective from e.usage (and the problem's
+/// committed usage).
+void total_up(const AllocationProblem& problem, Evaluation& e);
 
 /// Thesis order (Section 3.1.3): true if a is strictly better than b: more tasks allocated,
 /// or as many and a lower F.
