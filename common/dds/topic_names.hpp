@@ -12,6 +12,10 @@ inline constexpr const char* kMissionStatus = "mission/status";    ///< MissionS
 inline constexpr const char* kTruth = "sim/truth";                 ///< TruthSnapshot
 inline constexpr const char* kPoiEstimates = "poi/estimates";      ///< PoiEstimate
 inline constexpr const char* kPoiDetections = "poi/detections";    ///< PoiDetections
+inline constexpr const char* kSimControl = "sim/control";          ///< SimControl
+inline constexpr const char* kTaskRequest = "mission/task_request";  ///< TaskRequest
+inline constexpr const char* kTaskRequestReply = "mission/task_request_reply";  ///< reply
+inline constexpr const char* kReplan = "mission/replan";           ///< MissionReplan
 
 /// Namespace of robot `robot_id`: "r<id>".
 std::string robot_namespace(int robot_id);

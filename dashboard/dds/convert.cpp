@@ -26,6 +26,8 @@ TaskState task_state(tcf_msg_TaskState s) {
       return TaskState::kDone;
     case tcf_msg_TASK_FAILED:
       return TaskState::kFailed;
+    case tcf_msg_TASK_CANCELLED:
+      return TaskState::kCancelled;
   }
   return TaskState::kAssigned;
 }

@@ -62,7 +62,15 @@ struct SequenceMsg {
 
 /// Task life cycle (idl TaskState): travelling to it, waiting at it for a prerequisite,
 /// performing it.
-enum class TaskState { kAssigned, kTravelling, kWaiting, kActive, kDone, kFailed };
+enum class TaskState {
+  kAssigned,
+  kTravelling,
+  kWaiting,
+  kActive,
+  kDone,
+  kFailed,
+  kCancelled
+};
 
 /// mission/task_status (TaskStatus).
 struct TaskStatusMsg {

@@ -52,7 +52,7 @@ std::string robot_line(const RobotRow& r) {
 std::string task_cell(const TaskRow& t) {
   const std::string robot = t.robot >= 0 ? fmt::format("r{}", t.robot) : "-";
   long long step = -1;
-  if (t.state == "done" || t.state == "failed") {
+  if (t.state == "done" || t.state == "failed" || t.state == "cancelled") {
     step = t.finish_step;
   } else if (t.state == "active" || t.state == "waiting" || t.state == "travelling") {
     step = t.start_step;
@@ -80,6 +80,7 @@ std::string short_state(const std::string& state) {
   if (state == "active") return "actv";
   if (state == "done") return "done";
   if (state == "failed") return "FAIL";
+  if (state == "cancelled") return "CNCL";
   return fmt::format("{:<4}", state.substr(0, 4));
 }
 
