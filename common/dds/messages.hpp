@@ -30,6 +30,10 @@ TCF_DDS_MESSAGE(tcf_msg_TruthSnapshot)
 TCF_DDS_MESSAGE(tcf_msg_CameraFrame)
 TCF_DDS_MESSAGE(tcf_msg_PoiEstimate)
 TCF_DDS_MESSAGE(tcf_msg_PoiDetections)
+TCF_DDS_MESSAGE(tcf_msg_SimControl)
+TCF_DDS_MESSAGE(tcf_msg_TaskRequest)
+TCF_DDS_MESSAGE(tcf_msg_TaskRequestReply)
+TCF_DDS_MESSAGE(tcf_msg_MissionReplan)
 
 #undef TCF_DDS_MESSAGE
 
