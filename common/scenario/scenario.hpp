@@ -67,6 +67,8 @@ struct TaskGeometry {
   std::optional<double> side_m;       ///< C, D: side length L
   std::optional<double> heading_rad;  ///< B: viewing direction phi_d (default eq. 4.30)
   std::optional<double> swath_m;      ///< C: scan width w_s (eq. 4.31), overrides k * w_c
+
+  friend bool operator==(const TaskGeometry&, const TaskGeometry&) = default;
 };
 
 struct Task {
@@ -79,6 +81,8 @@ struct Task {
   /// Only these robot ids may take the task (empty: any suitable robot). Used by the
   /// thesis's TSPLIB encoding for per-robot return-to-depot tasks.
   std::vector<int> only_robots;
+
+  friend bool operator==(const Task&, const Task&) = default;
 };
 
 /// An AprilTag-marked point of interest (issue: aerial observation).
@@ -90,6 +94,31 @@ struct Poi {
   double yaw_rad = 0.0;
 };
 
+/// A request scripted in the scenario, applied at an exact lockstep step (reproducible).
+struct ScenarioEvent {
+  enum class Kind { kAdd, kCancel, kFail };
+  long long step = 0;  ///< lockstep step >= 0 at which it applies
+  Kind kind = Kind::kAdd;
+  Task task;          ///< kAdd: the task to add, read and validated like a tasks: entry
+  int task_id = -1;   ///< kCancel: id of the task to cancel
+  int robot_id = -1;  ///< kFail: id of the robot to treat as lost
+};
+
+/// poi_tasks: every POI the UAVs localise becomes a task made from this template.
+struct PoiTaskRule {
+  TaskType type = TaskType::kF;
+  int min_observations = 3;  ///< fused observations of a tag before its task is made, >= 1
+  TaskGeometry geometry;     ///< extra task fields given in the block (height_m, side_m, ...)
+  /// c_j of a made task, m: as the tasks: reader computes it for that type/geometry unless
+  /// `cost:` is given.
+  double cost = 0.0;
+  /// A not-started task moves when its tag's estimate moves more than this, m, > 0.
+  double relocate_m = 0.1;
+  /// The task made from tag t has id first_task_id + t; default: the smallest multiple of
+  /// 1000 strictly greater than every task id of the scenario and its add events.
+  int first_task_id = 1000;
+};
+
 struct Scenario {
   std::string name;
   std::string source_path;        ///< file it was read from (for messages)
@@ -99,7 +128,9 @@ struct Scenario {
   std::vector<Robot> robots;
   std::vector<Task> tasks;
   std::vector<Poi> pois;
-  bool return_to_start = false;  ///< routes end at each robot's start (mTSP)
+  bool return_to_start = false;          ///< routes end at each robot's start (mTSP)
+  std::vector<ScenarioEvent> events;     ///< sorted by step (stable), from `events:`
+  std::optional<PoiTaskRule> poi_tasks;  ///< from `poi_tasks:`
 
   const RobotTypeParams& params(RobotType type) const {
     return robot_types[static_cast<int>(type)];
@@ -112,5 +143,17 @@ struct Scenario {
   /// Index into robots of the robot with this id, or -1.
   int robot_index(int robot_id) const;
 };
+
+/// Parses ONE task written as YAML text (a flow map like an entry of tasks:, e.g.
+/// "{id: 100, type: B, location: [3, 4], height_m: 2}") with exactly the code path the
+/// scenario reader uses for a tasks: entry (same defaults, same cost computation, same
+/// checks of types, numbers, geometry, only_robots against the scenario's robots, no
+/// self-prerequisite). Throws tcf::InputError with a file-less message in the `key: reason`
+/// form, e.g. "task.type: unknown task type 'Q'". It does not check the id or the
+/// prerequisites against other tasks (the caller does). Defined in task_yaml.cpp.
+Task parse_task_text(const std::string& yaml_text, const Scenario& scenario);
+
+/// The inverse, one line of YAML flow map that parse_task_text reads back to an equal Task.
+std::string task_to_yaml(const Task& task);
 
 }  // namespace tcf

@@ -7,8 +7,9 @@
 
 #include "common/core/error.hpp"
 #include "common/scenario/config_tables.hpp"
+#include "common/scenario/scenario_requests.hpp"
 #include "common/scenario/scenario_validate.hpp"
-#include "common/scenario/task_cost.hpp"
+#include "common/scenario/task_yaml.hpp"
 #include "common/scenario/yaml_reader.hpp"
 
 namespace tcf {
@@ -33,49 +34,6 @@ Robot read_robot(const YamlField& field) {
   if (field.has("yaw_rad")) robot.start_yaw_rad = field.child("yaw_rad").as_number();
   if (field.has("capacity")) robot.capacity = field.child("capacity").as_capacity();
   return robot;
-}
-
-std::optional<double> optional_non_negative(const YamlField& field, const char* key) {
-  if (!field.has(key)) return std::nullopt;
-  return field.child(key).as_non_negative();
-}
-
-Task read_task(const YamlField& field) {
-  field.expect_map({"id", "type", "location"}, {"cost", "prerequisites", "height_m", "width_m",
-                                                "side_m", "heading_rad", "swath_m", "only_robots"});
-  Task task;
-  task.id = field.child("id").as_int();
-  const YamlField type = field.child("type");
-  const auto parsed = task_type_from_string(type.as_string());
-  if (!parsed) type.fail(fmt::format("unknown task type '{}'", type.as_string()));
-  task.type = *parsed;
-  task.location = field.child("location").as_point();
-  if (field.has("prerequisites")) task.prerequisites = field.child("prerequisites").as_int_list();
-  if (field.has("only_robots")) task.only_robots = field.child("only_robots").as_int_list();
-  task.geometry.height_m = optional_non_negative(field, "height_m");
-  task.geometry.width_m = optional_non_negative(field, "width_m");
-  task.geometry.side_m = optional_non_negative(field, "side_m");
-  task.geometry.swath_m = optional_non_negative(field, "swath_m");
-  if (task.geometry.swath_m && *task.geometry.swath_m <= 0.0) {
-    field.child("swath_m").fail("must be > 0");
-  }
-  if (field.has("heading_rad")) task.geometry.heading_rad = field.child("heading_rad").as_number();
-  if (field.has("cost")) {
-    task.cost = field.child("cost").as_non_negative();
-    // Where the geometry fixes the cost (C, D), the two must agree: plan and path are one.
-    const auto from_geometry = actuation_cost(task.type, task.geometry);
-    const bool geometric = task.type == TaskType::kC || task.type == TaskType::kD;
-    if (geometric && from_geometry && std::fabs(*from_geometry - task.cost) > 1e-6) {
-      field.child("cost").fail(
-          fmt::format("{} disagrees with the geometry, which gives {}", task.cost, *from_geometry));
-    }
-  } else {
-    std::string missing;
-    const auto cost = actuation_cost(task.type, task.geometry, &missing);
-    if (!cost) field.fail(fmt::format("no 'cost' and no '{}' to compute it from", missing));
-    task.cost = *cost;
-  }
-  return task;
 }
 
 Poi read_poi(const YamlField& field) {
@@ -115,7 +73,7 @@ Scenario parse_scenario(const std::string& yaml_text, const fs::path& origin) {
   const std::string file = origin.string();
   const YamlField root{parse_yaml_text(yaml_text, file), file, ""};
   root.expect_map({"name", "robots"}, {"min_suitability", "suitability", "robot_types", "tasks",
-                                       "pois", "return_to_start"});
+                                       "pois", "return_to_start", "events", "poi_tasks"});
   Scenario scenario;
   scenario.source_path = file;
   scenario.name = root.child("name").as_string();
@@ -140,6 +98,7 @@ Scenario parse_scenario(const std::string& yaml_text, const fs::path& origin) {
   scenario.tasks = read_list<Task>(root, "tasks", read_task, lines.task_lines);
   scenario.pois = read_list<Poi>(root, "pois", read_poi, lines.poi_lines);
   validate_scenario(scenario, lines);
+  read_scenario_requests(root, scenario);
   return scenario;
 }
 

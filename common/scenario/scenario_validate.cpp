@@ -66,6 +66,22 @@ int find_cycle(const Scenario& scenario, std::vector<std::vector<int>>& order_ou
 
 }  // namespace
 
+std::optional<FieldProblem> task_reference_problem(const Task& task, const Scenario& scenario,
+                                                   const std::function<bool(int)>& task_exists) {
+  for (int id : task.prerequisites) {
+    if (id == task.id)
+      return FieldProblem{"prerequisites", fmt::format("task {} lists itself", id)};
+    if (!task_exists(id))
+      return FieldProblem{"prerequisites", fmt::format("unknown task id {}", id)};
+  }
+  for (int id : task.only_robots) {
+    if (scenario.robot_index(id) < 0) {
+      return FieldProblem{"only_robots", fmt::format("unknown robot id {}", id)};
+    }
+  }
+  return std::nullopt;
+}
+
 void validate_scenario(const Scenario& scenario, const SourceLines& lines) {
   if (scenario.robots.empty()) fail(lines, lines.robots_line, "robots", "no robots");
   check_unique_ids(scenario.robots, lines.robot_lines, lines, "robots");
@@ -78,24 +94,11 @@ void validate_scenario(const Scenario& scenario, const SourceLines& lines) {
            fmt::format("duplicate tag_id {}", scenario.pois[i].tag_id));
     }
   }
+  const auto known = [&](int id) { return scenario.task_index(id) >= 0; };
   for (std::size_t i = 0; i < scenario.tasks.size(); ++i) {
-    const Task& task = scenario.tasks[i];
-    const int line = line_of(lines.task_lines, i);
-    for (int id : task.prerequisites) {
-      if (id == task.id) {
-        fail(lines, line, fmt::format("tasks[{}].prerequisites", i),
-             fmt::format("task {} lists itself", task.id));
-      }
-      if (scenario.task_index(id) < 0) {
-        fail(lines, line, fmt::format("tasks[{}].prerequisites", i),
-             fmt::format("unknown task id {}", id));
-      }
-    }
-    for (int id : task.only_robots) {
-      if (scenario.robot_index(id) < 0) {
-        fail(lines, line, fmt::format("tasks[{}].only_robots", i),
-             fmt::format("unknown robot id {}", id));
-      }
+    if (const auto problem = task_reference_problem(scenario.tasks[i], scenario, known)) {
+      fail(lines, line_of(lines.task_lines, i), fmt::format("tasks[{}].{}", i, problem->key),
+           problem->reason);
     }
   }
   std::vector<std::vector<int>> unused;

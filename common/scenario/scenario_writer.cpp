@@ -7,25 +7,27 @@
 #include <sstream>
 
 #include "common/scenario/scenario_io.hpp"
+#include "common/scenario/task_yaml.hpp"
 
 namespace tcf {
 namespace {
 
-std::string point(const Eigen::Vector3d& p) {
-  if (p.z() == 0.0) return fmt::format("[{}, {}]", p.x(), p.y());
-  return fmt::format("[{}, {}, {}]", p.x(), p.y(), p.z());
-}
-
-std::string int_list(const std::vector<int>& values) {
-  return fmt::format("[{}]", fmt::join(values, ", "));
-}
-
-void write_geometry(std::ostringstream& out, const TaskGeometry& g) {
-  if (g.height_m) out << fmt::format(", height_m: {}", *g.height_m);
-  if (g.width_m) out << fmt::format(", width_m: {}", *g.width_m);
-  if (g.side_m) out << fmt::format(", side_m: {}", *g.side_m);
-  if (g.swath_m) out << fmt::format(", swath_m: {}", *g.swath_m);
-  if (g.heading_rad) out << fmt::format(", heading_rad: {}", *g.heading_rad);
+void write_events(std::ostringstream& out, const std::vector<ScenarioEvent>& events) {
+  if (events.empty()) return;
+  out << "events:\n";
+  for (const ScenarioEvent& e : events) {
+    switch (e.kind) {
+      case ScenarioEvent::Kind::kAdd:
+        out << fmt::format("  - {{step: {}, add: {}}}\n", e.step, task_to_yaml(e.task));
+        break;
+      case ScenarioEvent::Kind::kCancel:
+        out << fmt::format("  - {{step: {}, cancel: {}}}\n", e.step, e.task_id);
+        break;
+      case ScenarioEvent::Kind::kFail:
+        out << fmt::format("  - {{step: {}, fail: {}}}\n", e.step, e.robot_id);
+        break;
+    }
+  }
 }
 
 }  // namespace
@@ -38,20 +40,13 @@ std::string to_yaml(const Scenario& scenario) {
   out << "robots:\n";
   for (const Robot& r : scenario.robots) {
     out << fmt::format("  - {{id: {}, type: {}, start: {}", r.id, to_string(r.type),
-                       point(r.start));
+                       point_to_yaml(r.start));
     if (r.start_yaw_rad != 0.0) out << fmt::format(", yaw_rad: {}", r.start_yaw_rad);
     if (std::isfinite(r.capacity)) out << fmt::format(", capacity: {}", r.capacity);
     out << "}\n";
   }
-  out << "tasks:\n";
-  for (const Task& t : scenario.tasks) {
-    out << fmt::format("  - {{id: {}, type: {}, location: {}, cost: {}", t.id, to_string(t.type),
-                       point(t.location), t.cost);
-    if (!t.prerequisites.empty()) out << ", prerequisites: " << int_list(t.prerequisites);
-    if (!t.only_robots.empty()) out << ", only_robots: " << int_list(t.only_robots);
-    write_geometry(out, t.geometry);
-    out << "}\n";
-  }
+  out << (scenario.tasks.empty() ? "tasks: []\n" : "tasks:\n");
+  for (const Task& t : scenario.tasks) out << "  - " << task_to_yaml(t) << "\n";
   if (!scenario.pois.empty()) {
     out << "pois:\n";
     for (const Poi& p : scenario.pois) {
@@ -60,6 +55,14 @@ std::string to_yaml(const Scenario& scenario) {
           "yaw_rad: {}}}\n",
           p.id, p.tag_id, p.position.x(), p.position.y(), p.position.z(), p.size_m, p.yaw_rad);
     }
+  }
+  write_events(out, scenario.events);
+  if (const auto& rule = scenario.poi_tasks) {
+    out << fmt::format(
+        "poi_tasks: {{type: {}, min_observations: {}, cost: {}, relocate_m: {}, "
+        "first_task_id: {}{}}}\n",
+        to_string(rule->type), rule->min_observations, rule->cost, rule->relocate_m,
+        rule->first_task_id, geometry_to_yaml(rule->geometry));
   }
   return out.str();
 }

@@ -12,10 +12,18 @@
 
 namespace tcf {
 
+std::string input_error_text(const std::string& file, int line, const std::string& key,
+                             const std::string& reason) {
+  const std::string where = key.empty() ? "" : key + ": ";
+  // Text without a file (parse_task_text) has no line worth naming either.
+  if (file.empty()) return where + reason;
+  return fmt::format("{}:{}: {}{}", file, line, where, reason);
+}
+
 int YamlField::line() const { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
 
 void YamlField::fail(const std::string& reason) const {
-  throw InputError(fmt::format("{}:{}: {}: {}", file, line(), key, reason));
+  throw InputError(input_error_text(file, line(), key, reason));
 }
 
 YamlField YamlField::child(const std::string& name) const {
@@ -36,7 +44,9 @@ void YamlField::expect_map(std::initializer_list<const char*> required,
                            std::initializer_list<const char*> allowed) const {
   if (!node.IsMap()) fail("expected a mapping");
   for (const auto& entry : node) {
-    const std::string name = entry.first.as<std::string>();
+    // A key such as `[-4.95, 3.92]` in `{id: 9,[-4.95, 3.92]}` is a sequence, not a name.
+    if (!entry.first.IsScalar()) YamlField{entry.first, file, key}.fail("expected a key name");
+    const std::string name = entry.first.Scalar();
     const bool known =
         std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return name == a; }) ||
         std::any_of(required.begin(), required.end(), [&](const char* a) { return name == a; });
@@ -46,8 +56,8 @@ void YamlField::expect_map(std::initializer_list<const char*> required,
   }
   for (const char* name : required) {
     if (!has(name)) {
-      throw InputError(fmt::format("{}:{}: {}: missing key", file, line(),
-                                   key.empty() ? name : key + "." + name));
+      throw InputError(
+          input_error_text(file, line(), key.empty() ? name : key + "." + name, "missing key"));
     }
   }
 }
@@ -88,6 +98,16 @@ double YamlField::as_capacity() const {
     }
   }
   return as_non_negative();
+}
+
+long long YamlField::as_int64(long long lo) const {
+  const double value = as_number();
+  // 2^53: every integer below it is exact in a double, so no two inputs read the same.
+  if (value != std::floor(value) || std::fabs(value) > 9007199254740992.0) {
+    fail("expected an integer");
+  }
+  if (value < static_cast<double>(lo)) fail(fmt::format("must be >= {}, got {}", lo, value));
+  return static_cast<long long>(value);
 }
 
 int YamlField::as_int(int lo) const {
@@ -138,7 +158,7 @@ YAML::Node parse_yaml_text(const std::string& text, const std::string& file) {
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(fmt::format("{}:{}: {}", file, e.mark.line + 1, e.msg));
+    throw InputError(input_error_text(file, e.mark.line + 1, "", e.msg));
   }
 }
 

@@ -35,13 +35,18 @@ struct YamlField {
   double as_non_negative() const;                   ///< finite, >= 0
   double as_number_in(double lo, double hi) const;  ///< finite, in [lo, hi]
   double as_capacity() const;                       ///< >= 0 or inf/.inf/Infinity
-  int as_int(int lo = 0) const;                     ///< integer >= lo
+  int as_int(int lo = 0) const;                     ///< integer >= lo, |value| <= 1e9
+  long long as_int64(long long lo = 0) const;       ///< integer >= lo, |value| <= 2^53
   bool as_bool() const;
   std::string as_string() const;
   Eigen::Vector3d as_point() const;  ///< [x, y] or [x, y, z]
   std::vector<double> as_numbers(std::size_t count) const;
   std::vector<int> as_int_list() const;
 };
+
+/// "file:line: key: reason"; without a file just "key: reason" (text not read from a file).
+std::string input_error_text(const std::string& file, int line, const std::string& key,
+                             const std::string& reason);
 
 /// Parses YAML text; syntax errors become "file:line: reason".
 YAML::Node parse_yaml_text(const std::string& text, const std::string& file);
