@@ -64,7 +64,7 @@ struct ProblemOptions {
   /// s_min (Table A.1), in [0, 1]; unset: the scenario's min_suitability.
   std::optional<double> min_suitability;
   /// Work committed before this problem's sequences begin (re-planning); default none.
-  CommittedWork committed;
+  CommittedWork committed = {};
 };
 
 class AllocationProblem {
