@@ -58,8 +58,8 @@ std::vector<double> committed_values(const std::vector<double>& values, int coun
                                      const std::string& name) {
   if (values.empty()) return std::vector<double>(count, 0.0);
   if (static_cast<int>(values.size()) != count) {
-    throw InputError("committed." + name + ": " + std::to_string(values.size()) +
-                     " values for " + std::to_string(count) + " entries");
+    throw InputError("committed." + name + ": " + std::to_string(values.size()) + " values for " +
+                     std::to_string(count) + " entries");
   }
   for (double v : values) {
     if (!(std::isfinite(v) && v >= 0.0)) {

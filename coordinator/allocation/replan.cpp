@@ -1,5 +1,5 @@
-// replan(): the remainder (replan_remainder.hpp), two constructions, the better one improved
-// by the memetic local search, then the plan described by scenario ids.
+// replan(): the remainder (replan_remainder.hpp), two constructions, each improved by the
+// memetic local search, the better kept, its makespan polished, described by scenario ids.
 #include "coordinator/allocation/replan.hpp"
 
 #include <algorithm>
@@ -11,6 +11,7 @@
 #include "coordinator/allocation/memetic_insert.hpp"
 #include "coordinator/allocation/memetic_local_search.hpp"
 #include "coordinator/allocation/memetic_routes.hpp"
+#include "coordinator/allocation/replan_polish.hpp"
 #include "coordinator/allocation/replan_remainder.hpp"
 
 namespace tcf::alloc {
@@ -41,8 +42,8 @@ void insert_orphans(const AllocationProblem& problem, Routes& routes) {
 // (a) The current plan's surviving tails on their live robots, in their order, without the
 // entries no longer in the problem or no longer admissible (not allowed, after a dependant,
 // beyond the capacity left); then the orphans by cheapest feasible insertion.
-Solution warm_start(const AllocationProblem& problem, const std::map<int, std::vector<int>>& current,
-                    Routes& routes) {
+Solution warm_start(const AllocationProblem& problem,
+                    const std::map<int, std::vector<int>>& current, Routes& routes) {
   const int n = problem.task_count(), m = problem.robot_count();
   std::unordered_map<int, int> index_of;
   for (int j = 0; j < n; ++j) index_of[problem.task_id(j)] = j;
@@ -98,8 +99,8 @@ std::string reason_unplaced(const AllocationProblem& problem, const Routes& rout
   for (int r : problem.allowed_robots(j)) {
     for (int k = 0; k <= routes.size(r); ++k) {
       const int before = routes.node(r, k - 1), after = routes.node(r, k);
-      const double added = routes.leg(before, j) + problem.task_cost(j) +
-                           routes.leg(j, after) - routes.leg(before, after);
+      const double added = routes.leg(before, j) + problem.task_cost(j) + routes.leg(j, after) -
+                           routes.leg(before, after);
       if (routes.usage(r) + added <= problem.capacity(r)) {
         return "no place keeps prerequisite order and the wait-for graph acyclic";
       }
@@ -121,16 +122,33 @@ ReplanResult replan(const ReplanRequest& request, Rng& rng) {
     Routes routes(problem);
     Solution warm = warm_start(problem, request.current, routes);
     Solution greedy = greedy_allocate(problem);  // (b) Algorithm 1 from scratch
-    const bool warm_wins = !better(greedy, warm);  // ties: the plan that moves less
-    result.method = warm_wins ? "warm-start" : "greedy";
-    routes.assign(warm_wins ? warm.sequences : greedy.sequences);
-    if (!warm_wins) insert_orphans(problem, routes);
+    Routes scratch(problem);
+    scratch.assign(greedy.sequences);
+    insert_orphans(problem, scratch);
+    // Both are improved: plans of nearly the same F can differ much in makespan (waits for
+    // prerequisites are not in F), and the better start does not always end better.
     if (request.improve_iterations > 0 && problem.task_count() > 0) {
       MemeticParams params;
       params.max_moves_per_search = request.improve_iterations;
       memetic::LocalSearch search(problem, params);
       search.run(routes, rng, {});
-      result.improve_moves = static_cast<int>(search.moves_applied());
+      const long warm_moves = search.moves_applied();
+      search.run(scratch, rng, {});
+      warm = routes.evaluated();
+      greedy = scratch.evaluated();
+      result.improve_moves =
+          static_cast<int>(better(greedy, warm) ? search.moves_applied() - warm_moves : warm_moves);
+    } else {
+      greedy = scratch.evaluated();
+    }
+    const bool warm_wins = !better(greedy, warm);  // ties: the plan that moves less
+    result.method = warm_wins ? "warm-start" : "greedy";
+    if (!warm_wins) routes.assign(greedy.sequences);
+    if (request.makespan_f_tolerance >= 0.0) {
+      PolishLimits limits;
+      limits.moves = request.improve_iterations;
+      limits.f_tolerance = request.makespan_f_tolerance;
+      result.polish_moves = polish_makespan(problem, routes, limits);
     }
     const Solution plan = routes.evaluated();
     for (int j = 0; j < problem.task_count(); ++j) {

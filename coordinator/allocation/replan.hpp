@@ -5,8 +5,11 @@
 // frozen task ends (or where it is), with the capacity it has left and its usage so far
 // counted in the objective (CommittedWork). Two constructions: (a) warm start, the surviving
 // tails of the current plan with the orphaned tasks added by cheapest feasible insertion;
-// (b) GrdTA (Algorithm 1) from scratch. The better one (thesis order: more tasks, then lower
-// F) is improved by the memetic local search, capped at improve_iterations applied moves.
+// (b) GrdTA (Algorithm 1) from scratch. Each is improved by the memetic local search (capped
+// at improve_iterations applied moves) and the better one kept (thesis order: more tasks, then
+// lower F; ties keep the warm start). Both are improved because the better start does not
+// always end better. Last, a bounded makespan polish trades at most makespan_f_tolerance of F
+// for a shorter timeline (plans of nearly equal F can differ much in makespan).
 // No clock enters a decision: same request and seed, same result.
 //
 // return_to_start: each live robot's way home is counted back to its remainder start (its
@@ -39,8 +42,8 @@ struct LiveRobot {
 struct ReplanRequest {
   const Scenario* scenario = nullptr;  ///< the mission's current task set and every robot
                                        ///< (lost ones too)
-  std::vector<LiveRobot> live;  ///< robots that may take tasks; lost robots are absent
-  std::set<int> done;           ///< task ids done: satisfy prerequisites, never planned again
+  std::vector<LiveRobot> live;         ///< robots that may take tasks; lost robots are absent
+  std::set<int> done;      ///< task ids done: satisfy prerequisites, never planned again
   std::set<int> excluded;  ///< task ids not to plan (cancelled); a task needing one is
                            ///< unallocatable
   /// The plan being executed: robot id -> its not-done task ids in order (lost robots
@@ -48,9 +51,13 @@ struct ReplanRequest {
   std::map<int, std::vector<int>> current;
   ProblemOptions problem;  ///< objective, constraint switches, s_min (its `committed` is
                            ///< replaced by the live robots' work)
-  /// Cap on the local-search moves applied after the construction (checked after each sweep
+  /// Cap on the local-search moves applied to each construction (checked after each sweep
   /// over the tasks; deterministic given the Rng). 0: no local search.
   int improve_iterations = 300;
+  /// After the F search, a makespan polish (replan_polish.hpp) relocates tasks to shorten the
+  /// timeline while F stays within (1 + this) of its value; < 0: no polish. F counts metres,
+  /// not seconds or waits: plans 1 % apart in F can be 50 % apart in makespan.
+  double makespan_f_tolerance = 0.1;
 };
 
 /// A task no live robot can take in this plan, and why.
@@ -73,7 +80,8 @@ struct ReplanResult {
   double makespan_s = 0.0;  ///< timeline makespan of the remainder from now (frozen tasks
                             ///< included), s
   std::string method;       ///< which construction won: "warm-start" or "greedy"
-  int improve_moves = 0;    ///< local-search moves applied
+  int improve_moves = 0;    ///< local-search moves applied to the winning construction
+  int polish_moves = 0;     ///< makespan polish moves applied
   double runtime_s = 0.0;   ///< wall-clock time of replan()
 };
 

@@ -42,6 +42,8 @@ ReplanRequest interrupted(const Scenario& s, const AllocationProblem& full, Rng&
   ReplanRequest request;
   request.scenario = &s;
   request.improve_iterations = uniform_int(rng, 0, 2) == 0 ? 0 : 300;
+  const double tolerances[] = {-1.0, 0.0, 0.1};
+  request.makespan_f_tolerance = tolerances[uniform_int(rng, 0, 2)];
   std::vector<char> lost(s.robots.size());
   for (char& l : lost) l = uniform_int(rng, 0, 2) == 0;
   lost[uniform_int(rng, 0, static_cast<int>(lost.size()) - 1)] = 1;  // at least one
@@ -147,7 +149,8 @@ void expect_valid(const Scenario& s, const ReplanRequest& request, const ReplanR
       for (int p : s.tasks[s.task_index(ids[k])].prerequisites) {
         if (request.done.count(p)) continue;
         const bool earlier_here = std::find(ids.begin(), ids.begin() + k, p) != ids.begin() + k;
-        const bool elsewhere = planned.count(p) && std::find(ids.begin(), ids.end(), p) == ids.end();
+        const bool elsewhere =
+            planned.count(p) && std::find(ids.begin(), ids.end(), p) == ids.end();
         EXPECT_TRUE(earlier_here || elsewhere) << "task " << ids[k] << " before " << p;
       }
     }
@@ -167,9 +170,14 @@ void expect_valid(const Scenario& s, const ReplanRequest& request, const ReplanR
   evaluate(*rem.problem, part);
   EXPECT_EQ(find_violation(*rem.problem, part), std::nullopt);
   EXPECT_DOUBLE_EQ(part.eval.objective, r.objective);
-  // Never worse than GrdTA from scratch on the same remainder (it is one of the candidates).
+  // GrdTA from scratch on the same remainder is one of the candidates: never more tasks, and
+  // F never lower but for what the makespan polish may give up.
   const Solution greedy = greedy_allocate(*rem.problem);
-  EXPECT_FALSE(better(greedy, part)) << "greedy F " << greedy.eval.objective;
+  EXPECT_GE(part.eval.allocated, greedy.eval.allocated);
+  if (part.eval.allocated == greedy.eval.allocated) {
+    const double slack = std::max(0.0, request.makespan_f_tolerance);
+    EXPECT_LE(part.eval.objective, (1.0 + slack) * greedy.eval.objective + 1e-9);
+  }
 }
 
 TEST(replan, properties_hold_on_generated_interrupted_missions) {

@@ -158,6 +158,29 @@ TEST(replan, dependant_of_a_frozen_task_waits_for_it_in_the_timeline) {
   EXPECT_TRUE(r.moved.empty());
 }
 
+TEST(replan, makespan_polish_moves_a_task_to_the_faster_robot_at_equal_f) {
+  // Robots 0 (beta, 0.26 m/s) and 1 (epsilon, set to 1 m/s) at x = 0; task 10 (D: s = 0.9 and
+  // 0.7) at x = 5 planned on robot 0. F = 5 + 5 on either robot, the makespan 5 / 0.26 s on
+  // robot 0 and 5 s on robot 1: the polish moves it, F unchanged.
+  Scenario s = line_scenario({{10, 5}});
+  s.tasks[0].type = TaskType::kD;
+  s.robots[1].type = RobotType::kEpsilon;
+  s.robots[1].start = Eigen::Vector3d::Zero();
+  s.robot_types[static_cast<int>(RobotType::kEpsilon)].max_speed_mps = 1.0;
+  ReplanRequest request = robot_1_lost(s, {{0, {10}}});
+  request.live.push_back({1, Eigen::Vector3d::Zero(), 0.0, -1});
+  const ReplanResult polished = run(request);
+  EXPECT_EQ(polished.sequences.at(1), std::vector<int>{10});
+  EXPECT_EQ(polished.polish_moves, 1);
+  EXPECT_DOUBLE_EQ(polished.objective, 10.0);
+  EXPECT_DOUBLE_EQ(polished.makespan_s, 5.0);
+  EXPECT_EQ(polished.moved, std::vector<int>{10});
+  request.makespan_f_tolerance = -1.0;  // no polish: F ties keep the warm start
+  const ReplanResult plain = run(request);
+  EXPECT_EQ(plain.sequences.at(0), std::vector<int>{10});
+  EXPECT_NEAR(plain.makespan_s, 5.0 / kSpeed, 1e-12);
+}
+
 TEST(replan, no_live_robot_leaves_every_open_task_unallocatable) {
   const Scenario s = line_scenario({{10, 2}, {11, 4}});
   ReplanRequest request = robot_1_lost(s, {{0, {10}}, {1, {11}}});
