@@ -55,8 +55,9 @@ struct ReplanRequest {
   /// over the tasks; deterministic given the Rng). 0: no local search.
   int improve_iterations = 300;
   /// After the F search, a makespan polish (replan_polish.hpp) relocates tasks to shorten the
-  /// timeline while F stays within (1 + this) of its value; < 0: no polish. F counts metres,
-  /// not seconds or waits: plans 1 % apart in F can be 50 % apart in makespan.
+  /// timeline while F stays within (1 + this) of its value, at most improve_iterations moves;
+  /// < 0: no polish. F counts metres, not seconds or waits: plans 1 % apart in F can be 50 %
+  /// apart in makespan (docs/benchmarks/replan.md).
   double makespan_f_tolerance = 0.1;
 };
 
