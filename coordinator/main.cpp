@@ -66,6 +66,9 @@ int main(int argc, char** argv) {
                  "Ground-truth POIs (YAML with a pois: list) to evaluate the estimates against; "
                  "default: the scenario's")
       ->check(CLI::ExistingFile);
+  app.add_flag("--resume", config.resume,
+               "Take over the running mission from <out>/coordinator_journal.json and DDS "
+               "(a restarted coordinator) instead of allocating");
   app.add_flag("--print-robots", print_robots,
                "Print the scenario's robot ids (one line, space separated) and exit");
   tcf::dds::add_dds_options(app, dds);

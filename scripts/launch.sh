@@ -24,6 +24,11 @@
 # --camera MODE        UAV camera frames: auto (when there are POIs), on, off
 # --pose-noise-m S     UAVs localise tags from a pose with this Gaussian error per axis (m)
 # --pose-noise-rad S   ... and this error of roll, pitch and yaw (rad); default 0: exact
+# --fail ROBOT@STEP    the sim treats that robot as lost at that step and stops its agent;
+#                      the coordinator re-plans (repeatable; deterministic fault injection)
+# --rate-hz R          at most R sim steps per second (default: as fast as possible)
+# --no-respawn         do not restart a coordinator that dies (default: up to 3 restarts;
+#                      the new one resumes the mission from DDS and its journal)
 # --coordinator-first  start the coordinator before the agents (default: after)
 # --bin DIR            folder with the sim, robot_agent, coordinator executables
 #                      (default $TCF_BIN_DIR, else build/bin; built with scripts/build.sh
@@ -48,9 +53,13 @@ image_noise=""
 camera=""
 pose_noise_m=""
 pose_noise_rad=""
+failures=()
+sim_extra=()
+respawn=1
+max_restarts=3
 bin="${TCF_BIN_DIR:-$repo/build/bin}"
 
-usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; }
 die() { echo "launch: $*" >&2; exit 2; }
 
 while [ $# -gt 0 ]; do
@@ -71,6 +80,9 @@ while [ $# -gt 0 ]; do
     --camera) camera="${2:?--camera needs a value}"; shift 2 ;;
     --pose-noise-m) pose_noise_m="${2:?--pose-noise-m needs a value}"; shift 2 ;;
     --pose-noise-rad) pose_noise_rad="${2:?--pose-noise-rad needs a value}"; shift 2 ;;
+    --fail) failures+=(--fail "${2:?--fail needs ROBOT@STEP}"); shift 2 ;;
+    --no-respawn) respawn=0; shift ;;
+    --rate-hz) sim_extra+=(--rate-hz "${2:?--rate-hz needs a value}"); shift 2 ;;
     --coordinator-first) coordinator_first=1; shift ;;
     --bin) bin="${2:?--bin needs a value}"; shift 2 ;;
     -*) die "unknown option $1 (see --help)" ;;
@@ -141,6 +153,7 @@ check_bad_input() {
   local i status
   for i in "${!pids[@]}"; do
     [ "${labels[$i]}" = tail ] && continue
+    [ "${labels[$i]}" = coordinator ] && continue  # its exit is read by the wait below
     kill -0 "${pids[$i]}" 2>/dev/null && continue
     status=0
     wait "${pids[$i]}" 2>/dev/null || status=$?
@@ -163,7 +176,8 @@ coordinator_args=("${scenario_args[@]}" "${dds_args[@]}" --out "$out" --seed "$s
 [ -n "$algorithm" ] && coordinator_args+=(--algorithm "$algorithm")
 [ -n "$iterations" ] && coordinator_args+=(--iterations "$iterations")
 [ -n "$ignore" ] && coordinator_args+=(--ignore "$ignore")
-sim_args=("${scenario_args[@]}" "${dds_args[@]}" --out "$out" --dt "$dt" --step-timeout-s "$step_timeout")
+sim_args=("${scenario_args[@]}" "${dds_args[@]}" --out "$out" --dt "$dt" --step-timeout-s "$step_timeout"
+  "${failures[@]}" "${sim_extra[@]}")
 if [ -n "$pois" ]; then
   [ -f "$pois" ] || die "--pois: $pois: file not found"
   coordinator_args+=(--pois "$pois")
@@ -187,19 +201,39 @@ pids+=("$tail_pid")
 labels+=(tail)
 [ "$coordinator_first" -eq 1 ] && start_agents
 
-# Wait for the coordinator (it ends when the sim sends its last snapshot), bounded.
+# Wait for the coordinator (it ends when the sim sends its last snapshot), bounded. One
+# that dies of a signal (killed, crashed) is started again with --resume: it rebuilds the
+# mission from DDS and its journal while the sim and the agents go on.
 deadline=$((SECONDS + overall_timeout))
-while kill -0 "$coordinator_pid" 2>/dev/null; do
-  check_bad_input
-  if [ "$SECONDS" -ge "$deadline" ]; then
-    echo "launch: no report after $overall_timeout s, stopping" >&2
-    exit 1
+restarts=0
+while :; do
+  while kill -0 "$coordinator_pid" 2>/dev/null; do
+    check_bad_input
+    if [ "$SECONDS" -ge "$deadline" ]; then
+      echo "launch: no report after $overall_timeout s, stopping" >&2
+      exit 1
+    fi
+    sleep 0.2
+  done
+  coordinator_status=0
+  wait "$coordinator_pid" || coordinator_status=$?
+  wait "$tail_pid" 2>/dev/null || true
+  if [ "$coordinator_status" -le 2 ] || [ "$respawn" -eq 0 ] || [ "$restarts" -ge "$max_restarts" ] ||
+    [ -f "$out/report.json" ]; then
+    break
   fi
-  sleep 0.2
+  restarts=$((restarts + 1))
+  echo "launch: the coordinator died (exit $coordinator_status); restart $restarts of $max_restarts" >&2
+  "${pdeathsig[@]}" "$bin/coordinator" "${coordinator_args[@]}" --resume >>"$out/logs/coordinator.log" 2>&1 &
+  coordinator_pid=$!
+  pids+=("$coordinator_pid")
+  labels+=("coordinator")
+  echo "coordinator $coordinator_pid" >>"$out/pids"
+  tail -n 0 -s 0.2 -f --pid="$coordinator_pid" "$out/logs/coordinator.log" &
+  tail_pid=$!
+  pids+=("$tail_pid")
+  labels+=(tail)
 done
-coordinator_status=0
-wait "$coordinator_pid" || coordinator_status=$?
-wait "$tail_pid" 2>/dev/null || true
 # The sim and the agents stop by themselves after the last snapshot; give them a moment.
 for _ in $(seq 30); do
   alive=0

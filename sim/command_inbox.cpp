@@ -27,6 +27,10 @@ std::vector<dds_entity_t> CommandInbox::conditions() const {
   return out;
 }
 
+void CommandInbox::add_task_ids(const std::vector<int>& ids) {
+  task_ids_.insert(ids.begin(), ids.end());
+}
+
 void CommandInbox::clear() {
   for (auto& answer : answers_) answer.reset();
 }
@@ -39,6 +43,7 @@ std::optional<std::string> CommandInbox::validate(int index, const tcf_msg_Veloc
   if (msg.step > step) return fmt::format("stamped step {} while the sim is at {}", msg.step, step);
   if (msg.plan_id != plan_id) return fmt::format("plan {} instead of {}", msg.plan_id, plan_id);
   if (!finite(msg)) return "non-finite control input or usage";
+  if (msg.poi_revision < 0) return "negative POI revision";
   if (msg.phase < tcf_msg_PHASE_IDLE || msg.phase > tcf_msg_PHASE_ACTIVE) return "unknown phase";
   if (msg.task_id != -1 && !task_ids_.contains(msg.task_id)) {
     return fmt::format("unknown task id {}", msg.task_id);
@@ -76,6 +81,7 @@ void CommandInbox::collect(long long step, int plan_id) {
       cmd.usage_m = msg.usage_m;
       for (const int32_t id : dds::view(msg.done_tasks)) cmd.done_tasks.push_back(id);
       cmd.sequence_complete = msg.sequence_complete;
+      cmd.poi_revision = msg.poi_revision;
       answers_[i] = std::move(cmd);
     });
   }

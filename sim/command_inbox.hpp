@@ -23,6 +23,7 @@ struct Command {
   double usage_m = 0.0;
   std::vector<int> done_tasks;  ///< the robot's completed tasks so far
   bool sequence_complete = false;
+  int poi_revision = 0;  ///< PoiEstimate samples the agent has written so far
 };
 
 class CommandInbox {
@@ -41,6 +42,8 @@ class CommandInbox {
   const std::optional<Command>& answer(int index) const { return answers_[index]; }
   /// Forgets all answers (call before waiting for the next step).
   void clear();
+  /// Task ids added to the mission at run time (requests, POIs) become valid in commands.
+  void add_task_ids(const std::vector<int>& ids);
 
  private:
   static bool finite(const tcf_msg_VelocityCommand& msg);  ///< every number finite

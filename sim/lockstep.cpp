@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <optional>
+#include <thread>
 
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
@@ -12,6 +13,7 @@
 #include "common/dds/topic_names.hpp"
 #include "common/dds/waitset.hpp"
 #include "sim/command_inbox.hpp"
+#include "sim/control_inbox.hpp"
 #include "sim/truth_publisher.hpp"
 
 namespace tcf::sim {
@@ -26,13 +28,16 @@ struct Lockstep::Impl {
         params(params),
         hook(std::move(hook)),
         inbox(participant, scenario),
+        control(participant),
         truth(participant),
         mission_topic(participant, topics::kMissionStatus),
         mission_reader(participant, mission_topic, dds::qos::latched()),
         waitset(participant),
-        reports(world.bodies().size()) {
+        reports(world.bodies().size()),
+        revisions_at_hold(world.bodies().size(), 0) {
     for (const dds_entity_t c : inbox.conditions()) waitset.attach(c);
     waitset.attach(mission_reader.data_available());
+    waitset.attach(control.data_available());
   }
 
   // Reads mission/status: remembers the running plan, returns an end reason when the
@@ -43,12 +48,33 @@ struct Lockstep::Impl {
       if (msg.state == tcf_msg_MISSION_RUNNING && plan_id == 0 && msg.plan_id > 0) {
         plan_id = msg.plan_id;
       }
-      if (plan_id != 0 && msg.plan_id == plan_id &&
+      if (plan_id != 0 && msg.plan_id >= plan_id &&
           (msg.state == tcf_msg_MISSION_FINISHED || msg.state == tcf_msg_MISSION_ABORTED)) {
         ended = "coordinator ended the mission: " + dds::text(msg.reason);
       }
     });
     return ended;
+  }
+
+  void mark_lost(int robot_id, const char* why) {
+    for (std::size_t i = 0; i < world.bodies().size(); ++i) {
+      if (world.bodies()[i].id != robot_id || world.bodies()[i].lost) continue;
+      log::error("robot {} lost at step {}: {}", robot_id, world.step(), why);
+      world.set_lost(static_cast<int>(i));
+      reports[i].phase = tcf_msg_PHASE_IDLE;
+      replan_due = true;
+    }
+  }
+
+  // Takes sim/control: robots the coordinator found lost, a new hold request.
+  void poll_control() {
+    if (!control.poll()) return;
+    const ControlState& c = *control.state();
+    for (const int id : c.lost_robots) mark_lost(id, "its fleet/state liveliness ended");
+    if (c.hold_request != last_hold_request) {
+      last_hold_request = c.hold_request;
+      hold_requested = true;
+    }
   }
 
   void wait_for_start() {
@@ -67,7 +93,55 @@ struct Lockstep::Impl {
       }
       waitset.wait(deadline - Clock::now());
     }
+    // A hold request written before the start was for the start itself.
+    if (control.poll()) last_hold_request = control.state()->hold_request;
     log::info("mission plan {} running: stepping with dt = {} s", plan_id, world.dt_s());
+  }
+
+  bool new_estimates() const {
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+      if (reports[i].poi_revision != revisions_at_hold[i]) return true;
+    }
+    return false;
+  }
+
+  // Does step k need a hold? Applies the faults scripted for k first.
+  bool hold_due(long long k) {
+    for (const int id : params.holds.failures(k)) mark_lost(id, "fault injected");
+    poll_control();
+    return replan_due || hold_requested || params.holds.events_at.contains(k) ||
+           params.holds.poi_due(k, last_hold_step, new_estimates());
+  }
+
+  // Publishes the hold of step k and waits for the coordinator's release. Returns an end
+  // reason when the mission ended or a stop was requested meanwhile.
+  std::optional<std::string> hold(long long k) {
+    truth.publish(world, plan_id, reports, done, {}, false, "", true);
+    const auto deadline = Clock::now() + std::chrono::duration<double>(params.hold_timeout_s);
+    for (;;) {
+      poll_control();
+      if (auto ended = poll_mission()) return ended;
+      const auto& c = control.state();
+      if (c && c->release_step == k && c->plan_id >= plan_id) {
+        if (c->plan_id != plan_id) log::info("step {}: plan {} -> {}", k, plan_id, c->plan_id);
+        plan_id = c->plan_id;
+        inbox.add_task_ids(c->added_tasks);
+        break;
+      }
+      if (dds::stop_requested()) return "interrupted by a stop signal";
+      if (Clock::now() >= deadline) {
+        log::error("no answer to the hold at step {} within {} s: going on with plan {}", k,
+                   params.hold_timeout_s, plan_id);
+        break;
+      }
+      waitset.wait(deadline - Clock::now());
+    }
+    replan_due = false;
+    hold_requested = false;
+    last_hold_step = k;
+    for (std::size_t i = 0; i < reports.size(); ++i) revisions_at_hold[i] = reports[i].poi_revision;
+    ++holds;
+    return std::nullopt;
   }
 
   // Waits until every live robot answered step k; marks the silent ones lost. Returns an
@@ -78,6 +152,7 @@ struct Lockstep::Impl {
     for (;;) {
       inbox.collect(k, plan_id);
       if (auto ended = poll_mission()) return ended;
+      poll_control();  // a robot the coordinator found lost is not waited for
       bool pending = false;
       for (std::size_t i = 0; i < world.bodies().size(); ++i) {
         if (!world.bodies()[i].lost && !inbox.answer(static_cast<int>(i))) pending = true;
@@ -90,24 +165,24 @@ struct Lockstep::Impl {
     for (std::size_t i = 0; i < world.bodies().size(); ++i) {
       const Body& body = world.bodies()[i];
       if (body.lost || inbox.answer(static_cast<int>(i))) continue;
-      log::error("robot {} did not answer step {} within {} s: reported lost, held still", body.id,
-                 k, timeout_s);
-      world.set_lost(static_cast<int>(i));
-      reports[i].phase = tcf_msg_PHASE_IDLE;
+      mark_lost(body.id, fmt::format("did not answer step {} within {} s, held still", k,
+                                     timeout_s).c_str());
     }
     return std::nullopt;
   }
 
   // Applies the answers of step k: reports, done set, log line, inputs for the step.
-  std::vector<motion::ControlInput> apply_answers() {
+  void apply_answers() {
     const std::size_t n = world.bodies().size();
-    std::vector<motion::ControlInput> inputs(n);
-    std::vector<std::vector<int>> done_now(n);
+    inputs.assign(n, motion::ControlInput{});
+    done_now.resize(n);
+    for (auto& ids : done_now) ids.clear();
     for (std::size_t i = 0; i < n; ++i) {
       const auto& answer = inbox.answer(static_cast<int>(i));
       if (!answer || world.bodies()[i].lost) continue;
       inputs[i] = answer->input;
-      reports[i] = {answer->task_id, answer->phase, answer->usage_m, answer->sequence_complete};
+      reports[i] = {answer->task_id, answer->phase, answer->usage_m, answer->sequence_complete,
+                    answer->poi_revision};
       for (const int id : answer->done_tasks) {
         if (!std::binary_search(done.begin(), done.end(), id)) done_now[i].push_back(id);
       }
@@ -119,21 +194,24 @@ struct Lockstep::Impl {
         }
       }
     }
-    log.write_step(world, log_reports(done_now));
-    return inputs;
+    log.write_step(world, log_reports(&done_now));
   }
 
-  std::vector<AgentReport> log_reports(std::vector<std::vector<int>> done_now = {}) const {
+  std::vector<AgentReport> log_reports(std::vector<std::vector<int>>* done_ids = nullptr) const {
     std::vector<AgentReport> out;
+    out.reserve(reports.size());
     for (std::size_t i = 0; i < reports.size(); ++i) {
       AgentReport report{reports[i].task_id, phase_name(reports[i].phase), {}};
-      if (i < done_now.size()) report.done_now = std::move(done_now[i]);
+      if (done_ids != nullptr && i < done_ids->size()) report.done_now.swap((*done_ids)[i]);
       out.push_back(std::move(report));
     }
     return out;
   }
 
-  std::optional<std::string> finished_reason() const {
+  std::optional<std::string> finished_reason(long long k) const {
+    // A re-plan, a request or a scripted event still to come may give the robots work.
+    if (replan_due || hold_requested || params.holds.pending_after(k)) return std::nullopt;
+    if (params.holds.poi_period_steps > 0 && new_estimates()) return std::nullopt;
     bool any_live = false;
     for (std::size_t i = 0; i < reports.size(); ++i) {
       if (world.bodies()[i].lost) continue;
@@ -150,6 +228,12 @@ struct Lockstep::Impl {
     if (ended_before_start) reason = *ended_before_start;
     while (!ended_before_start) {
       const long long k = world.step();
+      if (hold_due(k)) {
+        if (auto ended = hold(k)) {
+          reason = *ended;
+          break;
+        }
+      }
       const std::vector<bool> frames = hook ? hook(world) : std::vector<bool>();
       truth.publish(world, plan_id, reports, done, frames, false, "");
       const double timeout = k == 0 ? params.start_timeout_s : params.step_timeout_s;
@@ -157,8 +241,8 @@ struct Lockstep::Impl {
         reason = *ended;
         break;
       }
-      std::vector<motion::ControlInput> inputs = apply_answers();
-      if (auto finished = finished_reason()) {
+      apply_answers();
+      if (auto finished = finished_reason(k)) {
         reason = *finished;
         break;
       }
@@ -167,6 +251,11 @@ struct Lockstep::Impl {
         break;
       }
       world.advance(inputs);
+      if (params.max_rate_hz > 0.0) {
+        std::this_thread::sleep_until(
+            start + std::chrono::duration_cast<Clock::duration>(
+                        std::chrono::duration<double>((k + 1) / params.max_rate_hz)));
+      }
     }
     // The log is complete on disk before anyone learns that the mission ended.
     log.write_end(world, log_reports(), reason);
@@ -175,6 +264,7 @@ struct Lockstep::Impl {
     result.steps = world.step();
     result.end_reason = reason;
     result.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
+    result.holds = holds;
     for (const Body& body : world.bodies()) {
       if (body.lost) result.lost_robots.push_back(body.id);
     }
@@ -187,6 +277,7 @@ struct Lockstep::Impl {
   LockstepParams params;
   StepHook hook;
   CommandInbox inbox;
+  ControlInbox control;
   TruthPublisher truth;
   dds::Topic<tcf_msg_MissionStatus> mission_topic;
   dds::Reader<tcf_msg_MissionStatus> mission_reader;
@@ -195,6 +286,14 @@ struct Lockstep::Impl {
   std::vector<int> done;             // sorted task ids reported done
   int plan_id = 0;
   std::optional<std::string> ended_before_start;  // the mission ended as it started
+  bool replan_due = false;      // a robot was lost since the last hold
+  bool hold_requested = false;  // the coordinator asked for a hold
+  long last_hold_request = 0;
+  long long last_hold_step = 0;
+  std::vector<int> revisions_at_hold;  // per body: poi_revision at the last hold
+  int holds = 0;
+  std::vector<motion::ControlInput> inputs;   // per step, reused
+  std::vector<std::vector<int>> done_now;     // per step, reused
 };
 
 Lockstep::Lockstep(const dds::Participant& participant, const Scenario& scenario, World& world,

@@ -4,15 +4,17 @@
 //   2. wait for a command stamped k from every live robot, at most step_timeout_s of wall
 //      clock; a robot that does not answer is reported lost and held still from then on;
 //   3. log step k, integrate over dt, k <- k + 1.
-// It starts when the coordinator's mission/status says RUNNING and stops when every live
-// robot reports its sequence complete, the coordinator ends the mission, every robot is
-// lost, max_steps is reached or a stop signal arrives.
+// Between 1 and 2 the sim may hold for a re-plan (sim/hold_schedule.hpp). It starts when
+// the coordinator's mission/status says RUNNING and stops when every live robot reports its
+// sequence complete (with no re-plan or scripted event pending), the coordinator ends the
+// mission, every robot is lost, max_steps is reached or a stop signal arrives.
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "common/dds/participant.hpp"
 #include "common/scenario/scenario.hpp"
+#include "sim/hold_schedule.hpp"
 #include "sim/world/trajectory_log.hpp"
 #include "sim/world/world.hpp"
 
@@ -22,6 +24,13 @@ struct LockstepParams {
   double step_timeout_s = 5.0;    ///< wall-clock time a robot has to answer a step, > 0
   double start_timeout_s = 60.0;  ///< wait for the mission to start and the first answers, > 0
   long long max_steps = 200000;   ///< hard bound on the number of steps, > 0
+  /// Wall-clock time a hold waits for the coordinator's answer (it may be restarting), > 0;
+  /// then the robots go on with the plan they have.
+  double hold_timeout_s = 120.0;
+  HoldSchedule holds;  ///< scripted faults and events, POI holds
+  /// At most this many steps per wall-clock second (0: as fast as the robots answer), so an
+  /// operator can watch and send requests; pacing never changes what happens at a step.
+  double max_rate_hz = 0.0;
 };
 
 /// How a run ended.
@@ -30,6 +39,7 @@ struct LockstepResult {
   std::string end_reason;
   std::vector<int> lost_robots;
   double wall_time_s = 0.0;  ///< from the first snapshot to the last
+  int holds = 0;             ///< re-plan holds answered
 };
 
 /// Thrown when no mission starts within start_timeout_s.

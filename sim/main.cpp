@@ -10,6 +10,7 @@
 #include "common/dds/process.hpp"
 #include "robot_agent/perception/poi_report.hpp"
 #include "sim/camera_publisher.hpp"
+#include "sim/hold_schedule.hpp"
 #include "sim/lockstep.hpp"
 #include "sim/world/trajectory_log.hpp"
 #include "sim/world/world.hpp"
@@ -61,6 +62,19 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--camera-seed", camera_seed, "Seed of the image noise (plus the robot id)")
       ->capture_default_str();
+  std::vector<std::string> failures;
+  app.add_option("--fail", failures,
+                 "ROBOT@STEP: treat that robot as lost at that lockstep step (its agent stops, "
+                 "the coordinator re-plans); repeatable");
+  app.add_option("--rate-hz", params.max_rate_hz,
+                 "At most this many steps per second (0: as fast as possible); for watching "
+                 "and operator requests, never changes the trajectories")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  app.add_option("--hold-timeout-s", params.hold_timeout_s,
+                 "Wall-clock seconds a re-plan hold waits for the coordinator")
+      ->check(CLI::Range(0.01, 86400.0))
+      ->capture_default_str();
   tcf::dds::add_dds_options(app, dds);
   try {
     app.parse(argc, argv);
@@ -70,6 +84,7 @@ int main(int argc, char** argv) {
 
   return tcf::process::run_main("sim", [&] {
     const tcf::Scenario scenario = tcf::process::load_scenario_arg(scenario_path, robots_csv);
+    params.holds = tcf::sim::hold_schedule(scenario, failures);
     std::filesystem::create_directories(out_dir);
     tcf::sim::World world(scenario, dt_s);
     tcf::sim::TrajectoryLog log(std::filesystem::path(out_dir) / "trajectory.jsonl");

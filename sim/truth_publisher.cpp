@@ -30,7 +30,7 @@ void TruthPublisher::publish(const World& world, int plan_id,
                              const std::vector<RobotReport>& reports,
                              const std::vector<int>& done_tasks,
                              const std::vector<bool>& camera_frames, bool finished,
-                             const std::string& end_reason) {
+                             const std::string& end_reason, bool hold) {
   const auto& bodies = world.bodies();
   std::vector<tcf_msg_RobotTruth> robots(bodies.size());
   for (std::size_t i = 0; i < bodies.size(); ++i) {
@@ -54,6 +54,7 @@ void TruthPublisher::publish(const World& world, int plan_id,
     r.usage_m = reports[i].usage_m;
     r.travelled_m = b.travelled_m;
     r.camera_frame = i < camera_frames.size() && camera_frames[i];
+    r.poi_revision = reports[i].poi_revision;
   }
   std::vector<int32_t> done(done_tasks.begin(), done_tasks.end());
   const auto& separation = world.separation().record();
@@ -69,6 +70,7 @@ void TruthPublisher::publish(const World& world, int plan_id,
   snapshot.min_clearance_m = std::isfinite(separation.clearance_m) ? separation.clearance_m : 1e9;
   snapshot.finished = finished;
   snapshot.end_reason = dds::borrow(end_reason);
+  snapshot.hold = hold;
   writer_.write(snapshot);
 }
 

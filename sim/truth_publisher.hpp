@@ -17,6 +17,7 @@ struct RobotReport {
   tcf_msg_AgentPhase phase = tcf_msg_PHASE_IDLE;
   double usage_m = 0.0;
   bool sequence_complete = false;
+  int poi_revision = 0;  ///< PoiEstimate samples the agent had written
 };
 
 /// Trajectory-log name of a phase.
@@ -29,10 +30,11 @@ class TruthPublisher {
   /// Writes the snapshot of world.step(). `done_tasks` sorted; `finished` marks the last
   /// snapshot, with `end_reason`.
   /// `camera_frames[i]`: a camera frame of this step was published for body i (may be
-  /// shorter than the bodies: false).
+  /// shorter than the bodies: false). `hold`: the sim waits at this step for a re-plan
+  /// (agents do not answer it).
   void publish(const World& world, int plan_id, const std::vector<RobotReport>& reports,
                const std::vector<int>& done_tasks, const std::vector<bool>& camera_frames,
-               bool finished, const std::string& end_reason);
+               bool finished, const std::string& end_reason, bool hold = false);
 
   /// Blocks until every matched reader acknowledged what was written, or `timeout_s`.
   void wait_for_acks(double timeout_s) const;

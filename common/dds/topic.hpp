@@ -118,6 +118,35 @@ class Reader {
     }
   }
 
+  /// Like take_each, but also hands over the instances that lost every writer (their
+  /// liveliness ended or they were unregistered): lost(key) with the instance's key fields.
+  template <class F, class L>
+  int take_each_noting_lost(F&& fn, L&& lost) {
+    constexpr int kBatch = 16;
+    int valid = 0;
+    for (;;) {
+      std::array<void*, kBatch> samples{};
+      std::array<dds_sample_info_t, kBatch> infos{};
+      const dds_return_t n = dds_take(reader_.get(), samples.data(), infos.data(), kBatch, kBatch);
+      check(n, ("dds_take " + topic_name_).c_str());
+      {
+        const detail::LoanGuard loan{reader_.get(), samples.data(), n};
+        for (int i = 0; i < n; ++i) {
+          if (infos[i].valid_data) {
+            ++valid;
+            fn(*static_cast<const T*>(samples[i]));
+          } else if (infos[i].instance_state == DDS_NOT_ALIVE_NO_WRITERS_INSTANCE_STATE) {
+            T key{};
+            if (dds_instance_get_key(reader_.get(), infos[i].instance_handle, &key) == 0) {
+              lost(key);
+            }
+          }
+        }
+      }
+      if (n < kBatch) return valid;
+    }
+  }
+
   /// Condition that triggers while unread samples are present (for a WaitSet).
   dds_entity_t data_available() const { return data_available_; }
   dds_entity_t get() const { return reader_.get(); }

@@ -1,6 +1,7 @@
 # The coordinator's mission layer (thesis Table 5.1): system monitor, mission planner,
 # mission tracker and report, over the allocation library and DDS.
 add_library(tcf_mission coordinator.cpp mission_planner.cpp mission_report.cpp
+                        journal.cpp online_channels.cpp online_mission.cpp
                         mission_tracker.cpp path_usage.cpp system_monitor.cpp)
 target_include_directories(tcf_mission PUBLIC ${TCF_SOURCE_DIR})
 target_link_libraries(tcf_mission PUBLIC tcf_dds tcf_allocation tcf_motion tcf_perception tcf_scenario

@@ -9,9 +9,12 @@
 #include "common/dds/log.hpp"
 #include "common/dds/shutdown.hpp"
 #include "common/dds/waitset.hpp"
+#include "coordinator/mission/journal.hpp"
 #include "coordinator/mission/mission_planner.hpp"
 #include "coordinator/mission/mission_report.hpp"
 #include "coordinator/mission/mission_tracker.hpp"
+#include "coordinator/mission/online_channels.hpp"
+#include "coordinator/mission/online_mission.hpp"
 #include "coordinator/mission/system_monitor.hpp"
 
 namespace tcf::mission {
@@ -36,18 +39,22 @@ std::string join(const std::vector<int>& ids) {
 struct Coordinator::Impl {
   Impl(const dds::Participant& participant, const Scenario& scenario,
        const CoordinatorConfig& config)
-      : scenario(scenario),
-        config(config),
-        monitor(participant, scenario),
-        planner(participant, scenario, config.allocation, config.plan_id),
+      : config(config),
+        online(scenario, {}, config.allocation.problem, config.seed),
+        monitor(participant, online.mission()),
+        planner(participant, online.mission(), config.allocation, config.plan_id),
+        channels(participant),
         waitset(participant) {
     for (const dds_entity_t c : monitor.conditions()) waitset.attach(c);
+    waitset.attach(channels.requests_available());
   }
+
+  const Scenario& mission() const { return online.mission(); }
 
   bool wait_for_announces() {
     const auto start = Clock::now();
     for (;;) {
-      monitor.poll(nullptr, 0);
+      monitor.poll(nullptr);
       const std::vector<int> missing = monitor.missing_announces();
       if (missing.empty()) return true;
       if (dds::stop_requested() || seconds_since(start) >= config.announce_timeout_s) {
@@ -67,52 +74,153 @@ struct Coordinator::Impl {
     log::info(
         "{}: {} of {} tasks allocated, C = {:.2f} m, F = {:.2f}, planned makespan {:.1f} s "
         "({:.2f} s to allocate)",
-        alloc::to_string(a.algorithm), a.allocated_tasks, scenario.tasks.size(), a.total_cost,
+        alloc::to_string(a.algorithm), a.allocated_tasks, mission().tasks.size(), a.total_cost,
         a.objective_value, a.makespan_s, a.runtime_s);
     for (const alloc::RobotPlan& plan : a.robots) {
       log::info("  r{}: [{}] u = {:.2f} m", plan.robot_id, join(plan.task_ids), plan.usage);
     }
+    online.tracker().set_plan(planner.plan_id(), planner.sequences());
   }
 
-  // Fails the tasks of newly lost robots (and what needs them) and tells the agents.
-  void handle_lost(MissionTracker& tracker) {
-    if (!monitor.truth()) return;
-    for (const int robot : monitor.truth()->lost) {
-      if (!lost.insert(robot).second) continue;
-      const std::vector<int> failed = tracker.on_robot_lost(robot);
-      log::error("robot {} lost at step {}: tasks [{}] cannot be done", robot,
-                 monitor.truth()->step, join(failed));
-      for (const int id : failed) planner.publish_failed(id, tracker.find(id)->robot);
+  // Run-time requests: checked at once; a bad one is answered now and changes nothing, a
+  // good one waits for the hold the sim makes at its next step.
+  void take_requests() {
+    for (const TaskRequestIn& request : channels.take_requests()) {
+      if (const auto it = online.answered().find(request.request_id);
+          it != online.answered().end()) {
+        channels.reply(it->second);  // a repeated request gets the same answer
+        continue;
+      }
+      if (auto reason = online.check_and_queue(request)) {
+        const TaskRequestReplyOut reply{request.request_id, false,   request.task_id, 0, -1,
+                                        -1,                 *reason};
+        channels.reply(reply);
+        online.remember_reply(reply);
+        save_journal();
+        continue;
+      }
+      channels.request_hold(planner.plan_id());
+      hold_requested_at = monitor.truth() ? monitor.truth()->step : 0;
+      save_journal();
+    }
+    // A request sample can be overtaken by a release the sim had not read yet (it keeps the
+    // newest control sample only): ask again when no hold came within a few steps.
+    const auto& truth = monitor.truth();
+    if (online.has_queued() && truth && !truth->hold && truth->step > hold_requested_at + 5) {
+      channels.request_hold(planner.plan_id());
+      hold_requested_at = truth->step;
     }
   }
 
-  void print_progress(const MissionTracker& tracker, Clock::time_point start) {
+  // The agents publish an estimate before they answer the step it was made at, and the
+  // truth of step k carries how many each agent had written: wait until they are all here,
+  // so a hold sees exactly the estimates of steps < k (lockstep-exact POI tasks).
+  void wait_for_estimates(const TruthView& truth) {
+    const auto start = Clock::now();
+    for (;;) {
+      bool missing = false;
+      for (const auto& [id, robot] : truth.robots) {
+        const auto it = monitor.poi_revisions().find(id);
+        if (robot.poi_revision > (it == monitor.poi_revisions().end() ? 0 : it->second)) {
+          missing = true;
+        }
+      }
+      if (!missing) return;
+      if (seconds_since(start) > 10.0 || dds::stop_requested()) {
+        log::error("step {}: POI estimates still missing after 10 s; going on without them",
+                   truth.step);
+        return;
+      }
+      waitset.wait(std::chrono::duration<double>(0.05));
+      monitor.poll(&online.tracker());
+    }
+  }
+
+  void answer_hold(const TruthView& truth) {
+    std::vector<perception::PoiEstimate> fused;
+    if (mission().poi_tasks) {
+      wait_for_estimates(truth);
+      std::vector<perception::PoiEstimate> all;
+      for (const auto& [key, estimate] : monitor.poi_estimates()) all.push_back(estimate);
+      fused = perception::fuse_estimates(all);
+    }
+    const HoldOutcome outcome = online.on_hold(truth, fused);
+    if (outcome.replanned) {
+      planner.publish_plan(online.plan_id(), outcome.sequences, outcome.planned_usage_m);
+      for (const int id : outcome.record.cancelled) {
+        planner.publish_task_state(id, online.tracker().find(id)->robot, tcf_msg_TASK_CANCELLED);
+      }
+      channels.set_added_tasks(online.added_tasks());
+      channels.publish_replan(outcome.record);
+      planner.publish_status({tcf_msg_MISSION_RUNNING, online.tracker().done_count(), ""});
+      log::info("plan {} at step {} ({}): {} tasks moved, {} added, {} cancelled, {} "
+                "unallocatable, {:.1f} ms",
+                outcome.record.plan_id, truth.step, outcome.record.reason,
+                outcome.record.moved.size(), outcome.record.added.size(),
+                outcome.record.cancelled.size(), outcome.record.unallocatable.size(),
+                outcome.record.runtime_s * 1e3);
+      for (const auto& [robot, ids] : outcome.sequences) {
+        log::info("  r{}: [{}]", robot, join(ids));
+      }
+    }
+    for (const TaskRequestReplyOut& reply : outcome.replies) online.remember_reply(reply);
+    save_journal();
+    channels.release(online.plan_id(), truth.step);
+    for (const TaskRequestReplyOut& reply : outcome.replies) channels.reply(reply);
+  }
+
+  // A robot whose fleet/state liveliness ended is lost (DESIGN.md): the sim stops waiting
+  // for it and holds for the re-plan, which may come sooner than its step timeout.
+  void declare_silent_robots() {
+    const auto& truth = monitor.truth();
+    std::vector<int> silent;
+    for (const int id : monitor.liveliness_lost()) {
+      if (!truth || !truth->lost.contains(id)) silent.push_back(id);
+    }
+    if (silent.empty() || silent == declared_lost) return;
+    declared_lost = silent;
+    log::error("fleet/state liveliness of robots [{}] ended: reporting them lost", join(silent));
+    channels.declare_lost(planner.plan_id(), silent);
+  }
+
+  void print_progress(Clock::time_point start) {
     const double wall = seconds_since(start);
     const long long step = monitor.truth() ? monitor.truth()->step : 0;
-    std::printf("[coordinator] step %lld (t = %.1f s): %d/%zu tasks done, %zu lost, %.0f steps/s\n",
-                step, monitor.truth() ? monitor.truth()->time_s : 0.0, tracker.done_count(),
-                scenario.tasks.size(), lost.size(), wall > 0 ? step / wall : 0.0);
+    std::printf(
+        "[coordinator] step %lld (t = %.1f s): %d/%zu tasks done, %zu lost, plan %d, %.0f "
+        "steps/s\n",
+        step, monitor.truth() ? monitor.truth()->time_s : 0.0, online.tracker().done_count(),
+        online.tracker().tasks().size(), online.lost().size(), online.plan_id(),
+        wall > 0 ? step / wall : 0.0);
     std::fflush(stdout);
   }
 
   // Follows the mission until the sim's last snapshot or a timeout; returns the reason.
-  std::string follow(MissionTracker& tracker, Clock::time_point start) {
+  std::string follow(Clock::time_point start) {
+    MissionTracker& tracker = online.tracker();
     auto last_progress = Clock::now();
     auto last_truth_change = Clock::now();
     long long last_step = -1;
+    long long last_hold = online.last_hold_step();
     bool aborted = false;
     int last_done = -1;
     double last_done_time_s = 0.0;
     for (;;) {
       waitset.wait(std::chrono::duration<double>(0.2));
-      monitor.poll(&tracker, planner.plan_id());
-      handle_lost(tracker);
+      monitor.poll(&tracker);
+      take_requests();
+      declare_silent_robots();
       const auto& truth = monitor.truth();
       if (truth && truth->step != last_step) {
         last_step = truth->step;
         last_truth_change = Clock::now();
       }
       if (truth && truth->finished) return "sim stopped: " + truth->end_reason;
+      if (truth && truth->hold && truth->step > last_hold) {
+        last_hold = truth->step;
+        answer_hold(*truth);
+        last_truth_change = Clock::now();
+      }
       if (truth && tracker.done_count() != last_done) {
         last_done = tracker.done_count();
         last_done_time_s = truth->time_s;
@@ -124,16 +232,9 @@ struct Coordinator::Impl {
         log::error("{}", reason);
         planner.publish_status({tcf_msg_MISSION_ABORTED, tracker.done_count(), reason});
       }
-      if (!aborted && tracker.resolved() && tracker.failed_count() > 0) {
-        aborted = true;
-        const std::string reason =
-            fmt::format("{} tasks cannot be done (lost robots {})", tracker.failed_count(),
-                        join(std::vector<int>(lost.begin(), lost.end())));
-        planner.publish_status({tcf_msg_MISSION_ABORTED, tracker.done_count(), reason});
-      }
       if (std::chrono::duration<double>(Clock::now() - last_progress).count() >=
           config.progress_period_s) {
-        print_progress(tracker, start);
+        print_progress(start);
         last_progress = Clock::now();
       }
       if (dds::stop_requested()) return "interrupted by a stop signal";
@@ -148,16 +249,16 @@ struct Coordinator::Impl {
   }
 
   // Statuses travel separately from the sim's snapshot: give the last ones a moment.
-  void drain(MissionTracker& tracker) {
+  void drain() {
     const auto start = Clock::now();
     while (seconds_since(start) < 2.0 && !dds::stop_requested()) {
-      monitor.poll(&tracker, planner.plan_id());
+      monitor.poll(&online.tracker());
       if (seconds_since(start) < 0.3) {  // estimates and statuses still in flight
         waitset.wait(std::chrono::duration<double>(0.05));
         continue;
       }
       bool missing = false;
-      for (const TaskRecord& r : tracker.tasks()) {
+      for (const TaskRecord& r : online.tracker().tasks()) {
         if (r.phase == TaskPhase::kDone && (r.finish_step < 0 || r.start_step < 0)) missing = true;
       }
       // An estimate counts the robot's detections of its tag: all must have come in.
@@ -171,26 +272,80 @@ struct Coordinator::Impl {
     }
   }
 
-  int run() {
-    if (!wait_for_announces()) return kExitBadInput;
-    allocate();
-    MissionTracker tracker(scenario, planner.sequences());
-    planner.publish_sequences();
-    const auto start = Clock::now();
-    log::info("plan {} published; mission running", planner.plan_id());
-    const std::string reason = follow(tracker, start);
-    const double wall_time_s = seconds_since(start);
-    drain(tracker);
-    handle_lost(tracker);
+  std::string journal_path() const {
+    return (std::filesystem::path(config.out_dir) / "coordinator_journal.json").string();
+  }
 
+  // Journaled before every release of a hold and every reply, so a restarted coordinator
+  // never answers a hold or a request twice differently.
+  void save_journal() {
+    header.hold_counter = channels.hold_counter();
+    std::filesystem::create_directories(config.out_dir);
+    write_report(journal_to_json(header, online, planner.result()), journal_path());
+  }
+
+  // --resume: the mission as the journal and DDS have it; nothing running is re-planned.
+  void resume() {
+    const std::string path = journal_path();
+    const nlohmann::json journal = read_journal(path);
+    try {
+      header = restore_journal(journal, online);
+      planner.set_result(allocation_from_json(journal.at("allocation")));
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(fmt::format("{}: malformed journal: {}", path, e.what()));
+    }
+    ++header.restarts;
+    channels.set_hold_counter(header.hold_counter);
+    channels.set_added_tasks(online.added_tasks());
+    std::map<int, std::vector<int>> sequences;
+    std::map<int, double> usage;
+    for (const Robot& robot : mission().robots) {
+      if (!online.lost().contains(robot.id)) {
+        sequences[robot.id] = online.tracker().sequence_of(robot.id);
+      }
+    }
+    for (const alloc::RobotPlan& p : planner.result().robots) usage[p.robot_id] = p.usage;
+    planner.publish_plan(online.plan_id(), sequences, usage);  // the same plan again
+    planner.publish_status({tcf_msg_MISSION_RUNNING, online.tracker().done_count(), ""});
+    // A release written just before the crash may have died with its writer.
+    if (online.last_hold_step() >= 0) channels.release(online.plan_id(), online.last_hold_step());
+    save_journal();
+    log::info("resumed plan {} (restart {}): {} tasks, {} re-plans so far", online.plan_id(),
+              header.restarts, online.tracker().tasks().size(), online.replans().size());
+  }
+
+  static double unix_now_s() {
+    return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+        .count();
+  }
+
+  int run() {
+    if (config.resume) {
+      resume();
+    } else {
+      if (!wait_for_announces()) return kExitBadInput;
+      allocate();
+      planner.publish_sequences();
+      header.started_unix_s = unix_now_s();
+      save_journal();
+      log::info("plan {} published; mission running", planner.plan_id());
+    }
+    const auto start = Clock::now();
+    const std::string reason = follow(start);
+    const double wall_time_s = unix_now_s() - header.started_unix_s;
+    drain();
+
+    const MissionTracker& tracker = online.tracker();
     ReportInputs in;
-    in.scenario = &scenario;
+    in.scenario = &mission();
     in.allocation = &planner.result();
     in.tracker = &tracker;
+    in.online = &online;
     in.truth = monitor.truth() ? &*monitor.truth() : nullptr;
     in.robots = &monitor.robots();
-    in.lost_robots.assign(lost.begin(), lost.end());
+    if (in.truth != nullptr) in.lost_robots.assign(in.truth->lost.begin(), in.truth->lost.end());
     in.seed = config.seed;
+    in.coordinator_restarts = header.restarts;
     in.constraints = config.allocation.problem.constraints;
     in.wall_time_s = wall_time_s;
     in.end_reason = reason;
@@ -198,7 +353,7 @@ struct Coordinator::Impl {
       in.poi_estimates.push_back(estimate);
     in.poi_detections = monitor.poi_detections();
     in.ground_truth_pois =
-        config.ground_truth_pois.empty() ? scenario.pois : config.ground_truth_pois;
+        config.ground_truth_pois.empty() ? mission().pois : config.ground_truth_pois;
     const nlohmann::json report = make_report(in);
     std::filesystem::create_directories(config.out_dir);
     const std::string path = (std::filesystem::path(config.out_dir) / "report.json").string();
@@ -207,23 +362,26 @@ struct Coordinator::Impl {
     const bool completed = tracker.completed();
     planner.publish_status({completed ? tcf_msg_MISSION_FINISHED : tcf_msg_MISSION_ABORTED,
                             tracker.done_count(), reason});
-    print_progress(tracker, start);
+    print_progress(start);
     std::printf(
         "[coordinator] %s: %d/%zu tasks done, %lld steps in %.2f s (%.0f steps/s), "
         "report %s\n",
         completed ? "mission completed" : "mission NOT completed", tracker.done_count(),
-        scenario.tasks.size(), static_cast<long long>(report["steps"]), wall_time_s,
+        tracker.tasks().size(), static_cast<long long>(report["steps"]), wall_time_s,
         static_cast<double>(report["step_rate_hz"]), path.c_str());
     std::fflush(stdout);
     return completed ? kExitCompleted : kExitIncomplete;
   }
 
-  const Scenario& scenario;
   CoordinatorConfig config;
+  OnlineMission online;
   SystemMonitor monitor;
   MissionPlanner planner;
+  OnlineChannels channels;
   dds::WaitSet waitset;
-  std::set<int> lost;
+  JournalHeader header;
+  std::vector<int> declared_lost;  // robots reported lost on sim/control
+  long long hold_requested_at = 0;  // truth step when the last hold was requested
 };
 
 Coordinator::Coordinator(const dds::Participant& participant, const Scenario& scenario,

@@ -28,6 +28,9 @@ struct CoordinatorConfig {
   /// Abort when no task is completed for this much simulated time (robots stuck), s, > 0.
   double stall_timeout_s = 600.0;
   double progress_period_s = 1.0;  ///< progress line period on stdout, > 0
+  /// Take over a running mission from <out_dir>/coordinator_journal.json and DDS instead
+  /// of allocating (the launcher restarts a coordinator that died with this).
+  bool resume = false;
 };
 
 /// Exit codes of run().

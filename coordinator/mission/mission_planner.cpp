@@ -88,31 +88,35 @@ std::map<int, std::vector<int>> MissionPlanner::sequences() const {
 }
 
 void MissionPlanner::publish_sequences() {
+  std::map<int, double> usage;
+  for (const alloc::RobotPlan& p : result_.robots) usage[p.robot_id] = p.usage;
+  publish_plan(plan_id_, sequences(), usage);
+  publish_status({tcf_msg_MISSION_RUNNING, 0, ""});
+}
+
+void MissionPlanner::publish_plan(int plan_id, const std::map<int, std::vector<int>>& sequences,
+                                  const std::map<int, double>& planned_usage_m) {
+  plan_id_ = plan_id;
   for (std::size_t r = 0; r < scenario_.robots.size(); ++r) {
     const int robot_id = scenario_.robots[r].id;
-    const alloc::RobotPlan* plan = nullptr;
-    for (const alloc::RobotPlan& p : result_.robots) {
-      if (p.robot_id == robot_id) plan = &p;
-    }
+    const auto it = sequences.find(robot_id);
+    if (it == sequences.end()) continue;  // lost: its agent is gone
     std::vector<tcf_msg_TaskSpec> specs;
-    std::vector<std::vector<int32_t>> prerequisites;
-    if (plan != nullptr) {
-      prerequisites.resize(plan->task_ids.size());
-      for (std::size_t i = 0; i < plan->task_ids.size(); ++i) {
-        const Task& task =
-            scenario_.tasks[static_cast<std::size_t>(scenario_.task_index(plan->task_ids[i]))];
-        specs.push_back(to_spec(scenario_, task, prerequisites[i]));
-      }
+    std::vector<std::vector<int32_t>> prerequisites(it->second.size());
+    for (std::size_t i = 0; i < it->second.size(); ++i) {
+      const Task& task =
+          scenario_.tasks[static_cast<std::size_t>(scenario_.task_index(it->second[i]))];
+      specs.push_back(to_spec(scenario_, task, prerequisites[i]));
     }
     tcf_msg_TaskSequence msg{};
     msg.robot_id = robot_id;
     msg.plan_id = plan_id_;
-    msg.planned_usage_m = plan != nullptr ? plan->usage : 0.0;
+    const auto usage = planned_usage_m.find(robot_id);
+    msg.planned_usage_m = usage != planned_usage_m.end() ? usage->second : 0.0;
     msg.return_to_start = scenario_.return_to_start;
     dds::borrow(msg.tasks, specs);
     sequence_writers_[r].write(msg);
   }
-  publish_status({tcf_msg_MISSION_RUNNING, 0, ""});
 }
 
 void MissionPlanner::publish_status(const MissionProgress& progress) {
@@ -135,12 +139,12 @@ void MissionPlanner::publish_status(const MissionProgress& progress) {
 
 namespace tcf::mission {
 
-void MissionPlanner::publish_failed(int task_id, int robot_id) {
+void MissionPlanner::publish_task_state(int task_id, int robot_id, tcf_msg_TaskState state) {
   tcf_msg_TaskStatus msg{};
   msg.task_id = task_id;
   msg.robot_id = robot_id;
   msg.plan_id = plan_id_;
-  msg.state = tcf_msg_TASK_FAILED;
+  msg.state = state;
   msg.start_step = -1;
   msg.finish_step = -1;
   task_status_writer_.write(msg);

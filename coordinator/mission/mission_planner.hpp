@@ -29,20 +29,29 @@ class MissionPlanner {
   /// Allocates (Chapter 3); throws InputError for bad options.
   const alloc::AllocationResult& allocate(Rng& rng);
 
-  /// Publishes every robot's sequence (empty ones too), then MISSION_RUNNING.
+  /// Publishes every robot's sequence of the first plan (empty ones too), then
+  /// MISSION_RUNNING.
   void publish_sequences();
+
+  /// Publishes a re-plan: `sequences` of every live robot (task ids in the scenario, which
+  /// may have grown) under `plan_id`, which becomes the current plan.
+  void publish_plan(int plan_id, const std::map<int, std::vector<int>>& sequences,
+                    const std::map<int, double>& planned_usage_m);
 
   /// Publishes mission/status.
   void publish_status(const MissionProgress& progress);
 
-  /// Publishes TASK_FAILED for a task that can no longer be done (its robot is lost or a
-  /// prerequisite failed), so that agents waiting for it move on.
-  void publish_failed(int task_id, int robot_id);
+  /// Publishes a task's state on behalf of the coordinator (a cancelled task).
+  void publish_task_state(int task_id, int robot_id, tcf_msg_TaskState state);
 
   const alloc::AllocationResult& result() const { return result_; }
+  /// The first plan's allocation, as journaled (a restarted coordinator does not allocate).
+  void set_result(const alloc::AllocationResult& result) { result_ = result; }
   /// Robot id -> task ids in order.
   std::map<int, std::vector<int>> sequences() const;
   int plan_id() const { return plan_id_; }
+  /// The plan id the next publish_plan() should use after a restart (resume).
+  void set_plan_id(int plan_id) { plan_id_ = plan_id; }
 
  private:
   const Scenario& scenario_;

@@ -33,6 +33,37 @@ json detections_to_json(std::vector<perception::RawObservation> detections) {
   }
   return out;
 }
+json replans_to_json(const OnlineMission* online) {
+  json out = json::array();
+  if (online == nullptr) return out;
+  for (const ReplanRecord& r : online->replans()) {
+    out.push_back({{"plan_id", r.plan_id},
+                   {"step", r.step},
+                   {"reason", r.reason},
+                   {"tasks_moved", r.moved},
+                   {"tasks_added", r.added},
+                   {"tasks_cancelled", r.cancelled},
+                   {"unallocatable", r.unallocatable},
+                   {"runtime_s", r.runtime_s}});
+  }
+  return out;
+}
+
+json requests_to_json(const OnlineMission* online) {
+  json out = json::array();
+  if (online == nullptr) return out;
+  for (const auto& [id, r] : online->answered()) {
+    json entry = {{"request_id", id}, {"accepted", r.accepted}, {"task_id", r.task_id}};
+    if (r.accepted) {
+      entry["plan_id"] = r.plan_id;
+      entry["robot"] = r.robot_id;
+      entry["step"] = r.step;
+    }
+    if (!r.reason.empty()) entry["reason"] = r.reason;
+    out.push_back(std::move(entry));
+  }
+  return out;
+}
 }  // namespace
 
 json make_report(const ReportInputs& in) {
@@ -57,9 +88,8 @@ json make_report(const ReportInputs& in) {
       actual = in.robots->at(plan.robot_id).usage_m;
     }
     int done = 0;
-    for (const int id : plan.task_ids) {
-      const TaskRecord* record = tracker.find(id);
-      if (record != nullptr && record->phase == TaskPhase::kDone) ++done;
+    for (const TaskRecord& record : tracker.tasks()) {
+      if (record.robot == plan.robot_id && record.phase == TaskPhase::kDone) ++done;
     }
     actual_total += actual;
     actual_max = std::max(actual_max, actual);
@@ -75,6 +105,7 @@ json make_report(const ReportInputs& in) {
                       {"tasks_done", done},
                       {"lost", lost},
                       {"unfinished_tasks", tracker.unfinished_of(plan.robot_id)},
+                      {"final_sequence", tracker.sequence_of(plan.robot_id)},
                       {"planned_finish_s", plan.finish_s}});
   }
 
@@ -92,15 +123,31 @@ json make_report(const ReportInputs& in) {
     if (record.phase == TaskPhase::kDone && record.finish_step >= 0) {
       makespan = std::max(makespan, static_cast<double>(record.finish_step) * dt);
     }
-    tasks.push_back({{"id", record.id},
+    const Task& task = scenario.tasks[static_cast<std::size_t>(scenario.task_index(record.id))];
+    json entry = {{"id", record.id},
+                     {"type", to_string(task.type)},
+                     {"location", {task.location.x(), task.location.y(), task.location.z()}},
                      {"robot", record.robot},
+                     {"assigned_to", record.assigned_to},
+                     {"source", to_string(record.source)},
                      {"state", to_string(record.phase)},
                      {"start_step", record.start_step},
                      {"finish_step", record.finish_step},
                      {"start_s", record.start_step >= 0 ? json(record.start_step * dt) : json()},
                      {"finish_s", record.finish_step >= 0 ? json(record.finish_step * dt) : json()},
                      {"planned_start_s", planned_start},
-                     {"planned_finish_s", planned_finish}});
+                     {"planned_finish_s", planned_finish}};
+    if (!record.reason.empty()) entry["reason"] = record.reason;
+    if (record.requested_step >= 0) entry["requested_step"] = record.requested_step;
+    if (record.source_tag >= 0) {
+      entry["source_tag"] = record.source_tag;
+      for (const Poi& poi : in.ground_truth_pois) {
+        if (poi.tag_id == record.source_tag) {
+          entry["location_error_m"] = (task.location.head<2>() - poi.position.head<2>()).norm();
+        }
+      }
+    }
+    tasks.push_back(std::move(entry));
   }
 
   json report;
@@ -127,6 +174,11 @@ json make_report(const ReportInputs& in) {
   report["min_separation_m"] = in.truth != nullptr ? in.truth->min_separation_m : 0.0;
   report["min_clearance_m"] = in.truth != nullptr ? in.truth->min_clearance_m : 0.0;
   report["lost_robots"] = in.lost_robots;
+  report["coordinator_restarts"] = in.coordinator_restarts;
+  report["replans"] = replans_to_json(in.online);
+  report["requests"] = requests_to_json(in.online);
+  report["tasks_cancelled"] = tracker.count(TaskPhase::kCancelled);
+  report["tasks_unallocatable"] = tracker.count(TaskPhase::kUnallocatable);
   report["tasks_total"] = scenario.tasks.size();
   report["tasks_assigned"] = tracker.assigned_count();
   report["tasks_done"] = tracker.done_count();

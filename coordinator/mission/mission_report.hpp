@@ -12,6 +12,7 @@
 #include "common/scenario/scenario.hpp"
 #include "coordinator/allocation/allocator.hpp"
 #include "coordinator/mission/mission_tracker.hpp"
+#include "coordinator/mission/online_mission.hpp"
 #include "coordinator/mission/system_monitor.hpp"
 
 namespace tcf::mission {
@@ -21,6 +22,8 @@ struct ReportInputs {
   const Scenario* scenario = nullptr;
   const alloc::AllocationResult* allocation = nullptr;
   const MissionTracker* tracker = nullptr;
+  const OnlineMission* online = nullptr;  ///< re-plans and requests (may be null)
+  int coordinator_restarts = 0;
   const TruthView* truth = nullptr;                  ///< the sim's last snapshot; null if none came
   const std::map<int, RobotView>* robots = nullptr;  ///< latest fleet/state per robot
   std::vector<int> lost_robots;                      ///< ascending

@@ -1,5 +1,6 @@
 #include "coordinator/mission/system_monitor.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/dds/log.hpp"
@@ -28,6 +29,8 @@ std::optional<TaskPhase> phase_of(tcf_msg_TaskState state) {
       return TaskPhase::kDone;
     case tcf_msg_TASK_FAILED:
       return TaskPhase::kFailed;
+    case tcf_msg_TASK_CANCELLED:
+      return TaskPhase::kCancelled;
   }
   return std::nullopt;
 }
@@ -55,11 +58,11 @@ std::vector<dds_entity_t> SystemMonitor::conditions() const {
           poi_reader_.data_available(),      detection_reader_.data_available()};
 }
 
-void SystemMonitor::poll(MissionTracker* tracker, int plan_id) {
+void SystemMonitor::poll(MissionTracker* tracker) {
   take_announces();
   take_states();
-  take_statuses(tracker, plan_id);
-  take_truth(tracker, plan_id);
+  take_statuses(tracker);
+  take_truth(tracker);
   take_poi_estimates();
   take_poi_detections();
 }
@@ -114,6 +117,8 @@ void SystemMonitor::take_poi_estimates() {
     }
     e.observations = msg.observations;
     poi_estimates_[{msg.robot_id, msg.tag_id}] = e;
+    int& revision = poi_revisions_[msg.robot_id];
+    revision = std::max(revision, static_cast<int>(msg.revision));
   });
 }
 
@@ -141,7 +146,10 @@ void SystemMonitor::take_announces() {
 }
 
 void SystemMonitor::take_states() {
-  state_reader_.take_each([&](const tcf_msg_RobotState& msg) {
+  const auto lost = [&](const tcf_msg_RobotState& key) {
+    if (scenario_.robot_index(key.robot_id) >= 0) liveliness_lost_.insert(key.robot_id);
+  };
+  state_reader_.take_each_noting_lost([&](const tcf_msg_RobotState& msg) {
     if (scenario_.robot_index(msg.robot_id) < 0) {
       log::error("rejected fleet/state: unknown robot id {}", msg.robot_id);
       return;
@@ -156,33 +164,36 @@ void SystemMonitor::take_states() {
     view.usage_m = msg.usage_m;
     view.available = msg.available;
     view.current_task = msg.current_task;
-  });
+    liveliness_lost_.erase(msg.robot_id);  // a state again: alive (e.g. a restarted agent)
+  }, lost);
 }
 
-void SystemMonitor::take_statuses(MissionTracker* tracker, int plan_id) {
+void SystemMonitor::take_statuses(MissionTracker* tracker) {
   status_reader_.take_each([&](const tcf_msg_TaskStatus& msg) {
     if (scenario_.task_index(msg.task_id) < 0) {
       log::error("rejected mission/task_status: unknown task id {}", msg.task_id);
       return;
     }
-    if (tracker == nullptr || msg.plan_id != plan_id) return;  // not for this plan
+    if (tracker == nullptr) return;
     const auto phase = phase_of(msg.state);
     if (!phase) {
       log::error("rejected mission/task_status of task {}: unknown state", msg.task_id);
       return;
     }
-    if (auto reason = tracker->on_status(msg.task_id, msg.robot_id, *phase, msg.start_step,
-                                         msg.finish_step)) {
+    if (auto reason = tracker->on_status(msg.task_id, msg.robot_id, msg.plan_id, *phase,
+                                         msg.start_step, msg.finish_step)) {
       log::error("rejected mission/task_status from robot {}: {}", msg.robot_id, *reason);
     }
   });
 }
 
-void SystemMonitor::take_truth(MissionTracker* tracker, int plan_id) {
+void SystemMonitor::take_truth(MissionTracker* tracker) {
   truth_reader_.take_each([&](const tcf_msg_TruthSnapshot& msg) {
-    if (msg.plan_id != plan_id) return;
+    if (msg.plan_id <= 0) return;  // no mission yet
     TruthView view;
     view.step = msg.step;
+    view.plan_id = msg.plan_id;
+    view.hold = msg.hold;
     view.time_s = msg.time_s;
     view.dt_s = msg.dt_s;
     for (const tcf_msg_RobotTruth& r : dds::view(msg.robots)) {
@@ -191,7 +202,18 @@ void SystemMonitor::take_truth(MissionTracker* tracker, int plan_id) {
                    r.robot_id);
         return;
       }
+      if (scenario_.robot_index(r.robot_id) < 0) {
+        log::error("rejected sim/truth step {}: unknown robot id {}", msg.step, r.robot_id);
+        return;
+      }
       if (r.lost) view.lost.insert(r.robot_id);
+      RobotTruthView& robot = view.robots[r.robot_id];
+      robot.position_m = Eigen::Vector3d(r.pose.x, r.pose.y, r.pose.z);
+      robot.task_id = r.task_id;
+      robot.phase = r.phase;
+      robot.usage_m = r.usage_m;
+      robot.poi_revision = r.poi_revision;
+      robot.lost = r.lost;
       view.usage_m[r.robot_id] = r.usage_m;
       view.travelled_m[r.robot_id] = r.travelled_m;
     }
@@ -206,7 +228,9 @@ void SystemMonitor::take_truth(MissionTracker* tracker, int plan_id) {
         }
       }
     }
-    // Keep the newest; the last snapshot wins over anything older.
+    // Keep the newest; the last snapshot wins over anything older, and at one step the
+    // real snapshot wins over its hold.
+    if (truth_ && view.step == truth_->step && view.hold && !truth_->hold) return;
     if (!truth_ || view.step >= truth_->step || view.finished) {
       if (truth_ && truth_->finished && !view.finished) return;
       truth_ = std::move(view);

@@ -28,9 +28,22 @@ struct RobotView {
   int current_task = -1;
 };
 
+/// One robot in the latest truth snapshot.
+struct RobotTruthView {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  int task_id = -1;             ///< as its agent last reported
+  tcf_msg_AgentPhase phase = tcf_msg_PHASE_IDLE;
+  double usage_m = 0.0;         ///< agent-reported usage so far, m
+  int poi_revision = 0;         ///< PoiEstimate samples the agent had written
+  bool lost = false;
+};
+
 /// The latest truth snapshot, summarised.
 struct TruthView {
   long long step = 0;
+  int plan_id = 0;
+  bool hold = false;  ///< the sim waits at `step` for a re-plan
+  std::map<int, RobotTruthView> robots;
   double time_s = 0.0;
   double dt_s = 0.1;
   std::set<int> lost;
@@ -49,7 +62,7 @@ class SystemMonitor {
   std::vector<dds_entity_t> conditions() const;
 
   /// Takes everything received. Task status and done sets go to `tracker` when given.
-  void poll(MissionTracker* tracker, int plan_id);
+  void poll(MissionTracker* tracker);
 
   /// Scenario robots that have not announced yet, ascending.
   std::vector<int> missing_announces() const;
@@ -62,14 +75,18 @@ class SystemMonitor {
   /// Every raw detection received (poi/detections), in arrival order; each robot's in step
   /// order.
   const std::vector<perception::RawObservation>& poi_detections() const { return poi_detections_; }
+  /// Robots whose fleet/state liveliness ended (their agent died or hung), ascending.
+  const std::set<int>& liveliness_lost() const { return liveliness_lost_; }
+  /// Highest PoiEstimate revision received per robot id.
+  const std::map<int, int>& poi_revisions() const { return poi_revisions_; }
   /// Raw detections received per (robot id, tag id).
   const std::map<std::pair<int, int>, int>& detection_counts() const { return detection_counts_; }
 
  private:
   void take_announces();
   void take_states();
-  void take_statuses(MissionTracker* tracker, int plan_id);
-  void take_truth(MissionTracker* tracker, int plan_id);
+  void take_statuses(MissionTracker* tracker);
+  void take_truth(MissionTracker* tracker);
   void take_poi_estimates();
   void take_poi_detections();
 
@@ -92,6 +109,8 @@ class SystemMonitor {
   std::map<std::pair<int, int>, perception::PoiEstimate> poi_estimates_;
   std::vector<perception::RawObservation> poi_detections_;
   std::map<std::pair<int, int>, int> detection_counts_;
+  std::map<int, int> poi_revisions_;
+  std::set<int> liveliness_lost_;
 };
 
 }  // namespace tcf::mission

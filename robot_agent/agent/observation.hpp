@@ -17,6 +17,7 @@ struct Neighbour {
   Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
   double yaw_rad = 0.0;
   double radius_m = 0.3;  ///< inflated radius the planners keep clear, m
+  double body_radius_m = 0.16;  ///< physical radius, m
   bool lost = false;
 };
 

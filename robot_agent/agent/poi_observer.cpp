@@ -117,6 +117,7 @@ void PoiObserver::publish_estimates(const std::vector<int>& tag_ids, long long s
       for (int c = 0; c < 3; ++c) msg.covariance_m2[3 * r + c] = e.covariance_m2(r, c);
     }
     msg.step = step;
+    msg.revision = ++revision_;
     estimate_writer_.write(msg);
   }
 }

@@ -34,6 +34,8 @@ class PoiObserver {
   bool process(const Observation& observation, std::chrono::duration<double> timeout);
 
   long frames() const { return localizer_.frames(); }
+  /// PoiEstimate samples written so far (each carries its number as `revision`).
+  int revision() const { return revision_; }
 
  private:
   bool valid(const tcf_msg_CameraFrame& frame) const;
@@ -52,6 +54,7 @@ class PoiObserver {
   dds::Writer<tcf_msg_PoiEstimate> estimate_writer_;
   dds::Topic<tcf_msg_PoiDetections> detection_topic_;
   dds::Writer<tcf_msg_PoiDetections> detection_writer_;
+  int revision_ = 0;
 };
 
 }  // namespace tcf::agent

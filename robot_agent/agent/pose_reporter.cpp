@@ -12,10 +12,11 @@ namespace {
 bool finite_truth(const tcf_msg_RobotTruth& r) {
   for (const double v :
        {r.pose.x, r.pose.y, r.pose.z, r.pose.roll, r.pose.pitch, r.pose.yaw, r.velocity.vx,
-        r.velocity.vy, r.velocity.vz, r.velocity.yaw_rate, r.radius_m, r.usage_m, r.travelled_m}) {
+        r.velocity.vy, r.velocity.vz, r.velocity.yaw_rate, r.radius_m, r.body_radius_m, r.usage_m,
+        r.travelled_m}) {
     if (!std::isfinite(v)) return false;
   }
-  return r.radius_m > 0.0;
+  return r.radius_m > 0.0 && r.body_radius_m >= 0.0;
 }
 }  // namespace
 
@@ -61,7 +62,8 @@ std::optional<Observation> PoseReporter::convert(const tcf_msg_TruthSnapshot& ms
       obs.self_lost = r.lost;
       obs.camera_frame = r.camera_frame;
     } else {
-      obs.neighbours.push_back({r.robot_id, position, velocity, r.pose.yaw, r.radius_m, r.lost});
+      obs.neighbours.push_back(
+          {r.robot_id, position, velocity, r.pose.yaw, r.radius_m, r.body_radius_m, r.lost});
     }
   }
   if (!found_self) {
@@ -76,6 +78,7 @@ std::optional<Observation> PoseReporter::poll(long long after_step) {
   std::optional<Observation> newest;
   truth_reader_.take_each([&](const tcf_msg_TruthSnapshot& msg) {
     if (msg.step <= after_step && !msg.finished) return;
+    if (msg.hold) return;  // the sim waits for a re-plan; step k comes again, for real
     std::optional<Observation> obs = convert(msg);  // logs what it rejects
     if (!obs) return;
     // Lockstep: the sim starts at step 0 and after step k only k + 1 can come; anything

@@ -70,8 +70,12 @@ struct RobotAgent::Impl {
         log::error("no task sequence for plan {} within {} s", obs.plan_id, config.plan_timeout_s);
         return false;
       }
+      if (plan_id == 0) {
+        manager.start_plan(obs);
+      } else {
+        manager.switch_plan(obs);
+      }
       plan_id = obs.plan_id;
-      manager.start_plan(obs);
     }
     // The frame of step k is processed before step k is answered (lockstep).
     if (obs.camera_frame && observer) {
@@ -86,7 +90,8 @@ struct RobotAgent::Impl {
     const Progress& progress = manager.progress();
     reporter.publish_state(obs, {usage.usage_m(), manager.available(), progress.task_id,
                                  static_cast<int>(progress.done_tasks.size())});
-    velocity.publish(obs.step, plan_id, input, progress, usage.usage_m());
+    velocity.publish(obs.step, plan_id, input, progress, usage.usage_m(),
+                     observer ? observer->revision() : 0);
     return true;
   }
 

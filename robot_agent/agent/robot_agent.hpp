@@ -19,7 +19,9 @@ struct AgentConfig {
   /// the combined inflated radii; the library default of 10 s (2.6 m) makes robots in the
   /// thesis's 3 m x 3 m 11T-2R arena swerve for each other from across it.
   double time_horizon_s = 2.0;
-  double idle_timeout_s = 120.0;  ///< give up when no truth arrives for this long, > 0
+  /// Give up when no truth arrives for this long, > 0; longer than the sim's wait for a
+  /// re-plan (120 s), which may include a coordinator's restart.
+  double idle_timeout_s = 300.0;
   double plan_timeout_s = 30.0;   ///< wait this long for the sequence the truth names, > 0
   double frame_timeout_s = 10.0;  ///< wait this long for a camera frame the truth announces
   /// Error of the camera pose used to localise tags (none by default: the truth's pose).

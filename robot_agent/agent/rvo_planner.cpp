@@ -49,8 +49,11 @@ Eigen::Vector2d RvoPlanner::compute(const Observation& observation,
   crowd_->set_state(self_, self.position_m.head<2>(), self.velocity_mps.head<2>(), self.yaw_rad);
   for (const Neighbour& n : observation.neighbours) {
     const int id = planner_id(n);
-    const bool can_meet =
-        std::abs(n.position_m.z() - self.position_m.z()) < n.radius_m + params_.radius_m;
+    // A lost robot stands still where the sim knows it exactly (a UAV landed): only the
+    // bodies must not meet, so a UAV may hover above one to observe the task it had.
+    const double reach = n.lost ? n.body_radius_m + params_.body_radius_m
+                                : n.radius_m + params_.radius_m;
+    const bool can_meet = std::abs(n.position_m.z() - self.position_m.z()) < reach;
     if (can_meet) {
       crowd_->set_state(id, n.position_m.head<2>(), n.velocity_mps.head<2>(), n.yaw_rad);
     } else {

@@ -53,6 +53,27 @@ void StatusTaskManager::start_plan(const Observation& observation) {
   log::info("plan {} at step {}: {} tasks", plan_id_, observation.step, sequence.tasks.size());
 }
 
+void StatusTaskManager::switch_plan(const Observation& observation) {
+  const TaskSequence& sequence = *tasks_.sequence();
+  plan_id_ = sequence.plan_id;
+  const bool carry_on = current_ && !sequence.tasks.empty() &&
+                        sequence.tasks.front().id == current_->id;
+  if (carry_on) {
+    current_ = tasks_.next_task();  // the same task (its spec may be newer)
+  } else {
+    if (current_) log::info("plan {}: task {} dropped", plan_id_, current_->id);
+    current_.reset();
+    follower_.reset();
+    stage_ = Stage::kIdle;
+  }
+  for (std::size_t i = carry_on ? 1 : 0; i < sequence.tasks.size(); ++i) {
+    publish(sequence.tasks[i].id, tcf_msg_TASK_ASSIGNED, -1, -1, 0.0);
+  }
+  returned_ = false;
+  log::info("plan {} at step {}: {} tasks{}", plan_id_, observation.step, sequence.tasks.size(),
+            carry_on ? fmt::format(", carrying on with task {}", current_->id) : "");
+}
+
 void StatusTaskManager::read_failures() {
   reader_.take_each([&](const tcf_msg_TaskStatus& msg) {
     if (msg.state == tcf_msg_TASK_FAILED && msg.plan_id == plan_id_) failed_.insert(msg.task_id);

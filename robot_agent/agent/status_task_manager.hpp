@@ -38,8 +38,14 @@ class StatusTaskManager {
                     const RobotTypeParams& params, const Eigen::Vector3d& home_m,
                     TaskListSubscriber& tasks);
 
-  /// A new plan arrived: reports every task ASSIGNED and starts from its first task.
+  /// The first plan arrived: reports every task ASSIGNED and starts from its first task.
   void start_plan(const Observation& observation);
+
+  /// A re-plan (DESIGN.md, During the mission): the truth names a new plan. Done tasks stay
+  /// done. When the new sequence starts with the task the robot is on, the robot carries
+  /// on with it (the coordinator froze it); otherwise it drops the task at once (it was
+  /// waiting for it, or the task was moved or cancelled) and starts the new sequence.
+  void switch_plan(const Observation& observation);
 
   /// Advances with step k (possibly through several tasks at once); completed tasks add
   /// their non-motion cost to `usage`.

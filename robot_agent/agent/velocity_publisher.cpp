@@ -33,7 +33,7 @@ motion::ControlInput VelocityPublisher::to_input(const Observation& observation,
 }
 
 void VelocityPublisher::publish(long long step, int plan_id, const motion::ControlInput& input,
-                                const Progress& progress, double usage_m) {
+                                const Progress& progress, double usage_m, int poi_revision) {
   std::vector<int32_t> done(progress.done_tasks.begin(), progress.done_tasks.end());
   tcf_msg_VelocityCommand msg{};
   msg.robot_id = robot_id_;
@@ -48,6 +48,7 @@ void VelocityPublisher::publish(long long step, int plan_id, const motion::Contr
   msg.usage_m = usage_m;
   dds::borrow(msg.done_tasks, done);
   msg.sequence_complete = progress.sequence_complete;
+  msg.poi_revision = poi_revision;
   writer_.write(msg);
 }
 

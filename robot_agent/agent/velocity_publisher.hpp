@@ -25,9 +25,10 @@ class VelocityPublisher {
                                 const std::optional<motion::Waypoint>& target,
                                 const motion::ControlInput& planner_input) const;
 
-  /// Publishes the command answering step `step`.
+  /// Publishes the command answering step `step`; `poi_revision`: PoiEstimate samples
+  /// written so far (the sim relays it so the coordinator knows when it has them all).
   void publish(long long step, int plan_id, const motion::ControlInput& input,
-               const Progress& progress, double usage_m);
+               const Progress& progress, double usage_m, int poi_revision);
 
  private:
   int robot_id_;

@@ -1,5 +1,6 @@
 #include "sim/world/world.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace tcf::sim {
@@ -37,6 +38,19 @@ void World::set_lost(int index) {
   body.state.yaw_rate_radps = 0.0;
 }
 
+namespace {
+// A lost robot: a UAV descends at its maximum vertical speed to the ground (no lower), a
+// UGV stands still.
+motion::ControlInput failsafe_input(const Body& body, double dt_s) {
+  motion::ControlInput input;
+  if (is_aerial(body.type) && body.state.position_m.z() > 0.0) {
+    input.vertical_mps =
+        -std::min(body.limits.max_vertical_speed_mps, body.state.position_m.z() / dt_s);
+  }
+  return input;
+}
+}  // namespace
+
 void World::advance(std::span<const motion::ControlInput> inputs) {
   if (inputs.size() != bodies_.size()) throw std::invalid_argument("World: one input per body");
   // Phase 1: every next state from the same snapshot.
@@ -44,7 +58,7 @@ void World::advance(std::span<const motion::ControlInput> inputs) {
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     const Body& body = bodies_[i];
     const motion::ControlInput input =
-        body.lost ? motion::ControlInput{}
+        body.lost ? failsafe_input(body, dt_s_)
                   : motion::clamp_input(body.model, inputs[i], body.limits);
     next[i] = motion::integrate(body.model, body.state, input, dt_s_);
   }

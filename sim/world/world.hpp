@@ -20,7 +20,9 @@ struct Body {
   motion::RobotState state;        ///< pose and velocity in RF_G
   double radius_m = 0.3;           ///< inflated radius (Table A.2), m
   double body_radius_m = 0.16;     ///< physical radius, m
-  bool lost = false;               ///< held still: its agent stopped answering
+  /// Its agent stopped answering: a UGV stops where it is; a UAV lands where it is (a flight
+  /// controller's failsafe) at its maximum vertical speed, then stays there.
+  bool lost = false;
   double travelled_m = 0.0;        ///< planar path length integrated so far, m
 };
 

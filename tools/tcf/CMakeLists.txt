@@ -2,7 +2,8 @@
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(tcf main.cpp ${command_sources})
 target_include_directories(tcf PRIVATE ${TCF_SOURCE_DIR})
-target_link_libraries(tcf PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json tcf_core)
+target_link_libraries(tcf PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt tcf_core
+                          tcf_dds)  # tcf_dds: `tcf request` talks to a running coordinator
 # A module offers its library to the CLI with
 #   set_property(GLOBAL APPEND PROPERTY TCF_CLI_LIBS <target>)
 # in its own CMakeLists.txt (modules are configured before this folder).

@@ -1,5 +1,6 @@
-// tcf: the command-line front end to TCF's libraries (no DDS). Sub-commands live in
-// cmd_*.cpp and register themselves (command.hpp).
+// tcf: the command-line front end to TCF's libraries (no DDS but `tcf request`, a client of
+// the running coordinator). Sub-commands live in cmd_*.cpp and register themselves
+// (command.hpp).
 #include <iostream>
 #include <vector>
 

@@ -1,0 +1,84 @@
+#pragma once
+// The coordinator's DDS side of online coordination (DESIGN.md, During the mission):
+// run-time requests in (mission/task_request) and their replies out
+// (mission/task_request_reply), the lockstep's control out (sim/control: hold requests,
+// robots found lost, releases of holds under a plan) and each re-plan (mission/replan) for
+// the dashboard. QoS: requests latched with keep-all history (none may be lost), the rest
+// latched keep-last 1.
+#include <string>
+#include <vector>
+
+#include "common/dds/participant.hpp"
+#include "common/dds/topic.hpp"
+
+namespace tcf::mission {
+
+/// A request as received (not yet checked against the mission).
+struct TaskRequestIn {
+  std::string request_id;
+  bool cancel = false;
+  std::string task_yaml;  ///< add: the task as a YAML flow map
+  int task_id = -1;       ///< cancel: the task to cancel
+};
+
+struct TaskRequestReplyOut {
+  std::string request_id;
+  bool accepted = false;
+  int task_id = -1;
+  int plan_id = 0;
+  int robot_id = -1;
+  long long step = -1;
+  std::string reason;
+};
+
+/// One re-plan, as published and reported.
+struct ReplanRecord {
+  int plan_id = 0;
+  long long step = 0;
+  std::string reason;
+  std::vector<int> moved, added, cancelled, unallocatable;
+  double runtime_s = 0.0;
+};
+
+class OnlineChannels {
+ public:
+  explicit OnlineChannels(const dds::Participant& participant);
+
+  dds_entity_t requests_available() const { return request_reader_.data_available(); }
+  /// Requests that arrived since the last call, in arrival order. A message with an empty
+  /// request id or an unknown kind is answered with a rejection here.
+  std::vector<TaskRequestIn> take_requests();
+  void reply(const TaskRequestReplyOut& reply);
+
+  /// sim/control: the hold at `step` is answered; the robots execute `plan_id` from it.
+  void release(int plan_id, long long step);
+  /// sim/control: asks the sim to hold at its next step (a request is waiting).
+  void request_hold(int plan_id);
+  /// sim/control: robots the coordinator found lost (liveliness); the sim stops waiting.
+  void declare_lost(int plan_id, const std::vector<int>& robots);
+  /// Task ids added to the mission (sent with every control sample from now on).
+  void set_added_tasks(const std::vector<int>& ids) { added_tasks_ = ids; }
+  /// The hold-request counter (a restarted coordinator continues its predecessor's).
+  long hold_counter() const { return hold_counter_; }
+  void set_hold_counter(long counter) { hold_counter_ = counter; }
+
+  void publish_replan(const ReplanRecord& record);
+
+ private:
+  void write_control(int plan_id);
+
+  dds::Topic<tcf_msg_TaskRequest> request_topic_;
+  dds::Reader<tcf_msg_TaskRequest> request_reader_;
+  dds::Topic<tcf_msg_TaskRequestReply> reply_topic_;
+  dds::Writer<tcf_msg_TaskRequestReply> reply_writer_;
+  dds::Topic<tcf_msg_SimControl> control_topic_;
+  dds::Writer<tcf_msg_SimControl> control_writer_;
+  dds::Topic<tcf_msg_MissionReplan> replan_topic_;
+  dds::Writer<tcf_msg_MissionReplan> replan_writer_;
+  long long release_step_ = -1;
+  long hold_counter_ = 0;
+  std::vector<int> lost_;
+  std::vector<int> added_tasks_;
+};
+
+}  // namespace tcf::mission

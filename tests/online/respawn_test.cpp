@@ -1,0 +1,80 @@
+// The coordinator may crash and come back: SIGKILL of the coordinator mid-mission, the
+// launcher restarts it with --resume, the new one takes over from its journal and DDS
+// without re-planning what runs; the report is complete and says coordinator_restarts: 1,
+// and the same task set is done as in a run without the kill. A loss while the coordinator
+// is away waits for the new one (the sim holds).
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include "common/scenario/scenario_io.hpp"
+#include "tests/online/online_harness.hpp"
+
+namespace tcf::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::set<int> done_tasks(const nlohmann::json& report) {
+  std::set<int> done;
+  for (const auto& task : report["tasks"]) {
+    if (task["state"] == "done") done.insert(task["id"].get<int>());
+  }
+  return done;
+}
+
+TEST(Respawn, KilledCoordinatorIsRestartedAndTheReportIsComplete) {
+  const std::string clean = fresh_dir("respawn_clean");
+  ASSERT_EQ(run_launcher(scenario_path("16T-3R"), clean, 202, {"--fail", "2@1200"}), 0)
+      << read_text(clean + ".launch.log");
+  const nlohmann::json clean_report = read_json(clean + "/report.json");
+
+  const std::string out = fresh_dir("respawn_kill");
+  ProcessGroup group;
+  const pid_t launcher =
+      group.start(launcher_argv(scenario_path("16T-3R"), out, 203,
+                                {"--fail", "2@1200", "--rate-hz", "400"}),
+                  out + ".launch.log", {dds_env()});
+  ASSERT_TRUE(wait_for_steps(out, 400)) << read_text(out + ".launch.log");
+  std::map<std::string, pid_t> pids = read_pids(out);
+  for (const auto& [label, pid] : pids) group.adopt(pid);
+  ASSERT_TRUE(pids.contains("coordinator"));
+  group.signal(pids["coordinator"], SIGKILL);
+  const std::optional<int> code = group.wait(launcher, 180s);
+  for (const auto& [label, pid] : read_pids(out)) group.adopt(pid);
+  ASSERT_TRUE(code.has_value()) << "launcher did not end";
+  EXPECT_EQ(*code, 0) << read_text(out + ".launch.log");
+
+  const nlohmann::json report = read_json(out + "/report.json");
+  EXPECT_EQ(report["coordinator_restarts"], 1);
+  EXPECT_TRUE(report["completed"].get<bool>());
+  EXPECT_EQ(report["tasks"].size(), 16u);
+  EXPECT_EQ(report["lost_robots"], nlohmann::json::array({2}));
+  EXPECT_EQ(done_tasks(report), done_tasks(clean_report));
+  // The re-plan for the loss at 1200 was made once, by whichever coordinator saw it.
+  ASSERT_EQ(report["replans"].size(), 1u);
+  EXPECT_EQ(report["replans"][0]["step"], 1200);
+  EXPECT_EQ(report["pois"].size(), clean_report["pois"].size());
+  // Lockstep-exact: the kill changed nothing the robots did.
+  EXPECT_TRUE(read_text(clean + "/trajectory.jsonl") == read_text(out + "/trajectory.jsonl"));
+  expect_sound_mission(load_scenario(scenario_path("16T-3R")), out, report);
+}
+
+TEST(Respawn, NoRespawnEndsWithoutAReport) {
+  const std::string out = fresh_dir("respawn_off");
+  ProcessGroup group;
+  const pid_t launcher =
+      group.start(launcher_argv(scenario_path("16T-3R"), out, 204,
+                                {"--camera", "off", "--rate-hz", "400", "--no-respawn"}),
+                  out + ".launch.log", {dds_env()});
+  ASSERT_TRUE(wait_for_steps(out, 200)) << read_text(out + ".launch.log");
+  std::map<std::string, pid_t> pids = read_pids(out);
+  for (const auto& [label, pid] : pids) group.adopt(pid);
+  group.signal(pids["coordinator"], SIGKILL);
+  const std::optional<int> code = group.wait(launcher, 60s);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 1);
+  EXPECT_NE(read_text(out + ".launch.log").find("without"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tcf::test
