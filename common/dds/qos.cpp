@@ -40,9 +40,11 @@ Qos reliable_keep_last(int depth, dds_durability_kind_t durability) {
 Qos latched() { return reliable_keep_last(1, DDS_DURABILITY_TRANSIENT_LOCAL); }
 
 Qos latched_keep_all() {
-  Qos qos = latched();
-  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
-  return qos;
+  // Keep-last with a depth no mission reaches rather than keep-all: a reliable keep-all
+  // writer blocks while a matched reader does not acknowledge, and a reader whose process
+  // was killed keeps acknowledging nothing until its participant's lease ends. An agent
+  // must not stall the lockstep because a coordinator died.
+  return reliable_keep_last(kLatchedHistoryDepth, DDS_DURABILITY_TRANSIENT_LOCAL);
 }
 
 Qos state(double lease_s) {

@@ -39,8 +39,13 @@ namespace qos {
 /// Announces, task sequences, task status, POI estimates, mission status.
 Qos latched();
 
+/// Samples per instance a latched_keep_all() writer keeps: more than any mission writes
+/// (16T-3R: about 600 detection frames per UAV).
+inline constexpr int kLatchedHistoryDepth = 100000;
+
 /// A stream of which no sample may be lost, also for late joiners: reliable,
-/// transient-local, keep all. poi/detections (every raw detection goes into the report).
+/// transient-local, the whole history (keep last kLatchedHistoryDepth, so a writer never
+/// blocks on a dead reader). poi/detections, mission/task_request.
 Qos latched_keep_all();
 
 /// Periodic state: reliable, volatile, keep last 1, automatic liveliness with a lease of
