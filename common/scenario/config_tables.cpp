@@ -73,7 +73,7 @@ std::array<RobotTypeParams, kRobotTypeCount> load_robot_types(const std::string&
   std::array<RobotTypeParams, kRobotTypeCount> table{};
   std::array<bool, kRobotTypeCount> seen{};
   for (const auto& entry : root.node) {
-    const YamlField key{entry.first, path, entry.first.as<std::string>()};
+    const YamlField key{entry.first, path, root.key_name(entry.first)};
     const RobotType type = robot_type_key(key);
     table[static_cast<int>(type)] = read_robot_type(root.child(key.key), path);
     seen[static_cast<int>(type)] = true;
@@ -89,15 +89,16 @@ SuitabilityTable load_suitability(const std::string& path) {
   if (!root.node.IsMap()) root.fail("expected a mapping robot type -> {task type: value}");
   SuitabilityTable table{};
   for (const auto& entry : root.node) {
-    const YamlField key{entry.first, path, entry.first.as<std::string>()};
+    const YamlField key{entry.first, path, root.key_name(entry.first)};
     const RobotType robot = robot_type_key(key);
     const YamlField row = root.child(key.key);
     if (!row.node.IsMap()) row.fail("expected a mapping task type -> value");
     std::array<bool, kTaskTypeCount> seen{};
     for (const auto& cell : row.node) {
-      const YamlField task_key{cell.first, path, row.key + "." + cell.first.as<std::string>()};
-      const auto task = task_type_from_string(cell.first.as<std::string>());
-      if (!task) task_key.fail(fmt::format("unknown task type '{}'", cell.first.as<std::string>()));
+      const std::string name = row.key_name(cell.first);
+      const YamlField task_key{cell.first, path, row.key + "." + name};
+      const auto task = task_type_from_string(name);
+      if (!task) task_key.fail(fmt::format("unknown task type '{}'", name));
       const YamlField value{cell.second, path, task_key.key};
       table[static_cast<int>(robot)][static_cast<int>(*task)] = value.as_number_in(0.0, 1.0);
       seen[static_cast<int>(*task)] = true;

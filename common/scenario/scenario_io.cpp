@@ -17,9 +17,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path resolve(const fs::path& origin, const std::string& relative) {
-  const fs::path path(relative);
-  return path.is_absolute() ? path : origin.parent_path() / path;
+/// The table file `key` of the scenario names (relative to the scenario), else the default
+/// one; a named file that cannot be read fails naming the scenario's line.
+std::string table_file(const YamlField& root, const char* key, const fs::path& origin) {
+  if (!root.has(key)) return (default_config_dir() / (std::string(key) + ".yaml")).string();
+  const YamlField field = root.child(key);
+  const fs::path named(field.as_string());
+  const fs::path path = named.is_absolute() ? named : origin.parent_path() / named;
+  std::error_code error;
+  if (!fs::is_regular_file(path, error)) {
+    field.fail(fmt::format("cannot read '{}': no such file", named.string()));
+  }
+  return path.string();
 }
 
 Robot read_robot(const YamlField& field) {
@@ -74,6 +83,10 @@ Scenario parse_scenario(const std::string& yaml_text, const fs::path& origin) {
   const YamlField root{parse_yaml_text(yaml_text, file), file, ""};
   root.expect_map({"name", "robots"}, {"min_suitability", "suitability", "robot_types", "tasks",
                                        "pois", "return_to_start", "events", "poi_tasks"});
+  // A file without tasks: is more likely cut short than meant to be empty.
+  if (!root.has("tasks")) {
+    root.child("tasks").fail("missing key (an empty mission is written 'tasks: []')");
+  }
   Scenario scenario;
   scenario.source_path = file;
   scenario.name = root.child("name").as_string();
@@ -82,14 +95,8 @@ Scenario parse_scenario(const std::string& yaml_text, const fs::path& origin) {
   }
   if (root.has("return_to_start"))
     scenario.return_to_start = root.child("return_to_start").as_bool();
-  const fs::path suitability = root.has("suitability")
-                                   ? resolve(origin, root.child("suitability").as_string())
-                                   : default_config_dir() / "suitability.yaml";
-  const fs::path robot_types = root.has("robot_types")
-                                   ? resolve(origin, root.child("robot_types").as_string())
-                                   : default_config_dir() / "robot_types.yaml";
-  scenario.suitability = load_suitability(suitability.string());
-  scenario.robot_types = load_robot_types(robot_types.string());
+  scenario.suitability = load_suitability(table_file(root, "suitability", origin));
+  scenario.robot_types = load_robot_types(table_file(root, "robot_types", origin));
 
   SourceLines lines;
   lines.file = file;

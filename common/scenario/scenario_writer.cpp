@@ -3,7 +3,10 @@
 // left to the defaults of the folder the file is read from.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "common/scenario/scenario_io.hpp"
@@ -11,6 +14,32 @@
 
 namespace tcf {
 namespace {
+
+/// A string as YAML: plain when that reads back as the same string, else double-quoted
+/// with escapes (a name may hold ':', '#', quotes or control bytes, e.g. from TSPLIB NAME).
+std::string yaml_string(const std::string& text) {
+  const bool plain = !text.empty() && std::isalnum(static_cast<unsigned char>(text[0])) &&
+                     std::all_of(text.begin(), text.end(),
+                                 [](char c) {
+                                   return std::isalnum(static_cast<unsigned char>(c)) ||
+                                          (c != 0 && std::strchr("_.+-", c));
+                                 }) &&
+                     text != "null" && text != "Null" && text != "NULL";
+  if (plain) return text;
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (byte < 0x20 || byte == 0x7f) {
+      out += fmt::format("\\x{:02x}", byte);
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
 
 void write_events(std::ostringstream& out, const std::vector<ScenarioEvent>& events) {
   if (events.empty()) return;
@@ -34,7 +63,7 @@ void write_events(std::ostringstream& out, const std::vector<ScenarioEvent>& eve
 
 std::string to_yaml(const Scenario& scenario) {
   std::ostringstream out;
-  out << fmt::format("name: {}\n", scenario.name);
+  out << fmt::format("name: {}\n", yaml_string(scenario.name));
   out << fmt::format("min_suitability: {}\n", scenario.min_suitability);
   if (scenario.return_to_start) out << "return_to_start: true\n";
   out << "robots:\n";

@@ -26,6 +26,9 @@ struct CsvRow {
   std::vector<std::string> cells;
 };
 
+// Through unsigned char: ::isdigit of a negative char (a UTF-8 byte) is undefined.
+bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+
 std::string trim(const std::string& text) {
   const auto begin = text.find_first_not_of(" \t\r");
   if (begin == std::string::npos) return "";
@@ -99,9 +102,10 @@ int integer(const std::string& path, const CsvRow& row, std::size_t col, const c
   std::string text = row.cells[col];
   if (text.rfind("r_", 0) == 0) text = text.substr(2);
   if (!text.empty() && text[0] == 'r') text = text.substr(1);
-  if (text.empty() || !std::all_of(text.begin(), text.end(), ::isdigit)) {
+  if (text.empty() || !std::all_of(text.begin(), text.end(), is_digit)) {
     fail(path, row, name, "expected a non-negative integer, got '" + row.cells[col] + "'");
   }
+  if (text.size() > 9) fail(path, row, name, "must be < 1e9, got '" + row.cells[col] + "'");
   return std::stoi(text);
 }
 
@@ -124,7 +128,8 @@ std::vector<int> prerequisites(const std::string& path, const CsvRow& row, std::
   std::vector<int> ids;
   std::string token;
   while (in >> token) {
-    if (!std::all_of(token.begin(), token.end(), ::isdigit)) {
+    // At most 9 digits: ids are < 1e9 (std::stoi would throw on more).
+    if (!std::all_of(token.begin(), token.end(), is_digit) || token.size() > 9) {
       fail(path, row, "prerequisites", "expected task ids, got '" + row.cells[col] + "'");
     }
     ids.push_back(std::stoi(token));

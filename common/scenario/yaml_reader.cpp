@@ -1,9 +1,11 @@
 #include "common/scenario/yaml_reader.hpp"
 
 #include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -20,16 +22,24 @@ std::string input_error_text(const std::string& file, int line, const std::strin
   return fmt::format("{}:{}: {}{}", file, line, where, reason);
 }
 
-int YamlField::line() const { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
+int YamlField::line() const { return node.Mark().line >= 0 ? node.Mark().line + 1 : fallback_line; }
 
 void YamlField::fail(const std::string& reason) const {
   throw InputError(input_error_text(file, line(), key, reason));
 }
 
 YamlField YamlField::child(const std::string& name) const {
-  YamlField result{node[name], file, key.empty() ? name : key + "." + name};
-  if (!result.node.IsDefined()) result.node = YAML::Node();  // keep a usable mark
-  return result;
+  const std::string path = key.empty() ? name : key + "." + name;
+  // A missing key gives an invalid node that throws on use (even on assignment): hand out
+  // a null one instead, whose messages name the parent's line.
+  if (!node.IsMap() || !node[name].IsDefined()) return {YAML::Node(), file, path, line()};
+  return {node[name], file, path};
+}
+
+std::string YamlField::key_name(const YAML::Node& key_node) const {
+  // A key such as `[-4.95, 3.92]` in `{id: 9,[-4.95, 3.92]}` is a sequence, not a name.
+  if (!key_node.IsScalar()) YamlField{key_node, file, key}.fail("expected a key name");
+  return key_node.Scalar();
 }
 
 YamlField YamlField::element(std::size_t index) const {
@@ -44,9 +54,7 @@ void YamlField::expect_map(std::initializer_list<const char*> required,
                            std::initializer_list<const char*> allowed) const {
   if (!node.IsMap()) fail("expected a mapping");
   for (const auto& entry : node) {
-    // A key such as `[-4.95, 3.92]` in `{id: 9,[-4.95, 3.92]}` is a sequence, not a name.
-    if (!entry.first.IsScalar()) YamlField{entry.first, file, key}.fail("expected a key name");
-    const std::string name = entry.first.Scalar();
+    const std::string name = key_name(entry.first);
     const bool known =
         std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return name == a; }) ||
         std::any_of(required.begin(), required.end(), [&](const char* a) { return name == a; });
@@ -157,12 +165,31 @@ std::vector<int> YamlField::as_int_list() const {
 YAML::Node parse_yaml_text(const std::string& text, const std::string& file) {
   try {
     return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's message for it is "bad file"
+    throw InputError(
+        input_error_text(file, e.mark.line + 1, "", "nested more than 2000 levels deep"));
   } catch (const YAML::Exception& e) {
-    throw InputError(input_error_text(file, e.mark.line + 1, "", e.msg));
+    // yaml-cpp quotes the offending byte raw; a terminal shows binary as garbage.
+    std::string message;
+    for (const char c : e.msg) {
+      const auto byte = static_cast<unsigned char>(c);
+      message += byte < 0x20 || byte >= 0x7f ? fmt::format("\\x{:02x}", byte) : std::string(1, c);
+    }
+    throw InputError(input_error_text(file, e.mark.line + 1, "", message));
   }
 }
 
 std::string read_text_file(const std::string& path) {
+  std::error_code error;
+  // Not a regular file (a folder, /dev/zero, a FIFO) would read as empty or never end.
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw InputError(fmt::format("{}: cannot read file (no such regular file)", path));
+  }
+  const auto size = std::filesystem::file_size(path, error);
+  if (!error && size > kMaxTextFileBytes) {
+    throw InputError(fmt::format("{}: {} bytes, more than the {} a text input may have", path, size,
+                                 kMaxTextFileBytes));
+  }
   std::ifstream in(path);
   if (!in) throw InputError(fmt::format("{}: cannot read file", path));
   std::ostringstream text;

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@ struct YamlField {
   YAML::Node node;
   std::string file;
   std::string key;
+  int fallback_line = 0;  ///< line() of a node without a mark (a key that is missing)
 
   /// 1-based line of the node (0 if unknown).
   int line() const;
@@ -25,6 +27,8 @@ struct YamlField {
   /// Element of a sequence; the key path grows by "[index]".
   YamlField element(std::size_t index) const;
   bool has(const std::string& name) const;
+  /// The name of a map key of this node; fails unless it is a scalar.
+  std::string key_name(const YAML::Node& key_node) const;
 
   /// Requires a map holding only `allowed` keys and every `required` one.
   void expect_map(std::initializer_list<const char*> required,
@@ -51,7 +55,11 @@ std::string input_error_text(const std::string& file, int line, const std::strin
 /// Parses YAML text; syntax errors become "file:line: reason".
 YAML::Node parse_yaml_text(const std::string& text, const std::string& file);
 
-/// Reads a whole file; throws InputError "file: cannot read" if it can't.
+/// Larger text inputs are refused rather than read (the largest shipped one is ~20 kB).
+inline constexpr std::uintmax_t kMaxTextFileBytes = 64u << 20;
+
+/// Reads a whole regular file of at most kMaxTextFileBytes; throws InputError
+/// "file: cannot read ..." if it can't.
 std::string read_text_file(const std::string& path);
 
 }  // namespace tcf

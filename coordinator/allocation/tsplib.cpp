@@ -16,6 +16,8 @@ std::string trim(const std::string& s) {
   return s.substr(begin, end - begin + 1);
 }
 
+constexpr int kMaxTsplibDimension = 1000000;
+
 [[noreturn]] void fail(const std::string& origin, int line, const std::string& reason) {
   throw InputError(origin + ":" + std::to_string(line) + ": " + reason);
 }
@@ -81,6 +83,11 @@ TsplibInstance parse_tsplib(const std::string& text, const std::string& origin) 
       std::istringstream v(value);
       if (!(v >> dimension) || dimension < 2) {
         fail(origin, line, "DIMENSION: '" + value + "' is not an integer >= 2");
+      }
+      // Beyond TSPLIB's largest instances (85900 cities); a bigger value is a typo or an
+      // attack on memory (the cities are allocated up front).
+      if (dimension > kMaxTsplibDimension) {
+        fail(origin, line, "DIMENSION: " + value + " above " + std::to_string(kMaxTsplibDimension));
       }
     } else if (key == "EDGE_WEIGHT_TYPE") {
       if (value != "EUC_2D") {

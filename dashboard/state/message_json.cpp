@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "common/core/error.hpp"
@@ -22,6 +23,24 @@ const json& field(const json& j, const char* key) {
   return *it;
 }
 
+// json's get<int>() of 1e300 is an out-of-range cast (undefined behaviour), of 2^40 a wrap.
+template <class T>
+void check_int(const json& v, const char* key) {
+  constexpr auto lo = std::numeric_limits<T>::min();
+  constexpr auto hi = std::numeric_limits<T>::max();
+  const double bound = std::ldexp(1.0, std::numeric_limits<T>::digits);  // hi + 1, exact
+  bool fits = false;
+  if (v.is_number_unsigned()) {
+    fits = v.get<std::uint64_t>() <= std::uint64_t(hi);
+  } else if (v.is_number_integer()) {
+    fits = v.get<std::int64_t>() >= lo && v.get<std::int64_t>() <= hi;
+  } else if (v.is_number_float()) {
+    const double d = v.get<double>();
+    fits = d == std::floor(d) && d >= -bound && d < bound;
+  }
+  if (!fits) throw InputError(fmt::format("{}: expected an integer, got {}", key, v.dump()));
+}
+
 template <class T>
 T get(const json& j, const char* key) {
   const json& v = field(j, key);
@@ -33,7 +52,11 @@ T get(const json& j, const char* key) {
       if (!v.is_boolean()) throw InputError(fmt::format("{}: expected true or false", key));
     } else if constexpr (std::is_arithmetic_v<T>) {
       if (!v.is_number()) throw InputError(fmt::format("{}: expected a number", key));
+    } else if constexpr (std::is_same_v<T, std::vector<int>>) {
+      if (!v.is_array()) throw InputError(fmt::format("{}: expected a list", key));
+      for (const json& e : v) check_int<int>(e, key);
     }
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) check_int<T>(v, key);
     return v.get<T>();
   } catch (const json::exception& e) {
     throw InputError(fmt::format("{}: {}", key, e.what()));

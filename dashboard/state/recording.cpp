@@ -34,7 +34,7 @@ std::vector<RecordedMessage> read_recording(const std::string& path) {
         recorded.wall_s = line["wall_s"].get<double>();
       }
       out.push_back(std::move(recorded));
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
       throw InputError(fmt::format("{}:{}: not JSON ({})", path, line_number, e.what()));
     } catch (const InputError& e) {
       throw InputError(fmt::format("{}:{}: {}", path, line_number, e.what()));

@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -31,7 +33,11 @@ double finite_number(const json& j, const std::string& where) {
 
 int integer(const json& j, const std::string& where) {
   if (!j.is_number_integer()) throw InputError(where + ": must be an integer");
-  return j.get<int>();
+  // get<int>() of a larger value would silently wrap.
+  const bool fits = j.is_number_unsigned() ? j.get<std::uint64_t>() <= 1000000000u
+                                           : std::llabs(j.get<std::int64_t>()) <= 1000000000;
+  if (!fits) throw InputError(where + ": must be an integer of at most 1e9");
+  return static_cast<int>(j.get<std::int64_t>());
 }
 
 PoiEstimate parse_estimate(const json& j, const std::string& where) {
@@ -82,7 +88,7 @@ PoiReport parse_poi_report(const std::string& json_text, const std::string& orig
   json root;
   try {
     root = json::parse(json_text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
     throw InputError(origin + ": not valid JSON: " + e.what());
   }
   if (!root.is_object()) throw InputError(origin + ": must be a JSON object");
@@ -173,6 +179,7 @@ std::vector<Poi> parse_ground_truth_pois(const std::string& yaml_text, const std
   auto number = [&](const YAML::Node& n, const std::string& key) {
     double v = 0.0;
     try {
+      if (!n.IsScalar()) throw at(n, key, "must be a number");
       v = n.as<double>();
     } catch (const YAML::Exception&) {
       throw at(n, key, "must be a number");
@@ -182,10 +189,10 @@ std::vector<Poi> parse_ground_truth_pois(const std::string& yaml_text, const std
   };
   auto integer_of = [&](const YAML::Node& n, const std::string& key) {
     try {
-      return n.as<int>();
+      if (n.IsScalar()) return n.as<int>();
     } catch (const YAML::Exception&) {
-      throw at(n, key, "must be an integer");
     }
+    throw at(n, key, "must be an integer");
   };
   std::vector<Poi> pois;
   std::set<int> ids, tags;
@@ -195,7 +202,8 @@ std::vector<Poi> parse_ground_truth_pois(const std::string& yaml_text, const std
     const std::string where = "pois[" + std::to_string(i) + "]";
     if (!n.IsMap()) throw at(n, where, "must be a mapping");
     for (const auto& kv : n) {
-      const auto key = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) throw at(kv.first, where, "expected a key name");
+      const auto key = kv.first.Scalar();
       if (!known.count(key)) throw at(kv.first, where + "." + key, "unknown key");
     }
     for (const char* key : {"id", "tag_id", "position"}) {

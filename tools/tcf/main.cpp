@@ -39,6 +39,10 @@ int main(int argc, char** argv) {
   } catch (const tcf::InputError& e) {
     std::cerr << "tcf: " << e.what() << "\n";
     return tcf::kExitBadInput;
+  } catch (const std::exception& e) {
+    // A bug, not bad input (tests/fuzz looks for these): still a message, never a signal.
+    std::cerr << "tcf: internal error: " << e.what() << "\n";
+    return 1;
   }
   return tcf::cli::exit_code();
 }

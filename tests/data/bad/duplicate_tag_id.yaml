@@ -4,3 +4,4 @@ robots:
 pois:
   - {id: 0, tag_id: 4, position: [1, 1, 0]}
   - {id: 1, tag_id: 4, position: [2, 1, 0]}
+tasks: []

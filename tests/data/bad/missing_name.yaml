@@ -1,2 +1,3 @@
 robots:
   - {id: 0, type: beta, start: [0, 0]}
+tasks: []

@@ -1,2 +1,3 @@
 name: x
 robots: []
+tasks: []

@@ -2,3 +2,4 @@ name: x
 colour: red
 robots:
   - {id: 0, type: beta, start: [0, 0]}
+tasks: []

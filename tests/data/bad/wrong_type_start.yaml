@@ -1,3 +1,4 @@
 name: x
 robots:
   - {id: 0, type: beta, start: "here"}
+tasks: []

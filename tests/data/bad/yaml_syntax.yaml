@@ -1,3 +1,4 @@
 name: x
 robots:
   - {id: 0, type: beta, start: [0, 0]
+tasks: []

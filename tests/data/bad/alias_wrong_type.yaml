@@ -1,0 +1,3 @@
+name: &n x
+robots: *n
+tasks: []

@@ -1,0 +1,5 @@
+name: x
+suitability: does-not-exist.yaml
+robots:
+  - {id: 0, type: beta, start: [0, 0]}
+tasks: []

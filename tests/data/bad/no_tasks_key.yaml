@@ -1,0 +1,3 @@
+name: x
+robots:
+  - {id: 0, type: beta, start: [0, 0]}

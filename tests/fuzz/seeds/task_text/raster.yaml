@@ -1,0 +1,1 @@
+{id: 100, type: C, location: [3, 4, 1], side_m: 2, swath_m: 0.5, prerequisites: [1], only_robots: [0]}
