@@ -123,4 +123,20 @@ TruthMsg from_dds(const tcf_msg_TruthSnapshot& m) {
   return out;
 }
 
+ReplanMsg from_dds(const tcf_msg_MissionReplan& m) {
+  return {m.plan_id,
+          m.step,
+          dds::text(m.reason),
+          ints(m.tasks_moved),
+          ints(m.tasks_added),
+          ints(m.tasks_cancelled),
+          ints(m.unallocatable),
+          m.runtime_s};
+}
+
+RequestReplyMsg from_dds(const tcf_msg_TaskRequestReply& m) {
+  return {dds::text(m.request_id), m.accepted, m.task_id, m.plan_id, m.robot_id, m.step,
+          dds::text(m.reason)};
+}
+
 }  // namespace tcf::dash

@@ -13,5 +13,7 @@ TaskStatusMsg from_dds(const tcf_msg_TaskStatus& m);
 MissionStatusMsg from_dds(const tcf_msg_MissionStatus& m);
 PoiEstimateMsg from_dds(const tcf_msg_PoiEstimate& m);
 TruthMsg from_dds(const tcf_msg_TruthSnapshot& m);
+ReplanMsg from_dds(const tcf_msg_MissionReplan& m);
+RequestReplyMsg from_dds(const tcf_msg_TaskRequestReply& m);
 
 }  // namespace tcf::dash

@@ -28,13 +28,17 @@ FleetSubscriber::FleetSubscriber(const dds::DdsOptions& options)
       task_status_(participant_, topics::kTaskStatus, dds::qos::latched()),
       mission_status_(participant_, topics::kMissionStatus, dds::qos::latched()),
       truth_(participant_, topics::kTruth, with_history(dds::qos::lockstep(), kTruthHistory)),
-      poi_(participant_, topics::kPoiEstimates, dds::qos::latched()) {
+      poi_(participant_, topics::kPoiEstimates, dds::qos::latched()),
+      replan_(participant_, topics::kReplan, dds::qos::latched()),
+      reply_(participant_, topics::kTaskRequestReply, dds::qos::latched()) {
   waitset_.attach(announce_.reader.data_available());
   waitset_.attach(state_.reader.data_available());
   waitset_.attach(task_status_.reader.data_available());
   waitset_.attach(mission_status_.reader.data_available());
   waitset_.attach(truth_.reader.data_available());
   waitset_.attach(poi_.reader.data_available());
+  waitset_.attach(replan_.reader.data_available());
+  waitset_.attach(reply_.reader.data_available());
 }
 
 FleetSubscriber::~FleetSubscriber() = default;
@@ -72,6 +76,10 @@ int FleetSubscriber::poll(std::chrono::duration<double> timeout, const Sink& sin
     watch_robot(m.robot_id);
     deliver(from_dds(m));
   });
+  // Re-plans after the sequences they explain, before the statuses (a cancelled state
+  // then finds its re-plan).
+  replan_.reader.take_each([&](const ReplanSample& m) { deliver(from_dds(m)); });
+  reply_.reader.take_each([&](const RequestReplySample& m) { deliver(from_dds(m)); });
   task_status_.reader.take_each([&](const tcf_msg_TaskStatus& m) { deliver(from_dds(m)); });
   poi_.reader.take_each([&](const tcf_msg_PoiEstimate& m) { deliver(from_dds(m)); });
   return delivered;

@@ -12,6 +12,7 @@
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
 #include "common/dds/waitset.hpp"
+#include "dashboard/dds/online_samples.hpp"
 #include "dashboard/state/messages.hpp"
 
 namespace tcf::dash {
@@ -47,6 +48,8 @@ class FleetSubscriber {
   Stream<tcf_msg_MissionStatus> mission_status_;
   Stream<tcf_msg_TruthSnapshot> truth_;
   Stream<tcf_msg_PoiEstimate> poi_;
+  Stream<ReplanSample> replan_;
+  Stream<RequestReplySample> reply_;
   std::map<int, std::unique_ptr<Stream<tcf_msg_TaskSequence>>> sequences_;
 };
 

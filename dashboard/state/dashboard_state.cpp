@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "robot_agent/motion/task_path.hpp"
-
 namespace tcf::dash {
 
 DashboardState::DashboardState(const StateOptions& options) : options_(options) {
@@ -38,6 +36,7 @@ void DashboardState::set_scenario(const Scenario& scenario) {
     entry.cost_m = t.cost;
     entry.prerequisites = t.prerequisites;
     entry.geometry = t.geometry;
+    entry.from_scenario = true;
   }
   for (const Poi& p : scenario.pois) {
     PoiEntry& entry = pois_[p.tag_id];
@@ -104,72 +103,12 @@ std::vector<std::string> DashboardState::on(const StateMsg& m) {
   return {};
 }
 
-void DashboardState::update_task_path(TaskEntry& task, const RobotEntry& r,
-                                      Eigen::Vector3d& position) {
-  task.path.clear();
-  const auto type = robot_type_from_string(r.type);
-  const auto task_type = task_type_from_string(task.type);
-  if (!type || !task_type || !robot_types_) return;
-  Task t;
-  t.id = task.id;
-  t.type = *task_type;
-  t.location = {task.x, task.y, task.z};
-  t.cost = task.cost_m;
-  t.geometry = task.geometry;
-  try {
-    const auto path =
-        motion::plan_task_path(t, *type, (*robot_types_)[static_cast<int>(*type)], position);
-    if (path.waypoints.size() > 1) {
-      for (const auto& w : path.waypoints)
-        task.path.push_back({w.position_m.x(), w.position_m.y()});
-    }
-    position = path.waypoints.back().position_m;
-  } catch (const std::exception&) {
-    // A task whose geometry cannot be planned is drawn as its location only.
-    position = t.location;
-  }
-}
-
-std::vector<std::string> DashboardState::on(const SequenceMsg& m) {
-  RobotEntry& r = robot(m.robot_id);
-  // Tasks this robot held in an earlier plan and no longer holds lose their assignment.
-  for (const int id : r.sequence) {
-    auto it = tasks_.find(id);
-    if (it != tasks_.end() && it->second.robot == m.robot_id) {
-      it->second.robot = -1;
-      it->second.order = 0;
-    }
-  }
-  r.sequence.clear();
-  r.planned_usage_m = m.planned_usage_m;
-  r.return_to_start = m.return_to_start;
-  Eigen::Vector3d position =
-      r.start ? Eigen::Vector3d(r.start->x, r.start->y, r.start->z) : Eigen::Vector3d::Zero();
-  for (std::size_t k = 0; k < m.tasks.size(); ++k) {
-    const TaskSpecMsg& spec = m.tasks[k];
-    TaskEntry& t = tasks_[spec.id];
-    t.id = spec.id;
-    t.type = spec.type;
-    t.x = spec.x;
-    t.y = spec.y;
-    t.z = spec.z;
-    t.cost_m = spec.cost_m;
-    t.prerequisites = spec.prerequisites;
-    t.robot = m.robot_id;
-    t.order = static_cast<int>(k) + 1;
-    t.geometry = spec.geometry;
-    update_task_path(t, r, position);
-    r.sequence.push_back(spec.id);
-  }
-  return {fmt::format("r{} received plan {}: {} tasks, planned usage {:.2f} m", m.robot_id,
-                      m.plan_id, m.tasks.size(), m.planned_usage_m)};
-}
-
 std::vector<std::string> DashboardState::on(const TaskStatusMsg& m) {
   TaskEntry& t = tasks_[m.task_id];
   t.id = m.task_id;
   const bool changed = !t.state || *t.state != m.state;
   t.state = m.state;
+  t.status_robot = m.robot_id;
   if (t.robot < 0) t.robot = m.robot_id;
   t.start_step = m.start_step;
   t.finish_step = m.finish_step;

@@ -2,7 +2,8 @@
 // The dashboard's picture of a mission, built only from the messages it is fed (no DDS):
 // per robot its type, pose, trail, current task, usage vs planned usage, availability and
 // whether it is lost; per task its robot, place in the sequence, state and start / finish
-// steps; the mission's progress and makespan estimate; the POI estimates per tag. An
+// steps; the mission's progress and makespan estimate; the POI estimates per tag; the
+// coordinator's re-plans and its replies to run-time requests. An
 // optional scenario supplies what no topic carries: POI ground truth, and task locations
 // before the sequences arrive. tables.hpp turns it into the tables the views show.
 #include <Eigen/Core>
@@ -36,7 +37,8 @@ struct RobotEntry {
   bool usage_from_truth = false;
   double travelled_m = 0.0;               ///< planar distance the sim integrated
   std::optional<double> planned_usage_m;  ///< from the task sequence
-  std::vector<int> sequence;              ///< task ids in execution order
+  int plan_id = 0;                        ///< plan of the latest sequence, 0 before one
+  std::vector<int> sequence;              ///< task ids of that sequence in execution order
   bool return_to_start = false;           ///< route ends back at the start
   bool available = true;
   bool lost = false;
@@ -52,9 +54,17 @@ struct TaskEntry {
   double x = 0.0, y = 0.0, z = 0.0;  ///< location, m
   double cost_m = 0.0;
   std::vector<int> prerequisites;
-  TaskGeometry geometry;           ///< Table 4.1 parameters (paths of C, D)
-  int robot = -1;                  ///< assigned robot id, -1 if none
-  int order = 0;                   ///< 1-based position in the robot's sequence, 0 if none
+  TaskGeometry geometry;  ///< Table 4.1 parameters (paths of C, D)
+  /// Assigned robot: the one of the newest sequence that held it, while that robot's current
+  /// sequence still holds it; else (done, then dropped from a re-plan's tails) the robot of
+  /// its last status; -1 if none.
+  int robot = -1;
+  int order = 0;    ///< 1-based position in the robot's sequence, 0 if none
+  int plan_id = 0;  ///< plan of the sequence that holds it, 0 if none
+  /// Every plan whose sequences held it: plan id -> robot (assignment history).
+  std::map<int, int> robot_by_plan;
+  int status_robot = -1;           ///< robot of the last status, -1 before one
+  bool from_scenario = false;      ///< preloaded from the scenario (so never "added")
   std::optional<TaskState> state;  ///< last reported state
   long long start_step = -1;
   long long finish_step = -1;
@@ -107,6 +117,12 @@ class DashboardState {
   const std::map<int, TaskEntry>& tasks() const { return tasks_; }
   const std::map<int, PoiEntry>& pois() const { return pois_; }
   const MissionEntry& mission() const { return mission_; }
+  /// Re-plans by plan id (mission/replan).
+  const std::map<int, ReplanMsg>& replans() const { return replans_; }
+  /// Request replies in arrival order, one per request id (a repeat replaces it in place).
+  const std::vector<RequestReplyMsg>& replies() const { return replies_; }
+  /// Lowest plan id of any sequence seen, 0 before one.
+  int first_plan_id() const { return first_plan_id_; }
 
   /// Tasks reported done.
   int tasks_done() const;
@@ -126,7 +142,11 @@ class DashboardState {
   std::vector<std::string> on(const MissionStatusMsg& m);
   std::vector<std::string> on(const PoiEstimateMsg& m);
   std::vector<std::string> on(const TruthMsg& m);
+  std::vector<std::string> on(const ReplanMsg& m);
+  std::vector<std::string> on(const RequestReplyMsg& m);
   RobotEntry& robot(int id);
+  void assign(TaskEntry& task);
+  void update_paths(const RobotEntry& robot);
   void add_trail_point(RobotEntry& robot, const Pose& pose);
   void update_task_path(TaskEntry& task, const RobotEntry& robot, Eigen::Vector3d& position);
   std::optional<double> max_speed_mps(const std::string& type) const;
@@ -137,6 +157,9 @@ class DashboardState {
   std::map<int, TaskEntry> tasks_;
   std::map<int, PoiEntry> pois_;
   std::map<int, double> trail_spacing_;  // robot id -> current spacing
+  std::map<int, ReplanMsg> replans_;
+  std::vector<RequestReplyMsg> replies_;
+  int first_plan_id_ = 0;
   MissionEntry mission_;
   long version_ = 0;
 };

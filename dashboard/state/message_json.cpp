@@ -147,6 +147,22 @@ json body(const TruthMsg& m) {
           {"end_reason", m.end_reason}};
 }
 
+json body(const ReplanMsg& m) {
+  return {{"plan_id", m.plan_id},
+          {"step", m.step},
+          {"reason", m.reason},
+          {"tasks_moved", m.tasks_moved},
+          {"tasks_added", m.tasks_added},
+          {"tasks_cancelled", m.tasks_cancelled},
+          {"unallocatable", m.unallocatable},
+          {"runtime_s", m.runtime_s}};
+}
+json body(const RequestReplyMsg& m) {
+  return {{"request_id", m.request_id}, {"accepted", m.accepted}, {"task_id", m.task_id},
+          {"plan_id", m.plan_id},       {"robot_id", m.robot_id}, {"step", m.step},
+          {"reason", m.reason}};
+}
+
 Message parse(const std::string& kind, const json& j) {
   if (kind == "announce") {
     return AnnounceMsg{get<int>(j, "robot_id"), get<std::string>(j, "type"), pose_from(j, "start"),
@@ -220,14 +236,35 @@ Message parse(const std::string& kind, const json& j) {
     m.end_reason = get<std::string>(j, "end_reason");
     return m;
   }
+  if (kind == "replan") {
+    return ReplanMsg{get<int>(j, "plan_id"),
+                     get<long long>(j, "step"),
+                     get<std::string>(j, "reason"),
+                     get<std::vector<int>>(j, "tasks_moved"),
+                     get<std::vector<int>>(j, "tasks_added"),
+                     get<std::vector<int>>(j, "tasks_cancelled"),
+                     get<std::vector<int>>(j, "unallocatable"),
+                     get<double>(j, "runtime_s")};
+  }
+  if (kind == "request_reply") {
+    return RequestReplyMsg{get<std::string>(j, "request_id"),
+                           get<bool>(j, "accepted"),
+                           get<int>(j, "task_id"),
+                           get<int>(j, "plan_id"),
+                           get<int>(j, "robot_id"),
+                           get<long long>(j, "step"),
+                           get<std::string>(j, "reason")};
+  }
   throw InputError(fmt::format("kind: unknown message kind '{}'", kind));
 }
 
 }  // namespace
 
 const char* kind_of(const Message& message) {
-  static constexpr const char* kKinds[] = {"announce",       "state", "sequence", "task_status",
-                                           "mission_status", "poi",   "truth"};
+  static constexpr const char* kKinds[] = {"announce",    "state",          "sequence",
+                                           "task_status", "mission_status", "poi",
+                                           "truth",       "replan",         "request_reply"};
+  static_assert(std::size(kKinds) == std::variant_size_v<Message>);
   return kKinds[message.index()];
 }
 

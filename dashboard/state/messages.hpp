@@ -62,15 +62,7 @@ struct SequenceMsg {
 
 /// Task life cycle (idl TaskState): travelling to it, waiting at it for a prerequisite,
 /// performing it.
-enum class TaskState {
-  kAssigned,
-  kTravelling,
-  kWaiting,
-  kActive,
-  kDone,
-  kFailed,
-  kCancelled
-};
+enum class TaskState { kAssigned, kTravelling, kWaiting, kActive, kDone, kFailed, kCancelled };
 
 /// mission/task_status (TaskStatus).
 struct TaskStatusMsg {
@@ -140,8 +132,32 @@ struct TruthMsg {
   std::string end_reason;
 };
 
+/// mission/replan (MissionReplan): one re-plan of the coordinator, keyed by plan id.
+struct ReplanMsg {
+  int plan_id = 0;
+  long long step = 0;                ///< lockstep step it took effect at
+  std::string reason;                ///< "robot 1 lost; r-7: add task 100; tag 3 -> task 1003", ...
+  std::vector<int> tasks_moved;      ///< open tasks that changed robot
+  std::vector<int> tasks_added;      ///< tasks new in this plan (requests, POIs)
+  std::vector<int> tasks_cancelled;  ///< tasks cancelled by this plan
+  std::vector<int> unallocatable;    ///< tasks no live robot can take
+  double runtime_s = 0.0;            ///< time the re-plan took
+};
+
+/// mission/task_request_reply (TaskRequestReply): the answer to one run-time request.
+struct RequestReplyMsg {
+  std::string request_id;
+  bool accepted = false;
+  int task_id = -1;     ///< the task added or cancelled
+  int plan_id = 0;      ///< plan that contains the change (accepted)
+  int robot_id = -1;    ///< robot the added task went to, -1 otherwise
+  long long step = -1;  ///< step the change took effect at
+  std::string reason;   ///< why it was rejected ("key: reason"), or what else changed
+};
+
+// New kinds go at the end: a recording names kinds, and old recordings must still replay.
 using Message = std::variant<AnnounceMsg, StateMsg, SequenceMsg, TaskStatusMsg, MissionStatusMsg,
-                             PoiEstimateMsg, TruthMsg>;
+                             PoiEstimateMsg, TruthMsg, ReplanMsg, RequestReplyMsg>;
 
 const char* to_string(TaskState state);     ///< "assigned", "travelling", ...
 const char* to_string(MissionState state);  ///< "allocating", "running", ...

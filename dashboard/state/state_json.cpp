@@ -34,6 +34,23 @@ std::map<int, std::string> robot_colours(const DashboardState& state) {
   return colours;
 }
 
+json replan_json(const ReplanMsg& r) {
+  return {{"plan_id", r.plan_id},
+          {"step", r.step},
+          {"reason", r.reason},
+          {"tasks_moved", r.tasks_moved},
+          {"tasks_added", r.tasks_added},
+          {"tasks_cancelled", r.tasks_cancelled},
+          {"unallocatable", r.unallocatable},
+          {"runtime_s", r.runtime_s}};
+}
+
+json reply_json(const RequestReplyMsg& r) {
+  return {{"request_id", r.request_id}, {"accepted", r.accepted}, {"task_id", r.task_id},
+          {"plan_id", r.plan_id},       {"robot", r.robot_id},    {"step", r.step},
+          {"reason", r.reason}};
+}
+
 }  // namespace
 
 json tables_json(const Tables& t) {
@@ -53,7 +70,12 @@ json tables_json(const Tables& t) {
                     {"total_cost_m", m.total_cost_m},
                     {"min_separation_m", finite_or_null(m.min_separation_m)},
                     {"finished", m.finished},
-                    {"reason", m.reason}};
+                    {"reason", m.reason},
+                    {"replans", m.replans},
+                    {"tasks_added", m.tasks_added},
+                    {"tasks_reassigned", m.tasks_reassigned},
+                    {"tasks_cancelled", m.tasks_cancelled},
+                    {"tasks_unallocatable", m.tasks_unallocatable}};
   out["robots"] = json::array();
   for (const RobotRow& r : t.robots) {
     out["robots"].push_back({{"id", r.id},
@@ -79,7 +101,13 @@ json tables_json(const Tables& t) {
                             {"order", r.order},
                             {"state", r.state},
                             {"start_step", r.start_step},
-                            {"finish_step", r.finish_step}});
+                            {"finish_step", r.finish_step},
+                            {"robots", r.robots},
+                            {"previous_robot", r.previous_robot},
+                            {"added", r.added},
+                            {"added_step", r.added_step},
+                            {"unallocatable", r.unallocatable},
+                            {"change", r.change}});
   }
   out["pois"] = json::array();
   for (const PoiRow& r : t.pois) {
@@ -90,6 +118,10 @@ json tables_json(const Tables& t) {
                            {"truth", point(r.truth)},
                            {"error_m", optional_number(r.error_m)}});
   }
+  out["replans"] = json::array();
+  for (const ReplanMsg& r : t.replans) out["replans"].push_back(replan_json(r));
+  out["replies"] = json::array();
+  for (const RequestReplyMsg& r : t.replies) out["replies"].push_back(reply_json(r));
   return out;
 }
 
@@ -137,6 +169,9 @@ json map_json(const DashboardState& state) {
                      {"robot", t.robot},
                      {"order", t.order},
                      {"state", row.state},
+                     {"added", row.added},
+                     {"previous_robot", row.previous_robot},
+                     {"unallocatable", row.unallocatable},
                      {"colour", colour == colours.end() ? "#888888" : colour->second},
                      {"path", points(t.path)}});
     grow(t.x, t.y);
@@ -163,7 +198,10 @@ json map_json(const DashboardState& state) {
     if (r.start) route.push_back({r.start->x, r.start->y});
     for (const int task : r.sequence) {
       const auto it = state.tasks().find(task);
-      if (it != state.tasks().end()) route.push_back({it->second.x, it->second.y});
+      // A newer plan of another robot may hold it (the stale sequence of a lost robot).
+      if (it != state.tasks().end() && it->second.robot == id) {
+        route.push_back({it->second.x, it->second.y});
+      }
     }
     if (r.return_to_start && r.start && route.size() > 1) route.push_back({r.start->x, r.start->y});
     routes.push_back({{"robot", id}, {"colour", colours.at(id)}, {"points", route}});
@@ -220,9 +258,17 @@ json final_state_json(const DashboardState& state) {
                      {"robot", t.robot},
                      {"state", t.state},
                      {"start_step", t.start_step},
-                     {"finish_step", t.finish_step}});
+                     {"finish_step", t.finish_step},
+                     {"assigned_to", t.robots}});
   }
   out["tasks"] = tasks;
+  // The report's replans keys, and the request replies seen (the report's "requests").
+  json replans = json::array();
+  for (const ReplanMsg& r : tables.replans) replans.push_back(replan_json(r));
+  out["replans"] = replans;
+  json requests = json::array();
+  for (const RequestReplyMsg& r : state.replies()) requests.push_back(reply_json(r));
+  out["requests"] = requests;
   json pois = json::array();
   for (const PoiRow& p : tables.pois) {
     if (!p.estimate) continue;

@@ -9,7 +9,8 @@
 
 namespace tcf::dash {
 
-/// {"mission": {...}, "robots": [...], "tasks": [...], "pois": [...]}; unknown values are null.
+/// {"mission": {...}, "robots": [...], "tasks": [...], "pois": [...], "replans": [...],
+/// "replies": [...]}; unknown values are null.
 nlohmann::json tables_json(const Tables& tables);
 
 /// Geometry for the map: robots (pose, heading, safety and body radius, colour, trail),
@@ -23,7 +24,10 @@ nlohmann::json snapshot_json(const DashboardState& state);
 /// The final state in report.json's keys: scenario, algorithm, completed, steps, dt_s,
 /// makespan_s, min_separation_m, lost_robots, tasks_total, tasks_done,
 /// robots [{id, type, sequence, planned_usage, actual_usage, travelled_m, tasks_done, lost}],
-/// tasks [{id, robot, state, start_step, finish_step}], pois [{tag_id, x, y, z, observations}].
+/// tasks [{id, robot, state, start_step, finish_step, assigned_to}],
+/// pois [{tag_id, x, y, z, observations}], replans [{plan_id, step, reason, tasks_moved,
+/// tasks_added, tasks_cancelled, unallocatable, runtime_s}],
+/// requests [{request_id, accepted, task_id, plan_id, robot, step, reason}].
 nlohmann::json final_state_json(const DashboardState& state);
 
 }  // namespace tcf::dash

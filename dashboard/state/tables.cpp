@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "dashboard/state/task_changes.hpp"
+
 namespace tcf::dash {
 namespace {
 
@@ -15,12 +17,14 @@ RobotRow robot_row(const RobotEntry& r, const DashboardState& state) {
   row.planned_usage_m = r.planned_usage_m;
   row.available = r.available;
   row.lost = r.lost;
-  row.tasks_total = static_cast<int>(r.sequence.size());
-  // Count from task status (authoritative); the agent's own count can lag a message behind.
+  // The tasks assigned to it now (a re-plan moves tasks between robots and publishes the
+  // open tails only). Done counts from task status (authoritative); the agent's own count
+  // can lag a message behind.
   int done = 0;
-  for (const int id : r.sequence) {
-    const auto it = state.tasks().find(id);
-    if (it != state.tasks().end() && it->second.state == TaskState::kDone) ++done;
+  for (const auto& [id, t] : state.tasks()) {
+    if (t.robot != r.id) continue;
+    ++row.tasks_total;
+    if (t.state == TaskState::kDone) ++done;
   }
   row.tasks_done = std::max(done, std::min(r.tasks_done, row.tasks_total));
   if (r.lost) {
@@ -98,7 +102,19 @@ Tables make_tables(const DashboardState& state) {
   m.finished = state.finished();
   for (const auto& [id, r] : state.robots()) tables.robots.push_back(robot_row(r, state));
   for (const auto& [id, t] : state.tasks()) tables.tasks.push_back(task_row(t));
+  annotate_task_changes(state, tables.tasks);
   for (const auto& [id, p] : state.pois()) tables.pois.push_back(poi_row(p));
+  for (const auto& [plan, r] : state.replans()) tables.replans.push_back(r);
+  const auto& replies = state.replies();
+  const std::size_t skip = replies.size() > kMaxReplyRows ? replies.size() - kMaxReplyRows : 0;
+  tables.replies.assign(replies.begin() + static_cast<std::ptrdiff_t>(skip), replies.end());
+  m.replans = static_cast<int>(tables.replans.size());
+  for (const TaskRow& t : tables.tasks) {
+    m.tasks_added += t.added ? 1 : 0;
+    m.tasks_reassigned += t.previous_robot >= 0 ? 1 : 0;
+    m.tasks_cancelled += t.state == "cancelled" ? 1 : 0;
+    m.tasks_unallocatable += t.unallocatable ? 1 : 0;
+  }
   if (!mission.status) {
     for (const TaskRow& t : tables.tasks) m.tasks_assigned += t.robot >= 0 ? 1 : 0;
   }

@@ -1,6 +1,7 @@
 #pragma once
 // The tables every view shows (terminal, web side panel, --state-out), computed from a
-// DashboardState: one row per robot, per task, per POI tag, and the mission summary.
+// DashboardState: one row per robot, per task (with what the re-plans did to it), per POI
+// tag, the mission summary, the re-plans and the request replies.
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -19,8 +20,8 @@ struct RobotRow {
   std::optional<double> planned_usage_m;  ///< u_i of the plan
   bool available = true;
   bool lost = false;
-  int tasks_done = 0;   ///< tasks of its sequence reported done
-  int tasks_total = 0;  ///< length of its sequence
+  int tasks_done = 0;   ///< of those, reported done
+  int tasks_total = 0;  ///< tasks assigned to it (TaskRow::robot)
   /// One word: "lost", "done" (sequence complete), "waiting", "busy", "idle".
   std::string status;
 };
@@ -35,6 +36,16 @@ struct TaskRow {
   std::string state;
   long long start_step = -1;
   long long finish_step = -1;
+  std::vector<int> robots;     ///< every robot a sequence gave it to, in plan order
+  int previous_robot = -1;     ///< re-assigned: the robot it had before the current one
+  bool added = false;          ///< not in the first plan (a request, a scripted event, a POI)
+  long long added_step = -1;   ///< step of the re-plan that added it, -1 if not known
+  bool unallocatable = false;  ///< a re-plan found no robot for it and no later plan holds it
+  /// What the re-plans did to it, "" if nothing; parts joined by "; ", in this order:
+  /// "added at step 500 (r-7: add task 100)", "moved from r0 at step 800 (robot 0 lost)",
+  /// "unallocatable since step 800 (...)", "cancelled at step 900 (r-9: cancel task 7)".
+  /// The parenthesis is the part of the re-plan's reason that names the task, else all of it.
+  std::string change;
 };
 
 struct PoiRow {
@@ -62,13 +73,23 @@ struct MissionRow {
   double min_separation_m = 0.0;  ///< +inf until two robots were seen
   bool finished = false;
   std::string reason;  ///< mission status reason, else the sim's end reason
+  int replans = 0;     ///< re-plans seen
+  int tasks_added = 0;
+  int tasks_reassigned = 0;  ///< tasks with a previous robot
+  int tasks_cancelled = 0;
+  int tasks_unallocatable = 0;
 };
+
+/// At most this many request replies go into the tables (the newest).
+inline constexpr std::size_t kMaxReplyRows = 20;
 
 struct Tables {
   MissionRow mission;
-  std::vector<RobotRow> robots;  ///< by id
-  std::vector<TaskRow> tasks;    ///< by id
-  std::vector<PoiRow> pois;      ///< by tag id
+  std::vector<RobotRow> robots;          ///< by id
+  std::vector<TaskRow> tasks;            ///< by id
+  std::vector<PoiRow> pois;              ///< by tag id
+  std::vector<ReplanMsg> replans;        ///< the plan changes, by plan id
+  std::vector<RequestReplyMsg> replies;  ///< the newest kMaxReplyRows, oldest first
 };
 
 Tables make_tables(const DashboardState& state);

@@ -61,6 +61,37 @@ std::string task_cell(const TaskRow& t) {
   return fmt::format("T{:<3}{:<4}{} {:>5}", t.id, robot, short_state(t.state), when);
 }
 
+/// One character after a task cell: what the re-plans did to it (see the section header).
+char task_marker(const TaskRow& t) {
+  if (t.unallocatable) return '!';
+  if (t.previous_robot >= 0) return '>';
+  if (t.added) return '+';
+  return ' ';
+}
+
+std::string replan_line(const ReplanMsg& r) {
+  return fmt::format("plan {} @{} mv {} add {} cncl {} unal {} {:.1f} ms: {}", r.plan_id, r.step,
+                     r.tasks_moved.size(), r.tasks_added.size(), r.tasks_cancelled.size(),
+                     r.unallocatable.size(), r.runtime_s * 1e3, r.reason);
+}
+
+std::string reply_line(const RequestReplyMsg& r) {
+  if (!r.accepted) return fmt::format("req {} REJECTED: {}", r.request_id, r.reason);
+  std::string line = fmt::format("req {} ok T{}", r.request_id, r.task_id);
+  if (r.robot_id >= 0) line += fmt::format(" -> r{}", r.robot_id);
+  line += fmt::format(" plan {} @{}", r.plan_id, r.step);
+  if (!r.reason.empty()) line += ": " + r.reason;
+  return line;
+}
+
+/// The plan changes, oldest first: re-plans by plan id, then the request replies.
+std::vector<std::string> change_lines(const Tables& tables) {
+  std::vector<std::string> out;
+  for (const ReplanMsg& r : tables.replans) out.push_back(replan_line(r));
+  for (const RequestReplyMsg& r : tables.replies) out.push_back(reply_line(r));
+  return out;
+}
+
 std::string poi_line(const PoiRow& p) {
   std::string est = p.estimate ? fmt::format("({:7.2f},{:7.2f})", p.estimate->x(), p.estimate->y())
                                : std::string("(      -,      -)");
@@ -91,37 +122,61 @@ std::vector<std::string> render_screen(const Tables& tables, const ScreenSize& s
   lines.push_back(header_line(tables.mission));
   lines.push_back(progress_line(tables.mission));
 
-  // Budget: robots first, then tasks, then POIs (each section has a header line).
+  // Budget: robots first, then tasks, then plan changes, then POIs (each section has a
+  // header line).
   const int poi_lines = tables.pois.empty() ? 0 : 1 + std::min<int>(3, tables.pois.size());
+  const std::vector<std::string> changes = change_lines(tables);
+  const int change_lines_max = changes.empty() ? 0 : 1 + std::min<int>(4, changes.size());
+  const int reserved = poi_lines + change_lines_max;
   int left = height - static_cast<int>(lines.size());
-  const int robot_rows = std::min<int>(tables.robots.size(), std::max(1, left - 2 - poi_lines - 2));
+  const int robot_rows = std::min<int>(tables.robots.size(), std::max(1, left - 2 - reserved - 2));
   lines.push_back("ROBOT TYPE           X       Y  YAW TASK  USAGE / PLAN (m)  DONE    STATE");
   for (int i = 0; i < robot_rows; ++i) lines.push_back(robot_line(tables.robots[i]));
   if (robot_rows < static_cast<int>(tables.robots.size())) {
     lines.back() = fmt::format("+{} more robots", tables.robots.size() - robot_rows + 1);
   }
 
-  left = height - static_cast<int>(lines.size()) - poi_lines;
+  left = height - static_cast<int>(lines.size()) - reserved;
   if (left >= 2 && !tables.tasks.empty()) {
-    const int cell_width = 19;
-    const int per_line = std::max(1, (width + 2) / cell_width);
+    // A cell is 18 characters and its marker; cells are one blank apart: 20 n - 1 columns.
+    const int per_line = std::max(1, (width + 1) / 20);
     const int task_lines = (static_cast<int>(tables.tasks.size()) + per_line - 1) / per_line;
     const int shown_lines = std::min(task_lines, left - 1);
-    lines.push_back("TASKS (id robot state step: start if active, finish if done)");
+    const bool marked = std::any_of(tables.tasks.begin(), tables.tasks.end(),
+                                    [](const TaskRow& t) { return task_marker(t) != ' '; });
+    lines.push_back(marked ? "TASKS (id robot state step; + added, > re-assigned, ! unallocatable)"
+                           : "TASKS (id robot state step: start if active, finish if done)");
     for (int l = 0; l < shown_lines; ++l) {
       std::string line;
       for (int c = 0; c < per_line; ++c) {
         const std::size_t i = static_cast<std::size_t>(l * per_line + c);
         if (i >= tables.tasks.size()) break;
-        if (c > 0) line += "  ";
+        if (c > 0) line += ' ';
         line += task_cell(tables.tasks[i]);
+        line += task_marker(tables.tasks[i]);  // in the first of the two separating blanks
       }
+      if (!line.empty() && line.back() == ' ') line.pop_back();
       lines.push_back(line);
     }
     if (shown_lines < task_lines) {
       const int shown = (shown_lines - 1) * per_line;
       lines.back() = fmt::format("+{} more tasks", tables.tasks.size() - shown);
     }
+  }
+
+  left = height - static_cast<int>(lines.size()) - poi_lines;
+  if (!changes.empty() && left >= 2) {
+    const MissionRow& m = tables.mission;
+    const int rows = std::min<int>(changes.size(), left - 1);
+    std::string header = fmt::format(
+        "PLAN CHANGES: {} re-plans, {} moved, {} added, {} cancelled, {} unalloc", m.replans,
+        m.tasks_reassigned, m.tasks_added, m.tasks_cancelled, m.tasks_unallocatable);
+    if (rows < static_cast<int>(changes.size())) {
+      header += fmt::format(" (+{} older)", changes.size() - rows);
+    }
+    lines.push_back(header);
+    for (std::size_t i = changes.size() - rows; i < changes.size(); ++i)
+      lines.push_back(changes[i]);
   }
 
   left = height - static_cast<int>(lines.size());

@@ -15,8 +15,10 @@ struct ScreenSize {
 };
 
 /// The screen as lines: never more than size.height lines, none longer than size.width.
-/// Mission header, one row per robot, tasks in compact cells, POIs; sections that do not
-/// fit end with a "+N more" line.
+/// Mission header, one row per robot, tasks in compact cells (each followed by a marker:
+/// '+' added after the first plan, '>' re-assigned, '!' unallocatable), the plan changes
+/// (re-plans, then request replies; the newest that fit), POIs; sections that do not fit
+/// end with a "+N more" line.
 std::vector<std::string> render_screen(const Tables& tables, const ScreenSize& size = {});
 
 /// ANSI frame that redraws `lines` in place: cursor home, each line cleared to its end,

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/dds/sequence.hpp"
+#include "dashboard/dds/online_samples.hpp"
 
 namespace tcf::dash {
 namespace {
@@ -106,6 +107,49 @@ TEST(ConvertDds, StatusEnumsMapOneToOne) {
   EXPECT_EQ(m.state, MissionState::kAborted);
   EXPECT_EQ(m.scenario, "6T-2R");
   EXPECT_EQ(m.algorithm, "");  // null string field
+}
+
+TEST(ConvertDds, ReplanAndRequestReply) {
+  std::string reason = "robot 0 lost; r-7: add task 100";
+  std::vector<int32_t> moved = {2, 5};
+  std::vector<int32_t> added = {100};
+  std::vector<int32_t> none;
+  std::vector<int32_t> stuck = {9};
+  ReplanSample replan{};
+  replan.plan_id = 3;
+  replan.step = 800;
+  replan.reason = dds::borrow(reason);
+  dds::borrow(replan.tasks_moved, moved);
+  dds::borrow(replan.tasks_added, added);
+  dds::borrow(replan.tasks_cancelled, none);
+  dds::borrow(replan.unallocatable, stuck);
+  replan.runtime_s = 0.0125;
+  const ReplanMsg r = from_dds(replan);
+  EXPECT_EQ(r.plan_id, 3);
+  EXPECT_EQ(r.step, 800);
+  EXPECT_EQ(r.reason, reason);
+  EXPECT_EQ(r.tasks_moved, (std::vector<int>{2, 5}));
+  EXPECT_EQ(r.tasks_added, (std::vector<int>{100}));
+  EXPECT_TRUE(r.tasks_cancelled.empty());
+  EXPECT_EQ(r.unallocatable, (std::vector<int>{9}));
+  EXPECT_DOUBLE_EQ(r.runtime_s, 0.0125);
+
+  std::string id = "host-12-1";
+  std::string why = "type: unknown task type 'Z'";
+  RequestReplySample reply{};
+  reply.request_id = dds::borrow(id);
+  reply.accepted = false;
+  reply.task_id = 100;
+  reply.robot_id = -1;
+  reply.step = -1;
+  reply.reason = dds::borrow(why);
+  const RequestReplyMsg m = from_dds(reply);
+  EXPECT_EQ(m.request_id, id);
+  EXPECT_FALSE(m.accepted);
+  EXPECT_EQ(m.task_id, 100);
+  EXPECT_EQ(m.plan_id, 0);
+  EXPECT_EQ(m.robot_id, -1);
+  EXPECT_EQ(m.reason, why);
 }
 
 }  // namespace

@@ -128,7 +128,8 @@ function drawMap(map) {
     if (t.state === 'active') s += `<circle cx="${x}" cy="${y}" r="12" fill="none" stroke="${t.colour}" stroke-width="2"/>`;
     s += taskShape(t.type, x, y, fill);
     const order = t.order > 0 ? ` #${t.order}` : '';
-    s += `<text x="${x + 9}" y="${y - 8}" class="label">T${t.id} ${esc(t.type)}${order}${done ? ' \u2713' : ''}</text></g>`;
+    const marks = (t.added ? ' +' : '') + (t.previous_robot >= 0 ? ` (was r${t.previous_robot})` : '') + (t.unallocatable ? ' !' : '');
+    s += `<text x="${x + 9}" y="${y - 8}" class="label">T${t.id} ${esc(t.type)}${order}${marks}${done ? ' \u2713' : ''}</text></g>`;
   }
   s += '</g><g class="pois">';
   for (const p of map.pois) {
@@ -194,13 +195,45 @@ function drawTables(t, colours) {
     [`${r.tasks_done}/${r.tasks_total}`, 'num'],
     [esc(r.status), 'st-' + esc(r.status)]])).join('');
   document.querySelector('#tasks-table tbody').innerHTML = t.tasks.map(k => row([
-    ['T' + k.id], [esc(k.type)], [k.robot >= 0 ? 'r' + k.robot : '-'], [k.order || '-', 'num'],
-    [esc(k.state), 'st-' + esc(k.state)], [k.start_step >= 0 ? k.start_step : '-', 'num'],
-    [k.finish_step >= 0 ? k.finish_step : '-', 'num']])).join('');
+    ['T' + k.id + taskMarker(k)], [esc(k.type)],
+    [(k.robot >= 0 ? 'r' + k.robot : '-') + (k.previous_robot >= 0 ? ` <span class="prev">(was r${k.previous_robot})</span>` : '')],
+    [k.order || '-', 'num'],
+    [esc(k.state) + (k.unallocatable ? ' <span class="st-unallocatable">unallocatable</span>' : ''), 'st-' + esc(k.state)],
+    [k.start_step >= 0 ? k.start_step : '-', 'num'],
+    [k.finish_step >= 0 ? k.finish_step : '-', 'num'], [esc(k.change), 'change']])).join('');
+  drawChanges(t);
   const p3 = p => p ? `${fmt(p.x, 2)}, ${fmt(p.y, 2)}` : '-';
   document.querySelector('#pois-table tbody').innerHTML = t.pois.map(p => row([
     [p.tag_id], [p3(p.estimate), 'num'], [p.observations, 'num'], [p.robots, 'num'],
     [p3(p.truth), 'num'], [fmt(p.error_m, 3), 'num']])).join('');
+}
+
+// Marks in the task column: + added after the first plan, > re-assigned, ! unallocatable.
+function taskMarker(k) {
+  const marks = (k.added ? '+' : '') + (k.previous_robot >= 0 ? '>' : '') + (k.unallocatable ? '!' : '');
+  return marks ? ` <span class="mark">${marks}</span>` : '';
+}
+const ids = list => list.length ? list.map(id => 'T' + id).join(' ') : '-';
+
+// The plan changes panel: one row per re-plan, then the latest request replies.
+function drawChanges(t) {
+  const m = t.mission;
+  document.getElementById('changes-summary').textContent = t.replans.length || t.replies.length
+    ? `${m.replans} re-plans: ${m.tasks_reassigned} tasks re-assigned, ${m.tasks_added} added, ` +
+      `${m.tasks_cancelled} cancelled, ${m.tasks_unallocatable} unallocatable`
+    : 'none yet';
+  document.querySelector('#replans-table tbody').innerHTML = t.replans.map(r => row([
+    [r.plan_id, 'num'], [r.step, 'num'], [esc(r.reason)],
+    [`${r.tasks_moved.length} <span class="ids">${ids(r.tasks_moved)}</span>`, 'num'],
+    [`${r.tasks_added.length} <span class="ids">${ids(r.tasks_added)}</span>`, 'num'],
+    [`${r.tasks_cancelled.length} <span class="ids">${ids(r.tasks_cancelled)}</span>`, 'num'],
+    [`${r.unallocatable.length} <span class="ids">${ids(r.unallocatable)}</span>`, 'num'],
+    [fmt(r.runtime_s * 1e3, 1), 'num']])).join('');
+  document.querySelector('#replies-table tbody').innerHTML = t.replies.map(r => row([
+    [esc(r.request_id)], [r.accepted ? 'accepted' : 'rejected', r.accepted ? 'st-done' : 'st-failed'],
+    [r.task_id >= 0 ? 'T' + r.task_id : '-'], [r.robot >= 0 ? 'r' + r.robot : '-'],
+    [r.accepted ? r.plan_id : '-', 'num'], [r.accepted ? r.step : '-', 'num'],
+    [esc(r.reason)]])).join('');
 }
 
 let latest = null;
