@@ -180,8 +180,9 @@ int DashboardState::tasks_done() const {
 }
 
 int DashboardState::tasks_total() const {
-  if (mission_.status && mission_.status->tasks_total > 0) return mission_.status->tasks_total;
-  return static_cast<int>(tasks_.size());
+  // Tasks added at run time (requests, POIs) count as soon as they are known.
+  const int known = static_cast<int>(tasks_.size());
+  return mission_.status ? std::max(mission_.status->tasks_total, known) : known;
 }
 
 bool DashboardState::finished() const {

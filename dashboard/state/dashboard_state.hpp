@@ -126,7 +126,8 @@ class DashboardState {
 
   /// Tasks reported done.
   int tasks_done() const;
-  /// Tasks in the scenario: the mission status's count, else the tasks known.
+  /// Tasks of the mission: the mission status's count, or the tasks known if more (tasks
+  /// added at run time).
   int tasks_total() const;
   /// The mission ended: mission status finished / aborted, or the sim's last snapshot.
   bool finished() const;

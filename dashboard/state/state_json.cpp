@@ -225,7 +225,9 @@ json final_state_json(const DashboardState& state) {
   out["scenario"] = m.scenario;
   out["algorithm"] = m.algorithm;
   out["plan_id"] = m.plan_id;
-  out["completed"] = m.tasks_total > 0 && m.tasks_done == m.tasks_total;
+  // As the report: every task done but those cancelled or left unallocatable.
+  out["completed"] = m.tasks_total > 0 && m.tasks_done > 0 &&
+                     m.tasks_done + m.tasks_cancelled + m.tasks_unallocatable == m.tasks_total;
   out["steps"] = std::max<long long>(0, m.step);
   out["dt_s"] = state.mission().dt_s;
   long long last_finish = -1;

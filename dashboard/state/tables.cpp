@@ -109,6 +109,8 @@ Tables make_tables(const DashboardState& state) {
   const std::size_t skip = replies.size() > kMaxReplyRows ? replies.size() - kMaxReplyRows : 0;
   tables.replies.assign(replies.begin() + static_cast<std::ptrdiff_t>(skip), replies.end());
   m.replans = static_cast<int>(tables.replans.size());
+  // The newest plan: a re-plan may come before the mission status that names it.
+  if (!tables.replans.empty()) m.plan_id = std::max(m.plan_id, tables.replans.back().plan_id);
   for (const TaskRow& t : tables.tasks) {
     m.tasks_added += t.added ? 1 : 0;
     m.tasks_reassigned += t.previous_robot >= 0 ? 1 : 0;

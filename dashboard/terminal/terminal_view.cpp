@@ -58,7 +58,10 @@ std::string task_cell(const TaskRow& t) {
     step = t.start_step;
   }
   const std::string when = step >= 0 ? fmt::format("{}", step) : "";
-  return fmt::format("T{:<3}{:<4}{} {:>5}", t.id, robot, short_state(t.state), when);
+  // "T0  r0  ", "T100 r1 ", "T1003 r1": ids of POI-made tasks run to four digits.
+  std::string head = fmt::format("T{:<3}", t.id);
+  if (head.back() != ' ') head += ' ';
+  return fmt::format("{:<8}{} {:>5}", head + robot, short_state(t.state), when);
 }
 
 /// One character after a task cell: what the re-plans did to it (see the section header).

@@ -25,8 +25,7 @@ inline TruthMsg truth_r0_lost(long long step) {
 
 /// r0 is lost at step 40; plan 2 moves its open T2 to r1 (T1 done, so r1's tail is T2).
 inline std::vector<Message> loss_replan_messages() {
-  return {truth_r0_lost(40),
-          ReplanMsg{2, 40, "robot 0 lost", {2}, {}, {}, {}, 0.0123},
+  return {truth_r0_lost(40), ReplanMsg{2, 40, "robot 0 lost", {2}, {}, {}, {}, 0.0123},
           SequenceMsg{1, 2, 9.0, false, {fixture_t2()}}};
 }
 

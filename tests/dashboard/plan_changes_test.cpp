@@ -64,8 +64,8 @@ TEST(PlanChanges, LostRobotsTaskFollowsTheNewerSequenceWithItsPreviousRobot) {
 }
 
 TEST(PlanChanges, ArrivalOrderDoesNotChangeTheTaskTable) {
-  const std::string expected = text(
-      row(make_tables(fed(test::fixture_messages(), test::loss_replan_messages())), 2));
+  const std::string expected =
+      text(row(make_tables(fed(test::fixture_messages(), test::loss_replan_messages())), 2));
   auto reordered = test::loss_replan_messages();
   std::reverse(reordered.begin(), reordered.end());
   // r0's plan-1 sequence delivered again after the re-plan (a late latched sample).
@@ -87,10 +87,10 @@ TEST(PlanChanges, ArrivalOrderDoesNotChangeTheTaskTable) {
 TEST(PlanChanges, LateJoinerSeesTheMoveButCallsNothingAdded) {
   // Joined after the re-plan: only the latched samples (r1's plan 2, which also lists T1
   // here, r0's stale plan 1, the re-plan record).
-  const Tables t = make_tables(
-      fed({test::fixture_messages()[0], test::fixture_messages()[1],
-           SequenceMsg{1, 2, 9.0, false, {{1, "F", 5.0, 3.0, 0.0, 0.0, {}, {}}, test::fixture_t2()}},
-           test::fixture_messages()[3], ReplanMsg{2, 40, "robot 0 lost", {2}, {}, {}, {}, 0.01}}));
+  const Tables t = make_tables(fed(
+      {test::fixture_messages()[0], test::fixture_messages()[1],
+       SequenceMsg{1, 2, 9.0, false, {{1, "F", 5.0, 3.0, 0.0, 0.0, {}, {}}, test::fixture_t2()}},
+       test::fixture_messages()[3], ReplanMsg{2, 40, "robot 0 lost", {2}, {}, {}, {}, 0.01}}));
   EXPECT_EQ(text(row(t, 2)),
             "T2 robot 1 order 2 assigned start -1 finish -1 robots [0,1] previous 0 added 0 at "
             "-1 unallocatable 0 | moved from r0 at step 40 (robot 0 lost)");
@@ -101,8 +101,8 @@ TEST(PlanChanges, LateJoinerSeesTheMoveButCallsNothingAdded) {
 
 TEST(PlanChanges, RequestedTaskIsAddedAtTheStepOfItsReplan) {
   DashboardState state = fed(test::fixture_messages());
-  const auto replan_notes = state.apply(
-      ReplanMsg{2, 50, "r-7: add task 100", {}, {100}, {}, {}, 0.0042});
+  const auto replan_notes =
+      state.apply(ReplanMsg{2, 50, "r-7: add task 100", {}, {100}, {}, {}, 0.0042});
   ASSERT_EQ(replan_notes.size(), 1u);
   EXPECT_EQ(replan_notes[0],
             "plan 2 at step 50: r-7: add task 100 (moved 0, added 1, cancelled 0, "
@@ -121,14 +121,13 @@ TEST(PlanChanges, RequestedTaskIsAddedAtTheStepOfItsReplan) {
   EXPECT_EQ(t.replies[0].request_id, "r-7");
   EXPECT_EQ(t.mission.tasks_added, 1);
   const auto j = tables_json(t);
-  EXPECT_EQ(j["replies"][0],
-            nlohmann::json({{"request_id", "r-7"},
-                            {"accepted", true},
-                            {"task_id", 100},
-                            {"plan_id", 2},
-                            {"robot", 1},
-                            {"step", 50},
-                            {"reason", ""}}));
+  EXPECT_EQ(j["replies"][0], nlohmann::json({{"request_id", "r-7"},
+                                             {"accepted", true},
+                                             {"task_id", 100},
+                                             {"plan_id", 2},
+                                             {"robot", 1},
+                                             {"step", 50},
+                                             {"reason", ""}}));
   EXPECT_EQ(j["tasks"][3]["change"], "added at step 50 (r-7: add task 100)");
   EXPECT_EQ(j["tasks"][3]["added_step"], 50);
 }
@@ -141,9 +140,10 @@ TEST(PlanChanges, PoiTaskWithoutAReplanIsAddedByTheFirstPlan) {
             "T1003 robot 1 order 1 assigned start -1 finish -1 robots [1] previous -1 added 1 "
             "at -1 unallocatable 0 | added");
   // Its re-plan names the tag that made it.
-  t = make_tables(fed(test::fixture_messages(),
-                      {poi_plan, ReplanMsg{2, 60, "robot 0 lost; tag 3 -> task 1003", {2},
-                                           {1003}, {}, {}, 0.002}}));
+  t = make_tables(
+      fed(test::fixture_messages(),
+          {poi_plan,
+           ReplanMsg{2, 60, "robot 0 lost; tag 3 -> task 1003", {2}, {1003}, {}, {}, 0.002}}));
   EXPECT_EQ(row(t, 1003).change, "added at step 60 (tag 3 -> task 1003)");
   EXPECT_EQ(row(t, 1003).added_step, 60);
   // The location follows the newest plan (a POI estimate that moved).
@@ -165,15 +165,19 @@ TEST(PlanChanges, PoiTaskWithoutAReplanIsAddedByTheFirstPlan) {
 }
 
 TEST(PlanChanges, CancelledTaskAndItsDependantSayWhy) {
-  auto then = std::vector<Message>{
-      SequenceMsg{0, 1, 12.0, false,
-                  {{0, "F", 2.0, 0.0, 0.0, 0.0, {}, {}}, test::fixture_t2(),
-                   {3, "F", 6.0, 0.0, 0.0, 0.0, {2}, {}}}},
-      ReplanMsg{2, 45, "r-9: cancel task 2", {}, {}, {2, 3}, {}, 0.001},
-      RequestReplyMsg{"r-9", true, 2, 2, -1, 45, "1 dependants cancelled too"},
-      SequenceMsg{0, 2, 4.0, false, {}},
-      TaskStatusMsg{2, 0, 2, TaskState::kCancelled, -1, 45, 4.0},
-      TaskStatusMsg{3, 0, 2, TaskState::kCancelled, -1, 45, 4.0}};
+  auto then =
+      std::vector<Message>{SequenceMsg{0,
+                                       1,
+                                       12.0,
+                                       false,
+                                       {{0, "F", 2.0, 0.0, 0.0, 0.0, {}, {}},
+                                        test::fixture_t2(),
+                                        {3, "F", 6.0, 0.0, 0.0, 0.0, {2}, {}}}},
+                           ReplanMsg{2, 45, "r-9: cancel task 2", {}, {}, {2, 3}, {}, 0.001},
+                           RequestReplyMsg{"r-9", true, 2, 2, -1, 45, "1 dependants cancelled too"},
+                           SequenceMsg{0, 2, 4.0, false, {}},
+                           TaskStatusMsg{2, 0, 2, TaskState::kCancelled, -1, 45, 4.0},
+                           TaskStatusMsg{3, 0, 2, TaskState::kCancelled, -1, 45, 4.0}};
   const Tables t = make_tables(fed(test::fixture_messages(), then));
   EXPECT_EQ(text(row(t, 2)),
             "T2 robot 0 order 0 cancelled start -1 finish 45 robots [0] previous -1 added 0 at "

@@ -89,10 +89,12 @@ TEST(Recording, RecordingsWithoutReplansStillReplay) {
   {
     std::ofstream f(path);
     f << R"({"kind":"announce","msg":{"capacity_m":50.0,"robot_id":0,"start":{"x":0.0,"y":0.0,)"
-      << R"("yaw":0.0,"z":0.0},"type":"beta"},"wall_s":0.0})" << "\n"
+      << R"("yaw":0.0,"z":0.0},"type":"beta"},"wall_s":0.0})"
+      << "\n"
       << R"({"kind":"sequence","msg":{"plan_id":1,"planned_usage_m":4.0,"return_to_start":false,)"
       << R"("robot_id":0,"tasks":[{"cost_m":0.0,"geometry":{},"id":0,"prerequisites":[],)"
-      << R"("type":"F","x":2.0,"y":0.0,"z":0.0}]},"wall_s":0.5})" << "\n";
+      << R"("type":"F","x":2.0,"y":0.0,"z":0.0}]},"wall_s":0.5})"
+      << "\n";
   }
   const auto read = read_recording(path);
   ASSERT_EQ(read.size(), 2u);
