@@ -3,7 +3,8 @@
 file(GLOB dashboard_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(REMOVE_ITEM dashboard_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/mission_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/poi_mission_test.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/subscriber_only_test.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/subscriber_only_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/replan_live_test.cpp)
 add_executable(dashboard_tests ${dashboard_test_sources})
 target_include_directories(dashboard_tests PRIVATE ${TCF_SOURCE_DIR})
 target_link_libraries(dashboard_tests PRIVATE tcf_dashboard_state tcf_dashboard_terminal
@@ -30,3 +31,17 @@ foreach(name mission_test poi_mission_test browser_test subscriber_only_test)
     TIMEOUT 240 LABELS "integration;dashboard" ENVIRONMENT "${dashboard_fleet_env}"
     SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
+
+# The dashboard live on re-plans (domain 237, of 237-239 for this folder's newer tests): a
+# publisher inside the test writes replans, replies, sequences and statuses; only the
+# dashboard process is started.
+add_executable(dashboard_replan_live_test replan_live_test.cpp)
+target_include_directories(dashboard_replan_live_test PRIVATE ${TCF_SOURCE_DIR})
+target_link_libraries(dashboard_replan_live_test PRIVATE tcf_integration_harness tcf_dds
+                      PkgConfig::HTTPLIB GTest::gtest_main)
+target_compile_definitions(dashboard_replan_live_test
+                           PRIVATE TCF_DASHBOARD_BIN="$<TARGET_FILE:dashboard>")
+add_dependencies(dashboard_replan_live_test dashboard)
+add_test(NAME dashboard_replan_live_test COMMAND dashboard_replan_live_test)
+set_tests_properties(dashboard_replan_live_test PROPERTIES
+  TIMEOUT 120 LABELS "integration;dashboard" ENVIRONMENT "${dashboard_fleet_env}")

@@ -211,7 +211,7 @@ function drawTables(t, colours) {
 // Marks in the task column: + added after the first plan, > re-assigned, ! unallocatable.
 function taskMarker(k) {
   const marks = (k.added ? '+' : '') + (k.previous_robot >= 0 ? '>' : '') + (k.unallocatable ? '!' : '');
-  return marks ? ` <span class="mark">${marks}</span>` : '';
+  return marks ? ` <span class="mark">${esc(marks)}</span>` : '';
 }
 const ids = list => list.length ? list.map(id => 'T' + id).join(' ') : '-';
 
