@@ -3,9 +3,9 @@
 // per robot its type, pose, trail, current task, usage vs planned usage, availability and
 // whether it is lost; per task its robot, place in the sequence, state and start / finish
 // steps; the mission's progress and makespan estimate; the POI estimates per tag; the
-// coordinator's re-plans and its replies to run-time requests. An
-// optional scenario supplies what no topic carries: POI ground truth, and task locations
-// before the sequences arrive. tables.hpp turns it into the tables the views show.
+// coordinator's re-plans and its replies to run-time requests. An optional scenario
+// supplies what no topic carries: POI ground truth, and task locations before the
+// sequences arrive. tables.hpp turns it into the tables the views show.
 #include <Eigen/Core>
 #include <array>
 #include <limits>

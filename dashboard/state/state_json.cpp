@@ -161,6 +161,9 @@ json map_json(const DashboardState& state) {
   json tasks = json::array();
   for (const TaskRow& row : tables.tasks) {
     const TaskEntry& t = state.tasks().at(row.id);
+    // Known by id only (a re-plan or status named it, no sequence or scenario gave its
+    // spec): no location to draw.
+    if (t.type.empty()) continue;
     const auto colour = colours.find(t.robot);
     tasks.push_back({{"id", t.id},
                      {"type", t.type},

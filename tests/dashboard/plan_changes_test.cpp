@@ -60,6 +60,11 @@ TEST(PlanChanges, LostRobotsTaskFollowsTheNewerSequenceWithItsPreviousRobot) {
   EXPECT_EQ(t.robots[1].tasks_done, 1);
   EXPECT_EQ(t.mission.replans, 1);
   EXPECT_EQ(t.mission.tasks_reassigned, 1);
+  // On the map, r0's route ends at T0 and r1's goes to T2; T2's label names r0.
+  const auto map = map_json(fed(test::fixture_messages(), test::loss_replan_messages()));
+  EXPECT_EQ(map["routes"][0]["points"], nlohmann::json::parse("[[0.0, 0.0], [2.0, 0.0]]"));
+  EXPECT_EQ(map["routes"][1]["points"], nlohmann::json::parse("[[5.0, 0.0], [4.0, 4.0]]"));
+  EXPECT_EQ(map["tasks"][2]["previous_robot"], 0);
   EXPECT_EQ(t.mission.tasks_added, 0);
 }
 
@@ -209,6 +214,11 @@ TEST(PlanChanges, UnallocatableTaskStaysMarkedUntilAPlanHoldsIt) {
             "at 40 unallocatable 1 | added at step 40 (r-8: add task 100); unallocatable since "
             "step 40 (no suitable robot for type D)");
   EXPECT_EQ(t.mission.tasks_unallocatable, 2);
+  // The map draws the three tasks with a known location, not T100 (known by id only).
+  const auto map = map_json(fed(test::fixture_messages(), then));
+  ASSERT_EQ(map["tasks"].size(), 3u);
+  EXPECT_EQ(map["tasks"][2]["id"], 2);
+  EXPECT_EQ(map["tasks"][2]["unallocatable"], true);
   // Plan 3 gives T2 to r1 after all: no longer unallocatable, now moved.
   then.push_back(ReplanMsg{3, 70, "robot 2 announced", {2}, {}, {}, {100}, 0.003});
   then.push_back(SequenceMsg{1, 3, 9.0, false, {test::fixture_t2()}});
