@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/plot/markers.hpp"
+#include "dashboard/state/message_json.hpp"
 
 namespace tcf::dash {
 namespace {
@@ -34,16 +35,8 @@ std::map<int, std::string> robot_colours(const DashboardState& state) {
   return colours;
 }
 
-json replan_json(const ReplanMsg& r) {
-  return {{"plan_id", r.plan_id},
-          {"step", r.step},
-          {"reason", r.reason},
-          {"tasks_moved", r.tasks_moved},
-          {"tasks_added", r.tasks_added},
-          {"tasks_cancelled", r.tasks_cancelled},
-          {"unallocatable", r.unallocatable},
-          {"runtime_s", r.runtime_s}};
-}
+/// A re-plan in the IDL's field names (the report's replans use the same).
+json replan_json(const ReplanMsg& r) { return to_json(Message(r))["msg"]; }
 
 json reply_json(const RequestReplyMsg& r) {
   return {{"request_id", r.request_id}, {"accepted", r.accepted}, {"task_id", r.task_id},

@@ -49,17 +49,6 @@ std::vector<std::string> chromium_argv(const std::string& chromium, const std::s
           "--user-data-dir=" + profile};
 }
 
-/// Waits (bounded) for the port file the dashboard writes once it listens.
-int read_port(const std::string& path) {
-  for (int i = 0; i < 200; ++i) {
-    std::ifstream in(path);
-    int port = 0;
-    if (in >> port && port > 0) return port;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return 0;
-}
-
 TEST(DashboardBrowser, ReplayOf16T3RShowsEveryRobotAndTaskMarker) {
   const std::string chromium = find_chromium();
   if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (scripts/setup.sh installs it)";
@@ -78,7 +67,7 @@ TEST(DashboardBrowser, ReplayOf16T3RShowsEveryRobotAndTaskMarker) {
        "--scenario", tcf::test::scenario_path("16T-3R"),  // POI ground truth beside estimates
        "--http", "127.0.0.1:0", "--port-file", port_file, "--quiet"},
       run.out + ".replay.log");
-  const int port = read_port(port_file);
+  const int port = test::read_port(port_file);
   ASSERT_GT(port, 0) << "see " << run.out << ".replay.log";
   httplib::Client client("127.0.0.1", port);
   client.set_read_timeout(5, 0);

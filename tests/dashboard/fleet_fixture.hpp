@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "tests/integration/harness.hpp"
@@ -37,6 +39,18 @@ inline MissionRun run_watched_mission(tcf::test::ProcessGroup& group, const std:
                                               run.out + "/mission", domain, {}, 150.0);
   run.dashboard_exit = group.wait(dashboard, std::chrono::seconds(30));
   return run;
+}
+
+/// Waits (bounded) for the port file the dashboard writes once it listens; 0 if it never
+/// does.
+inline int read_port(const std::string& path) {
+  for (int i = 0; i < 300; ++i) {
+    std::ifstream in(path);
+    int port = 0;
+    if (in >> port && port > 0) return port;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return 0;
 }
 
 /// Success when the mission completed (launcher exit 0) and the dashboard saw it end and

@@ -121,16 +121,6 @@ struct Publisher {
   dds::Writer<tcf_msg_TaskSequence> r1;
 };
 
-int read_port(const std::string& path) {
-  for (int i = 0; i < 300; ++i) {
-    std::ifstream in(path);
-    int port = 0;
-    if (in >> port && port > 0) return port;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return 0;
-}
-
 const json* task(const json& tables, int id) {
   for (const json& t : tables["tasks"]) {
     if (t["id"] == id) return &t;
@@ -183,7 +173,7 @@ TEST(DashboardReplanLive, ShowsMovedAddedCancelledTasksAndRequestReplies) {
                    "127.0.0.1:0", "--port-file", out + "/port", "--timeout-s", "100", "--record",
                    out + "/dashboard.jsonl", "--state-out", out + "/state.json"},
                   out + "/dashboard.log", {tcf::test::dds_env()});
-  const int port = read_port(out + "/port");
+  const int port = test::read_port(out + "/port");
   ASSERT_GT(port, 0) << "see " << out << "/dashboard.log";
   httplib::Client client("127.0.0.1", port);
   client.set_read_timeout(5, 0);
