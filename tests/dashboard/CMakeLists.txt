@@ -32,7 +32,7 @@ foreach(name mission_test poi_mission_test browser_test subscriber_only_test)
     SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
 
-# The dashboard live on re-plans (domain 237, of 237-239 for this folder's newer tests): a
+# The dashboard live on re-plans (domain 223): a
 # publisher inside the test writes replans, replies, sequences and statuses; only the
 # dashboard process is started.
 add_executable(dashboard_replan_live_test replan_live_test.cpp)

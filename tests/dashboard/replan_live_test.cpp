@@ -1,4 +1,4 @@
-// The dashboard live over DDS (domain 237, see live_domain): a tiny publisher in the test writes
+// The dashboard live over DDS (domain 223, see live_domain): a tiny publisher in the test writes
 // what a coordinator writes around re-plans - announces, the latched task sequences (r1's of plan 3
 // has replaced its plan 1), mission/replan records, request replies and a cancelled task status,
 // all with the writers' QoS - and the dashboard's web snapshot, its final state and its recording
@@ -28,13 +28,11 @@ namespace {
 
 using nlohmann::json;
 
-/// Domain 237, of the ids 237-239 this folder's newer tests were given. Cyclone's default
-/// port mapping (7400 + 250 id, configs/dds/loopback.xml keeps it) reaches id 230 at most (the
-/// --domain range), so the id can be overridden with TCF_DASHBOARD_LIVE_DOMAIN until the range is
-/// reassigned.
+/// Domain 223 (Cyclone's port mapping, 7400 + 250 id, reaches id 230 at most: the --domain
+/// range); TCF_DASHBOARD_LIVE_DOMAIN overrides it.
 int live_domain() {
   const char* env = std::getenv("TCF_DASHBOARD_LIVE_DOMAIN");
-  return env != nullptr && *env != '\0' ? std::atoi(env) : 237;
+  return env != nullptr && *env != '\0' ? std::atoi(env) : 223;
 }
 
 /// Writers of everything the test publishes; samples stay latched while it lives.
