@@ -6,9 +6,9 @@
 #include "common/core/error.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/process.hpp"
+#include "common/perception/poi_report.hpp"
 #include "coordinator/allocation/allocator.hpp"
 #include "coordinator/mission/coordinator.hpp"
-#include "robot_agent/perception/poi_report.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{

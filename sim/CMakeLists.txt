@@ -4,5 +4,5 @@ tcf_add_module_subdirectories()
 add_executable(sim main.cpp camera_publisher.cpp command_inbox.cpp lockstep.cpp
                    truth_publisher.cpp)
 target_include_directories(sim PRIVATE ${TCF_SOURCE_DIR})
-target_link_libraries(sim PRIVATE tcf_sim_world tcf_sim_camera tcf_perception tcf_dds
+target_link_libraries(sim PRIVATE tcf_sim_world tcf_sim_camera tcf_perception_common tcf_dds
                                   tcf_scenario CLI11::CLI11 fmt::fmt)

@@ -4,7 +4,7 @@
 #include "common/dds/qos.hpp"
 #include "common/dds/sequence.hpp"
 #include "common/dds/topic_names.hpp"
-#include "robot_agent/perception/camera_model.hpp"
+#include "common/perception/camera_model.hpp"
 
 namespace tcf::sim {
 
@@ -59,8 +59,8 @@ std::vector<bool> CameraPublisher::publish_due(const World& world) {
     const Eigen::Isometry3d world_from_camera =
         perception::camera_pose_in_world(pose, camera->config);
     if (!camera->renderer.any_poi_in_view(world_from_camera)) continue;  // bare ground only
-    const cv::Mat image = camera->renderer.render(world_from_camera, &camera->noise);
-    std::vector<std::uint8_t> pixels(image.begin<std::uint8_t>(), image.end<std::uint8_t>());
+    cv::Mat image = camera->renderer.render(world_from_camera, &camera->noise);
+    if (!image.isContinuous()) image = image.clone();
     const std::string encoding = "mono8";
     tcf_msg_CameraFrame frame{};
     frame.robot_id = body.id;
@@ -72,7 +72,8 @@ std::vector<bool> CameraPublisher::publish_due(const World& world) {
     frame.camera_pose.y = pose.position_m.y();
     frame.camera_pose.z = pose.position_m.z();
     frame.camera_pose.yaw = pose.yaw_rad;
-    dds::borrow(frame.pixels, pixels);
+    // The message borrows the image's buffer for the write: no copy of the frame.
+    dds::borrow(frame.pixels, std::span<std::uint8_t>(image.data, image.total()));
     camera->writer.write(frame);
     published[i] = true;
     ++frames_;

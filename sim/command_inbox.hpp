@@ -10,8 +10,8 @@
 
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
+#include "common/motion/kinematics.hpp"
 #include "common/scenario/scenario.hpp"
-#include "robot_agent/motion/kinematics.hpp"
 
 namespace tcf::sim {
 

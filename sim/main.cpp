@@ -8,7 +8,7 @@
 #include "common/dds/log.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/process.hpp"
-#include "robot_agent/perception/poi_report.hpp"
+#include "common/perception/poi_report.hpp"
 #include "sim/camera_publisher.hpp"
 #include "sim/lockstep.hpp"
 #include "sim/world/trajectory_log.hpp"

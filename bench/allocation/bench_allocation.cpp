@@ -2,7 +2,6 @@
 // (Section 3.3.1: GrdTA 1.71 s on eil51-m5, 12.3 ms per GA iteration, best GrdGenTA 698.19
 // after 120 s; Table 3.2 for the other algorithms). Reports wall time and process CPU time (CPU
 // time is robust to other load on a shared machine). Prints one JSON object.
-#include <time.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -12,6 +11,7 @@
 #include <numeric>
 #include <vector>
 
+#include "common/core/cpu_time.hpp"
 #include "coordinator/allocation/allocator.hpp"
 #include "coordinator/allocation/genetic.hpp"
 #include "coordinator/allocation/greedy.hpp"
@@ -25,21 +25,15 @@ using namespace tcf;
 using namespace tcf::alloc;
 using Clock = std::chrono::steady_clock;
 
-double cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
-}
-
 // Times `body` run `count` times, `rounds` rounds; per-call medians and best, microseconds.
 template <typename Body>
 nlohmann::json time_us(int rounds, int count, Body&& body) {
   std::vector<double> wall, cpu;
   for (int r = 0; r < rounds; ++r) {
     const auto w0 = Clock::now();
-    const double c0 = cpu_s();
+    const double c0 = process_cpu_s();
     for (int k = 0; k < count; ++k) body();
-    cpu.push_back((cpu_s() - c0) * 1e6 / count);
+    cpu.push_back((process_cpu_s() - c0) * 1e6 / count);
     wall.push_back(std::chrono::duration<double>(Clock::now() - w0).count() * 1e6 / count);
   }
   std::sort(wall.begin(), wall.end());

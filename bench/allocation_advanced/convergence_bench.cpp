@@ -17,6 +17,7 @@
 
 #include "common/core/error.hpp"
 #include "common/plot/convergence_plot.hpp"
+#include "common/plot/mission_data.hpp"
 #include "coordinator/allocation/allocator.hpp"
 #include "coordinator/allocation/tsplib.hpp"
 
@@ -105,10 +106,7 @@ int main(int argc, char** argv) {
       tcf::plot::ProgressSeries series = run(problem, a, flags);
       std::ofstream lines(stem + "-" + series.label + ".jsonl");
       for (std::size_t k = 0; k < series.time_s.size(); ++k) {
-        lines << nlohmann::json{{"algorithm", series.label},
-                                {"time_s", series.time_s[k]},
-                                {"objective", series.objective[k]}}
-                     .dump()
+        lines << tcf::plot::progress_line(series.label, series.time_s[k], series.objective[k])
               << "\n";
       }
       std::cout << series.label << ": " << series.objective.back() << " after "

@@ -38,17 +38,8 @@ int main(int argc, char** argv) {
           options.threads = t;
           options.steps_max = steps_max;
           const auto r = tcf::motion::run_crowd(tcf::motion::circle_scenario(n, *planner), options);
-          const nlohmann::json j = {{"scenario", r.scenario},
-                                    {"planner", r.planner},
-                                    {"agents", r.agents},
-                                    {"threads", r.threads},
-                                    {"steps", r.steps},
-                                    {"all_arrived", r.all_arrived},
-                                    {"collisions", r.collisions},
-                                    {"min_separation_m", r.min_separation_m},
-                                    {"ms_per_step", r.ms_per_step},
-                                    {"cpu_ms_per_step", r.cpu_ms_per_step},
-                                    {"hardware_threads", std::thread::hardware_concurrency()}};
+          nlohmann::json j = tcf::motion::to_json(r);
+          j["hardware_threads"] = std::thread::hardware_concurrency();
           std::cout << j.dump() << std::endl;
           all.push_back(j);
         }

@@ -4,7 +4,6 @@
 // camera); only frames with at least one whole tag in view are timed. Both wall time and
 // the thread's CPU time are reported (the CPU time is robust to other load on a shared
 // machine); OpenCV runs single-threaded here so both measure one core. Prints JSON.
-#include <time.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -14,14 +13,15 @@
 #include <numeric>
 #include <opencv2/core/utility.hpp>
 
+#include "common/core/cpu_time.hpp"
 #include "common/core/error.hpp"
+#include "common/perception/camera_model.hpp"
+#include "common/perception/poi_report.hpp"
 #include "common/scenario/scenario_io.hpp"
 #include "robot_agent/perception/camera_library.hpp"
-#include "robot_agent/perception/camera_model.hpp"
-#include "robot_agent/perception/harness/synthetic_flight.hpp"
 #include "robot_agent/perception/poi_localizer.hpp"
-#include "robot_agent/perception/poi_report.hpp"
 #include "sim/camera/camera_renderer.hpp"
+#include "tests/perception/harness/synthetic_flight.hpp"
 
 namespace {
 
@@ -29,11 +29,7 @@ using namespace tcf;
 using namespace tcf::perception;
 using Clock = std::chrono::steady_clock;
 
-double thread_cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
+double thread_cpu_ms() { return thread_cpu_s() * 1e3; }
 
 struct Case {
   std::string name;

@@ -10,9 +10,9 @@
 #include <sstream>
 
 #include "common/core/error.hpp"
+#include "common/perception/poi_report.hpp"
 #include "robot_agent/perception/camera_library.hpp"
-#include "robot_agent/perception/harness/offline_run.hpp"
-#include "robot_agent/perception/poi_report.hpp"
+#include "tests/perception/harness/offline_run.hpp"
 
 namespace {
 

@@ -12,13 +12,17 @@ namespace tcf::dds {
 
 /// Points `seq` at `values` without copying; `values` must outlive the write.
 template <class Seq, class V>
-void borrow(Seq& seq, std::vector<V>& values) {
+void borrow(Seq& seq, std::span<V> values) {
   using Element = std::remove_pointer_t<decltype(seq._buffer)>;
   static_assert(sizeof(Element) == sizeof(V), "sequence element and vector element differ");
   seq._buffer = reinterpret_cast<Element*>(values.data());
   seq._length = static_cast<std::uint32_t>(values.size());
   seq._maximum = seq._length;
   seq._release = false;
+}
+template <class Seq, class V>
+void borrow(Seq& seq, std::vector<V>& values) {
+  borrow(seq, std::span<V>(values));
 }
 
 /// Read-only view of a received sequence.

@@ -166,4 +166,11 @@ ProgressSeries read_progress(const std::string& path) {
   return series;
 }
 
+std::string progress_line(const std::string& algorithm, double time_s, double objective,
+                          int allocated) {
+  nlohmann::json line{{"algorithm", algorithm}, {"time_s", time_s}, {"objective", objective}};
+  if (allocated >= 0) line["allocated"] = allocated;
+  return line.dump();
+}
+
 }  // namespace tcf::plot

@@ -76,4 +76,10 @@ struct ProgressSeries {
 
 ProgressSeries read_progress(const std::string& path);
 
+/// One line of a progress log as read_progress reads it (no newline): {"algorithm",
+/// "time_s", "objective"[, "allocated"]}; allocated < 0 leaves it out. Every writer of the
+/// logs (tcf allocate --progress, tcf bench-tsplib, convergence_bench) uses this one.
+std::string progress_line(const std::string& algorithm, double time_s, double objective,
+                          int allocated = -1);
+
 }  // namespace tcf::plot

@@ -3,5 +3,6 @@
 add_library(tcf_mission coordinator.cpp mission_planner.cpp mission_report.cpp
                         mission_tracker.cpp path_usage.cpp system_monitor.cpp)
 target_include_directories(tcf_mission PUBLIC ${TCF_SOURCE_DIR})
-target_link_libraries(tcf_mission PUBLIC tcf_dds tcf_allocation tcf_motion tcf_perception tcf_scenario
+target_link_libraries(tcf_mission PUBLIC tcf_dds tcf_allocation tcf_motion_model
+                                         tcf_perception_common tcf_scenario
                                          nlohmann_json::nlohmann_json PRIVATE fmt::fmt)

@@ -5,9 +5,9 @@
 #include <fstream>
 
 #include "common/core/error.hpp"
+#include "common/perception/matching.hpp"
+#include "common/perception/poi_report.hpp"
 #include "coordinator/mission/path_usage.hpp"
-#include "robot_agent/perception/matching.hpp"
-#include "robot_agent/perception/poi_report.hpp"
 
 namespace tcf::mission {
 namespace {
@@ -105,6 +105,11 @@ json make_report(const ReportInputs& in) {
 
   json report;
   report["scenario"] = scenario.name;
+  // Where tcf evaluate-pois and tcf plot mission find the ground truth and the tasks (a
+  // thesis CSV task list has no POIs).
+  const std::filesystem::path scenario_file = scenario.source_path;
+  if (!scenario_file.empty() && scenario_file.extension() != ".csv")
+    report["scenario_file"] = std::filesystem::absolute(scenario_file).string();
   report["algorithm"] = alloc::to_string(allocation.algorithm);
   report["objective"] = alloc::to_string(allocation.objective);
   report["seed"] = in.seed;

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "robot_agent/motion/task_path.hpp"
+#include "common/motion/task_path.hpp"
 
 namespace tcf::mission {
 

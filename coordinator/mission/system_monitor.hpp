@@ -13,9 +13,9 @@
 
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
+#include "common/perception/poi_estimate.hpp"
 #include "common/scenario/scenario.hpp"
 #include "coordinator/mission/mission_tracker.hpp"
-#include "robot_agent/perception/poi_estimate.hpp"
 
 namespace tcf::mission {
 

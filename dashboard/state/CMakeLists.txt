@@ -4,4 +4,4 @@ add_library(tcf_dashboard_state dashboard_state.cpp message_json.cpp messages.cp
                                 state_json.cpp tables.cpp)
 target_include_directories(tcf_dashboard_state PUBLIC ${TCF_SOURCE_DIR})
 target_link_libraries(tcf_dashboard_state PUBLIC tcf_scenario tcf_core Eigen3::Eigen
-                      nlohmann_json::nlohmann_json PRIVATE tcf_motion tcf_plot fmt::fmt)
+                      nlohmann_json::nlohmann_json PRIVATE tcf_motion_model tcf_plot fmt::fmt)

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "robot_agent/motion/task_path.hpp"
+#include "common/motion/task_path.hpp"
 
 namespace tcf::dash {
 

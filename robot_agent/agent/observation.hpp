@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "robot_agent/motion/kinematics.hpp"
+#include "common/motion/kinematics.hpp"
 
 namespace tcf::agent {
 

@@ -8,7 +8,7 @@
 #include "common/dds/sequence.hpp"
 #include "common/dds/shutdown.hpp"
 #include "common/dds/topic_names.hpp"
-#include "robot_agent/perception/camera_model.hpp"
+#include "common/perception/camera_model.hpp"
 
 namespace tcf::agent {
 namespace {

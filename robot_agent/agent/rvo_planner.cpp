@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "robot_agent/motion/kinematics.hpp"
+#include "common/motion/kinematics.hpp"
 
 namespace tcf::agent {
 namespace {

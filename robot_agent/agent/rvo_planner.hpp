@@ -8,10 +8,10 @@
 #include <memory>
 #include <optional>
 
+#include "common/motion/task_path.hpp"
 #include "common/scenario/scenario.hpp"
 #include "robot_agent/agent/observation.hpp"
 #include "robot_agent/motion/crowd_planner.hpp"
-#include "robot_agent/motion/task_path.hpp"
 
 namespace tcf::agent {
 

@@ -4,7 +4,7 @@
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/topic_names.hpp"
-#include "robot_agent/motion/task_path.hpp"
+#include "common/motion/task_path.hpp"
 
 namespace tcf::agent {
 namespace {

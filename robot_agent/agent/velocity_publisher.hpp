@@ -8,10 +8,10 @@
 
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
+#include "common/motion/kinematics.hpp"
+#include "common/motion/task_path.hpp"
 #include "robot_agent/agent/observation.hpp"
 #include "robot_agent/agent/status_task_manager.hpp"
-#include "robot_agent/motion/kinematics.hpp"
-#include "robot_agent/motion/task_path.hpp"
 
 namespace tcf::agent {
 

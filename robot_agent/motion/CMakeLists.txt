@@ -1,8 +1,6 @@
-# Motion library (no DDS): kinematic models (Section 4.1), task paths (Section 4.2),
-# collision avoidance (Appendix A3 RVO, ORCA) and the CrowdPlanner facade.
+# Motion library (no DDS): collision avoidance (Appendix A3 RVO, ORCA) and the CrowdPlanner
+# facade, over the kinematic models and task paths of common/motion.
 add_library(tcf_motion
-  kinematics.cpp
-  task_path.cpp
   waypoint_follower.cpp
   kd_tree.cpp
   linear_program.cpp
@@ -13,6 +11,6 @@ add_library(tcf_motion
   crowd_step.cpp
   crowd_scenarios.cpp)
 target_include_directories(tcf_motion PUBLIC ${TCF_SOURCE_DIR})
-target_link_libraries(tcf_motion PUBLIC tcf_scenario tcf_geometry tcf_core Eigen3::Eigen
-                                        Threads::Threads)
+target_link_libraries(tcf_motion PUBLIC tcf_motion_model tcf_scenario tcf_geometry tcf_core Eigen3::Eigen
+                                        Threads::Threads nlohmann_json::nlohmann_json)
 set_property(GLOBAL APPEND PROPERTY TCF_CLI_LIBS tcf_motion)

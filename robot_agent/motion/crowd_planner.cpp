@@ -55,14 +55,18 @@ int CrowdPlanner::add_agent(const Eigen::Vector2d& position_m, const AgentParams
   new_vel_.emplace_back(0.0, 0.0);
   heading_vel_.emplace_back(0.0, 0.0);
   yaw_.push_back(yaw_rad);
-  radius_.push_back(0.0);
-  body_.push_back({});
+  // A differential-drive ORCA agent keeps clear by its radius plus its tracking error bound
+  // (it may be that far off the holonomic path).
+  const bool ddr =
+      params.planner == Planner::kOrca && params.model == KinematicModel::kDifferentialDrive;
+  Body body{};
+  body.radius = params.radius_m + (ddr ? params_crowd_.ddr_tracking_error_m : 0.0);
+  body.flags = params.cooperative ? kCooperative : 0;
+  body_.push_back(body);
   has_goal_.push_back(0);
   at_goal_.push_back(0);
   settled_.push_back(0);
   blocked_.push_back(0);
-  anchored_.push_back(0);
-  cooperative_.push_back(params.cooperative ? 1 : 0);
   arrived_.push_back(1);
   // Scratch buffers are sized once here, never inside the step.
   const auto k = static_cast<std::size_t>(params.max_neighbors);
@@ -94,11 +98,6 @@ void CrowdPlanner::set_state(int id, const Eigen::Vector2d& position_m,
   yaw_[at(id)] = yaw_rad;
 }
 
-std::optional<Eigen::Vector2d> CrowdPlanner::goal(int id) const {
-  if (!has_goal_[at(id)]) return std::nullopt;
-  return goal_[at(id)];
-}
-
 bool CrowdPlanner::all_arrived() const {
   return std::all_of(arrived_.begin(), arrived_.end(), [](char a) { return a != 0; });
 }
@@ -112,7 +111,6 @@ void CrowdPlanner::prepare() {
   }
   ++computes_;
   for (std::size_t i = 0; i < pos_.size(); ++i) {
-    radius_[i] = effective_radius(i);
     at_goal_[i] = has_goal_[i] && (goal_[i] - pos_[i]).squaredNorm() <=
                                       params_[i].goal_tolerance_m * params_[i].goal_tolerance_m;
     // Settled: at the goal, or arrived before and pushed off it by less than its radius.
@@ -121,10 +119,14 @@ void CrowdPlanner::prepare() {
     settled_[i] =
         at_goal_[i] || (has_goal_[i] && arrived_[i] && !blocked_[i] && dist_sq <= band * band);
     // Anchored: standing on the goal itself. Passers-by avoid it like a static obstacle.
-    anchored_[i] = has_goal_[i] && cooperative_[i] && dist_sq <= kAnchor_m * kAnchor_m;
-    body_[i] = {pos_[i].x(), pos_[i].y(),
-                vel_[i].x(), vel_[i].y(),
-                radius_[i],  (cooperative_[i] ? kCooperative : 0) | (anchored_[i] ? kAnchored : 0)};
+    const bool is_cooperative = params_[i].cooperative;
+    const bool is_anchored = has_goal_[i] && is_cooperative && dist_sq <= kAnchor_m * kAnchor_m;
+    Body& b = body_[i];
+    b.x = pos_[i].x();
+    b.y = pos_[i].y();
+    b.vx = vel_[i].x();
+    b.vy = vel_[i].y();
+    b.flags = (is_cooperative ? kCooperative : 0) | (is_anchored ? kAnchored : 0);
   }
 }
 
@@ -169,12 +171,6 @@ Eigen::Vector2d CrowdPlanner::preferred(std::size_t i) const {
   // eq. A.4 at the preferred speed, slowed so the last step lands on the goal.
   const double speed = std::min(params_[i].pref_speed_mps, dist / params_crowd_.dt_s);
   return d * (speed / dist);
-}
-
-double CrowdPlanner::effective_radius(std::size_t i) const {
-  const AgentParams& a = params_[i];
-  const bool ddr = a.planner == Planner::kOrca && a.model == KinematicModel::kDifferentialDrive;
-  return a.radius_m + (ddr ? params_crowd_.ddr_tracking_error_m : 0.0);
 }
 
 }  // namespace tcf::motion

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "common/motion/kinematics.hpp"
 #include "robot_agent/motion/kd_tree.hpp"
-#include "robot_agent/motion/kinematics.hpp"
 #include "robot_agent/motion/linear_program.hpp"
 #include "robot_agent/motion/rvo.hpp"
 
@@ -86,10 +86,6 @@ class CrowdPlanner {
   Eigen::Vector2d compute_velocity(int id);
   /// Phase 2: every agent applies its control input over dt.
   void apply();
-  void step() {
-    compute_velocities();
-    apply();
-  }
 
   /// The planner's collision-free velocity v_opt of the last compute.
   const Eigen::Vector2d& new_velocity(int id) const { return new_vel_[at(id)]; }
@@ -100,16 +96,14 @@ class CrowdPlanner {
   const Eigen::Vector2d& velocity(int id) const { return vel_[at(id)]; }
   double yaw(int id) const { return yaw_[at(id)]; }
   const AgentParams& params(int id) const { return params_[at(id)]; }
-  std::optional<Eigen::Vector2d> goal(int id) const;
   /// At the goal, or stopped next to an agent settled on it (as of the last compute).
   bool arrived(int id) const { return arrived_[at(id)] != 0; }
   bool all_arrived() const;
-  /// Neighbour search of the last compute (also usable for metrics).
-  const KdTree& tree() const { return tree_; }
-  const CrowdParams& crowd_params() const { return params_crowd_; }
 
  private:
-  /// The snapshot of one agent that neighbours read (one cache line).
+  /// The snapshot of one agent that neighbours read (one cache line): position and velocity
+  /// as of the last prepare(); the effective planning radius (R_i, plus the tracking error
+  /// bound E for a differential-drive ORCA agent), fixed in add_agent(); the flags.
   struct Body {
     double x, y, vx, vy, radius;
     int flags;
@@ -132,20 +126,23 @@ class CrowdPlanner {
   bool holds_goal_against(std::size_t i, std::size_t k) const;
   bool on_collision_course(std::size_t i, const Eigen::Vector2d& pref, const Scratch& s,
                            int count) const;
+  /// ORCA velocity of agent i. With `in_strip` (differential drive) also the velocity that
+  /// keeps the heading strip, solved over the same half-planes plus the strip's two.
   Eigen::Vector2d orca(std::size_t i, const Eigen::Vector2d& pref, Scratch& s, int count,
-                       bool heading_strip) const;
+                       Eigen::Vector2d* in_strip) const;
   Eigen::Vector2d rvo(std::size_t i, const Eigen::Vector2d& pref, Scratch& s, int count) const;
-  double effective_radius(std::size_t i) const;
+  bool anchored(std::size_t i) const { return (body_[i].flags & kAnchored) != 0; }
+  bool cooperative(std::size_t i) const { return (body_[i].flags & kCooperative) != 0; }
 
   CrowdParams params_crowd_;
   std::vector<AgentParams> params_;
   std::vector<Eigen::Vector2d> pos_, vel_, goal_, pref_, new_vel_, heading_vel_;
-  std::vector<double> yaw_, radius_;  ///< radius_: effective planning radius
-  std::vector<char> has_goal_, at_goal_, settled_, blocked_, anchored_, arrived_, cooperative_;
+  std::vector<double> yaw_;
+  std::vector<char> has_goal_, at_goal_, settled_, blocked_, arrived_;
   double bias_cos_ = 1.0, bias_sin_ = 0.0;
   long computes_ = 0;  ///< calls of prepare(), for the tree rebuild schedule
   KdTree tree_;
-  std::vector<Body> body_;  ///< built by prepare()
+  std::vector<Body> body_;  ///< radius set by add_agent(), the rest by prepare()
   std::vector<Scratch> scratch_;
   std::unique_ptr<class WorkerPool> pool_;
 };

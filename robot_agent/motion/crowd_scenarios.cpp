@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "common/core/cpu_time.hpp"
 #include "common/core/error.hpp"
 
 namespace tcf::motion {
@@ -110,12 +111,6 @@ CrowdScenario make_crowd_scenario(const std::string& name, int n, Planner planne
 
 namespace {
 
-double process_cpu_ms() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
-}
-
 // Collisions and the smallest centre distance of the current positions.
 void measure(const CrowdPlanner& planner, const CrowdScenario& s, KdTree& tree,
              std::vector<Eigen::Vector2d>& pos, CrowdRunResult& r) {
@@ -171,7 +166,7 @@ CrowdRunResult run_crowd(const CrowdScenario& scenario, const CrowdRunOptions& o
   std::vector<Eigen::Vector2d> settled_at;
   for (int step = 0;; ++step) {
     const auto t0 = Clock::now();
-    const double c0 = process_cpu_ms();
+    const double c0 = process_cpu_s();
     planner.compute_velocities();
     for (int i = 0; i < planner.size(); ++i) {
       if (planner.arrived(i) && r.arrival_step[static_cast<std::size_t>(i)] < 0) {
@@ -193,7 +188,7 @@ CrowdRunResult run_crowd(const CrowdScenario& scenario, const CrowdRunOptions& o
     const auto t2 = Clock::now();
     if (settle_left < 0) {
       busy += (t2 - t0);
-      cpu_ms += process_cpu_ms() - c0;
+      cpu_ms += (process_cpu_s() - c0) * 1e3;
     }
     measure(planner, scenario, metric_tree, pos, r);
     if (options.record) r.trajectory.push_back(pos);
@@ -212,6 +207,21 @@ CrowdRunResult run_crowd(const CrowdScenario& scenario, const CrowdRunOptions& o
       r.steps > 0 ? std::chrono::duration<double, std::milli>(busy).count() / r.steps : 0.0;
   r.cpu_ms_per_step = r.steps > 0 ? cpu_ms / r.steps : 0.0;
   return r;
+}
+
+nlohmann::json to_json(const CrowdRunResult& r) {
+  return {{"scenario", r.scenario},
+          {"agents", r.agents},
+          {"planner", r.planner},
+          {"threads", r.threads},
+          {"steps", r.steps},
+          {"all_arrived", r.all_arrived},
+          {"collisions", r.collisions},
+          {"min_separation_m", r.min_separation_m},
+          {"max_goal_error_m", r.max_goal_error_m},
+          {"settle_motion_m", r.settle_motion_m},
+          {"ms_per_step", r.ms_per_step},
+          {"cpu_ms_per_step", r.cpu_ms_per_step}};
 }
 
 }  // namespace tcf::motion

@@ -2,6 +2,7 @@
 // Crowd scenarios without DDS (the circle benchmark, thesis Tables A.17 and A.22) and a
 // runner that steps a CrowdPlanner and measures arrival, separation and time per step.
 #include <Eigen/Core>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -71,5 +72,9 @@ struct CrowdRunResult {
 };
 
 CrowdRunResult run_crowd(const CrowdScenario& scenario, const CrowdRunOptions& options = {});
+
+/// What `tcf crowd` and bench_motion_crowd print of a run: every field but the per-agent
+/// arrival steps and the trajectory.
+nlohmann::json to_json(const CrowdRunResult& result);
 
 }  // namespace tcf::motion

@@ -15,6 +15,17 @@ Eigen::Vector2d clamp_speed(const Eigen::Vector2d& v, double max_speed) {
   return s2 > max_speed * max_speed ? Eigen::Vector2d(v * (max_speed / std::sqrt(s2))) : v;
 }
 
+// Keep-right trigger: would velocity `pref` come within `r` of a neighbour at `rel`
+// (|rel|^2 = dist_sq) that keeps its velocity `v_k`? No time limit: agents that ORCA has
+// slowed to a stop in a symmetric standoff must still see the conflict.
+bool closing_within(const Eigen::Vector2d& rel, double dist_sq, const Eigen::Vector2d& pref,
+                    const Eigen::Vector2d& v_k, double r) {
+  const Eigen::Vector2d w = pref - v_k;
+  const double along = rel.dot(w);
+  const double w_sq = w.squaredNorm();
+  return along > 0.0 && dist_sq * w_sq - along * along < r * r * w_sq;  // closing, miss < r
+}
+
 }  // namespace
 
 void CrowdPlanner::compute_one(std::size_t i, Scratch& s, const std::vector<int>* leaves) {
@@ -52,16 +63,15 @@ void CrowdPlanner::compute_one(std::size_t i, Scratch& s, const std::vector<int>
     }
     new_vel_[i] = heading_vel_[i] = rvo(i, pref, s, count);
   } else if (a.model == KinematicModel::kDifferentialDrive) {
-    heading_vel_[i] = orca(i, pref, s, count, false);
-    new_vel_[i] = orca(i, pref, s, count, true);
+    heading_vel_[i] = orca(i, pref, s, count, &new_vel_[i]);
   } else {
-    new_vel_[i] = heading_vel_[i] = orca(i, pref, s, count, false);
+    new_vel_[i] = heading_vel_[i] = orca(i, pref, s, count, nullptr);
   }
 }
 
 bool CrowdPlanner::holds_goal_against(std::size_t i, std::size_t k) const {
-  if (!anchored_[i] || anchored_[k] || !has_goal_[k]) return false;
-  const double r = radius_[i] + radius_[k];
+  if (!anchored(i) || anchored(k) || !has_goal_[k]) return false;
+  const double r = body_[i].radius + body_[k].radius;
   return (goal_[k] - pos_[i]).squaredNorm() < r * r;  // i stands where k wants to be
 }
 
@@ -81,24 +91,19 @@ bool CrowdPlanner::blocked(std::size_t i, const Scratch& s, int count) const {
 
 bool CrowdPlanner::on_collision_course(std::size_t i, const Eigen::Vector2d& pref, const Scratch& s,
                                        int count) const {
-  // Would the preferred velocity hit a neighbour (within the neighbour distance) that keeps
-  // its current velocity? No time limit: agents that ORCA has slowed to a stop in a
-  // symmetric standoff must still see the conflict.
+  // Would the preferred velocity hit a neighbour (within the neighbour distance)?
   for (int n = 0; n < count; ++n) {
     const auto k = static_cast<std::size_t>(s.neighbors[static_cast<std::size_t>(n)].index);
     const Eigen::Vector2d p = pos_[k] - pos_[i];
-    const Eigen::Vector2d w = pref - vel_[k];
-    const double along = p.dot(w);
-    const double w_sq = w.squaredNorm();
-    if (along <= 0.0) continue;  // moving apart
-    const double r = (radius_[i] + radius_[k]) * (1.0 + params_crowd_.orca_buffer_ratio) + 1e-6;
-    if (p.squaredNorm() * w_sq - along * along < r * r * w_sq) return true;  // miss < r
+    const double r =
+        (body_[i].radius + body_[k].radius) * (1.0 + params_crowd_.orca_buffer_ratio) + 1e-6;
+    if (closing_within(p, p.squaredNorm(), pref, vel_[k], r)) return true;
   }
   return false;
 }
 
 Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in, Scratch& s,
-                                   int count, bool heading_strip) const {
+                                   int count, Eigen::Vector2d* in_strip) const {
   const AgentParams& a = params_[i];
   const Body& me = body_[i];
   // Locals, so that writing half-planes does not force the compiler to reload them.
@@ -113,19 +118,13 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
   const bool use_barrier = cp.step_barrier;
   const bool bias = cp.symmetry_bias_rad > 0.0 && pref_in.squaredNorm() > kTiny;
   const Eigen::Vector2d v_i(me.vx, me.vy);
-  // Hard half-planes go to the front of `lines`, soft ones to `soft`, then after the hard.
-  HalfPlane* lines = s.lines.data();
+  // Hard half-planes go to `lines` after kStrip free slots (for the heading strip), soft ones
+  // to `soft`, then after the hard.
+  constexpr std::size_t kStrip = 2;
+  HalfPlane* strip_lines = s.lines.data();
+  HalfPlane* lines = strip_lines + kStrip;
   HalfPlane* soft_lines = s.soft.data();
   std::size_t hard = 0, soft = 0;
-  if (heading_strip) {
-    // Differential drive: the robot moves (v . h) h, so |v . n| dt <= E keeps it within E of
-    // the holonomic path; the strip |v . n| <= E / dt is kept as two hard half-planes.
-    const Eigen::Vector2d h(std::cos(yaw_[i]), std::sin(yaw_[i]));
-    const Eigen::Vector2d n(-h.y(), h.x());
-    const double c = cp.ddr_tracking_error_m / dt;
-    lines[hard++] = {c * n, -h};
-    lines[hard++] = {-c * n, h};
-  }
   bool conflict = false;
   for (int n = 0; n < count; ++n) {
     const KdTree::Neighbor& nbr = s.neighbors[static_cast<std::size_t>(n)];
@@ -135,12 +134,7 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
     const Eigen::Vector2d v_k(other.vx, other.vy);
     const double r = me.radius + other.radius;
     if (bias && !conflict) {
-      // Keep-right trigger: would the preferred velocity hit k if k kept its velocity?
-      const Eigen::Vector2d w = pref_in - v_k;
-      const double along = rel.dot(w);
-      const double w_sq = w.squaredNorm();
-      const double r_soft = r * buffer + 1e-6;
-      conflict = along > 0.0 && nbr.dist_sq * w_sq - along * along < r_soft * r_soft * w_sq;
+      conflict = closing_within(rel, nbr.dist_sq, pref_in, v_k, r * buffer + 1e-6);
     }
     // An agent anchored on a goal that the other one also wants holds it: the other takes
     // all of the avoidance (and then stops next to it), the anchored one keeps only its
@@ -169,8 +163,21 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
                            -bias_sin_ * pref.x() + bias_cos_ * pref.y());  // keep right
   }
   std::copy(soft_lines, soft_lines + soft, lines + hard);
-  return solve_velocity(std::span<const HalfPlane>(lines, hard + soft), hard, max_speed, pref,
-                        cp.fallback_slack_mps, s.lp3);
+  const Eigen::Vector2d v = solve_velocity(std::span<const HalfPlane>(lines, hard + soft), hard,
+                                           max_speed, pref, cp.fallback_slack_mps, s.lp3);
+  if (in_strip != nullptr) {
+    // Differential drive: the robot moves (v . h) h, so |v . n| dt <= E keeps it within E of
+    // the holonomic path; the strip |v . n| <= E / dt is kept as two more hard half-planes,
+    // in front of the same neighbours' ones.
+    const Eigen::Vector2d h(std::cos(yaw_[i]), std::sin(yaw_[i]));
+    const Eigen::Vector2d n(-h.y(), h.x());
+    const double c = cp.ddr_tracking_error_m / dt;
+    strip_lines[0] = {c * n, -h};
+    strip_lines[1] = {-c * n, h};
+    *in_strip = solve_velocity(std::span<const HalfPlane>(strip_lines, kStrip + hard + soft),
+                               kStrip + hard, max_speed, pref, cp.fallback_slack_mps, s.lp3);
+  }
+  return v;
 }
 
 Eigen::Vector2d CrowdPlanner::rvo(std::size_t i, const Eigen::Vector2d& pref, Scratch& s,
@@ -180,10 +187,10 @@ Eigen::Vector2d CrowdPlanner::rvo(std::size_t i, const Eigen::Vector2d& pref, Sc
     const auto k = static_cast<std::size_t>(s.neighbors[static_cast<std::size_t>(n)].index);
     RvoNeighbor nb;
     nb.relative_position_m = pos_[k] - pos_[i];
-    if (holds_goal_against(i, k) && cooperative_[k]) continue;  // k avoids i (see orca())
-    const bool reciprocal = cooperative_[k] && !holds_goal_against(k, i);
+    if (holds_goal_against(i, k) && cooperative(k)) continue;  // k avoids i (see orca())
+    const bool reciprocal = cooperative(k) && !holds_goal_against(k, i);
     nb.apex_mps = reciprocal ? Eigen::Vector2d(0.5 * (vel_[i] + vel_[k])) : vel_[k];
-    nb.combined_radius_m = radius_[i] + radius_[k];  // VO^8 = 2 R_i
+    nb.combined_radius_m = body_[i].radius + body_[k].radius;  // VO^8 = 2 R_i
     s.rvo.push_back(nb);
   }
   return rvo_velocity(pref, params_[i].max_speed_mps, s.rvo, params_crowd_.rvo).velocity_mps;
@@ -209,16 +216,15 @@ ControlInput CrowdPlanner::control_input(int id) const {
   if (a.planner == Planner::kRvo || !a.cooperative) {
     return diff_drive_control(state, new_vel_[i], limits);  // eq. 4.24-4.25
   }
-  // ORCA adaptation: drive the projection on the heading, turn towards the holonomic
-  // ORCA velocity (eq. 4.24 with phi_t from it).
+  // ORCA adaptation: turn towards the holonomic ORCA velocity as eq. 4.24 does, drive the
+  // projection of the strip's velocity on the heading.
   ControlInput in;
-  const Eigen::Vector2d h(std::cos(yaw_[i]), std::sin(yaw_[i]));
-  in.forward_mps = std::clamp(new_vel_[i].dot(h), -a.max_speed_mps, a.max_speed_mps);
   const Eigen::Vector2d& target = heading_vel_[i];
   if (target.squaredNorm() > kTiny) {
-    const double dphi = std::atan2(target.y(), target.x()) - yaw_[i];
-    in.yaw_rate_radps = a.max_yaw_rate_radps * std::sin(dphi);
+    in.yaw_rate_radps = diff_drive_control(state, target, limits).yaw_rate_radps;
   }
+  const Eigen::Vector2d h(std::cos(yaw_[i]), std::sin(yaw_[i]));
+  in.forward_mps = std::clamp(new_vel_[i].dot(h), -a.max_speed_mps, a.max_speed_mps);
   return in;
 }
 

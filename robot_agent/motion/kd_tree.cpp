@@ -62,22 +62,14 @@ void KdTree::refit(std::span<const Eigen::Vector2d> points) {
     xs_[i] = p.x();
     ys_[i] = p.y();
   }
-  auto leaf_box = [&](const Leaf& leaf) {
-    Box b{xs_[static_cast<std::size_t>(leaf.begin)], xs_[static_cast<std::size_t>(leaf.begin)],
-          ys_[static_cast<std::size_t>(leaf.begin)], ys_[static_cast<std::size_t>(leaf.begin)]};
-    for (int i = leaf.begin + 1; i < leaf.end; ++i) {
-      b.min_x = std::min(b.min_x, xs_[static_cast<std::size_t>(i)]);
-      b.max_x = std::max(b.max_x, xs_[static_cast<std::size_t>(i)]);
-      b.min_y = std::min(b.min_y, ys_[static_cast<std::size_t>(i)]);
-      b.max_y = std::max(b.max_y, ys_[static_cast<std::size_t>(i)]);
-    }
-    return b;
-  };
   auto merge = [](const Box& a, const Box& b) {
     return Box{std::min(a.min_x, b.min_x), std::max(a.max_x, b.max_x), std::min(a.min_y, b.min_y),
                std::max(a.max_y, b.max_y)};
   };
-  for (std::size_t l = 0; l < leaves_.size(); ++l) leaf_box_[l] = leaf_box(leaves_[l]);
+  const int* slots = index_.data();
+  for (std::size_t l = 0; l < leaves_.size(); ++l) {
+    leaf_box_[l] = bounds(slots + leaves_[l].begin, slots + leaves_[l].end, points);
+  }
   // Nodes are stored parent before children: walk backwards so children are done first.
   for (std::size_t n = nodes_.size(); n-- > 0;) {
     Node& node = nodes_[n];

@@ -18,8 +18,8 @@
 // set_state() for every robot in the snapshot, set_goal(own, target.xy),
 // compute_velocity(own) -> v_opt; quadcopter_control() / diff_drive_control() (or
 // CrowdPlanner::control_input(own) for the ORCA differential-drive adaptation) -> v_in.
+#include "common/motion/kinematics.hpp"
+#include "common/motion/task_path.hpp"
 #include "robot_agent/motion/crowd_planner.hpp"
 #include "robot_agent/motion/crowd_scenarios.hpp"
-#include "robot_agent/motion/kinematics.hpp"
-#include "robot_agent/motion/task_path.hpp"
 #include "robot_agent/motion/waypoint_follower.hpp"

@@ -61,8 +61,8 @@ RvoResult rvo_velocity(const Eigen::Vector2d& ideal_mps, double max_speed_mps,
   double best_vsf = std::numeric_limits<double>::infinity();
   Eigen::Vector2d best_unsuitable = Eigen::Vector2d::Zero();
 
-  auto consider = [&](const Eigen::Vector2d& v) {
-    const double dist = (v - ideal_mps).norm();  // |v - v_id| of A.15, A.17
+  // dist = |v - v_id| of A.15, A.17.
+  auto consider = [&](const Eigen::Vector2d& v, double dist) {
     // Test all cones; t_c only matters while no suitable candidate exists.
     double min_tc = std::numeric_limits<double>::infinity();
     bool suitable = true;
@@ -88,7 +88,9 @@ RvoResult rvo_velocity(const Eigen::Vector2d& ideal_mps, double max_speed_mps,
 
   if (params.include_ideal) {
     const double s = ideal_mps.norm();
-    consider(s > max_speed_mps ? Eigen::Vector2d(ideal_mps * (max_speed_mps / s)) : ideal_mps);
+    const Eigen::Vector2d v =
+        s > max_speed_mps ? Eigen::Vector2d(ideal_mps * (max_speed_mps / s)) : ideal_mps;
+    consider(v, (v - ideal_mps).norm());
   }
   const int rings = std::max(1, params.speed_steps);
   const std::vector<Eigen::Vector2d>& headings = heading_table(params.angle_step_rad);
@@ -96,13 +98,14 @@ RvoResult rvo_velocity(const Eigen::Vector2d& ideal_mps, double max_speed_mps,
     const double speed =
         params.min_speed_mps + (max_speed_mps - params.min_speed_mps) * m / rings;  // eq. A.9
     if (speed <= kZero) {
-      consider(Eigen::Vector2d::Zero());
+      consider(Eigen::Vector2d::Zero(), ideal_mps.norm());
       continue;
     }
     for (const Eigen::Vector2d& unit : headings) {
-      const Eigen::Vector2d v = speed * unit;             // v_{M, phi} of eq. A.9
-      if ((v - ideal_mps).norm() >= best_dist) continue;  // cannot beat the best suitable
-      consider(v);
+      const Eigen::Vector2d v = speed * unit;  // v_{M, phi} of eq. A.9
+      const double dist = (v - ideal_mps).norm();
+      if (dist >= best_dist) continue;  // cannot beat the best suitable
+      consider(v, dist);
     }
   }
   RvoResult result;

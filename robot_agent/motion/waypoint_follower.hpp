@@ -2,8 +2,8 @@
 // Follows a task's waypoints and reports when the task is done (Section 4.2).
 #include <cstddef>
 
-#include "robot_agent/motion/kinematics.hpp"
-#include "robot_agent/motion/task_path.hpp"
+#include "common/motion/kinematics.hpp"
+#include "common/motion/task_path.hpp"
 
 namespace tcf::motion {
 

@@ -6,7 +6,7 @@
 #include <set>
 
 #include "common/core/error.hpp"
-#include "robot_agent/perception/camera_model.hpp"
+#include "common/perception/camera_model.hpp"
 
 namespace tcf::perception {
 namespace {

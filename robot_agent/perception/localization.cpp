@@ -4,7 +4,7 @@
 #include <opencv2/calib3d.hpp>
 #include <vector>
 
-#include "robot_agent/perception/camera_model.hpp"
+#include "common/perception/camera_model.hpp"
 
 namespace tcf::perception {
 

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <optional>
 
+#include "common/perception/poi_estimate.hpp"
 #include "common/scenario/scenario.hpp"
 #include "robot_agent/perception/tag_detector.hpp"
 
@@ -25,16 +26,6 @@ struct LocalizationParams {
   double tag_size_m = 0.5;     ///< L_r: black-border side length (m), kTagSize/kTagPose, > 0
   double min_ray_down = 0.05;  ///< reject rays with -dz below this (near-horizon), (0, 1]
   double max_range_m = 60.0;   ///< reject estimates farther than this from the camera, > 0
-};
-
-/// One raw estimate (x_t, y_t[, z_t]) from one detection.
-struct RawObservation {
-  int tag_id = -1;                                       ///< decoded id of the detection
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  ///< estimated POI position (world)
-  Eigen::Vector3d camera_m = Eigen::Vector3d::Zero();    ///< camera position ^G P_CI
-  double range_m = 0.0;                                  ///< k: camera-to-target distance
-  long step = 0;                                         ///< sim step of the frame
-  int robot_id = -1;                                     ///< observing robot (-1 if unknown)
 };
 
 /// World direction p_poi^G = ^G R_CI * p_poi^cam (eq. 4.40) of a pixel.

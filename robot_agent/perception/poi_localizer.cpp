@@ -1,6 +1,6 @@
 #include "robot_agent/perception/poi_localizer.hpp"
 
-#include "robot_agent/perception/camera_model.hpp"
+#include "common/perception/camera_model.hpp"
 
 namespace tcf::perception {
 

@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "common/core/rng.hpp"
+#include "common/perception/poi_estimate.hpp"
+#include "common/perception/pose6.hpp"
 #include "common/scenario/scenario.hpp"
 #include "robot_agent/perception/kmeans.hpp"
 #include "robot_agent/perception/localization.hpp"
-#include "robot_agent/perception/poi_estimate.hpp"
-#include "robot_agent/perception/pose6.hpp"
 #include "robot_agent/perception/tag_detector.hpp"
 
 namespace tcf::perception {

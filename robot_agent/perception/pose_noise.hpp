@@ -3,7 +3,7 @@
 // the RB5's visual-inertial odometry, thesis Appendix A6.1), as independent Gaussian errors per
 // frame. The sim's truth is exact; this is what makes the localisation error realistic.
 #include "common/core/rng.hpp"
-#include "robot_agent/perception/pose6.hpp"
+#include "common/perception/pose6.hpp"
 
 namespace tcf::perception {
 

@@ -5,7 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "robot_agent/perception/camera_model.hpp"
+#include "common/perception/camera_model.hpp"
 #include "sim/camera/tag_bitmap.hpp"
 
 namespace tcf::sim {
@@ -177,17 +177,17 @@ void CameraRenderer::draw_tag(cv::Mat& image, const Eigen::Isometry3d& world_fro
 }
 
 bool CameraRenderer::any_poi_in_view(const Eigen::Isometry3d& world_from_camera) const {
+  // Called for every camera every period: no allocation.
+  const auto in_image = [&](const Eigen::Vector3d& p) {
+    const auto px = project_to_pixel(camera_, world_from_camera, p, 0.05);
+    return px && px->x() >= 0 && px->y() >= 0 && px->x() <= camera_.width_px &&
+           px->y() <= camera_.height_px;
+  };
   for (std::size_t i = 0; i < pois_.size(); ++i) {
-    const auto corners = bitmap_corners(i, tag36h11_layout().total_width);
-    std::vector<Eigen::Vector3d> points(corners.begin(), corners.end());
-    points.push_back(pois_[i].position);
-    for (const auto& p : points) {
-      const auto px = project_to_pixel(camera_, world_from_camera, p, 0.05);
-      if (px && px->x() >= 0 && px->y() >= 0 && px->x() <= camera_.width_px &&
-          px->y() <= camera_.height_px) {
-        return true;
-      }
+    for (const auto& corner : bitmap_corners(i, tag36h11_layout().total_width)) {
+      if (in_image(corner)) return true;
     }
+    if (in_image(pois_[i].position)) return true;
   }
   return false;
 }

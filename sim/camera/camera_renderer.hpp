@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "common/core/rng.hpp"
+#include "common/perception/pose6.hpp"
 #include "common/scenario/scenario.hpp"
-#include "robot_agent/perception/pose6.hpp"
 #include "sim/camera/ground_texture.hpp"
 
 namespace tcf::sim {

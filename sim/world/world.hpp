@@ -5,8 +5,8 @@
 #include <span>
 #include <vector>
 
+#include "common/motion/kinematics.hpp"
 #include "common/scenario/scenario.hpp"
-#include "robot_agent/motion/kinematics.hpp"
 #include "sim/world/separation.hpp"
 
 namespace tcf::sim {

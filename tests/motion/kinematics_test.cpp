@@ -1,5 +1,5 @@
 // Hand-computed control-law and integration steps of the kinematic models (Section 4.1).
-#include "robot_agent/motion/kinematics.hpp"
+#include "common/motion/kinematics.hpp"
 
 #include <gtest/gtest.h>
 

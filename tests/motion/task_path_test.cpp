@@ -1,6 +1,6 @@
 // Task paths of Section 4.2: waypoints and lengths for known tasks, and the cost model of
 // Table 6.1 computed from the same generator.
-#include "robot_agent/motion/task_path.hpp"
+#include "common/motion/task_path.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,12 @@
-# Tests of tcf_perception, tcf_sim_camera and the offline aerial-observation harness.
+# Tests of tcf_perception(_common), tcf_sim_camera and the offline aerial-observation harness.
+
+# Offline aerial observation (the sim's renderer + the agent's localiser over a trajectory),
+# for tests and benchmarks without the DDS fleet.
+add_library(tcf_perception_harness harness/synthetic_flight.cpp harness/aerial_observation.cpp
+            harness/offline_run.cpp)
+target_include_directories(tcf_perception_harness PUBLIC ${TCF_SOURCE_DIR})
+target_link_libraries(tcf_perception_harness PUBLIC tcf_perception tcf_sim_camera tcf_motion_model
+                      tcf_scenario)
 file(GLOB perception_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(perception_tests ${perception_test_sources})
 target_include_directories(perception_tests PRIVATE ${TCF_SOURCE_DIR})

@@ -1,5 +1,5 @@
 // Camera geometry: eq. 4.36-4.39, A.24-A.26, projection / back-projection round trip.
-#include "robot_agent/perception/camera_model.hpp"
+#include "common/perception/camera_model.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,9 +2,9 @@
 // robust grouping by tag id, and fusing several robots' estimates.
 #include <gtest/gtest.h>
 
+#include "common/perception/matching.hpp"
+#include "common/perception/poi_estimate.hpp"
 #include "robot_agent/perception/kmeans.hpp"
-#include "robot_agent/perception/matching.hpp"
-#include "robot_agent/perception/poi_estimate.hpp"
 
 namespace tcf::perception {
 namespace {

@@ -1,5 +1,5 @@
 // Hungarian matching (linear sum assignment) and the POI evaluation on hand-made cases.
-#include "robot_agent/perception/matching.hpp"
+#include "common/perception/matching.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "robot_agent/perception/camera_library.hpp"
-#include "robot_agent/perception/harness/offline_run.hpp"
+#include "tests/perception/harness/offline_run.hpp"
 #include "tests/perception/test_cameras.hpp"
 
 namespace tcf::perception {

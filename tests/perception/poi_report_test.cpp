@@ -1,6 +1,6 @@
 // Mission-report `pois` (JSON) and ground-truth POI files (YAML): the shipped files load
 // with the thesis's values; bad input names the file, key or line.
-#include "robot_agent/perception/poi_report.hpp"
+#include "common/perception/poi_report.hpp"
 
 #include <gtest/gtest.h>
 

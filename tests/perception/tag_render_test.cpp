@@ -9,7 +9,7 @@ extern "C" {
 #include <apriltag/tag36h11.h>
 }
 
-#include "robot_agent/perception/camera_model.hpp"
+#include "common/perception/camera_model.hpp"
 #include "robot_agent/perception/poi_localizer.hpp"
 #include "sim/camera/camera_renderer.hpp"
 #include "sim/camera/tag_bitmap.hpp"

@@ -8,8 +8,8 @@
 #include <set>
 #include <utility>
 
+#include "common/perception/poi_estimate.hpp"
 #include "common/scenario/scenario_io.hpp"
-#include "robot_agent/perception/poi_estimate.hpp"
 #include "tests/integration/harness.hpp"
 #include "tests/plot/svg_xml.hpp"
 

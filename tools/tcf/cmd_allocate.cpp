@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/core/error.hpp"
+#include "common/plot/mission_data.hpp"
 #include "common/scenario/scenario_io.hpp"
 #include "coordinator/allocation/allocator.hpp"
 #include "tools/tcf/command.hpp"
@@ -131,12 +132,9 @@ void run(const Flags& flags) {
   if (progress_out != nullptr) {
     const std::string algorithm = tcf::alloc::to_string(options.algorithm);
     options.progress = [progress_out, algorithm](double time_s, double objective, int allocated) {
-      *progress_out << nlohmann::json{{"time_s", time_s},
-                                      {"objective", objective},
-                                      {"allocated", allocated},
-                                      {"algorithm", algorithm}}
-                           .dump()
-                    << std::endl;  // flushed: a cut-off run keeps its lines
+      // flushed: a cut-off run keeps its lines
+      *progress_out << tcf::plot::progress_line(algorithm, time_s, objective, allocated)
+                    << std::endl;
     };
   }
   tcf::Rng rng(flags.seed);

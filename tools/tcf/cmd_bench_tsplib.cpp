@@ -7,7 +7,6 @@
 //   thesis (Section 3.3.1 encoding, --objective minmax): GrdGenTA's F of Tables 3.3/3.4,
 //     target at least 10 % lower.
 // Prints one JSON object (or writes it to --json-out) and optionally a markdown table.
-#include <time.h>
 
 #include <chrono>
 #include <cmath>
@@ -21,7 +20,9 @@
 #include <string>
 #include <vector>
 
+#include "common/core/cpu_time.hpp"
 #include "common/core/error.hpp"
+#include "common/plot/mission_data.hpp"
 #include "coordinator/allocation/allocator.hpp"
 #include "coordinator/allocation/tsplib.hpp"
 #include "tools/tcf/command.hpp"
@@ -78,13 +79,6 @@ struct Run {
   double cpu_to_target_s = -1.0;   // CPU time when the target was first met
   long iterations = 0;
 };
-
-// Process CPU time: on a loaded machine the wall-clock figures overstate the solver's time.
-double cpu_now_s() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
 
 // The 1-minute load average (Linux), to tell whether the machine was shared.
 double load_average() {
@@ -149,26 +143,22 @@ Run run_one(const Flags& flags, const Reference& ref, unsigned long long seed, d
     progress.open(file);
     if (!progress) throw tcf::InputError("--progress-dir: cannot write " + file);
   }
-  const double cpu_start = cpu_now_s();
+  const double cpu_start = tcf::process_cpu_s();
   if (options.algorithm == alloc::Algorithm::kMemetic) {
     options.progress = [&](double time_s, double objective, int) {
       run.time_to_best_s = time_s;
       if (run.time_to_target_s < 0.0 && objective <= target) {
         run.time_to_target_s = time_s;
-        run.cpu_to_target_s = cpu_now_s() - cpu_start;
+        run.cpu_to_target_s = tcf::process_cpu_s() - cpu_start;
       }
       if (progress) {
-        progress << json{{"algorithm", flags.algorithm},
-                         {"time_s", time_s},
-                         {"objective", objective}}
-                        .dump()
-                 << "\n";
+        progress << tcf::plot::progress_line(flags.algorithm, time_s, objective) << "\n";
       }
     };
   }
   tcf::Rng rng(seed);
   const alloc::AllocationResult result = alloc::allocate(scenario, options, rng);
-  run.cpu_s = cpu_now_s() - cpu_start;
+  run.cpu_s = tcf::process_cpu_s() - cpu_start;
   run.value = result.objective_value;
   run.runtime_s = result.runtime_s;
   run.iterations = result.iterations;

@@ -20,21 +20,6 @@ struct CrowdFlags {
   bool json = false;
 };
 
-nlohmann::json to_json(const tcf::motion::CrowdRunResult& r) {
-  return {{"scenario", r.scenario},
-          {"agents", r.agents},
-          {"planner", r.planner},
-          {"threads", r.threads},
-          {"steps", r.steps},
-          {"all_arrived", r.all_arrived},
-          {"collisions", r.collisions},
-          {"min_separation_m", r.min_separation_m},
-          {"max_goal_error_m", r.max_goal_error_m},
-          {"settle_motion_m", r.settle_motion_m},
-          {"ms_per_step", r.ms_per_step},
-          {"cpu_ms_per_step", r.cpu_ms_per_step}};
-}
-
 void run(const CrowdFlags& f) {
   const auto planner = tcf::motion::planner_from_string(f.planner);
   if (!planner) throw tcf::InputError("--planner: '" + f.planner + "' is not rvo or orca");
@@ -54,9 +39,9 @@ void run(const CrowdFlags& f) {
   options.settle_steps = f.settle_steps;
   const auto result = tcf::motion::run_crowd(scenario, options);
   if (f.json) {
-    std::cout << to_json(result).dump() << "\n";
+    std::cout << tcf::motion::to_json(result).dump() << "\n";
   } else {
-    std::cout << to_json(result).dump(2) << "\n";
+    std::cout << tcf::motion::to_json(result).dump(2) << "\n";
   }
   if (!result.all_arrived || result.collisions > 0) tcf::cli::set_exit_code(1);
 }

@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "common/core/error.hpp"
-#include "robot_agent/perception/matching.hpp"
-#include "robot_agent/perception/poi_report.hpp"
+#include "common/perception/matching.hpp"
+#include "common/perception/poi_report.hpp"
 #include "tools/tcf/command.hpp"
 
 namespace {

@@ -14,14 +14,14 @@
 
 #include "common/core/error.hpp"
 #include "common/core/rng.hpp"
+#include "common/motion/task_path.hpp"
+#include "common/perception/poi_report.hpp"
 #include "common/plot/convergence_plot.hpp"
 #include "common/plot/mission_data.hpp"
 #include "common/plot/mission_plot.hpp"
 #include "common/plot/plan_plot.hpp"
 #include "common/scenario/scenario_io.hpp"
 #include "coordinator/allocation/allocator.hpp"
-#include "robot_agent/motion/task_path.hpp"
-#include "robot_agent/perception/poi_report.hpp"
 #include "tools/tcf/command.hpp"
 
 namespace {

@@ -7,8 +7,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "common/perception/pose6.hpp"
 #include "common/scenario/scenario.hpp"
-#include "robot_agent/perception/pose6.hpp"
 
 namespace tcf::perception {
 

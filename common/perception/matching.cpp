@@ -1,4 +1,4 @@
-#include "robot_agent/perception/matching.hpp"
+#include "common/perception/matching.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -5,8 +5,8 @@
 #include <Eigen/Geometry>
 #include <optional>
 
+#include "common/perception/pose6.hpp"
 #include "common/scenario/scenario.hpp"
-#include "robot_agent/perception/pose6.hpp"
 
 namespace tcf::perception {
 

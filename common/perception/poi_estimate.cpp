@@ -1,4 +1,4 @@
-#include "robot_agent/perception/poi_estimate.hpp"
+#include "common/perception/poi_estimate.hpp"
 
 #include <algorithm>
 #include <map>

@@ -1,4 +1,4 @@
-#include "robot_agent/perception/harness/synthetic_flight.hpp"
+#include "tests/perception/harness/synthetic_flight.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "common/core/error.hpp"
 #include "common/geometry/transforms.hpp"
-#include "robot_agent/motion/task_path.hpp"
+#include "common/motion/task_path.hpp"
 
 namespace tcf::perception {
 namespace {

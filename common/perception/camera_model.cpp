@@ -1,4 +1,4 @@
-#include "robot_agent/perception/camera_model.hpp"
+#include "common/perception/camera_model.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,13 +1,21 @@
 #pragma once
-// Filtered POI estimates (thesis 4.3.3) and the two filters that make them: grouping the
-// raw estimates by decoded tag id with a robust (Huber) average, and merging the
-// estimates of several robots into one map.
+// Raw and filtered POI estimates (thesis 4.3.2, 4.3.3) and the two filters that make the
+// filtered ones: grouping the raw estimates by decoded tag id with a robust (Huber) average
+// (the agent), and merging the estimates of several robots into one map (the coordinator).
 #include <Eigen/Core>
 #include <vector>
 
-#include "robot_agent/perception/localization.hpp"
-
 namespace tcf::perception {
+
+/// One raw estimate (x_t, y_t[, z_t]) from one detection.
+struct RawObservation {
+  int tag_id = -1;                                       ///< decoded id of the detection
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  ///< estimated POI position (world)
+  Eigen::Vector3d camera_m = Eigen::Vector3d::Zero();    ///< camera position ^G P_CI
+  double range_m = 0.0;                                  ///< k: camera-to-target distance
+  long step = 0;                                         ///< sim step of the frame
+  int robot_id = -1;                                     ///< observing robot (-1 if unknown)
+};
 
 /// One filtered estimate (x_m, y_m, z_m) of a POI.
 struct PoiEstimate {

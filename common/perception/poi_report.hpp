@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "common/perception/matching.hpp"
+#include "common/perception/poi_estimate.hpp"
 #include "common/scenario/scenario.hpp"
-#include "robot_agent/perception/matching.hpp"
-#include "robot_agent/perception/poi_estimate.hpp"
 
 namespace tcf::perception {
 

@@ -1,8 +1,8 @@
-#include "robot_agent/perception/harness/aerial_observation.hpp"
+#include "tests/perception/harness/aerial_observation.hpp"
 
 #include <algorithm>
 
-#include "robot_agent/perception/camera_model.hpp"
+#include "common/perception/camera_model.hpp"
 
 namespace tcf::perception {
 

@@ -6,8 +6,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "common/perception/poi_estimate.hpp"
 #include "common/scenario/scenario.hpp"
-#include "robot_agent/perception/poi_estimate.hpp"
 
 namespace tcf::perception {
 

@@ -1,4 +1,4 @@
-#include "robot_agent/motion/kinematics.hpp"
+#include "common/motion/kinematics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,12 +6,12 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/perception/matching.hpp"
 #include "common/scenario/scenario.hpp"
-#include "robot_agent/perception/harness/synthetic_flight.hpp"
-#include "robot_agent/perception/matching.hpp"
 #include "robot_agent/perception/poi_localizer.hpp"
 #include "robot_agent/perception/pose_noise.hpp"
 #include "sim/camera/camera_renderer.hpp"
+#include "tests/perception/harness/synthetic_flight.hpp"
 
 namespace tcf::perception {
 

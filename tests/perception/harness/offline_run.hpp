@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "common/scenario/scenario.hpp"
-#include "robot_agent/perception/harness/aerial_observation.hpp"
-#include "robot_agent/perception/harness/synthetic_flight.hpp"
+#include "tests/perception/harness/aerial_observation.hpp"
+#include "tests/perception/harness/synthetic_flight.hpp"
 
 namespace tcf::perception {
 

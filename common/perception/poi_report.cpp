@@ -1,4 +1,4 @@
-#include "robot_agent/perception/poi_report.hpp"
+#include "common/perception/poi_report.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,4 +1,4 @@
-#include "robot_agent/motion/task_path.hpp"
+#include "common/motion/task_path.hpp"
 
 #include <algorithm>
 #include <cmath>

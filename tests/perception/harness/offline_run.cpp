@@ -1,11 +1,11 @@
-#include "robot_agent/perception/harness/offline_run.hpp"
+#include "tests/perception/harness/offline_run.hpp"
 
 #include <algorithm>
 #include <string>
 
 #include "common/core/error.hpp"
+#include "common/perception/poi_report.hpp"
 #include "common/scenario/scenario_io.hpp"
-#include "robot_agent/perception/poi_report.hpp"
 
 namespace tcf::perception {
 
