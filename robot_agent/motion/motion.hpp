@@ -1,10 +1,12 @@
 #pragma once
 // tcf_motion: how a robot moves (thesis Chapter 4, Appendix A3). No DDS.
 //
-//   kinematics.hpp        RobotState, ControlInput, control laws eq. 4.9-4.25, integrate()
-//                         (forward Euler of eq. 4.8 / 4.20 / A.21; the sim uses it too)
-//   task_path.hpp         task paths of Section 4.2 (B pose, C raster, D patrol, go-to-goal)
-//                         and task_cost(): the allocator's c_j from the same generator
+//   common/motion/kinematics.hpp  RobotState, ControlInput, control laws eq. 4.9-4.25,
+//                         integrate() (forward Euler of eq. 4.8 / 4.20 / A.21; the sim uses
+//                         it too, so it lives in common/)
+//   common/motion/task_path.hpp  task paths of Section 4.2 (B pose, C raster, D patrol,
+//                         go-to-goal) and task_cost(): the allocator's c_j from the same
+//                         generator (the coordinator and the dashboard use it too)
 //   waypoint_follower.hpp follows a TaskPath with arrival tolerances, reports done
 //   crowd_planner.hpp     CrowdPlanner facade: RVO (Appendix A3) or ORCA per agent, two-phase
 //                         step from one snapshot, optional worker threads
