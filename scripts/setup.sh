@@ -6,7 +6,7 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   libeigen3-dev libopencv-dev libapriltag-dev libyaml-cpp-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev libnanoflann-dev libcpp-httplib-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libtinyxml2-dev chromium libxml2-utils
+  libgtest-dev libgmock-dev libbenchmark-dev libtinyxml2-dev chromium libxml2-utils iproute2
 )
 missing=()
 for p in "${packages[@]}"; do
