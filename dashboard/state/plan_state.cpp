@@ -7,7 +7,7 @@
 #include <set>
 
 #include "dashboard/state/dashboard_state.hpp"
-#include "robot_agent/motion/task_path.hpp"
+#include "common/motion/task_path.hpp"
 
 namespace tcf::dash {
 

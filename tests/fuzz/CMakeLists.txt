@@ -34,7 +34,7 @@ add_compile_definitions(TCF_SOURCE_DIR="${TCF_SOURCE_DIR}")
 file(GLOB scenario_sources ${TCF_SOURCE_DIR}/common/scenario/*.cpp)
 add_library(tcf_fuzz_readers STATIC ${scenario_sources}
             ${TCF_SOURCE_DIR}/coordinator/allocation/tsplib.cpp
-            ${TCF_SOURCE_DIR}/robot_agent/perception/poi_report.cpp
+            ${TCF_SOURCE_DIR}/common/perception/poi_report.cpp
             ${TCF_SOURCE_DIR}/common/plot/mission_data.cpp
             ${TCF_SOURCE_DIR}/dashboard/state/recording.cpp
             ${TCF_SOURCE_DIR}/dashboard/state/message_json.cpp

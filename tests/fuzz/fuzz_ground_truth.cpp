@@ -1,6 +1,6 @@
 // The ground-truth POI list `tcf evaluate-pois` reads from a YAML file
 // (parse_ground_truth_pois).
-#include "robot_agent/perception/poi_report.hpp"
+#include "common/perception/poi_report.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -2,7 +2,7 @@
 // (parse_poi_report) and the coordinator's mission report (read_mission_report), each
 // given the same input.
 #include "common/plot/mission_data.hpp"
-#include "robot_agent/perception/poi_report.hpp"
+#include "common/perception/poi_report.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
