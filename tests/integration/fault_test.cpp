@@ -50,7 +50,7 @@ std::vector<std::string> launcher_argv(const std::string& scenario, const std::s
   return argv;
 }
 
-TEST(Faults, KilledAgentIsReportedLostAndTheMissionEndsInBoundedTime) {
+TEST(Faults, KilledAgentIsReportedLostAndItsTasksAreDoneBySurvivors) {
   const std::string out = fresh_dir("fault_kill");
   ProcessGroup group;
   const pid_t launcher = group.start(launcher_argv("31T-6R50", out, 167, {"--step-timeout-s", "2"}),
@@ -65,33 +65,20 @@ TEST(Faults, KilledAgentIsReportedLostAndTheMissionEndsInBoundedTime) {
   for (const auto& [label, pid] : pids) group.adopt(pid);
   ASSERT_TRUE(pids.contains("r1")) << read_text(out + ".launch.log");
   ASSERT_GE(count_lines(out + "/trajectory.jsonl"), 400) << "mission did not start";
-  const auto killed_at = std::chrono::steady_clock::now();
   group.signal(pids["r1"], SIGKILL);
 
-  const std::optional<int> code = group.wait(launcher, 60s);
-  ASSERT_TRUE(code.has_value()) << "launcher did not end within 60 s of the kill";
-  EXPECT_EQ(*code, 1) << "an incomplete mission must not exit 0";
-  EXPECT_LT(std::chrono::steady_clock::now() - killed_at, 30s);
+  const std::optional<int> code = group.wait(launcher, 90s);
+  ASSERT_TRUE(code.has_value()) << "launcher did not end within 90 s of the kill";
+  EXPECT_EQ(*code, 0) << "the survivors take over the lost robot's tasks";
   // No process hangs: all of them ended (the launcher also stops stragglers).
   for (const auto& [label, pid] : pids) EXPECT_FALSE(group.running(pid)) << label;
 
   const nlohmann::json report = read_json(out + "/report.json");
-  EXPECT_FALSE(report["completed"].get<bool>());
+  EXPECT_TRUE(report["completed"].get<bool>());
   ASSERT_EQ(report["lost_robots"], nlohmann::json::array({1}));
-  for (const auto& robot : report["robots"]) {
-    if (robot["id"] != 1) continue;
-    EXPECT_TRUE(robot["lost"].get<bool>());
-    ASSERT_FALSE(robot["unfinished_tasks"].empty());
-    for (const int id : robot["unfinished_tasks"]) {
-      for (const auto& task : report["tasks"]) {
-        if (task["id"] == id) {
-          EXPECT_EQ(task["state"], "failed") << "task " << id;
-        }
-      }
-    }
-  }
-  EXPECT_NE(read_text(out + "/logs/sim.log").find("robot 1 did not answer step"),
-            std::string::npos);
+  ASSERT_FALSE(report["replans"].empty());
+  for (const auto& task : report["tasks"]) EXPECT_EQ(task["state"], "done") << task["id"];
+  EXPECT_NE(read_text(out + "/logs/sim.log").find("robot 1 lost at step"), std::string::npos);
 }
 
 TEST(Faults, MalformedMessagesAreRejectedAndChangeNothing) {
