@@ -28,6 +28,13 @@
 # --bin DIR            folder with the sim, robot_agent, coordinator executables
 #                      (default $TCF_BIN_DIR, else build/bin; built with scripts/build.sh
 #                      when missing)
+# --hosts              every process on an emulated host: its own network namespace on a
+#                      bridge, the configs/dds/lan.xml profile (scripts/lib/netns.sh; root)
+# --loss PERCENT       with --hosts: each host drops PERCENT % of the UDP datagrams it sends
+# --netem "ARGS"       with --hosts: tc netem ARGS on each host ("delay 20ms 5ms"), where
+#                      the kernel has netem
+# --dds-loss PERCENT   Cyclone itself drops PERCENT % of what it sends (also on loopback)
+# --secure DIR         DDS Security with the identities of scripts/make-certs.sh DIR
 set -euo pipefail
 
 repo="$(cd "$(dirname "$0")/.." && pwd)"
@@ -50,8 +57,9 @@ pose_noise_m=""
 pose_noise_rad=""
 bin="${TCF_BIN_DIR:-$repo/build/bin}"
 
-usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { awk 'NR > 1 && !/^#/ { exit } NR > 1' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "launch: $*" >&2; exit 2; }
+source "$repo/scripts/lib/launch_hosts.sh"
 
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -73,6 +81,7 @@ while [ $# -gt 0 ]; do
     --pose-noise-rad) pose_noise_rad="${2:?--pose-noise-rad needs a value}"; shift 2 ;;
     --coordinator-first) coordinator_first=1; shift ;;
     --bin) bin="${2:?--bin needs a value}"; shift 2 ;;
+    --hosts|--loss|--netem|--dds-loss|--secure) hosts_parse_option "$@"; shift "$HOSTS_SHIFT" ;;
     -*) die "unknown option $1 (see --help)" ;;
     *) scenario="$1"; shift ;;
   esac
@@ -114,6 +123,7 @@ cleanup() {
   done
   for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
   wait 2>/dev/null || true
+  hosts_cleanup
   exit "$status"
 }
 trap cleanup EXIT
@@ -128,7 +138,8 @@ labels=()
 start_process() {  # name, command...
   local label="$1"
   shift
-  "${pdeathsig[@]}" "$@" >"$out/logs/$label.log" 2>&1 &
+  process_prefix "$label"  # the process's emulated host and DDS configuration, if any
+  "${pdeathsig[@]}" "${PROCESS_PREFIX[@]}" "$@" >"$out/logs/$label.log" 2>&1 &
   pids+=("$!")
   labels+=("$label")
   echo "$label $!" >>"$out/pids"
@@ -176,6 +187,7 @@ agent_args=()
 [ -n "$pose_noise_rad" ] && agent_args+=(--pose-noise-rad "$pose_noise_rad")
 
 echo "launch: $name, robots [$robots], domain $domain, output $out"
+hosts_setup "$out" $robots
 start_process sim "$bin/sim" "${sim_args[@]}"
 [ "$coordinator_first" -eq 0 ] && start_agents
 start_process coordinator "$bin/coordinator" "${coordinator_args[@]}"

@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libopencv-dev libapriltag-dev libyaml-cpp-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev libnanoflann-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev libtinyxml2-dev chromium libxml2-utils
+  iproute2 nftables tshark openssl
 )
 missing=()
 for p in "${packages[@]}"; do
