@@ -56,15 +56,18 @@ TEST_F(HostsCleanup, SigkillOfTheLauncherLeavesNoNamespace) {
   const std::string out = fresh_dir("hosts_sigkill");
   ProcessGroup group;
   const pid_t launcher =
-      group.start(launcher_argv("6T-2R", out, 214, {"--hosts"}), out + ".launch.log", {dds_env()});
+      group.start(launcher_argv("31T-6R50", out, 214, {"--hosts"}), out + ".launch.log",
+                  {dds_env()});
   const std::string prefix = fmt::format("tcf-{}-", launcher);
-  ASSERT_TRUE(wait_for_steps(out, 20, 60s)) << read_text(out + ".launch.log");
+  ASSERT_TRUE(wait_for_steps(out, 100, 60s)) << read_text(out + ".launch.log");
   const std::map<std::string, pid_t> pids = read_pids(out);
   for (const auto& [label, pid] : pids) group.adopt(pid);
-  ASSERT_EQ(namespaces_with_prefix(prefix).size(), 5u) << "bridge, sim, coordinator, r0, r1";
+  ASSERT_EQ(namespaces_with_prefix(prefix).size(), 9u) << "bridge, sim, coordinator, 6 robots";
 
   group.signal(launcher, SIGKILL);  // no trap runs: the watchdog must clean up
-  ASSERT_TRUE(group.wait(launcher, 10s).has_value());
+  const std::optional<int> code = group.wait(launcher, 10s);
+  ASSERT_TRUE(code.has_value());
+  ASSERT_EQ(*code, 128 + SIGKILL) << "the launcher ended before the kill";
   EXPECT_TRUE(wait_until_gone(prefix, 20s)) << prefix << "* still there 20 s after SIGKILL";
   for (const auto& [label, pid] : pids) {
     EXPECT_NE(::kill(pid, 0), 0) << label << " (pid " << pid << ") outlived its launcher";
@@ -78,10 +81,10 @@ TEST_F(HostsCleanup, PartitionedRobotIsReportedLost) {
   const std::string out = fresh_dir("hosts_partition");
   ProcessGroup group;
   const pid_t launcher = group.start(
-      launcher_argv("6T-2R", out, 215, {"--hosts", "--step-timeout-s", "2"}), out + ".launch.log",
-      {dds_env()});
+      launcher_argv("31T-6R50", out, 215, {"--hosts", "--step-timeout-s", "2"}),
+      out + ".launch.log", {dds_env()});
   const std::string prefix = fmt::format("tcf-{}-", launcher);
-  ASSERT_TRUE(wait_for_steps(out, 30, 60s)) << read_text(out + ".launch.log");
+  ASSERT_TRUE(wait_for_steps(out, 400, 60s)) << read_text(out + ".launch.log");
   for (const auto& [label, pid] : read_pids(out)) group.adopt(pid);
   // r1's cable is pulled on the bridge side and stays out for the rest of the mission,
   // longer than the 5 s liveliness lease of fleet/state and the 2 s step timeout.

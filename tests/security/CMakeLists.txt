@@ -1,0 +1,12 @@
+# DDS Security (label "security"): the fleet through scripts/launch.sh --secure with the
+# identities of scripts/make-certs.sh; writers without an identity or without the
+# permission change nothing; a capture shows no topic name or payload in clear.
+# DDS domains 217-222.
+add_executable(secure_mission_test secure_mission_test.cpp)
+target_link_libraries(secure_mission_test PRIVATE tcf_integration_harness GTest::gtest_main)
+target_compile_definitions(secure_mission_test PRIVATE
+  TCF_INJECT_BIN="$<TARGET_FILE:tcf_inject_malformed>")
+add_dependencies(secure_mission_test sim robot_agent coordinator tcf_inject_malformed)
+gtest_discover_tests(secure_mission_test
+  PROPERTIES TIMEOUT 110 LABELS "security"
+  ENVIRONMENT "CYCLONEDDS_URI=file://${TCF_SOURCE_DIR}/configs/dds/loopback.xml")

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Test tool: DDS configurations of an intruder into a fleet secured by scripts/make-certs.sh
+# CERTS, which has an identity "intruder" (signed by the fleet's CA, granted nothing):
+#   OUT/lenient.xml  its own governance turns access control off (as a middleware that
+#                    skips its local permission checks would behave)
+#   OUT/forged.xml   permissions granting it every topic, signed by a CA of its own
+#   tests/security/forge_intruder.sh CERTS OUT
+set -euo pipefail
+certs="$(cd "${1:?CERTS folder missing}" && pwd)"
+mkdir -p "${2:?OUT folder missing}"
+out="$(cd "$2" && pwd)"
+repo="$(cd "$(dirname "$0")/../.." && pwd)"
+loopback="$repo/configs/dds/loopback.xml"
+[ -f "$certs/intruder/cert.pem" ] || { echo "forge_intruder: $certs has no intruder identity" >&2; exit 2; }
+config="$(bash "$repo/scripts/lib/dds_config.sh" --base "$loopback" --secure "$certs" --identity intruder)"
+sign() {  # in out ca key
+  openssl smime -sign -in "$1" -text -nodetach -signer "$3" -inkey "$4" -out "$2"
+}
+
+# Lenient: the fleet's governance without access control, signed by the fleet's CA.
+sed -e 's|<enable_join_access_control>true|<enable_join_access_control>false|' \
+    -e 's|<enable_read_access_control>true|<enable_read_access_control>false|' \
+    -e 's|<enable_write_access_control>true|<enable_write_access_control>false|' \
+    "$certs/governance.xml" >"$out/lenient-governance.xml"
+sign "$out/lenient-governance.xml" "$out/lenient-governance.p7s" "$certs/ca.pem" "$certs/ca.key"
+echo "$config" | sed "s|file:$certs/governance.p7s|file:$out/lenient-governance.p7s|" >"$out/lenient.xml"
+
+# Forged: its own CA signs permissions for everything and a copy of the fleet's governance.
+openssl ecparam -name prime256v1 -genkey -noout -out "$out/forged-ca.key" 2>/dev/null
+openssl req -x509 -new -key "$out/forged-ca.key" -sha256 -days 30 -subj "/O=TCF/CN=TCF test CA" \
+  -out "$out/forged-ca.pem" 2>/dev/null
+sed -e 's|<publish>.*</publish>||' -e 's|<subscribe>.*</subscribe>||' \
+    -e 's|</domains>|</domains><publish><topics><topic>*</topic><topic>*/*</topic><topic>*/*/*</topic></topics></publish><subscribe><topics><topic>*</topic><topic>*/*</topic><topic>*/*/*</topic></topics></subscribe>|' \
+    "$certs/intruder/permissions.xml" >"$out/forged-permissions.xml"
+grep -q '<publish>' "$out/forged-permissions.xml"
+sign "$out/forged-permissions.xml" "$out/forged-permissions.p7s" "$out/forged-ca.pem" "$out/forged-ca.key"
+sign "$certs/governance.xml" "$out/forged-governance.p7s" "$out/forged-ca.pem" "$out/forged-ca.key"
+echo "$config" | sed -e "s|<PermissionsCA>file:$certs/ca.pem|<PermissionsCA>file:$out/forged-ca.pem|" \
+  -e "s|file:$certs/governance.p7s|file:$out/forged-governance.p7s|" \
+  -e "s|file:$certs/intruder/permissions.p7s|file:$out/forged-permissions.p7s|" >"$out/forged.xml"
+grep -q "forged-permissions.p7s" "$out/forged.xml"
