@@ -2,7 +2,7 @@
 # identities of scripts/make-certs.sh; writers without an identity or without the
 # permission change nothing; a capture shows no topic name or payload in clear.
 # DDS domains 217-222.
-add_executable(secure_mission_test secure_mission_test.cpp)
+add_executable(secure_mission_test secure_mission_test.cpp ${TCF_SOURCE_DIR}/tests/hosts/hosts_harness.cpp)
 target_link_libraries(secure_mission_test PRIVATE tcf_integration_harness GTest::gtest_main)
 target_compile_definitions(secure_mission_test PRIVATE
   TCF_INJECT_BIN="$<TARGET_FILE:tcf_inject_malformed>")

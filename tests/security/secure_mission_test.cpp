@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <thread>
 
-#include "tests/integration/harness.hpp"
+#include "tests/hosts/hosts_harness.hpp"
 
 namespace tcf::test {
 namespace {
@@ -136,6 +136,24 @@ TEST(Secure, WritersWithoutIdentityOrPermissionChangeNothing) {
     fleet_logs += read_text(out + "/logs/" + label + ".log");
   EXPECT_NE(fleet_logs.find("Could not get remote participant"), std::string::npos)
       << "the self-signed permissions were not refused by the fleet";
+}
+
+// The secure fleet on the LAN profile: each process on its own emulated host, 10 % loss.
+TEST(Secure, SecureFleetOnLossyEmulatedHosts) {
+  TCF_SKIP_WITHOUT_NETNS();
+  const std::string certs = make_certs("security_hosts_certs");
+  const std::string plain_out = fresh_dir("security_hosts_reference");
+  ASSERT_EQ(run_launcher(scenario_path("6T-2R"), plain_out, 222), 0);
+  const std::string out = fresh_dir("security_hosts");
+  ASSERT_EQ(run_launcher(scenario_path("6T-2R"), out, 221,
+                         {"--hosts", "--loss", "10", "--secure", certs}, 60),
+            0)
+      << read_text(out + ".launch.log");
+  EXPECT_NE(read_text(out + "/dds/r0.xml").find(certs + "/r0/permissions.p7s"),
+            std::string::npos);
+  EXPECT_TRUE(read_text(plain_out + "/trajectory.jsonl") == read_text(out + "/trajectory.jsonl"))
+      << "the secure mission over lossy hosts differs from the plain loopback one";
+  reap_stale_namespaces();
 }
 
 }  // namespace
