@@ -30,7 +30,7 @@
 #                      when missing)
 # --hosts              every process on an emulated host: its own network namespace on a
 #                      bridge, the configs/dds/lan.xml profile (scripts/lib/netns.sh; root)
-# --loss PERCENT       with --hosts: each host drops PERCENT % of the UDP datagrams it sends
+# --loss PERCENT       with --hosts: each host loses PERCENT % of the UDP datagrams it gets
 # --netem "ARGS"       with --hosts: tc netem ARGS on each host ("delay 20ms 5ms"), where
 #                      the kernel has netem
 # --dds-loss PERCENT   Cyclone itself drops PERCENT % of what it sends (also on loopback)

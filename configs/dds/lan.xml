@@ -32,11 +32,14 @@
       <LeaseDuration>10s</LeaseDuration>
     </Discovery>
     <Internal>
-      <!-- The lockstep waits for every sample of a step: repair a lost one within tens of ms
-           rather than Cyclone's defaults (100 ms NACK delay, 1 s NACK repeat). -->
-      <HeartbeatInterval min="5ms" minsched="10ms" max="200ms">20ms</HeartbeatInterval>
-      <NackDelay>5ms</NackDelay>
-      <AutoReschedNackDelay>50ms</AutoReschedNackDelay>
+      <!-- The lockstep waits for every sample of a step, and with one sample per writer and
+           step only a heartbeat reveals a lost one: heartbeats every 2 ms while data is
+           unacknowledged (tens of bytes each), NACK at once, repeat a NACK after 20 ms.
+           Cyclone's defaults (100 ms heartbeat, 100 ms NACK delay, 1 s NACK repeat) gave
+           13 steps/s at 10 % loss on 6T-2R; these give about 460 (docs/benchmarks/fleet.md). -->
+      <HeartbeatInterval min="1ms" minsched="1ms" max="100ms">2ms</HeartbeatInterval>
+      <NackDelay>1ms</NackDelay>
+      <AutoReschedNackDelay>20ms</AutoReschedNackDelay>
       <SocketReceiveBufferSize min="1MB"/>
       <SocketSendBufferSize min="1MB"/>
     </Internal>

@@ -61,11 +61,21 @@ plugin_dir() {
   dirname "$lib"
 }
 
-# What goes before </Domain>: tests' loss and the Security section.
+# Tests' loss goes into the profile's Internal element; a profile without one (loopback.xml)
+# also gets lan.xml's repair timings, or every lost packet would stall the lockstep for
+# Cyclone's default NACK delays (13 steps/s instead of hundreds at 10 % loss).
+test_loss=""
 extra=""
 if [ -n "$loss" ] && [ "$loss" != 0 ]; then
-  extra+="    <Internal><Test><XmitLossiness>$((loss * 10))</XmitLossiness></Test></Internal>
+  test_loss="      <Test><XmitLossiness>$((loss * 10))</XmitLossiness></Test>"
+  if ! grep -q '<Internal>' "$base"; then
+    extra+="    <Internal>
+$test_loss
+$(grep -E '<(HeartbeatInterval|NackDelay|AutoReschedNackDelay)[ >]' "$repo/configs/dds/lan.xml")
+    </Internal>
 "
+    test_loss=""
+  fi
 fi
 if [ -n "$secure" ]; then
   plugins="$(plugin_dir)"
@@ -108,11 +118,12 @@ if [ -n "$interface" ]; then
   fi
 fi
 
-awk -v extra="$extra" -v peers="$peer_lines" -v iface="${iface_attr:-}" '
+awk -v extra="$extra" -v peers="$peer_lines" -v iface="${iface_attr:-}" -v loss="$test_loss" '
   /<!-- peers -->/ && peers != "" { print; printf "%s", peers; skip = 1; next }
   /<!-- \/peers -->/ { skip = 0 }
   skip { next }
   /<NetworkInterface / && iface != "" { sub(/(name|address)="[^"]*"/, iface) }
   /<\/Domain>/ { printf "%s", extra }
+  /<Internal>/ && loss != "" { print; print loss; next }
   { print }
 ' "$base"

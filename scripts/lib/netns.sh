@@ -70,8 +70,10 @@ netns_address() {  # index (1..254)
 
 # Creates PREFIX-br with bridge br0, then one namespace per "label:index" with eth0 at
 # 10.77.0.<index>/24 on the bridge. LOSS (percent, 0 = none) of the UDP datagrams each
-# namespace sends on eth0 is dropped by nftables; NETEM (tc netem arguments) is applied to
-# eth0 where the kernel has netem.
+# namespace receives on eth0 is dropped by nftables: on input, because a drop on output
+# fails the sender's sendmsg (EPERM), which the sender notices: no silent loss (measured:
+# 10 % "lost" on output ran as fast as no loss at all). NETEM (tc netem arguments)
+# is applied to eth0 where the kernel has netem.
 netns_create() {  # prefix loss netem label:index...
   local prefix="$1" loss="$2" netem="$3"
   shift 3
@@ -96,10 +98,10 @@ netns_create() {  # prefix loss netem label:index...
     if [ "$loss" != 0 ]; then
       ip netns exec "$ns" nft -f - <<EOF || return 1
 table inet tcf_loss {
-  chain out {
-    type filter hook output priority 0; policy accept;
-    oifname "eth0" meta l4proto udp counter
-    oifname "eth0" meta l4proto udp numgen random mod 100 < $loss counter drop
+  chain in {
+    type filter hook input priority 0; policy accept;
+    iifname "eth0" meta l4proto udp counter
+    iifname "eth0" meta l4proto udp numgen random mod 100 < $loss counter drop
   }
 }
 EOF

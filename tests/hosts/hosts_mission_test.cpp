@@ -15,11 +15,25 @@ class HostsMission : public ::testing::Test {
   void TearDown() override { reap_stale_namespaces(); }
 
   // Trajectory of scenario over loopback (domain_loopback) and over --hosts --loss 10.
-  void expect_identical(const std::string& scenario, int domain_loopback, int domain_hosts) {
-    TCF_SKIP_WITHOUT_NETNS();
+  // With dds_loss, also Cyclone's own loss on loopback (--dds-loss 10), no namespace needed.
+  void expect_identical(const std::string& scenario, int domain_loopback, int domain_hosts,
+                        bool dds_loss = false) {
     const std::string loop = fresh_dir("hosts_" + scenario + "_loopback");
     ASSERT_EQ(run_launcher(scenario_path(scenario), loop, domain_loopback), 0)
         << read_text(loop + ".launch.log");
+    if (dds_loss) {
+      const std::string lossy_loop = fresh_dir("hosts_" + scenario + "_dds_loss10");
+      ASSERT_EQ(run_launcher(scenario_path(scenario), lossy_loop, domain_loopback,
+                             {"--dds-loss", "10"}, 60),
+                0)
+          << read_text(lossy_loop + ".launch.log");
+      EXPECT_NE(read_text(lossy_loop + "/dds/sim.xml").find("<XmitLossiness>100<"),
+                std::string::npos);
+      EXPECT_TRUE(read_text(loop + "/trajectory.jsonl") ==
+                  read_text(lossy_loop + "/trajectory.jsonl"))
+          << "trajectory with Cyclone's 10 % loss on loopback differs";
+    }
+    TCF_SKIP_WITHOUT_NETNS();
     const std::string lossy = fresh_dir("hosts_" + scenario + "_loss10");
     const int code = run_launcher(scenario_path(scenario), lossy, domain_hosts,
                                   {"--hosts", "--loss", "10"}, 90);
@@ -44,7 +58,9 @@ class HostsMission : public ::testing::Test {
   }
 };
 
-TEST_F(HostsMission, LockstepHoldsOverLossyHosts6T2R) { expect_identical("6T-2R", 210, 211); }
+TEST_F(HostsMission, LockstepHoldsOverLossyHosts6T2R) {
+  expect_identical("6T-2R", 210, 211, /*dds_loss=*/true);
+}
 
 TEST_F(HostsMission, LockstepHoldsOverLossyHosts16T3R) { expect_identical("16T-3R", 212, 213); }
 
