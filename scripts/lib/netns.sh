@@ -38,22 +38,21 @@ netns_list() {  # prefix
 
 # Stops the processes still inside (by pid: TERM, then KILL) and deletes every PREFIX-*.
 netns_teardown() {  # prefix
-  local ns pids
-  for ns in $(netns_list "$1"); do
-    pids="$(ip netns pids "$ns" 2>/dev/null || true)"
-    [ -n "$pids" ] && kill -TERM $pids 2>/dev/null
-  done
-  for _ in $(seq 20); do
-    pids=""
-    for ns in $(netns_list "$1"); do pids+="$(ip netns pids "$ns" 2>/dev/null || true) "; done
-    [ -z "${pids// /}" ] && break
-    sleep 0.1
-  done
-  for ns in $(netns_list "$1"); do
-    pids="$(ip netns pids "$ns" 2>/dev/null || true)"
+  local names pids ns
+  names="$(netns_list "$1")"
+  [ -n "$names" ] || return 0
+  netns_pids() { local ns; for ns in $names; do ip netns pids "$ns" 2>/dev/null; done; }
+  pids="$(netns_pids)"
+  if [ -n "$pids" ]; then
+    kill -TERM $pids 2>/dev/null
+    for _ in $(seq 20); do
+      pids="$(netns_pids)"
+      [ -z "$pids" ] && break
+      sleep 0.1
+    done
     [ -n "$pids" ] && kill -KILL $pids 2>/dev/null
-    ip netns del "$ns" 2>/dev/null || true
-  done
+  fi
+  for ns in $names; do echo "netns del $ns"; done | ip -force -batch - 2>/dev/null || true
 }
 
 # Namespaces "tcf-<pid>-*" whose launcher pid no longer runs belong to nobody.
@@ -78,23 +77,29 @@ netns_create() {  # prefix loss netem label:index...
   local prefix="$1" loss="$2" netem="$3"
   shift 3
   local br="$prefix-br" entry label index ns
-  ip netns add "$br" || return 1
-  ip -n "$br" link set lo up
-  ip -n "$br" link add br0 type bridge || return 1
-  ip -n "$br" link set br0 up
+  # Batches of `ip` commands: one process per namespace rather than one per command (each
+  # costs tens of ms on a loaded machine).
+  {
+    echo "netns add $br"
+    for entry in "$@"; do echo "netns add $prefix-${entry%%:*}"; done
+  } | ip -batch - || return 1
+  printf '%s\n' "link set lo up" "link add br0 type bridge" "link set br0 up" |
+    ip -n "$br" -batch - || return 1
   for entry in "$@"; do
     label="${entry%%:*}"
     index="${entry##*:}"
+    # eth0 is made inside the process's namespace, its peer moved straight into the
+    # bridge's: the root namespace never sees either end.
+    printf '%s\n' "link set lo up" "link add eth0 type veth peer name v-$label netns $br" \
+      "addr add $(netns_address "$index")/24 dev eth0" "link set eth0 up" |
+      ip -n "$prefix-$label" -batch - || return 1
+  done
+  for entry in "$@"; do
+    printf '%s\n' "link set v-${entry%%:*} master br0" "link set v-${entry%%:*} up"
+  done | ip -n "$br" -batch - || return 1
+  for entry in "$@"; do
+    label="${entry%%:*}"
     ns="$prefix-$label"
-    ip netns add "$ns" || return 1
-    ip -n "$ns" link set lo up
-    # Made inside the process's namespace, its peer moved straight into the bridge's: the
-    # root namespace never sees either end.
-    ip -n "$ns" link add eth0 type veth peer name "v-$label" netns "$br" || return 1
-    ip -n "$ns" addr add "$(netns_address "$index")/24" dev eth0
-    ip -n "$ns" link set eth0 up
-    ip -n "$br" link set "v-$label" master br0
-    ip -n "$br" link set "v-$label" up
     if [ "$loss" != 0 ]; then
       ip netns exec "$ns" nft -f - <<EOF || return 1
 table inet tcf_loss {

@@ -18,15 +18,6 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::map<std::string, pid_t> read_pids(const std::string& out) {
-  std::map<std::string, pid_t> pids;
-  std::ifstream in(out + "/pids");
-  std::string label;
-  pid_t pid = 0;
-  while (in >> label >> pid) pids[label] = pid;
-  return pids;
-}
-
 // Waits (bounded) until the mission has written `lines` steps.
 bool wait_for_steps(const std::string& out, long long lines, std::chrono::seconds bound) {
   const auto deadline = std::chrono::steady_clock::now() + bound;
@@ -44,6 +35,15 @@ bool wait_until_gone(const std::string& prefix, std::chrono::seconds bound) {
     std::this_thread::sleep_for(100ms);
   }
   return true;
+}
+
+// Running, not merely a zombie waiting for its new parent (here pid 1) to reap it.
+bool running(pid_t pid) {
+  if (::kill(pid, 0) != 0) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string pid_field, comm, state;
+  stat >> pid_field >> comm >> state;  // comm holds no space: our executables' names
+  return stat && state != "Z";
 }
 
 class HostsCleanup : public ::testing::Test {
@@ -70,7 +70,7 @@ TEST_F(HostsCleanup, SigkillOfTheLauncherLeavesNoNamespace) {
   ASSERT_EQ(*code, 128 + SIGKILL) << "the launcher ended before the kill";
   EXPECT_TRUE(wait_until_gone(prefix, 20s)) << prefix << "* still there 20 s after SIGKILL";
   for (const auto& [label, pid] : pids) {
-    EXPECT_NE(::kill(pid, 0), 0) << label << " (pid " << pid << ") outlived its launcher";
+    EXPECT_FALSE(running(pid)) << label << " (pid " << pid << ") outlived its launcher";
   }
   EXPECT_NE(read_text(out + "/logs/netns-watchdog.log").find("removing " + prefix),
             std::string::npos);

@@ -4,7 +4,6 @@
 #include <sys/wait.h>
 
 #include <array>
-#include <fstream>
 #include <sstream>
 
 namespace tcf::test {
@@ -49,25 +48,6 @@ void reap_stale_namespaces() {
 int shell(const std::string& command) {
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-long long count_lines(const std::string& path) {
-  std::ifstream in(path);
-  long long n = 0;
-  std::string line;
-  while (std::getline(in, line)) ++n;
-  return n;
-}
-
-std::vector<std::string> launcher_argv(const std::string& scenario, const std::string& out,
-                                       int domain, const std::vector<std::string>& extra,
-                                       int timeout_s) {
-  std::vector<std::string> argv = {"/bin/bash", source_dir() + "/scripts/launch.sh",
-                                   scenario_path(scenario), "--out", out, "--domain",
-                                   std::to_string(domain), "--bin", bin_dir(), "--timeout",
-                                   std::to_string(timeout_s)};
-  argv.insert(argv.end(), extra.begin(), extra.end());
-  return argv;
 }
 
 }  // namespace tcf::test

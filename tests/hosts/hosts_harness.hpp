@@ -21,13 +21,6 @@ void reap_stale_namespaces();
 /// Runs `command` with /bin/sh; its exit code.
 int shell(const std::string& command);
 
-long long count_lines(const std::string& path);
-
-/// argv of scripts/launch.sh SCENARIO --out OUT --domain N --bin ... --timeout S extra...
-std::vector<std::string> launcher_argv(const std::string& scenario, const std::string& out,
-                                       int domain, const std::vector<std::string>& extra,
-                                       int timeout_s = 90);
-
 }  // namespace tcf::test
 
 // Skips the test, saying why, where namespaces cannot be made.

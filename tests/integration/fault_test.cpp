@@ -16,40 +16,6 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::map<std::string, pid_t> read_pids(const std::string& out) {
-  std::map<std::string, pid_t> pids;
-  std::ifstream in(out + "/pids");
-  std::string label;
-  pid_t pid = 0;
-  while (in >> label >> pid) pids[label] = pid;
-  return pids;
-}
-
-long long count_lines(const std::string& path) {
-  std::ifstream in(path);
-  long long n = 0;
-  std::string line;
-  while (std::getline(in, line)) ++n;
-  return n;
-}
-
-std::vector<std::string> launcher_argv(const std::string& scenario, const std::string& out,
-                                       int domain, const std::vector<std::string>& extra) {
-  std::vector<std::string> argv = {"/bin/bash",
-                                   source_dir() + "/scripts/launch.sh",
-                                   scenario_path(scenario),
-                                   "--out",
-                                   out,
-                                   "--domain",
-                                   std::to_string(domain),
-                                   "--bin",
-                                   bin_dir(),
-                                   "--timeout",
-                                   "120"};
-  argv.insert(argv.end(), extra.begin(), extra.end());
-  return argv;
-}
-
 TEST(Faults, KilledAgentIsReportedLostAndTheMissionEndsInBoundedTime) {
   const std::string out = fresh_dir("fault_kill");
   ProcessGroup group;

@@ -67,6 +67,34 @@ int run_launcher(const std::string& scenario, const std::string& out_dir, int do
   return code ? *code : -1;
 }
 
+std::vector<std::string> launcher_argv(const std::string& scenario, const std::string& out,
+                                       int domain, const std::vector<std::string>& extra,
+                                       int timeout_s) {
+  std::vector<std::string> argv = {"/bin/bash", source_dir() + "/scripts/launch.sh",
+                                   scenario_path(scenario), "--out", out, "--domain",
+                                   std::to_string(domain), "--bin", bin_dir(), "--timeout",
+                                   std::to_string(timeout_s)};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return argv;
+}
+
+std::map<std::string, pid_t> read_pids(const std::string& out) {
+  std::map<std::string, pid_t> pids;
+  std::ifstream in(out + "/pids");
+  std::string label;
+  pid_t pid = 0;
+  while (in >> label >> pid) pids[label] = pid;
+  return pids;
+}
+
+long long count_lines(const std::string& path) {
+  std::ifstream in(path);
+  long long n = 0;
+  std::string line;
+  while (std::getline(in, line)) ++n;
+  return n;
+}
+
 TrajectoryFacts read_trajectory(const std::string& path, const Scenario& scenario) {
   std::map<int, double> body;
   for (const Robot& robot : scenario.robots)

@@ -28,6 +28,17 @@ nlohmann::json read_json(const std::string& path);
 int run_launcher(const std::string& scenario, const std::string& out_dir, int domain,
                  const std::vector<std::string>& extra = {}, double timeout_s = 150.0);
 
+/// argv of scripts/launch.sh SCENARIO (a name in configs/scenarios) --out OUT --domain N
+/// --bin ... --timeout S extra..., for a launcher a test starts in the background.
+std::vector<std::string> launcher_argv(const std::string& scenario, const std::string& out,
+                                       int domain, const std::vector<std::string>& extra,
+                                       int timeout_s = 120);
+
+/// label -> pid of every process the launcher started (OUT/pids).
+std::map<std::string, pid_t> read_pids(const std::string& out);
+
+long long count_lines(const std::string& path);
+
 /// What the trajectory log says.
 struct TrajectoryFacts {
   long long lines = 0;
