@@ -107,6 +107,15 @@ TEST_F(HostsCleanup, WithoutRootTheLauncherExits2AndSaysWhy) {
   std::filesystem::permissions(out, std::filesystem::perms::all);
   std::vector<std::string> argv = {"/usr/bin/setpriv", "--reuid=65534", "--regid=65534",
                                    "--clear-groups"};
+  // A checkout under a private home folder is out of an unprivileged user's reach.
+  std::vector<std::string> probe = argv;
+  probe.insert(probe.end(), {"/bin/sh", "-c",
+                             "test -r '" + source_dir() + "/scripts/launch.sh' && test -r '" +
+                                 scenario_path("6T-2R") + "' && test -x '" + bin_dir() +
+                                 "/coordinator'"});
+  if (run_command(probe, out + "/probe.log", 10s) != 0) {
+    GTEST_SKIP() << "user 65534 cannot read this checkout, so it cannot run the launcher";
+  }
   const std::vector<std::string> launch = launcher_argv("6T-2R", out + "/run", 216, {"--hosts"});
   argv.insert(argv.end(), launch.begin(), launch.end());
   const int code = run_command(argv, out + "/launch.log", 30s, {dds_env()});
