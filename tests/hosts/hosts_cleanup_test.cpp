@@ -55,9 +55,8 @@ TEST_F(HostsCleanup, SigkillOfTheLauncherLeavesNoNamespace) {
   TCF_SKIP_WITHOUT_NETNS();
   const std::string out = fresh_dir("hosts_sigkill");
   ProcessGroup group;
-  const pid_t launcher =
-      group.start(launcher_argv("31T-6R50", out, 214, {"--hosts"}), out + ".launch.log",
-                  {dds_env()});
+  const pid_t launcher = group.start(launcher_argv("31T-6R50", out, 214, {"--hosts"}),
+                                     out + ".launch.log", {dds_env()});
   const std::string prefix = fmt::format("tcf-{}-", launcher);
   ASSERT_TRUE(wait_for_steps(out, 100, 60s)) << read_text(out + ".launch.log");
   const std::map<std::string, pid_t> pids = read_pids(out);
@@ -80,9 +79,9 @@ TEST_F(HostsCleanup, PartitionedRobotIsReportedLost) {
   TCF_SKIP_WITHOUT_NETNS();
   const std::string out = fresh_dir("hosts_partition");
   ProcessGroup group;
-  const pid_t launcher = group.start(
-      launcher_argv("31T-6R50", out, 215, {"--hosts", "--step-timeout-s", "2"}),
-      out + ".launch.log", {dds_env()});
+  const pid_t launcher =
+      group.start(launcher_argv("31T-6R50", out, 215, {"--hosts", "--step-timeout-s", "2"}),
+                  out + ".launch.log", {dds_env()});
   const std::string prefix = fmt::format("tcf-{}-", launcher);
   ASSERT_TRUE(wait_for_steps(out, 400, 60s)) << read_text(out + ".launch.log");
   for (const auto& [label, pid] : read_pids(out)) group.adopt(pid);
@@ -109,10 +108,10 @@ TEST_F(HostsCleanup, WithoutRootTheLauncherExits2AndSaysWhy) {
                                    "--clear-groups"};
   // A checkout under a private home folder is out of an unprivileged user's reach.
   std::vector<std::string> probe = argv;
-  probe.insert(probe.end(), {"/bin/sh", "-c",
-                             "test -r '" + source_dir() + "/scripts/launch.sh' && test -r '" +
-                                 scenario_path("6T-2R") + "' && test -x '" + bin_dir() +
-                                 "/coordinator'"});
+  probe.insert(probe.end(),
+               {"/bin/sh", "-c",
+                "test -r '" + source_dir() + "/scripts/launch.sh' && test -r '" +
+                    scenario_path("6T-2R") + "' && test -x '" + bin_dir() + "/coordinator'"});
   if (run_command(probe, out + "/probe.log", 10s) != 0) {
     GTEST_SKIP() << "user 65534 cannot read this checkout, so it cannot run the launcher";
   }
@@ -127,8 +126,8 @@ TEST_F(HostsCleanup, WithoutRootTheLauncherExits2AndSaysWhy) {
 TEST_F(HostsCleanup, NetemRunsOrSaysTheKernelLacksIt) {
   TCF_SKIP_WITHOUT_NETNS();
   const std::string out = fresh_dir("hosts_netem");
-  const int code = run_launcher(scenario_path("6T-2R"), out, 216,
-                                {"--hosts", "--netem", "delay 2ms 1ms"}, 60);
+  const int code =
+      run_launcher(scenario_path("6T-2R"), out, 216, {"--hosts", "--netem", "delay 2ms 1ms"}, 60);
   const std::string log = read_text(out + ".launch.log");
   if (code == 0) {
     EXPECT_NE(log.find("netem delay 2ms 1ms"), std::string::npos) << log;

@@ -24,8 +24,8 @@ int shell(const std::string& command);
 }  // namespace tcf::test
 
 // Skips the test, saying why, where namespaces cannot be made.
-#define TCF_SKIP_WITHOUT_NETNS()                                             \
-  do {                                                                       \
-    const std::string reason = ::tcf::test::netns_unavailable();             \
+#define TCF_SKIP_WITHOUT_NETNS()                                                   \
+  do {                                                                             \
+    const std::string reason = ::tcf::test::netns_unavailable();                   \
     if (!reason.empty()) GTEST_SKIP() << "emulated hosts unavailable: " << reason; \
   } while (0)

@@ -35,8 +35,8 @@ class HostsMission : public ::testing::Test {
     }
     TCF_SKIP_WITHOUT_NETNS();
     const std::string lossy = fresh_dir("hosts_" + scenario + "_loss10");
-    const int code = run_launcher(scenario_path(scenario), lossy, domain_hosts,
-                                  {"--hosts", "--loss", "10"}, 90);
+    const int code =
+        run_launcher(scenario_path(scenario), lossy, domain_hosts, {"--hosts", "--loss", "10"}, 90);
     ASSERT_EQ(code, 0) << read_text(lossy + ".launch.log");
 
     const std::string expected = read_text(loop + "/trajectory.jsonl");

@@ -70,9 +70,16 @@ int run_launcher(const std::string& scenario, const std::string& out_dir, int do
 std::vector<std::string> launcher_argv(const std::string& scenario, const std::string& out,
                                        int domain, const std::vector<std::string>& extra,
                                        int timeout_s) {
-  std::vector<std::string> argv = {"/bin/bash", source_dir() + "/scripts/launch.sh",
-                                   scenario_path(scenario), "--out", out, "--domain",
-                                   std::to_string(domain), "--bin", bin_dir(), "--timeout",
+  std::vector<std::string> argv = {"/bin/bash",
+                                   source_dir() + "/scripts/launch.sh",
+                                   scenario_path(scenario),
+                                   "--out",
+                                   out,
+                                   "--domain",
+                                   std::to_string(domain),
+                                   "--bin",
+                                   bin_dir(),
+                                   "--timeout",
                                    std::to_string(timeout_s)};
   argv.insert(argv.end(), extra.begin(), extra.end());
   return argv;

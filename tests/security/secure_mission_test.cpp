@@ -21,8 +21,8 @@ const char* const kDumpcap = "/usr/bin/dumpcap";
 // A fresh CA and identities for 6T-2R (robots 0 and 1) plus "intruder" (granted nothing).
 std::string make_certs(const std::string& name) {
   const std::string dir = fresh_dir(name);
-  const int code = run_command({"/bin/bash", source_dir() + "/scripts/make-certs.sh", dir + "/certs",
-                                "--robots", "0,1", "--identity", "intruder"},
+  const int code = run_command({"/bin/bash", source_dir() + "/scripts/make-certs.sh",
+                                dir + "/certs", "--robots", "0,1", "--identity", "intruder"},
                                dir + "/make-certs.log", 60s);
   EXPECT_EQ(code, 0) << read_text(dir + "/make-certs.log");
   return dir + "/certs";
@@ -37,8 +37,8 @@ std::string captured_mission(const std::string& out, int domain,
   std::filesystem::remove(pcap);
   ProcessGroup capture;
   const pid_t dumpcap = capture.start(
-      {kDumpcap, "-q", "-i", "lo", "-f", "udp portrange " + std::to_string(low) + "-" +
-                                             std::to_string(low + 249), "-w", pcap},
+      {kDumpcap, "-q", "-i", "lo", "-f",
+       "udp portrange " + std::to_string(low) + "-" + std::to_string(low + 249), "-w", pcap},
       out + ".dumpcap.log");
   const auto deadline = std::chrono::steady_clock::now() + 15s;
   while ((!std::filesystem::exists(pcap) || std::filesystem::file_size(pcap) == 0) &&
@@ -55,11 +55,12 @@ std::string captured_mission(const std::string& out, int domain,
 
 // What must not be readable on the wire: topic and type names, the robots' type strings
 // carried in every announcement and truth snapshot.
-const std::vector<std::string> kSecrets = {"sim/truth", "r0/task_sequence", "fleet/state",
-                                           "r1/cmd_vel", "TruthSnapshot", "epsilon"};
+const std::vector<std::string> kSecrets = {"sim/truth",  "r0/task_sequence", "fleet/state",
+                                           "r1/cmd_vel", "TruthSnapshot",    "epsilon"};
 
 TEST(Secure, MissionIsUnchangedAndACaptureShowsNoTopicOrPayload) {
-  if (::access(kDumpcap, X_OK) != 0) GTEST_SKIP() << kDumpcap << " missing (scripts/setup.sh: tshark)";
+  if (::access(kDumpcap, X_OK) != 0)
+    GTEST_SKIP() << kDumpcap << " missing (scripts/setup.sh: tshark)";
   const std::string certs = make_certs("security_capture");
   int code = -1;
   const std::string plain_out = fresh_dir("security_capture_plain");
@@ -73,7 +74,8 @@ TEST(Secure, MissionIsUnchangedAndACaptureShowsNoTopicOrPayload) {
   ASSERT_GT(secure.size(), 100000u) << "the secure capture holds the mission's traffic";
   for (const std::string& secret : kSecrets) {
     EXPECT_NE(plain.find(secret), std::string::npos) << secret << " not in the plain capture";
-    EXPECT_EQ(secure.find(secret), std::string::npos) << secret << " readable in the secure capture";
+    EXPECT_EQ(secure.find(secret), std::string::npos)
+        << secret << " readable in the secure capture";
   }
   EXPECT_TRUE(read_text(plain_out + "/trajectory.jsonl") ==
               read_text(secure_out + "/trajectory.jsonl"))
@@ -83,10 +85,10 @@ TEST(Secure, MissionIsUnchangedAndACaptureShowsNoTopicOrPayload) {
 TEST(Secure, WritersWithoutIdentityOrPermissionChangeNothing) {
   const std::string certs = make_certs("security_intruders");
   const std::string forged = fresh_dir("security_forged");
-  ASSERT_EQ(run_command({"/bin/bash", source_dir() + "/tests/security/forge_intruder.sh", certs,
-                         forged},
-                        forged + "/forge.log", 60s),
-            0)
+  ASSERT_EQ(
+      run_command({"/bin/bash", source_dir() + "/tests/security/forge_intruder.sh", certs, forged},
+                  forged + "/forge.log", 60s),
+      0)
       << read_text(forged + "/forge.log");
   const std::string plain_out = fresh_dir("security_reference");
   ASSERT_EQ(run_launcher(scenario_path("6T-2R"), plain_out, 219), 0);
@@ -149,8 +151,7 @@ TEST(Secure, SecureFleetOnLossyEmulatedHosts) {
                          {"--hosts", "--loss", "10", "--secure", certs}, 60),
             0)
       << read_text(out + ".launch.log");
-  EXPECT_NE(read_text(out + "/dds/r0.xml").find(certs + "/r0/permissions.p7s"),
-            std::string::npos);
+  EXPECT_NE(read_text(out + "/dds/r0.xml").find(certs + "/r0/permissions.p7s"), std::string::npos);
   EXPECT_TRUE(read_text(plain_out + "/trajectory.jsonl") == read_text(out + "/trajectory.jsonl"))
       << "the secure mission over lossy hosts differs from the plain loopback one";
   reap_stale_namespaces();
