@@ -33,6 +33,13 @@
 # --bin DIR            folder with the sim, robot_agent, coordinator executables
 #                      (default $TCF_BIN_DIR, else build/bin; built with scripts/build.sh
 #                      when missing)
+# --hosts              every process on an emulated host: its own network namespace on a
+#                      bridge, the configs/dds/lan.xml profile (scripts/lib/netns.sh; root)
+# --loss PERCENT       with --hosts: each host loses PERCENT % of the UDP datagrams it gets
+# --netem "ARGS"       with --hosts: tc netem ARGS on each host ("delay 20ms 5ms"), where
+#                      the kernel has netem
+# --dds-loss PERCENT   Cyclone itself drops PERCENT % of what it sends (also on loopback)
+# --secure DIR         DDS Security with the identities of scripts/make-certs.sh DIR
 set -euo pipefail
 
 repo="$(cd "$(dirname "$0")/.." && pwd)"
@@ -61,6 +68,7 @@ bin="${TCF_BIN_DIR:-$repo/build/bin}"
 
 usage() { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; }
 die() { echo "launch: $*" >&2; exit 2; }
+source "$repo/scripts/lib/launch_hosts.sh"
 
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -85,6 +93,7 @@ while [ $# -gt 0 ]; do
     --rate-hz) sim_extra+=(--rate-hz "${2:?--rate-hz needs a value}"); shift 2 ;;
     --coordinator-first) coordinator_first=1; shift ;;
     --bin) bin="${2:?--bin needs a value}"; shift 2 ;;
+    --hosts|--loss|--netem|--dds-loss|--secure) hosts_parse_option "$@"; shift "$HOSTS_SHIFT" ;;
     -*) die "unknown option $1 (see --help)" ;;
     *) scenario="$1"; shift ;;
   esac
@@ -127,6 +136,7 @@ cleanup() {
   done
   for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
   wait 2>/dev/null || true
+  hosts_cleanup
   exit "$status"
 }
 trap cleanup EXIT
@@ -141,7 +151,8 @@ labels=()
 start_process() {  # name, command...
   local label="$1"
   shift
-  "${pdeathsig[@]}" "$@" >"$out/logs/$label.log" 2>&1 &
+  process_prefix "$label"  # the process's emulated host and DDS configuration, if any
+  "${pdeathsig[@]}" "${PROCESS_PREFIX[@]}" "$@" >"$out/logs/$label.log" 2>&1 &
   pids+=("$!")
   labels+=("$label")
   echo "$label $!" >>"$out/pids"
@@ -191,6 +202,7 @@ agent_args=()
 [ -n "$pose_noise_rad" ] && agent_args+=(--pose-noise-rad "$pose_noise_rad")
 
 echo "launch: $name, robots [$robots], domain $domain, output $out"
+hosts_setup "$out" $robots
 start_process sim "$bin/sim" "${sim_args[@]}"
 [ "$coordinator_first" -eq 0 ] && start_agents
 start_process coordinator "$bin/coordinator" "${coordinator_args[@]}"

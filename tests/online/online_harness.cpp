@@ -8,33 +8,6 @@
 
 namespace tcf::test {
 
-std::vector<std::string> launcher_argv(const std::string& scenario_file, const std::string& out,
-                                       int domain, const std::vector<std::string>& extra) {
-  std::vector<std::string> argv = {"/bin/bash", source_dir() + "/scripts/launch.sh",
-                                   scenario_file, "--out", out, "--domain",
-                                   std::to_string(domain), "--bin", bin_dir(), "--timeout",
-                                   "200"};
-  argv.insert(argv.end(), extra.begin(), extra.end());
-  return argv;
-}
-
-std::map<std::string, pid_t> read_pids(const std::string& out) {
-  std::map<std::string, pid_t> pids;
-  std::ifstream in(out + "/pids");
-  std::string label;
-  pid_t pid = 0;
-  while (in >> label >> pid) pids[label] = pid;
-  return pids;
-}
-
-long long count_lines(const std::string& path) {
-  std::ifstream in(path);
-  long long n = 0;
-  std::string line;
-  while (std::getline(in, line)) ++n;
-  return n;
-}
-
 bool wait_for_steps(const std::string& out, long long lines, double timeout_s) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (count_lines(out + "/trajectory.jsonl") < lines) {

@@ -81,8 +81,7 @@ TEST(Replan, KilledAgentIsReplannedAroundAndTheMissionCompletes) {
   const std::string out = fresh_dir("replan_kill");
   ProcessGroup group;
   const pid_t launcher =
-      group.start(launcher_argv(scenario_path("16T-3R"), out, 195,
-                                {"--camera", "off", "--step-timeout-s", "2"}),
+      group.start(launcher_argv("16T-3R", out, 195, {"--camera", "off", "--step-timeout-s", "2"}, 200),
                   out + ".launch.log", {dds_env()});
   ASSERT_TRUE(wait_for_steps(out, 600)) << read_text(out + ".launch.log");
   std::map<std::string, pid_t> pids = read_pids(out);

@@ -66,7 +66,7 @@ TEST(Requests, RejectedRequestsChangeNothing) {
   const std::string out = fresh_dir("request_bad");
   ProcessGroup group;
   const pid_t launcher = group.start(
-      launcher_argv(scenario_path("16T-3R"), out, 197, {"--camera", "off", "--rate-hz", "300"}),
+      launcher_argv("16T-3R", out, 197, {"--camera", "off", "--rate-hz", "300"}, 200),
       out + ".launch.log", {dds_env()});
   ASSERT_TRUE(wait_for_steps(out, 50)) << read_text(out + ".launch.log");
   send_bad_requests(out, 197);
@@ -85,7 +85,7 @@ TEST(Requests, AddedTaskIsDoneQueuedAndRunningTasksAreCancelled) {
   const std::string out = fresh_dir("request_live");
   ProcessGroup group;
   const pid_t launcher = group.start(
-      launcher_argv(scenario_path("16T-3R"), out, 198, {"--camera", "off", "--rate-hz", "300"}),
+      launcher_argv("16T-3R", out, 198, {"--camera", "off", "--rate-hz", "300"}, 200),
       out + ".launch.log", {dds_env()});
   ASSERT_TRUE(wait_for_steps(out, 50)) << read_text(out + ".launch.log");
   const std::string d = "198";

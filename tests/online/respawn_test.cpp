@@ -31,8 +31,7 @@ TEST(Respawn, KilledCoordinatorIsRestartedAndTheReportIsComplete) {
   const std::string out = fresh_dir("respawn_kill");
   ProcessGroup group;
   const pid_t launcher =
-      group.start(launcher_argv(scenario_path("16T-3R"), out, 203,
-                                {"--fail", "2@1200", "--rate-hz", "400"}),
+      group.start(launcher_argv("16T-3R", out, 203, {"--fail", "2@1200", "--rate-hz", "400"}, 200),
                   out + ".launch.log", {dds_env()});
   ASSERT_TRUE(wait_for_steps(out, 400)) << read_text(out + ".launch.log");
   std::map<std::string, pid_t> pids = read_pids(out);
@@ -63,8 +62,7 @@ TEST(Respawn, NoRespawnEndsWithoutAReport) {
   const std::string out = fresh_dir("respawn_off");
   ProcessGroup group;
   const pid_t launcher =
-      group.start(launcher_argv(scenario_path("16T-3R"), out, 204,
-                                {"--camera", "off", "--rate-hz", "400", "--no-respawn"}),
+      group.start(launcher_argv("16T-3R", out, 204, {"--camera", "off", "--rate-hz", "400", "--no-respawn"}, 200),
                   out + ".launch.log", {dds_env()});
   ASSERT_TRUE(wait_for_steps(out, 200)) << read_text(out + ".launch.log");
   std::map<std::string, pid_t> pids = read_pids(out);
