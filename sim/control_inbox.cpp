@@ -8,8 +8,7 @@
 namespace tcf::sim {
 
 ControlInbox::ControlInbox(const dds::Participant& participant)
-    : topic_(participant, topics::kSimControl),
-      reader_(participant, topic_, dds::qos::latched()) {}
+    : topic_(participant, topics::kSimControl), reader_(participant, topic_, dds::qos::latched()) {}
 
 bool ControlInbox::poll() {
   bool changed = false;

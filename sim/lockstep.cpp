@@ -165,8 +165,9 @@ struct Lockstep::Impl {
     for (std::size_t i = 0; i < world.bodies().size(); ++i) {
       const Body& body = world.bodies()[i];
       if (body.lost || inbox.answer(static_cast<int>(i))) continue;
-      mark_lost(body.id, fmt::format("did not answer step {} within {} s, held still", k,
-                                     timeout_s).c_str());
+      mark_lost(
+          body.id,
+          fmt::format("did not answer step {} within {} s, held still", k, timeout_s).c_str());
     }
     return std::nullopt;
   }
@@ -286,14 +287,14 @@ struct Lockstep::Impl {
   std::vector<int> done;             // sorted task ids reported done
   int plan_id = 0;
   std::optional<std::string> ended_before_start;  // the mission ended as it started
-  bool replan_due = false;      // a robot was lost since the last hold
-  bool hold_requested = false;  // the coordinator asked for a hold
+  bool replan_due = false;                        // a robot was lost since the last hold
+  bool hold_requested = false;                    // the coordinator asked for a hold
   long last_hold_request = 0;
   long long last_hold_step = 0;
   std::vector<int> revisions_at_hold;  // per body: poi_revision at the last hold
   int holds = 0;
-  std::vector<motion::ControlInput> inputs;   // per step, reused
-  std::vector<std::vector<int>> done_now;     // per step, reused
+  std::vector<motion::ControlInput> inputs;  // per step, reused
+  std::vector<std::vector<int>> done_now;    // per step, reused
 };
 
 Lockstep::Lockstep(const dds::Participant& participant, const Scenario& scenario, World& world,

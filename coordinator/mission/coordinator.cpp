@@ -92,8 +92,8 @@ struct Coordinator::Impl {
         continue;
       }
       if (auto reason = online.check_and_queue(request)) {
-        const TaskRequestReplyOut reply{request.request_id, false,   request.task_id, 0, -1,
-                                        -1,                 *reason};
+        const TaskRequestReplyOut reply{
+            request.request_id, false, request.task_id, 0, -1, -1, *reason};
         channels.reply(reply);
         online.remember_reply(reply);
         save_journal();
@@ -153,12 +153,12 @@ struct Coordinator::Impl {
       channels.set_added_tasks(online.added_tasks());
       channels.publish_replan(outcome.record);
       planner.publish_status({tcf_msg_MISSION_RUNNING, online.tracker().done_count(), ""});
-      log::info("plan {} at step {} ({}): {} tasks moved, {} added, {} cancelled, {} "
-                "unallocatable, {:.1f} ms",
-                outcome.record.plan_id, truth.step, outcome.record.reason,
-                outcome.record.moved.size(), outcome.record.added.size(),
-                outcome.record.cancelled.size(), outcome.record.unallocatable.size(),
-                outcome.record.runtime_s * 1e3);
+      log::info(
+          "plan {} at step {} ({}): {} tasks moved, {} added, {} cancelled, {} "
+          "unallocatable, {:.1f} ms",
+          outcome.record.plan_id, truth.step, outcome.record.reason, outcome.record.moved.size(),
+          outcome.record.added.size(), outcome.record.cancelled.size(),
+          outcome.record.unallocatable.size(), outcome.record.runtime_s * 1e3);
       for (const auto& [robot, ids] : outcome.sequences) {
         log::info("  r{}: [{}]", robot, join(ids));
       }
@@ -380,7 +380,7 @@ struct Coordinator::Impl {
   OnlineChannels channels;
   dds::WaitSet waitset;
   JournalHeader header;
-  std::vector<int> declared_lost;  // robots reported lost on sim/control
+  std::vector<int> declared_lost;   // robots reported lost on sim/control
   long long hold_requested_at = 0;  // truth step when the last hold was requested
 };
 

@@ -128,10 +128,14 @@ json read_journal(const std::string& path) {
 namespace tcf::mission {
 namespace {
 json record_to_json(const ReplanRecord& r) {
-  return {{"plan_id", r.plan_id},  {"step", r.step},
-          {"reason", r.reason},    {"moved", r.moved},
-          {"added", r.added},      {"cancelled", r.cancelled},
-          {"unallocatable", r.unallocatable}, {"runtime_s", r.runtime_s}};
+  return {{"plan_id", r.plan_id},
+          {"step", r.step},
+          {"reason", r.reason},
+          {"moved", r.moved},
+          {"added", r.added},
+          {"cancelled", r.cancelled},
+          {"unallocatable", r.unallocatable},
+          {"runtime_s", r.runtime_s}};
 }
 
 ReplanRecord record_from_json(const json& j) {
@@ -161,8 +165,12 @@ json journal_to_json(const JournalHeader& header, const OnlineMission& online,
   for (const ReplanRecord& r : online.replans()) replans.push_back(record_to_json(r));
   json answered = json::array();
   for (const auto& [id, r] : online.answered()) {
-    answered.push_back({{"request_id", id}, {"accepted", r.accepted}, {"task_id", r.task_id},
-                        {"plan_id", r.plan_id}, {"robot", r.robot_id}, {"step", r.step},
+    answered.push_back({{"request_id", id},
+                        {"accepted", r.accepted},
+                        {"task_id", r.task_id},
+                        {"plan_id", r.plan_id},
+                        {"robot", r.robot_id},
+                        {"step", r.step},
                         {"reason", r.reason}});
   }
   return {{"hold_counter", header.hold_counter},
@@ -193,9 +201,12 @@ JournalHeader restore_journal(const json& j, OnlineMission& online) {
   }
   for (const json& r : j.at("replans")) saved.replans.push_back(record_from_json(r));
   for (const json& a : j.at("answered")) {
-    TaskRequestReplyOut r{a.at("request_id").get<std::string>(), a.at("accepted").get<bool>(),
-                          a.at("task_id").get<int>(),           a.at("plan_id").get<int>(),
-                          a.at("robot").get<int>(),             a.at("step").get<long long>(),
+    TaskRequestReplyOut r{a.at("request_id").get<std::string>(),
+                          a.at("accepted").get<bool>(),
+                          a.at("task_id").get<int>(),
+                          a.at("plan_id").get<int>(),
+                          a.at("robot").get<int>(),
+                          a.at("step").get<long long>(),
                           a.at("reason").get<std::string>()};
     saved.answered[r.request_id] = r;
   }

@@ -19,9 +19,9 @@ class OnlineMission;
 
 /// Everything journaled besides the mission itself.
 struct JournalHeader {
-  long hold_counter = 0;       ///< sim/control hold requests written so far
-  int restarts = 0;            ///< coordinator restarts so far
-  double started_unix_s = 0;   ///< when the first plan was published (system clock), s
+  long hold_counter = 0;      ///< sim/control hold requests written so far
+  int restarts = 0;           ///< coordinator restarts so far
+  double started_unix_s = 0;  ///< when the first plan was published (system clock), s
 };
 
 nlohmann::json allocation_to_json(const alloc::AllocationResult& result);

@@ -125,18 +125,18 @@ json make_report(const ReportInputs& in) {
     }
     const Task& task = scenario.tasks[static_cast<std::size_t>(scenario.task_index(record.id))];
     json entry = {{"id", record.id},
-                     {"type", to_string(task.type)},
-                     {"location", {task.location.x(), task.location.y(), task.location.z()}},
-                     {"robot", record.robot},
-                     {"assigned_to", record.assigned_to},
-                     {"source", to_string(record.source)},
-                     {"state", to_string(record.phase)},
-                     {"start_step", record.start_step},
-                     {"finish_step", record.finish_step},
-                     {"start_s", record.start_step >= 0 ? json(record.start_step * dt) : json()},
-                     {"finish_s", record.finish_step >= 0 ? json(record.finish_step * dt) : json()},
-                     {"planned_start_s", planned_start},
-                     {"planned_finish_s", planned_finish}};
+                  {"type", to_string(task.type)},
+                  {"location", {task.location.x(), task.location.y(), task.location.z()}},
+                  {"robot", record.robot},
+                  {"assigned_to", record.assigned_to},
+                  {"source", to_string(record.source)},
+                  {"state", to_string(record.phase)},
+                  {"start_step", record.start_step},
+                  {"finish_step", record.finish_step},
+                  {"start_s", record.start_step >= 0 ? json(record.start_step * dt) : json()},
+                  {"finish_s", record.finish_step >= 0 ? json(record.finish_step * dt) : json()},
+                  {"planned_start_s", planned_start},
+                  {"planned_finish_s", planned_finish}};
     if (!record.reason.empty()) entry["reason"] = record.reason;
     if (record.requested_step >= 0) entry["requested_step"] = record.requested_step;
     if (record.source_tag >= 0) {

@@ -58,8 +58,7 @@ MissionTracker::MissionTracker(const Scenario& scenario,
   set_plan(plan_id, sequences);
 }
 
-void MissionTracker::add_task(const Task& task, TaskSource source, long long step,
-                              int source_tag) {
+void MissionTracker::add_task(const Task& task, TaskSource source, long long step, int source_tag) {
   if (index_.contains(task.id)) return;
   index_[task.id] = tasks_.size();
   for (const int p : task.prerequisites) dependants_[p].push_back(task.id);

@@ -34,8 +34,8 @@ struct TaskRecord {
   int id = 0;
   int robot = -1;  ///< robot id of its sequence, -1 when unassigned
   TaskPhase phase = TaskPhase::kUnassigned;
-  long long start_step = -1;   ///< step the robot started it, -1 if unknown
-  long long finish_step = -1;  ///< step it was done, -1 if unknown
+  long long start_step = -1;     ///< step the robot started it, -1 if unknown
+  long long finish_step = -1;    ///< step it was done, -1 if unknown
   std::vector<int> assigned_to;  ///< every robot it was assigned to, in order
   int assigned_plan = 0;         ///< plan that gave it to `robot`: older statuses are stale
   TaskSource source = TaskSource::kScenario;
@@ -95,9 +95,9 @@ class MissionTracker {
   TaskRecord* find_mutable(int task_id);
   void assign(TaskRecord& record, int robot);
 
-  std::vector<TaskRecord> tasks_;                  // scenario order, then added ones
-  std::map<int, std::size_t> index_;               // task id -> index
-  std::map<int, std::vector<int>> dependants_;     // task id -> tasks that list it in P_j
+  std::vector<TaskRecord> tasks_;               // scenario order, then added ones
+  std::map<int, std::size_t> index_;            // task id -> index
+  std::map<int, std::vector<int>> dependants_;  // task id -> tasks that list it in P_j
   std::map<int, std::vector<int>> sequences_;
   int plan_id_ = 1;
 };

@@ -58,8 +58,8 @@ std::optional<std::string> OnlineMission::check_add(const Task& task) const {
     }
   }
   const double s_min = problem_.min_suitability.value_or(mission_.min_suitability);
-  const bool any_suitable = std::any_of(
-      mission_.robots.begin(), mission_.robots.end(), [&](const Robot& robot) {
+  const bool any_suitable =
+      std::any_of(mission_.robots.begin(), mission_.robots.end(), [&](const Robot& robot) {
         if (lost_.contains(robot.id)) return false;
         if (!task.only_robots.empty() && !contains(task.only_robots, robot.id)) return false;
         return !problem_.constraints.suitability ||
@@ -98,8 +98,7 @@ std::optional<std::string> OnlineMission::check_and_queue(const TaskRequestIn& r
   return std::nullopt;
 }
 
-void OnlineMission::add_task(const Task& task, TaskSource source, long long step,
-                             int source_tag) {
+void OnlineMission::add_task(const Task& task, TaskSource source, long long step, int source_tag) {
   mission_.tasks.push_back(task);
   tracker_.add_task(task, source, step, source_tag);
   added_.push_back(task.id);
@@ -173,8 +172,8 @@ HoldOutcome OnlineMission::on_hold(const TruthView& truth,
       reasons.push_back(fmt::format("event at step {} skipped: {}", event.step, *reason));
       continue;
     }
-    queued_.insert(queued_.begin(), {in, in.cancel ? std::nullopt : std::optional(event.task),
-                                     TaskSource::kEvent});
+    queued_.insert(queued_.begin(),
+                   {in, in.cancel ? std::nullopt : std::optional(event.task), TaskSource::kEvent});
   }
   for (const QueuedRequest& q : queued_) {
     TaskRequestReplyOut reply{q.request.request_id, true, -1, 0, -1, truth.step, ""};
@@ -255,7 +254,8 @@ void OnlineMission::replan(const TruthView& truth, HoldOutcome& out) {
   out.sequences = result.sequences;
   for (const alloc::LiveRobot& live : request.live) {
     out.planned_usage_m[live.robot_id] =
-        live.usage_m + remaining_usage_m(mission_, live.position_m, result.sequences.at(live.robot_id));
+        live.usage_m +
+        remaining_usage_m(mission_, live.position_m, result.sequences.at(live.robot_id));
   }
   out.record.plan_id = plan_id_;
   out.record.moved = result.moved;

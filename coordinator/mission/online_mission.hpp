@@ -47,7 +47,8 @@ class OnlineMission {
 
   /// Applies what is due at the hold of `truth.step` and re-plans when anything changed.
   /// `fused_pois`: the fused estimate of every tag seen (for poi_tasks).
-  HoldOutcome on_hold(const TruthView& truth, const std::vector<perception::PoiEstimate>& fused_pois);
+  HoldOutcome on_hold(const TruthView& truth,
+                      const std::vector<perception::PoiEstimate>& fused_pois);
 
   const Scenario& mission() const { return mission_; }
   MissionTracker& tracker() { return tracker_; }
@@ -79,8 +80,8 @@ class OnlineMission {
   std::optional<std::string> check_add(const Task& task) const;
   std::optional<std::string> check_cancel(int task_id) const;
   void add_task(const Task& task, TaskSource source, long long step, int source_tag);
-  std::vector<std::string> apply_poi_tasks(const std::vector<perception::PoiEstimate>& fused, long long step,
-                                           ReplanRecord& record);
+  std::vector<std::string> apply_poi_tasks(const std::vector<perception::PoiEstimate>& fused,
+                                           long long step, ReplanRecord& record);
   void replan(const TruthView& truth, HoldOutcome& out);
 
   Scenario mission_;

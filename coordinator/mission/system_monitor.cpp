@@ -149,23 +149,25 @@ void SystemMonitor::take_states() {
   const auto lost = [&](const tcf_msg_RobotState& key) {
     if (scenario_.robot_index(key.robot_id) >= 0) liveliness_lost_.insert(key.robot_id);
   };
-  state_reader_.take_each_noting_lost([&](const tcf_msg_RobotState& msg) {
-    if (scenario_.robot_index(msg.robot_id) < 0) {
-      log::error("rejected fleet/state: unknown robot id {}", msg.robot_id);
-      return;
-    }
-    if (!finite_pose(msg.pose) || !std::isfinite(msg.usage_m)) {
-      log::error("rejected fleet/state of robot {}: non-finite pose or usage", msg.robot_id);
-      return;
-    }
-    RobotView& view = robots_[msg.robot_id];
-    view.step = msg.step;
-    view.position_m = Eigen::Vector3d(msg.pose.x, msg.pose.y, msg.pose.z);
-    view.usage_m = msg.usage_m;
-    view.available = msg.available;
-    view.current_task = msg.current_task;
-    liveliness_lost_.erase(msg.robot_id);  // a state again: alive (e.g. a restarted agent)
-  }, lost);
+  state_reader_.take_each_noting_lost(
+      [&](const tcf_msg_RobotState& msg) {
+        if (scenario_.robot_index(msg.robot_id) < 0) {
+          log::error("rejected fleet/state: unknown robot id {}", msg.robot_id);
+          return;
+        }
+        if (!finite_pose(msg.pose) || !std::isfinite(msg.usage_m)) {
+          log::error("rejected fleet/state of robot {}: non-finite pose or usage", msg.robot_id);
+          return;
+        }
+        RobotView& view = robots_[msg.robot_id];
+        view.step = msg.step;
+        view.position_m = Eigen::Vector3d(msg.pose.x, msg.pose.y, msg.pose.z);
+        view.usage_m = msg.usage_m;
+        view.available = msg.available;
+        view.current_task = msg.current_task;
+        liveliness_lost_.erase(msg.robot_id);  // a state again: alive (e.g. a restarted agent)
+      },
+      lost);
 }
 
 void SystemMonitor::take_statuses(MissionTracker* tracker) {

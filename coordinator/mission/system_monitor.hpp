@@ -31,10 +31,10 @@ struct RobotView {
 /// One robot in the latest truth snapshot.
 struct RobotTruthView {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
-  int task_id = -1;             ///< as its agent last reported
+  int task_id = -1;  ///< as its agent last reported
   tcf_msg_AgentPhase phase = tcf_msg_PHASE_IDLE;
-  double usage_m = 0.0;         ///< agent-reported usage so far, m
-  int poi_revision = 0;         ///< PoiEstimate samples the agent had written
+  double usage_m = 0.0;  ///< agent-reported usage so far, m
+  int poi_revision = 0;  ///< PoiEstimate samples the agent had written
   bool lost = false;
 };
 

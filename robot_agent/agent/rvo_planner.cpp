@@ -51,8 +51,8 @@ Eigen::Vector2d RvoPlanner::compute(const Observation& observation,
     const int id = planner_id(n);
     // A lost robot stands still where the sim knows it exactly (a UAV landed): only the
     // bodies must not meet, so a UAV may hover above one to observe the task it had.
-    const double reach = n.lost ? n.body_radius_m + params_.body_radius_m
-                                : n.radius_m + params_.radius_m;
+    const double reach =
+        n.lost ? n.body_radius_m + params_.body_radius_m : n.radius_m + params_.radius_m;
     const bool can_meet = std::abs(n.position_m.z() - self.position_m.z()) < reach;
     if (can_meet) {
       crowd_->set_state(id, n.position_m.head<2>(), n.velocity_mps.head<2>(), n.yaw_rad);

@@ -56,8 +56,8 @@ void StatusTaskManager::start_plan(const Observation& observation) {
 void StatusTaskManager::switch_plan(const Observation& observation) {
   const TaskSequence& sequence = *tasks_.sequence();
   plan_id_ = sequence.plan_id;
-  const bool carry_on = current_ && !sequence.tasks.empty() &&
-                        sequence.tasks.front().id == current_->id;
+  const bool carry_on =
+      current_ && !sequence.tasks.empty() && sequence.tasks.front().id == current_->id;
   if (carry_on) {
     current_ = tasks_.next_task();  // the same task (its spec may be newer)
   } else {

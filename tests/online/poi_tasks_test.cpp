@@ -1,6 +1,7 @@
 // POIs the UAVs find become tasks for ground robots: 16T-3R-2UGV (16T-3R plus two UGVs,
 // poi_tasks: {type: F}): every one of the 30 tags becomes one type F task, done by a
 // ground robot, at the fused estimate within 0.1 m of the tag.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "common/scenario/scenario_io.hpp"

@@ -1,6 +1,7 @@
 // Re-allocation when a robot is lost: 16T-3R with each UAV failed at step 800 (--fail,
 // applied in the lockstep) completes with the survivors, byte-identically twice; a robot
 // whose agent is killed (SIGKILL) is re-planned around too.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -13,7 +14,6 @@ namespace tcf::test {
 namespace {
 
 using namespace std::chrono_literals;
-
 
 void expect_survivors_finished(int lost, const std::string& out, const nlohmann::json& report) {
   const Scenario scenario = load_scenario(scenario_path("16T-3R"));
@@ -80,9 +80,9 @@ TEST(Replan, SameFaultsGiveByteIdenticalTrajectories) {
 TEST(Replan, KilledAgentIsReplannedAroundAndTheMissionCompletes) {
   const std::string out = fresh_dir("replan_kill");
   ProcessGroup group;
-  const pid_t launcher =
-      group.start(launcher_argv("16T-3R", out, 195, {"--camera", "off", "--step-timeout-s", "2"}, 200),
-                  out + ".launch.log", {dds_env()});
+  const pid_t launcher = group.start(
+      launcher_argv("16T-3R", out, 195, {"--camera", "off", "--step-timeout-s", "2"}, 200),
+      out + ".launch.log", {dds_env()});
   ASSERT_TRUE(wait_for_steps(out, 600)) << read_text(out + ".launch.log");
   std::map<std::string, pid_t> pids = read_pids(out);
   for (const auto& [label, pid] : pids) group.adopt(pid);

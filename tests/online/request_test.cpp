@@ -3,9 +3,11 @@
 // rejected with its reason (exit 2) and changes nothing; an added task is done; a queued
 // and a running task are cancelled. The same requests scripted as scenario events happen
 // at exact steps: two runs give identical trajectories.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <thread>
 
 #include "common/scenario/scenario_io.hpp"
 #include "tests/online/online_harness.hpp"
@@ -45,17 +47,21 @@ void send_bad_requests(const std::string& out, int domain) {
   EXPECT_NE(read_text(log).find("unknown task 999"), std::string::npos) << read_text(log);
 }
 
-// The task a robot performs in the newest line of the trajectory log (-1: none).
+// The task a robot performs in the newest complete line of the trajectory log (-1: none;
+// the log is written in blocks, so its last line is often cut).
 int active_task(const std::string& out) {
   std::ifstream in(out + "/trajectory.jsonl");
-  std::string line, last;
-  while (std::getline(in, line)) last = line.empty() ? last : line;
-  const nlohmann::json step = nlohmann::json::parse(last, nullptr, false);
-  if (!step.is_object() || !step.contains("robots")) return -1;
-  for (const auto& robot : step["robots"]) {
-    if (robot.value("phase", "") == "active" && robot.value("task", -1) >= 0) {
-      return robot["task"].get<int>();
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  for (auto it = lines.rbegin(); it != lines.rend(); ++it) {
+    const nlohmann::json step = nlohmann::json::parse(*it, nullptr, false);
+    if (!step.is_object() || !step.contains("robots")) continue;
+    for (const auto& robot : step["robots"]) {
+      if (robot.value("phase", "") == "active" && robot.value("task", -1) >= 0) {
+        return robot["task"].get<int>();
+      }
     }
+    return -1;
   }
   return -1;
 }
@@ -65,9 +71,9 @@ TEST(Requests, RejectedRequestsChangeNothing) {
   ASSERT_EQ(run_launcher(scenario_path("16T-3R"), clean, 196, {"--camera", "off"}), 0);
   const std::string out = fresh_dir("request_bad");
   ProcessGroup group;
-  const pid_t launcher = group.start(
-      launcher_argv("16T-3R", out, 197, {"--camera", "off", "--rate-hz", "300"}, 200),
-      out + ".launch.log", {dds_env()});
+  const pid_t launcher =
+      group.start(launcher_argv("16T-3R", out, 197, {"--camera", "off", "--rate-hz", "300"}, 200),
+                  out + ".launch.log", {dds_env()});
   ASSERT_TRUE(wait_for_steps(out, 50)) << read_text(out + ".launch.log");
   send_bad_requests(out, 197);
   const std::optional<int> code = group.wait(launcher, 150s);
@@ -84,11 +90,22 @@ TEST(Requests, RejectedRequestsChangeNothing) {
 TEST(Requests, AddedTaskIsDoneQueuedAndRunningTasksAreCancelled) {
   const std::string out = fresh_dir("request_live");
   ProcessGroup group;
-  const pid_t launcher = group.start(
-      launcher_argv("16T-3R", out, 198, {"--camera", "off", "--rate-hz", "300"}, 200),
-      out + ".launch.log", {dds_env()});
+  const pid_t launcher =
+      group.start(launcher_argv("16T-3R", out, 198, {"--camera", "off", "--rate-hz", "200"}, 200),
+                  out + ".launch.log", {dds_env()});
   ASSERT_TRUE(wait_for_steps(out, 50)) << read_text(out + ".launch.log");
   const std::string d = "198";
+  // A task a robot is performing right now.
+  int running = -1;
+  const auto deadline = std::chrono::steady_clock::now() + 30s;
+  while (running < 0 && std::chrono::steady_clock::now() < deadline) {
+    running = active_task(out);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_GE(running, 0) << "no robot was active";
+  const std::string cancel_log = out + "/cancel_running.log";
+  const int cancel_code =
+      run_tcf({"request", "cancel", "--domain", d, "--task", std::to_string(running)}, cancel_log);
   ASSERT_EQ(run_tcf({"request", "add", "--domain", d, "--json", "--task",
                      "{id: 100, type: B, location: [3, 4], width_m: 2}"},
                     out + "/add100.log"),
@@ -108,14 +125,6 @@ TEST(Requests, AddedTaskIsDoneQueuedAndRunningTasksAreCancelled) {
   ASSERT_EQ(run_tcf({"request", "cancel", "--domain", d, "--task", "101"}, out + "/cancel101.log"),
             0)
       << read_text(out + "/cancel101.log");
-  // A task a robot is performing right now.
-  int running = -1;
-  const auto deadline = std::chrono::steady_clock::now() + 30s;
-  while (running < 0 && std::chrono::steady_clock::now() < deadline) running = active_task(out);
-  ASSERT_GE(running, 0) << "no robot was active";
-  const std::string cancel_log = out + "/cancel_running.log";
-  const int cancel_code = run_tcf(
-      {"request", "cancel", "--domain", d, "--task", std::to_string(running)}, cancel_log);
   const std::optional<int> code = group.wait(launcher, 150s);
   ASSERT_TRUE(code.has_value());
   EXPECT_EQ(*code, 0) << read_text(out + ".launch.log");

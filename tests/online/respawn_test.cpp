@@ -3,6 +3,7 @@
 // without re-planning what runs; the report is complete and says coordinator_restarts: 1,
 // and the same task set is done as in a run without the kill. A loss while the coordinator
 // is away waits for the new one (the sim holds).
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -62,7 +63,8 @@ TEST(Respawn, NoRespawnEndsWithoutAReport) {
   const std::string out = fresh_dir("respawn_off");
   ProcessGroup group;
   const pid_t launcher =
-      group.start(launcher_argv("16T-3R", out, 204, {"--camera", "off", "--rate-hz", "400", "--no-respawn"}, 200),
+      group.start(launcher_argv("16T-3R", out, 204,
+                                {"--camera", "off", "--rate-hz", "400", "--no-respawn"}, 200),
                   out + ".launch.log", {dds_env()});
   ASSERT_TRUE(wait_for_steps(out, 200)) << read_text(out + ".launch.log");
   std::map<std::string, pid_t> pids = read_pids(out);

@@ -2,9 +2,8 @@
 // (mission/task_request) and waits for its answer (mission/task_request_reply).
 // Exit 0 when accepted (the reply on stdout), 2 when rejected (the reason on stderr),
 // 1 when no coordinator answered in time.
-#include <unistd.h>
-
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <iostream>
