@@ -94,8 +94,8 @@ TEST_F(HostsCleanup, PartitionedRobotIsReportedLost) {
   EXPECT_TRUE(*code == 0 || *code == 1) << "exit " << *code;
   const nlohmann::json report = read_json(out + "/report.json");
   ASSERT_EQ(report["lost_robots"], nlohmann::json::array({1})) << report.dump();
-  EXPECT_NE(read_text(out + "/logs/sim.log").find("robot 1 did not answer step"),
-            std::string::npos);
+  // Lost by its lockstep silence or its ended liveliness, whichever the sim heard first.
+  EXPECT_NE(read_text(out + "/logs/sim.log").find("robot 1 lost at step"), std::string::npos);
   EXPECT_TRUE(namespaces_with_prefix(prefix).empty()) << prefix << "* left behind";
 }
 
