@@ -7,8 +7,6 @@
 //   (3) makespan of the re-plan vs a from-scratch plan of the same remainder (the better of
 //       GrdGenTA with the coordinator's iterations and memetic with a time limit), target
 //       within 10 %. Prints one JSON object; times are wall and process CPU over several runs.
-#include <time.h>
-
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -18,6 +16,7 @@
 #include <vector>
 
 #include "bench/replan/mission_state.hpp"
+#include "common/core/cpu_time.hpp"
 #include "common/core/error.hpp"
 #include "common/scenario/scenario_io.hpp"
 #include "coordinator/allocation/allocator.hpp"
@@ -32,15 +31,18 @@ using namespace tcf::alloc;
 using namespace tcf::bench;
 using Clock = std::chrono::steady_clock;
 
-double cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
-}
-
 nlohmann::json spread(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   return {{"min", values.front()}, {"median", values[values.size() / 2]}, {"max", values.back()}};
+}
+
+// The mission `tcf generate --tasks T --robots R --seed S` writes.
+Scenario generated(int tasks, int robots, std::uint64_t seed) {
+  GeneratorParams params;
+  params.tasks = tasks;
+  params.robots = robots;
+  Rng rng(seed);
+  return generate_scenario(params, rng);
 }
 
 // replan() `runs` times (seed 1 each, so every run computes the same plan): its result and
@@ -50,9 +52,9 @@ nlohmann::json time_replan(const ReplanRequest& request, int runs, ReplanResult&
   for (int k = 0; k < runs; ++k) {
     Rng rng(1);
     const auto w0 = Clock::now();
-    const double c0 = cpu_s();
+    const double c0 = process_cpu_s();
     result = replan(request, rng);
-    cpu.push_back((cpu_s() - c0) * 1e3);
+    cpu.push_back((process_cpu_s() - c0) * 1e3);
     wall.push_back(std::chrono::duration<double>(Clock::now() - w0).count() * 1e3);
   }
   return {{"runs", runs}, {"wall_ms", spread(wall)}, {"cpu_ms", spread(cpu)}};
@@ -171,11 +173,7 @@ int main(int argc, char** argv) {
 
     // (2) 1000 x 50 as `tcf generate --tasks 1000 --robots 50 --seed 11`, 10 robots lost
     // (every fifth), 30 % of every sequence done.
-    GeneratorParams params;
-    params.tasks = 1000;
-    params.robots = 50;
-    Rng generator_rng(11);
-    const Scenario large = generate_scenario(params, generator_rng);
+    const Scenario large = generated(1000, 50, 11);
     const Plan large_plan = coordinator_plan(large);
     std::vector<int> lost;
     for (int k = 0; k < 10; ++k) lost.push_back(large.robots[5 * k].id);
@@ -190,11 +188,7 @@ int main(int argc, char** argv) {
     out["1000t_50r"] = c;
 
     if (!skip_quality) {  // (3) also on 100 x 10 (seed 11): 1, 2, 3 robots lost at 40 %
-      GeneratorParams medium_params;
-      medium_params.tasks = 100;
-      medium_params.robots = 10;
-      Rng medium_rng(11);
-      const Scenario medium = generate_scenario(medium_params, medium_rng);
+      const Scenario medium = generated(100, 10, 11);
       const Plan medium_plan = coordinator_plan(medium);
       nlohmann::json medium_cases = nlohmann::json::array();
       for (int count = 1; count <= 3; ++count) {

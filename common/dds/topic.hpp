@@ -94,30 +94,6 @@ class Reader {
     data_available_ = condition;  // owned by the reader, deleted with it
   }
 
-  /// Takes every available sample and calls fn(const T&) for each valid one, oldest first.
-  /// The sample is lent: copy what outlives the call. Returns how many were valid.
-  template <class F>
-  int take_each(F&& fn) {
-    constexpr int kBatch = 16;
-    int valid = 0;
-    for (;;) {
-      std::array<void*, kBatch> samples{};
-      std::array<dds_sample_info_t, kBatch> infos{};
-      const dds_return_t n = dds_take(reader_.get(), samples.data(), infos.data(), kBatch, kBatch);
-      check(n, ("dds_take " + topic_name_).c_str());
-      {
-        // The loan goes back also when fn throws.
-        const detail::LoanGuard loan{reader_.get(), samples.data(), n};
-        for (int i = 0; i < n; ++i) {
-          if (!infos[i].valid_data) continue;
-          ++valid;
-          fn(*static_cast<const T*>(samples[i]));
-        }
-      }
-      if (n < kBatch) return valid;
-    }
-  }
-
   /// Like take_each, but also hands over the instances that lost every writer (their
   /// liveliness ended or they were unregistered): lost(key) with the instance's key fields.
   template <class F, class L>
@@ -130,6 +106,7 @@ class Reader {
       const dds_return_t n = dds_take(reader_.get(), samples.data(), infos.data(), kBatch, kBatch);
       check(n, ("dds_take " + topic_name_).c_str());
       {
+        // The loan goes back also when fn throws.
         const detail::LoanGuard loan{reader_.get(), samples.data(), n};
         for (int i = 0; i < n; ++i) {
           if (infos[i].valid_data) {
@@ -145,6 +122,13 @@ class Reader {
       }
       if (n < kBatch) return valid;
     }
+  }
+
+  /// Takes every available sample and calls fn(const T&) for each valid one, oldest first.
+  /// The sample is lent: copy what outlives the call. Returns how many were valid.
+  template <class F>
+  int take_each(F&& fn) {
+    return take_each_noting_lost(std::forward<F>(fn), [](const T&) {});
   }
 
   /// Condition that triggers while unread samples are present (for a WaitSet).

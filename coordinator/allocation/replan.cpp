@@ -157,6 +157,7 @@ ReplanResult replan(const ReplanRequest& request, Rng& rng) {
       }
     }
     for (int r = 0; r < problem.robot_count(); ++r) {
+      result.usage_m[problem.robot_id(r)] = problem.committed_usage(r) + plan.eval.usage[r];
       std::vector<int>& ids = result.sequences[problem.robot_id(r)];
       if (remainder.frozen[r] >= 0) ids.push_back(remainder.frozen[r]);
       for (int j : plan.sequences[r]) {

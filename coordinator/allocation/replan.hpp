@@ -77,7 +77,10 @@ struct ReplanResult {
   /// (the lost robots' tasks included; a task now unallocatable counts if it had a robot,
   /// a task absent from `current` if it now has one), ascending.
   std::vector<int> moved;
-  double objective = 0.0;   ///< F of the new plan including usage so far (eq. 3.12 / 3.26)
+  double objective = 0.0;  ///< F of the new plan including usage so far (eq. 3.12 / 3.26)
+  /// Planned u_i of every live robot id: its usage so far, its frozen task and the rest of
+  /// its new sequence (eq. 3.10), m.
+  std::map<int, double> usage_m;
   double makespan_s = 0.0;  ///< timeline makespan of the remainder from now (frozen tasks
                             ///< included), s
   std::string method;       ///< which construction won: "warm-start" or "greedy"

@@ -164,7 +164,9 @@ struct Coordinator::Impl {
       }
     }
     for (const TaskRequestReplyOut& reply : outcome.replies) online.remember_reply(reply);
-    save_journal();
+    // A hold that changed nothing (most POI holds) needs no journal: a restarted
+    // coordinator answering it again finds the same nothing.
+    if (outcome.replanned || !outcome.replies.empty()) save_journal();
     channels.release(online.plan_id(), truth.step);
     for (const TaskRequestReplyOut& reply : outcome.replies) channels.reply(reply);
   }
@@ -276,8 +278,8 @@ struct Coordinator::Impl {
     return (std::filesystem::path(config.out_dir) / "coordinator_journal.json").string();
   }
 
-  // Journaled before every release of a hold and every reply, so a restarted coordinator
-  // never answers a hold or a request twice differently.
+  // Journaled before every release of a hold that changed the plan and every reply, so a
+  // restarted coordinator never answers a hold or a request twice differently.
   void save_journal() {
     header.hold_counter = channels.hold_counter();
     std::filesystem::create_directories(config.out_dir);

@@ -16,19 +16,6 @@ std::string join(const std::vector<std::string>& parts) {
   return out;
 }
 
-// u_i still to come along `sequence` from `from` (eq. 3.10, planar legs, eq. 3.9).
-double remaining_usage_m(const Scenario& mission, const Eigen::Vector3d& from,
-                         const std::vector<int>& sequence) {
-  double usage = 0.0;
-  Eigen::Vector2d at = from.head<2>();
-  for (const int id : sequence) {
-    const Task& task = mission.tasks[static_cast<std::size_t>(mission.task_index(id))];
-    usage += (task.location.head<2>() - at).norm() + task.cost;
-    at = task.location.head<2>();
-  }
-  return usage;
-}
-
 bool contains(const std::vector<int>& ids, int id) {
   return std::find(ids.begin(), ids.end(), id) != ids.end();
 }
@@ -48,7 +35,6 @@ std::optional<std::string> OnlineMission::check_add(const Task& task) const {
     return fmt::format("task.id: duplicate task id {}", task.id);
   }
   for (const int p : task.prerequisites) {
-    if (p == task.id) return fmt::format("task.prerequisites: task {} lists itself (cycle)", p);
     const TaskRecord* record = tracker_.find(p);
     if (record == nullptr && !queued_add(p)) {
       return fmt::format("task.prerequisites: unknown task {}", p);
@@ -252,11 +238,7 @@ void OnlineMission::replan(const TruthView& truth, HoldOutcome& out) {
   }
   out.replanned = true;
   out.sequences = result.sequences;
-  for (const alloc::LiveRobot& live : request.live) {
-    out.planned_usage_m[live.robot_id] =
-        live.usage_m +
-        remaining_usage_m(mission_, live.position_m, result.sequences.at(live.robot_id));
-  }
+  out.planned_usage_m = result.usage_m;
   out.record.plan_id = plan_id_;
   out.record.moved = result.moved;
   out.record.runtime_s =

@@ -66,9 +66,10 @@ TEST(replan, lost_robots_task_goes_to_the_cheapest_position) {
   EXPECT_EQ(r.sequences.at(0), (std::vector<int>{10, 11, 12}));
   EXPECT_TRUE(r.unallocatable.empty());
   EXPECT_EQ(r.moved, std::vector<int>{11});
-  EXPECT_DOUBLE_EQ(r.objective, (5.0 + 6.0) * 2);  // eq. 3.12: C = max u = 5 so far + 6
-  EXPECT_NEAR(r.makespan_s, 6.0 / kSpeed, 1e-12);  // from now: the remainder only
-  EXPECT_EQ(r.method, "warm-start");               // greedy finds the same plan; ties stay
+  EXPECT_DOUBLE_EQ(r.objective, (5.0 + 6.0) * 2);            // eq. 3.12: C = max u = 5 so far + 6
+  EXPECT_EQ(r.usage_m, (std::map<int, double>{{0, 11.0}}));  // u_0 = 5 so far + 6 to come
+  EXPECT_NEAR(r.makespan_s, 6.0 / kSpeed, 1e-12);            // from now: the remainder only
+  EXPECT_EQ(r.method, "warm-start");  // greedy finds the same plan; ties stay
 }
 
 TEST(replan, frozen_task_stays_first_and_its_work_is_committed) {
@@ -79,6 +80,7 @@ TEST(replan, frozen_task_stays_first_and_its_work_is_committed) {
   EXPECT_EQ(r.sequences.at(0), (std::vector<int>{12, 11, 10}));
   EXPECT_EQ(r.moved, std::vector<int>{11});  // 12 is frozen, not open; 10 stays on robot 0
   EXPECT_DOUBLE_EQ(r.objective, 13.0 * 2);
+  EXPECT_DOUBLE_EQ(r.usage_m.at(0), 13.0);  // 6 + 3 committed (frozen 12), then 2 + 2
   EXPECT_NEAR(r.makespan_s, 13.0 / kSpeed, 1e-12);
 }
 
