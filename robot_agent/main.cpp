@@ -1,4 +1,5 @@
-// robot_agent --id N: one robot's agent process (thesis Table 5.2) over Cyclone DDS.
+// robot_agent --id N: one robot's agent process (thesis Table 5.2) over Cyclone DDS;
+// robot_agent --ids 0-99: many robots' agents in one process (simulation at scale).
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
@@ -6,18 +7,24 @@
 #include "common/core/error.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/process.hpp"
-#include "robot_agent/agent/robot_agent.hpp"
+#include "robot_agent/agent/agent_host.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "robot_agent: announces robot N, receives its task sequence and drives it in "
-      "lockstep with the sim (reads sim/truth, writes r<N>/cmd_vel)"};
+      "lockstep with the sim (reads r<N>/truth, writes r<N>/cmd_vel); with --ids, one agent "
+      "per robot in this process, each with its own topics"};
   tcf::agent::AgentConfig config;
   std::string scenario_path;
   std::string robots_csv;
   std::string planner = "orca";
   tcf::dds::DdsOptions dds;
-  app.add_option("--id", config.robot_id, "Robot id r_i in the scenario")->required();
+  std::string ids_text;
+  auto* id_option = app.add_option("--id", config.robot_id, "Robot id r_i in the scenario");
+  auto* ids_option = app.add_option("--ids", ids_text,
+                                    "Robots of this process: ids and ranges, e.g. 0-99 or 1,4,7-9");
+  id_option->excludes(ids_option);
+  ids_option->excludes(id_option);
   app.add_option("--scenario", scenario_path,
                  "Scenario YAML or thesis CSV task list (the robot's own type and start)")
       ->required();
@@ -54,11 +61,19 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : tcf::kExitBadInput;
   }
   config.planner = *tcf::motion::planner_from_string(planner);
-
-  return tcf::process::run_main(fmt::format("r{}", config.robot_id), [&] {
+  if (id_option->count() == 0 && ids_option->count() == 0) {
+    fmt::print(stderr, "robot_agent: --id or --ids is required (see --help)\n");
+    return tcf::kExitBadInput;
+  }
+  const std::string label =
+      id_option->count() > 0 ? fmt::format("r{}", config.robot_id) : "r" + ids_text;
+  return tcf::process::run_main(label, [&] {
+    const std::vector<int> ids = id_option->count() > 0
+                                     ? std::vector<int>{config.robot_id}
+                                     : tcf::agent::parse_robot_ids(ids_text, "--ids");
     const tcf::Scenario scenario = tcf::process::load_scenario_arg(scenario_path, robots_csv);
-    tcf::dds::Participant participant(dds, fmt::format("robot_agent r{}", config.robot_id));
-    tcf::agent::RobotAgent agent(participant, scenario, config);
-    return agent.run();
+    tcf::dds::Participant participant(dds, "robot_agent " + label);
+    tcf::agent::AgentHost host(participant, scenario, ids, config);
+    return host.run();
   });
 }

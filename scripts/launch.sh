@@ -30,6 +30,9 @@
 # --no-respawn         do not restart a coordinator that dies (default: up to 3 restarts;
 #                      the new one resumes the mission from DDS and its journal)
 # --coordinator-first  start the coordinator before the agents (default: after)
+# --agents-per-process K  run the robots' agents K to a process (robot_agent --ids), for
+#                      fleets of hundreds; same trajectories as one process per robot
+#                      (default 1)
 # --bin DIR            folder with the sim, robot_agent, coordinator executables
 #                      (default $TCF_BIN_DIR, else build/bin; built with scripts/build.sh
 #                      when missing)
@@ -64,6 +67,7 @@ failures=()
 sim_extra=()
 respawn=1
 max_restarts=3
+agents_per_process=1
 bin="${TCF_BIN_DIR:-$repo/build/bin}"
 
 usage() { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; }
@@ -92,6 +96,7 @@ while [ $# -gt 0 ]; do
     --no-respawn) respawn=0; shift ;;
     --rate-hz) sim_extra+=(--rate-hz "${2:?--rate-hz needs a value}"); shift 2 ;;
     --coordinator-first) coordinator_first=1; shift ;;
+    --agents-per-process) agents_per_process="${2:?--agents-per-process needs a value}"; shift 2 ;;
     --bin) bin="${2:?--bin needs a value}"; shift 2 ;;
     --hosts|--loss|--netem|--dds-loss|--secure) hosts_parse_option "$@"; shift "$HOSTS_SHIFT" ;;
     -*) die "unknown option $1 (see --help)" ;;
@@ -102,6 +107,11 @@ done
 [ -f "$scenario" ] || die "$scenario: scenario file not found"
 [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 230 ] || die "--domain: $domain is not in 0..230"
 [[ "$overall_timeout" =~ ^[0-9]+$ ]] || die "--timeout: $overall_timeout is not a whole number"
+[[ "$agents_per_process" =~ ^[0-9]+$ ]] && [ "$agents_per_process" -ge 1 ] ||
+  die "--agents-per-process: $agents_per_process is not a whole number >= 1"
+if [ "$agents_per_process" -gt 1 ] && { [ "$hosts" -eq 1 ] || [ -n "$hosts_secure" ] || [ -n "$hosts_dds_loss" ]; }; then
+  die "--agents-per-process: runs many robots in one process, so it cannot be combined with --hosts, --secure or --dds-loss (each robot is its own host or identity there)"
+fi
 
 # Every DDS process of ours runs with the loopback configuration unless told otherwise.
 export CYCLONEDDS_URI="${CYCLONEDDS_URI:-file://$repo/configs/dds/loopback.xml}"
@@ -178,9 +188,24 @@ check_bad_input() {
 }
 
 start_agents() {
-  for id in $robots; do
-    start_process "r$id" "$bin/robot_agent" --id "$id" "${scenario_args[@]}" "${dds_args[@]}" \
-      "${agent_args[@]}"
+  if [ "$agents_per_process" -eq 1 ]; then
+    for id in $robots; do
+      start_process "r$id" "$bin/robot_agent" --id "$id" "${scenario_args[@]}" "${dds_args[@]}" \
+        "${agent_args[@]}"
+    done
+    return
+  fi
+  # K robots (ascending ids) to a process, labelled r<first>-<last>.
+  local group=() id
+  for id in $(printf '%s\n' $robots | sort -n) ""; do
+    [ -n "$id" ] && group+=("$id")
+    if [ "${#group[@]}" -eq "$agents_per_process" ] || { [ -z "$id" ] && [ "${#group[@]}" -gt 0 ]; }; then
+      local ids
+      ids="$(IFS=,; echo "${group[*]}")"
+      start_process "r${group[0]}-${group[-1]}" "$bin/robot_agent" --ids "$ids" \
+        "${scenario_args[@]}" "${dds_args[@]}" "${agent_args[@]}"
+      group=()
+    fi
   done
 }
 

@@ -51,6 +51,9 @@ std::optional<std::string> CommandInbox::validate(int index, const tcf_msg_Veloc
   for (const int32_t id : dds::view(msg.done_tasks)) {
     if (!task_ids_.contains(id)) return fmt::format("unknown done task id {}", id);
   }
+  for (const int32_t id : dds::view(msg.failed_tasks)) {
+    if (!task_ids_.contains(id)) return fmt::format("unknown failed task id {}", id);
+  }
   return std::nullopt;
 }
 
@@ -63,7 +66,11 @@ bool CommandInbox::finite(const tcf_msg_VelocityCommand& msg) {
 }
 
 void CommandInbox::collect(long long step, int plan_id) {
-  for (std::size_t i = 0; i < readers_.size(); ++i) {
+  for (std::size_t i = 0; i < readers_.size(); ++i) collect_one(i, step, plan_id);
+}
+
+void CommandInbox::collect_one(std::size_t i, long long step, int plan_id) {
+  {
     readers_[i].take_each([&](const tcf_msg_VelocityCommand& msg) {
       // A non-finite command is reported whatever its step (a stale one is dropped quietly).
       if (msg.step < step && msg.robot_id == robot_ids_[i] && finite(msg)) return;
@@ -80,6 +87,7 @@ void CommandInbox::collect(long long step, int plan_id) {
       cmd.phase = msg.phase;
       cmd.usage_m = msg.usage_m;
       for (const int32_t id : dds::view(msg.done_tasks)) cmd.done_tasks.push_back(id);
+      for (const int32_t id : dds::view(msg.failed_tasks)) cmd.failed_tasks.push_back(id);
       cmd.sequence_complete = msg.sequence_complete;
       cmd.poi_revision = msg.poi_revision;
       answers_[i] = std::move(cmd);

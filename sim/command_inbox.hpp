@@ -21,7 +21,8 @@ struct Command {
   int task_id = -1;
   tcf_msg_AgentPhase phase = tcf_msg_PHASE_IDLE;
   double usage_m = 0.0;
-  std::vector<int> done_tasks;  ///< the robot's completed tasks so far
+  std::vector<int> done_tasks;    ///< the robot's completed tasks so far
+  std::vector<int> failed_tasks;  ///< the robot's tasks of this plan that failed so far
   bool sequence_complete = false;
   int poi_revision = 0;  ///< PoiEstimate samples the agent has written so far
 };
@@ -37,6 +38,8 @@ class CommandInbox {
   /// Takes everything received; keeps commands stamped `step` of plan `plan_id` in the
   /// slot of their robot (index in scenario order); drops stale ones; rejects the rest.
   void collect(long long step, int plan_id);
+  /// The same for the robot of index `i` only (its reader triggered).
+  void collect_one(std::size_t i, long long step, int plan_id);
 
   /// The command robot `index` sent for the step last collected, if any.
   const std::optional<Command>& answer(int index) const { return answers_[index]; }

@@ -19,6 +19,9 @@
 namespace tcf::sim {
 
 using Clock = std::chrono::steady_clock;
+// WaitSet args of the readers other than the commands (those carry their robot's index).
+constexpr dds_attach_t kMissionArg = -1;
+constexpr dds_attach_t kControlArg = -2;
 
 struct Lockstep::Impl {
   Impl(const dds::Participant& participant, const Scenario& scenario, World& world,
@@ -29,15 +32,19 @@ struct Lockstep::Impl {
         hook(std::move(hook)),
         inbox(participant, scenario),
         control(participant),
-        truth(participant),
+        truth(participant, world),
         mission_topic(participant, topics::kMissionStatus),
         mission_reader(participant, mission_topic, dds::qos::latched()),
         waitset(participant),
         reports(world.bodies().size()),
         revisions_at_hold(world.bodies().size(), 0) {
-    for (const dds_entity_t c : inbox.conditions()) waitset.attach(c);
-    waitset.attach(mission_reader.data_available());
-    waitset.attach(control.data_available());
+    // Commands wake the sim with their robot's index, so a step takes only what came.
+    const std::vector<dds_entity_t> commands = inbox.conditions();
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+      waitset.attach(commands[i], static_cast<dds_attach_t>(i));
+    }
+    waitset.attach(mission_reader.data_available(), kMissionArg);
+    waitset.attach(control.data_available(), kControlArg);
   }
 
   // Reads mission/status: remembers the running plan, returns an end reason when the
@@ -61,6 +68,7 @@ struct Lockstep::Impl {
       if (world.bodies()[i].id != robot_id || world.bodies()[i].lost) continue;
       log::error("robot {} lost at step {}: {}", robot_id, world.step(), why);
       world.set_lost(static_cast<int>(i));
+      ++lost_count;
       reports[i].phase = tcf_msg_PHASE_IDLE;
       replan_due = true;
     }
@@ -146,21 +154,36 @@ struct Lockstep::Impl {
 
   // Waits until every live robot answered step k; marks the silent ones lost. Returns an
   // end reason when the mission ended or a stop was requested meanwhile.
+  // Robots still to answer step k; recounted in full only when the lost set may have changed.
+  std::size_t count_pending() {
+    std::size_t pending = 0;
+    for (std::size_t i = 0; i < world.bodies().size(); ++i) {
+      if (!world.bodies()[i].lost && !inbox.answer(static_cast<int>(i))) ++pending;
+    }
+    return pending;
+  }
+
   std::optional<std::string> gather(long long k, double timeout_s) {
     inbox.clear();
     const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
+    inbox.collect(k, plan_id);
+    std::size_t pending = count_pending();
     for (;;) {
-      inbox.collect(k, plan_id);
       if (auto ended = poll_mission()) return ended;
+      const std::size_t lost_before = lost_count;
       poll_control();  // a robot the coordinator found lost is not waited for
-      bool pending = false;
-      for (std::size_t i = 0; i < world.bodies().size(); ++i) {
-        if (!world.bodies()[i].lost && !inbox.answer(static_cast<int>(i))) pending = true;
-      }
-      if (!pending) return std::nullopt;
+      if (lost_count != lost_before) pending = count_pending();
+      if (pending == 0) return std::nullopt;
       if (dds::stop_requested()) return "interrupted by a stop signal";
       if (Clock::now() >= deadline) break;
-      waitset.wait(deadline - Clock::now());
+      waitset.wait(deadline - Clock::now(), &triggered);
+      for (const dds_attach_t arg : triggered) {
+        if (arg < 0) continue;  // mission/status or sim/control: polled above
+        const auto i = static_cast<std::size_t>(arg);
+        const bool had = inbox.answer(static_cast<int>(i)).has_value();
+        inbox.collect_one(i, k, plan_id);
+        if (!had && inbox.answer(static_cast<int>(i)) && !world.bodies()[i].lost) --pending;
+      }
     }
     for (std::size_t i = 0; i < world.bodies().size(); ++i) {
       const Body& body = world.bodies()[i];
@@ -188,13 +211,26 @@ struct Lockstep::Impl {
         if (!std::binary_search(done.begin(), done.end(), id)) done_now[i].push_back(id);
       }
     }
+    newly_done.clear();
+    newly_failed.clear();
     for (std::size_t i = 0; i < n; ++i) {
       for (const int id : done_now[i]) {
         if (!std::binary_search(done.begin(), done.end(), id)) {
           done.insert(std::upper_bound(done.begin(), done.end(), id), id);
+          newly_done.push_back(id);
+        }
+      }
+      const auto& answer = inbox.answer(static_cast<int>(i));
+      if (!answer || world.bodies()[i].lost) continue;
+      for (const int id : answer->failed_tasks) {
+        if (!std::binary_search(failed.begin(), failed.end(), id)) {
+          failed.insert(std::upper_bound(failed.begin(), failed.end(), id), id);
+          newly_failed.push_back(id);
         }
       }
     }
+    std::sort(newly_done.begin(), newly_done.end());
+    std::sort(newly_failed.begin(), newly_failed.end());
     log.write_step(world, log_reports(&done_now));
   }
 
@@ -237,6 +273,7 @@ struct Lockstep::Impl {
       }
       const std::vector<bool> frames = hook ? hook(world) : std::vector<bool>();
       truth.publish(world, plan_id, reports, done, frames, false, "");
+      truth.publish_local(world, newly_done, newly_failed, false, "");
       const double timeout = k == 0 ? params.start_timeout_s : params.step_timeout_s;
       if (auto ended = gather(k, timeout)) {
         reason = *ended;
@@ -261,6 +298,7 @@ struct Lockstep::Impl {
     // The log is complete on disk before anyone learns that the mission ended.
     log.write_end(world, log_reports(), reason);
     truth.publish(world, plan_id, reports, done, {}, true, reason);
+    truth.publish_local(world, newly_done, newly_failed, true, reason);
     LockstepResult result;
     result.steps = world.step();
     result.end_reason = reason;
@@ -285,6 +323,9 @@ struct Lockstep::Impl {
   dds::WaitSet waitset;
   std::vector<RobotReport> reports;  // per body index
   std::vector<int> done;             // sorted task ids reported done
+  std::vector<int> failed;           // sorted task ids reported failed
+  // Found in the answers of the last step, sorted: what r<i>/truth of the next step carries.
+  std::vector<int> newly_done, newly_failed;
   int plan_id = 0;
   std::optional<std::string> ended_before_start;  // the mission ended as it started
   bool replan_due = false;                        // a robot was lost since the last hold
@@ -293,6 +334,8 @@ struct Lockstep::Impl {
   long long last_hold_step = 0;
   std::vector<int> revisions_at_hold;  // per body: poi_revision at the last hold
   int holds = 0;
+  std::size_t lost_count = 0;                // robots marked lost so far
+  std::vector<dds_attach_t> triggered;       // of the last wait, reused
   std::vector<motion::ControlInput> inputs;  // per step, reused
   std::vector<std::vector<int>> done_now;    // per step, reused
 };

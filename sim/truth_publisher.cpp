@@ -1,5 +1,7 @@
 #include "sim/truth_publisher.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "common/dds/log.hpp"
@@ -23,8 +25,15 @@ const char* phase_name(tcf_msg_AgentPhase phase) {
   return "idle";
 }
 
-TruthPublisher::TruthPublisher(const dds::Participant& participant)
-    : topic_(participant, topics::kTruth), writer_(participant, topic_, dds::qos::lockstep()) {}
+TruthPublisher::TruthPublisher(const dds::Participant& participant, const World& world)
+    : topic_(participant, topics::kTruth), writer_(participant, topic_, dds::qos::lockstep()) {
+  local_topics_.reserve(world.bodies().size());
+  local_writers_.reserve(world.bodies().size());
+  for (const Body& body : world.bodies()) {
+    local_topics_.emplace_back(participant, topics::truth(body.id));
+    local_writers_.emplace_back(participant, local_topics_.back(), dds::qos::lockstep());
+  }
+}
 
 void TruthPublisher::publish(const World& world, int plan_id,
                              const std::vector<RobotReport>& reports,
@@ -32,10 +41,10 @@ void TruthPublisher::publish(const World& world, int plan_id,
                              const std::vector<bool>& camera_frames, bool finished,
                              const std::string& end_reason, bool hold) {
   const auto& bodies = world.bodies();
-  std::vector<tcf_msg_RobotTruth> robots(bodies.size());
+  robots_.resize(bodies.size());
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const Body& b = bodies[i];
-    tcf_msg_RobotTruth& r = robots[i];
+    tcf_msg_RobotTruth& r = robots_[i];
     r.robot_id = b.id;
     r.type = const_cast<char*>(to_string(b.type));  // static string, only read
     r.pose.x = b.state.position_m.x();
@@ -56,15 +65,16 @@ void TruthPublisher::publish(const World& world, int plan_id,
     r.camera_frame = i < camera_frames.size() && camera_frames[i];
     r.poi_revision = reports[i].poi_revision;
   }
-  std::vector<int32_t> done(done_tasks.begin(), done_tasks.end());
+  plan_id_ = plan_id;
+  done_.assign(done_tasks.begin(), done_tasks.end());
   const auto& separation = world.separation().record();
   tcf_msg_TruthSnapshot snapshot{};
   snapshot.step = world.step();
   snapshot.time_s = world.time_s();
   snapshot.dt_s = world.dt_s();
   snapshot.plan_id = plan_id;
-  dds::borrow(snapshot.robots, robots);
-  dds::borrow(snapshot.done_tasks, done);
+  dds::borrow(snapshot.robots, robots_);
+  dds::borrow(snapshot.done_tasks, done_);
   // A single robot has no pair: report a large finite number rather than infinity.
   snapshot.min_separation_m = std::isfinite(separation.distance_m) ? separation.distance_m : 1e9;
   snapshot.min_clearance_m = std::isfinite(separation.clearance_m) ? separation.clearance_m : 1e9;
@@ -74,13 +84,50 @@ void TruthPublisher::publish(const World& world, int plan_id,
   writer_.write(snapshot);
 }
 
+void TruthPublisher::publish_local(const World& world, const std::vector<int>& newly_done,
+                                   const std::vector<int>& newly_failed, bool finished,
+                                   const std::string& end_reason) {
+  const auto& bodies = world.bodies();
+  planar_.resize(bodies.size());
+  for (std::size_t i = 0; i < bodies.size(); ++i) planar_[i] = bodies[i].state.position_m.head<2>();
+  grid_.build(planar_, motion::kNeighbourhoodRadiusM);
+  newly_done_.assign(newly_done.begin(), newly_done.end());
+  newly_failed_.assign(newly_failed.begin(), newly_failed.end());
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    grid_.query(i, near_);
+    neighbours_.clear();
+    for (const int j : near_) neighbours_.push_back(robots_[static_cast<std::size_t>(j)]);
+    tcf_msg_LocalTruth msg{};
+    msg.robot_id = bodies[i].id;
+    msg.step = world.step();
+    msg.time_s = world.time_s();
+    msg.dt_s = world.dt_s();
+    msg.plan_id = plan_id_;
+    msg.self = robots_[i];
+    dds::borrow(msg.neighbours, neighbours_);
+    dds::borrow(msg.newly_done_tasks, newly_done_);
+    dds::borrow(msg.newly_failed_tasks, newly_failed_);
+    msg.finished = finished;
+    msg.end_reason = dds::borrow(end_reason);
+    local_writers_[i].write(msg);
+  }
+}
+
 void TruthPublisher::wait_for_acks(double timeout_s) const {
-  const dds_return_t rc =
-      dds_wait_for_acks(writer_.get(), static_cast<dds_duration_t>(timeout_s * 1e9));
-  // Not fatal (the readers may be gone already), but a reader may have missed the end.
-  if (rc != DDS_RETCODE_OK) {
-    log::warn("final sim/truth not acknowledged by every reader within {} s: {}", timeout_s,
-              dds_strretcode(rc));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  auto wait = [&](dds_entity_t writer, const std::string& topic) {
+    const double left = std::max(
+        0.0, std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count());
+    const dds_return_t rc = dds_wait_for_acks(writer, static_cast<dds_duration_t>(left * 1e9));
+    // Not fatal (the readers may be gone already), but a reader may have missed the end.
+    if (rc != DDS_RETCODE_OK) {
+      log::warn("final {} not acknowledged by every reader within {} s: {}", topic, timeout_s,
+                dds_strretcode(rc));
+    }
+  };
+  wait(writer_.get(), topic_.name());
+  for (std::size_t i = 0; i < local_writers_.size(); ++i) {
+    wait(local_writers_[i].get(), local_topics_[i].name());
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
+#include "common/motion/neighbourhood.hpp"
 #include "sim/world/world.hpp"
 
 namespace tcf::sim {
@@ -25,7 +26,8 @@ const char* phase_name(tcf_msg_AgentPhase phase);
 
 class TruthPublisher {
  public:
-  explicit TruthPublisher(const dds::Participant& participant);
+  /// sim/truth, and r<i>/truth for every robot of the world (in body order).
+  TruthPublisher(const dds::Participant& participant, const World& world);
 
   /// Writes the snapshot of world.step(). `done_tasks` sorted; `finished` marks the last
   /// snapshot, with `end_reason`.
@@ -36,12 +38,29 @@ class TruthPublisher {
                const std::vector<int>& done_tasks, const std::vector<bool>& camera_frames,
                bool finished, const std::string& end_reason, bool hold = false);
 
+  /// Writes each robot's r<i>/truth of the snapshot publish() wrote last (not a hold): its
+  /// entry, the robots within kNeighbourhoodRadiusM of it, and the tasks found done and
+  /// failed in the commands of the step before (sorted).
+  void publish_local(const World& world, const std::vector<int>& newly_done,
+                     const std::vector<int>& newly_failed, bool finished,
+                     const std::string& end_reason);
+
   /// Blocks until every matched reader acknowledged what was written, or `timeout_s`.
   void wait_for_acks(double timeout_s) const;
 
  private:
   dds::Topic<tcf_msg_TruthSnapshot> topic_;
   dds::Writer<tcf_msg_TruthSnapshot> writer_;
+  std::vector<dds::Topic<tcf_msg_LocalTruth>> local_topics_;
+  std::vector<dds::Writer<tcf_msg_LocalTruth>> local_writers_;
+  // Per step, reused: every robot's entry, planar positions, the neighbourhood grid.
+  std::vector<tcf_msg_RobotTruth> robots_;
+  std::vector<Eigen::Vector2d> planar_;
+  motion::NeighbourGrid grid_;
+  std::vector<int> near_;
+  std::vector<tcf_msg_RobotTruth> neighbours_;
+  std::vector<int32_t> done_, newly_done_, newly_failed_;
+  int plan_id_ = 0;  // of the last publish()
 };
 
 }  // namespace tcf::sim

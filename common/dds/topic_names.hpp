@@ -23,6 +23,8 @@ std::string robot_namespace(int robot_id);
 std::string task_sequence(int robot_id);
 /// "r<id>/cmd_vel": VelocityCommand, agent -> sim.
 std::string cmd_vel(int robot_id);
+/// "r<id>/truth": LocalTruth, sim -> agent (its entry and neighbourhood of sim/truth).
+std::string truth(int robot_id);
 /// "r<id>/camera/image": CameraFrame, sim -> UAV agent.
 std::string camera_image(int robot_id);
 

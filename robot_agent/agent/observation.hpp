@@ -1,6 +1,7 @@
 #pragma once
-// What an agent knows at step k, taken from the sim's truth snapshot (the motion-capture
-// feed): its own pose and velocity, its neighbours', and the fleet's done tasks.
+// What an agent knows at step k, taken from the sim's r<i>/truth (the motion-capture feed):
+// its own pose and velocity, its neighbours' (kNeighbourhoodRadiusM), the fleet's done and
+// failed tasks.
 #include <Eigen/Core>
 #include <set>
 #include <string>
@@ -30,7 +31,8 @@ struct Observation {
   bool self_lost = false;     ///< the sim has given up on this robot
   bool camera_frame = false;  ///< a camera frame of step k was published for this robot
   std::vector<Neighbour> neighbours;
-  std::set<int> done_tasks;  ///< tasks reported done by any robot before step k
+  std::set<int> done_tasks;    ///< tasks reported done by any robot before step k
+  std::set<int> failed_tasks;  ///< tasks reported failed (in their plan) before step k
   bool finished = false;     ///< the sim has stopped
   std::string end_reason;
 };

@@ -1,98 +1,85 @@
 #include "robot_agent/agent/pose_reporter.hpp"
 
-#include <cmath>
-
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/sequence.hpp"
 #include "common/dds/topic_names.hpp"
+#include "robot_agent/agent/local_truth_check.hpp"
 
 namespace tcf::agent {
 namespace {
-bool finite_truth(const tcf_msg_RobotTruth& r) {
-  for (const double v : {r.pose.x, r.pose.y, r.pose.z, r.pose.roll, r.pose.pitch, r.pose.yaw,
-                         r.velocity.vx, r.velocity.vy, r.velocity.vz, r.velocity.yaw_rate,
-                         r.radius_m, r.body_radius_m, r.usage_m, r.travelled_m}) {
-    if (!std::isfinite(v)) return false;
-  }
-  return r.radius_m > 0.0 && r.body_radius_m >= 0.0;
+Neighbour neighbour_of(const tcf_msg_RobotTruth& r) {
+  return {r.robot_id,
+          Eigen::Vector3d(r.pose.x, r.pose.y, r.pose.z),
+          Eigen::Vector3d(r.velocity.vx, r.velocity.vy, r.velocity.vz),
+          r.pose.yaw,
+          r.radius_m,
+          r.body_radius_m,
+          r.lost};
 }
-}  // namespace
 
-PoseReporter::PoseReporter(const dds::Participant& participant, int robot_id)
-    : robot_id_(robot_id),
-      truth_topic_(participant, topics::kTruth),
-      truth_reader_(participant, truth_topic_, dds::qos::lockstep()),
-      state_topic_(participant, topics::kState),
-      state_writer_(participant, state_topic_, dds::qos::state()) {}
-
-std::optional<Observation> PoseReporter::convert(const tcf_msg_TruthSnapshot& msg) const {
-  if (msg.step < 0 || !(msg.dt_s > 0.0) || !std::isfinite(msg.dt_s) || !std::isfinite(msg.time_s)) {
-    log::error("rejected sim/truth step {}: bad step, time or dt", msg.step);
-    return std::nullopt;
-  }
-  Observation obs;
+// Fills `obs` from a valid sample; the done and failed sets grow by the sample's changes.
+void update(Observation& obs, const tcf_msg_LocalTruth& msg) {
   obs.step = msg.step;
   obs.time_s = msg.time_s;
   obs.dt_s = msg.dt_s;
   obs.plan_id = msg.plan_id;
   obs.finished = msg.finished;
   obs.end_reason = dds::text(msg.end_reason);
-  bool found_self = false;
-  std::set<int> ids;
-  for (const tcf_msg_RobotTruth& r : dds::view(msg.robots)) {
-    if (!finite_truth(r)) {
-      log::error("rejected sim/truth step {}: robot {} has a non-finite pose or velocity", msg.step,
-                 r.robot_id);
-      return std::nullopt;
-    }
-    if (!ids.insert(r.robot_id).second) {
-      log::error("rejected sim/truth step {}: robot {} appears twice", msg.step, r.robot_id);
-      return std::nullopt;
-    }
-    const Eigen::Vector3d position(r.pose.x, r.pose.y, r.pose.z);
-    const Eigen::Vector3d velocity(r.velocity.vx, r.velocity.vy, r.velocity.vz);
-    if (r.robot_id == robot_id_) {
-      found_self = true;
-      obs.self.position_m = position;
-      obs.self.yaw_rad = r.pose.yaw;
-      obs.self.velocity_mps = velocity;
-      obs.self.yaw_rate_radps = r.velocity.yaw_rate;
-      obs.self_lost = r.lost;
-      obs.camera_frame = r.camera_frame;
-    } else {
-      obs.neighbours.push_back(
-          {r.robot_id, position, velocity, r.pose.yaw, r.radius_m, r.body_radius_m, r.lost});
-    }
+  const tcf_msg_RobotTruth& r = msg.self;
+  obs.self.position_m = Eigen::Vector3d(r.pose.x, r.pose.y, r.pose.z);
+  obs.self.yaw_rad = r.pose.yaw;
+  obs.self.velocity_mps = Eigen::Vector3d(r.velocity.vx, r.velocity.vy, r.velocity.vz);
+  obs.self.yaw_rate_radps = r.velocity.yaw_rate;
+  obs.self_lost = r.lost;
+  obs.camera_frame = r.camera_frame;
+  obs.neighbours.clear();
+  for (const tcf_msg_RobotTruth& n : dds::view(msg.neighbours)) {
+    obs.neighbours.push_back(neighbour_of(n));
   }
-  if (!found_self) {
-    log::error("rejected sim/truth step {}: robot {} is not in it", msg.step, robot_id_);
-    return std::nullopt;
-  }
-  for (const int32_t id : dds::view(msg.done_tasks)) obs.done_tasks.insert(id);
-  return obs;
+  for (const int32_t id : dds::view(msg.newly_done_tasks)) obs.done_tasks.insert(id);
+  for (const int32_t id : dds::view(msg.newly_failed_tasks)) obs.failed_tasks.insert(id);
 }
+}  // namespace
 
-std::optional<Observation> PoseReporter::poll(long long after_step) {
-  std::optional<Observation> newest;
-  truth_reader_.take_each([&](const tcf_msg_TruthSnapshot& msg) {
+PoseReporter::PoseReporter(const dds::Participant& participant, int robot_id)
+    : robot_id_(robot_id),
+      truth_topic_(participant, topics::truth(robot_id)),
+      truth_reader_(participant, truth_topic_, dds::qos::lockstep()),
+      state_topic_(participant, topics::kState),
+      state_writer_(participant, state_topic_, dds::qos::state()) {}
+
+const Observation* PoseReporter::poll(long long after_step) {
+  bool taken = false;
+  truth_reader_.take_each([&](const tcf_msg_LocalTruth& msg) {
     if (msg.step <= after_step && !msg.finished) return;
-    if (msg.hold) return;  // the sim waits for a re-plan; step k comes again, for real
-    std::optional<Observation> obs = convert(msg);  // logs what it rejects
-    if (!obs) return;
-    // Lockstep: the sim starts at step 0 and after step k only k + 1 can come; anything
-    // further ahead is not from the sim this agent follows, and taking it would make the
-    // agent ignore the real next steps.
-    if (msg.step > after_step + 1 && !msg.finished) {
-      log::error("rejected sim/truth step {}: the next step is {}", msg.step, after_step + 1);
+    if (auto reason = check_local_truth(msg, robot_id_)) {
+      log::error("rejected {} step {}: {}", truth_reader_.topic_name(), msg.step, *reason);
       return;
     }
-    if (!newest || obs->step >= newest->step) newest = std::move(obs);
+    // Lockstep: the sim starts at step 0 and after step k only k + 1 can come; anything
+    // further ahead is not from the sim this agent follows, and taking it would make the
+    // agent ignore the real next steps (and miss their done tasks).
+    if (msg.step > after_step + 1 && !msg.finished) {
+      log::error("rejected {} step {}: the next step is {}", truth_reader_.topic_name(), msg.step,
+                 after_step + 1);
+      return;
+    }
+    update(observation_, msg);
+    taken = true;
   });
-  return newest;
+  return taken ? &observation_ : nullptr;
 }
 
 void PoseReporter::publish_state(const Observation& observation, const StateReport& report) {
+  const bool changed = !state_written_ || observation.plan_id != last_plan_id_ ||
+                       report.available != last_state_.available ||
+                       report.current_task != last_state_.current_task ||
+                       report.tasks_done != last_state_.tasks_done;
+  if (!changed) return;
+  state_written_ = true;
+  last_plan_id_ = observation.plan_id;
+  last_state_ = report;
   tcf_msg_RobotState msg{};
   msg.robot_id = robot_id_;
   msg.plan_id = observation.plan_id;

@@ -1,10 +1,8 @@
 #pragma once
-// PoseReporter (Table 5.2 pose_reporter): reads the robot's pose S_i in RF_G from the sim's
-// truth snapshots and reports the robot's state on fleet/state for the system monitor.
-// A malformed snapshot (non-finite pose, missing robot, duplicate id) is rejected with a
-// logged error.
-#include <optional>
-
+// PoseReporter (Table 5.2 pose_reporter): reads the robot's pose S_i in RF_G and its
+// neighbourhood from the sim's r<i>/truth, and reports the robot's state on fleet/state for
+// the system monitor. A malformed snapshot (non-finite pose, another robot's, duplicate id)
+// is rejected with a logged error (local_truth_check.hpp).
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
 #include "robot_agent/agent/observation.hpp"
@@ -25,21 +23,26 @@ class PoseReporter {
 
   dds_entity_t data_available() const { return truth_reader_.data_available(); }
 
-  /// Takes the snapshots received; returns step after_step + 1 (the sim starts at 0) or the
-  /// final snapshot, when valid; logs and drops steps further ahead.
-  std::optional<Observation> poll(long long after_step);
+  /// Takes the snapshots received; returns the observation of step after_step + 1 (the sim
+  /// starts at 0) or of the final snapshot, when valid, else nullptr. The observation lives
+  /// in the reporter: the done and failed sets add up the changes of every step taken.
+  /// Steps further ahead are logged and dropped.
+  const Observation* poll(long long after_step);
 
-  /// Publishes fleet/state for the observation.
+  /// Publishes fleet/state for the observation when the robot's plan, availability, task or
+  /// count of done tasks changed (the pose and usage of a step are in sim/truth).
   void publish_state(const Observation& observation, const StateReport& report);
 
  private:
-  std::optional<Observation> convert(const tcf_msg_TruthSnapshot& msg) const;
-
   int robot_id_;
-  dds::Topic<tcf_msg_TruthSnapshot> truth_topic_;
-  dds::Reader<tcf_msg_TruthSnapshot> truth_reader_;
+  Observation observation_;
+  dds::Topic<tcf_msg_LocalTruth> truth_topic_;
+  dds::Reader<tcf_msg_LocalTruth> truth_reader_;
   dds::Topic<tcf_msg_RobotState> state_topic_;
   dds::Writer<tcf_msg_RobotState> state_writer_;
+  bool state_written_ = false;
+  int last_plan_id_ = 0;
+  StateReport last_state_;
 };
 
 }  // namespace tcf::agent

@@ -5,10 +5,8 @@
 #include "common/core/error.hpp"
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
-#include "common/dds/shutdown.hpp"
 #include "common/dds/topic.hpp"
 #include "common/dds/topic_names.hpp"
-#include "common/dds/waitset.hpp"
 #include "robot_agent/agent/poi_observer.hpp"
 #include "robot_agent/agent/pose_reporter.hpp"
 #include "robot_agent/agent/robot_usage.hpp"
@@ -40,9 +38,7 @@ struct RobotAgent::Impl {
         tasks(participant, robot.id),
         manager(participant, robot.id, robot.type, params, robot.start, tasks),
         planner(robot.type, params, config.planner, config.time_horizon_s),
-        velocity(participant, robot.id, robot.type, params),
-        waitset(participant) {
-    waitset.attach(reporter.data_available());
+        velocity(participant, robot.id, robot.type, params) {
     if (params.camera) {
       observer = std::make_unique<PoiObserver>(participant, robot.id, *params.camera, scenario.pois,
                                                config.pose_noise, config.pose_noise_seed);
@@ -67,7 +63,8 @@ struct RobotAgent::Impl {
     tasks.poll();  // sequences that arrive mid-mission are checked (and logged) at once
     if (obs.plan_id != plan_id) {
       if (!tasks.wait_for_plan(obs.plan_id, config.plan_timeout_s)) {
-        log::error("no task sequence for plan {} within {} s", obs.plan_id, config.plan_timeout_s);
+        log::error("r{}: no task sequence for plan {} within {} s", robot.id, obs.plan_id,
+                   config.plan_timeout_s);
         return false;
       }
       if (plan_id == 0) {
@@ -95,40 +92,29 @@ struct RobotAgent::Impl {
     return true;
   }
 
-  int run() {
-    announce();
+  AgentStatus poll() {
     using Clock = std::chrono::steady_clock;
-    auto last_truth = Clock::now();
-    long long last_step = -1;
-    for (;;) {
-      if (dds::stop_requested()) {
-        log::info("stopped by a signal");
-        return 0;
-      }
-      std::optional<Observation> obs = reporter.poll(last_step);
-      if (!obs) {
-        const auto idle = std::chrono::duration<double>(Clock::now() - last_truth).count();
-        if (idle >= config.idle_timeout_s) {
-          log::error("no truth snapshot for {} s: giving up", config.idle_timeout_s);
-          return 1;
-        }
-        waitset.wait(std::chrono::duration<double>(config.idle_timeout_s - idle));
-        continue;
-      }
-      last_truth = Clock::now();
-      if (obs->finished) {
-        log::info("sim stopped at step {}: {}; usage {:.3f} m, {} tasks done, {} camera frames",
-                  obs->step, obs->end_reason, usage.usage_m(), manager.progress().done_tasks.size(),
-                  observer ? observer->frames() : 0);
-        return 0;
-      }
-      if (obs->self_lost) {
-        log::error("the sim reports this robot lost at step {}", obs->step);
-        return 1;
-      }
-      if (!answer(*obs)) return 1;
-      last_step = obs->step;
+    const Observation* obs = reporter.poll(last_step);
+    if (!obs) {
+      const auto idle = std::chrono::duration<double>(Clock::now() - last_truth).count();
+      if (idle < config.idle_timeout_s) return AgentStatus::kRunning;
+      log::error("r{}: no truth snapshot for {} s: giving up", robot.id, config.idle_timeout_s);
+      return AgentStatus::kFailed;
     }
+    last_truth = Clock::now();
+    if (obs->finished) {
+      log::info("r{}: sim stopped at step {}: {}; usage {:.3f} m, {} tasks done, {} camera frames",
+                robot.id, obs->step, obs->end_reason, usage.usage_m(),
+                manager.progress().done_tasks.size(), observer ? observer->frames() : 0);
+      return AgentStatus::kFinished;
+    }
+    if (obs->self_lost) {
+      log::error("r{}: the sim reports this robot lost at step {}", robot.id, obs->step);
+      return AgentStatus::kFailed;
+    }
+    if (!answer(*obs)) return AgentStatus::kFailed;
+    last_step = obs->step;
+    return AgentStatus::kRunning;
   }
 
   AgentConfig config;
@@ -142,9 +128,10 @@ struct RobotAgent::Impl {
   RvoPlanner planner;
   VelocityPublisher velocity;
   RobotUsage usage;
-  dds::WaitSet waitset;
   std::unique_ptr<PoiObserver> observer;  // UAVs with a camera
   int plan_id = 0;
+  long long last_step = -1;
+  std::chrono::steady_clock::time_point last_truth = std::chrono::steady_clock::now();
 };
 
 RobotAgent::RobotAgent(const dds::Participant& participant, const Scenario& scenario,
@@ -153,6 +140,12 @@ RobotAgent::RobotAgent(const dds::Participant& participant, const Scenario& scen
 
 RobotAgent::~RobotAgent() = default;
 
-int RobotAgent::run() { return impl_->run(); }
+int RobotAgent::robot_id() const { return impl_->robot.id; }
+void RobotAgent::announce() {
+  impl_->announce();
+  impl_->last_truth = std::chrono::steady_clock::now();
+}
+dds_entity_t RobotAgent::data_available() const { return impl_->reporter.data_available(); }
+AgentStatus RobotAgent::poll() { return impl_->poll(); }
 
 }  // namespace tcf::agent

@@ -1,6 +1,7 @@
 #pragma once
 // One robot's agent (thesis Table 5.2 as classes): announces itself, receives its task
-// sequence, and answers every lockstep truth snapshot with a velocity command:
+// sequence, and answers every lockstep truth snapshot with a velocity command (an
+// AgentHost drives one or many of them in a process):
 //   PoseReporter -> RobotUsage -> StatusTaskManager (+ TaskListSubscriber)
 //   -> RvoPlanner -> VelocityPublisher.
 #include <memory>
@@ -29,6 +30,13 @@ struct AgentConfig {
   std::uint64_t pose_noise_seed = 13;  ///< seed of that error (plus the robot id)
 };
 
+/// Where an agent is after a poll().
+enum class AgentStatus {
+  kRunning,   ///< answered what came, waits for the next step
+  kFinished,  ///< the sim's last snapshot came (exit code 0)
+  kFailed     ///< lost, no plan, no truth for too long (exit code 1)
+};
+
 class RobotAgent {
  public:
   /// Throws InputError when the robot id is not in the scenario.
@@ -36,8 +44,13 @@ class RobotAgent {
              const AgentConfig& config);
   ~RobotAgent();
 
-  /// Runs until the sim's last snapshot (exit code 0) or a failure (1).
-  int run();
+  int robot_id() const;
+  /// Announces the robot on fleet/announce (once, before the first poll).
+  void announce();
+  /// Condition that triggers when truth for this robot arrived (for a WaitSet).
+  dds_entity_t data_available() const;
+  /// Answers the step that arrived, if any; fails when no truth came for idle_timeout_s.
+  AgentStatus poll();
 
  private:
   struct Impl;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/motion/kinematics.hpp"
+#include "common/motion/neighbourhood.hpp"
 
 namespace tcf::agent {
 namespace {
@@ -14,9 +15,21 @@ RvoPlanner::RvoPlanner(RobotType type, const RobotTypeParams& params, motion::Pl
                        double time_horizon_s)
     : type_(type), params_(params), planner_kind_(planner), time_horizon_s_(time_horizon_s) {}
 
+// The sim sends only robots this close (planar); ORCA must not look farther, or results
+// would depend on the neighbourhood radius.
+static_assert(motion::AgentParams{}.neighbor_dist_m <= motion::kNeighbourhoodRadiusM);
+
 int RvoPlanner::planner_id(const Neighbour& neighbour) {
   const auto it = neighbour_ids_.find(neighbour.id);
   if (it != neighbour_ids_.end()) return it->second;
+  if (!free_ids_.empty()) {
+    const int id = free_ids_.back();
+    free_ids_.pop_back();
+    crowd_->set_radius(id, neighbour.radius_m);
+    neighbour_ids_[neighbour.id] = id;
+    slot_robot_[static_cast<std::size_t>(id)] = neighbour.id;
+    return id;
+  }
   motion::AgentParams agent;
   agent.planner = planner_kind_;
   agent.model = motion::KinematicModel::kHolonomic;  // only its position and velocity matter
@@ -26,7 +39,20 @@ int RvoPlanner::planner_id(const Neighbour& neighbour) {
   agent.time_horizon_s = time_horizon_s_;
   const int id = crowd_->add_agent(neighbour.position_m.head<2>(), agent, neighbour.yaw_rad);
   neighbour_ids_[neighbour.id] = id;
+  seen_step_.resize(static_cast<std::size_t>(id) + 1, -1);
+  slot_robot_.resize(static_cast<std::size_t>(id) + 1, -1);
+  slot_robot_[static_cast<std::size_t>(id)] = neighbour.id;
   return id;
+}
+
+void RvoPlanner::release_unseen(long long step) {
+  for (std::size_t id = 0; id < slot_robot_.size(); ++id) {
+    if (slot_robot_[id] < 0 || seen_step_[id] == step) continue;
+    crowd_->set_state(static_cast<int>(id), kFarAway, Eigen::Vector2d::Zero(), 0.0);
+    neighbour_ids_.erase(slot_robot_[id]);
+    slot_robot_[id] = -1;
+    free_ids_.push_back(static_cast<int>(id));
+  }
 }
 
 Eigen::Vector2d RvoPlanner::compute(const Observation& observation,
@@ -45,10 +71,13 @@ Eigen::Vector2d RvoPlanner::compute(const Observation& observation,
     agent.max_yaw_rate_radps = params_.max_yaw_rate_radps;
     agent.time_horizon_s = time_horizon_s_;
     self_ = crowd_->add_agent(self.position_m.head<2>(), agent, self.yaw_rad);
+    seen_step_.assign(1, -1);
+    slot_robot_.assign(1, -1);  // the robot itself, never freed
   }
   crowd_->set_state(self_, self.position_m.head<2>(), self.velocity_mps.head<2>(), self.yaw_rad);
   for (const Neighbour& n : observation.neighbours) {
     const int id = planner_id(n);
+    seen_step_[static_cast<std::size_t>(id)] = observation.step;
     // A lost robot stands still where the sim knows it exactly (a UAV landed): only the
     // bodies must not meet, so a UAV may hover above one to observe the task it had.
     const double reach =
@@ -60,6 +89,7 @@ Eigen::Vector2d RvoPlanner::compute(const Observation& observation,
       crowd_->set_state(id, kFarAway, Eigen::Vector2d::Zero(), 0.0);
     }
   }
+  release_unseen(observation.step);
   if (target) {
     crowd_->set_goal(self_, target->position_m.head<2>());
   } else {

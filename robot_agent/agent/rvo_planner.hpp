@@ -2,11 +2,14 @@
 // RvoPlanner (Table 5.2 RVO_planner): the robot's collision-free velocity v_opt from its
 // goal and the poses and velocities of the robots around it, through the motion library's
 // CrowdPlanner (thesis RVO of Appendix A3, or ORCA). Robots far apart in height (a UAV
-// above a UGV) cannot collide and are left out.
+// above a UGV) cannot collide and are left out. The planner holds one agent per robot in
+// view: one that leaves the neighbourhood frees its agent for the next one that comes, so
+// the planner's size follows the neighbourhood, not the fleet.
 #include <Eigen/Core>
 #include <map>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "common/motion/task_path.hpp"
 #include "common/scenario/scenario.hpp"
@@ -30,6 +33,8 @@ class RvoPlanner {
 
  private:
   int planner_id(const Neighbour& neighbour);
+  /// Parks and frees the agents of robots not in this step's view.
+  void release_unseen(long long step);
 
   RobotType type_;
   RobotTypeParams params_;
@@ -37,7 +42,10 @@ class RvoPlanner {
   double time_horizon_s_;
   std::unique_ptr<motion::CrowdPlanner> crowd_;  // made at the first step (needs dt)
   int self_ = -1;
-  std::map<int, int> neighbour_ids_;  // robot id -> planner agent id
+  std::map<int, int> neighbour_ids_;  // robot id -> planner agent id, robots in view
+  std::vector<long long> seen_step_;  // per planner agent id: step it was last in view
+  std::vector<int> slot_robot_;       // per planner agent id: robot id, -1 when free
+  std::vector<int> free_ids_;         // planner agent ids free for robots coming into view
 };
 
 }  // namespace tcf::agent

@@ -24,8 +24,7 @@ StatusTaskManager::StatusTaskManager(const dds::Participant& participant, int ro
       home_m_(home_m),
       tasks_(tasks),
       topic_(participant, topics::kTaskStatus),
-      writer_(participant, topic_, dds::qos::latched()),
-      reader_(participant, topic_, dds::qos::latched()) {}
+      writer_(participant, topic_, dds::qos::latched()) {}
 
 void StatusTaskManager::publish(int task_id, tcf_msg_TaskState state, long long start_step,
                                 long long finish_step, double usage_m) {
@@ -56,6 +55,7 @@ void StatusTaskManager::start_plan(const Observation& observation) {
 void StatusTaskManager::switch_plan(const Observation& observation) {
   const TaskSequence& sequence = *tasks_.sequence();
   plan_id_ = sequence.plan_id;
+  progress_.failed_tasks.clear();  // the sim has them: commands name the current plan's
   const bool carry_on =
       current_ && !sequence.tasks.empty() && sequence.tasks.front().id == current_->id;
   if (carry_on) {
@@ -74,24 +74,19 @@ void StatusTaskManager::switch_plan(const Observation& observation) {
             carry_on ? fmt::format(", carrying on with task {}", current_->id) : "");
 }
 
-void StatusTaskManager::read_failures() {
-  reader_.take_each([&](const tcf_msg_TaskStatus& msg) {
-    if (msg.state == tcf_msg_TASK_FAILED && msg.plan_id == plan_id_) failed_.insert(msg.task_id);
-  });
-}
-
 void StatusTaskManager::fail_current(const char* why, int cause, double usage_m) {
   log::error("task {} fails: {} {}", current_->id, why, cause);
   failed_.insert(current_->id);
+  progress_.failed_tasks.push_back(current_->id);  // the sim tells every agent (LocalTruth)
   publish(current_->id, tcf_msg_TASK_FAILED, -1, -1, usage_m);
   current_.reset();
   follower_.reset();
   stage_ = Stage::kIdle;
 }
 
-std::optional<int> StatusTaskManager::failed_prerequisite() const {
+std::optional<int> StatusTaskManager::failed_prerequisite(const Observation& observation) const {
   for (const int p : current_->prerequisites) {
-    if (failed_.contains(p)) return p;
+    if (failed_.contains(p) || observation.failed_tasks.contains(p)) return p;
   }
   return std::nullopt;
 }
@@ -148,7 +143,7 @@ void StatusTaskManager::start_performing(const Observation& observation, double 
 bool StatusTaskManager::advance(const Observation& observation, RobotUsage& usage) {
   const double usage_m = usage.usage_m();
   if (current_ && stage_ != Stage::kActive) {
-    if (const auto p = failed_prerequisite()) {
+    if (const auto p = failed_prerequisite(observation)) {
       fail_current("its prerequisite failed:", *p, usage_m);
       return true;
     }
@@ -198,7 +193,6 @@ bool StatusTaskManager::advance(const Observation& observation, RobotUsage& usag
 }
 
 void StatusTaskManager::update(const Observation& observation, RobotUsage& usage) {
-  read_failures();
   // Every transition either consumes a task or moves one stage on, so this ends.
   while (advance(observation, usage)) {
   }

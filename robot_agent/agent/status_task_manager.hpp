@@ -28,6 +28,7 @@ struct Progress {
   int task_id = -1;  ///< current task, -1 when none
   tcf_msg_AgentPhase phase = tcf_msg_PHASE_IDLE;
   std::vector<int> done_tasks;     ///< this robot's completed tasks, in order
+  std::vector<int> failed_tasks;   ///< this robot's tasks of the current plan that failed
   bool sequence_complete = false;  ///< nothing left to do in the plan
 };
 
@@ -61,14 +62,13 @@ class StatusTaskManager {
 
   void publish(int task_id, tcf_msg_TaskState state, long long start_step, long long finish_step,
                double usage_m);
-  void read_failures();
   void fail_current(const char* why, int cause, double usage_m);
   /// One transition; false when nothing more can happen this step.
   bool advance(const Observation& observation, RobotUsage& usage);
   bool begin_next(const Observation& observation, double usage_m);
   bool start_travel(const Observation& observation, double usage_m);
   void start_performing(const Observation& observation, double usage_m);
-  std::optional<int> failed_prerequisite() const;
+  std::optional<int> failed_prerequisite(const Observation& observation) const;
   bool prerequisites_done(const Observation& observation) const;
 
   int robot_id_;
@@ -78,7 +78,6 @@ class StatusTaskManager {
   TaskListSubscriber& tasks_;
   dds::Topic<tcf_msg_TaskStatus> topic_;
   dds::Writer<tcf_msg_TaskStatus> writer_;
-  dds::Reader<tcf_msg_TaskStatus> reader_;
   int plan_id_ = 0;
   Stage stage_ = Stage::kIdle;
   std::optional<Task> current_;
@@ -86,7 +85,7 @@ class StatusTaskManager {
   long long start_step_ = -1;
   bool returned_ = false;
   std::set<int> own_done_;
-  std::set<int> failed_;  // tasks known to have failed (any robot)
+  std::set<int> failed_;  // this robot's failed tasks (others' come with the truth)
   Progress progress_;
 };
 

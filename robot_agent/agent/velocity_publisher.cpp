@@ -1,7 +1,5 @@
 #include "robot_agent/agent/velocity_publisher.hpp"
 
-#include <vector>
-
 #include "common/dds/qos.hpp"
 #include "common/dds/sequence.hpp"
 #include "common/dds/topic_names.hpp"
@@ -34,7 +32,8 @@ motion::ControlInput VelocityPublisher::to_input(const Observation& observation,
 
 void VelocityPublisher::publish(long long step, int plan_id, const motion::ControlInput& input,
                                 const Progress& progress, double usage_m, int poi_revision) {
-  std::vector<int32_t> done(progress.done_tasks.begin(), progress.done_tasks.end());
+  done_.assign(progress.done_tasks.begin(), progress.done_tasks.end());
+  failed_.assign(progress.failed_tasks.begin(), progress.failed_tasks.end());
   tcf_msg_VelocityCommand msg{};
   msg.robot_id = robot_id_;
   msg.step = step;
@@ -46,7 +45,8 @@ void VelocityPublisher::publish(long long step, int plan_id, const motion::Contr
   msg.task_id = progress.task_id;
   msg.phase = progress.phase;
   msg.usage_m = usage_m;
-  dds::borrow(msg.done_tasks, done);
+  dds::borrow(msg.done_tasks, done_);
+  dds::borrow(msg.failed_tasks, failed_);
   msg.sequence_complete = progress.sequence_complete;
   msg.poi_revision = poi_revision;
   writer_.write(msg);

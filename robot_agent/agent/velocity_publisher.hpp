@@ -5,6 +5,7 @@
 // r<i>/cmd_vel stamped with the step it answers, with the robot's progress.
 #include <Eigen/Core>
 #include <optional>
+#include <vector>
 
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
@@ -36,6 +37,7 @@ class VelocityPublisher {
   motion::KinematicLimits limits_;
   dds::Topic<tcf_msg_VelocityCommand> topic_;
   dds::Writer<tcf_msg_VelocityCommand> writer_;
+  std::vector<int32_t> done_, failed_;  // reused per step
 };
 
 }  // namespace tcf::agent

@@ -40,6 +40,16 @@ std::size_t CrowdPlanner::at(int id) const {
   return static_cast<std::size_t>(id);
 }
 
+void CrowdPlanner::set_radius(int id, double radius_m) {
+  if (!(radius_m > 0.0)) throw std::invalid_argument("CrowdPlanner::set_radius: radius <= 0");
+  const std::size_t i = at(id);
+  const AgentParams& params = params_[i];
+  const bool ddr =
+      params.planner == Planner::kOrca && params.model == KinematicModel::kDifferentialDrive;
+  params_[i].radius_m = radius_m;
+  body_[i].radius = radius_m + (ddr ? params_crowd_.ddr_tracking_error_m : 0.0);
+}
+
 int CrowdPlanner::add_agent(const Eigen::Vector2d& position_m, const AgentParams& params,
                             double yaw_rad) {
   if (!(params.radius_m > 0.0 && params.max_speed_mps > 0.0 && params.time_horizon_s > 0.0 &&

@@ -67,6 +67,9 @@ class CrowdPlanner {
   /// Adds an agent at rest; returns its id (0, 1, 2, ... in order of addition).
   int add_agent(const Eigen::Vector2d& position_m, const AgentParams& params, double yaw_rad = 0);
   int size() const { return static_cast<int>(pos_.size()); }
+  /// Gives an agent another radius R_i (> 0), e.g. when an agent id is reused for another
+  /// robot that came into view.
+  void set_radius(int id, double radius_m);
 
   /// Drive towards a goal: ideal velocity of eq. A.4 at pref_speed, slowed to land on it.
   /// Within goal_tolerance the agent counts as arrived (kept while it stays within radius +

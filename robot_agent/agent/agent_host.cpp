@@ -1,0 +1,109 @@
+#include "robot_agent/agent/agent_host.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+
+#include "common/core/error.hpp"
+#include "common/dds/log.hpp"
+#include "common/dds/shutdown.hpp"
+#include "common/dds/waitset.hpp"
+
+namespace tcf::agent {
+namespace {
+int parse_id(std::string_view text, const std::string& flag, const std::string& whole) {
+  int value = -1;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || value < 0) {
+    throw InputError(
+        fmt::format("{}: '{}': '{}' is not a robot id (a whole number >= 0)", flag, whole, text));
+  }
+  return value;
+}
+}  // namespace
+
+std::vector<int> parse_robot_ids(const std::string& text, const std::string& flag) {
+  constexpr int kMaxIds = 100000;
+  std::vector<int> ids;
+  std::string_view rest(text);
+  if (rest.empty()) throw InputError(flag + ": empty list of robot ids");
+  while (!rest.empty()) {
+    const std::size_t comma = rest.find(',');
+    const std::string_view item = rest.substr(0, comma);
+    rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
+    const std::size_t dash = item.find('-');
+    const int first = parse_id(item.substr(0, dash), flag, text);
+    const int last =
+        dash == std::string_view::npos ? first : parse_id(item.substr(dash + 1), flag, text);
+    if (last < first) {
+      throw InputError(fmt::format("{}: '{}': range {} is empty", flag, text, item));
+    }
+    if (last - first >= kMaxIds || ids.size() + (last - first) >= kMaxIds) {
+      throw InputError(fmt::format("{}: '{}': more than {} robots", flag, text, kMaxIds));
+    }
+    for (int id = first; id <= last; ++id) ids.push_back(id);
+  }
+  std::vector<int> sorted = ids;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end() || sorted != ids) {
+    throw InputError(fmt::format("{}: '{}': ids must ascend without repeats", flag, text));
+  }
+  return ids;
+}
+
+AgentHost::AgentHost(const dds::Participant& participant, const Scenario& scenario,
+                     const std::vector<int>& robot_ids, const AgentConfig& config)
+    : participant_(participant) {
+  agents_.reserve(robot_ids.size());
+  for (const int id : robot_ids) {
+    AgentConfig own = config;
+    own.robot_id = id;
+    agents_.push_back(std::make_unique<RobotAgent>(participant, scenario, own));
+  }
+}
+
+AgentHost::~AgentHost() = default;
+
+int AgentHost::run() {
+  dds::WaitSet waitset(participant_);
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    agents_[i]->announce();
+    waitset.attach(agents_[i]->data_available(), static_cast<dds_attach_t>(i));
+  }
+  std::size_t active = agents_.size();
+  int exit_code = 0;
+  std::vector<dds_attach_t> triggered;
+  auto poll = [&](std::size_t i) {
+    if (!agents_[i]) return;
+    const AgentStatus status = agents_[i]->poll();
+    if (status == AgentStatus::kRunning) return;
+    if (status == AgentStatus::kFailed) exit_code = 1;
+    // It leaves the fleet now: its writers go, so the coordinator sees its liveliness end.
+    waitset.detach(agents_[i]->data_available());
+    agents_[i].reset();
+    --active;
+  };
+  // Every agent is polled at least this often, for its idle timeout.
+  constexpr std::chrono::duration<double> kSweep(1.0);
+  auto next_sweep = std::chrono::steady_clock::now();
+  while (active > 0) {
+    if (dds::stop_requested()) {
+      log::info("stopped by a signal");
+      return 0;
+    }
+    if (std::chrono::steady_clock::now() >= next_sweep) {
+      for (std::size_t i = 0; i < agents_.size(); ++i) poll(i);
+      next_sweep = std::chrono::steady_clock::now() +
+                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(kSweep);
+    } else {
+      for (const dds_attach_t i : triggered) poll(static_cast<std::size_t>(i));
+    }
+    if (active == 0) break;
+    waitset.wait(kSweep, &triggered);
+  }
+  return exit_code;
+}
+
+}  // namespace tcf::agent

@@ -1,0 +1,38 @@
+#pragma once
+// AgentHost: runs the agents of one process - one robot (robot_agent --id N) or many
+// (--ids 0-99) - on one DDS participant and one thread. Each agent keeps its own topics,
+// state and logic; the host only waits on all their truth readers at once and lets each
+// agent answer the steps that reached it, so a process with K agents behaves like K
+// processes with one (same commands, same trajectories).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/dds/participant.hpp"
+#include "common/scenario/scenario.hpp"
+#include "robot_agent/agent/robot_agent.hpp"
+
+namespace tcf::agent {
+
+/// Robot ids from "3", "0-99", "1,4,7-9" (ascending, no repeats). Throws InputError naming
+/// `flag` and the reason for anything else.
+std::vector<int> parse_robot_ids(const std::string& text, const std::string& flag);
+
+class AgentHost {
+ public:
+  /// One agent per id (each id must be in the scenario: InputError otherwise); `config`'s
+  /// robot_id is replaced by each id.
+  AgentHost(const dds::Participant& participant, const Scenario& scenario,
+            const std::vector<int>& robot_ids, const AgentConfig& config);
+  ~AgentHost();
+
+  /// Runs until every agent finished or failed: 0 when all finished, 1 when one failed (it
+  /// stops and leaves the fleet; the others go on). A stop signal ends it with 0.
+  int run();
+
+ private:
+  const dds::Participant& participant_;
+  std::vector<std::unique_ptr<RobotAgent>> agents_;
+};
+
+}  // namespace tcf::agent
