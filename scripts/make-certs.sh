@@ -116,7 +116,7 @@ everything=('*' '*/*' '*/*/*')
 # Topics of each identity: what it publishes | what it reads.
 publishes() {  # name
   case "$1" in
-    sim) topics sim/truth 'r*/camera/image' ;;
+    sim) topics sim/truth 'r*/truth' 'r*/camera/image' ;;
     coordinator) topics 'r*/task_sequence' mission/status mission/task_status mission/replan \
                    mission/task_request_reply sim/control ;;
     request) topics mission/task_request ;;
@@ -129,7 +129,7 @@ subscribes() {  # name
     sim) topics 'r*/cmd_vel' 'mission/*' 'fleet/*' sim/control ;;
     coordinator|dashboard) topics "${everything[@]}" ;;
     request) topics mission/task_request_reply mission/status ;;
-    r*) topics sim/truth sim/control "$1/task_sequence" "$1/camera/image" 'mission/*' 'fleet/*' \
+    r*) topics "$1/truth" sim/control "$1/task_sequence" "$1/camera/image" 'mission/*' 'fleet/*' \
           'poi/*' ;;
   esac
 }
