@@ -56,7 +56,12 @@ struct Coordinator::Impl {
     for (;;) {
       monitor.poll(nullptr);
       const std::vector<int> missing = monitor.missing_announces();
-      if (missing.empty()) return true;
+      if (missing.empty()) {
+        announce_wall_s = seconds_since(start);
+        log::info("all {} robots announced {:.2f} s after the coordinator started",
+                  mission().robots.size(), announce_wall_s);
+        return true;
+      }
       if (dds::stop_requested() || seconds_since(start) >= config.announce_timeout_s) {
         log::error(
             "robots {} did not announce on fleet/announce within {} s (are their "
@@ -350,6 +355,7 @@ struct Coordinator::Impl {
     in.coordinator_restarts = header.restarts;
     in.constraints = config.allocation.problem.constraints;
     in.wall_time_s = wall_time_s;
+    in.announce_wall_s = announce_wall_s;
     in.end_reason = reason;
     for (const auto& [key, estimate] : monitor.poi_estimates())
       in.poi_estimates.push_back(estimate);
@@ -384,6 +390,7 @@ struct Coordinator::Impl {
   JournalHeader header;
   std::vector<int> declared_lost;   // robots reported lost on sim/control
   long long hold_requested_at = 0;  // truth step when the last hold was requested
+  double announce_wall_s = 0.0;     // coordinator start -> every robot announced, s
 };
 
 Coordinator::Coordinator(const dds::Participant& participant, const Scenario& scenario,

@@ -175,6 +175,7 @@ json make_report(const ReportInputs& in) {
   report["makespan_s"] = makespan;
   report["planned_makespan_s"] = allocation.makespan_s;
   report["wall_time_s"] = in.wall_time_s;
+  report["announce_wall_s"] = in.announce_wall_s;
   report["step_rate_hz"] = in.wall_time_s > 0 ? static_cast<double>(steps) / in.wall_time_s : 0.0;
   report["min_separation_m"] = in.truth != nullptr ? in.truth->min_separation_m : 0.0;
   report["min_clearance_m"] = in.truth != nullptr ? in.truth->min_clearance_m : 0.0;

@@ -30,6 +30,7 @@ struct ReportInputs {
   std::uint64_t seed = 0;
   alloc::ConstraintSwitches constraints;  ///< which constraints the allocation honoured
   double wall_time_s = 0.0;               ///< sequences published -> mission ended
+  double announce_wall_s = 0.0;           ///< coordinator start -> every robot announced
   std::string end_reason;
   std::vector<perception::PoiEstimate> poi_estimates;  ///< every robot's, all tags
   /// Every raw detection (robot_id, step, tag_id, position_m); reported by step, then robot.

@@ -98,6 +98,17 @@ int main(int argc, char** argv) {
     dds::borrow(truth.robots, robots);
     truth_writer.write(truth);
 
+    // The same on the robot's own r<i>/truth, which its agent reads.
+    dds::Topic<tcf_msg_LocalTruth> local_topic(participant, topics::truth(robot));
+    dds::Writer<tcf_msg_LocalTruth> local_writer(participant, local_topic, dds::qos::lockstep());
+    tcf_msg_LocalTruth local{};
+    local.robot_id = robot;
+    local.step = 1000000;
+    local.dt_s = 0.1;
+    local.plan_id = 1;
+    local.self = robots[0];
+    local_writer.write(local);
+
     dds::Topic<tcf_msg_PoiEstimate> estimate_topic(participant, topics::kPoiEstimates);
     dds::Writer<tcf_msg_PoiEstimate> estimate_writer(participant, estimate_topic,
                                                      dds::qos::latched());
