@@ -27,6 +27,8 @@
 # --fail ROBOT@STEP    the sim treats that robot as lost at that step and stops its agent;
 #                      the coordinator re-plans (repeatable; deterministic fault injection)
 # --rate-hz R          at most R sim steps per second (default: as fast as possible)
+# --max-steps N        the sim stops after N steps (benchmarks; the mission then ends
+#                      incomplete, exit 1)
 # --no-respawn         do not restart a coordinator that dies (default: up to 3 restarts;
 #                      the new one resumes the mission from DDS and its journal)
 # --coordinator-first  start the coordinator before the agents (default: after)
@@ -95,6 +97,7 @@ while [ $# -gt 0 ]; do
     --fail) failures+=(--fail "${2:?--fail needs ROBOT@STEP}"); shift 2 ;;
     --no-respawn) respawn=0; shift ;;
     --rate-hz) sim_extra+=(--rate-hz "${2:?--rate-hz needs a value}"); shift 2 ;;
+    --max-steps) sim_extra+=(--max-steps "${2:?--max-steps needs a value}"); shift 2 ;;
     --coordinator-first) coordinator_first=1; shift ;;
     --agents-per-process) agents_per_process="${2:?--agents-per-process needs a value}"; shift 2 ;;
     --bin) bin="${2:?--bin needs a value}"; shift 2 ;;

@@ -1,4 +1,4 @@
 # Whole-fleet benchmark: missions through scripts/launch.sh, wall time and step rate.
-add_executable(bench_fleet bench_fleet.cpp)
+add_executable(bench_fleet bench_fleet.cpp scale_missions.cpp)
 target_link_libraries(bench_fleet PRIVATE tcf_integration_harness CLI11::CLI11)
-add_dependencies(bench_fleet sim robot_agent coordinator)
+add_dependencies(bench_fleet sim robot_agent coordinator tcf)

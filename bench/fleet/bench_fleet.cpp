@@ -10,6 +10,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "bench/fleet/scale_missions.hpp"
 #include "common/core/error.hpp"
 #include "tests/integration/harness.hpp"
 
@@ -39,7 +40,20 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--domain", domain, "First DDS domain id (one per run)")->capture_default_str();
   app.add_flag("!--no-camera", camera, "Skip the 16T-3R mission with camera frames");
+  bool scale = false;
+  bool thousand = true;
+  app.add_flag("--scale", scale,
+               "Instead: generated fleets of 100 robots (one process each, and 10 per process) "
+               "and 1000 robots (100 per process), cameras off: steps/s, start-up, memory");
+  app.add_flag("!--no-thousand", thousand, "With --scale: skip the 1000-robot mission");
   CLI11_PARSE(app, argc, argv);
+  if (scale) {
+    nlohmann::json out;
+    out["rounds"] = rounds;
+    out["scale"] = tcf::bench::run_scale_missions({rounds, domain, thousand});
+    std::cout << out.dump(2) << std::endl;
+    return 0;
+  }
 
   using tcf::test::scenario_path;
   std::vector<Mission> missions = {

@@ -1,0 +1,76 @@
+// Many agents in one process (robot_agent --ids, launch.sh --agents-per-process K) run the
+// same code as one process per robot: a generated 12-robot fleet flies byte-identical
+// trajectories both ways, and a generated 100-robot fleet in 4 processes completes every task.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "common/scenario/scenario_io.hpp"
+#include "tests/integration/harness.hpp"
+
+namespace tcf::test {
+namespace {
+
+// tcf generate ... into DIR/scenario.yaml.
+std::string generated(const std::string& dir, int tasks, int robots, int seed, int area_m) {
+  const std::string path = dir + "/scenario.yaml";
+  const std::string cmd = bin_dir() + "/tcf generate --tasks " + std::to_string(tasks) +
+                          " --robots " + std::to_string(robots) + " --seed " +
+                          std::to_string(seed) + " --area " + std::to_string(area_m) +
+                          " --out " + path;
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  return path;
+}
+
+int agent_processes(const std::string& out) {
+  int n = 0;
+  for (const auto& [label, pid] : read_pids(out)) n += label.rfind('r', 0) == 0 ? 1 : 0;
+  return n;
+}
+
+TEST(ScaleMission, TwelveRobotsSameTrajectoryInOneOrThreeProcesses) {
+  const std::string dir = fresh_dir("scale_twelve");
+  const std::string scenario = generated(dir, 24, 12, 3, 30);
+  const std::vector<std::string> off = {"--camera", "off"};
+  ASSERT_EQ(run_launcher(scenario, dir + "/single", 113, off), 0)
+      << read_text(dir + "/single.launch.log");
+  std::vector<std::string> grouped = off;
+  grouped.insert(grouped.end(), {"--agents-per-process", "4"});
+  ASSERT_EQ(run_launcher(scenario, dir + "/grouped", 114, grouped), 0)
+      << read_text(dir + "/grouped.launch.log");
+  EXPECT_EQ(agent_processes(dir + "/single"), 12);
+  EXPECT_EQ(agent_processes(dir + "/grouped"), 3);
+  const std::string single = read_text(dir + "/single/trajectory.jsonl");
+  EXPECT_GT(count_lines(dir + "/single/trajectory.jsonl"), 100);
+  EXPECT_TRUE(single == read_text(dir + "/grouped/trajectory.jsonl"))
+      << "trajectories differ between one process per robot and 4 robots per process";
+  const nlohmann::json a = read_json(dir + "/single/report.json");
+  const nlohmann::json b = read_json(dir + "/grouped/report.json");
+  EXPECT_EQ(a["tasks_done"], 24);
+  EXPECT_EQ(a["steps"], b["steps"]);
+  EXPECT_EQ(a["actual_total_cost_m"], b["actual_total_cost_m"]);
+}
+
+TEST(ScaleMission, HundredRobotsInFourProcessesCompleteEveryTask) {
+  const std::string dir = fresh_dir("scale_hundred");
+  const std::string scenario = generated(dir, 100, 100, 5, 60);
+  const std::string out = dir + "/out";
+  ASSERT_EQ(run_launcher(scenario, out, 115, {"--camera", "off", "--agents-per-process", "25"},
+                         200.0),
+            0)
+      << read_text(out + ".launch.log");
+  EXPECT_EQ(agent_processes(out), 4);
+  const nlohmann::json report = read_json(out + "/report.json");
+  EXPECT_TRUE(report["completed"].get<bool>());
+  EXPECT_EQ(report["tasks_done"], 100);
+  EXPECT_EQ(report["robots"].size(), 100u);
+  EXPECT_TRUE(report["lost_robots"].empty());
+  // Collision avoidance held with neighbourhood truth: no two bodies met.
+  EXPECT_GT(report["min_clearance_m"].get<double>(), 0.0);
+  const Scenario parsed = load_scenario(scenario);
+  EXPECT_TRUE(
+      prerequisite_violations(parsed, read_trajectory(out + "/trajectory.jsonl", parsed)).empty());
+}
+
+}  // namespace
+}  // namespace tcf::test
