@@ -32,6 +32,13 @@ bool is_aerial(RobotType type) {
 }
 
 int Scenario::task_index(int task_id) const {
+  // Ids are unique (validated): where id j sits at index j, as generated scenarios and most
+  // files number them, that is the answer without a scan (publishing a 4000-task plan
+  // looks every task up).
+  if (task_id >= 0 && static_cast<std::size_t>(task_id) < tasks.size() &&
+      tasks[static_cast<std::size_t>(task_id)].id == task_id) {
+    return task_id;
+  }
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     if (tasks[i].id == task_id) return static_cast<int>(i);
   }
@@ -39,6 +46,10 @@ int Scenario::task_index(int task_id) const {
 }
 
 int Scenario::robot_index(int robot_id) const {
+  if (robot_id >= 0 && static_cast<std::size_t>(robot_id) < robots.size() &&
+      robots[static_cast<std::size_t>(robot_id)].id == robot_id) {
+    return robot_id;
+  }
   for (std::size_t i = 0; i < robots.size(); ++i) {
     if (robots[i].id == robot_id) return static_cast<int>(i);
   }

@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
+#include <sstream>
+#include <unordered_map>
 #include <vector>
 
 #include "common/core/error.hpp"
@@ -43,12 +46,74 @@ TaskGeometry random_geometry(TaskType type, Rng& rng) {
   return g;
 }
 
+// Robot starts drawn uniformly in the side x side square, each redrawn while it lies closer
+// than spacing (r_i + r_j) to an earlier one. A start that is far enough is kept as drawn,
+// so a fleet that never overlapped is the same as without the rule. Neighbours are found
+// through a hash grid of cells `reach` wide (the largest required distance), so placing M
+// robots costs O(M) expected, not O(M^2).
+class StartPlacer {
+ public:
+  StartPlacer(double side, double reach) : side_(side), cell_(std::max(reach, 1e-9)) {}
+
+  Eigen::Vector2d place(double radius, double spacing, Rng& rng) {
+    constexpr int kAttempts = 10000;
+    for (int attempt = 0; attempt < kAttempts; ++attempt) {
+      const Eigen::Vector2d p(uniform(rng, 0, side_), uniform(rng, 0, side_));
+      if (spacing <= 0.0) return p;
+      if (crowded(p, radius, spacing)) continue;
+      cells_[key(cell_of(p.x()), cell_of(p.y()))].push_back(placed_.size());
+      placed_.push_back({p, radius});
+      return p;
+    }
+    std::ostringstream message;
+    message << "generate: area_m: a " << side_ << " m square is too small to start "
+            << placed_.size() + 1 << " robots " << spacing
+            << " x (r_i + r_j) apart (start_spacing); give a larger area or a smaller spacing";
+    throw InputError(message.str());
+  }
+
+ private:
+  struct Placed {
+    Eigen::Vector2d p;
+    double radius;
+  };
+  std::int64_t cell_of(double v) const { return static_cast<std::int64_t>(std::floor(v / cell_)); }
+  static std::int64_t key(std::int64_t cx, std::int64_t cy) { return cx * 4194304 + cy; }
+  bool crowded(const Eigen::Vector2d& p, double radius, double spacing) const {
+    const std::int64_t cx = cell_of(p.x()), cy = cell_of(p.y());
+    for (std::int64_t dx = -1; dx <= 1; ++dx) {
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const auto it = cells_.find(key(cx + dx, cy + dy));
+        if (it == cells_.end()) continue;
+        for (const std::size_t k : it->second) {
+          const double least = spacing * (radius + placed_[k].radius);
+          if ((placed_[k].p - p).squaredNorm() < least * least) return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  double side_;
+  double cell_;
+  std::vector<Placed> placed_;
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells_;
+};
+
 }  // namespace
 
+double auto_area_m(int tasks, int robots) {
+  return std::max({100.0, 10.0 * std::sqrt(static_cast<double>(robots)),
+                   2.0 * std::sqrt(static_cast<double>(tasks))});
+}
+
 std::optional<std::string> validate(const GeneratorParams& p) {
-  if (p.tasks < 1 || p.tasks > 5000) return "tasks: must be in [1, 5000]";
-  if (p.robots < 1 || p.robots > 500) return "robots: must be in [1, 500]";
-  if (!(p.area_m > 0.0 && std::isfinite(p.area_m))) return "area_m: must be > 0";
+  if (p.tasks < 1 || p.tasks > 50000) return "tasks: must be in [1, 50000]";
+  if (p.robots < 1 || p.robots > 10000) return "robots: must be in [1, 10000]";
+  if (!(p.area_m >= 0.0 && p.area_m <= 1e7)) return "area_m: must be in [0, 1e7] (0: auto)";
+  if (!(p.start_spacing >= 0.0 && p.start_spacing <= 100.0)) {
+    return "start_spacing: must be in [0, 100]";
+  }
   if (!(p.ground_share >= 0.0 && p.ground_share <= 1.0)) return "ground_share: must be in [0, 1]";
   if (!(p.clustered_share >= 0.0 && p.clustered_share <= 1.0)) {
     return "clustered_share: must be in [0, 1]";
@@ -73,17 +138,25 @@ Scenario generate_scenario(const GeneratorParams& params, Rng& rng) {
   s.suitability = load_suitability((default_config_dir() / "suitability.yaml").string());
   s.robot_types = load_robot_types((default_config_dir() / "robot_types.yaml").string());
   s.return_to_start = params.return_to_start;
-  const double side = params.area_m;
+  const double side =
+      params.area_m > 0.0 ? params.area_m : auto_area_m(params.tasks, params.robots);
 
   // Robots: the first round(share * M) drive, the rest fly; types cycle within each kind.
   const int ground = static_cast<int>(std::lround(params.ground_share * params.robots));
+  double largest_radius = 0.0;
+  for (RobotType t : kAerial) largest_radius = std::max(largest_radius, s.params(t).radius_m);
+  for (RobotType t : kGround) largest_radius = std::max(largest_radius, s.params(t).radius_m);
+  StartPlacer placer(side, params.start_spacing * 2.0 * largest_radius);
   for (int i = 0; i < params.robots; ++i) {
     Robot r;
     r.id = i;
     r.type = i < ground ? kGround[i % 3] : kAerial[(i - ground) % 3];
-    r.start = params.common_start
-                  ? Eigen::Vector3d(side / 2, side / 2, 0.0)
-                  : Eigen::Vector3d(uniform(rng, 0, side), uniform(rng, 0, side), 0);
+    if (params.common_start) {
+      r.start = Eigen::Vector3d(side / 2, side / 2, 0.0);
+    } else {
+      const Eigen::Vector2d p = placer.place(s.params(r.type).radius_m, params.start_spacing, rng);
+      r.start = Eigen::Vector3d(p.x(), p.y(), 0.0);
+    }
     s.robots.push_back(r);
   }
 

@@ -12,12 +12,18 @@
 namespace tcf::alloc {
 
 struct GeneratorParams {
-  /// Number of tasks N. [1, 5000].
+  /// Number of tasks N. [1, 50000].
   int tasks = 100;
-  /// Number of robots M. [1, 500].
+  /// Number of robots M. [1, 10000].
   int robots = 5;
-  /// Side of the square work area, metres. > 0.
-  double area_m = 100.0;
+  /// Side of the square work area, metres. >= 0; 0: auto_area_m(tasks, robots), which grows
+  /// with the fleet and the task count (100 m up to 100 robots and 2500 tasks).
+  double area_m = 0.0;
+  /// Least distance between two robots' starts as a multiple of the sum of their radii
+  /// radius_m (Table A.2): 2 keeps two robots of one type two (inflated) diameters apart, so
+  /// none starts inside another's collision-avoidance disc. >= 0; 0: starts drawn freely.
+  /// Ignored with common_start.
+  double start_spacing = 2.0;
   /// Share of ground robots (beta, epsilon, tau); the rest fly (alpha, delta, rho). [0, 1].
   double ground_share = 0.5;
   /// true: task types drawn from A1..F among those some robot of the fleet may take (Table
@@ -41,6 +47,10 @@ struct GeneratorParams {
   /// Scenario name; empty: "gen-<N>T-<M>R".
   std::string name;
 };
+
+/// The side the generator uses when area_m is 0: max(100, 10 sqrt(M), 2 sqrt(N)) metres, i.e.
+/// about 100 m^2 of ground per robot and at least 4 m^2 per task, never below 100 m.
+double auto_area_m(int tasks, int robots);
 
 /// "field: reason" for the first field out of range, or nullopt.
 std::optional<std::string> validate(const GeneratorParams& params);

@@ -8,7 +8,11 @@
 
 #include <algorithm>
 #include <limits>
+#include <set>
+#include <utility>
 #include <vector>
+
+#include "coordinator/allocation/task_grid.hpp"
 
 namespace tcf::alloc {
 namespace {
@@ -75,30 +79,6 @@ bool beats(double debit, int task, const Matching& m) {
   return debit < m.debit || (debit == m.debit && m.task >= 0 && task < m.task);
 }
 
-// A set of task indices with O(1) insert and erase (order irrelevant: ties are broken by
-// index explicitly).
-class TaskSet {
- public:
-  explicit TaskSet(int n) : slot_(n, -1) {}
-  void insert(int j) {
-    slot_[j] = static_cast<int>(items_.size());
-    items_.push_back(j);
-  }
-  void erase(int j) {
-    const int k = slot_[j];
-    slot_[items_.back()] = k;
-    items_[k] = items_.back();
-    items_.pop_back();
-    slot_[j] = -1;
-  }
-  bool contains(int j) const { return slot_[j] >= 0; }
-  const std::vector<int>& items() const { return items_; }
-
- private:
-  std::vector<int> slot_;
-  std::vector<int> items_;
-};
-
 }  // namespace
 
 Solution greedy_allocate(const AllocationProblem& problem) {
@@ -118,7 +98,9 @@ Solution greedy_allocate(const AllocationProblem& problem) {
   // is its cost, which changes only when the robot moves: each robot caches its best such
   // "plain" task. Tasks with dependants ("weighted") are re-scored at every iteration. Both
   // sets hold only eligible tasks: unallocated, every prerequisite allocated (eq. 3.16).
-  TaskSet plain(n), weighted(n);
+  int with_dependants = 0;
+  for (int j = 0; j < n; ++j) with_dependants += problem.dependants(j).empty() ? 0 : 1;
+  TaskGrid plain(problem, n - with_dependants), weighted(problem, with_dependants);
   std::vector<int> open_weighted;  // unallocated tasks with dependants, for K_p's sums
   std::vector<double> debit_factor(n, 1.0);
   int open_count = n;
@@ -134,19 +116,26 @@ Solution greedy_allocate(const AllocationProblem& problem) {
     const double home = problem.return_to_start() ? problem.start_distance(i, j) : 0.0;
     return usage[i] + cost + home <= problem.capacity(i) ? cost : -1.0;
   };
+  auto at_x = [&](int i) { return position[i] < 0 ? problem.start_x(i) : problem.task_x(position[i]); };
+  auto at_y = [&](int i) { return position[i] < 0 ? problem.start_y(i) : problem.task_y(position[i]); };
   std::vector<Matching> cache(m);  // per robot: least-debit admissible plain task
   auto offer = [&](int i, int j) {
     const double cost = admissible_cost(i, j);
     if (cost >= 0.0 && beats(cost, j, cache[i])) cache[i] = {i, j, cost, cost};
   };
+  // c_ij >= Δs_ij: tasks farther than the best cost so far cannot beat it.
   auto rescan = [&](int i) {
     cache[i] = Matching{i};
-    for (int j : plain.items()) offer(i, j);
+    plain.visit_rings(
+        at_x(i), at_y(i), [&](int j) { offer(i, j); }, [&] { return cache[i].debit; });
   };
+  bool starting = true;  // the first eligible tasks are offered by one rescan per robot
   auto make_eligible = [&](int j) {
     if (problem.dependants(j).empty()) {
       plain.insert(j);
-      for (int i = 0; i < m; ++i) offer(i, j);
+      if (!starting) {
+        for (int i = 0; i < m; ++i) offer(i, j);
+      }
     } else {
       weighted.insert(j);
     }
@@ -155,32 +144,62 @@ Solution greedy_allocate(const AllocationProblem& problem) {
     if (!problem.dependants(j).empty()) open_weighted.push_back(j);
     if (missing_prerequisites[j] == 0) make_eligible(j);
   }
+  starting = false;
+  for (int i = 0; i < m; ++i) rescan(i);
+  // With a usage term, f >= u_i (+ committed usage): robots are visited by ascending usage
+  // and the search stops at the first whose usage alone exceeds the best f.
+  std::set<std::pair<double, int>> by_usage;
+  auto usage_key = [&](int i) { return usage[i] + problem.committed_usage(i); };
+  if (with_usage) {
+    for (int i = 0; i < m; ++i) by_usage.emplace(usage_key(i), i);
+  }
 
   while (open_count > 0) {
-    for (int j : weighted.items()) debit_factor[j] = dependency.coefficient(j, open_count);
+    double least_factor = 1.0;  // K_p >= this for every eligible weighted task
+    for (int j : open_weighted) {
+      if (!weighted.contains(j)) continue;
+      debit_factor[j] = dependency.coefficient(j, open_count);
+      least_factor = std::min(least_factor, debit_factor[j]);
+    }
     // Steps 2-5: per robot the admissible matching of least debit (T^min, eq. 3.22), then
-    // the one of least local objective (eq. 3.23).
+    // the one of least local objective (eq. 3.23); ties to the lower task, then robot index.
     Matching chosen;
-    for (int i = 0; i < m; ++i) {
+    auto consider = [&](int i) {
       Matching best = cache[i];
-      for (int j : weighted.items()) {
+      // c'_ij >= K_min Δs_ij: weighted tasks beyond best debit / K_min cannot beat it.
+      const double reach = best.task >= 0 && least_factor > 0.0
+                               ? best.debit / least_factor * (1.0 + 1e-9) + 1e-9
+                               : std::numeric_limits<double>::infinity();
+      weighted.visit_square(at_x(i), at_y(i), reach, [&](int j) {
         const double cost = admissible_cost(i, j);
-        if (cost < 0.0) continue;
+        if (cost < 0.0) return;
         const double debit = debit_factor[j] * cost;  // eq. 3.19
         if (beats(debit, j, best)) best = {i, j, cost, debit};
-      }
-      if (best.task < 0) continue;
+      });
+      if (best.task < 0) return;
       // eq. 3.17 / 3.27; u_i includes committed usage when re-planning (0 otherwise)
       best.local = with_usage ? best.cost + usage[i] + problem.committed_usage(i) : best.cost;
-      if (best.local < chosen.local || (best.local == chosen.local && best.task < chosen.task)) {
+      if (best.local < chosen.local ||
+          (best.local == chosen.local &&
+           (best.task < chosen.task || (best.task == chosen.task && i < chosen.robot)))) {
         chosen = best;
       }
+    };
+    if (with_usage) {
+      for (const auto& [key, i] : by_usage) {
+        if (key > chosen.local) break;  // f_i >= key (rounding is monotone)
+        consider(i);
+      }
+    } else {
+      for (int i = 0; i < m; ++i) consider(i);
     }
     if (chosen.task < 0) break;  // step 9: constraints can no longer be satisfied
     // Steps 6-8: allocate, mark allocated, simulate the robot doing the task.
     const int t = chosen.task;
     solution.sequences[chosen.robot].push_back(t);
+    if (with_usage) by_usage.erase({usage_key(chosen.robot), chosen.robot});
     usage[chosen.robot] += chosen.cost;
+    if (with_usage) by_usage.emplace(usage_key(chosen.robot), chosen.robot);
     position[chosen.robot] = t;
     --open_count;
     if (plain.contains(t)) {

@@ -48,11 +48,6 @@ ConstraintSwitches constraints_ignoring(const std::vector<std::string>& ignored)
 }
 
 namespace {
-// eq. 3.9: planar distance; heights do not enter Δs (aerial work is in c_j).
-double planar_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::hypot(b.x() - a.x(), b.y() - a.y());
-}
-
 // One CommittedWork vector: `count` zeros when empty, else checked (size, finite, >= 0).
 std::vector<double> committed_values(const std::vector<double>& values, int count,
                                      const std::string& name) {
@@ -89,50 +84,85 @@ AllocationProblem::AllocationProblem(const Scenario& scenario, const ProblemOpti
   for (int j = 0; j < n; ++j) task_of_id[scenario.tasks[j].id] = j;
   for (int i = 0; i < m; ++i) robot_of_id[scenario.robots[i].id] = i;
 
+  // Dense distance tables while they are small (a load is cheaper than a hypot); beyond,
+  // the accessors compute the same std::hypot on demand, so every value is bit-identical.
+  constexpr std::size_t kDenseEntries = std::size_t{1} << 22;  // 32 MB of doubles
   task_ids_.resize(n);
   task_cost_.resize(n);
-  task_distance_.resize(static_cast<size_t>(n) * n);
+  task_xy_.resize(n);
+  task_type_.resize(n);
   for (int a = 0; a < n; ++a) {
-    task_ids_[a] = scenario.tasks[a].id;
-    task_cost_[a] = scenario.tasks[a].cost;
-    for (int b = 0; b < n; ++b) {
-      task_distance_[a * n + b] =
-          planar_distance(scenario.tasks[a].location, scenario.tasks[b].location);
+    const Task& task = scenario.tasks[a];
+    task_ids_[a] = task.id;
+    task_cost_[a] = task.cost;
+    task_xy_[a] = {task.location.x(), task.location.y()};
+    task_type_[a] = static_cast<int>(task.type);
+  }
+  if (static_cast<std::size_t>(n) * n <= kDenseEntries) {
+    task_distance_.resize(static_cast<size_t>(n) * n);
+    for (int a = 0; a < n; ++a) {
+      for (int b = 0; b < n; ++b) task_distance_[a * n + b] = planar(task_xy_[a], task_xy_[b]);
     }
   }
 
   robot_ids_.resize(m);
   capacity_.resize(m);
   max_speed_mps_.resize(m);
-  start_distance_.resize(static_cast<size_t>(m) * n);
-  allowed_.assign(static_cast<size_t>(m) * n, 0);
-  suitability_.resize(static_cast<size_t>(m) * n);
+  start_xy_.resize(m);
+  robot_type_.resize(m);
   for (int i = 0; i < m; ++i) {
     const Robot& robot = scenario.robots[i];
     robot_ids_[i] = robot.id;
     capacity_[i] = constraints_.capacity ? robot.capacity : std::numeric_limits<double>::infinity();
     max_speed_mps_[i] = scenario.params(robot.type).max_speed_mps;
-    for (int j = 0; j < n; ++j) {
-      const Task& task = scenario.tasks[j];
-      start_distance_[i * n + j] = planar_distance(robot.start, task.location);
-      const double s = scenario.suitability_of(robot.type, task.type);
-      suitability_[i * n + j] = s;
-      const bool suitable = !constraints_.suitability || s >= min_suitability_;  // eq. 3.15
-      const bool listed = task.only_robots.empty() ||
-                          std::find(task.only_robots.begin(), task.only_robots.end(), robot.id) !=
-                              task.only_robots.end();
-      allowed_[i * n + j] = (suitable && listed) ? 1 : 0;
+    start_xy_[i] = {robot.start.x(), robot.start.y()};
+    robot_type_[i] = static_cast<int>(robot.type);
+  }
+  if (static_cast<std::size_t>(m) * n <= kDenseEntries) {
+    start_distance_.resize(static_cast<size_t>(m) * n);
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < n; ++j) start_distance_[i * n + j] = planar(start_xy_[i], task_xy_[j]);
     }
+  }
+  suitability_ = scenario.suitability;
+  for (int r = 0; r < kRobotTypeCount; ++r) {
+    for (int t = 0; t < kTaskTypeCount; ++t) {
+      type_allowed_[r][t] = !constraints_.suitability || suitability_[r][t] >= min_suitability_;
+    }  // eq. 3.15
+  }
+  only_list_.assign(n, -1);
+  for (int j = 0; j < n; ++j) {
+    const Task& task = scenario.tasks[j];
+    if (task.only_robots.empty()) continue;
+    std::vector<int> listed;  // robot indices; ids of no robot of this scenario allow none
+    for (int id : task.only_robots) {
+      const auto it = robot_of_id.find(id);
+      if (it != robot_of_id.end()) listed.push_back(it->second);
+    }
+    std::sort(listed.begin(), listed.end());
+    only_list_[j] = static_cast<int>(only_robots_.size());
+    only_robots_.push_back(std::move(listed));
   }
 
   committed_usage_ = committed_values(options.committed.usage_m, m, "usage_m");
   ready_s_ = committed_values(options.committed.ready_s, m, "ready_s");
   release_s_ = committed_values(options.committed.release_s, n, "release_s");
 
-  allowed_robots_.assign(n, {});
+  // Tasks of one type without a robot list share one list of allowed robots.
+  allowed_robots_.assign(kTaskTypeCount, {});
+  allowed_list_.assign(n, 0);
+  std::array<bool, kTaskTypeCount> type_listed{};
   for (int j = 0; j < n; ++j) {
+    if (only_list_[j] >= 0) {
+      allowed_list_[j] = static_cast<int>(allowed_robots_.size());
+      allowed_robots_.emplace_back();
+    } else {
+      allowed_list_[j] = task_type_[j];
+      if (type_listed[task_type_[j]]) continue;
+      type_listed[task_type_[j]] = true;
+    }
     for (int i = 0; i < m; ++i) {
-      if (allowed(i, j)) allowed_robots_[j].push_back(i);
+      if (allowed(i, j)) allowed_robots_[allowed_list_[j]].push_back(i);
     }
   }
 
@@ -160,11 +190,13 @@ AllocationProblem::AllocationProblem(const Scenario& scenario, const ProblemOpti
 }
 
 int AllocationProblem::task_index(int id) const {
+  if (id >= 0 && id < task_count_ && task_ids_[id] == id) return id;  // ids are unique
   const auto it = std::find(task_ids_.begin(), task_ids_.end(), id);
   return it == task_ids_.end() ? -1 : static_cast<int>(it - task_ids_.begin());
 }
 
 int AllocationProblem::robot_index(int id) const {
+  if (id >= 0 && id < robot_count_ && robot_ids_[id] == id) return id;
   const auto it = std::find(robot_ids_.begin(), robot_ids_.end(), id);
   return it == robot_ids_.end() ? -1 : static_cast<int>(it - robot_ids_.begin());
 }

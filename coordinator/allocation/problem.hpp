@@ -2,14 +2,18 @@
 // The allocation problem of thesis Section 3.1, prepared once from a tcf::Scenario so that
 // every solver sees only dense indices and precomputed tables:
 //   tasks 0..N-1 (eq. 3.1-3.2) and robots 0..M-1 (eq. 3.3-3.4), in scenario order;
-//   planar distances task-task and robot-start-task (eq. 3.9);
+//   planar distances task-task and robot-start-task (eq. 3.9): tables up to a few million
+//   entries, computed on demand beyond (4000 tasks would need 128 MB), bit-identical;
 //   the admissible (robot, task) mask: suitability s_ij >= s_min (eq. 3.15) and Task::only_robots;
 //   prerequisites P_j and dependants as index lists (eq. 3.16);
 //   capacities u_i,max (eq. 3.14); the objective (MinMax eq. 3.12 or MinCost eq. 3.26).
 // Each constraint can be switched off; a switched-off constraint is simply absent from the
 // tables (empty prerequisite lists, all-true suitability, infinite capacities), so solvers
 // never test the switches themselves.
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <string>
@@ -80,23 +84,43 @@ class AllocationProblem {
   bool return_to_start() const { return return_to_start_; }
 
   /// Δs between task locations a and b (eq. 3.9, planar), metres.
-  double task_distance(int a, int b) const { return task_distance_[a * task_count_ + b]; }
+  double task_distance(int a, int b) const {
+    return task_distance_.empty()
+               ? planar(task_xy_[a], task_xy_[b])
+               : task_distance_[static_cast<std::size_t>(a) * task_count_ + b];
+  }
   /// Δs from robot i's start to task j (eq. 3.9, planar), metres.
   double start_distance(int robot, int task) const {
-    return start_distance_[robot * task_count_ + task];
+    return start_distance_.empty()
+               ? planar(start_xy_[robot], task_xy_[task])
+               : start_distance_[static_cast<std::size_t>(robot) * task_count_ + task];
   }
   /// Δs from `from` (a task index, or -1 for the robot's start) to task j.
   double leg_distance(int robot, int from, int task) const {
     return from < 0 ? start_distance(robot, task) : task_distance(from, task);
   }
+  /// Planar location of task j / robot i's start (x, y), metres.
+  double task_x(int task) const { return task_xy_[task].x; }
+  double task_y(int task) const { return task_xy_[task].y; }
+  double start_x(int robot) const { return start_xy_[robot].x; }
+  double start_y(int robot) const { return start_xy_[robot].y; }
   /// c_j: distance travelled while performing task j (eq. 3.8), metres.
   double task_cost(int task) const { return task_cost_[task]; }
   /// May robot i take task j: suitability (if enforced) and Task::only_robots (always).
-  bool allowed(int robot, int task) const { return allowed_[robot * task_count_ + task] != 0; }
+  bool allowed(int robot, int task) const {
+    if (!type_allowed_[robot_type_[robot]][task_type_[task]]) return false;
+    const int listed = only_list_[task];
+    return listed < 0 ||
+           std::binary_search(only_robots_[listed].begin(), only_robots_[listed].end(), robot);
+  }
   /// Robots allowed to take task j, ascending.
-  std::span<const int> allowed_robots(int task) const { return allowed_robots_[task]; }
+  std::span<const int> allowed_robots(int task) const {
+    return allowed_robots_[allowed_list_[task]];
+  }
   /// s_ij from Table A.9 (informational; the mask above already applies s_min).
-  double suitability(int robot, int task) const { return suitability_[robot * task_count_ + task]; }
+  double suitability(int robot, int task) const {
+    return suitability_[robot_type_[robot]][task_type_[task]];
+  }
   /// P_j as task indices, ascending (empty when prerequisites are off).
   std::span<const int> prerequisites(int task) const { return prerequisites_[task]; }
   /// Tasks that list j as a prerequisite, ascending (empty when prerequisites are off).
@@ -129,12 +153,25 @@ class AllocationProblem {
   bool return_to_start_ = false;
   bool has_prerequisites_ = false;
   std::string scenario_name_;
-  std::vector<double> task_distance_;   // N x N
-  std::vector<double> start_distance_;  // M x N
+  struct Point {
+    double x, y;
+  };
+  // eq. 3.9: planar distance; heights do not enter Δs (aerial work is in c_j).
+  static double planar(const Point& a, const Point& b) { return std::hypot(b.x - a.x, b.y - a.y); }
+  std::vector<Point> task_xy_;
+  std::vector<Point> start_xy_;
+  std::vector<double> task_distance_;   // N x N, empty: computed on demand
+  std::vector<double> start_distance_;  // M x N, empty: computed on demand
   std::vector<double> task_cost_;
-  std::vector<char> allowed_;        // M x N
-  std::vector<double> suitability_;  // M x N
-  std::vector<std::vector<int>> allowed_robots_;
+  std::vector<int> robot_type_;  // RobotType per robot
+  std::vector<int> task_type_;   // TaskType per task
+  SuitabilityTable suitability_{};
+  // s_ij >= s_min (eq. 3.15) or suitability off, per (robot type, task type)
+  std::array<std::array<bool, kTaskTypeCount>, kRobotTypeCount> type_allowed_{};
+  std::vector<int> only_list_;                  // per task: index into only_robots_, or -1
+  std::vector<std::vector<int>> only_robots_;   // Task::only_robots as robot indices, ascending
+  std::vector<int> allowed_list_;               // per task: index into allowed_robots_
+  std::vector<std::vector<int>> allowed_robots_;  // one list per task type, then per restricted
   std::vector<std::vector<int>> prerequisites_;
   std::vector<std::vector<int>> dependants_;
   std::vector<double> capacity_;

@@ -11,6 +11,7 @@ Scenario tiny_scenario(const TinyOptions& options, std::uint64_t seed) {
   params.tasks = options.tasks;
   params.robots = options.robots;
   params.area_m = 10.0;
+  params.start_spacing = 0.0;  // a 10 m toy for brute force: starts drawn freely, as before
   params.mixed_types = options.mixed_types;
   params.ground_share = options.mixed_types ? 0.5 : 1.0;
   params.chained_share = options.prerequisites ? 0.6 : 0.0;

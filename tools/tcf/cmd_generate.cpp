@@ -1,4 +1,4 @@
-// tcf generate --tasks N --robots M [--seed S] [--area A] [--ground-share G]
+// tcf generate --tasks N --robots M [--seed S] [--area A] [--start-spacing K] [--ground-share G]
 //              [--chained-share P] [--max-chain L] [--capacity-factor K] [--clustered-share C]
 //              [--single-kind] [--common-start] [--return-to-start] [--name NAME] [--out FILE]
 // Writes a seeded synthetic scenario (coordinator/allocation/generator.hpp) as YAML: a mixed
@@ -26,11 +26,17 @@ void setup(CLI::App& app) {
   static Flags flags;
   auto& p = flags.params;
   auto* sub = app.add_subcommand("generate", "Write a seeded synthetic scenario (YAML)");
-  sub->add_option("--tasks", p.tasks, "Number of tasks, 1..5000")->required();
-  sub->add_option("--robots", p.robots, "Number of robots, 1..500")->required();
+  sub->add_option("--tasks", p.tasks, "Number of tasks, 1..50000")->required();
+  sub->add_option("--robots", p.robots, "Number of robots, 1..10000")->required();
   sub->add_option("--seed", flags.seed, "Random seed (same seed, same scenario)")
       ->capture_default_str();
-  sub->add_option("--area", p.area_m, "Side of the square work area (m)")->capture_default_str();
+  sub->add_option("--area", p.area_m,
+                  "Side of the square work area (m); 0: max(100, 10 sqrt(robots), 2 sqrt(tasks))")
+      ->capture_default_str();
+  sub->add_option("--start-spacing", p.start_spacing,
+                  "Least distance between robot starts, in multiples of the sum of their "
+                  "radii radius_m (configs/robot_types.yaml); 0: starts may overlap")
+      ->capture_default_str();
   sub->add_option("--ground-share", p.ground_share,
                   "Share of ground robots (beta, epsilon, tau), the rest fly, in [0, 1]")
       ->capture_default_str();
