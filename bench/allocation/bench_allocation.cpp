@@ -18,6 +18,7 @@
 #include "coordinator/allocation/random_allocation.hpp"
 #include "coordinator/allocation/refine.hpp"
 #include "coordinator/allocation/tsplib.hpp"
+#include "bench/allocation/fleet_sizes.hpp"
 
 namespace {
 
@@ -86,7 +87,22 @@ int main(int argc, char** argv) {
   app.add_flag("--compare", compare, "Also run GenTA, HCTA, GrdHCTA like GrdGenTA (Table 3.2)");
   app.add_flag("--thesis-mutation", thesis_mutation,
                "Mutation moves a task to another robot only (Algorithm 4 as printed)");
+  bool fleet = false;
+  int fleet_rounds = 3;
+  app.add_flag("--fleet", fleet,
+               "Only the fleet-scale runs: read + GrdTA on generated 1000x50, 4000x1000 and "
+               "(reading only) 50000x10000 missions, seed 11 (issue 12)");
+  app.add_option("--fleet-rounds", fleet_rounds, "Runs per fleet-scale stage (median, best)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  if (fleet) {
+    nlohmann::json out;
+    out["fleet"] = bench::fleet_sizes({{1000, 50}, {4000, 1000}}, fleet_rounds, 11);
+    out["fleet_read_only"] = bench::fleet_sizes({{50000, 10000}}, 1, 11, false);
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
 
   const Scenario eil51 = tsplib_scenario(read_tsplib(TCF_EIL51_PATH), 5, TsplibEncoding::kThesis);
   const AllocationProblem problem(eil51, {});

@@ -129,15 +129,44 @@ Solution greedy_allocate(const AllocationProblem& problem) {
     plain.visit_rings(
         at_x(i), at_y(i), [&](int j) { offer(i, j); }, [&] { return cache[i].debit; });
   };
+  // Per robot its least cost c_ij over the eligible weighted tasks it may take: with the
+  // plain cache, the least c_ij of any matching, so f_i >= that (+ u_i): robots are visited
+  // by this bound and the search stops at the first bound above the best f found.
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  std::vector<double> weighted_least(m, kNone);
+  std::vector<int> weighted_least_task(m, -1);
+  auto weighted_offer = [&](int i, int j) {
+    const double cost = admissible_cost(i, j);
+    if (cost < 0.0) return false;
+    if (cost < weighted_least[i] || (cost == weighted_least[i] && j < weighted_least_task[i])) {
+      weighted_least[i] = cost;
+      weighted_least_task[i] = j;
+      return true;
+    }
+    return false;
+  };
+  auto weighted_rescan = [&](int i) {
+    weighted_least[i] = kNone;
+    weighted_least_task[i] = -1;
+    for (int j : weighted.items()) weighted_offer(i, j);
+  };
+  std::set<std::pair<double, int>> by_bound;
+  std::vector<double> bound(m, kNone);
+  auto refresh = [&](int i) {  // f_i >= (least c_ij + u_i) + committed (rounding is monotone)
+    by_bound.erase({bound[i], i});
+    const double least = std::min(cache[i].task >= 0 ? cache[i].cost : kNone, weighted_least[i]);
+    bound[i] = with_usage ? least + usage[i] + problem.committed_usage(i) : least;
+    by_bound.emplace(bound[i], i);
+  };
   bool starting = true;  // the first eligible tasks are offered by one rescan per robot
   auto make_eligible = [&](int j) {
-    if (problem.dependants(j).empty()) {
-      plain.insert(j);
-      if (!starting) {
-        for (int i = 0; i < m; ++i) offer(i, j);
-      }
-    } else {
-      weighted.insert(j);
+    const bool is_plain = problem.dependants(j).empty();
+    (is_plain ? plain : weighted).insert(j);
+    if (starting) return;
+    for (int i = 0; i < m; ++i) {
+      const int before = cache[i].task;
+      if (is_plain) offer(i, j);
+      if (is_plain ? cache[i].task != before : weighted_offer(i, j)) refresh(i);
     }
   };
   for (int j = 0; j < n; ++j) {
@@ -145,13 +174,11 @@ Solution greedy_allocate(const AllocationProblem& problem) {
     if (missing_prerequisites[j] == 0) make_eligible(j);
   }
   starting = false;
-  for (int i = 0; i < m; ++i) rescan(i);
-  // With a usage term, f >= u_i (+ committed usage): robots are visited by ascending usage
-  // and the search stops at the first whose usage alone exceeds the best f.
-  std::set<std::pair<double, int>> by_usage;
-  auto usage_key = [&](int i) { return usage[i] + problem.committed_usage(i); };
-  if (with_usage) {
-    for (int i = 0; i < m; ++i) by_usage.emplace(usage_key(i), i);
+  for (int i = 0; i < m; ++i) {
+    rescan(i);
+    weighted_rescan(i);
+    by_bound.emplace(bound[i], i);  // kNone: placeholder that refresh() replaces
+    refresh(i);
   }
 
   while (open_count > 0) {
@@ -185,21 +212,15 @@ Solution greedy_allocate(const AllocationProblem& problem) {
         chosen = best;
       }
     };
-    if (with_usage) {
-      for (const auto& [key, i] : by_usage) {
-        if (key > chosen.local) break;  // f_i >= key (rounding is monotone)
-        consider(i);
-      }
-    } else {
-      for (int i = 0; i < m; ++i) consider(i);
+    for (const auto& [key, i] : by_bound) {
+      if (key > chosen.local) break;  // f_i >= key
+      consider(i);
     }
     if (chosen.task < 0) break;  // step 9: constraints can no longer be satisfied
     // Steps 6-8: allocate, mark allocated, simulate the robot doing the task.
     const int t = chosen.task;
     solution.sequences[chosen.robot].push_back(t);
-    if (with_usage) by_usage.erase({usage_key(chosen.robot), chosen.robot});
     usage[chosen.robot] += chosen.cost;
-    if (with_usage) by_usage.emplace(usage_key(chosen.robot), chosen.robot);
     position[chosen.robot] = t;
     --open_count;
     if (plain.contains(t)) {
@@ -213,7 +234,12 @@ Solution greedy_allocate(const AllocationProblem& problem) {
       if (--missing_prerequisites[d] == 0) make_eligible(d);
     }
     for (int i = 0; i < m; ++i) {
-      if (i == chosen.robot || cache[i].task == t) rescan(i);
+      const bool moved = i == chosen.robot;
+      const bool plain_gone = moved || cache[i].task == t;
+      const bool weighted_gone = moved || weighted_least_task[i] == t;
+      if (plain_gone) rescan(i);
+      if (weighted_gone) weighted_rescan(i);
+      if (plain_gone || weighted_gone) refresh(i);
     }
   }
   evaluate(problem, solution);

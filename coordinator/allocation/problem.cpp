@@ -86,7 +86,9 @@ AllocationProblem::AllocationProblem(const Scenario& scenario, const ProblemOpti
 
   // Dense distance tables while they are small (a load is cheaper than a hypot); beyond,
   // the accessors compute the same std::hypot on demand, so every value is bit-identical.
-  constexpr std::size_t kDenseEntries = std::size_t{1} << 22;  // 32 MB of doubles
+  // GrdTA reads each start distance about once, so that table pays off only when small.
+  constexpr std::size_t kDenseTaskEntries = std::size_t{1} << 22;   // 32 MB of doubles
+  constexpr std::size_t kDenseStartEntries = std::size_t{1} << 20;  // 8 MB
   task_ids_.resize(n);
   task_cost_.resize(n);
   task_xy_.resize(n);
@@ -98,7 +100,7 @@ AllocationProblem::AllocationProblem(const Scenario& scenario, const ProblemOpti
     task_xy_[a] = {task.location.x(), task.location.y()};
     task_type_[a] = static_cast<int>(task.type);
   }
-  if (static_cast<std::size_t>(n) * n <= kDenseEntries) {
+  if (static_cast<std::size_t>(n) * n <= kDenseTaskEntries) {
     task_distance_.resize(static_cast<size_t>(n) * n);
     for (int a = 0; a < n; ++a) {
       for (int b = 0; b < n; ++b) task_distance_[a * n + b] = planar(task_xy_[a], task_xy_[b]);
@@ -118,7 +120,7 @@ AllocationProblem::AllocationProblem(const Scenario& scenario, const ProblemOpti
     start_xy_[i] = {robot.start.x(), robot.start.y()};
     robot_type_[i] = static_cast<int>(robot.type);
   }
-  if (static_cast<std::size_t>(m) * n <= kDenseEntries) {
+  if (static_cast<std::size_t>(m) * n <= kDenseStartEntries) {
     start_distance_.resize(static_cast<size_t>(m) * n);
     for (int i = 0; i < m; ++i) {
       for (int j = 0; j < n; ++j) start_distance_[i * n + j] = planar(start_xy_[i], task_xy_[j]);
