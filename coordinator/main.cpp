@@ -1,7 +1,9 @@
 // coordinator: the thesis's command interface, system monitor and mission planner
 // (Table 5.1) as one process over Cyclone DDS. Writes <out>/report.json.
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "common/core/error.hpp"
 #include "common/dds/participant.hpp"
@@ -23,6 +25,7 @@ int main(int argc, char** argv) {
   std::string objective = tcf::alloc::to_string(config.allocation.problem.objective);
   tcf::dds::DdsOptions dds;
   bool print_robots = false;
+  bool plan_only = false;
   app.add_option("--scenario", scenario_path, "Scenario YAML, or thesis CSV task list")->required();
   app.add_option("--robots-csv", robots_csv, "Robots CSV (Table A.4) when --scenario is a CSV");
   app.add_option("--algorithm", algorithm, "Allocation algorithm")
@@ -38,6 +41,11 @@ int main(int argc, char** argv) {
   app.add_option("--iterations", config.allocation.search.iterations,
                  "Iterations of the metaheuristic (HCTA / GenTA)")
       ->check(CLI::Range(0L, 100000000L))
+      ->capture_default_str();
+  app.add_option("--time-limit", config.allocation.search.time_limit_s,
+                 "Wall-clock limit of the metaheuristic's search, s (0: none; e.g. 0.5 for "
+                 "fleets of hundreds of robots, where 1000 GrdGenTA iterations take long)")
+      ->check(CLI::Range(0.0, 86400.0))
       ->capture_default_str();
   app.add_option("--seed", config.seed, "Seed of the allocation's random generator")
       ->capture_default_str();
@@ -71,6 +79,9 @@ int main(int argc, char** argv) {
                "(a restarted coordinator) instead of allocating");
   app.add_flag("--print-robots", print_robots,
                "Print the scenario's robot ids (one line, space separated) and exit");
+  app.add_flag("--plan-only", plan_only,
+               "Load and allocate as at start-up, print one JSON line (load_s, allocate_s, "
+               "allocated, objective, planned makespan) and exit; no DDS");
   tcf::dds::add_dds_options(app, dds);
   try {
     app.parse(argc, argv);
@@ -85,7 +96,10 @@ int main(int argc, char** argv) {
       throw tcf::InputError("--objective: unknown objective '" + objective + "'");
     config.allocation.problem.objective = *parsed_objective;
     config.allocation.problem.constraints = tcf::alloc::constraints_ignoring(ignore);
+    const auto load_started = std::chrono::steady_clock::now();
     tcf::Scenario scenario = tcf::process::load_scenario_arg(scenario_path, robots_csv);
+    const double load_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - load_started).count();
     // A plan made without prerequisites is executed without them: waiting for them could
     // deadlock robots whose orders were never checked against each other.
     if (!config.allocation.problem.constraints.prerequisites) {
@@ -96,6 +110,21 @@ int main(int argc, char** argv) {
         std::printf(i == 0 ? "%d" : " %d", scenario.robots[i].id);
       }
       std::printf("\n");
+      return 0;
+    }
+    if (plan_only) {  // the allocation Coordinator::allocate() makes, without DDS
+      tcf::Rng rng(config.seed);
+      const auto a = tcf::alloc::allocate(scenario, config.allocation, rng);
+      const nlohmann::json line = {{"scenario", scenario.name},
+                                   {"robots", scenario.robots.size()},
+                                   {"tasks", scenario.tasks.size()},
+                                   {"algorithm", tcf::alloc::to_string(a.algorithm)},
+                                   {"load_s", load_s},
+                                   {"allocate_s", a.runtime_s},
+                                   {"allocated", a.allocated_tasks},
+                                   {"objective", a.objective_value},
+                                   {"planned_makespan_s", a.makespan_s}};
+      std::printf("%s\n", line.dump().c_str());
       return 0;
     }
     if (!pois_path.empty())

@@ -10,13 +10,18 @@
 
 namespace tcf::mission {
 namespace {
-// Does `task` lie in the working area of one of its prerequisites: the L x L square of a
-// raster (C) or patrol (D) task, grown by two of the largest robot radius?
-bool in_prerequisite_area(const Scenario& scenario, const Task& task) {
+// Two of the largest robot radius of the fleet.
+double area_margin_m(const Scenario& scenario) {
   double margin = 0.0;
   for (const Robot& robot : scenario.robots) {
     margin = std::max(margin, 2.0 * scenario.params(robot.type).radius_m);
   }
+  return margin;
+}
+
+// Does `task` lie in the working area of one of its prerequisites: the L x L square of a
+// raster (C) or patrol (D) task, grown by `margin` (area_margin_m)?
+bool in_prerequisite_area(const Scenario& scenario, const Task& task, double margin) {
   for (const int id : task.prerequisites) {
     const int index = scenario.task_index(id);
     if (index < 0) continue;
@@ -32,7 +37,7 @@ bool in_prerequisite_area(const Scenario& scenario, const Task& task) {
 }
 
 // The task's parameters as the agent needs them; strings point into the scenario.
-tcf_msg_TaskSpec to_spec(const Scenario& scenario, const Task& task,
+tcf_msg_TaskSpec to_spec(const Scenario& scenario, const Task& task, double margin,
                          std::vector<int32_t>& prerequisites) {
   tcf_msg_TaskSpec spec{};
   spec.id = task.id;
@@ -43,7 +48,7 @@ tcf_msg_TaskSpec to_spec(const Scenario& scenario, const Task& task,
   spec.cost_m = task.cost;
   prerequisites.assign(task.prerequisites.begin(), task.prerequisites.end());
   dds::borrow(spec.prerequisites, prerequisites);
-  spec.wait_before_travel = in_prerequisite_area(scenario, task);
+  spec.wait_before_travel = in_prerequisite_area(scenario, task, margin);
   const TaskGeometry& g = task.geometry;
   spec.geometry.has_height = g.height_m.has_value();
   spec.geometry.height_m = g.height_m.value_or(0.0);
@@ -97,6 +102,7 @@ void MissionPlanner::publish_sequences() {
 void MissionPlanner::publish_plan(int plan_id, const std::map<int, std::vector<int>>& sequences,
                                   const std::map<int, double>& planned_usage_m) {
   plan_id_ = plan_id;
+  const double margin = area_margin_m(scenario_);  // once a plan: O(T + R), not O(T R)
   for (std::size_t r = 0; r < scenario_.robots.size(); ++r) {
     const int robot_id = scenario_.robots[r].id;
     const auto it = sequences.find(robot_id);
@@ -106,7 +112,7 @@ void MissionPlanner::publish_plan(int plan_id, const std::map<int, std::vector<i
     for (std::size_t i = 0; i < it->second.size(); ++i) {
       const Task& task =
           scenario_.tasks[static_cast<std::size_t>(scenario_.task_index(it->second[i]))];
-      specs.push_back(to_spec(scenario_, task, prerequisites[i]));
+      specs.push_back(to_spec(scenario_, task, margin, prerequisites[i]));
     }
     tcf_msg_TaskSequence msg{};
     msg.robot_id = robot_id;
