@@ -11,6 +11,7 @@
 #include <numeric>
 #include <vector>
 
+#include "bench/allocation/fleet_sizes.hpp"
 #include "common/core/cpu_time.hpp"
 #include "coordinator/allocation/allocator.hpp"
 #include "coordinator/allocation/genetic.hpp"
@@ -18,7 +19,6 @@
 #include "coordinator/allocation/random_allocation.hpp"
 #include "coordinator/allocation/refine.hpp"
 #include "coordinator/allocation/tsplib.hpp"
-#include "bench/allocation/fleet_sizes.hpp"
 
 namespace {
 

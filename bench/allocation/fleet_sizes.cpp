@@ -53,15 +53,14 @@ nlohmann::json fleet_sizes(const std::vector<std::pair<int, int>>& sizes, int ro
     Rng rng(seed);
     const std::string yaml = to_yaml(alloc::generate_scenario(params, rng));
     Scenario scenario;
-    nlohmann::json row = {{"tasks", tasks},
-                          {"robots", robots},
-                          {"command", "tcf generate --tasks " + std::to_string(tasks) +
-                                          " --robots " + std::to_string(robots) + " --seed " +
-                                          std::to_string(seed)},
-                          {"yaml_bytes", yaml.size()}};
-    row["read_scenario"] = seconds(rounds, [&] {
-      scenario = parse_scenario(yaml, default_config_dir() / "generated.yaml");
-    });
+    nlohmann::json row = {
+        {"tasks", tasks},
+        {"robots", robots},
+        {"command", "tcf generate --tasks " + std::to_string(tasks) + " --robots " +
+                        std::to_string(robots) + " --seed " + std::to_string(seed)},
+        {"yaml_bytes", yaml.size()}};
+    row["read_scenario"] = seconds(
+        rounds, [&] { scenario = parse_scenario(yaml, default_config_dir() / "generated.yaml"); });
     if (!allocate) {
       out.push_back(row);
       continue;

@@ -116,8 +116,12 @@ Solution greedy_allocate(const AllocationProblem& problem) {
     const double home = problem.return_to_start() ? problem.start_distance(i, j) : 0.0;
     return usage[i] + cost + home <= problem.capacity(i) ? cost : -1.0;
   };
-  auto at_x = [&](int i) { return position[i] < 0 ? problem.start_x(i) : problem.task_x(position[i]); };
-  auto at_y = [&](int i) { return position[i] < 0 ? problem.start_y(i) : problem.task_y(position[i]); };
+  auto at_x = [&](int i) {
+    return position[i] < 0 ? problem.start_x(i) : problem.task_x(position[i]);
+  };
+  auto at_y = [&](int i) {
+    return position[i] < 0 ? problem.start_y(i) : problem.task_y(position[i]);
+  };
   std::vector<Matching> cache(m);  // per robot: least-debit admissible plain task
   auto offer = [&](int i, int j) {
     const double cost = admissible_cost(i, j);

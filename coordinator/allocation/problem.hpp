@@ -85,9 +85,8 @@ class AllocationProblem {
 
   /// Δs between task locations a and b (eq. 3.9, planar), metres.
   double task_distance(int a, int b) const {
-    return task_distance_.empty()
-               ? planar(task_xy_[a], task_xy_[b])
-               : task_distance_[static_cast<std::size_t>(a) * task_count_ + b];
+    return task_distance_.empty() ? planar(task_xy_[a], task_xy_[b])
+                                  : task_distance_[static_cast<std::size_t>(a) * task_count_ + b];
   }
   /// Δs from robot i's start to task j (eq. 3.9, planar), metres.
   double start_distance(int robot, int task) const {
@@ -168,9 +167,9 @@ class AllocationProblem {
   SuitabilityTable suitability_{};
   // s_ij >= s_min (eq. 3.15) or suitability off, per (robot type, task type)
   std::array<std::array<bool, kTaskTypeCount>, kRobotTypeCount> type_allowed_{};
-  std::vector<int> only_list_;                  // per task: index into only_robots_, or -1
-  std::vector<std::vector<int>> only_robots_;   // Task::only_robots as robot indices, ascending
-  std::vector<int> allowed_list_;               // per task: index into allowed_robots_
+  std::vector<int> only_list_;                    // per task: index into only_robots_, or -1
+  std::vector<std::vector<int>> only_robots_;     // Task::only_robots as robot indices, ascending
+  std::vector<int> allowed_list_;                 // per task: index into allowed_robots_
   std::vector<std::vector<int>> allowed_robots_;  // one list per task type, then per restricted
   std::vector<std::vector<int>> prerequisites_;
   std::vector<std::vector<int>> dependants_;

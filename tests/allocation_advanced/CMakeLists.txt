@@ -32,6 +32,11 @@ add_test(NAME cli_generate
                  --capacity-factor 1.5)
 set_tests_properties(cli_generate PROPERTIES
   PASS_REGULAR_EXPRESSION "name: gen-40T-4R.*prerequisites: \\[" LABELS allocation_advanced)
+add_test(NAME cli_generate_refuses_too_many_robots
+         COMMAND tcf generate --tasks 10 --robots 10001)
+set_tests_properties(cli_generate_refuses_too_many_robots PROPERTIES
+  PASS_REGULAR_EXPRESSION "generate: robots: must be in \\[1, 10000\\]"
+  LABELS allocation_advanced)
 add_test(NAME cli_bench_tsplib
          COMMAND tcf bench-tsplib --instances eil51:5 --time-limit 0 --iterations 30
                  --dir ${tsplib})
