@@ -2,6 +2,7 @@
 #include "coordinator/allocation/generator.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -47,8 +48,9 @@ TaskGeometry random_geometry(TaskType type, Rng& rng) {
 }
 
 // Robot starts drawn uniformly in the side x side square, each redrawn while it lies closer
-// than spacing (r_i + r_j) to an earlier one. A start that is far enough is kept as drawn,
-// so a fleet that never overlapped is the same as without the rule. Neighbours are found
+// than spacing (r_i + r_j) to an earlier one. A start that is far enough is kept as drawn
+// and redraws do not consume the main stream, so only the robots that would have overlapped
+// move; every other start and every task is as without the rule. Neighbours are found
 // through a hash grid of cells `reach` wide (the largest required distance), so placing M
 // robots costs O(M) expected, not O(M^2).
 class StartPlacer {
@@ -57,13 +59,16 @@ class StartPlacer {
 
   Eigen::Vector2d place(double radius, double spacing, Rng& rng) {
     constexpr int kAttempts = 10000;
+    Eigen::Vector2d p(uniform(rng, 0, side_), uniform(rng, 0, side_));
+    if (spacing <= 0.0) return p;
+    if (!crowded(p, radius, spacing)) return keep(p, radius);
+    // Redraws come from a generator of their own, seeded by the rejected draw, so the main
+    // stream (later robots, every task) is the same as without the rule.
+    Rng redraw(0x5eed'0000'0000'0000ULL ^ std::bit_cast<std::uint64_t>(p.x()) ^
+               (std::bit_cast<std::uint64_t>(p.y()) << 1));
     for (int attempt = 0; attempt < kAttempts; ++attempt) {
-      const Eigen::Vector2d p(uniform(rng, 0, side_), uniform(rng, 0, side_));
-      if (spacing <= 0.0) return p;
-      if (crowded(p, radius, spacing)) continue;
-      cells_[key(cell_of(p.x()), cell_of(p.y()))].push_back(placed_.size());
-      placed_.push_back({p, radius});
-      return p;
+      p = Eigen::Vector2d(uniform(redraw, 0, side_), uniform(redraw, 0, side_));
+      if (!crowded(p, radius, spacing)) return keep(p, radius);
     }
     std::ostringstream message;
     message << "generate: area_m: a " << side_ << " m square is too small to start "
@@ -73,6 +78,11 @@ class StartPlacer {
   }
 
  private:
+  Eigen::Vector2d keep(const Eigen::Vector2d& p, double radius) {
+    cells_[key(cell_of(p.x()), cell_of(p.y()))].push_back(placed_.size());
+    placed_.push_back({p, radius});
+    return p;
+  }
   struct Placed {
     Eigen::Vector2d p;
     double radius;

@@ -34,10 +34,10 @@ struct Expected {
 
 TEST(FleetScale, GrdTAEqualsTheDirectImplementationAndIsAdmissible) {
   const Expected cases[] = {
-      {Objective::kMinMax, 0.0, 0.1, 22629.625675352192, 22524.488198269795, 2500},
-      {Objective::kSum, 0.0, 0.1, 18982.322995344093, 18982.322995344093, 2500},
-      {Objective::kMinMax, 1.5, 0.3, 14471.333672255605, 14430.892796542461, 2030},
-      {Objective::kSum, 1.5, 0.3, 14660.649796777288, 14660.649796777288, 2100},
+      {Objective::kMinMax, 0.0, 0.1, 22529.795059458524, 22423.692796756186, 2500},
+      {Objective::kSum, 0.0, 0.1, 19161.71274896667, 19161.71274896667, 2500},
+      {Objective::kMinMax, 1.5, 0.3, 14503.012355130852, 14462.491436939044, 2027},
+      {Objective::kSum, 1.5, 0.3, 14590.789641671321, 14590.789641671321, 2090},
   };
   for (const Expected& e : cases) {
     SCOPED_TRACE(std::string(to_string(e.objective)) + " capacity " +

@@ -162,3 +162,39 @@ TEST(Generator, MediumFleetReadsBackSpaced) {
 
 }  // namespace
 }  // namespace tcf::alloc
+
+namespace tcf::alloc {
+namespace {
+
+// Spacing moves only the robots that would have overlapped an earlier one; every other start
+// and every task is the same as with free draws (1000 tasks x 50 robots, seed 11: robots 30
+// and 46 move).
+TEST(Generator, SpacingMovesOnlyOverlappingRobots) {
+  GeneratorParams g;
+  g.tasks = 1000;
+  g.robots = 50;
+  Rng a(11), b(11);
+  const Scenario spaced = generate_scenario(g, a);
+  g.start_spacing = 0.0;
+  const Scenario free = generate_scenario(g, b);
+  ASSERT_EQ(spaced.tasks.size(), free.tasks.size());
+  for (std::size_t j = 0; j < spaced.tasks.size(); ++j) {
+    ASSERT_EQ(spaced.tasks[j].location, free.tasks[j].location) << "task " << j;
+  }
+  std::vector<int> moved;
+  for (std::size_t i = 0; i < spaced.robots.size(); ++i) {
+    if (spaced.robots[i].start == free.robots[i].start) continue;
+    moved.push_back(static_cast<int>(i));
+    bool overlapped = false;  // the free draw was too close to an earlier (kept) start
+    for (std::size_t k = 0; k < i; ++k) {
+      const double least = 2.0 * (spaced.params(spaced.robots[i].type).radius_m +
+                                  spaced.params(spaced.robots[k].type).radius_m);
+      overlapped |= (free.robots[i].start - spaced.robots[k].start).norm() < least;
+    }
+    EXPECT_TRUE(overlapped) << "robot " << i;
+  }
+  EXPECT_EQ(moved, (std::vector<int>{30, 46}));
+}
+
+}  // namespace
+}  // namespace tcf::alloc
