@@ -5,27 +5,14 @@
 // a logged error and does not count as an answer.
 #include <optional>
 #include <set>
-#include <string>
 #include <vector>
 
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
-#include "common/motion/kinematics.hpp"
 #include "common/scenario/scenario.hpp"
+#include "sim/command_check.hpp"
 
 namespace tcf::sim {
-
-/// A validated command, converted from the message.
-struct Command {
-  motion::ControlInput input;
-  int task_id = -1;
-  tcf_msg_AgentPhase phase = tcf_msg_PHASE_IDLE;
-  double usage_m = 0.0;
-  std::vector<int> done_tasks;    ///< the robot's completed tasks so far
-  std::vector<int> failed_tasks;  ///< the robot's tasks of this plan that failed so far
-  bool sequence_complete = false;
-  int poi_revision = 0;  ///< PoiEstimate samples the agent has written so far
-};
 
 class CommandInbox {
  public:
@@ -49,10 +36,6 @@ class CommandInbox {
   void add_task_ids(const std::vector<int>& ids);
 
  private:
-  static bool finite(const tcf_msg_VelocityCommand& msg);  ///< every number finite
-  std::optional<std::string> validate(int index, const tcf_msg_VelocityCommand& msg, long long step,
-                                      int plan_id) const;
-
   std::vector<int> robot_ids_;
   std::set<int> task_ids_;
   std::vector<dds::Topic<tcf_msg_VelocityCommand>> topics_;

@@ -2,7 +2,6 @@
 
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
-#include "common/dds/sequence.hpp"
 #include "common/dds/topic_names.hpp"
 
 namespace tcf::sim {
@@ -13,24 +12,12 @@ ControlInbox::ControlInbox(const dds::Participant& participant)
 bool ControlInbox::poll() {
   bool changed = false;
   reader_.take_each([&](const tcf_msg_SimControl& msg) {
-    const auto reject = [&](const char* reason) {
-      log::error("rejected {}: {}", topic_.name(), reason);
-    };
-    if (msg.plan_id <= 0) return reject("plan id must be > 0");
-    if (msg.release_step < -1) return reject("release step below -1");
-    ControlState s;
-    s.plan_id = msg.plan_id;
-    s.release_step = msg.release_step;
-    s.hold_request = msg.hold_request;
-    for (const int32_t id : dds::view(msg.lost_robots)) {
-      if (id < 0) return reject("negative robot id");
-      s.lost_robots.push_back(id);
+    Checked<ControlState> checked = check_control(msg);
+    if (const std::string* reason = rejection(checked)) {
+      log::error("rejected {}: {}", topic_.name(), *reason);
+      return;
     }
-    for (const int32_t id : dds::view(msg.added_tasks)) {
-      if (id < 0) return reject("negative task id");
-      s.added_tasks.push_back(id);
-    }
-    state_ = std::move(s);
+    state_ = std::move(std::get<ControlState>(checked));
     changed = true;
   });
   return changed;

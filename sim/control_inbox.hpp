@@ -4,21 +4,12 @@
 // the mission. Samples with non-positive plan ids or negative robot / task ids are rejected
 // with a logged error.
 #include <optional>
-#include <vector>
 
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
+#include "sim/control_check.hpp"
 
 namespace tcf::sim {
-
-/// The newest valid sim/control sample.
-struct ControlState {
-  int plan_id = 0;
-  long long release_step = -1;
-  long hold_request = 0;
-  std::vector<int> lost_robots;
-  std::vector<int> added_tasks;
-};
 
 class ControlInbox {
  public:

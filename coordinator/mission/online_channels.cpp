@@ -20,20 +20,16 @@ OnlineChannels::OnlineChannels(const dds::Participant& participant)
 std::vector<TaskRequestIn> OnlineChannels::take_requests() {
   std::vector<TaskRequestIn> out;
   request_reader_.take_each([&](const tcf_msg_TaskRequest& msg) {
-    TaskRequestIn in;
-    in.request_id = dds::text(msg.request_id);
-    if (in.request_id.empty() || in.request_id.size() > 200) {
-      log::error("rejected {}: request_id must have 1 to 200 characters", request_topic_.name());
+    Checked<TaskRequestIn> in = check_request(msg);
+    if (const std::string* reason = rejection(in)) {
+      if (has_usable_request_id(msg)) {
+        reply({dds::text(msg.request_id), false, -1, 0, -1, -1, *reason});
+      } else {
+        log::error("rejected {}: {}", request_topic_.name(), *reason);
+      }
       return;
     }
-    if (msg.kind != tcf_msg_REQUEST_ADD && msg.kind != tcf_msg_REQUEST_CANCEL) {
-      reply({in.request_id, false, -1, 0, -1, -1, "kind: unknown request kind"});
-      return;
-    }
-    in.cancel = msg.kind == tcf_msg_REQUEST_CANCEL;
-    in.task_yaml = dds::text(msg.task_yaml);
-    in.task_id = msg.task_id;
-    out.push_back(std::move(in));
+    out.push_back(std::move(std::get<TaskRequestIn>(in)));
   });
   return out;
 }

@@ -10,16 +10,9 @@
 
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
+#include "coordinator/mission/request_check.hpp"
 
 namespace tcf::mission {
-
-/// A request as received (not yet checked against the mission).
-struct TaskRequestIn {
-  std::string request_id;
-  bool cancel = false;
-  std::string task_yaml;  ///< add: the task as a YAML flow map
-  int task_id = -1;       ///< cancel: the task to cancel
-};
 
 struct TaskRequestReplyOut {
   std::string request_id;

@@ -1,22 +1,14 @@
 #include "robot_agent/agent/task_list_subscriber.hpp"
 
 #include <chrono>
-#include <cmath>
-#include <set>
 
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
-#include "common/dds/sequence.hpp"
 #include "common/dds/shutdown.hpp"
 #include "common/dds/topic_names.hpp"
 #include "common/dds/waitset.hpp"
 
 namespace tcf::agent {
-namespace {
-std::optional<double> flagged(bool has, double value) {
-  return has ? std::optional<double>(value) : std::nullopt;
-}
-}  // namespace
 
 TaskListSubscriber::TaskListSubscriber(const dds::Participant& participant, int robot_id)
     : robot_id_(robot_id),
@@ -27,43 +19,12 @@ TaskListSubscriber::TaskListSubscriber(const dds::Participant& participant, int 
 }
 
 std::optional<TaskSequence> TaskListSubscriber::convert(const tcf_msg_TaskSequence& msg) const {
-  const auto reject = [&](const std::string& reason) {
-    log::error("rejected {} plan {}: {}", topic_.name(), msg.plan_id, reason);
+  Checked<TaskSequence> checked = check_sequence(msg, robot_id_);
+  if (const std::string* reason = rejection(checked)) {
+    log::error("rejected {} plan {}: {}", topic_.name(), msg.plan_id, *reason);
     return std::nullopt;
-  };
-  if (msg.robot_id != robot_id_) return reject(fmt::format("addressed to robot {}", msg.robot_id));
-  if (msg.plan_id <= 0) return reject("plan id must be > 0");
-  if (!std::isfinite(msg.planned_usage_m)) return reject("non-finite planned usage");
-  TaskSequence sequence;
-  sequence.plan_id = msg.plan_id;
-  sequence.planned_usage_m = msg.planned_usage_m;
-  sequence.return_to_start = msg.return_to_start;
-  std::set<int> ids;
-  for (const tcf_msg_TaskSpec& spec : dds::view(msg.tasks)) {
-    const auto type = task_type_from_string(dds::text(spec.type));
-    if (!type)
-      return reject(fmt::format("task {}: unknown type '{}'", spec.id, dds::text(spec.type)));
-    if (!ids.insert(spec.id).second) return reject(fmt::format("task {} appears twice", spec.id));
-    const tcf_msg_TaskGeometry& g = spec.geometry;
-    for (const double v : {spec.x, spec.y, spec.z, spec.cost_m, g.height_m, g.width_m, g.side_m,
-                           g.heading_rad, g.swath_m}) {
-      if (!std::isfinite(v)) return reject(fmt::format("task {}: non-finite number", spec.id));
-    }
-    Task task;
-    task.id = spec.id;
-    task.type = *type;
-    task.location = Eigen::Vector3d(spec.x, spec.y, spec.z);
-    task.cost = spec.cost_m;
-    for (const int32_t p : dds::view(spec.prerequisites)) task.prerequisites.push_back(p);
-    task.geometry.height_m = flagged(g.has_height, g.height_m);
-    task.geometry.width_m = flagged(g.has_width, g.width_m);
-    task.geometry.side_m = flagged(g.has_side, g.side_m);
-    task.geometry.heading_rad = flagged(g.has_heading, g.heading_rad);
-    task.geometry.swath_m = flagged(g.has_swath, g.swath_m);
-    if (spec.wait_before_travel) sequence.wait_before_travel.insert(task.id);
-    sequence.tasks.push_back(std::move(task));
   }
-  return sequence;
+  return std::move(std::get<TaskSequence>(checked));
 }
 
 void TaskListSubscriber::poll() {

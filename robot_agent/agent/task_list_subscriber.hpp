@@ -12,17 +12,9 @@
 #include "common/dds/topic.hpp"
 #include "common/dds/waitset.hpp"
 #include "common/scenario/scenario.hpp"
+#include "robot_agent/agent/sequence_check.hpp"
 
 namespace tcf::agent {
-
-/// A received, validated sequence.
-struct TaskSequence {
-  int plan_id = 0;                   ///< > 0
-  double planned_usage_m = 0.0;      ///< u_i predicted by the allocation
-  bool return_to_start = false;      ///< drive back to the start after the last task
-  std::vector<Task> tasks;           ///< in execution order
-  std::set<int> wait_before_travel;  ///< tasks to wait for where the robot is, not at them
-};
 
 class TaskListSubscriber {
  public:
