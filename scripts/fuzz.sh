@@ -18,13 +18,14 @@ if ! [[ "$seconds" =~ ^[0-9]+$ ]] || [ "$seconds" -lt 1 ]; then
   exit 2
 fi
 cxx="$(command -v clang++-14 || command -v clang++ || true)"
-if [ -z "$cxx" ]; then
+cc="$(command -v clang-14 || command -v clang || true)"
+if [ -z "$cxx" ] || [ -z "$cc" ]; then
   echo "fuzz.sh: clang++ not found (scripts/setup.sh installs clang-14)" >&2
   exit 2
 fi
 build="$repo/build-fuzz"
 jobs="${TCF_BUILD_JOBS:-2}"
-cmake -S "$repo/tests/fuzz" -B "$build" -DCMAKE_CXX_COMPILER="$cxx" >/dev/null
+cmake -S "$repo/tests/fuzz" -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_C_COMPILER="$cc" >/dev/null
 cmake --build "$build" -j "$jobs" >"$build/build.log" 2>&1 || {
   tail -40 "$build/build.log" >&2
   exit 1
@@ -61,6 +62,8 @@ seed_all() {
   seed fuzz_jsonl "$repo"/docs/benchmarks/*/*.jsonl "$repo"/tests/fuzz/seeds/jsonl/*
   seed fuzz_recording "$repo"/tests/fuzz/seeds/recording/*
   seed fuzz_config_tables "$repo"/configs/*.yaml "$repo"/tests/data/bad/tables/*.yaml
+  # One valid sample of each DDS type, serialized by Cyclone from the generated C structs.
+  TCF_FUZZ_WRITE_SEEDS="$build/corpus/fuzz_dds_samples" "$build/fuzz_dds_samples"
 }
 seed_all
 

@@ -1,6 +1,8 @@
-// The shared tables a scenario refers to: suitability (load_suitability) and robot types
-// with their cameras (load_robot_types), each given the same input.
+// The shared tables a scenario refers to: suitability (load_suitability), robot types
+// with their cameras (load_robot_types) and the camera library the agents and the
+// perception tools read (load_camera_library), each given the same input.
 #include "common/scenario/config_tables.hpp"
+#include "robot_agent/perception/camera_library.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -18,6 +20,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     tcf::load_robot_types(path);
+  } catch (const tcf::InputError&) {
+  }
+  try {
+    tcf::perception::load_camera_library(path);
   } catch (const tcf::InputError&) {
   }
   return 0;
