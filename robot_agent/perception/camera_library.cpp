@@ -16,6 +16,13 @@ InputError at(const std::string& file, const YAML::Node& n, const std::string& k
   return InputError(file + ":" + std::to_string(n.Mark().line + 1) + ": " + key + ": " + reason);
 }
 
+// A key as text; a mapping or sequence used as a key (`{[1, 2]: x}`) is bad input, not a
+// yaml-cpp exception.
+std::string key_name(const std::string& file, const YAML::Node& key, const std::string& where) {
+  if (!key.IsScalar()) throw at(file, key, where, "expected a key name");
+  return key.Scalar();
+}
+
 double number(const std::string& file, const YAML::Node& n, const std::string& key) {
   double v = 0.0;
   try {
@@ -42,7 +49,7 @@ CameraConfig read_camera(const std::string& file, const std::string& name, const
                                               "link_to_image", "period_steps"};
   if (!n.IsMap()) throw at(file, n, name, "must be a mapping");
   for (const auto& kv : n) {
-    const auto key = kv.first.as<std::string>();
+    const std::string key = key_name(file, kv.first, name);
     if (!known.count(key)) throw at(file, kv.first, name + "." + key, "unknown key");
   }
   for (const char* key : {"width_px", "height_px", "focal_px", "body_to_link", "link_to_image"}) {
@@ -85,7 +92,7 @@ std::map<std::string, CameraConfig> load_camera_library(const std::filesystem::p
   }
   std::map<std::string, CameraConfig> out;
   for (const auto& kv : root) {
-    const auto name = kv.first.as<std::string>();
+    const std::string name = key_name(file, kv.first, "camera name");
     out.emplace(name, read_camera(file, name, kv.second));
   }
   return out;

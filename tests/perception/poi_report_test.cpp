@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "common/core/error.hpp"
 #include "common/scenario/scenario_io.hpp"
 #include "robot_agent/perception/camera_library.hpp"
@@ -113,6 +115,17 @@ TEST(CameraLibrary, ShippedCamerasLoad) {
             kRoot +
                 "/configs/cameras.yaml: no camera 'nope' (have: downward, hector_downward, "
                 "rb5_tracking)");
+}
+
+// A sequence or mapping used as a key is bad input naming file and line, not a yaml-cpp
+// exception (which would end the process with SIGABRT).
+TEST(CameraLibrary, NonScalarKeysNameFileAndLine) {
+  const std::string path = testing::TempDir() + "tcf_cameras_bad_key.yaml";
+  std::ofstream(path) << "{[1, 2]: x}\n";
+  EXPECT_EQ(error_of([&] { load_camera_library(path); }),
+            path + ":1: camera name: expected a key name");
+  std::ofstream(path) << "cam:\n  width_px: 4\n  ? [1, 2]\n  : 3\n";
+  EXPECT_EQ(error_of([&] { load_camera_library(path); }), path + ":3: cam: expected a key name");
 }
 
 }  // namespace
