@@ -1,12 +1,20 @@
 # DDS Security (label "security"): the fleet through scripts/launch.sh --secure with the
 # identities of scripts/make-certs.sh; writers without an identity or without the
 # permission change nothing; a capture shows no topic name or payload in clear.
-# DDS domains 217-222.
-add_executable(secure_mission_test secure_mission_test.cpp ${TCF_SOURCE_DIR}/tests/hosts/hosts_harness.cpp)
+# DDS domains 217-222 (secure_mission_test), 224-227 (secure_clients_test).
+add_executable(secure_mission_test secure_mission_test.cpp secure_harness.cpp
+                                   ${TCF_SOURCE_DIR}/tests/hosts/hosts_harness.cpp)
 target_link_libraries(secure_mission_test PRIVATE tcf_integration_harness GTest::gtest_main)
 target_compile_definitions(secure_mission_test PRIVATE
   TCF_INJECT_BIN="$<TARGET_FILE:tcf_inject_malformed>")
 add_dependencies(secure_mission_test sim robot_agent coordinator tcf_inject_malformed)
 gtest_discover_tests(secure_mission_test
   PROPERTIES TIMEOUT 110 LABELS "security"
+  ENVIRONMENT "CYCLONEDDS_URI=file://${TCF_SOURCE_DIR}/configs/dds/loopback.xml")
+
+add_executable(secure_clients_test secure_clients_test.cpp secure_harness.cpp)
+target_link_libraries(secure_clients_test PRIVATE tcf_integration_harness GTest::gtest_main)
+add_dependencies(secure_clients_test sim robot_agent coordinator dashboard tcf)
+gtest_discover_tests(secure_clients_test
+  PROPERTIES TIMEOUT 150 LABELS "security"
   ENVIRONMENT "CYCLONEDDS_URI=file://${TCF_SOURCE_DIR}/configs/dds/loopback.xml")

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "tests/hosts/hosts_harness.hpp"
+#include "tests/security/secure_harness.hpp"
 
 namespace tcf::test {
 namespace {
@@ -17,16 +18,6 @@ namespace {
 using namespace std::chrono_literals;
 
 const char* const kDumpcap = "/usr/bin/dumpcap";
-
-// A fresh CA and identities for 6T-2R (robots 0 and 1) plus "intruder" (granted nothing).
-std::string make_certs(const std::string& name) {
-  const std::string dir = fresh_dir(name);
-  const int code = run_command({"/bin/bash", source_dir() + "/scripts/make-certs.sh",
-                                dir + "/certs", "--robots", "0,1", "--identity", "intruder"},
-                               dir + "/make-certs.log", 60s);
-  EXPECT_EQ(code, 0) << read_text(dir + "/make-certs.log");
-  return dir + "/certs";
-}
 
 // Every UDP datagram of one DDS domain on lo while a mission runs (Cyclone's ports of
 // domain d: 7400 + 250 d onwards); the capture's bytes.
@@ -83,7 +74,7 @@ TEST(Secure, MissionIsUnchangedAndACaptureShowsNoTopicOrPayload) {
 }
 
 TEST(Secure, WritersWithoutIdentityOrPermissionChangeNothing) {
-  const std::string certs = make_certs("security_intruders");
+  const std::string certs = make_certs("security_intruders", {"intruder"});
   const std::string forged = fresh_dir("security_forged");
   ASSERT_EQ(
       run_command({"/bin/bash", source_dir() + "/tests/security/forge_intruder.sh", certs, forged},
@@ -102,18 +93,11 @@ TEST(Secure, WritersWithoutIdentityOrPermissionChangeNothing) {
       {"checks_off", forged + "/lenient.xml"},
       {"self_signed_permissions", forged + "/forged.xml"}};
   for (const auto& [name, config] : configs) {
-    std::string uri = config;
-    if (uri.empty()) {
-      uri = out + "/granted_nothing.xml";
-      ASSERT_EQ(run_command({"/bin/sh", "-c",
-                             "bash '" + source_dir() + "/scripts/lib/dds_config.sh' --base '" +
-                                 source_dir() + "/configs/dds/loopback.xml' --secure '" + certs +
-                                 "' --identity intruder > '" + uri + "'"},
-                            out + "/config.log", 30s),
-                0);
-    }
+    const std::vector<std::string> env = {
+        config.empty() ? secure_env(certs, "intruder", out + "/granted_nothing.xml")
+                       : "CYCLONEDDS_URI=file://" + config};
     intruders.start({TCF_INJECT_BIN, "--domain", "220", "--robot", "0", "--linger-s", "60"},
-                    out + "/inject_" + name + ".log", {"CYCLONEDDS_URI=file://" + uri});
+                    out + "/inject_" + name + ".log", env);
   }
   std::this_thread::sleep_for(1s);  // their latched samples are waiting for readers
   ASSERT_EQ(run_launcher(scenario_path("6T-2R"), out, 220, {"--secure", certs}, 60), 0)
