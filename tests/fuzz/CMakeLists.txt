@@ -3,8 +3,9 @@
 # scripts/fuzz.sh; that script configures this folder as a project of its own with clang
 # into build-fuzz/, builds the targets and runs each for a bounded time.
 if(NOT CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
-  add_test(NAME fuzz_readers COMMAND bash ${TCF_SOURCE_DIR}/scripts/fuzz.sh 12)
-  # Builds build-fuzz/ on a clean clone (~2 min on 2 cores), then 10 targets x 12 s.
+  add_test(NAME fuzz_readers COMMAND bash ${TCF_SOURCE_DIR}/scripts/fuzz.sh 10)
+  # Builds build-fuzz/ on a clean clone (~2 min on 2 cores), then 10 targets x 10 s (the
+  # 108 s of 9 targets x 12 s before fuzz_dds_samples came).
   set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 900 LABELS fuzz)
   return()
 endif()
