@@ -12,7 +12,8 @@ gtest_discover_tests(secure_mission_test
   PROPERTIES TIMEOUT 110 LABELS "security"
   ENVIRONMENT "CYCLONEDDS_URI=file://${TCF_SOURCE_DIR}/configs/dds/loopback.xml")
 
-add_executable(secure_clients_test secure_clients_test.cpp secure_harness.cpp)
+add_executable(secure_clients_test secure_clients_test.cpp secure_harness.cpp
+                                   ${TCF_SOURCE_DIR}/tests/online/online_harness.cpp)
 target_link_libraries(secure_clients_test PRIVATE tcf_integration_harness GTest::gtest_main)
 add_dependencies(secure_clients_test sim robot_agent coordinator dashboard tcf)
 gtest_discover_tests(secure_clients_test

@@ -6,9 +6,7 @@
 // byte-identical. DDS domains 224-227.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <thread>
-
+#include "tests/online/online_harness.hpp"
 #include "tests/security/secure_harness.hpp"
 
 namespace tcf::test {
@@ -17,16 +15,6 @@ namespace {
 using namespace std::chrono_literals;
 
 const std::string kAddedTask = "{id: 100, type: F, location: [1.5, 0.5], cost: 0}";
-
-// Waits (bounded) until the mission in `out` has logged `lines` steps.
-bool wait_for_steps(const std::string& out, long long lines) {
-  const auto deadline = std::chrono::steady_clock::now() + 60s;
-  while (count_lines(out + "/trajectory.jsonl") < lines) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(20ms);
-  }
-  return true;
-}
 
 // `tcf request add` of kAddedTask into `domain` with the environment `env`; its exit code.
 int request_add(int domain, const std::string& env, const std::string& log) {
@@ -69,6 +57,7 @@ TEST(SecureClients, DashboardFollowsAMissionWithASecuredRequest) {
 
   const nlohmann::json report = read_json(out + "/mission/report.json");
   EXPECT_TRUE(report["completed"].get<bool>());
+  EXPECT_EQ(task_entry(report, 100)["state"], "done");
   ASSERT_EQ(report["replans"].size(), 1u);
   ASSERT_EQ(report["requests"].size(), 1u);
   // The dashboard saw the fleet, the added task, the re-plan and the reply.
@@ -118,7 +107,7 @@ TEST(SecureClients, IdentityWithoutRequestPermissionChangesNothing) {
   const nlohmann::json report = read_json(out + "/report.json");
   EXPECT_TRUE(report["requests"].empty());
   EXPECT_TRUE(report["replans"].empty());
-  for (const auto& task : report["tasks"]) EXPECT_NE(task["id"], 100);
+  EXPECT_TRUE(task_entry(report, 100).is_null());
   EXPECT_TRUE(read_text(reference + "/trajectory.jsonl") == read_text(out + "/trajectory.jsonl"))
       << "the mission changed";
 }
