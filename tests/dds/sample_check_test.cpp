@@ -51,6 +51,10 @@ TEST(SampleCheck, CommandRejectsEachBadFieldAndConvertsAGoodOne) {
   bad = msg;
   bad.step = 11;
   EXPECT_EQ(reason(sim::check_command(bad, expected)), "stamped step 11 while the sim is at 10");
+  std::vector<int32_t> failed = {98};
+  bad = msg;
+  dds::borrow(bad.failed_tasks, failed);
+  EXPECT_EQ(reason(sim::check_command(bad, expected)), "unknown failed task id 98");
   done[1] = 99;
   EXPECT_EQ(reason(sim::check_command(msg, expected)), "unknown done task id 99");
 }
