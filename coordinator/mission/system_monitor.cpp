@@ -7,6 +7,7 @@
 #include "common/dds/qos.hpp"
 #include "common/dds/sequence.hpp"
 #include "common/dds/topic_names.hpp"
+#include "coordinator/mission/poi_sample_check.hpp"
 
 namespace tcf::mission {
 namespace {
@@ -69,54 +70,26 @@ void SystemMonitor::poll(MissionTracker* tracker) {
 
 void SystemMonitor::take_poi_detections() {
   detection_reader_.take_each([&](const tcf_msg_PoiDetections& msg) {
-    if (scenario_.robot_index(msg.robot_id) < 0) {
-      log::error("rejected poi/detections: unknown robot id {}", msg.robot_id);
+    auto checked = check_poi_detections(msg, scenario_);
+    if (const std::string* reason = rejection(checked)) {
+      log::error("rejected poi/detections: {}", *reason);
       return;
     }
-    const auto detections = dds::view(msg.detections);
-    for (const tcf_msg_PoiDetection& d : detections) {
-      if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z) ||
-          !std::isfinite(d.range_m)) {
-        log::error("rejected poi/detections of robot {} step {}: non-finite position", msg.robot_id,
-                   msg.step);
-        return;
-      }
-    }
-    for (const tcf_msg_PoiDetection& d : detections) {
-      perception::RawObservation o;
-      o.tag_id = d.tag_id;
-      o.position_m = Eigen::Vector3d(d.x, d.y, d.z);
-      o.range_m = d.range_m;
-      o.step = static_cast<long>(msg.step);
-      o.robot_id = msg.robot_id;
+    for (const perception::RawObservation& o : std::get<0>(checked)) {
       poi_detections_.push_back(o);
-      ++detection_counts_[{msg.robot_id, d.tag_id}];
+      ++detection_counts_[{o.robot_id, o.tag_id}];
     }
   });
 }
 
 void SystemMonitor::take_poi_estimates() {
   poi_reader_.take_each([&](const tcf_msg_PoiEstimate& msg) {
-    if (scenario_.robot_index(msg.robot_id) < 0) {
-      log::error("rejected poi/estimates: unknown robot id {}", msg.robot_id);
+    auto checked = check_poi_estimate(msg, scenario_);
+    if (const std::string* reason = rejection(checked)) {
+      log::error("rejected poi/estimates: {}", *reason);
       return;
     }
-    bool finite = std::isfinite(msg.x) && std::isfinite(msg.y) && std::isfinite(msg.z);
-    for (const double c : msg.covariance_m2) finite = finite && std::isfinite(c);
-    if (!finite || msg.observations < 1) {
-      log::error("rejected poi/estimates of robot {} tag {}: non-finite or no observations",
-                 msg.robot_id, msg.tag_id);
-      return;
-    }
-    perception::PoiEstimate e;
-    e.id = msg.tag_id;
-    e.tag_id = msg.tag_id;
-    e.position_m = Eigen::Vector3d(msg.x, msg.y, msg.z);
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) e.covariance_m2(r, c) = msg.covariance_m2[3 * r + c];
-    }
-    e.observations = msg.observations;
-    poi_estimates_[{msg.robot_id, msg.tag_id}] = e;
+    poi_estimates_[{msg.robot_id, msg.tag_id}] = std::get<0>(checked);
     int& revision = poi_revisions_[msg.robot_id];
     revision = std::max(revision, static_cast<int>(msg.revision));
   });

@@ -72,7 +72,7 @@ TEST(Faults, MalformedMessagesAreRejectedAndChangeNothing) {
             std::string::npos);
   EXPECT_NE(coordinator.find("rejected sim/truth step 1000000: robot 0 has a non-finite pose"),
             std::string::npos);
-  EXPECT_NE(coordinator.find("rejected poi/estimates of robot 0 tag 3: non-finite"),
+  EXPECT_NE(coordinator.find("rejected poi/estimates: robot 0 tag 3: non-finite"),
             std::string::npos);
   EXPECT_NE(coordinator.find("rejected poi/detections: unknown robot id 77"), std::string::npos);
   EXPECT_TRUE(read_json(out + "/report.json")["pois"].empty());
