@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include "dashboard/state/state_json.hpp"
 
 namespace tcf::dash {
 
@@ -18,6 +17,21 @@ void ViewDriver::note(const DashboardState& state, const std::string& text) {
   std::fflush(out_);
 }
 
+double ViewDriver::steps_per_s(const DashboardState& state, Clock::time_point now) {
+  // Over at least a second of wall time, so the figure does not flicker with each frame.
+  const long long step = state.mission().step;
+  if (!rate_sample_ || step < rate_sample_->second) {
+    rate_sample_ = {now, step};
+    return steps_per_s_;
+  }
+  const double elapsed_s = std::chrono::duration<double>(now - rate_sample_->first).count();
+  if (elapsed_s >= 1.0) {
+    steps_per_s_ = static_cast<double>(step - rate_sample_->second) / elapsed_s;
+    rate_sample_ = {now, step};
+  }
+  return steps_per_s_;
+}
+
 void ViewDriver::update(const DashboardState& state, const std::optional<ReplayProgress>& replay,
                         bool force) {
   const auto now = Clock::now();
@@ -25,22 +39,28 @@ void ViewDriver::update(const DashboardState& state, const std::optional<ReplayP
   const long version = state.version();
 
   const bool replay_finished_now = replay && replay->done && !replay_done_published_;
-  if (web_ != nullptr && (version != web_version_ || replay_finished_now) &&
-      (force || replay_finished_now || now - last_web_ >= period)) {
-    nlohmann::json snapshot = snapshot_json(state);
+  const bool due = force || replay_finished_now || now - last_web_ >= period;
+  // Once the state is quiet, one full frame so /api/state (the latest full frame) catches up.
+  const bool catch_up = version == web_version_ && !web_full_ && now - last_web_ >= period;
+  if (web_ != nullptr && due && (version != web_version_ || replay_finished_now || catch_up)) {
+    WebFrame frame = (force || catch_up) ? frames_.full(state) : frames_.next(state);
     if (replay) {
-      snapshot["replay"] = {
+      // Spliced into the frame's object: the frame is built once, without the replay.
+      const nlohmann::json progress = {
           {"delivered", replay->delivered}, {"total", replay->total}, {"done", replay->done}};
+      frame.json.insert(frame.json.size() - 1, ",\"replay\":" + progress.dump());
       replay_done_published_ = replay->done;
     }
-    web_->publish(snapshot.dump());
+    web_->publish(std::move(frame.json), frame.full);
     web_version_ = version;
+    web_full_ = frame.full;
     last_web_ = now;
   }
 
   if (options_.terminal == TerminalMode::kScreen && version != screen_version_ &&
       (force || now - last_screen_ >= period)) {
-    const std::string frame = ansi_frame(render_screen(make_tables(state), options_.screen));
+    const std::string frame =
+        ansi_frame(render_screen(make_tables(state), options_.screen, steps_per_s(state, now)));
     std::fwrite(frame.data(), 1, frame.size(), out_);
     std::fflush(out_);
     screen_version_ = version;

@@ -1,12 +1,15 @@
 #pragma once
 // Drives the views from the state at a throttled rate: the terminal screen (ANSI, redrawn
-// in place) or plain log lines, and the web view's snapshots (Server-Sent Events).
+// in place) or plain log lines, and the web view's frames (Server-Sent Events): deltas while
+// the state changes, a full frame after a structure change and once it is quiet.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string>
 
 #include "dashboard/state/dashboard_state.hpp"
+#include "dashboard/state/web_frames.hpp"
 #include "dashboard/terminal/terminal_view.hpp"
 #include "dashboard/web/web_server.hpp"
 
@@ -42,6 +45,9 @@ class ViewDriver {
               bool force = false);
 
  private:
+  /// Sim steps per wall second, from the truth steps seen; NaN until a second has passed.
+  double steps_per_s(const DashboardState& state, Clock::time_point now);
+
   ViewOptions options_;
   WebServer* web_;
   std::FILE* out_;
@@ -52,6 +58,10 @@ class ViewDriver {
   long web_version_ = -1;
   long plain_version_ = -1;
   bool replay_done_published_ = false;
+  bool web_full_ = false;  // the last web frame was a full one
+  WebFrames frames_;
+  std::optional<std::pair<Clock::time_point, long long>> rate_sample_;
+  double steps_per_s_ = NAN;
 };
 
 }  // namespace tcf::dash

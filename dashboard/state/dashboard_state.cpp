@@ -44,6 +44,7 @@ void DashboardState::set_scenario(const Scenario& scenario) {
     entry.truth = p.position;
   }
   ++version_;
+  structure_version_ = version_;
 }
 
 RobotEntry& DashboardState::robot(int id) {
@@ -51,7 +52,9 @@ RobotEntry& DashboardState::robot(int id) {
   if (inserted) {
     it->second.id = id;
     trail_spacing_[id] = options_.trail_spacing_m;
+    structure_version_ = version_;
   }
+  robot_changes_.touch(id, version_);
   return it->second;
 }
 
@@ -68,6 +71,7 @@ void DashboardState::add_trail_point(RobotEntry& r, const Pose& pose) {
     for (std::size_t i = 0; i < r.trail.size(); i += 2) kept.push_back(r.trail[i]);
     if (kept.back() != r.trail.back()) kept.push_back(r.trail.back());
     r.trail = std::move(kept);
+    ++r.trail_generation;
     spacing *= 2.0;
   }
 }
@@ -106,6 +110,11 @@ std::vector<std::string> DashboardState::on(const StateMsg& m) {
 std::vector<std::string> DashboardState::on(const TaskStatusMsg& m) {
   TaskEntry& t = tasks_[m.task_id];
   t.id = m.task_id;
+  task_changes_.touch(m.task_id, version_);
+  // The robots' done counts and states follow the task's.
+  for (const int id : {t.robot, t.status_robot, m.robot_id}) {
+    if (robots_.count(id)) robot_changes_.touch(id, version_);
+  }
   const bool changed = !t.state || *t.state != m.state;
   t.state = m.state;
   t.status_robot = m.robot_id;
@@ -131,6 +140,7 @@ std::vector<std::string> DashboardState::on(const MissionStatusMsg& m) {
 std::vector<std::string> DashboardState::on(const PoiEstimateMsg& m) {
   PoiEntry& p = pois_[m.tag_id];
   p.tag_id = m.tag_id;
+  poi_version_ = version_;
   const bool first = p.by_robot.empty();
   p.by_robot[m.robot_id] = m;
   if (!first) return {};

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "common/scenario/scenario.hpp"
+#include "dashboard/state/change_index.hpp"
 #include "dashboard/state/messages.hpp"
 
 namespace tcf::dash {
@@ -46,6 +47,7 @@ struct RobotEntry {
   AgentPhase phase = AgentPhase::kIdle;
   int tasks_done = 0;         ///< as the agent reports it
   std::vector<Point2> trail;  ///< poses seen, at least trail spacing apart
+  int trail_generation = 0;   ///< grows when the trail is thinned (its points are rewritten)
 };
 
 struct TaskEntry {
@@ -124,6 +126,17 @@ class DashboardState {
   /// Lowest plan id of any sequence seen, 0 before one.
   int first_plan_id() const { return first_plan_id_; }
 
+  /// Robots / tasks whose entries (or rows: a task's state changes its robot's counts)
+  /// changed after state version `v`, in time proportional to the changes.
+  std::vector<int> robots_changed_since(long v) const { return robot_changes_.since(v); }
+  std::vector<int> tasks_changed_since(long v) const { return task_changes_.since(v); }
+  /// Version of the last change that the per-entry indexes do not follow: a robot added
+  /// (colours go by id order), a sequence (assignments, routes, task paths), a re-plan or
+  /// request reply (task annotations), the scenario. A view redraws everything after one.
+  long structure_version() const { return structure_version_; }
+  /// Version of the last POI estimate.
+  long poi_version() const { return poi_version_; }
+
   /// Tasks reported done.
   int tasks_done() const;
   /// Tasks of the mission: the mission status's count, or the tasks known if more (tasks
@@ -163,6 +176,10 @@ class DashboardState {
   int first_plan_id_ = 0;
   MissionEntry mission_;
   long version_ = 0;
+  long structure_version_ = 0;
+  long poi_version_ = 0;
+  ChangeIndex robot_changes_;
+  ChangeIndex task_changes_;
 };
 
 }  // namespace tcf::dash

@@ -70,6 +70,7 @@ void DashboardState::update_paths(const RobotEntry& r) {
 
 std::vector<std::string> DashboardState::on(const SequenceMsg& m) {
   RobotEntry& r = robot(m.robot_id);
+  structure_version_ = version_;
   if (m.plan_id < r.plan_id) return {};  // older than the sequence it holds
   std::vector<int> touched = r.sequence;
   r.sequence.clear();
@@ -108,6 +109,7 @@ std::vector<std::string> DashboardState::on(const SequenceMsg& m) {
 }
 
 std::vector<std::string> DashboardState::on(const ReplanMsg& m) {
+  structure_version_ = version_;
   const auto it = replans_.find(m.plan_id);
   const bool repeated =
       it != replans_.end() && it->second.step == m.step && it->second.reason == m.reason;
@@ -124,6 +126,7 @@ std::vector<std::string> DashboardState::on(const ReplanMsg& m) {
 }
 
 std::vector<std::string> DashboardState::on(const RequestReplyMsg& m) {
+  structure_version_ = version_;
   const auto same = [&](const RequestReplyMsg& r) { return r.request_id == m.request_id; };
   const auto it = std::find_if(replies_.begin(), replies_.end(), same);
   if (it != replies_.end()) {

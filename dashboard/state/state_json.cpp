@@ -35,7 +35,8 @@ std::map<int, std::string> robot_colours(const DashboardState& state) {
   return colours;
 }
 
-/// A re-plan in the IDL's field names (the report's replans use the same).
+}  // namespace
+
 json replan_json(const ReplanMsg& r) { return to_json(Message(r))["msg"]; }
 
 json reply_json(const RequestReplyMsg& r) {
@@ -44,12 +45,8 @@ json reply_json(const RequestReplyMsg& r) {
           {"reason", r.reason}};
 }
 
-}  // namespace
-
-json tables_json(const Tables& t) {
-  const MissionRow& m = t.mission;
-  json out;
-  out["mission"] = {{"plan_id", m.plan_id},
+json mission_json(const MissionRow& m) {
+  return {{"plan_id", m.plan_id},
                     {"state", m.state},
                     {"scenario", m.scenario},
                     {"algorithm", m.algorithm},
@@ -69,6 +66,11 @@ json tables_json(const Tables& t) {
                     {"tasks_reassigned", m.tasks_reassigned},
                     {"tasks_cancelled", m.tasks_cancelled},
                     {"tasks_unallocatable", m.tasks_unallocatable}};
+}
+
+json tables_json(const Tables& t) {
+  json out;
+  out["mission"] = mission_json(t.mission);
   out["robots"] = json::array();
   for (const RobotRow& r : t.robots) {
     out["robots"].push_back({{"id", r.id},

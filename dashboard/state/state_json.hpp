@@ -9,6 +9,15 @@
 
 namespace tcf::dash {
 
+/// The mission row: plan_id, state, scenario, algorithm, task counts, step, time_s,
+/// makespans, total_cost_m, min_separation_m (null until known), finished, reason, re-plan
+/// counts.
+nlohmann::json mission_json(const MissionRow& mission);
+/// A re-plan in the IDL's field names (the report's replans use the same).
+nlohmann::json replan_json(const ReplanMsg& replan);
+/// {request_id, accepted, task_id, plan_id, robot, step, reason}.
+nlohmann::json reply_json(const RequestReplyMsg& reply);
+
 /// {"mission": {...}, "robots": [...], "tasks": [...], "pois": [...], "replans": [...],
 /// "replies": [...]}; unknown values are null.
 nlohmann::json tables_json(const Tables& tables);

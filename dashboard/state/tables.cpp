@@ -5,9 +5,8 @@
 #include "dashboard/state/task_changes.hpp"
 
 namespace tcf::dash {
-namespace {
 
-RobotRow robot_row(const RobotEntry& r, const DashboardState& state) {
+RobotRow make_robot_row(const RobotEntry& r, const RobotTaskCount& count) {
   RobotRow row;
   row.id = r.id;
   row.type = r.type;
@@ -17,16 +16,10 @@ RobotRow robot_row(const RobotEntry& r, const DashboardState& state) {
   row.planned_usage_m = r.planned_usage_m;
   row.available = r.available;
   row.lost = r.lost;
-  // The tasks assigned to it now (a re-plan moves tasks between robots and publishes the
-  // open tails only). Done counts from task status (authoritative); the agent's own count
-  // can lag a message behind.
-  int done = 0;
-  for (const auto& [id, t] : state.tasks()) {
-    if (t.robot != r.id) continue;
-    ++row.tasks_total;
-    if (t.state == TaskState::kDone) ++done;
-  }
-  row.tasks_done = std::max(done, std::min(r.tasks_done, row.tasks_total));
+  // Done counts from task status (authoritative); the agent's own count can lag a message
+  // behind.
+  row.tasks_total = count.total;
+  row.tasks_done = std::max(count.done, std::min(r.tasks_done, row.tasks_total));
   if (r.lost) {
     row.status = "lost";
   } else if (row.tasks_total > 0 && row.tasks_done == row.tasks_total) {
@@ -40,6 +33,8 @@ RobotRow robot_row(const RobotEntry& r, const DashboardState& state) {
   }
   return row;
 }
+
+namespace {
 
 TaskRow task_row(const TaskEntry& t) {
   TaskRow row;
@@ -75,9 +70,44 @@ PoiRow poi_row(const PoiEntry& p) {
 
 }  // namespace
 
-Tables make_tables(const DashboardState& state) {
-  Tables tables;
-  MissionRow& m = tables.mission;
+std::map<int, RobotTaskCount> robot_task_counts(const DashboardState& state) {
+  // The tasks assigned to each robot now (a re-plan moves tasks between robots and
+  // publishes the open tails only): one pass over the tasks.
+  std::map<int, RobotTaskCount> counts;
+  for (const auto& [id, t] : state.tasks()) {
+    if (t.robot < 0) continue;
+    RobotTaskCount& c = counts[t.robot];
+    ++c.total;
+    if (t.state == TaskState::kDone) ++c.done;
+  }
+  return counts;
+}
+
+std::vector<PoiRow> make_poi_rows(const DashboardState& state) {
+  std::vector<PoiRow> rows;
+  for (const auto& [id, p] : state.pois()) rows.push_back(poi_row(p));
+  return rows;
+}
+
+std::vector<TaskRow> make_task_rows(const DashboardState& state, const std::vector<int>& ids) {
+  std::vector<TaskRow> rows;
+  rows.reserve(ids.size());
+  for (const int id : ids) rows.push_back(task_row(state.tasks().at(id)));
+  annotate_task_changes(state, rows);
+  return rows;
+}
+
+void TaskTally::add(const TaskRow& t, int sign) {
+  done += sign * (t.state == "done");
+  assigned += sign * (t.robot >= 0);
+  added += sign * t.added;
+  reassigned += sign * (t.previous_robot >= 0);
+  cancelled += sign * (t.state == "cancelled");
+  unallocatable += sign * t.unallocatable;
+}
+
+MissionRow make_mission_row(const DashboardState& state, const TaskTally& tally) {
+  MissionRow m;
   const MissionEntry& mission = state.mission();
   if (mission.status) {
     const MissionStatusMsg& s = *mission.status;
@@ -91,35 +121,45 @@ Tables make_tables(const DashboardState& state) {
     m.reason = s.reason;
   } else {
     m.state = "waiting";
+    m.tasks_assigned = tally.assigned;
   }
   if (m.reason.empty()) m.reason = mission.end_reason;
   m.tasks_total = state.tasks_total();
-  m.tasks_done = state.tasks_done();
+  m.tasks_done = tally.done;
   m.step = mission.step;
   m.time_s = mission.time_s;
   m.makespan_estimate_s = state.makespan_estimate_s();
   m.min_separation_m = mission.min_separation_m;
   m.finished = state.finished();
-  for (const auto& [id, r] : state.robots()) tables.robots.push_back(robot_row(r, state));
-  for (const auto& [id, t] : state.tasks()) tables.tasks.push_back(task_row(t));
-  annotate_task_changes(state, tables.tasks);
-  for (const auto& [id, p] : state.pois()) tables.pois.push_back(poi_row(p));
+  m.replans = static_cast<int>(state.replans().size());
+  // The newest plan: a re-plan may come before the mission status that names it.
+  if (!state.replans().empty()) m.plan_id = std::max(m.plan_id, state.replans().rbegin()->first);
+  m.tasks_added = tally.added;
+  m.tasks_reassigned = tally.reassigned;
+  m.tasks_cancelled = tally.cancelled;
+  m.tasks_unallocatable = tally.unallocatable;
+  return m;
+}
+
+Tables make_tables(const DashboardState& state) {
+  Tables tables;
+  std::vector<int> task_ids;
+  task_ids.reserve(state.tasks().size());
+  for (const auto& [id, t] : state.tasks()) task_ids.push_back(id);
+  tables.tasks = make_task_rows(state, task_ids);
+  TaskTally tally;
+  for (const TaskRow& t : tables.tasks) tally.add(t);
+  tables.mission = make_mission_row(state, tally);
+  const auto counts = robot_task_counts(state);
+  for (const auto& [id, r] : state.robots()) {
+    const auto c = counts.find(id);
+    tables.robots.push_back(make_robot_row(r, c == counts.end() ? RobotTaskCount{} : c->second));
+  }
+  tables.pois = make_poi_rows(state);
   for (const auto& [plan, r] : state.replans()) tables.replans.push_back(r);
   const auto& replies = state.replies();
   const std::size_t skip = replies.size() > kMaxReplyRows ? replies.size() - kMaxReplyRows : 0;
   tables.replies.assign(replies.begin() + static_cast<std::ptrdiff_t>(skip), replies.end());
-  m.replans = static_cast<int>(tables.replans.size());
-  // The newest plan: a re-plan may come before the mission status that names it.
-  if (!tables.replans.empty()) m.plan_id = std::max(m.plan_id, tables.replans.back().plan_id);
-  for (const TaskRow& t : tables.tasks) {
-    m.tasks_added += t.added ? 1 : 0;
-    m.tasks_reassigned += t.previous_robot >= 0 ? 1 : 0;
-    m.tasks_cancelled += t.state == "cancelled" ? 1 : 0;
-    m.tasks_unallocatable += t.unallocatable ? 1 : 0;
-  }
-  if (!mission.status) {
-    for (const TaskRow& t : tables.tasks) m.tasks_assigned += t.robot >= 0 ? 1 : 0;
-  }
   return tables;
 }
 

@@ -3,6 +3,7 @@
 // DashboardState: one row per robot, per task (with what the re-plans did to it), per POI
 // tag, the mission summary, the re-plans and the request replies.
 #include <Eigen/Core>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -93,5 +94,26 @@ struct Tables {
 };
 
 Tables make_tables(const DashboardState& state);
+
+/// Tasks a robot holds now, and of those the ones reported done.
+struct RobotTaskCount {
+  int total = 0;
+  int done = 0;
+};
+/// Per robot id (robots holding no task are absent), in one pass over the tasks.
+std::map<int, RobotTaskCount> robot_task_counts(const DashboardState& state);
+RobotRow make_robot_row(const RobotEntry& robot, const RobotTaskCount& count);
+/// One row per POI tag.
+std::vector<PoiRow> make_poi_rows(const DashboardState& state);
+/// Rows of the tasks `ids` (each must exist), with what the re-plans did to them.
+std::vector<TaskRow> make_task_rows(const DashboardState& state, const std::vector<int>& ids);
+
+/// The task counts of the mission row, summed over task rows (add with sign -1 removes a
+/// row, so a view can keep them up to date from the rows that changed).
+struct TaskTally {
+  int done = 0, assigned = 0, added = 0, reassigned = 0, cancelled = 0, unallocatable = 0;
+  void add(const TaskRow& row, int sign = 1);
+};
+MissionRow make_mission_row(const DashboardState& state, const TaskTally& tally);
 
 }  // namespace tcf::dash

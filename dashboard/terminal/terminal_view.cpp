@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 
 namespace tcf::dash {
@@ -104,7 +105,48 @@ std::string poi_line(const PoiRow& p) {
                      truth, number_or_dash(p.error_m, 5, 2));
 }
 
+/// "busy 612  idle 200  waiting 30  done 150  lost 8" (states in this order, absent ones
+/// left out) and the counts by type.
+std::string fleet_state_line(const std::vector<RobotRow>& robots) {
+  std::string line;
+  for (const char* state : {"busy", "waiting", "idle", "done", "lost"}) {
+    const auto n = std::count_if(robots.begin(), robots.end(),
+                                 [&](const RobotRow& r) { return r.status == state; });
+    if (n > 0) line += fmt::format("{}{} {}", line.empty() ? "" : "  ", state, n);
+  }
+  return line;
+}
+
+std::string fleet_line(const std::vector<RobotRow>& robots, double steps_per_s) {
+  std::map<std::string, int> by_type;
+  for (const RobotRow& r : robots) ++by_type[r.type.empty() ? "?" : r.type];
+  std::string types;
+  for (const auto& [type, n] : by_type) types += fmt::format("{}{} {}", types.empty() ? "" : ", ", type, n);
+  std::string line = fmt::format("FLEET {} robots ({})", robots.size(), types);
+  if (std::isfinite(steps_per_s)) line += fmt::format(" | {:.1f} steps/s", steps_per_s);
+  return line;
+}
+
 }  // namespace
+
+std::vector<RobotRow> top_robot_rows(const std::vector<RobotRow>& robots, std::size_t n) {
+  std::vector<RobotRow> out(robots);
+  const auto left_m = [](const RobotRow& r) {
+    return r.planned_usage_m ? *r.planned_usage_m - r.usage_m : 0.0;
+  };
+  const auto before = [&](const RobotRow& a, const RobotRow& b) {
+    if (a.lost != b.lost) return a.lost;
+    if (a.lost) return a.id < b.id;
+    const int ta = a.tasks_total - a.tasks_done, tb = b.tasks_total - b.tasks_done;
+    if (ta != tb) return ta > tb;
+    if (left_m(a) != left_m(b)) return left_m(a) > left_m(b);
+    return a.id < b.id;
+  };
+  n = std::min(n, out.size());
+  std::partial_sort(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(n), out.end(), before);
+  out.resize(n);
+  return out;
+}
 
 std::string short_state(const std::string& state) {
   if (state == "unassigned") return "unas";
@@ -118,7 +160,8 @@ std::string short_state(const std::string& state) {
   return fmt::format("{:<4}", state.substr(0, 4));
 }
 
-std::vector<std::string> render_screen(const Tables& tables, const ScreenSize& size) {
+std::vector<std::string> render_screen(const Tables& tables, const ScreenSize& size,
+                                       double steps_per_s) {
   const int width = std::max(size.width, 40);
   const int height = std::max(size.height, 8);
   std::vector<std::string> lines;
@@ -132,11 +175,23 @@ std::vector<std::string> render_screen(const Tables& tables, const ScreenSize& s
   const int change_lines_max = changes.empty() ? 0 : 1 + std::min<int>(4, changes.size());
   const int reserved = poi_lines + change_lines_max;
   int left = height - static_cast<int>(lines.size());
-  const int robot_rows = std::min<int>(tables.robots.size(), std::max(1, left - 2 - reserved - 2));
-  lines.push_back("ROBOT TYPE           X       Y  YAW TASK  USAGE / PLAN (m)  DONE    STATE");
-  for (int i = 0; i < robot_rows; ++i) lines.push_back(robot_line(tables.robots[i]));
-  if (robot_rows < static_cast<int>(tables.robots.size())) {
-    lines.back() = fmt::format("+{} more robots", tables.robots.size() - robot_rows + 1);
+  const int budget = std::max(1, left - 2 - reserved - 2);
+  const std::string robot_header =
+      "ROBOT TYPE           X       Y  YAW TASK  USAGE / PLAN (m)  DONE    STATE";
+  if (static_cast<int>(tables.robots.size()) <= budget) {
+    lines.push_back(robot_header);
+    for (const RobotRow& r : tables.robots) lines.push_back(robot_line(r));
+  } else {
+    // A fleet too large for the screen: its summary, then the robots that need attention
+    // (lost first, then the most tasks left).
+    lines.push_back(fleet_line(tables.robots, steps_per_s));
+    lines.push_back(fleet_state_line(tables.robots));
+    const int rows = std::max(1, budget - 3);  // as many lines as the rows of a small fleet
+    lines.push_back(fmt::format("TOP {} OF {} ROBOTS (lost first, then most tasks left)", rows,
+                                tables.robots.size()));
+    lines.push_back(robot_header);
+    for (const RobotRow& r : top_robot_rows(tables.robots, static_cast<std::size_t>(rows)))
+      lines.push_back(robot_line(r));
   }
 
   left = height - static_cast<int>(lines.size()) - reserved;
@@ -208,6 +263,10 @@ std::string plain_summary(const Tables& tables) {
   std::string out =
       fmt::format("step {} t={:.1f}s {} tasks {}/{} est {:.1f}s", std::max<long long>(0, m.step),
                   m.time_s, m.state, m.tasks_done, m.tasks_total, m.makespan_estimate_s);
+  if (tables.robots.size() > kPlainRobotsMax) {
+    return out + fmt::format(" | {} robots: {}", tables.robots.size(),
+                             fleet_state_line(tables.robots));
+  }
   for (const RobotRow& r : tables.robots) {
     const std::string task = r.current_task >= 0 ? fmt::format("T{}", r.current_task) : "-";
     out +=

@@ -74,11 +74,12 @@ WebServer::~WebServer() { stop(); }
 
 std::string WebServer::url() const { return "http://127.0.0.1:" + std::to_string(port_) + "/"; }
 
-void WebServer::publish(std::string snapshot_json) {
+void WebServer::publish(std::string frame_json, bool full) {
   {
     std::lock_guard lock(mutex_);
-    snapshot_ = std::move(snapshot_json);
     ++sequence_;
+    if (full) frames_.clear();
+    frames_.emplace_back(sequence_, std::move(frame_json));
   }
   changed_.notify_all();
 }
@@ -118,23 +119,25 @@ void WebServer::install_routes() {
     std::string snapshot;
     {
       std::lock_guard lock(mutex_);
-      snapshot = snapshot_;
+      snapshot = frames_.front().second;
     }
     res.set_content(inline_snapshot(page, snapshot), mime_type("index.html"));
     res.set_header("Cache-Control", "no-store");
   };
   server_->Get("/", serve_page);
   server_->Get("/index.html", serve_page);
+  server_->Get("/map.js", serve_asset("map.js"));
   server_->Get("/dashboard.js", serve_asset("dashboard.js"));
   server_->Get("/dashboard.css", serve_asset("dashboard.css"));
   server_->Get("/api/state", [this](const httplib::Request&, httplib::Response& res) {
     std::lock_guard lock(mutex_);
-    res.set_content(snapshot_, "application/json");
+    res.set_content(frames_.front().second, "application/json");
     res.set_header("Cache-Control", "no-store");
   });
   server_->Get("/events", [this](const httplib::Request&, httplib::Response& res) {
     res.set_header("Cache-Control", "no-store");
-    // Each stream remembers the last sequence number it sent; -1 sends the current one.
+    // Each stream remembers the last sequence number it sent; one that missed a full frame
+    // (or a new one, -1) restarts from the latest full frame.
     auto sent = std::make_shared<long>(-1);
     res.set_chunked_content_provider(
         "text/event-stream", [this, sent](std::size_t, httplib::DataSink& sink) {
@@ -144,10 +147,11 @@ void WebServer::install_routes() {
             changed_.wait_for(lock, std::chrono::seconds(1),
                               [&] { return stopping_ || sequence_ != *sent; });
             if (stopping_) return false;
-            if (sequence_ != *sent) {
-              *sent = sequence_;
-              data = "data: " + snapshot_ + "\n\n";
+            const bool restart = *sent < frames_.front().first;
+            for (const auto& [seq, frame] : frames_) {
+              if (restart || seq > *sent) data += "data: " + frame + "\n\n";
             }
+            *sent = sequence_;
           }
           // A comment line keeps the stream alive and detects closed pages.
           if (data.empty()) data = ": keep-alive\n\n";

@@ -1,13 +1,16 @@
 #pragma once
 // The dashboard's web view: an HTTP server on 127.0.0.1 that serves the page (index.html,
-// dashboard.js, dashboard.css, compiled in), the latest snapshot at /api/state, and every
-// new snapshot as a Server-Sent Event on /events. The caller decides when to publish (it
-// throttles); the server only fans the latest snapshot out to every open page.
+// dashboard.js, dashboard.css, compiled in), the latest full frame at /api/state, and the
+// frames as Server-Sent Events on /events: a page that connects gets the latest full frame
+// and every delta since, then each new frame (state/web_frames.hpp). The caller decides
+// when to publish (it throttles); the server only fans the frames out to every open page.
 #include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "dashboard/web/http_address.hpp"
 
@@ -31,9 +34,10 @@ class WebServer {
   /// "http://127.0.0.1:PORT/".
   std::string url() const;
 
-  /// Makes `snapshot_json` the current snapshot and wakes every event stream.
-  void publish(std::string snapshot_json);
-  /// Snapshots published so far.
+  /// A full frame replaces everything kept (and is what /api/state and the page inline);
+  /// a delta is kept after it, for pages that connect later. Wakes every event stream.
+  void publish(std::string frame_json, bool full = true);
+  /// Frames published so far.
   long published() const;
   /// Stops serving and closes every event stream; the destructor calls it.
   void stop();
@@ -46,7 +50,8 @@ class WebServer {
   int port_ = 0;
   mutable std::mutex mutex_;
   std::condition_variable changed_;
-  std::string snapshot_ = "{}";
+  // The latest full frame first, then the deltas since, each with its sequence number.
+  std::vector<std::pair<long, std::string>> frames_ = {{0, "{}"}};
   long sequence_ = 0;
   bool stopping_ = false;
 };

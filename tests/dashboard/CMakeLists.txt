@@ -8,7 +8,8 @@ list(REMOVE_ITEM dashboard_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/mission_test
 add_executable(dashboard_tests ${dashboard_test_sources})
 target_include_directories(dashboard_tests PRIVATE ${TCF_SOURCE_DIR})
 target_link_libraries(dashboard_tests PRIVATE tcf_dashboard_state tcf_dashboard_terminal
-                      tcf_dashboard_web tcf_dashboard_dds PkgConfig::HTTPLIB GTest::gtest_main)
+                      tcf_dashboard_web tcf_dashboard_dds tcf_dashboard_synthetic PkgConfig::HTTPLIB
+                      GTest::gtest_main)
 gtest_discover_tests(dashboard_tests PROPERTIES TIMEOUT 120 LABELS dashboard)
 
 # Fleet tests (labels integration, dashboard): a live 6T-2R mission with the dashboard

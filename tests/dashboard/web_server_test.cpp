@@ -91,7 +91,7 @@ TEST(WebServer, ServesPageSnapshotAndEventsOnLoopback) {
   auto page = client.Get("/");
   ASSERT_TRUE(page);
   EXPECT_EQ(page->status, 200);
-  EXPECT_NE(page->body.find("<svg id=\"map\""), std::string::npos);
+  EXPECT_NE(page->body.find("<canvas id=\"map\""), std::string::npos);
   EXPECT_NE(page->body.find(R"(type="application/json">{"version":3,"map":{}}</script>)"),
             std::string::npos);
   auto script = client.Get("/dashboard.js");
