@@ -1,9 +1,13 @@
 // The web view in a real browser: a recorded 16T-3R mission is served with --replay, Debian's
-// headless Chromium loads the page; every robot marker and task marker must be in the DOM
-// and the screenshot must be a 1600x1000 PNG (docs/dashboard.png is this screenshot).
-// Skipped only when chromium is not installed (scripts/setup.sh installs it).
+// headless Chromium loads the page; the canvas map must have drawn every robot and task,
+// every robot and task must have its table row, and the screenshot must be a 1600x1000 PNG
+// (docs/dashboard.png is this screenshot). Then a seeded synthetic 1000-robot recording
+// (issue 12) is replayed: /api/state holds 1000 robots and the generator's task counts, and
+// the page draws 1000 robots on its canvas. Skipped only when chromium is not installed
+// (scripts/setup.sh installs it).
 // The fleet fixture (Eigen, via the scenario model) comes before httplib.h: the OpenSSL
 // headers httplib pulls in define macros that break Eigen's headers included after them.
+#include "dashboard/state/synthetic_fleet.hpp"
 #include "tests/dashboard/fleet_fixture.hpp"
 // clang-format off
 #include <gtest/gtest.h>
@@ -89,14 +93,15 @@ TEST(DashboardBrowser, ReplayOf16T3RShowsEveryRobotAndTaskMarker) {
   ASSERT_EQ(tcf::test::run_command(dump, dom, std::chrono::seconds(90)), 0);
   const std::string html = tcf::test::read_text(dom);
   ASSERT_EQ(report["robots"].size(), 3u);
+  EXPECT_NE(html.find("data-robots-drawn=\"3\""), std::string::npos);
   for (const json& r : report["robots"]) {
-    const std::string marker =
-        "class=\"robot-marker\" id=\"robot-" + std::to_string(r["id"].get<int>()) + "\"";
+    const std::string marker = "id=\"robot-row-" + std::to_string(r["id"].get<int>()) + "\"";
     EXPECT_NE(html.find(marker), std::string::npos) << marker;
   }
   ASSERT_EQ(report["tasks"].size(), 16u);
+  EXPECT_NE(html.find("data-tasks-drawn=\"16\""), std::string::npos);
   for (const json& t : report["tasks"]) {
-    const std::string marker = "id=\"task-" + std::to_string(t["id"].get<int>()) + "\"";
+    const std::string marker = "id=\"task-row-" + std::to_string(t["id"].get<int>()) + "\"";
     EXPECT_NE(html.find(marker), std::string::npos) << marker;
   }
   EXPECT_NE(html.find("16 / 16 tasks done"), std::string::npos);
@@ -120,6 +125,64 @@ TEST(DashboardBrowser, ReplayOf16T3RShowsEveryRobotAndTaskMarker) {
   EXPECT_GT(bytes.size(), 50000u);  // a drawn map, not a blank page
   group.signal(server, SIGTERM);
   EXPECT_EQ(group.wait(server, std::chrono::seconds(10)), std::optional<int>(0));
+}
+
+/// Waits (bounded) until the replay served on `port` has played; its last full frame.
+json replayed_frame(int port) {
+  httplib::Client client("127.0.0.1", port);
+  client.set_read_timeout(10, 0);
+  for (int i = 0; i < 600; ++i) {
+    if (auto res = client.Get("/api/state"); res && res->status == 200) {
+      const json frame = json::parse(res->body, nullptr, false);
+      if (frame.is_object() && frame.contains("replay") && frame["replay"]["done"] == true) {
+        return frame;
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return nullptr;
+}
+
+TEST(DashboardBrowser, ReplayOf1000RobotsIsDrawnOnTheCanvas) {
+  const std::string out = tcf::test::fresh_dir("dashboard_browser_1000R");
+  SyntheticFleetOptions options;
+  options.steps = 40;  // 10 MB of JSON lines
+  const SyntheticFleet fleet = make_synthetic_fleet(options);
+  {
+    Recorder recorder(out + "/fleet.jsonl");
+    for (const RecordedMessage& m : fleet.messages) recorder.write(m.message, m.wall_s);
+  }
+  tcf::test::ProcessGroup group;
+  const pid_t server =
+      group.start({test::dashboard_bin(), "--replay", out + "/fleet.jsonl", "--replay-speed", "0",
+                   "--http", "127.0.0.1:0", "--port-file", out + "/port", "--quiet"},
+                  out + "/replay.log");
+  const int port = test::read_port(out + "/port");
+  ASSERT_GT(port, 0) << "see " << out << "/replay.log";
+  const json frame = replayed_frame(port);
+  ASSERT_TRUE(frame.is_object()) << "the replay did not finish";
+  EXPECT_EQ(frame["robots"].size(), 1000u);
+  EXPECT_EQ(frame["tasks"].size(), 4000u);
+  EXPECT_EQ(frame["mission"]["tasks_done"], fleet.expect.tasks_done);
+  EXPECT_EQ(frame["mission"]["step"], 40);
+  // 1000 robot rows (~60 B), 4000 task rows (~80 B), trails thinned to 40 000 points in
+  // all (~12 B each): under 1 MB.
+  EXPECT_LT(frame.dump().size(), 1000000u);
+
+  const std::string chromium = find_chromium();
+  if (!chromium.empty()) {
+    auto dump = chromium_argv(chromium, out + "/profile-dom");
+    dump.insert(dump.end(), {"--dump-dom", "http://127.0.0.1:" + std::to_string(port) + "/"});
+    ASSERT_EQ(tcf::test::run_command(dump, out + "/dom.html", std::chrono::seconds(90)), 0);
+    const std::string html = tcf::test::read_text(out + "/dom.html");
+    EXPECT_NE(html.find("data-robots=\"1000\""), std::string::npos);
+    EXPECT_NE(html.find("data-robots-drawn=\"1000\""), std::string::npos);
+    EXPECT_NE(html.find("1000 robots: busy"), std::string::npos);
+    EXPECT_NE(html.find("+900 more robots"), std::string::npos);  // the table's top 100
+  }
+  group.signal(server, SIGTERM);
+  EXPECT_EQ(group.wait(server, std::chrono::seconds(10)), std::optional<int>(0));
+  if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (the replay part passed)";
 }
 
 }  // namespace

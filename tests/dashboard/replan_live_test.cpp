@@ -119,6 +119,23 @@ struct Publisher {
   dds::Writer<tcf_msg_TaskSequence> r1;
 };
 
+/// The tables of a full web frame (/api/state): its task rows as objects keyed by the
+/// frame's task_fields, and its mission, re-plans and replies as they are.
+json tables_of(const json& frame) {
+  if (!frame.is_object() || frame.value("full", false) != true) return nullptr;
+  json tables = {{"mission", frame["mission"]},
+                 {"replans", frame["replans"]},
+                 {"replies", frame["replies"]},
+                 {"tasks", json::array()}};
+  const json& fields = frame["task_fields"];
+  for (const json& row : frame["tasks"]) {
+    json t;
+    for (std::size_t i = 0; i < fields.size(); ++i) t[fields[i].get<std::string>()] = row[i];
+    tables["tasks"].push_back(t);
+  }
+  return tables;
+}
+
 const json* task(const json& tables, int id) {
   for (const json& t : tables["tasks"]) {
     if (t["id"] == id) return &t;
@@ -178,8 +195,7 @@ TEST(DashboardReplanLive, ShowsMovedAddedCancelledTasksAndRequestReplies) {
   json tables;
   for (int i = 0; i < 600 && !complete(tables); ++i) {
     if (auto res = client.Get("/api/state"); res && res->status == 200) {
-      const json snapshot = json::parse(res->body, nullptr, false);
-      if (snapshot.is_object() && snapshot.contains("tables")) tables = snapshot["tables"];
+      tables = tables_of(json::parse(res->body, nullptr, false));
     }
     if (!complete(tables)) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
