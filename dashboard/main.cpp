@@ -1,7 +1,7 @@
 // dashboard: watches a mission. Subscribes to every fleet topic over DDS (it never writes a
 // topic) or replays a recording, and shows robots, tasks, mission progress and POI
 // estimates in the terminal (80x24 screen, or plain lines for logs) and, with --http, as a
-// live web page with an SVG map served on 127.0.0.1.
+// live web page with a canvas map served on 127.0.0.1.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>

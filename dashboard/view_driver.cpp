@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-
 namespace tcf::dash {
 
 ViewDriver::ViewDriver(const ViewOptions& options, WebServer* web, std::FILE* out)

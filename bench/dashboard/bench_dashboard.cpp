@@ -66,7 +66,8 @@ json run(const tcf::dash::SyntheticFleetOptions& options, int repeats) {
   for (const auto& m : messages) state.apply(m.message);
   double t0 = tcf::process_cpu_s();
   std::size_t lines = 0;
-  for (int r = 0; r < repeats; ++r) lines = tcf::dash::render_screen(tcf::dash::make_tables(state)).size();
+  for (int r = 0; r < repeats; ++r)
+    lines = tcf::dash::render_screen(tcf::dash::make_tables(state)).size();
   const double terminal_ms = (tcf::process_cpu_s() - t0) / repeats * 1e3;
   t0 = tcf::process_cpu_s();
   std::size_t full_now = 0;
@@ -81,8 +82,10 @@ json run(const tcf::dash::SyntheticFleetOptions& options, int repeats) {
           {"tasks", fleet.expect.tasks_total},
           {"steps", options.steps},
           {"messages", messages.size()},
-          {"state_only", {{"cpu_s", apply_s}, {"messages_per_s", messages.size() / apply_s},
-                          {"steps_per_s", options.steps / apply_s}}},
+          {"state_only",
+           {{"cpu_s", apply_s},
+            {"messages_per_s", messages.size() / apply_s},
+            {"steps_per_s", options.steps / apply_s}}},
           {"with_web_frames",
            {{"cpu_s", web_s},
             {"updates", updates},
@@ -108,10 +111,16 @@ int main(int argc, char** argv) {
       "synthetic fleet (every robot moving every step); prints JSON, CPU time of this process"};
   tcf::dash::SyntheticFleetOptions options;
   int repeats = 3;
-  app.add_option("--robots", options.robots, "Robots")->check(CLI::Range(1, 100000))->capture_default_str();
-  app.add_option("--steps", options.steps, "Truth snapshots")->check(CLI::Range(1, 100000))->capture_default_str();
+  app.add_option("--robots", options.robots, "Robots")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  app.add_option("--steps", options.steps, "Truth snapshots")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
   app.add_option("--seed", options.seed, "Seed of the synthetic mission")->capture_default_str();
-  app.add_option("--repeats", repeats, "Runs; the fastest counts")->check(CLI::Range(1, 100))->capture_default_str();
+  app.add_option("--repeats", repeats, "Runs; the fastest counts")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -38,7 +38,7 @@ class ChangeIndex {
     std::sort(log_.begin(), log_.end());
   }
 
-  std::unordered_map<int, long> at_;        // id -> version of its latest touch
+  std::unordered_map<int, long> at_;       // id -> version of its latest touch
   std::vector<std::pair<long, int>> log_;  // (version, id), version non-decreasing
 };
 

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <set>
 
-#include "dashboard/state/dashboard_state.hpp"
 #include "common/motion/task_path.hpp"
+#include "dashboard/state/dashboard_state.hpp"
 
 namespace tcf::dash {
 

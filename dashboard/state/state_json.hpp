@@ -1,7 +1,8 @@
 #pragma once
-// JSON views of the dashboard state: the tables (web side panel), the map (web SVG map),
-// the snapshot the web page receives, and the final state in the keys of the coordinator's
-// mission report (report.json), so the two can be compared key by key.
+// JSON views of the dashboard state: the tables, the map (robots, tasks, routes as objects),
+// their snapshot (the web page gets the compact frames of web_frames.hpp), and the final state in
+// the keys of the coordinator's mission report (report.json), so the two can be compared key by
+// key.
 #include <nlohmann/json.hpp>
 
 #include "dashboard/state/dashboard_state.hpp"

@@ -14,7 +14,7 @@ struct SimRobot {
   Pose pose;
   double usage_m = 0.0;
   std::vector<TaskSpecMsg> tasks;
-  std::size_t next = 0;  // index of the task it works on
+  std::size_t next = 0;        // index of the task it works on
   int active_steps_left = -1;  // -1: travelling to tasks[next]
   bool lost = false;
 };
@@ -57,8 +57,14 @@ SyntheticFleet make_synthetic_fleet(const SyntheticFleetOptions& o) {
     SequenceMsg seq{i, 1, 0.0, false, {}};
     for (int k = 0; k < o.tasks_per_robot; ++k) {
       const double a = 2.0 * M_PI * unit(rng), d = 1.0 + 4.0 * unit(rng);
-      TaskSpecMsg t{task_id++, kTaskTypes[(i + k) % 3], at.x + d * std::cos(a),
-                    at.y + d * std::sin(a), 0.0, d, {}, {}};
+      TaskSpecMsg t{task_id++,
+                    kTaskTypes[(i + k) % 3],
+                    at.x + d * std::cos(a),
+                    at.y + d * std::sin(a),
+                    0.0,
+                    d,
+                    {},
+                    {}};
       seq.planned_usage_m += d;
       at = {t.x, t.y, 0.0, 0.0};
       seq.tasks.push_back(t);
@@ -94,7 +100,8 @@ SyntheticFleet make_synthetic_fleet(const SyntheticFleetOptions& o) {
     truth.min_separation_m = spacing_m;
     truth.min_clearance_m = spacing_m;
     for (SimRobot& r : robots) {
-      if (step == lost_step && std::binary_search(out.expect.lost.begin(), out.expect.lost.end(), r.id)) {
+      if (step == lost_step &&
+          std::binary_search(out.expect.lost.begin(), out.expect.lost.end(), r.id)) {
         r.lost = true;
       }
       AgentPhase phase = AgentPhase::kIdle;

@@ -16,9 +16,9 @@ namespace tcf::dash {
 struct SyntheticFleetOptions {
   int robots = 1000;
   int tasks_per_robot = 4;
-  int steps = 100;             ///< truth snapshots, one per step
-  double dt_s = 0.1;           ///< step length
-  double lost_fraction = 0.01; ///< robots lost at steps / 2 (rounded down)
+  int steps = 100;              ///< truth snapshots, one per step
+  double dt_s = 0.1;            ///< step length
+  double lost_fraction = 0.01;  ///< robots lost at steps / 2 (rounded down)
   std::uint32_t seed = 1;
 };
 
@@ -28,8 +28,8 @@ struct SyntheticFleetExpect {
   int tasks_done = 0;
   std::map<std::string, int> robots_by_status;  ///< "busy", "idle", "done", "lost"
   std::map<std::string, int> robots_by_type;
-  std::vector<int> lost;     ///< ids of the lost robots, ascending
-  int truth_messages = 0;    ///< one per step
+  std::vector<int> lost;   ///< ids of the lost robots, ascending
+  int truth_messages = 0;  ///< one per step
 };
 
 struct SyntheticFleet {

@@ -16,21 +16,32 @@ using nlohmann::json;
 double cm(double v) { return std::round(v * 100.0) / 100.0; }
 json cm_or_null(double v) { return std::isfinite(v) ? json(cm(v)) : json(nullptr); }
 
-const json kRobotFields = {"id",      "x",           "y",          "yaw",       "status",
-                           "current_task", "usage_m", "planned_usage_m", "tasks_done",
-                           "tasks_total"};
+const json kRobotFields = {
+    "id",         "x",          "y", "yaw", "status", "current_task", "usage_m", "planned_usage_m",
+    "tasks_done", "tasks_total"};
 const json kRobotInfoFields = {"id", "type", "colour", "radius_m", "body_radius_m"};
-const json kTaskFields = {"id",         "type",        "x",          "y",
-                          "robot",      "order",       "state",      "start_step",
-                          "finish_step", "previous_robot", "added",   "added_step",
-                          "unallocatable", "change",   "robots"};
+const json kTaskFields = {"id",
+                          "type",
+                          "x",
+                          "y",
+                          "robot",
+                          "order",
+                          "state",
+                          "start_step",
+                          "finish_step",
+                          "previous_robot",
+                          "added",
+                          "added_step",
+                          "unallocatable",
+                          "change",
+                          "robots"};
 
 json robot_row_json(const RobotRow& r) {
   const bool known = r.pose.has_value();
   return json::array({r.id, known ? json(cm(r.pose->x)) : json(nullptr),
                       known ? json(cm(r.pose->y)) : json(nullptr),
-                      known ? json(cm(r.pose->yaw_rad)) : json(nullptr), r.status,
-                      r.current_task, cm(r.usage_m),
+                      known ? json(cm(r.pose->yaw_rad)) : json(nullptr), r.status, r.current_task,
+                      cm(r.usage_m),
                       r.planned_usage_m ? cm_or_null(*r.planned_usage_m) : json(nullptr),
                       r.tasks_done, r.tasks_total});
 }
@@ -124,7 +135,8 @@ WebFrame WebFrames::full(const DashboardState& state) {
     info.push_back(robot_info_json(r, colour_[r.id]));
     info_sent_[r.id] = info.back().dump();
     const std::size_t stride = (r.trail.size() + per_robot - 1) / per_robot;
-    if (!r.trail.empty()) trails.push_back(flat_points(r.id, r.trail, 0, std::max<std::size_t>(1, stride)));
+    if (!r.trail.empty())
+      trails.push_back(flat_points(r.id, r.trail, 0, std::max<std::size_t>(1, stride)));
     trail_sent_[r.id] = r.trail.size();
     trail_generation_[r.id] = r.trail_generation;
   }

@@ -121,7 +121,8 @@ std::string fleet_line(const std::vector<RobotRow>& robots, double steps_per_s) 
   std::map<std::string, int> by_type;
   for (const RobotRow& r : robots) ++by_type[r.type.empty() ? "?" : r.type];
   std::string types;
-  for (const auto& [type, n] : by_type) types += fmt::format("{}{} {}", types.empty() ? "" : ", ", type, n);
+  for (const auto& [type, n] : by_type)
+    types += fmt::format("{}{} {}", types.empty() ? "" : ", ", type, n);
   std::string line = fmt::format("FLEET {} robots ({})", robots.size(), types);
   if (std::isfinite(steps_per_s)) line += fmt::format(" | {:.1f} steps/s", steps_per_s);
   return line;
@@ -264,8 +265,8 @@ std::string plain_summary(const Tables& tables) {
       fmt::format("step {} t={:.1f}s {} tasks {}/{} est {:.1f}s", std::max<long long>(0, m.step),
                   m.time_s, m.state, m.tasks_done, m.tasks_total, m.makespan_estimate_s);
   if (tables.robots.size() > kPlainRobotsMax) {
-    return out + fmt::format(" | {} robots: {}", tables.robots.size(),
-                             fleet_state_line(tables.robots));
+    return out +
+           fmt::format(" | {} robots: {}", tables.robots.size(), fleet_state_line(tables.robots));
   }
   for (const RobotRow& r : tables.robots) {
     const std::string task = r.current_task >= 0 ? fmt::format("T{}", r.current_task) : "-";

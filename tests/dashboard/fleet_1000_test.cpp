@@ -30,7 +30,8 @@ std::string fmt_counts(const std::map<std::string, int>& by_status) {
 }
 // The id column of a robot row: "r12   ".
 std::string fmt_id(int id) {
-  std::string s = "r" + std::to_string(id);
+  std::string s = "r";
+  s += std::to_string(id);
   return s + std::string(6 - s.size(), ' ');
 }
 

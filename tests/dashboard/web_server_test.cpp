@@ -124,6 +124,30 @@ TEST(WebServer, ServesPageSnapshotAndEventsOnLoopback) {
   server.stop();
 }
 
+TEST(WebServer, ALatePageGetsTheLastFullFrameAndTheDeltasSince) {
+  WebServer server({"127.0.0.1", 0});
+  server.publish(R"({"version":1,"full":true})");
+  server.publish(R"({"version":2,"full":false,"base":1})", false);
+  server.publish(R"({"version":5,"full":true})");  // drops the frames before it
+  server.publish(R"({"version":6,"full":false,"base":5})", false);
+  server.publish(R"({"version":7,"full":false,"base":6})", false);
+  httplib::Client client("127.0.0.1", server.port());
+  client.set_read_timeout(10, 0);
+  auto state = client.Get("/api/state");
+  ASSERT_TRUE(state);
+  EXPECT_EQ(state->body, R"({"version":5,"full":true})");  // the latest full frame
+  std::string received;
+  auto events = client.Get("/events", [&](const char* data, std::size_t n) {
+    received.append(data, n);
+    return received.find("\"version\":7") == std::string::npos;
+  });
+  EXPECT_EQ(received,
+            "data: {\"version\":5,\"full\":true}\n\n"
+            "data: {\"version\":6,\"full\":false,\"base\":5}\n\n"
+            "data: {\"version\":7,\"full\":false,\"base\":6}\n\n");
+  server.stop();
+}
+
 TEST(WebServer, PortInUseIsABadInput) {
   WebServer first({"127.0.0.1", 0});
   EXPECT_THROW(WebServer({"127.0.0.1", first.port()}), InputError);

@@ -52,7 +52,7 @@ function drawTables() {
     `<span class="k">total cost C</span><span>${fmt(m.total_cost_m, 2)} m planned</span>` +
     `<span class="k">min separation</span><span>${fmt(m.min_separation_m, 2)} m</span>` +
     (m.reason ? `<span class="k">reason</span><span>${esc(m.reason)}</span>` : '') + '</div>';
-  robots.sort(robotOrder);
+  robots.sort(robots.length > TABLE_ROWS ? robotOrder : (a, b) => a.id - b.id);
   document.querySelector('#robots-table tbody').innerHTML = robots.slice(0, TABLE_ROWS).map(r => row([
     [`<i class="swatch" style="background:${colourOf(r.id)}"></i>r${r.id}`],
     [esc((model.info.get(r.id) || [])[IF.type] || '')],
