@@ -5,8 +5,8 @@
 namespace tcf::dash {
 namespace {
 
-constexpr std::array<const char*, 7> kTaskStates = {"assigned", "travelling", "waiting",  "active",
-                                                    "done",     "failed",     "cancelled"};
+constexpr std::array<const char*, 7> kTaskStates = {
+    "assigned", "travelling", "waiting", "active", "done", "failed", "cancelled"};
 constexpr std::array<const char*, 4> kMissionStates = {"allocating", "running", "finished",
                                                        "aborted"};
 constexpr std::array<const char*, 4> kPhases = {"idle", "travelling", "waiting", "active"};
