@@ -193,15 +193,7 @@ json map_json(const DashboardState& state) {
   json routes = json::array();
   for (const auto& [id, r] : state.robots()) {
     json route = json::array();
-    if (r.start) route.push_back({r.start->x, r.start->y});
-    for (const int task : r.sequence) {
-      const auto it = state.tasks().find(task);
-      // A newer plan of another robot may hold it (the stale sequence of a lost robot).
-      if (it != state.tasks().end() && it->second.robot == id) {
-        route.push_back({it->second.x, it->second.y});
-      }
-    }
-    if (r.return_to_start && r.start && route.size() > 1) route.push_back({r.start->x, r.start->y});
+    for (const Point2& p : robot_route(state, r)) route.push_back({p[0], p[1]});
     routes.push_back({{"robot", id}, {"colour", colours.at(id)}, {"points", route}});
   }
   json bounds = nullptr;

@@ -83,6 +83,20 @@ std::map<int, RobotTaskCount> robot_task_counts(const DashboardState& state) {
   return counts;
 }
 
+std::vector<Point2> robot_route(const DashboardState& state, const RobotEntry& r) {
+  std::vector<Point2> route;
+  if (r.start) route.push_back({r.start->x, r.start->y});
+  for (const int task : r.sequence) {
+    const auto it = state.tasks().find(task);
+    // A newer plan of another robot may hold it (the stale sequence of a lost robot).
+    if (it != state.tasks().end() && it->second.robot == r.id) {
+      route.push_back({it->second.x, it->second.y});
+    }
+  }
+  if (r.return_to_start && r.start && route.size() > 1) route.push_back({r.start->x, r.start->y});
+  return route;
+}
+
 std::vector<PoiRow> make_poi_rows(const DashboardState& state) {
   std::vector<PoiRow> rows;
   for (const auto& [id, p] : state.pois()) rows.push_back(poi_row(p));

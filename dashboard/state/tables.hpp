@@ -103,6 +103,10 @@ struct RobotTaskCount {
 /// Per robot id (robots holding no task are absent), in one pass over the tasks.
 std::map<int, RobotTaskCount> robot_task_counts(const DashboardState& state);
 RobotRow make_robot_row(const RobotEntry& robot, const RobotTaskCount& count);
+/// The robot's route in sequence order: its start, the locations of the tasks of its
+/// sequence that it still holds, and its start again when it returns there.
+std::vector<Point2> robot_route(const DashboardState& state, const RobotEntry& robot);
+
 /// One row per POI tag.
 std::vector<PoiRow> make_poi_rows(const DashboardState& state);
 /// Rows of the tasks `ids` (each must exist), with what the re-plans did to them.

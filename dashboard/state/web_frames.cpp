@@ -155,16 +155,7 @@ WebFrame WebFrames::full(const DashboardState& state) {
   // Sequence order: each robot's route through the task locations it still holds.
   json routes = json::array();
   for (const auto& [id, r] : state.robots()) {
-    std::vector<Point2> route;
-    if (r.start) route.push_back({r.start->x, r.start->y});
-    for (const int task : r.sequence) {
-      const auto it = state.tasks().find(task);
-      // A newer plan of another robot may hold it (the stale sequence of a lost robot).
-      if (it != state.tasks().end() && it->second.robot == id) {
-        route.push_back({it->second.x, it->second.y});
-      }
-    }
-    if (r.return_to_start && r.start && route.size() > 1) route.push_back({r.start->x, r.start->y});
+    const std::vector<Point2> route = robot_route(state, r);
     if (route.size() > 1) routes.push_back(flat_points(id, route));
   }
   out["routes"] = std::move(routes);

@@ -18,11 +18,12 @@ function row(cells, id) {
 }
 function moreRow(n, what, cols) { return n > 0 ? `<tr class="more"><td colspan="${cols}">+${n} more ${what}</td></tr>` : ''; }
 
-// Robots that need attention first, as the terminal's top rows.
+// Robots that need attention first, as the terminal's top rows (top_robot_rows).
 function robotOrder(a, b) {
   const lost = r => r.status === 'lost', left = r => r.tasks_total - r.tasks_done;
   const dist = r => r.planned_usage_m === null ? 0 : r.planned_usage_m - r.usage_m;
   if (lost(a) !== lost(b)) return lost(a) ? -1 : 1;
+  if (lost(a)) return a.id - b.id;
   if (left(a) !== left(b)) return left(b) - left(a);
   if (dist(a) !== dist(b)) return dist(b) - dist(a);
   return a.id - b.id;
