@@ -133,7 +133,7 @@ WebFrame WebFrames::full(const DashboardState& state) {
     robot_sent_[r.id] = robots.back().dump();
     colour_[r.id] = plot::robot_colour(index++);
     info.push_back(robot_info_json(r, colour_[r.id]));
-    info_sent_[r.id] = info.back().dump();
+    info_sent_[r.id] = {r.type, cm(r.radius_m), cm(r.body_radius_m)};
     const std::size_t stride = (r.trail.size() + per_robot - 1) / per_robot;
     if (!r.trail.empty())
       trails.push_back(flat_points(r.id, r.trail, 0, std::max<std::size_t>(1, stride)));
@@ -212,12 +212,14 @@ WebFrame WebFrames::next(const DashboardState& state) {
       robot_sent_[id] = std::move(text);
       robots.push_back(std::move(row));
     }
-    // The colour stays (a new robot is a structure change); the radii arrive with a truth.
-    json i = robot_info_json(r, colour_[id]);
-    text = i.dump();
-    if (text != info_sent_[id]) {
-      info_sent_[id] = std::move(text);
-      info.push_back(std::move(i));
+    // The colour stays (a new robot is a structure change); the type comes with an
+    // announce, the radii with the first truth: compared as values, not as text, since
+    // they rarely change.
+    InfoSent& was = info_sent_[id];
+    if (was.type != r.type || was.radius_m != cm(r.radius_m) ||
+        was.body_radius_m != cm(r.body_radius_m)) {
+      was = {r.type, cm(r.radius_m), cm(r.body_radius_m)};
+      info.push_back(robot_info_json(r, colour_[id]));
     }
     // New trail points. A thinned trail (new generation) is not sent again: the page thins
     // its own copy and gets the newest point.

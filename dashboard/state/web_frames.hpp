@@ -60,7 +60,12 @@ class WebFrames {
   TaskTally tally_;
   std::unordered_map<int, RobotTaskCount> counts_;  // robot id -> its tasks
   std::unordered_map<int, TaskRow> task_rows_;      // task id -> row last counted
-  std::unordered_map<int, std::string> robot_sent_, info_sent_, task_sent_;
+  std::unordered_map<int, std::string> robot_sent_, task_sent_;  // rows as sent
+  struct InfoSent {
+    std::string type;
+    double radius_m = -1.0, body_radius_m = -1.0;
+  };
+  std::unordered_map<int, InfoSent> info_sent_;
   std::unordered_map<int, std::size_t> trail_sent_;  // robot id -> trail size when sent
   std::unordered_map<int, int> trail_generation_;
   std::unordered_map<int, std::string> colour_;  // robot id -> colour (by id order)
