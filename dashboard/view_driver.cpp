@@ -1,6 +1,7 @@
 #include "dashboard/view_driver.hpp"
 
 #include <fmt/format.h>
+#include <sys/ioctl.h>
 
 namespace tcf::dash {
 
@@ -14,6 +15,15 @@ void ViewDriver::note(const DashboardState& state, const std::string& text) {
   if (options_.terminal != TerminalMode::kPlain) return;
   std::fprintf(out_, "[step %lld] %s\n", std::max(0LL, state.mission().step), text.c_str());
   std::fflush(out_);
+}
+
+ScreenSize ViewDriver::screen_size() const {
+  // The terminal's size now (it may have been resized), else the configured one.
+  winsize w{};
+  if (::ioctl(::fileno(out_), TIOCGWINSZ, &w) == 0 && w.ws_row > 0 && w.ws_col > 0) {
+    return {w.ws_col, w.ws_row};
+  }
+  return options_.screen;
 }
 
 double ViewDriver::steps_per_s(const DashboardState& state, Clock::time_point now) {
@@ -59,7 +69,7 @@ void ViewDriver::update(const DashboardState& state, const std::optional<ReplayP
   if (options_.terminal == TerminalMode::kScreen && version != screen_version_ &&
       (force || now - last_screen_ >= period)) {
     const std::string frame =
-        ansi_frame(render_screen(make_tables(state), options_.screen, steps_per_s(state, now)));
+        ansi_frame(render_screen(make_tables(state), screen_size(), steps_per_s(state, now)));
     std::fwrite(frame.data(), 1, frame.size(), out_);
     std::fflush(out_);
     screen_version_ = version;

@@ -21,7 +21,7 @@ struct ViewOptions {
   TerminalMode terminal = TerminalMode::kScreen;
   double refresh_hz = 10.0;     ///< at most this many screen / web updates per second, > 0
   double plain_period_s = 5.0;  ///< plain mode: a summary line at most this often, > 0
-  ScreenSize screen;            ///< terminal size for the screen mode
+  ScreenSize screen;            ///< screen mode: the size when the terminal does not tell its own
 };
 
 /// Extra facts a replay adds to the web snapshot ({"replay": {...}}).
@@ -45,6 +45,8 @@ class ViewDriver {
               bool force = false);
 
  private:
+  /// The terminal's rows and columns (TIOCGWINSZ), else options_.screen.
+  ScreenSize screen_size() const;
   /// Sim steps per wall second, from the truth steps seen; NaN until a second has passed.
   double steps_per_s(const DashboardState& state, Clock::time_point now);
 

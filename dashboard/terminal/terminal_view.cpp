@@ -128,6 +128,19 @@ std::string fleet_line(const std::vector<RobotRow>& robots, double steps_per_s) 
   return line;
 }
 
+/// "TASKS 4000: done 824 actv 12 trav 990 asgn 2174" (short states, in life-cycle order).
+std::string task_count_line(const std::vector<TaskRow>& tasks) {
+  std::map<std::string, int> by_state;
+  for (const TaskRow& t : tasks) ++by_state[t.state];
+  std::string line = fmt::format("TASKS {}:", tasks.size());
+  for (const char* state : {"done", "active", "waiting", "travelling", "assigned", "unassigned",
+                            "failed", "cancelled"}) {
+    const auto it = by_state.find(state);
+    if (it != by_state.end()) line += fmt::format(" {} {}", short_state(state), it->second);
+  }
+  return line;
+}
+
 }  // namespace
 
 std::vector<RobotRow> top_robot_rows(const std::vector<RobotRow>& robots, std::size_t n) {
@@ -203,8 +216,14 @@ std::vector<std::string> render_screen(const Tables& tables, const ScreenSize& s
     const int shown_lines = std::min(task_lines, left - 1);
     const bool marked = std::any_of(tables.tasks.begin(), tables.tasks.end(),
                                     [](const TaskRow& t) { return task_marker(t) != ' '; });
-    lines.push_back(marked ? "TASKS (id robot state step; + added, > re-assigned, ! unallocatable)"
-                           : "TASKS (id robot state step: start if active, finish if done)");
+    if (shown_lines < task_lines) {
+      // Too many to list: the counts by state lead, then the first tasks by id.
+      lines.push_back(task_count_line(tables.tasks));
+    } else {
+      lines.push_back(marked
+                          ? "TASKS (id robot state step; + added, > re-assigned, ! unallocatable)"
+                          : "TASKS (id robot state step: start if active, finish if done)");
+    }
     for (int l = 0; l < shown_lines; ++l) {
       std::string line;
       for (int c = 0; c < per_line; ++c) {

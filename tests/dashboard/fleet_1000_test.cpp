@@ -170,7 +170,15 @@ TEST(Fleet1000, TerminalShowsTheSummaryAndTheTopRowsThatFit) {
     EXPECT_FALSE(top[i].lost);
     EXPECT_EQ(top[i].tasks_total - top[i].tasks_done, most_left) << "robot " << top[i].id;
   }
-  EXPECT_EQ(lines[21].rfind("TASKS", 0), 0u);
+  int active = 0, travelling = 0;
+  for (const TaskRow& k : t.tasks) {
+    active += k.state == "active";
+    travelling += k.state == "travelling";
+  }
+  const int assigned = 4000 - e.tasks_done - active - travelling;
+  EXPECT_EQ(lines[21], "TASKS 4000: done " + std::to_string(e.tasks_done) + " actv " +
+                           std::to_string(active) + " trav " + std::to_string(travelling) +
+                           " asgn " + std::to_string(assigned));
   EXPECT_NE(lines[23].find("more tasks"), std::string::npos);
   // The plain log line counts robots by state instead of listing 1000.
   EXPECT_LT(plain_summary(t).size(), 200u);
