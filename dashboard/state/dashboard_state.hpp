@@ -113,6 +113,7 @@ class DashboardState {
   /// log (task state changes, mission state, robots announced or lost, sim finished).
   std::vector<std::string> apply(const Message& message);
 
+  const StateOptions& options() const { return options_; }
   /// Grows by one with every message applied.
   long version() const { return version_; }
   const std::map<int, RobotEntry>& robots() const { return robots_; }

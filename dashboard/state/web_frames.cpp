@@ -121,7 +121,7 @@ WebFrame WebFrames::full(const DashboardState& state) {
   out["robot_fields"] = kRobotFields;
   out["robot_info_fields"] = kRobotInfoFields;
   out["task_fields"] = kTaskFields;
-  out["max_trail_points"] = 600;
+  out["max_trail_points"] = state.options().max_trail_points;
   json robots = json::array(), info = json::array(), trails = json::array();
   const std::size_t n = std::max<std::size_t>(1, tables.robots.size());
   const std::size_t per_robot =
