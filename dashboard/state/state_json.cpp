@@ -35,7 +35,8 @@ std::map<int, std::string> robot_colours(const DashboardState& state) {
   return colours;
 }
 
-/// A re-plan in the IDL's field names (the report's replans use the same).
+}  // namespace
+
 json replan_json(const ReplanMsg& r) { return to_json(Message(r))["msg"]; }
 
 json reply_json(const RequestReplyMsg& r) {
@@ -44,31 +45,32 @@ json reply_json(const RequestReplyMsg& r) {
           {"reason", r.reason}};
 }
 
-}  // namespace
+json mission_json(const MissionRow& m) {
+  return {{"plan_id", m.plan_id},
+          {"state", m.state},
+          {"scenario", m.scenario},
+          {"algorithm", m.algorithm},
+          {"tasks_total", m.tasks_total},
+          {"tasks_assigned", m.tasks_assigned},
+          {"tasks_done", m.tasks_done},
+          {"step", m.step},
+          {"time_s", m.time_s},
+          {"planned_makespan_s", m.planned_makespan_s},
+          {"makespan_estimate_s", m.makespan_estimate_s},
+          {"total_cost_m", m.total_cost_m},
+          {"min_separation_m", finite_or_null(m.min_separation_m)},
+          {"finished", m.finished},
+          {"reason", m.reason},
+          {"replans", m.replans},
+          {"tasks_added", m.tasks_added},
+          {"tasks_reassigned", m.tasks_reassigned},
+          {"tasks_cancelled", m.tasks_cancelled},
+          {"tasks_unallocatable", m.tasks_unallocatable}};
+}
 
 json tables_json(const Tables& t) {
-  const MissionRow& m = t.mission;
   json out;
-  out["mission"] = {{"plan_id", m.plan_id},
-                    {"state", m.state},
-                    {"scenario", m.scenario},
-                    {"algorithm", m.algorithm},
-                    {"tasks_total", m.tasks_total},
-                    {"tasks_assigned", m.tasks_assigned},
-                    {"tasks_done", m.tasks_done},
-                    {"step", m.step},
-                    {"time_s", m.time_s},
-                    {"planned_makespan_s", m.planned_makespan_s},
-                    {"makespan_estimate_s", m.makespan_estimate_s},
-                    {"total_cost_m", m.total_cost_m},
-                    {"min_separation_m", finite_or_null(m.min_separation_m)},
-                    {"finished", m.finished},
-                    {"reason", m.reason},
-                    {"replans", m.replans},
-                    {"tasks_added", m.tasks_added},
-                    {"tasks_reassigned", m.tasks_reassigned},
-                    {"tasks_cancelled", m.tasks_cancelled},
-                    {"tasks_unallocatable", m.tasks_unallocatable}};
+  out["mission"] = mission_json(t.mission);
   out["robots"] = json::array();
   for (const RobotRow& r : t.robots) {
     out["robots"].push_back({{"id", r.id},
@@ -191,15 +193,7 @@ json map_json(const DashboardState& state) {
   json routes = json::array();
   for (const auto& [id, r] : state.robots()) {
     json route = json::array();
-    if (r.start) route.push_back({r.start->x, r.start->y});
-    for (const int task : r.sequence) {
-      const auto it = state.tasks().find(task);
-      // A newer plan of another robot may hold it (the stale sequence of a lost robot).
-      if (it != state.tasks().end() && it->second.robot == id) {
-        route.push_back({it->second.x, it->second.y});
-      }
-    }
-    if (r.return_to_start && r.start && route.size() > 1) route.push_back({r.start->x, r.start->y});
+    for (const Point2& p : robot_route(state, r)) route.push_back({p[0], p[1]});
     routes.push_back({{"robot", id}, {"colour", colours.at(id)}, {"points", route}});
   }
   json bounds = nullptr;

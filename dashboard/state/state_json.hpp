@@ -1,13 +1,23 @@
 #pragma once
-// JSON views of the dashboard state: the tables (web side panel), the map (web SVG map),
-// the snapshot the web page receives, and the final state in the keys of the coordinator's
-// mission report (report.json), so the two can be compared key by key.
+// JSON views of the dashboard state: the tables, the map (robots, tasks, routes as objects),
+// their snapshot (the web page gets the compact frames of web_frames.hpp), and the final state in
+// the keys of the coordinator's mission report (report.json), so the two can be compared key by
+// key.
 #include <nlohmann/json.hpp>
 
 #include "dashboard/state/dashboard_state.hpp"
 #include "dashboard/state/tables.hpp"
 
 namespace tcf::dash {
+
+/// The mission row: plan_id, state, scenario, algorithm, task counts, step, time_s,
+/// makespans, total_cost_m, min_separation_m (null until known), finished, reason, re-plan
+/// counts.
+nlohmann::json mission_json(const MissionRow& mission);
+/// A re-plan in the IDL's field names (the report's replans use the same).
+nlohmann::json replan_json(const ReplanMsg& replan);
+/// {request_id, accepted, task_id, plan_id, robot, step, reason}.
+nlohmann::json reply_json(const RequestReplyMsg& reply);
 
 /// {"mission": {...}, "robots": [...], "tasks": [...], "pois": [...], "replans": [...],
 /// "replies": [...]}; unknown values are null.

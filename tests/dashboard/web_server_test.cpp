@@ -91,7 +91,7 @@ TEST(WebServer, ServesPageSnapshotAndEventsOnLoopback) {
   auto page = client.Get("/");
   ASSERT_TRUE(page);
   EXPECT_EQ(page->status, 200);
-  EXPECT_NE(page->body.find("<svg id=\"map\""), std::string::npos);
+  EXPECT_NE(page->body.find("<canvas id=\"map\""), std::string::npos);
   EXPECT_NE(page->body.find(R"(type="application/json">{"version":3,"map":{}}</script>)"),
             std::string::npos);
   auto script = client.Get("/dashboard.js");
@@ -121,6 +121,30 @@ TEST(WebServer, ServesPageSnapshotAndEventsOnLoopback) {
   EXPECT_EQ(received.rfind("data: {\"version\":3,\"map\":{}}\n\n", 0), 0u) << received;
   EXPECT_NE(received.find("data: {\"version\":4}\n\n"), std::string::npos) << received;
   EXPECT_EQ(server.published(), 2);
+  server.stop();
+}
+
+TEST(WebServer, ALatePageGetsTheLastFullFrameAndTheDeltasSince) {
+  WebServer server({"127.0.0.1", 0});
+  server.publish(R"({"version":1,"full":true})");
+  server.publish(R"({"version":2,"full":false,"base":1})", false);
+  server.publish(R"({"version":5,"full":true})");  // drops the frames before it
+  server.publish(R"({"version":6,"full":false,"base":5})", false);
+  server.publish(R"({"version":7,"full":false,"base":6})", false);
+  httplib::Client client("127.0.0.1", server.port());
+  client.set_read_timeout(10, 0);
+  auto state = client.Get("/api/state");
+  ASSERT_TRUE(state);
+  EXPECT_EQ(state->body, R"({"version":5,"full":true})");  // the latest full frame
+  std::string received;
+  auto events = client.Get("/events", [&](const char* data, std::size_t n) {
+    received.append(data, n);
+    return received.find("\"version\":7") == std::string::npos;
+  });
+  EXPECT_EQ(received,
+            "data: {\"version\":5,\"full\":true}\n\n"
+            "data: {\"version\":6,\"full\":false,\"base\":5}\n\n"
+            "data: {\"version\":7,\"full\":false,\"base\":6}\n\n");
   server.stop();
 }
 
