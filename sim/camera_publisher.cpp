@@ -7,6 +7,16 @@
 #include "common/perception/camera_model.hpp"
 
 namespace tcf::sim {
+namespace {
+/// The renderer's settings: the flags', with the scenario's sensing model (issue 14) for the
+/// exposure and, unless the flags set one, the sensor noise.
+RenderParams with_sensing(RenderParams render, const SensingModel& sensing) {
+  render.exposure_s = sensing.exposure_s;
+  render.exposure_gain_sigma = sensing.exposure_gain_sigma;
+  if (render.noise_sigma_gray <= 0.0) render.noise_sigma_gray = sensing.image_noise_gray;
+  return render;
+}
+}  // namespace
 
 struct CameraPublisher::Camera {
   Camera(const dds::Participant& participant, int robot_id, const CameraConfig& config,
@@ -33,7 +43,8 @@ CameraPublisher::CameraPublisher(const dds::Participant& participant, const Scen
       cameras_.push_back(nullptr);
       continue;
     }
-    cameras_.push_back(std::make_unique<Camera>(participant, robot.id, *camera, pois, render,
+    cameras_.push_back(std::make_unique<Camera>(participant, robot.id, *camera, pois,
+                                                with_sensing(render, scenario.sensing),
                                                 noise_seed + static_cast<std::uint64_t>(robot.id)));
   }
 }
@@ -59,7 +70,12 @@ std::vector<bool> CameraPublisher::publish_due(const World& world) {
     const Eigen::Isometry3d world_from_camera =
         perception::camera_pose_in_world(pose, camera->config);
     if (!camera->renderer.any_poi_in_view(world_from_camera)) continue;  // bare ground only
-    cv::Mat image = camera->renderer.render(world_from_camera, &camera->noise);
+    // Blurred by the body's own velocity and yaw rate over the exposure.
+    const ExposurePoses exposure = camera->renderer.exposure_poses(
+        pose, BodyMotion{body.state.velocity_mps, body.state.yaw_rate_radps});
+    const bool blur = camera->renderer.params().exposure_s > 0.0;
+    cv::Mat image =
+        camera->renderer.render(world_from_camera, &camera->noise, blur ? &exposure : nullptr);
     if (!image.isContinuous()) image = image.clone();
     const std::string encoding = "mono8";
     tcf_msg_CameraFrame frame{};

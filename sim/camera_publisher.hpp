@@ -19,6 +19,8 @@ class CameraPublisher {
  public:
   /// Cameras for every robot whose type has one; `pois` are the markers drawn.
   /// `noise_seed` seeds each UAV's image noise (seed + robot id) when render adds noise.
+  /// The scenario's sensing model sets the exposure (motion blur, gain) and the noise unless
+  /// `render` sets one; the lens is each camera's (CameraConfig::distortion).
   CameraPublisher(const dds::Participant& participant, const Scenario& scenario,
                   const std::vector<Poi>& pois, const RenderParams& render,
                   std::uint64_t noise_seed);

@@ -73,6 +73,11 @@ int main(int argc, char** argv) {
                  "std dev of the camera position the localiser is given (m)");
   app.add_option("--pose-noise-rad", run.observation.pose_noise.angle_rad,
                  "std dev of its roll, pitch, yaw (rad)");
+  std::string sensing = "scenario";
+  app.add_option("--sensing", sensing,
+                 "sensing model: scenario (the scenario's), default or ideal (issue 14)")
+      ->check(CLI::IsMember({"scenario", "default", "ideal"}))
+      ->capture_default_str();
   app.add_option("--gate", run.observation.evaluation.gate_m, "match gate (m)");
   app.add_option("--report", report, "write the estimates as a mission report JSON here");
   bool all_frames = false;
@@ -82,6 +87,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     run.scenario = scenario;
+    if (sensing == "default") run.sensing = SensingModel{};
+    if (sensing == "ideal") run.sensing = SensingModel::ideal();
     run.observation.skip_empty_frames = !all_frames;
     run.pois = pois;
     if (!camera_name.empty()) run.camera = load_camera(cameras_file, camera_name);
@@ -105,6 +112,7 @@ int main(int argc, char** argv) {
                           {"blur_sigma_px", run.observation.render.blur_sigma_px},
                           {"pose_noise_m", run.observation.pose_noise.position_m},
                           {"pose_noise_rad", run.observation.pose_noise.angle_rad},
+                          {"sensing", sensing_to_json(run.sensing.value_or(r.scenario.sensing))},
                           {"frames", r.observation.frames},
                           {"skipped_empty_frames", r.observation.skipped_frames},
                           {"raw_observations", r.observation.observations.size()},

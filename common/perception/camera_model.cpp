@@ -37,6 +37,50 @@ std::optional<Eigen::Vector2d> project_to_pixel(const CameraConfig& camera,
                          camera.cy_px + camera.focal_px * p.y() / p.z());
 }
 
+bool has_distortion(const CameraConfig& camera) {
+  for (double k : camera.distortion) {
+    if (k != 0.0) return true;
+  }
+  return false;
+}
+
+namespace {
+Eigen::Vector2d distort_normalised(const std::array<double, 4>& d, const Eigen::Vector2d& p) {
+  const double x = p.x(), y = p.y(), r2 = x * x + y * y;
+  const double radial = 1.0 + d[0] * r2 + d[1] * r2 * r2;
+  return {x * radial + 2.0 * d[2] * x * y + d[3] * (r2 + 2.0 * x * x),
+          y * radial + d[2] * (r2 + 2.0 * y * y) + 2.0 * d[3] * x * y};
+}
+}  // namespace
+
+Eigen::Vector2d distort_pixel(const CameraConfig& camera, const Eigen::Vector2d& ideal_px) {
+  const Eigen::Vector2d c(camera.cx_px, camera.cy_px);
+  return c + camera.focal_px * distort_normalised(camera.distortion, (ideal_px - c) / camera.focal_px);
+}
+
+Eigen::Vector2d undistort_pixel(const CameraConfig& camera, const Eigen::Vector2d& distorted_px) {
+  const Eigen::Vector2d c(camera.cx_px, camera.cy_px);
+  const Eigen::Vector2d target = (distorted_px - c) / camera.focal_px;
+  const auto& d = camera.distortion;
+  Eigen::Vector2d p = target;
+  // Newton's method on distort(p) = target with the model's analytic Jacobian: a handful of
+  // steps reach 1e-15 where the lens does not fold back.
+  for (int i = 0; i < 50; ++i) {
+    const Eigen::Vector2d residual = distort_normalised(d, p) - target;
+    if (residual.norm() < 1e-15) break;
+    const double x = p.x(), y = p.y(), r2 = x * x + y * y;
+    const double radial = 1.0 + d[0] * r2 + d[1] * r2 * r2;
+    const double dradial = 2.0 * d[0] + 4.0 * d[1] * r2;  // d(radial)/dx = dradial * x
+    Eigen::Matrix2d j;
+    j << radial + x * x * dradial + 2.0 * d[2] * y + 6.0 * d[3] * x,
+        x * y * dradial + 2.0 * d[2] * x + 2.0 * d[3] * y,
+        x * y * dradial + 2.0 * d[2] * x + 2.0 * d[3] * y,
+        radial + y * y * dradial + 6.0 * d[2] * y + 2.0 * d[3] * x;
+    p -= j.inverse() * residual;
+  }
+  return c + camera.focal_px * p;
+}
+
 double optical_axis_angle_from_nadir_rad(const CameraConfig& camera) {
   const Eigen::Vector3d axis = body_to_image(camera).linear().col(2);
   return std::acos(std::clamp(-axis.z(), -1.0, 1.0));

@@ -29,6 +29,18 @@ std::optional<Eigen::Vector2d> project_to_pixel(const CameraConfig& camera,
                                                 const Eigen::Vector3d& world_point,
                                                 double min_depth_m = 1e-6);
 
+/// Whether the camera's lens has any distortion (CameraConfig::distortion not all 0).
+bool has_distortion(const CameraConfig& camera);
+
+/// Where the lens puts the point whose pinhole pixel is `ideal_px` (Brown-Conrady, OpenCV's
+/// model: x_d = x (1 + k1 r^2 + k2 r^4) + 2 p1 x y + p2 (r^2 + 2 x^2), y likewise, in
+/// normalised coordinates x = (u - C_x) / f).
+Eigen::Vector2d distort_pixel(const CameraConfig& camera, const Eigen::Vector2d& ideal_px);
+
+/// The inverse of distort_pixel by Newton's method (to ~1e-12 px); valid where the lens does not fold back
+/// (the scenario reader checks that over the image).
+Eigen::Vector2d undistort_pixel(const CameraConfig& camera, const Eigen::Vector2d& distorted_px);
+
 /// Angle between the optical axis and straight down (rad) when the body is level:
 /// the camera tilt of Fig. 4.6a is pi/2 - alpha, so this is alpha.
 double optical_axis_angle_from_nadir_rad(const CameraConfig& camera);

@@ -241,4 +241,19 @@ std::vector<Poi> load_ground_truth_pois(const std::filesystem::path& path) {
   return parse_ground_truth_pois(read_text(path), path.string());
 }
 
+nlohmann::json sensing_to_json(const SensingModel& s) {
+  const PoseErrorModel& p = s.pose;
+  return {{"model", s.model},
+          {"pose", {{"position_white_m", p.position_white_m},
+                    {"attitude_white_rad", p.attitude_white_rad},
+                    {"position_bias_m", p.position_bias_m},
+                    {"attitude_bias_rad", p.attitude_bias_rad},
+                    {"bias_time_s", p.bias_time_s}}},
+          {"lens", {{"k1", s.lens[0]}, {"k2", s.lens[1]}, {"p1", s.lens[2]}, {"p2", s.lens[3]}}},
+          {"exposure_s", s.exposure_s},
+          {"image_noise_gray", s.image_noise_gray},
+          {"exposure_gain_sigma", s.exposure_gain_sigma},
+          {"undistort", s.undistort}};
+}
+
 }  // namespace tcf::perception

@@ -33,6 +33,10 @@ nlohmann::json estimates_to_json(const std::vector<PoiEstimate>& estimates);
 /// max_error_m, ..., matches).
 nlohmann::json evaluation_to_json(const PoiEvaluation& evaluation);
 
+/// The report's `sensing`: the model the mission ran with ("default", "ideal", "custom") and
+/// its values, so a reader knows whether the errors include a realistic sensor.
+nlohmann::json sensing_to_json(const SensingModel& sensing);
+
 /// Ground-truth POIs from the `pois:` list of a YAML file (a scenario or a POI file):
 /// [{id, tag_id, position: [x, y(, z)], size_m, yaw_rad}]. Other top-level keys are
 /// ignored. Throws InputError "file:line: key: reason".

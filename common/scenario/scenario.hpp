@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "common/scenario/sensing.hpp"
+
 namespace tcf {
 
 /// Robot types of the thesis: alpha, delta, rho fly; beta, epsilon, tau drive.
@@ -37,6 +39,9 @@ struct CameraConfig {
   std::array<double, 6> body_to_link{};   ///< ^rS_CL [x y z roll pitch yaw] (m, rad), eq. A.24
   std::array<double, 6> link_to_image{};  ///< ^CLS_CI [x y z roll pitch yaw] (m, rad), eq. A.25
   int period_steps = 1;                   ///< a frame every this many sim steps, >= 1
+  /// Brown-Conrady [k1, k2, p1, p2] of the lens (OpenCV's convention), all 0: a pinhole.
+  /// Set from the scenario's sensing model (SensingModel::lens).
+  std::array<double, 4> distortion{};
 };
 
 /// Constant parameters of one robot type (Table A.2).
@@ -131,6 +136,7 @@ struct Scenario {
   bool return_to_start = false;          ///< routes end at each robot's start (mTSP)
   std::vector<ScenarioEvent> events;     ///< sorted by step (stable), from `events:`
   std::optional<PoiTaskRule> poi_tasks;  ///< from `poi_tasks:`
+  SensingModel sensing;                  ///< from `sensing:` (default model if absent)
 
   const RobotTypeParams& params(RobotType type) const {
     return robot_types[static_cast<int>(type)];

@@ -9,6 +9,7 @@
 #include "common/scenario/config_tables.hpp"
 #include "common/scenario/scenario_requests.hpp"
 #include "common/scenario/scenario_validate.hpp"
+#include "common/scenario/sensing_yaml.hpp"
 #include "common/scenario/task_yaml.hpp"
 #include "common/scenario/yaml_reader.hpp"
 
@@ -82,7 +83,8 @@ Scenario parse_scenario(const std::string& yaml_text, const fs::path& origin) {
   const std::string file = origin.string();
   const YamlField root{parse_yaml_text(yaml_text, file), file, ""};
   root.expect_map({"name", "robots"}, {"min_suitability", "suitability", "robot_types", "tasks",
-                                       "pois", "return_to_start", "events", "poi_tasks"});
+                                       "pois", "return_to_start", "events", "poi_tasks",
+                                       "sensing"});
   // A file without tasks: is more likely cut short than meant to be empty.
   if (!root.has("tasks")) {
     root.child("tasks").fail("missing key (an empty mission is written 'tasks: []')");
@@ -97,6 +99,8 @@ Scenario parse_scenario(const std::string& yaml_text, const fs::path& origin) {
     scenario.return_to_start = root.child("return_to_start").as_bool();
   scenario.suitability = load_suitability(table_file(root, "suitability", origin));
   scenario.robot_types = load_robot_types(table_file(root, "robot_types", origin));
+  scenario.sensing = read_sensing(root);
+  apply_sensing(scenario, &root);
 
   SourceLines lines;
   lines.file = file;

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/scenario/scenario_io.hpp"
+#include "common/scenario/sensing_yaml.hpp"
 #include "common/scenario/task_yaml.hpp"
 
 namespace tcf {
@@ -86,6 +87,7 @@ std::string to_yaml(const Scenario& scenario) {
     }
   }
   write_events(out, scenario.events);
+  out << sensing_to_yaml(scenario.sensing);
   if (const auto& rule = scenario.poi_tasks) {
     out << fmt::format(
         "poi_tasks: {{type: {}, min_observations: {}, cost: {}, relocate_m: {}, "

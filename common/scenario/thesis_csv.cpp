@@ -15,6 +15,7 @@
 #include "common/core/error.hpp"
 #include "common/scenario/config_tables.hpp"
 #include "common/scenario/scenario_io.hpp"
+#include "common/scenario/sensing_yaml.hpp"
 #include "common/scenario/scenario_validate.hpp"
 #include "common/scenario/yaml_reader.hpp"
 
@@ -148,6 +149,7 @@ Scenario load_thesis_csv(const std::filesystem::path& tasks_csv,
   scenario.source_path = tasks_path;
   scenario.suitability = load_suitability((default_config_dir() / "suitability.yaml").string());
   scenario.robot_types = load_robot_types((default_config_dir() / "robot_types.yaml").string());
+  apply_sensing(scenario, nullptr);
   SourceLines lines;
   lines.file = tasks_path;
   for (const CsvRow& row : read_csv(tasks_path, 6)) {

@@ -196,6 +196,7 @@ json make_report(const ReportInputs& in) {
   report["robots"] = robots;
   report["tasks"] = tasks;
   const std::vector<perception::PoiEstimate> fused = perception::fuse_estimates(in.poi_estimates);
+  report["sensing"] = perception::sensing_to_json(scenario.sensing);  // what the errors include
   report["pois"] = perception::estimates_to_json(fused);
   report["poi_detections"] = detections_to_json(in.poi_detections);
   if (!in.ground_truth_pois.empty()) {

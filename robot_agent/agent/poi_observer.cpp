@@ -12,8 +12,10 @@
 
 namespace tcf::agent {
 namespace {
-perception::PoiLocalizerParams localizer_params(const std::vector<Poi>& pois) {
+perception::PoiLocalizerParams localizer_params(const std::vector<Poi>& pois,
+                                                const SensingModel& sensing) {
   perception::PoiLocalizerParams params;
+  params.undistort = sensing.undistort;
   for (const Poi& poi : pois) params.tag_sizes_m.emplace(poi.tag_id, poi.size_m);
   return params;
 }
@@ -22,11 +24,12 @@ perception::PoiLocalizerParams localizer_params(const std::vector<Poi>& pois) {
 
 PoiObserver::PoiObserver(const dds::Participant& participant, int robot_id,
                          const CameraConfig& camera, const std::vector<Poi>& pois,
-                         const perception::PoseNoise& pose_noise, std::uint64_t pose_noise_seed)
+                         const SensingModel& sensing, const perception::PoseNoise& pose_noise,
+                         std::uint64_t pose_noise_seed)
     : robot_id_(robot_id),
       camera_(camera),
-      localizer_(camera, localizer_params(pois)),
-      pose_noise_(pose_noise),
+      localizer_(camera, localizer_params(pois, sensing)),
+      pose_error_(perception::pose_error_model(pose_noise, sensing.pose)),
       pose_rng_(pose_noise_seed + static_cast<std::uint64_t>(robot_id)),
       frame_topic_(participant, topics::camera_image(robot_id)),
       frame_reader_(participant, frame_topic_, dds::qos::lockstep()),
@@ -66,7 +69,7 @@ bool PoiObserver::process(const Observation& observation, std::chrono::duration<
       perception::BodyPose body;
       body.position_m = observation.self.position_m;
       body.yaw_rad = observation.self.yaw_rad;
-      body = perception::perturbed(body, pose_noise_, pose_rng_);  // the pose it believes
+      body = pose_error_.believed(body, observation.time_s, pose_rng_);  // the pose it believes
       const std::vector<perception::RawObservation> seen = localizer_.process(
           gray, perception::camera_pose_in_world(body, camera_), observation.step, robot_id_);
       publish_detections(seen, observation.step);

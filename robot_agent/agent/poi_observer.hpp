@@ -3,8 +3,9 @@
 // UAV's camera frame of step k from r<i>/camera/image, detects and localises the tags in it
 // with the perception library (PoiLocalizer, thesis 4.3), and publishes this robot's
 // filtered estimate of every tag it saw on poi/estimates. The camera pose is the robot's
-// own pose from the truth composed with its camera's extrinsics (eq. 4.37), optionally with a
-// seeded Gaussian error per frame standing in for an onboard pose estimate. Every raw
+// own pose from the truth composed with its camera's extrinsics (eq. 4.37), with the seeded
+// error of an onboard pose estimate (the scenario's sensing model, or the agent's flags).
+// The detected corners are undistorted with the camera's calibration. Every raw
 // detection of the frame goes out on poi/detections (before the estimates, and before the
 // agent answers the step). A malformed frame (size, encoding, stamp) is rejected with a
 // logged error.
@@ -24,10 +25,11 @@ namespace tcf::agent {
 class PoiObserver {
  public:
   /// `camera` is the robot type's camera; `pois` give the known marker sizes; the localiser
-  /// is handed the camera pose with `pose_noise` (seeded `pose_noise_seed` + robot id).
+  /// is handed the camera pose with the error of `sensing.pose`, or of `pose_noise` when that
+  /// is set (seeded `pose_noise_seed` + robot id).
   PoiObserver(const dds::Participant& participant, int robot_id, const CameraConfig& camera,
-              const std::vector<Poi>& pois, const perception::PoseNoise& pose_noise = {},
-              std::uint64_t pose_noise_seed = 13);
+              const std::vector<Poi>& pois, const SensingModel& sensing,
+              const perception::PoseNoise& pose_noise = {}, std::uint64_t pose_noise_seed = 13);
 
   /// Waits (at most `timeout`) for the frame of observation.step, processes it and publishes
   /// the estimates of the tags it saw. False when no valid frame came in time.
@@ -45,7 +47,7 @@ class PoiObserver {
   int robot_id_;
   CameraConfig camera_;
   perception::PoiLocalizer localizer_;
-  perception::PoseNoise pose_noise_;
+  perception::PoseErrorProcess pose_error_;
   Rng pose_rng_;
   dds::Topic<tcf_msg_CameraFrame> frame_topic_;
   dds::Reader<tcf_msg_CameraFrame> frame_reader_;

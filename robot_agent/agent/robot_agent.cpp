@@ -45,7 +45,8 @@ struct RobotAgent::Impl {
     waitset.attach(reporter.data_available());
     if (params.camera) {
       observer = std::make_unique<PoiObserver>(participant, robot.id, *params.camera, scenario.pois,
-                                               config.pose_noise, config.pose_noise_seed);
+                                               scenario.sensing, config.pose_noise,
+                                               config.pose_noise_seed);
     }
   }
 

@@ -24,7 +24,7 @@ struct AgentConfig {
   double idle_timeout_s = 300.0;
   double plan_timeout_s = 30.0;   ///< wait this long for the sequence the truth names, > 0
   double frame_timeout_s = 10.0;  ///< wait this long for a camera frame the truth announces
-  /// Error of the camera pose used to localise tags (none by default: the truth's pose).
+  /// Error of the camera pose used to localise tags (off by default: the scenario's sensing).
   perception::PoseNoise pose_noise;
   std::uint64_t pose_noise_seed = 13;  ///< seed of that error (plus the robot id)
 };

@@ -1,6 +1,7 @@
 #include "robot_agent/perception/poi_localizer.hpp"
 
 #include "common/perception/camera_model.hpp"
+#include "robot_agent/perception/undistortion.hpp"
 
 namespace tcf::perception {
 
@@ -14,8 +15,10 @@ std::vector<RawObservation> PoiLocalizer::process(const cv::Mat& gray,
                                                   long step, int robot_id) {
   ++frames_;
   std::vector<RawObservation> frame;
-  for (const TagDetection& d : detector_.detect(gray)) {
+  const bool undistort = params_.undistort && has_distortion(camera_);
+  for (TagDetection d : detector_.detect(gray)) {
     if (d.decision_margin < params_.min_decision_margin) continue;
+    if (undistort) d = undistorted(camera_, d);
     LocalizationParams lp = params_.localization;
     if (const auto it = params_.tag_sizes_m.find(d.tag_id); it != params_.tag_sizes_m.end()) {
       lp.tag_size_m = it->second;

@@ -22,6 +22,9 @@ struct PoiLocalizerParams {
   LocalizationParams localization;    ///< range method and its constants
   GroupingParams grouping;            ///< robust grouping by tag id
   double min_decision_margin = 15.0;  ///< drop weaker decodes (likely false), >= 0
+  /// Undistort the detected corners with the camera's calibration (camera.distortion) before
+  /// localising; false localises the distorted pixels as if the lens were a pinhole.
+  bool undistort = true;
   /// Side length (m) per tag id for the size-based range; ids not listed use
   /// localization.tag_size_m.
   std::map<int, double> tag_sizes_m;
@@ -32,7 +35,7 @@ class PoiLocalizer {
   /// Throws InputError if the camera is invalid.
   explicit PoiLocalizer(const CameraConfig& camera, const PoiLocalizerParams& params = {});
 
-  /// Detects and localises the tags in one 8-bit gray frame taken from `world_from_camera`
+  /// Detects (on the distorted frame), undistorts and localises the tags in one 8-bit gray frame taken from `world_from_camera`
   /// (^G H_CI, eq. 4.38). Returns this frame's raw estimates and keeps them.
   std::vector<RawObservation> process(const cv::Mat& gray,
                                       const Eigen::Isometry3d& world_from_camera, long step = 0,

@@ -28,10 +28,13 @@ const cv::Matx33d kToOpenCv = translation(-0.5, -0.5);
 
 CameraRenderer::CameraRenderer(const CameraConfig& camera, std::vector<Poi> pois,
                                const RenderParams& params)
-    : camera_(camera), pois_(std::move(pois)), params_(params) {
-  perception::validate_camera(camera, "CameraRenderer camera");
+    : camera_((perception::validate_camera(camera, "CameraRenderer camera"), camera)),
+      lens_(camera),
+      pois_(std::move(pois)),
+      params_(params) {
   if (params.supersample < 1 || params.supersample > 8 || params.blur_sigma_px < 0.0 ||
-      params.noise_sigma_gray < 0.0) {
+      params.noise_sigma_gray < 0.0 || params.exposure_s < 0.0 ||
+      params.exposure_gain_sigma < 0.0) {
     throw std::invalid_argument("RenderParams out of range");
   }
   Rng texture_rng(params.texture_seed);
@@ -61,15 +64,26 @@ std::array<Eigen::Vector3d, 4> CameraRenderer::bitmap_corners(std::size_t i,
           poi.position + h * ex + h * ey_down, poi.position - h * ex + h * ey_down};
 }
 
-cv::Mat CameraRenderer::render(const Eigen::Isometry3d& world_from_camera, Rng* noise_rng) const {
-  cv::Mat image(camera_.height_px, camera_.width_px, CV_8UC1);
-  draw_ground(image, world_from_camera);
-  for (std::size_t i = 0; i < pois_.size(); ++i) draw_tag(image, world_from_camera, i);
+cv::Mat CameraRenderer::render(const Eigen::Isometry3d& world_from_camera, Rng* noise_rng,
+                               const ExposurePoses* exposure) const {
+  const CameraConfig& canvas_camera = lens_.canvas();
+  cv::Mat canvas(canvas_camera.height_px, canvas_camera.width_px, CV_8UC1);
+  draw_ground(canvas, world_from_camera);
+  for (std::size_t i = 0; i < pois_.size(); ++i) draw_tag(canvas, world_from_camera, i);
+  if (exposure != nullptr) blur_motion(canvas, world_from_camera, *exposure);
+  cv::Mat image = lens_.apply(canvas);
   if (params_.blur_sigma_px > 0.0) {
     cv::GaussianBlur(image, image, cv::Size(0, 0), params_.blur_sigma_px);
   }
-  if (params_.noise_sigma_gray > 0.0) {
-    if (noise_rng == nullptr) throw std::invalid_argument("render: noise needs an Rng");
+  const bool gain = params_.exposure_gain_sigma > 0.0, noise = params_.noise_sigma_gray > 0.0;
+  if ((gain || noise) && noise_rng == nullptr) {
+    throw std::invalid_argument("render: gain and noise need an Rng");
+  }
+  if (gain) {
+    const double g = std::exp(params_.exposure_gain_sigma * standard_normal(*noise_rng));
+    image.convertTo(image, CV_8U, g);  // saturating, as an over-exposed sensor
+  }
+  if (noise) {
     cv::RNG cv_rng((*noise_rng)());
     cv::Mat noise(image.size(), CV_32F);
     cv_rng.fill(noise, cv::RNG::NORMAL, 0.0, params_.noise_sigma_gray);
@@ -81,15 +95,70 @@ cv::Mat CameraRenderer::render(const Eigen::Isometry3d& world_from_camera, Rng* 
   return image;
 }
 
-cv::Mat CameraRenderer::render(const perception::BodyPose& body, Rng* noise_rng) const {
-  return render(perception::camera_pose_in_world(body, camera_), noise_rng);
+ExposurePoses CameraRenderer::exposure_poses(const perception::BodyPose& body,
+                                             const BodyMotion& motion) const {
+  const double half = 0.5 * params_.exposure_s;
+  perception::BodyPose start = body, end = body;
+  start.position_m -= half * motion.velocity_mps;
+  end.position_m += half * motion.velocity_mps;
+  start.yaw_rad -= half * motion.yaw_rate_radps;
+  end.yaw_rad += half * motion.yaw_rate_radps;
+  return {perception::camera_pose_in_world(start, camera_),
+          perception::camera_pose_in_world(end, camera_)};
+}
+
+cv::Mat CameraRenderer::render(const perception::BodyPose& body, Rng* noise_rng,
+                               const BodyMotion& motion) const {
+  const Eigen::Isometry3d pose = perception::camera_pose_in_world(body, camera_);
+  if (params_.exposure_s <= 0.0) return render(pose, noise_rng);
+  const ExposurePoses exposure = exposure_poses(body, motion);
+  return render(pose, noise_rng, &exposure);
+}
+
+void CameraRenderer::blur_motion(cv::Mat& canvas, const Eigen::Isometry3d& world_from_camera,
+                                 const ExposurePoses& exposure) const {
+  const CameraConfig& cam = lens_.canvas();
+  const cv::Mat sharp = canvas.clone();
+  const Eigen::Vector3d origin = world_from_camera.translation();
+  const Eigen::Vector3d axis = world_from_camera.linear().col(2);
+  if (axis.z() < -kMinRayDown && origin.z() > 0.0) {
+    blur_along(canvas, blur_displacement_px(cam, exposure, origin + (-origin.z() / axis.z()) * axis));
+  }
+  const cv::Rect whole(0, 0, canvas.cols, canvas.rows);
+  for (std::size_t i = 0; i < pois_.size(); ++i) {
+    const Eigen::Vector2d d = blur_displacement_px(cam, exposure, pois_[i].position);
+    if (d.norm() < kMinBlurPx) continue;
+    double min_x = 1e18, min_y = 1e18, max_x = -1e18, max_y = -1e18;
+    bool seen = true;
+    for (const auto& corner : bitmap_corners(i, tag36h11_layout().total_width)) {
+      const auto px = project_to_pixel(cam, world_from_camera, corner, 0.05);
+      if (!px) seen = false;
+      if (!px) break;
+      min_x = std::min(min_x, px->x());
+      max_x = std::max(max_x, px->x());
+      min_y = std::min(min_y, px->y());
+      max_y = std::max(max_y, px->y());
+    }
+    if (!seen || max_x < 0 || max_y < 0 || min_x > canvas.cols || min_y > canvas.rows) continue;
+    // The tag and the band its edges sweep; the kernel reads half its size beyond that.
+    const int pad = static_cast<int>(std::ceil(0.5 * d.norm())) + 2;
+    const cv::Rect target = cv::Rect(cv::Point(int(std::floor(min_x)) - pad, int(std::floor(min_y)) - pad),
+                                     cv::Point(int(std::ceil(max_x)) + pad, int(std::ceil(max_y)) + pad)) &
+                            whole;
+    const cv::Rect source =
+        cv::Rect(target.tl() - cv::Point(pad, pad), target.br() + cv::Point(pad, pad)) & whole;
+    if (target.area() == 0) continue;
+    cv::Mat local = sharp(source).clone();
+    blur_along(local, d);
+    local(target - source.tl()).copyTo(canvas(target));
+  }
 }
 
 void CameraRenderer::draw_ground(cv::Mat& image, const Eigen::Isometry3d& world_from_camera) const {
   const Eigen::Isometry3d camera_from_world = world_from_camera.inverse();
   const Eigen::Matrix3d& r = camera_from_world.linear();
   const Eigen::Vector3d& t = camera_from_world.translation();
-  const double f = camera_.focal_px, cx = camera_.cx_px, cy = camera_.cy_px;
+  const double f = lens_.canvas().focal_px, cx = lens_.canvas().cx_px, cy = lens_.canvas().cy_px;
   const cv::Matx33d k(f, 0, cx, 0, f, cy, 0, 0, 1);
   // Plane z = 0 to image: K [r1 r2 t]; texel (a, b) of the 2 x 2 tiled texture sits at
   // world origin_m + (a, b) * metres_per_px. The origin is a whole number of tiles (the
@@ -137,7 +206,7 @@ void CameraRenderer::draw_tag(cv::Mat& image, const Eigen::Isometry3d& world_fro
   cv::Point2f dst[4];
   double min_x = 1e18, min_y = 1e18, max_x = -1e18, max_y = -1e18;
   for (int c = 0; c < 4; ++c) {
-    const auto px = project_to_pixel(camera_, world_from_camera, corners[c], 0.05);
+    const auto px = project_to_pixel(lens_.canvas(), world_from_camera, corners[c], 0.05);
     if (!px) return;  // part of the marker is behind the camera
     dst[c] = cv::Point2f(float(px->x()), float(px->y()));
     min_x = std::min(min_x, px->x());
@@ -179,9 +248,9 @@ void CameraRenderer::draw_tag(cv::Mat& image, const Eigen::Isometry3d& world_fro
 bool CameraRenderer::any_poi_in_view(const Eigen::Isometry3d& world_from_camera) const {
   // Called for every camera every period: no allocation.
   const auto in_image = [&](const Eigen::Vector3d& p) {
-    const auto px = project_to_pixel(camera_, world_from_camera, p, 0.05);
-    return px && px->x() >= 0 && px->y() >= 0 && px->x() <= camera_.width_px &&
-           px->y() <= camera_.height_px;
+    const auto px = project_to_pixel(lens_.canvas(), world_from_camera, p, 0.05);
+    return px && px->x() >= 0 && px->y() >= 0 && px->x() <= lens_.canvas().width_px &&
+           px->y() <= lens_.canvas().height_px;
   };
   for (std::size_t i = 0; i < pois_.size(); ++i) {
     for (const auto& corner : bitmap_corners(i, tag36h11_layout().total_width)) {
@@ -198,7 +267,8 @@ std::vector<int> CameraRenderer::visible_pois(const Eigen::Isometry3d& world_fro
     const auto corners = bitmap_corners(i, tag36h11_layout().total_width);
     bool inside = true;
     for (const auto& c : corners) {
-      const auto px = project_to_pixel(camera_, world_from_camera, c, 0.05);
+      auto px = project_to_pixel(camera_, world_from_camera, c, 0.05);
+      if (px) px = perception::distort_pixel(camera_, *px);  // where the lens puts it
       if (!px || px->x() < 0 || px->y() < 0 || px->x() > camera_.width_px ||
           px->y() > camera_.height_px) {
         inside = false;

@@ -2,8 +2,9 @@
 // CameraRenderer: the sim's synthetic pinhole camera (issue: aerial observation). Renders
 // the textured ground plane z = 0 as a camera at a given pose sees it, with every POI
 // drawn as its tag36h11 marker of known side length at its pose (the tag's corners are
-// projected and its bitmap warped onto them), as an 8-bit gray image. Optional seeded
-// blur and noise.
+// projected and its bitmap warped onto them), as an 8-bit gray image. The sensing model
+// (issue 14) adds, in the order light meets them: motion blur over the exposure, the lens's
+// distortion (camera.distortion), the exposure's gain, and seeded sensor noise.
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 #include <vector>
@@ -12,6 +13,8 @@
 #include "common/perception/pose6.hpp"
 #include "common/scenario/scenario.hpp"
 #include "sim/camera/ground_texture.hpp"
+#include "sim/camera/lens_map.hpp"
+#include "sim/camera/motion_blur.hpp"
 
 namespace tcf::sim {
 
@@ -24,6 +27,17 @@ struct RenderParams {
   int supersample = 4;             ///< tag edges are rendered at this factor and averaged, 1..8
   double blur_sigma_px = 0.0;      ///< Gaussian blur of the whole frame (px), >= 0; 0 = off
   double noise_sigma_gray = 0.0;   ///< additive Gaussian noise (gray levels), >= 0; 0 = off
+  /// Exposure time (s), >= 0: the body's motion over it blurs the frame; 0 = off.
+  double exposure_s = 0.0;
+  /// Per-frame change of the exposure (auto-exposure hunting, light): the frame is scaled
+  /// by exp(N(0, sigma)), >= 0; 0 = off.
+  double exposure_gain_sigma = 0.0;
+};
+
+/// The body's velocity during the exposure (world frame), for motion blur.
+struct BodyMotion {
+  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
+  double yaw_rate_radps = 0.0;
 };
 
 class CameraRenderer {
@@ -33,11 +47,18 @@ class CameraRenderer {
   CameraRenderer(const CameraConfig& camera, std::vector<Poi> pois,
                  const RenderParams& params = {});
 
-  /// The frame seen from `world_from_camera` (^G H_CI, eq. 4.38). `noise_rng` drives the
-  /// image noise when noise_sigma_gray > 0 (required then).
-  cv::Mat render(const Eigen::Isometry3d& world_from_camera, Rng* noise_rng = nullptr) const;
-  /// Same, from the body pose and the camera's extrinsics (eq. 4.37).
-  cv::Mat render(const perception::BodyPose& body, Rng* noise_rng = nullptr) const;
+  /// The frame seen from `world_from_camera` (^G H_CI, eq. 4.38) at mid-exposure; blurred
+  /// by the camera's motion when `exposure` is given. `noise_rng` drives the gain and the
+  /// image noise when exposure_gain_sigma or noise_sigma_gray > 0 (required then).
+  cv::Mat render(const Eigen::Isometry3d& world_from_camera, Rng* noise_rng = nullptr,
+                 const ExposurePoses* exposure = nullptr) const;
+  /// Same, from the body pose and the camera's extrinsics (eq. 4.37), and with the motion
+  /// blur of `motion` over params.exposure_s.
+  cv::Mat render(const perception::BodyPose& body, Rng* noise_rng = nullptr,
+                 const BodyMotion& motion = {}) const;
+  /// The camera at the start and the end of the exposure of a body at `body` (mid-exposure)
+  /// moving with `motion`.
+  ExposurePoses exposure_poses(const perception::BodyPose& body, const BodyMotion& motion) const;
 
   /// Whether any part of any marker may appear in the frame seen from this pose (a corner
   /// or the centre projects inside the image).
@@ -47,16 +68,22 @@ class CameraRenderer {
   std::vector<int> visible_pois(const Eigen::Isometry3d& world_from_camera) const;
 
   const CameraConfig& camera() const { return camera_; }
+  const RenderParams& params() const { return params_; }
   const std::vector<Poi>& pois() const { return pois_; }
 
  private:
   void draw_ground(cv::Mat& image, const Eigen::Isometry3d& world_from_camera) const;
   void draw_tag(cv::Mat& image, const Eigen::Isometry3d& world_from_camera, std::size_t i) const;
+  /// Motion blur of the canvas: the ground by the kernel of the point on the optical axis,
+  /// each tag's neighbourhood by its centre's kernel.
+  void blur_motion(cv::Mat& canvas, const Eigen::Isometry3d& world_from_camera,
+                   const ExposurePoses& exposure) const;
   /// The 4 outer corners (white border included) of POI i's bitmap, world frame, in bitmap
   /// order: top-left, top-right, bottom-right, bottom-left.
   std::array<Eigen::Vector3d, 4> bitmap_corners(std::size_t i, double extent_cells) const;
 
   CameraConfig camera_;
+  LensMap lens_;         ///< the pinhole canvas (lens_.canvas()) and its distortion
   std::vector<Poi> pois_;
   RenderParams params_;
   GroundTexture ground_;

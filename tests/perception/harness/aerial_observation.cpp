@@ -1,34 +1,60 @@
 #include "tests/perception/harness/aerial_observation.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "common/perception/camera_model.hpp"
 
 namespace tcf::perception {
+namespace {
+
+sim::RenderParams render_params(sim::RenderParams render, const SensingModel& sensing) {
+  render.exposure_s = sensing.exposure_s;
+  render.exposure_gain_sigma = sensing.exposure_gain_sigma;
+  if (render.noise_sigma_gray <= 0.0) render.noise_sigma_gray = sensing.image_noise_gray;
+  return render;
+}
+
+/// The body's velocity at sample i by central differences of the trajectory.
+sim::BodyMotion motion_at(const Trajectory& t, std::size_t i) {
+  const std::size_t a = i > 0 ? i - 1 : i, b = i + 1 < t.size() ? i + 1 : i;
+  const double dt = t[b].time_s - t[a].time_s;
+  if (!(dt > 0.0)) return {};
+  const double dyaw = std::remainder(t[b].pose.yaw_rad - t[a].pose.yaw_rad, 2.0 * M_PI);
+  return {(t[b].pose.position_m - t[a].pose.position_m) / dt, dyaw / dt};
+}
+
+}  // namespace
 
 AerialObservationResult run_aerial_observation(const std::vector<ObservedUav>& uavs,
                                                const std::vector<Poi>& pois,
                                                const AerialObservationParams& params) {
   AerialObservationResult result;
   PoiLocalizerParams lp = params.localizer;
+  lp.undistort = params.sensing.undistort;
+  const sim::RenderParams render = render_params(params.render, params.sensing);
   for (const Poi& poi : pois) lp.tag_sizes_m.emplace(poi.tag_id, poi.size_m);
   std::vector<PoiEstimate> all;
   for (const ObservedUav& uav : uavs) {
-    const sim::CameraRenderer renderer(uav.camera, pois, params.render);
-    PoiLocalizer localizer(uav.camera, lp);
+    CameraConfig camera = uav.camera;
+    camera.distortion = params.sensing.lens;
+    const sim::CameraRenderer renderer(camera, pois, render);
+    PoiLocalizer localizer(camera, lp);
     Rng noise(params.noise_seed + static_cast<std::uint64_t>(uav.robot_id));
     Rng pose_noise(params.pose_noise_seed + static_cast<std::uint64_t>(uav.robot_id));
-    const long period = std::max(1, uav.camera.period_steps);
-    for (const TimedPose& sample : uav.trajectory) {
+    PoseErrorProcess pose_error(pose_error_model(params.pose_noise, params.sensing.pose));
+    const long period = std::max(1, camera.period_steps);
+    for (std::size_t i = 0; i < uav.trajectory.size(); ++i) {
+      const TimedPose& sample = uav.trajectory[i];
       if (sample.step % period != 0) continue;
-      const Eigen::Isometry3d camera_pose = camera_pose_in_world(sample.pose, uav.camera);
+      const Eigen::Isometry3d camera_pose = camera_pose_in_world(sample.pose, camera);
       if (params.skip_empty_frames && !renderer.any_poi_in_view(camera_pose)) {
         ++result.skipped_frames;
         continue;
       }
-      const cv::Mat frame = renderer.render(camera_pose, &noise);
-      const Eigen::Isometry3d believed =
-          camera_pose_in_world(perturbed(sample.pose, params.pose_noise, pose_noise), uav.camera);
+      const cv::Mat frame = renderer.render(sample.pose, &noise, motion_at(uav.trajectory, i));
+      const Eigen::Isometry3d believed = camera_pose_in_world(
+          pose_error.believed(sample.pose, sample.time_s, pose_noise), camera);
       localizer.process(frame, believed, sample.step, uav.robot_id);
       ++result.frames;
     }

@@ -37,7 +37,9 @@ OfflineRunResult run_offline(const OfflineRun& run) {
     }
     uavs.push_back({robot.id, *camera, out.trajectories[r]});
   }
-  out.observation = run_aerial_observation(uavs, out.pois, run.observation);
+  AerialObservationParams observation = run.observation;
+  observation.sensing = run.sensing.value_or(out.scenario.sensing);
+  out.observation = run_aerial_observation(uavs, out.pois, observation);
   return out;
 }
 

@@ -21,6 +21,8 @@ struct OfflineRun {
   std::vector<std::vector<int>> sequences;
   FlightParams flight;                  ///< synthetic flight settings
   AerialObservationParams observation;  ///< render, localise, filter, evaluate settings
+  /// The sensing model; unset: the scenario's (observation.sensing is replaced by it).
+  std::optional<SensingModel> sensing;
 };
 
 struct OfflineRunResult {
