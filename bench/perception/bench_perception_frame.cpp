@@ -1,7 +1,8 @@
 // bench_perception_frame: time of detection + localisation (PoiLocalizer::process) of one
 // 640x480 8-bit frame, and of rendering it (CameraRenderer::render). Frames come from the
 // offline flights of 16T-3R (Hector downward camera) and the RB5 replica (45 deg tracking
-// camera); only frames with at least one whole tag in view are timed. Both wall time and
+// camera), ideal and with the default sensing model (issue 14: lens, motion blur, gain,
+// noise; the localiser then also undistorts); only frames with a whole tag in view are timed. Both wall time and
 // the thread's CPU time are reported (the CPU time is robust to other load on a shared
 // machine); OpenCV runs single-threaded here so both measure one core. Prints JSON.
 
@@ -21,7 +22,7 @@
 #include "robot_agent/perception/camera_library.hpp"
 #include "robot_agent/perception/poi_localizer.hpp"
 #include "sim/camera/camera_renderer.hpp"
-#include "tests/perception/harness/synthetic_flight.hpp"
+#include "tests/perception/harness/aerial_observation.hpp"
 
 namespace {
 
@@ -48,17 +49,22 @@ nlohmann::json stats_ms(std::vector<double> ms) {
           {"max_ms", ms.back()}};
 }
 
-nlohmann::json run_case(const Case& c, int max_frames, int reps, double noise) {
+nlohmann::json run_case(const Case& c, int max_frames, int reps, double noise,
+                        const SensingModel& sensing) {
   const std::string root = TCF_SOURCE_DIR;
   Scenario scenario = load_scenario(root + "/" + c.scenario);
   const std::vector<Poi> pois = load_ground_truth_pois(root + "/" + c.pois);
   const auto trajectories = fly_sequences(scenario, c.sequences);
   CameraConfig camera = c.camera.empty() ? *scenario.params(scenario.robots[0].type).camera
                                          : load_camera(root + "/configs/cameras.yaml", c.camera);
+  camera.distortion = sensing.lens;
   sim::RenderParams rp;
-  rp.noise_sigma_gray = noise;
+  rp.noise_sigma_gray = noise > 0 ? noise : sensing.image_noise_gray;
+  rp.exposure_s = sensing.exposure_s;
+  rp.exposure_gain_sigma = sensing.exposure_gain_sigma;
   const sim::CameraRenderer renderer(camera, pois, rp);
   PoiLocalizerParams lp;
+  lp.undistort = sensing.undistort;
   if (noise > 0) lp.detector.quad_sigma = 0.8;
   PoiLocalizer localizer(camera, lp);
   Rng rng(3);
@@ -71,7 +77,7 @@ nlohmann::json run_case(const Case& c, int max_frames, int reps, double noise) {
       if (renderer.visible_pois(pose).empty()) continue;
       const auto t0 = Clock::now();
       const double c0 = thread_cpu_ms();
-      frames.push_back(renderer.render(pose, &rng));
+      frames.push_back(renderer.render(traj[k].pose, &rng, motion_at(traj, k)));
       render_cpu_ms.push_back(thread_cpu_ms() - c0);
       render_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
       poses.push_back(pose);
@@ -91,7 +97,8 @@ nlohmann::json run_case(const Case& c, int max_frames, int reps, double noise) {
   }
   return {{"case", c.name},
           {"image", {camera.width_px, camera.height_px}},
-          {"noise_sigma_gray", noise},
+          {"noise_sigma_gray", rp.noise_sigma_gray},
+          {"sensing", sensing_to_json(sensing)},
           {"frames", frames.size()},
           {"detections_per_frame", double(detections) / double(perceive_ms.size())},
           {"detect_and_localise_wall", stats_ms(perceive_ms)},
@@ -123,7 +130,11 @@ int main(int argc, char** argv) {
   nlohmann::json out = {{"benchmark", "perception_frame"}, {"cases", nlohmann::json::array()}};
   try {
     for (const Case& c : cases) {
-      for (double noise : {0.0, 8.0}) out["cases"].push_back(run_case(c, max_frames, reps, noise));
+      const SensingModel ideal = SensingModel::ideal();
+      for (double noise : {0.0, 8.0}) {
+        out["cases"].push_back(run_case(c, max_frames, reps, noise, ideal));
+      }
+      out["cases"].push_back(run_case(c, max_frames, reps, 0.0, SensingModel{}));
     }
   } catch (const InputError& e) {
     std::cerr << "bench_perception_frame: " << e.what() << "\n";

@@ -20,9 +20,10 @@ cv::Mat line_kernel(const Eigen::Vector2d& displacement_px) {
   const int half = static_cast<int>(std::ceil(0.5 * length)) + 1;
   const int size = 2 * half + 1;
   cv::Mat kernel = cv::Mat::zeros(size, size, CV_32F);
-  const int samples = std::max(2, static_cast<int>(std::ceil(4.0 * length)) + 1);
+  // The exposure as a uniform sweep: samples at the midpoints of equal time slices.
+  const int samples = std::max(2, static_cast<int>(std::ceil(4.0 * length)));
   for (int s = 0; s < samples; ++s) {
-    const double t = static_cast<double>(s) / (samples - 1) - 0.5;  // -1/2 .. 1/2
+    const double t = (s + 0.5) / samples - 0.5;  // in (-1/2, 1/2)
     const double x = half + t * displacement_px.x(), y = half + t * displacement_px.y();
     const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
     const double fx = x - x0, fy = y - y0;

@@ -24,7 +24,8 @@ Eigen::Vector2d blur_displacement_px(const CameraConfig& camera, const ExposureP
                                      const Eigen::Vector3d& world_point);
 
 /// Normalised CV_32F line kernel of one displacement: the segment from -d/2 to d/2 about the
-/// kernel's centre, sampled every 1/4 px and splatted bilinearly (sums to 1). Odd size,
+/// kernel's centre, sampled at the midpoints of
+/// slices of at most 1/4 px and splatted bilinearly (sums to 1). Odd size,
 /// 2 ceil(|d| / 2) + 3 on each side.
 cv::Mat line_kernel(const Eigen::Vector2d& displacement_px);
 

@@ -1,7 +1,8 @@
 // Aerial observation in the running fleet (thesis 6.1.2, 6.1.3): the sim renders the UAVs'
 // camera frames in lockstep, the agents localise the AprilTags, the coordinator fuses the
-// estimates into the report. Targets of issue 6: 16T-3R all 30 tags found, none spurious,
-// mean error <= 0.05 m, none above 0.15 m; RB5 replica mean <= 0.03 m; deterministic.
+// estimates into the report. Targets of issues 6 and 14, with the default sensing model
+// (pose error, lens, motion blur, noise): 16T-3R all 30 tags found, none spurious, mean
+// error <= 0.05 m, none above 0.15 m; RB5 replica mean <= 0.05 m; deterministic.
 #include <gtest/gtest.h>
 
 #include "common/scenario/scenario_io.hpp"
@@ -10,11 +11,11 @@
 namespace tcf::test {
 namespace {
 
-// The issue's 16T-3R targets with Gaussian image noise (sigma 8 gray levels) and an onboard
-// pose error (5 cm per axis, 0.02 rad, per frame), both seeded: image noise costs detections,
-// pose error moves the estimates, so this is the realistic case (the thesis's Gazebo run:
-// mean 0.241 m). The clean mission is checked by full_mission_test. The scenario carries its
-// 30 POIs (Table 6.4), so the cameras are on.
+// The issue's 16T-3R targets with the flags' heavier image noise (sigma 8 gray levels) and
+// white pose error (5 cm per axis, 0.02 rad, per frame, instead of the scenario's drifting
+// VIO-like bias) on top of the default lens and blur: image noise costs detections, pose
+// error moves the estimates (the thesis's Gazebo run: mean 0.241 m). The default model is
+// checked by full_mission_test. The scenario carries its 30 POIs (Table 6.4).
 TEST(AerialObservation, MultiUav16T3RFindsEveryTagAccuratelyWithImageAndPoseNoise) {
   const std::string out = fresh_dir("aerial_16T-3R_noise");
   ASSERT_EQ(load_scenario(scenario_path("16T-3R")).pois.size(), 30u);
@@ -46,7 +47,10 @@ TEST(AerialObservation, Rb5ReplicaIsAccurateAndDeterministic) {
   EXPECT_EQ(e["found"], e["pois"]);
   EXPECT_GT(e["pois"].get<int>(), 0);
   EXPECT_EQ(e["spurious"], 0);
-  EXPECT_LE(e["mean_error_m"].get<double>(), 0.03);
+  EXPECT_LE(e["mean_error_m"].get<double>(), 0.05);  // thesis, real RB5: 0.099 m
+  // The default sensing model ran (a perfect pinhole at the true pose gives ~0.2 mm).
+  EXPECT_EQ(report["sensing"]["model"], "default");
+  EXPECT_GT(e["mean_error_m"].get<double>(), 0.005);
   // Frames in lockstep: the same flight and the same estimates, bit for bit.
   EXPECT_TRUE(read_text(a + "/trajectory.jsonl") == read_text(b + "/trajectory.jsonl"));
   EXPECT_EQ(report["pois"], read_json(b + "/report.json")["pois"]);

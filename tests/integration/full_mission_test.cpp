@@ -98,7 +98,9 @@ TEST_P(FullMission, CompletesSafelyWithPlannedUsageAndPrerequisiteOrder) {
     }
     EXPECT_NEAR(actual, path_planned, 0.10 * path_planned) << "robot " << robot["id"];
   }
-  // Aerial observation (issue 6 targets): a scenario with POIs flies its UAV cameras.
+  // Aerial observation (issue 6 and 14 targets, with the default sensing model): a scenario
+  // with POIs flies its UAV cameras.
+  EXPECT_EQ(report["sensing"]["model"], "default");
   if (!scenario.pois.empty()) {
     ASSERT_TRUE(report.contains("poi_evaluation"));
     const nlohmann::json& e = report["poi_evaluation"];

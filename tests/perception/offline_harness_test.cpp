@@ -74,16 +74,18 @@ TEST(OfflineHarness, CameraPoseErrorPropagatesAndAveragesDown) {
 }
 
 TEST(OfflineHarness, Rb5ReplicaMeetsTheTarget) {
-  // Table A.10 flown with the 45 deg tracking camera; target mean <= 0.03 m (the thesis's
-  // simulation: 0.042 m, real flight 0.099 m).
+  // Table A.10 flown with the 45 deg tracking camera and the scenario's (default) sensing
+  // model; target mean <= 0.05 m (the thesis's simulation: 0.042 m, real flight 0.099 m).
   for (double noise : {0.0, 8.0}) {
     OfflineRun run;
     run.scenario = kRoot + "/configs/pois/rb5-replica-tasks.yaml";
     run.observation.render.noise_sigma_gray = noise;
     const OfflineRunResult r = run_offline(run);
+    EXPECT_EQ(r.scenario.sensing.model, "default");
     EXPECT_EQ(r.observation.evaluation.found, 6) << noise;
     EXPECT_EQ(r.observation.evaluation.spurious, 0);
-    EXPECT_LE(r.observation.evaluation.mean_error_m, 0.03);
+    EXPECT_LE(r.observation.evaluation.mean_error_m, 0.05);
+    EXPECT_GT(r.observation.evaluation.mean_error_m, 0.005);  // the pose error is in
     EXPECT_LE(r.observation.evaluation.max_error_m, 0.15);
   }
 }
@@ -91,7 +93,8 @@ TEST(OfflineHarness, Rb5ReplicaMeetsTheTarget) {
 TEST(OfflineHarness, Scenario16T3RMeetsTheTarget) {
   // The thesis's GrdGenTA sequences (Table 6.2) flown by the three Hectors with their
   // downward cameras, a frame every 5 steps (2 Hz; at 1 Hz Tag 17, at the edge of task
-  // 14's view, is seen too rarely). Target: all 30 tags, no spurious,
+  // 14's view, is seen too rarely), with the default sensing model (pose error, lens, blur,
+  // noise). Target: all 30 tags, no spurious,
   // mean <= 0.05 m, none above 0.15 m (thesis: mean 0.241 m, Tag 1 at 1.142 m).
   OfflineRun run;
   run.scenario = kRoot + "/configs/scenarios/16T-3R.yaml";
@@ -100,6 +103,8 @@ TEST(OfflineHarness, Scenario16T3RMeetsTheTarget) {
   run.sequences = {{6, 7, 8, 3, 2}, {9, 1, 10, 4}, {0, 12, 11, 14, 15, 5, 13}};
   const OfflineRunResult r = run_offline(run);
   const PoiEvaluation& ev = r.observation.evaluation;
+  EXPECT_EQ(r.scenario.sensing.model, "default");
+  EXPECT_GT(ev.mean_error_m, 0.005);  // ideal: 0.0002 m
   EXPECT_EQ(ev.pois, 30);
   EXPECT_EQ(ev.found, 30);
   EXPECT_EQ(ev.spurious, 0);

@@ -15,7 +15,8 @@ sim::RenderParams render_params(sim::RenderParams render, const SensingModel& se
   return render;
 }
 
-/// The body's velocity at sample i by central differences of the trajectory.
+}  // namespace
+
 sim::BodyMotion motion_at(const Trajectory& t, std::size_t i) {
   const std::size_t a = i > 0 ? i - 1 : i, b = i + 1 < t.size() ? i + 1 : i;
   const double dt = t[b].time_s - t[a].time_s;
@@ -23,8 +24,6 @@ sim::BodyMotion motion_at(const Trajectory& t, std::size_t i) {
   const double dyaw = std::remainder(t[b].pose.yaw_rad - t[a].pose.yaw_rad, 2.0 * M_PI);
   return {(t[b].pose.position_m - t[a].pose.position_m) / dt, dyaw / dt};
 }
-
-}  // namespace
 
 AerialObservationResult run_aerial_observation(const std::vector<ObservedUav>& uavs,
                                                const std::vector<Poi>& pois,

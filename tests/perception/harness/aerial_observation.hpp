@@ -51,6 +51,10 @@ struct AerialObservationResult {
   long skipped_frames = 0;  ///< camera-due frames with no marker in view (not rendered)
 };
 
+/// The body's velocity and yaw rate at sample i by central differences of the trajectory
+/// (what blurs its frame).
+sim::BodyMotion motion_at(const Trajectory& trajectory, std::size_t i);
+
 /// Runs the pipeline. The POIs are the world the renderer draws and the ground truth.
 AerialObservationResult run_aerial_observation(const std::vector<ObservedUav>& uavs,
                                                const std::vector<Poi>& pois,
