@@ -65,7 +65,7 @@ nlohmann::json run_case(const Case& c, int max_frames, int reps, double noise,
   const sim::CameraRenderer renderer(camera, pois, rp);
   PoiLocalizerParams lp;
   lp.undistort = sensing.undistort;
-  if (noise > 0) lp.detector.quad_sigma = 0.8;
+  if (rp.noise_sigma_gray > 0) lp.detector.quad_sigma = 0.8;  // as the agent does
   PoiLocalizer localizer(camera, lp);
   Rng rng(3);
   std::vector<cv::Mat> frames;

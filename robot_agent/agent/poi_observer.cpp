@@ -16,6 +16,9 @@ perception::PoiLocalizerParams localizer_params(const std::vector<Poi>& pois,
                                                 const SensingModel& sensing) {
   perception::PoiLocalizerParams params;
   params.undistort = sensing.undistort;
+  // The apriltag library's advice for noisy images: segmentation on a slightly blurred copy
+  // (without it the sensor noise makes many small components and doubles the time).
+  if (sensing.image_noise_gray > 0.0) params.detector.quad_sigma = 0.8;
   for (const Poi& poi : pois) params.tag_sizes_m.emplace(poi.tag_id, poi.size_m);
   return params;
 }

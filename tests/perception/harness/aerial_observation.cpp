@@ -31,6 +31,7 @@ AerialObservationResult run_aerial_observation(const std::vector<ObservedUav>& u
   AerialObservationResult result;
   PoiLocalizerParams lp = params.localizer;
   lp.undistort = params.sensing.undistort;
+  if (params.sensing.image_noise_gray > 0.0) lp.detector.quad_sigma = 0.8;  // as the agent
   const sim::RenderParams render = render_params(params.render, params.sensing);
   for (const Poi& poi : pois) lp.tag_sizes_m.emplace(poi.tag_id, poi.size_m);
   std::vector<PoiEstimate> all;
