@@ -51,9 +51,8 @@ std::vector<Row> rows() {
                    s.pose.position_white_m = 0.05;
                    s.pose.attitude_white_rad = 0.02;
                  })});
-  out.push_back({"attitude bias 0.02 rad only", only([&](SensingModel& s) {
-                   s.pose.attitude_bias_rad = 0.02;
-                 })});
+  out.push_back({"attitude bias 0.02 rad only",
+                 only([&](SensingModel& s) { s.pose.attitude_bias_rad = 0.02; })});
   for (double exposure : {0.008, 0.02, 0.04}) {
     out.push_back({"blur, exposure " + std::to_string(int(exposure * 1000)) + " ms only",
                    only([&](SensingModel& s) { s.exposure_s = exposure; })});
@@ -101,10 +100,10 @@ int main(int argc, char** argv) {
         run->sensing = row.sensing;
         const PoiEvaluation e = run_offline(*run).observation.evaluation;
         entry[run == &s16 ? "16T-3R" : "rb5-replica"] = {{"found", e.found},
-                                                          {"pois", e.pois},
-                                                          {"spurious", e.spurious},
-                                                          {"mean_error_m", e.mean_error_m},
-                                                          {"max_error_m", e.max_error_m}};
+                                                         {"pois", e.pois},
+                                                         {"spurious", e.spurious},
+                                                         {"mean_error_m", e.mean_error_m},
+                                                         {"max_error_m", e.max_error_m}};
         char cells[160];
         std::snprintf(cells, sizeof cells, " | %d/%d | %d | %.4f | %.4f", e.found, e.pois,
                       e.spurious, e.mean_error_m, e.max_error_m);

@@ -55,7 +55,8 @@ Eigen::Vector2d distort_normalised(const std::array<double, 4>& d, const Eigen::
 
 Eigen::Vector2d distort_pixel(const CameraConfig& camera, const Eigen::Vector2d& ideal_px) {
   const Eigen::Vector2d c(camera.cx_px, camera.cy_px);
-  return c + camera.focal_px * distort_normalised(camera.distortion, (ideal_px - c) / camera.focal_px);
+  return c +
+         camera.focal_px * distort_normalised(camera.distortion, (ideal_px - c) / camera.focal_px);
 }
 
 Eigen::Vector2d undistort_pixel(const CameraConfig& camera, const Eigen::Vector2d& distorted_px) {

@@ -37,8 +37,8 @@ bool has_distortion(const CameraConfig& camera);
 /// normalised coordinates x = (u - C_x) / f).
 Eigen::Vector2d distort_pixel(const CameraConfig& camera, const Eigen::Vector2d& ideal_px);
 
-/// The inverse of distort_pixel by Newton's method (to ~1e-12 px); valid where the lens does not fold back
-/// (the scenario reader checks that over the image).
+/// The inverse of distort_pixel by Newton's method (to ~1e-12 px); valid where the lens does not
+/// fold back (the scenario reader checks that over the image).
 Eigen::Vector2d undistort_pixel(const CameraConfig& camera, const Eigen::Vector2d& distorted_px);
 
 /// Angle between the optical axis and straight down (rad) when the body is level:

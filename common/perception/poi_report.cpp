@@ -244,11 +244,12 @@ std::vector<Poi> load_ground_truth_pois(const std::filesystem::path& path) {
 nlohmann::json sensing_to_json(const SensingModel& s) {
   const PoseErrorModel& p = s.pose;
   return {{"model", s.model},
-          {"pose", {{"position_white_m", p.position_white_m},
-                    {"attitude_white_rad", p.attitude_white_rad},
-                    {"position_bias_m", p.position_bias_m},
-                    {"attitude_bias_rad", p.attitude_bias_rad},
-                    {"bias_time_s", p.bias_time_s}}},
+          {"pose",
+           {{"position_white_m", p.position_white_m},
+            {"attitude_white_rad", p.attitude_white_rad},
+            {"position_bias_m", p.position_bias_m},
+            {"attitude_bias_rad", p.attitude_bias_rad},
+            {"bias_time_s", p.bias_time_s}}},
           {"lens", {{"k1", s.lens[0]}, {"k2", s.lens[1]}, {"p1", s.lens[2]}, {"p2", s.lens[3]}}},
           {"exposure_s", s.exposure_s},
           {"image_noise_gray", s.image_noise_gray},

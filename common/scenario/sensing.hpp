@@ -33,10 +33,10 @@ struct SensingModel {
   /// Brown-Conrady lens distortion [k1, k2, p1, p2] of every UAV camera (OpenCV's order and
   /// normalised-coordinate convention); the agent undistorts with the same calibration.
   std::array<double, 4> lens{-0.25, 0.07, 0.001, -0.0005};
-  double exposure_s = 0.008;           ///< exposure time: motion blur from the UAV's motion, >= 0
-  double image_noise_gray = 3.0;       ///< sensor noise, standard deviation (gray levels), >= 0
-  double exposure_gain_sigma = 0.1;    ///< per-frame auto-exposure change: gain = exp(N(0, s)), >= 0
-  bool undistort = true;               ///< the agent undistorts the detected corners
+  double exposure_s = 0.008;         ///< exposure time: motion blur from the UAV's motion, >= 0
+  double image_noise_gray = 3.0;     ///< sensor noise, standard deviation (gray levels), >= 0
+  double exposure_gain_sigma = 0.1;  ///< per-frame auto-exposure change: gain = exp(N(0, s)), >= 0
+  bool undistort = true;             ///< the agent undistorts the detected corners
 
   /// The exact camera at the exact pose: no error of any kind.
   static SensingModel ideal() {

@@ -19,7 +19,8 @@ void read_pose(const YamlField& field, PoseErrorModel& pose) {
   read("attitude_white_rad", pose.attitude_white_rad, 1.0);
   read("position_bias_m", pose.position_bias_m, 10.0);
   read("attitude_bias_rad", pose.attitude_bias_rad, 1.0);
-  if (field.has("bias_time_s")) pose.bias_time_s = field.child("bias_time_s").as_number_in(0.01, 1e6);
+  if (field.has("bias_time_s"))
+    pose.bias_time_s = field.child("bias_time_s").as_number_in(0.01, 1e6);
 }
 
 SensingModel base_model(const YamlField& field) {
@@ -55,7 +56,8 @@ SensingModel read_sensing(const YamlField& root) {
     for (int i = 0; i < 4; ++i) {
       const double limit = i < 2 ? 1.0 : 0.1;
       if (std::abs(k[i]) > limit) {
-        lens.element(i).fail(fmt::format("{} must be in [-{}, {}]", i < 2 ? "k" : "p", limit, limit));
+        lens.element(i).fail(
+            fmt::format("{} must be in [-{}, {}]", i < 2 ? "k" : "p", limit, limit));
       }
       s.lens[i] = k[i];
     }

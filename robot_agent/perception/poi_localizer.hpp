@@ -35,7 +35,8 @@ class PoiLocalizer {
   /// Throws InputError if the camera is invalid.
   explicit PoiLocalizer(const CameraConfig& camera, const PoiLocalizerParams& params = {});
 
-  /// Detects (on the distorted frame), undistorts and localises the tags in one 8-bit gray frame taken from `world_from_camera`
+  /// Detects (on the distorted frame), undistorts and localises the tags in one 8-bit gray frame
+  /// taken from `world_from_camera`
   /// (^G H_CI, eq. 4.38). Returns this frame's raw estimates and keeps them.
   std::vector<RawObservation> process(const cv::Mat& gray,
                                       const Eigen::Isometry3d& world_from_camera, long step = 0,

@@ -13,8 +13,9 @@ std::vector<Eigen::Vector2d> undistort_points(const CameraConfig& camera,
   const cv::Matx33d k(camera.focal_px, 0, camera.cx_px, 0, camera.focal_px, camera.cy_px, 0, 0, 1);
   const cv::Vec4d d(camera.distortion[0], camera.distortion[1], camera.distortion[2],
                     camera.distortion[3]);
-  cv::undistortPoints(in, out, k, d, cv::noArray(), k,
-                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
+  cv::undistortPoints(
+      in, out, k, d, cv::noArray(), k,
+      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
   std::vector<Eigen::Vector2d> result;
   result.reserve(out.size());
   for (const auto& p : out) result.emplace_back(p.x, p.y);

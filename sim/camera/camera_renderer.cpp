@@ -122,7 +122,8 @@ void CameraRenderer::blur_motion(cv::Mat& canvas, const Eigen::Isometry3d& world
   const Eigen::Vector3d origin = world_from_camera.translation();
   const Eigen::Vector3d axis = world_from_camera.linear().col(2);
   if (axis.z() < -kMinRayDown && origin.z() > 0.0) {
-    blur_along(canvas, blur_displacement_px(cam, exposure, origin + (-origin.z() / axis.z()) * axis));
+    blur_along(canvas,
+               blur_displacement_px(cam, exposure, origin + (-origin.z() / axis.z()) * axis));
   }
   const cv::Rect whole(0, 0, canvas.cols, canvas.rows);
   for (std::size_t i = 0; i < pois_.size(); ++i) {
@@ -142,9 +143,10 @@ void CameraRenderer::blur_motion(cv::Mat& canvas, const Eigen::Isometry3d& world
     if (!seen || max_x < 0 || max_y < 0 || min_x > canvas.cols || min_y > canvas.rows) continue;
     // The tag and the band its edges sweep; the kernel reads half its size beyond that.
     const int pad = static_cast<int>(std::ceil(0.5 * d.norm())) + 2;
-    const cv::Rect target = cv::Rect(cv::Point(int(std::floor(min_x)) - pad, int(std::floor(min_y)) - pad),
-                                     cv::Point(int(std::ceil(max_x)) + pad, int(std::ceil(max_y)) + pad)) &
-                            whole;
+    const cv::Rect target =
+        cv::Rect(cv::Point(int(std::floor(min_x)) - pad, int(std::floor(min_y)) - pad),
+                 cv::Point(int(std::ceil(max_x)) + pad, int(std::ceil(max_y)) + pad)) &
+        whole;
     const cv::Rect source =
         cv::Rect(target.tl() - cv::Point(pad, pad), target.br() + cv::Point(pad, pad)) & whole;
     if (target.area() == 0) continue;

@@ -83,7 +83,7 @@ class CameraRenderer {
   std::array<Eigen::Vector3d, 4> bitmap_corners(std::size_t i, double extent_cells) const;
 
   CameraConfig camera_;
-  LensMap lens_;         ///< the pinhole canvas (lens_.canvas()) and its distortion
+  LensMap lens_;  ///< the pinhole canvas (lens_.canvas()) and its distortion
   std::vector<Poi> pois_;
   RenderParams params_;
   GroundTexture ground_;

@@ -1,4 +1,6 @@
 // Motion blur (issue 14): the sweep of a point during the exposure and its line kernel.
+#include "sim/camera/motion_blur.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +8,6 @@
 
 #include "common/perception/camera_model.hpp"
 #include "sim/camera/camera_renderer.hpp"
-#include "sim/camera/motion_blur.hpp"
 #include "tests/perception/test_cameras.hpp"
 
 namespace tcf::sim {
@@ -31,8 +32,8 @@ TEST(MotionBlur, KernelLengthIsSpeedTimesExposureOverPixelSize) {
   EXPECT_NEAR(d.x(), 0.0, 1e-9);
   // Yawing at 2 rad/s: a point r px from the axis moves r * omega * T (here 160 px).
   const ExposurePoses yaw = renderer.exposure_poses(body, {{0.0, 0.0, 0.0}, 2.0});
-  const Eigen::Vector3d point = perception::camera_pose_in_world(body, c) *
-                                Eigen::Vector3d(160.0 / 320.0 * 2.0, 0.0, 2.0);
+  const Eigen::Vector3d point =
+      perception::camera_pose_in_world(body, c) * Eigen::Vector3d(160.0 / 320.0 * 2.0, 0.0, 2.0);
   EXPECT_NEAR(blur_displacement_px(c, yaw, point).norm(), 160.0 * 2.0 * 0.008, 1e-3);
 }
 

@@ -66,11 +66,13 @@ TEST(ScenarioSensing, bad_blocks_name_file_line_and_key) {
             file + ":4: sensing: unknown sensing model 'blurry' (default or ideal)");
   EXPECT_EQ(message_of([&] { parse_scenario(kHead + "sensing:\n  pose: {drift: 1}\n", kOrigin); }),
             file + ":5: sensing.pose.drift: unknown key");
-  EXPECT_NE(message_of([&] { parse_scenario(kHead + "sensing: {exposure_s: 2}\n", kOrigin); })
-                .find(":4: sensing.exposure_s: "),
+  EXPECT_NE(message_of([&] {
+              parse_scenario(kHead + "sensing: {exposure_s: 2}\n", kOrigin);
+            }).find(":4: sensing.exposure_s: "),
             std::string::npos);
-  EXPECT_NE(message_of([&] { parse_scenario(kHead + "sensing: {lens: [0, 0, 0]}\n", kOrigin); })
-                .find("sensing.lens: expected 4 numbers"),
+  EXPECT_NE(message_of([&] {
+              parse_scenario(kHead + "sensing: {lens: [0, 0, 0]}\n", kOrigin);
+            }).find("sensing.lens: expected 4 numbers"),
             std::string::npos);
   // k1 = -0.9 folds the hector camera's image back on itself before its corner.
   EXPECT_NE(message_of([&] {
@@ -81,7 +83,8 @@ TEST(ScenarioSensing, bad_blocks_name_file_line_and_key) {
 
 TEST(ScenarioSensing, the_writer_round_trips_every_model) {
   for (const std::string block :
-       {"", "sensing: ideal\n", "sensing: {pose: {attitude_bias_rad: 0.02}, image_noise_gray: 7}\n"}) {
+       {"", "sensing: ideal\n",
+        "sensing: {pose: {attitude_bias_rad: 0.02}, image_noise_gray: 7}\n"}) {
     const Scenario s = parse_scenario(kHead + block, kOrigin);
     EXPECT_EQ(parse_scenario(to_yaml(s), kOrigin).sensing, s.sensing) << to_yaml(s);
   }

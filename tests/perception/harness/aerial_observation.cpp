@@ -53,8 +53,8 @@ AerialObservationResult run_aerial_observation(const std::vector<ObservedUav>& u
         continue;
       }
       const cv::Mat frame = renderer.render(sample.pose, &noise, motion_at(uav.trajectory, i));
-      const Eigen::Isometry3d believed = camera_pose_in_world(
-          pose_error.believed(sample.pose, sample.time_s, pose_noise), camera);
+      const Eigen::Isometry3d believed =
+          camera_pose_in_world(pose_error.believed(sample.pose, sample.time_s, pose_noise), camera);
       localizer.process(frame, believed, sample.step, uav.robot_id);
       ++result.frames;
     }
