@@ -41,7 +41,8 @@ struct RobotAgent::Impl {
         velocity(participant, robot.id, robot.type, params) {
     if (params.camera) {
       observer = std::make_unique<PoiObserver>(participant, robot.id, *params.camera, scenario.pois,
-                                               config.pose_noise, config.pose_noise_seed);
+                                               scenario.sensing, config.pose_noise,
+                                               config.pose_noise_seed);
     }
   }
 
