@@ -6,6 +6,7 @@
 # CPU seconds, CPU microseconds per step and context switches per step.
 #
 #   bench/fleet/profile_fleet.sh SCENARIO [launch.sh options...]
+#   (TCF_LAUNCHER=path/to/launch.sh profiles another checkout's launcher, e.g. the one before)
 #
 # CPU time counts what each thread ran, so the breakdown holds on a loaded machine too; the
 # wall time and steps/s in the output do not. Sampling every 0.2 s misses at most the last
@@ -18,7 +19,7 @@ shift
 out="$(mktemp -d /tmp/tcf-profile.XXXXXX)"
 export CYCLONEDDS_URI="${CYCLONEDDS_URI:-file://$repo/configs/dds/loopback.xml}"
 start=$(date +%s.%N)
-bash "$repo/scripts/launch.sh" "$scenario" --out "$out" "$@" >"$out/launch.log" 2>&1 &
+bash "${TCF_LAUNCHER:-$repo/scripts/launch.sh}" "$scenario" --out "$out" "$@" >"$out/launch.log" 2>&1 &
 launcher=$!
 samples="$out/samples.txt"
 : >"$samples"

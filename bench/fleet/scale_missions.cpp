@@ -19,6 +19,7 @@ struct Mission {
   unsigned seed = 7;
   int agents_per_process = 1;
   int max_steps = 600;
+  std::vector<std::string> extra = {};  ///< more launcher options
 };
 
 double median(std::vector<double> v) {
@@ -93,10 +94,11 @@ nlohmann::json run_one(const Mission& m, int rounds, int& domain) {
     std::map<std::string, long> peaks;
     {
       MemorySampler sampler(out);
-      test::run_launcher(scenario, out, domain++,
-                         {"--camera", "off", "--max-steps", std::to_string(m.max_steps),
-                          "--agents-per-process", std::to_string(m.agents_per_process)},
-                         900.0);
+      std::vector<std::string> args = {"--camera", "off", "--max-steps",
+                                       std::to_string(m.max_steps), "--agents-per-process",
+                                       std::to_string(m.agents_per_process)};
+      args.insert(args.end(), m.extra.begin(), m.extra.end());
+      test::run_launcher(scenario, out, domain++, args, 900.0);
       launcher = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       peaks = sampler.peaks_kb();
     }
@@ -138,7 +140,9 @@ nlohmann::json run_scale_missions(const ScaleOptions& options) {
       {"100 robots, 10 processes of 10", 400, 100, 7, 10, 600},
   };
   if (options.thousand) {
-    missions.push_back({"1000 robots, 10 processes of 100", 4000, 1000, 11, 100, 300});
+    // GrdTA: the default GrdGenTA needs about 6 s at this size (docs/benchmarks/fleet.md).
+    missions.push_back(
+        {"1000 robots, 10 processes of 100", 4000, 1000, 11, 100, 300, {"--algorithm", "grdta"}});
   }
   nlohmann::json out = nlohmann::json::array();
   int domain = options.domain;
