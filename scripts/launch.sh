@@ -134,7 +134,7 @@ name="$(basename "$scenario")"
 name="${name%.*}"
 [ -n "$out" ] || out="$repo/out/$name"
 mkdir -p "$out/logs"
-rm -f "$out/report.json" "$out/trajectory.jsonl" "$out/pids"
+rm -f "$out/report.json" "$out/trajectory.jsonl" "$out/pids" "$out/dds/agents.xml"
 
 pids=()
 cleanup() {
@@ -192,29 +192,28 @@ check_bad_input() {
 
 # Agents talk only to the sim, the coordinator, the dashboard and tools, never to each other,
 # yet with the shared loopback profile every participant discovers every other one: O(N^2)
-# discovery traffic that keeps 100 agent processes from starting on 2 cores. So each agent
-# process gets the same profile with a participant index of its own (20, 21, ...) and, as
-# discovery peers, only the ports of indices 0-19, where the processes on loopback.xml's
-# automatic indices are (configs/dds/README.md). They still find every agent: their peer list
-# covers all indices, and an agent answers their discovery.
+# discovery traffic that keeps 100 agent processes from starting on 2 cores. So the agents
+# get the same profile with, as discovery peers, only participant indices 0-4 (the sim,
+# started first, has index 0). The coordinator, the dashboard and tools keep every index up
+# to 120 as peers: they find each agent, and the agent answers them (configs/dds/README.md).
 agent_dds=0
 [ -z "$hosts_config_dir" ] && [ "$CYCLONEDDS_URI" = "file://$repo/configs/dds/loopback.xml" ] &&
   agent_dds=1
-agent_index=20
-agent_config() {  # label -> AGENT_ENV
+agent_config() {  # -> AGENT_ENV
   AGENT_ENV=()
   [ "$agent_dds" -eq 1 ] || return 0
-  mkdir -p "$out/dds"
-  bash "$repo/scripts/lib/agent_dds_config.sh" "$repo/configs/dds/loopback.xml" "$domain" \
-    "$agent_index" >"$out/dds/$1.xml" || exit 2
-  AGENT_ENV=(env "CYCLONEDDS_URI=file://$out/dds/$1.xml")
-  agent_index=$((agent_index + 1))
+  if [ ! -f "$out/dds/agents.xml" ]; then
+    mkdir -p "$out/dds"
+    bash "$repo/scripts/lib/agent_dds_config.sh" "$repo/configs/dds/loopback.xml" "$domain" \
+      >"$out/dds/agents.xml" || exit 2
+  fi
+  AGENT_ENV=(env "CYCLONEDDS_URI=file://$out/dds/agents.xml")
 }
 
 start_agents() {
   if [ "$agents_per_process" -eq 1 ]; then
     for id in $robots; do
-      agent_config "r$id"
+      agent_config
       start_process "r$id" "${AGENT_ENV[@]}" "$bin/robot_agent" --id "$id" "${scenario_args[@]}" \
         "${dds_args[@]}" "${agent_args[@]}"
     done
@@ -227,7 +226,7 @@ start_agents() {
     if [ "${#group[@]}" -eq "$agents_per_process" ] || { [ -z "$id" ] && [ "${#group[@]}" -gt 0 ]; }; then
       local ids
       ids="$(IFS=,; echo "${group[*]}")"
-      agent_config "r${group[0]}-${group[-1]}"
+      agent_config
       start_process "r${group[0]}-${group[-1]}" "${AGENT_ENV[@]}" "$bin/robot_agent" --ids "$ids" \
         "${scenario_args[@]}" "${dds_args[@]}" "${agent_args[@]}"
       group=()
