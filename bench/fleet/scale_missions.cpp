@@ -49,7 +49,7 @@ class MemorySampler {
   explicit MemorySampler(std::string out) : out_(std::move(out)), thread_([this] { loop(); }) {}
   ~MemorySampler() {
     stop_ = true;
-    thread_.join();
+    if (thread_.joinable()) thread_.join();
   }
   std::map<std::string, long> peaks_kb() {
     stop_ = true;
@@ -94,8 +94,11 @@ nlohmann::json run_one(const Mission& m, int rounds, int& domain) {
     std::map<std::string, long> peaks;
     {
       MemorySampler sampler(out);
-      std::vector<std::string> args = {"--camera", "off", "--max-steps",
-                                       std::to_string(m.max_steps), "--agents-per-process",
+      std::vector<std::string> args = {"--camera",
+                                       "off",
+                                       "--max-steps",
+                                       std::to_string(m.max_steps),
+                                       "--agents-per-process",
                                        std::to_string(m.agents_per_process)};
       args.insert(args.end(), m.extra.begin(), m.extra.end());
       test::run_launcher(scenario, out, domain++, args, 900.0);

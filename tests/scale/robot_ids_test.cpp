@@ -15,10 +15,15 @@ TEST(RobotIds, ListsAndRanges) {
 }
 
 TEST(RobotIds, BadListsNameTheFlagAndTheReason) {
-  const std::vector<std::pair<std::string, std::string>> cases = {
-      {"", "empty"},         {"3-1", "is empty"},          {"1,1", "ascend"},
-      {"5,2", "ascend"},     {"a", "not a robot id"},      {"-1", "not a robot id"},
-      {"1,,2", "not a robot id"}, {"0-200000", "more than"}, {"2x", "not a robot id"}};
+  const std::vector<std::pair<std::string, std::string>> cases = {{"", "empty"},
+                                                                  {"3-1", "is empty"},
+                                                                  {"1,1", "ascend"},
+                                                                  {"5,2", "ascend"},
+                                                                  {"a", "not a robot id"},
+                                                                  {"-1", "not a robot id"},
+                                                                  {"1,,2", "not a robot id"},
+                                                                  {"0-200000", "more than"},
+                                                                  {"2x", "not a robot id"}};
   for (const auto& [text, reason] : cases) {
     try {
       parse_robot_ids(text, "--ids");

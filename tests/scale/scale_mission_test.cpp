@@ -16,8 +16,8 @@ std::string generated(const std::string& dir, int tasks, int robots, int seed, i
   const std::string path = dir + "/scenario.yaml";
   const std::string cmd = bin_dir() + "/tcf generate --tasks " + std::to_string(tasks) +
                           " --robots " + std::to_string(robots) + " --seed " +
-                          std::to_string(seed) + " --area " + std::to_string(area_m) +
-                          " --out " + path;
+                          std::to_string(seed) + " --area " + std::to_string(area_m) + " --out " +
+                          path;
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   return path;
 }
@@ -55,9 +55,8 @@ TEST(ScaleMission, HundredRobotsInFourProcessesCompleteEveryTask) {
   const std::string dir = fresh_dir("scale_hundred");
   const std::string scenario = generated(dir, 100, 100, 5, 60);
   const std::string out = dir + "/out";
-  ASSERT_EQ(run_launcher(scenario, out, 115, {"--camera", "off", "--agents-per-process", "25"},
-                         200.0),
-            0)
+  ASSERT_EQ(
+      run_launcher(scenario, out, 115, {"--camera", "off", "--agents-per-process", "25"}, 200.0), 0)
       << read_text(out + ".launch.log");
   EXPECT_EQ(agent_processes(out), 4);
   const nlohmann::json report = read_json(out + "/report.json");
