@@ -196,12 +196,10 @@ check_bad_input() {
 # get the same profile with, as discovery peers, only participant indices 0-4 (the sim,
 # started first, has index 0). The coordinator, the dashboard and tools keep every index up
 # to 120 as peers: they find each agent, and the agent answers them (configs/dds/README.md).
-agent_dds=0
-[ -z "$hosts_config_dir" ] && [ "$CYCLONEDDS_URI" = "file://$repo/configs/dds/loopback.xml" ] &&
-  agent_dds=1
-agent_config() {  # -> AGENT_ENV
+agent_config() {  # -> AGENT_ENV (after hosts_setup: emulated hosts have profiles of their own)
   AGENT_ENV=()
-  [ "$agent_dds" -eq 1 ] || return 0
+  [ -z "$hosts_config_dir" ] && [ "$CYCLONEDDS_URI" = "file://$repo/configs/dds/loopback.xml" ] ||
+    return 0
   if [ ! -f "$out/dds/agents.xml" ]; then
     mkdir -p "$out/dds"
     bash "$repo/scripts/lib/agent_dds_config.sh" "$repo/configs/dds/loopback.xml" "$domain" \
