@@ -196,12 +196,18 @@ void SystemMonitor::take_truth(MissionTracker* tracker) {
     view.min_clearance_m = msg.min_clearance_m;
     view.finished = msg.finished;
     view.end_reason = dds::text(msg.end_reason);
-    if (tracker != nullptr) {
+    // The done set only grows: a snapshot whose list is as long as the last one the tracker
+    // took whole adds nothing, so most steps cost O(1) here instead of O(done tasks). A list
+    // with a rejected id is taken again with the next snapshot.
+    if (tracker != nullptr && msg.done_tasks._length != done_seen_) {
+      bool all_taken = true;
       for (const int32_t id : dds::view(msg.done_tasks)) {
         if (auto reason = tracker->on_done(id)) {
           log::error("rejected done task in sim/truth step {}: {}", msg.step, *reason);
+          all_taken = false;
         }
       }
+      if (all_taken) done_seen_ = msg.done_tasks._length;
     }
     // Keep the newest; the last snapshot wins over anything older, and at one step the
     // real snapshot wins over its hold.

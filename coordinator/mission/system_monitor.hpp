@@ -91,6 +91,7 @@ class SystemMonitor {
   void take_poi_detections();
 
   const Scenario& scenario_;
+  std::uint32_t done_seen_ = 0;  ///< length of the last done list given to the tracker
   dds::Topic<tcf_msg_RobotAnnounce> announce_topic_;
   dds::Reader<tcf_msg_RobotAnnounce> announce_reader_;
   dds::Topic<tcf_msg_RobotState> state_topic_;

@@ -55,6 +55,7 @@ add_library(tcf_fuzz_validators STATIC
             ${TCF_SOURCE_DIR}/sim/command_check.cpp
             ${TCF_SOURCE_DIR}/sim/control_check.cpp
             ${TCF_SOURCE_DIR}/robot_agent/agent/sequence_check.cpp
+            ${TCF_SOURCE_DIR}/robot_agent/agent/local_truth_check.cpp
             ${TCF_SOURCE_DIR}/coordinator/mission/request_check.cpp
             ${TCF_SOURCE_DIR}/coordinator/mission/poi_sample_check.cpp)
 target_link_libraries(tcf_fuzz_validators PUBLIC tcf_fuzz_readers tcf_idl)

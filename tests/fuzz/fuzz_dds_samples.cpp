@@ -12,6 +12,7 @@
 #include "common/scenario/scenario_io.hpp"
 #include "coordinator/mission/poi_sample_check.hpp"
 #include "coordinator/mission/request_check.hpp"
+#include "robot_agent/agent/local_truth_check.hpp"
 #include "robot_agent/agent/sequence_check.hpp"
 #include "sim/command_check.hpp"
 #include "sim/control_check.hpp"
@@ -21,7 +22,7 @@
 namespace {
 using tcf::fuzz::require;
 
-enum Kind { kCommand, kControl, kSequence, kRequest, kEstimate, kDetections, kKinds };
+enum Kind { kCommand, kControl, kSequence, kRequest, kEstimate, kDetections, kLocalTruth, kKinds };
 
 const tcf::Scenario& scenario() {
   static const tcf::Scenario s =
@@ -103,6 +104,25 @@ void detections(const tcf_msg_PoiDetections& msg) {
   }
 }
 
+bool finite_robot(const tcf_msg_RobotTruth& r) {
+  return std::isfinite(r.pose.x + r.pose.y + r.pose.z + r.pose.yaw + r.velocity.vx + r.velocity.vy +
+                       r.velocity.vz + r.velocity.yaw_rate) &&
+         r.radius_m > 0.0 && r.body_radius_m >= 0.0;
+}
+
+void local_truth(const tcf_msg_LocalTruth& msg) {
+  if (tcf::agent::check_local_truth(msg, robot())) return;
+  require(msg.step >= 0 && msg.dt_s > 0.0 && std::isfinite(msg.dt_s + msg.time_s),
+          "accepted truth has a step and a finite time");
+  require(msg.self.robot_id == robot() && finite_robot(msg.self), "accepted truth is ours");
+  long long previous = -1;
+  for (const tcf_msg_RobotTruth& n : tcf::dds::view(msg.neighbours)) {
+    require(finite_robot(n) && n.robot_id != robot(), "accepted neighbour finite, not us");
+    require(n.robot_id > previous, "accepted neighbours ascend");
+    previous = n.robot_id;
+  }
+}
+
 template <class T>
 void run(const dds_topic_descriptor_t& desc, const std::uint8_t* data, std::size_t size, bool bswap,
          void (*check)(const T&)) {
@@ -164,6 +184,22 @@ void write_seeds(const std::filesystem::path& dir) {
   det.step = 9;
   tcf::dds::borrow(det.detections, found);
   write_seed(dir, kDetections, det, tcf_msg_PoiDetections_desc);
+  std::vector<tcf_msg_RobotTruth> near(2);
+  tcf_msg_LocalTruth truth{};
+  truth.robot_id = truth.self.robot_id = robot();
+  truth.self.radius_m = 0.3;
+  truth.step = 7;
+  truth.dt_s = 0.1;
+  truth.time_s = 0.7;
+  truth.plan_id = 1;
+  for (std::size_t i = 0; i < near.size(); ++i) {
+    near[i].robot_id = robot() + 1 + static_cast<int>(i);
+    near[i].radius_m = 0.3;
+    near[i].pose.x = 2.0 + i;
+  }
+  tcf::dds::borrow(truth.neighbours, near);
+  tcf::dds::borrow(truth.newly_done_tasks, done);
+  write_seed(dir, kLocalTruth, truth, tcf_msg_LocalTruth_desc);
 }
 }  // namespace
 
@@ -197,8 +233,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     case kEstimate:
       run(tcf_msg_PoiEstimate_desc, data, size, bswap, estimate);
       break;
-    default:
+    case kDetections:
       run(tcf_msg_PoiDetections_desc, data, size, bswap, detections);
+      break;
+    default:
+      run(tcf_msg_LocalTruth_desc, data, size, bswap, local_truth);
       break;
   }
   return 0;
