@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <functional>
 
 #include "common/core/error.hpp"
 #include "common/dds/log.hpp"
@@ -45,9 +46,8 @@ std::vector<int> parse_robot_ids(const std::string& text, const std::string& fla
     }
     for (int id = first; id <= last; ++id) ids.push_back(id);
   }
-  std::vector<int> sorted = ids;
-  std::sort(sorted.begin(), sorted.end());
-  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end() || sorted != ids) {
+  // Ascending without repeats is strictly increasing: no sorted copy needed.
+  if (std::adjacent_find(ids.begin(), ids.end(), std::greater_equal<>()) != ids.end()) {
     throw InputError(fmt::format("{}: '{}': ids must ascend without repeats", flag, text));
   }
   return ids;
