@@ -17,9 +17,10 @@ struct Neighbour {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
   double yaw_rad = 0.0;
-  double radius_m = 0.3;  ///< inflated radius the planners keep clear, m
+  double radius_m = 0.3;        ///< inflated radius the planners keep clear, m
   double body_radius_m = 0.16;  ///< physical radius, m
   bool lost = false;
+  bool standing = false;  ///< idle, waiting for a prerequisite, or lost: holds its position
 };
 
 struct Observation {
@@ -33,7 +34,7 @@ struct Observation {
   std::vector<Neighbour> neighbours;
   std::set<int> done_tasks;    ///< tasks reported done by any robot before step k
   std::set<int> failed_tasks;  ///< tasks reported failed (in their plan) before step k
-  bool finished = false;     ///< the sim has stopped
+  bool finished = false;       ///< the sim has stopped
   std::string end_reason;
 };
 

@@ -15,7 +15,8 @@ Neighbour neighbour_of(const tcf_msg_RobotTruth& r) {
           r.pose.yaw,
           r.radius_m,
           r.body_radius_m,
-          r.lost};
+          r.lost,
+          r.lost || r.phase == tcf_msg_PHASE_IDLE || r.phase == tcf_msg_PHASE_WAITING};
 }
 
 // Fills `obs` from a valid sample; the done and failed sets grow by the sample's changes.

@@ -155,7 +155,8 @@ bool StatusTaskManager::advance(const Observation& observation, RobotUsage& usag
       if (!prerequisites_done(observation)) return false;
       return start_travel(observation, usage_m);
     case Stage::kTravel:
-      if (!follower_->reached(follower_->path().waypoints.front(), observation.self)) return false;
+      if (!follower_->reached(follower_->path().waypoints.front(), observation.self, standing_))
+        return false;
       if (prerequisites_done(observation)) {
         start_performing(observation, usage_m);
       } else {
@@ -168,7 +169,7 @@ bool StatusTaskManager::advance(const Observation& observation, RobotUsage& usag
       start_performing(observation, usage_m);
       return true;
     case Stage::kActive:
-      if (!follower_->update(observation.self)) return false;
+      if (!follower_->update(observation.self, standing_)) return false;
       own_done_.insert(current_->id);
       progress_.done_tasks.push_back(current_->id);
       {
@@ -183,7 +184,7 @@ bool StatusTaskManager::advance(const Observation& observation, RobotUsage& usag
       stage_ = Stage::kIdle;
       return true;
     case Stage::kReturning:
-      if (!follower_->update(observation.self)) return false;
+      if (!follower_->update(observation.self, standing_)) return false;
       returned_ = true;
       follower_.reset();
       stage_ = Stage::kIdle;
@@ -192,7 +193,19 @@ bool StatusTaskManager::advance(const Observation& observation, RobotUsage& usag
   return false;
 }
 
+void StatusTaskManager::note_standing(const Observation& observation) {
+  standing_.clear();  // keeps its capacity: no allocation once the neighbourhood is known
+  for (const Neighbour& n : observation.neighbours) {
+    if (!n.standing) continue;
+    // A lost robot only keeps its body clear (RvoPlanner), so it covers only that much.
+    const double reach =
+        n.lost ? n.body_radius_m + params_.body_radius_m : n.radius_m + params_.radius_m;
+    standing_.push_back({n.position_m, reach});
+  }
+}
+
 void StatusTaskManager::update(const Observation& observation, RobotUsage& usage) {
+  note_standing(observation);
   // Every transition either consumes a task or moves one stage on, so this ends.
   while (advance(observation, usage)) {
   }

@@ -70,6 +70,8 @@ class StatusTaskManager {
   void start_performing(const Observation& observation, double usage_m);
   std::optional<int> failed_prerequisite(const Observation& observation) const;
   bool prerequisites_done(const Observation& observation) const;
+  /// The neighbours that hold their position, for the waypoint follower.
+  void note_standing(const Observation& observation);
 
   int robot_id_;
   RobotType type_;
@@ -82,6 +84,7 @@ class StatusTaskManager {
   Stage stage_ = Stage::kIdle;
   std::optional<Task> current_;
   std::optional<motion::WaypointFollower> follower_;
+  std::vector<motion::StandingRobot> standing_;  ///< this step's, see note_standing()
   long long start_step_ = -1;
   bool returned_ = false;
   std::set<int> own_done_;

@@ -13,7 +13,22 @@ WaypointFollower::WaypointFollower(TaskPath path, ArrivalTolerance tolerance)
   if (path_.waypoints.empty()) throw std::invalid_argument("WaypointFollower: empty path");
 }
 
-bool WaypointFollower::reached(const Waypoint& w, const RobotState& state) const {
+namespace {
+// `w` lies under a standing robot (in the plane and in height) and `state` touches it.
+bool covered_next_to(const Waypoint& w, const RobotState& state, const StandingRobot& s,
+                     double margin_m) {
+  const Eigen::Vector2d p = s.position_m.head<2>();
+  return (w.position_m.head<2>() - p).norm() < s.reach_m &&
+         std::abs(w.position_m.z() - s.position_m.z()) < s.reach_m &&
+         (state.position_m.head<2>() - p).norm() <= s.reach_m + margin_m;
+}
+}  // namespace
+
+bool WaypointFollower::reached(const Waypoint& w, const RobotState& state,
+                               std::span<const StandingRobot> standing) const {
+  for (const StandingRobot& s : standing) {
+    if (covered_next_to(w, state, s, tolerance_.blocked_margin_m)) return true;
+  }
   const Eigen::Vector2d d = w.position_m.head<2>() - state.position_m.head<2>();
   if (d.norm() > tolerance_.position_m) return false;
   if (tolerance_.check_height &&
@@ -27,8 +42,8 @@ bool WaypointFollower::reached(const Waypoint& w, const RobotState& state) const
   return true;
 }
 
-bool WaypointFollower::update(const RobotState& state) {
-  while (!done_ && reached(path_.waypoints[index_], state)) {
+bool WaypointFollower::update(const RobotState& state, std::span<const StandingRobot> standing) {
+  while (!done_ && reached(path_.waypoints[index_], state, standing)) {
     if (index_ + 1 == path_.waypoints.size()) {
       done_ = true;
     } else {

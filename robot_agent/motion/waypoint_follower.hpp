@@ -1,6 +1,8 @@
 #pragma once
 // Follows a task's waypoints and reports when the task is done (Section 4.2).
+#include <Eigen/Core>
 #include <cstddef>
+#include <span>
 
 #include "common/motion/kinematics.hpp"
 #include "common/motion/task_path.hpp"
@@ -9,10 +11,20 @@ namespace tcf::motion {
 
 /// When a waypoint counts as reached.
 struct ArrivalTolerance {
-  double position_m = 0.1;   ///< horizontal distance to the waypoint, > 0
-  double height_m = 0.15;    ///< vertical distance (only if check_height), > 0
-  double yaw_rad = 0.1;      ///< heading error, for waypoints that carry a yaw, > 0
-  bool check_height = true;  ///< false for ground robots (z is ignored)
+  double position_m = 0.1;        ///< horizontal distance to the waypoint, > 0
+  double height_m = 0.15;         ///< vertical distance (only if check_height), > 0
+  double yaw_rad = 0.1;           ///< heading error, for waypoints that carry a yaw, > 0
+  bool check_height = true;       ///< false for ground robots (z is ignored)
+  double blocked_margin_m = 0.1;  ///< a waypoint covered by a standing robot counts as reached
+                                  ///< within this gap of that robot, > 0
+};
+
+/// A robot that holds its position (idle, waiting or lost) near the path. Should it cover a
+/// waypoint, the robot could only circle it: the waypoint counts as reached once the robot
+/// is next to it, as CrowdPlanner's blocked goal (crowd_planner.hpp).
+struct StandingRobot {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  double reach_m = 0.6;  ///< its radius plus ours: closer than this the two touch, m, > 0
 };
 
 /// Walks a TaskPath: update() advances past every waypoint the robot has reached; the task
@@ -22,7 +34,7 @@ class WaypointFollower {
   WaypointFollower(TaskPath path, ArrivalTolerance tolerance);
 
   /// Advances with the robot's current state; returns done().
-  bool update(const RobotState& state);
+  bool update(const RobotState& state, std::span<const StandingRobot> standing = {});
 
   bool done() const { return done_; }
   /// The waypoint to drive to now (the last one once done).
@@ -30,8 +42,10 @@ class WaypointFollower {
   std::size_t index() const { return index_; }
   const TaskPath& path() const { return path_; }
 
-  /// Whether `state` is at waypoint `w` within the tolerances.
-  bool reached(const Waypoint& w, const RobotState& state) const;
+  /// Whether `state` is at waypoint `w` within the tolerances, or next to a standing robot
+  /// that covers it.
+  bool reached(const Waypoint& w, const RobotState& state,
+               std::span<const StandingRobot> standing = {}) const;
 
  private:
   TaskPath path_;

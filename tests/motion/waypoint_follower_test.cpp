@@ -44,5 +44,32 @@ TEST(WaypointFollower, ObservationNeedsHeightAndYaw) {
   EXPECT_TRUE(f.update(at(1.05, 1, 1.45, 0.45)));
 }
 
+// A robot parked on a patrol corner (the stall of `tcf generate --tasks 400 --robots 100
+// --seed 7`): the corner counts as reached once the patroller touches it, within the margin.
+TEST(WaypointFollower, CornerUnderAStandingRobotIsReachedNextToIt) {
+  TaskPath path;
+  path.type = TaskType::kD;
+  for (const auto& p : patrol_waypoints({0, 0}, 2.0)) path.waypoints.push_back({p, {}});
+  ArrivalTolerance tol;
+  tol.check_height = false;
+  WaypointFollower f(path, tol);
+  ASSERT_TRUE(f.update(at(-1, -1)) == false && f.index() == 1u);  // corner 0 by position
+  // Corner 1 is (-1, 1); a robot stands on it, reach 0.6 m, margin 0.1 m.
+  const StandingRobot parked{{-1.0, 1.0, 0.0}, 0.6};
+  const std::vector<StandingRobot> standing = {parked};
+  EXPECT_FALSE(f.update(at(-1, 0.25), standing));  // 0.75 m from it > 0.6 + 0.1
+  EXPECT_EQ(f.index(), 1u);
+  EXPECT_FALSE(f.update(at(-1, 0.32), standing));  // 0.68 m: touching, corner 1 passed
+  EXPECT_EQ(f.index(), 2u);
+  // A standing robot beside the corner (0.6 m from it) does not cover it.
+  const std::vector<StandingRobot> beside = {{{1.6, 1.0, 0.0}, 0.6}};
+  EXPECT_FALSE(f.update(at(1.0, 0.35), beside));
+  EXPECT_EQ(f.index(), 2u);
+  // Covering in the plane but 2 m above (a UAV over a UGV's corner) does not count either.
+  const std::vector<StandingRobot> above = {{{1.0, 1.0, 2.0}, 0.6}};
+  EXPECT_FALSE(f.update(at(1.0, 0.35), above));
+  EXPECT_EQ(f.index(), 2u);
+}
+
 }  // namespace
 }  // namespace tcf::motion

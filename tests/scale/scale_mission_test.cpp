@@ -71,5 +71,26 @@ TEST(ScaleMission, HundredRobotsInFourProcessesCompleteEveryTask) {
       prerequisite_violations(parsed, read_trajectory(out + "/trajectory.jsonl", parsed)).empty());
 }
 
+// The issue's own fleet, `tcf generate --tasks 400 --robots 100 --seed 7`: robots park on
+// other robots' patrol corners; before the follower counted a covered corner as reached
+// next to the parked robot, the patrollers circled them and the mission stalled.
+TEST(ScaleMission, GeneratedSeedSevenWithParkedRobotsOnCornersCompletes) {
+  const std::string dir = fresh_dir("scale_seed7");
+  const std::string path = dir + "/scenario.yaml";
+  const std::string cmd =
+      bin_dir() + "/tcf generate --tasks 400 --robots 100 --seed 7 --out " + path;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const std::string out = dir + "/out";
+  ASSERT_EQ(run_launcher(path, out, 116,
+                         {"--camera", "off", "--agents-per-process", "25", "--algorithm", "grdta"},
+                         200.0),
+            0)
+      << read_text(out + ".launch.log");
+  const nlohmann::json report = read_json(out + "/report.json");
+  EXPECT_TRUE(report["completed"].get<bool>()) << report["end_reason"];
+  EXPECT_EQ(report["tasks_done"], 400);
+  EXPECT_GT(report["min_clearance_m"].get<double>(), 0.0);
+}
+
 }  // namespace
 }  // namespace tcf::test
