@@ -18,9 +18,9 @@ CommandInbox::CommandInbox(const dds::Participant& participant, const Scenario& 
   answers_.resize(scenario.robots.size());
 }
 
-std::vector<dds_entity_t> CommandInbox::conditions() const {
+std::vector<dds_entity_t> CommandInbox::readers() const {
   std::vector<dds_entity_t> out;
-  for (const auto& reader : readers_) out.push_back(reader.data_available());
+  for (const auto& reader : readers_) out.push_back(reader.get());
   return out;
 }
 

@@ -19,8 +19,8 @@ class CommandInbox {
   /// Readers for every robot of the scenario, in scenario order.
   CommandInbox(const dds::Participant& participant, const Scenario& scenario);
 
-  /// Conditions to attach to a WaitSet (one per robot).
-  std::vector<dds_entity_t> conditions() const;
+  /// The readers, one per robot in scenario order (for an ArrivalGate).
+  std::vector<dds_entity_t> readers() const;
 
   /// Takes everything received; keeps commands stamped `step` of plan `plan_id` in the
   /// slot of their robot (index in scenario order); drops stale ones; rejects the rest.

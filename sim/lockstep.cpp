@@ -5,6 +5,7 @@
 #include <optional>
 #include <thread>
 
+#include "common/dds/arrival_gate.hpp"
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/sequence.hpp"
@@ -22,6 +23,7 @@ using Clock = std::chrono::steady_clock;
 // WaitSet args of the readers other than the commands (those carry their robot's index).
 constexpr dds_attach_t kMissionArg = -1;
 constexpr dds_attach_t kControlArg = -2;
+constexpr dds_attach_t kCommandsArg = -3;
 
 struct Lockstep::Impl {
   Impl(const dds::Participant& participant, const Scenario& scenario, World& world,
@@ -36,13 +38,16 @@ struct Lockstep::Impl {
         mission_topic(participant, topics::kMissionStatus),
         mission_reader(participant, mission_topic, dds::qos::latched()),
         waitset(participant),
+        commands_arrived(participant),
         reports(world.bodies().size()),
         revisions_at_hold(world.bodies().size(), 0) {
-    // Commands wake the sim with their robot's index, so a step takes only what came.
-    const std::vector<dds_entity_t> commands = inbox.conditions();
+    // Commands wake the sim once all that it waits for have come (not once per command),
+    // and name their robots' indices, so a step takes only what came.
+    const std::vector<dds_entity_t> commands = inbox.readers();
     for (std::size_t i = 0; i < commands.size(); ++i) {
-      waitset.attach(commands[i], static_cast<dds_attach_t>(i));
+      commands_arrived.watch(commands[i], static_cast<int>(i));
     }
+    waitset.attach(commands_arrived.condition(), kCommandsArg);
     waitset.attach(mission_reader.data_available(), kMissionArg);
     waitset.attach(control.data_available(), kControlArg);
   }
@@ -166,6 +171,7 @@ struct Lockstep::Impl {
   std::optional<std::string> gather(long long k, double timeout_s) {
     inbox.clear();
     const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
+    commands_arrived.drain(&arrived);  // whatever came so far, the full collect takes
     inbox.collect(k, plan_id);
     std::size_t pending = count_pending();
     for (;;) {
@@ -176,10 +182,11 @@ struct Lockstep::Impl {
       if (pending == 0) return std::nullopt;
       if (dds::stop_requested()) return "interrupted by a stop signal";
       if (Clock::now() >= deadline) break;
-      waitset.wait(deadline - Clock::now(), &triggered);
-      for (const dds_attach_t arg : triggered) {
-        if (arg < 0) continue;  // mission/status or sim/control: polled above
-        const auto i = static_cast<std::size_t>(arg);
+      commands_arrived.arm(pending);
+      waitset.wait(deadline - Clock::now());
+      commands_arrived.drain(&arrived);
+      for (const int index : arrived) {
+        const auto i = static_cast<std::size_t>(index);
         const bool had = inbox.answer(static_cast<int>(i)).has_value();
         inbox.collect_one(i, k, plan_id);
         if (!had && inbox.answer(static_cast<int>(i)) && !world.bodies()[i].lost) --pending;
@@ -321,9 +328,10 @@ struct Lockstep::Impl {
   dds::Topic<tcf_msg_MissionStatus> mission_topic;
   dds::Reader<tcf_msg_MissionStatus> mission_reader;
   dds::WaitSet waitset;
-  std::vector<RobotReport> reports;  // per body index
-  std::vector<int> done;             // sorted task ids reported done
-  std::vector<int> failed;           // sorted task ids reported failed
+  dds::ArrivalGate commands_arrived;  // after inbox: stops its listeners before the readers go
+  std::vector<RobotReport> reports;   // per body index
+  std::vector<int> done;              // sorted task ids reported done
+  std::vector<int> failed;            // sorted task ids reported failed
   // Found in the answers of the last step, sorted: what r<i>/truth of the next step carries.
   std::vector<int> newly_done, newly_failed;
   int plan_id = 0;
@@ -335,7 +343,7 @@ struct Lockstep::Impl {
   std::vector<int> revisions_at_hold;  // per body: poi_revision at the last hold
   int holds = 0;
   std::size_t lost_count = 0;                // robots marked lost so far
-  std::vector<dds_attach_t> triggered;       // of the last wait, reused
+  std::vector<int> arrived;                  // robot indices of the last drain, reused
   std::vector<motion::ControlInput> inputs;  // per step, reused
   std::vector<std::vector<int>> done_now;    // per step, reused
 };

@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "common/core/error.hpp"
+#include "common/dds/arrival_gate.hpp"
 #include "common/dds/log.hpp"
 #include "common/dds/shutdown.hpp"
 #include "common/dds/waitset.hpp"
@@ -67,21 +68,25 @@ AgentHost::AgentHost(const dds::Participant& participant, const Scenario& scenar
 AgentHost::~AgentHost() = default;
 
 int AgentHost::run() {
+  // The process wakes once every agent's truth of a step has come, not once per robot
+  // (ArrivalGate); the sweep below still polls each agent at least every second.
+  dds::ArrivalGate truth_arrived(participant_);
   dds::WaitSet waitset(participant_);
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     agents_[i]->announce();
-    waitset.attach(agents_[i]->data_available(), static_cast<dds_attach_t>(i));
+    truth_arrived.watch(agents_[i]->truth_reader(), static_cast<int>(i));
   }
+  waitset.attach(truth_arrived.condition());
   std::size_t active = agents_.size();
   int exit_code = 0;
-  std::vector<dds_attach_t> triggered;
+  std::vector<int> arrived;
   auto poll = [&](std::size_t i) {
     if (!agents_[i]) return;
     const AgentStatus status = agents_[i]->poll();
     if (status == AgentStatus::kRunning) return;
     if (status == AgentStatus::kFailed) exit_code = 1;
     // It leaves the fleet now: its writers go, so the coordinator sees its liveliness end.
-    waitset.detach(agents_[i]->data_available());
+    truth_arrived.unwatch(agents_[i]->truth_reader());
     agents_[i].reset();
     --active;
   };
@@ -98,10 +103,13 @@ int AgentHost::run() {
       next_sweep = std::chrono::steady_clock::now() +
                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(kSweep);
     } else {
-      for (const dds_attach_t i : triggered) poll(static_cast<std::size_t>(i));
+      for (const int i : arrived) poll(static_cast<std::size_t>(i));
     }
     if (active == 0) break;
-    waitset.wait(kSweep, &triggered);
+    // Each agent polled has taken all its truth: every live one now waits for one more.
+    truth_arrived.arm(active);
+    waitset.wait(kSweep);
+    truth_arrived.drain(&arrived);
   }
   return exit_code;
 }

@@ -21,7 +21,7 @@ class PoseReporter {
  public:
   PoseReporter(const dds::Participant& participant, int robot_id);
 
-  dds_entity_t data_available() const { return truth_reader_.data_available(); }
+  dds_entity_t truth_reader() const { return truth_reader_.get(); }
 
   /// Takes the snapshots received; returns the observation of step after_step + 1 (the sim
   /// starts at 0) or of the final snapshot, when valid, else nullptr. The observation lives

@@ -146,7 +146,7 @@ void RobotAgent::announce() {
   impl_->announce();
   impl_->last_truth = std::chrono::steady_clock::now();
 }
-dds_entity_t RobotAgent::data_available() const { return impl_->reporter.data_available(); }
+dds_entity_t RobotAgent::truth_reader() const { return impl_->reporter.truth_reader(); }
 AgentStatus RobotAgent::poll() { return impl_->poll(); }
 
 }  // namespace tcf::agent

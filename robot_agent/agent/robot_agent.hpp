@@ -47,8 +47,8 @@ class RobotAgent {
   int robot_id() const;
   /// Announces the robot on fleet/announce (once, before the first poll).
   void announce();
-  /// Condition that triggers when truth for this robot arrived (for a WaitSet).
-  dds_entity_t data_available() const;
+  /// The reader of this robot's r<i>/truth (for an ArrivalGate).
+  dds_entity_t truth_reader() const;
   /// Answers the step that arrived, if any; fails when no truth came for idle_timeout_s.
   AgentStatus poll();
 
