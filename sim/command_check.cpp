@@ -21,8 +21,8 @@ bool is_stale(const tcf_msg_VelocityCommand& msg, const CommandExpectation& expe
   return msg.step < expected.step && msg.robot_id == expected.robot_id && finite(msg);
 }
 
-Checked<Command> check_command(const tcf_msg_VelocityCommand& msg,
-                               const CommandExpectation& expected) {
+std::optional<std::string> check_command_into(const tcf_msg_VelocityCommand& msg,
+                                              const CommandExpectation& expected, Command* out) {
   const std::set<int>& task_ids = *expected.task_ids;
   if (msg.robot_id != expected.robot_id) return fmt::format("claims robot {}", msg.robot_id);
   if (msg.step > expected.step) {
@@ -39,11 +39,13 @@ Checked<Command> check_command(const tcf_msg_VelocityCommand& msg,
   if (msg.task_id != -1 && !task_ids.contains(msg.task_id)) {
     return fmt::format("unknown task id {}", msg.task_id);
   }
-  Command cmd;
+  Command& cmd = *out;
+  cmd.done_tasks.clear();
   for (const int32_t id : dds::view(msg.done_tasks)) {
     if (!task_ids.contains(id)) return fmt::format("unknown done task id {}", id);
     cmd.done_tasks.push_back(id);
   }
+  cmd.failed_tasks.clear();
   for (const int32_t id : dds::view(msg.failed_tasks)) {
     if (!task_ids.contains(id)) return fmt::format("unknown failed task id {}", id);
     cmd.failed_tasks.push_back(id);
@@ -57,6 +59,13 @@ Checked<Command> check_command(const tcf_msg_VelocityCommand& msg,
   cmd.usage_m = msg.usage_m;
   cmd.sequence_complete = msg.sequence_complete;
   cmd.poi_revision = msg.poi_revision;
+  return std::nullopt;
+}
+
+Checked<Command> check_command(const tcf_msg_VelocityCommand& msg,
+                               const CommandExpectation& expected) {
+  Command cmd;
+  if (auto reason = check_command_into(msg, expected, &cmd)) return std::move(*reason);
   return cmd;
 }
 

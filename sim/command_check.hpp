@@ -2,7 +2,9 @@
 // Validation of one <robot>/cmd_vel sample, pure (no DDS call) so that libFuzzer drives it:
 // the command of the robot the reader belongs to, answering step `step` of plan `plan_id`,
 // with finite numbers, a known phase and known task ids.
+#include <optional>
 #include <set>
+#include <string>
 #include <vector>
 
 #include "common/core/checked.hpp"
@@ -38,5 +40,10 @@ bool is_stale(const tcf_msg_VelocityCommand& msg, const CommandExpectation& expe
 /// The command converted, or why it is rejected.
 Checked<Command> check_command(const tcf_msg_VelocityCommand& msg,
                                const CommandExpectation& expected);
+
+/// The same into `out`, reusing its lists' storage (the sim's per-step path allocates
+/// nothing once warmed up); on rejection returns why, and `out` is unspecified.
+std::optional<std::string> check_command_into(const tcf_msg_VelocityCommand& msg,
+                                              const CommandExpectation& expected, Command* out);
 
 }  // namespace tcf::sim

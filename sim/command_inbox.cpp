@@ -1,5 +1,7 @@
 #include "sim/command_inbox.hpp"
 
+#include <algorithm>
+
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/topic_names.hpp"
@@ -16,6 +18,7 @@ CommandInbox::CommandInbox(const dds::Participant& participant, const Scenario& 
     readers_.emplace_back(participant, topics_.back(), dds::qos::lockstep());
   }
   answers_.resize(scenario.robots.size());
+  answered_.assign(scenario.robots.size(), 0);
 }
 
 std::vector<dds_entity_t> CommandInbox::readers() const {
@@ -28,9 +31,7 @@ void CommandInbox::add_task_ids(const std::vector<int>& ids) {
   task_ids_.insert(ids.begin(), ids.end());
 }
 
-void CommandInbox::clear() {
-  for (auto& answer : answers_) answer.reset();
-}
+void CommandInbox::clear() { std::fill(answered_.begin(), answered_.end(), 0); }
 
 void CommandInbox::collect(long long step, int plan_id) {
   for (std::size_t i = 0; i < readers_.size(); ++i) collect_one(i, step, plan_id);
@@ -41,12 +42,13 @@ void CommandInbox::collect_one(std::size_t i, long long step, int plan_id) {
     readers_[i].take_each([&](const tcf_msg_VelocityCommand& msg) {
       const CommandExpectation expected{robot_ids_[i], step, plan_id, &task_ids_};
       if (is_stale(msg, expected)) return;
-      Checked<Command> cmd = check_command(msg, expected);
-      if (const std::string* reason = rejection(cmd)) {
+      // Checked into scratch_, so that a rejected command leaves an accepted one intact.
+      if (auto reason = check_command_into(msg, expected, &scratch_)) {
         log::error("rejected command on {}: {}", readers_[i].topic_name(), *reason);
         return;
       }
-      answers_[i] = std::move(std::get<Command>(cmd));
+      std::swap(answers_[i], scratch_);
+      answered_[i] = 1;
     });
   }
 }

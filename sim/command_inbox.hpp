@@ -28,8 +28,11 @@ class CommandInbox {
   /// The same for the robot of index `i` only (its reader triggered).
   void collect_one(std::size_t i, long long step, int plan_id);
 
-  /// The command robot `index` sent for the step last collected, if any.
-  const std::optional<Command>& answer(int index) const { return answers_[index]; }
+  /// The command robot `index` sent for the step last collected; nullptr when none.
+  const Command* answer(int index) const {
+    return answered_[static_cast<std::size_t>(index)] ? &answers_[static_cast<std::size_t>(index)]
+                                                      : nullptr;
+  }
   /// Forgets all answers (call before waiting for the next step).
   void clear();
   /// Task ids added to the mission at run time (requests, POIs) become valid in commands.
@@ -40,7 +43,9 @@ class CommandInbox {
   std::set<int> task_ids_;
   std::vector<dds::Topic<tcf_msg_VelocityCommand>> topics_;
   std::vector<dds::Reader<tcf_msg_VelocityCommand>> readers_;
-  std::vector<std::optional<Command>> answers_;
+  std::vector<Command> answers_;  // per robot; storage reused from step to step
+  std::vector<char> answered_;    // per robot: answers_ holds this step's command
+  Command scratch_;               // a command being checked
 };
 
 }  // namespace tcf::sim

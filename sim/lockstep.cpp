@@ -187,7 +187,7 @@ struct Lockstep::Impl {
       commands_arrived.drain(&arrived);
       for (const int index : arrived) {
         const auto i = static_cast<std::size_t>(index);
-        const bool had = inbox.answer(static_cast<int>(i)).has_value();
+        const bool had = inbox.answer(static_cast<int>(i)) != nullptr;
         inbox.collect_one(i, k, plan_id);
         if (!had && inbox.answer(static_cast<int>(i)) && !world.bodies()[i].lost) --pending;
       }
@@ -241,15 +241,16 @@ struct Lockstep::Impl {
     log.write_step(world, log_reports(&done_now));
   }
 
-  std::vector<AgentReport> log_reports(std::vector<std::vector<int>>* done_ids = nullptr) const {
-    std::vector<AgentReport> out;
-    out.reserve(reports.size());
+  // The log's rows of this step, in rows_ (reused: no allocation per step once warmed up).
+  const std::vector<AgentReport>& log_reports(std::vector<std::vector<int>>* done_ids = nullptr) {
+    rows.resize(reports.size());
     for (std::size_t i = 0; i < reports.size(); ++i) {
-      AgentReport report{reports[i].task_id, phase_name(reports[i].phase), {}};
-      if (done_ids != nullptr && i < done_ids->size()) report.done_now.swap((*done_ids)[i]);
-      out.push_back(std::move(report));
+      rows[i].task_id = reports[i].task_id;
+      rows[i].phase = phase_name(reports[i].phase);
+      rows[i].done_now.clear();
+      if (done_ids != nullptr && i < done_ids->size()) rows[i].done_now.swap((*done_ids)[i]);
     }
-    return out;
+    return rows;
   }
 
   std::optional<std::string> finished_reason(long long k) const {
@@ -345,6 +346,7 @@ struct Lockstep::Impl {
   std::size_t lost_count = 0;                // robots marked lost so far
   std::vector<int> arrived;                  // robot indices of the last drain, reused
   std::vector<motion::ControlInput> inputs;  // per step, reused
+  std::vector<AgentReport> rows;             // the log's rows of a step, reused
   std::vector<std::vector<int>> done_now;    // per step, reused
 };
 
