@@ -4,13 +4,19 @@
 #   OUT/lenient.xml  its own governance turns access control off (as a middleware that
 #                    skips its local permission checks would behave)
 #   OUT/forged.xml   permissions granting it every topic, signed by a CA of its own
-#   tests/security/forge_intruder.sh CERTS OUT
+#   OUT/permissive.xml  (with PERMISSIVE_AC, the library of tests/security/permissive_ac.c)
+#                    its valid identity and permissions, but an access-control plugin that
+#                    allows every local check: it creates writers it is not granted, so only
+#                    the fleet's checks of remote writers and readers can refuse it
+#   tests/security/forge_intruder.sh CERTS OUT [PERMISSIVE_AC]
 set -euo pipefail
 certs="$(cd "${1:?CERTS folder missing}" && pwd)"
 mkdir -p "${2:?OUT folder missing}"
 out="$(cd "$2" && pwd)"
 repo="$(cd "$(dirname "$0")/../.." && pwd)"
 loopback="$repo/configs/dds/loopback.xml"
+permissive="${3:-}"
+[ -z "$permissive" ] || [ -f "$permissive" ] || { echo "forge_intruder: $permissive: not found" >&2; exit 2; }
 [ -f "$certs/intruder/cert.pem" ] || { echo "forge_intruder: $certs has no intruder identity" >&2; exit 2; }
 config="$(bash "$repo/scripts/lib/dds_config.sh" --base "$loopback" --secure "$certs" --identity intruder)"
 sign() {  # in out ca key
@@ -39,3 +45,9 @@ echo "$config" | sed -e "s|<PermissionsCA>file:$certs/ca.pem|<PermissionsCA>file
   -e "s|file:$certs/governance.p7s|file:$out/forged-governance.p7s|" \
   -e "s|file:$certs/intruder/permissions.p7s|file:$out/forged-permissions.p7s|" >"$out/forged.xml"
 grep -q "forged-permissions.p7s" "$out/forged.xml"
+
+# Permissive: the same valid documents, the stock access-control plugin inside the shim.
+if [ -n "$permissive" ]; then
+  echo "$config" | sed -E "s|<Library path=\"[^\"]*libdds_security_ac.so\" initFunction=\"init_access_control\" finalizeFunction=\"finalize_access_control\"/>|<Library path=\"$permissive\" initFunction=\"init_permissive_access_control\" finalizeFunction=\"finalize_permissive_access_control\"/>|" >"$out/permissive.xml"
+  grep -q "init_permissive_access_control" "$out/permissive.xml"
+fi

@@ -1,7 +1,8 @@
 // DDS Security: the fleet with the identities of scripts/make-certs.sh flies the same mission
 // bit for bit, shows no topic name and no payload to a capture, and accepts no sample from a
 // participant without an identity, with an identity but no permission, with its own checks
-// off, or with permissions it signed itself.
+// off, or with permissions it signed itself (and, in secure_remote_checks_test, with its own
+// middleware's checks skipped).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
