@@ -76,12 +76,8 @@ TEST(Secure, MissionIsUnchangedAndACaptureShowsNoTopicOrPayload) {
 
 TEST(Secure, WritersWithoutIdentityOrPermissionChangeNothing) {
   const std::string certs = make_certs("security_intruders", {"intruder"});
-  const std::string forged = fresh_dir("security_forged");
-  ASSERT_EQ(
-      run_command({"/bin/bash", source_dir() + "/tests/security/forge_intruder.sh", certs, forged},
-                  forged + "/forge.log", 60s),
-      0)
-      << read_text(forged + "/forge.log");
+  const std::string forged = forge_intruder(certs, "security_forged");
+  ASSERT_FALSE(::testing::Test::HasFailure());
   const std::string plain_out = fresh_dir("security_reference");
   ASSERT_EQ(run_launcher(scenario_path("6T-2R"), plain_out, 219), 0);
 
@@ -106,13 +102,7 @@ TEST(Secure, WritersWithoutIdentityOrPermissionChangeNothing) {
   intruders.kill_all();
 
   // No process saw a sample of theirs: a plain fleet logs a rejection for each (fault_test).
-  for (const std::string label : {"sim", "coordinator", "r0", "r1"}) {
-    const std::string log = read_text(out + "/logs/" + label + ".log");
-    EXPECT_EQ(log.find("rejected"), std::string::npos) << label << ":\n" << log;
-  }
-  EXPECT_TRUE(read_text(plain_out + "/trajectory.jsonl") == read_text(out + "/trajectory.jsonl"))
-      << "the mission changed";
-  EXPECT_TRUE(read_json(out + "/report.json")["pois"].empty());
+  expect_injections_changed_nothing(plain_out, out);
   // Why each was refused, by its own middleware or by the fleet's.
   EXPECT_NE(read_text(out + "/inject_granted_nothing.log").find("Not Allowed By Security"),
             std::string::npos);

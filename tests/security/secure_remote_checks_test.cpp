@@ -61,12 +61,8 @@ TEST(SecureRemoteChecks, FleetRefusesEndpointsAPermissiveMiddlewareCreated) {
     GTEST_SKIP() << "no permissive access-control shim (tests/security/permissive_ac.c needs "
                     "Cyclone's libdds_security_ac.so, Debian package libddsc0debian)";
   const std::string certs = make_certs("security_permissive", {"intruder"});
-  const std::string forged = fresh_dir("security_permissive_forged");
-  ASSERT_EQ(run_command({"/bin/bash", source_dir() + "/tests/security/forge_intruder.sh", certs,
-                         forged, permissive_ac},
-                        forged + "/forge.log", 60s),
-            0)
-      << read_text(forged + "/forge.log");
+  const std::string forged = forge_intruder(certs, "security_permissive_forged", permissive_ac);
+  ASSERT_FALSE(::testing::Test::HasFailure());
   const std::string plain_out = fresh_dir("security_permissive_reference");
   ASSERT_EQ(run_launcher(scenario_path("6T-2R"), plain_out, 150), 0);
 
@@ -91,9 +87,11 @@ TEST(SecureRemoteChecks, FleetRefusesEndpointsAPermissiveMiddlewareCreated) {
                    "--record", out + "/eavesdropped.jsonl"},
                   out + "/eavesdropper.log", {intruder_env});
   std::this_thread::sleep_for(1s);  // the injector's latched samples are waiting for readers
+  // Paced (the trajectory does not depend on it): the fleet's handshakes with the intruders,
+  // and so their refusals, happen while the mission runs, also on a loaded machine.
   const pid_t launcher =
-      group.start(launcher_argv("6T-2R", out, 151, {"--secure", certs}, 60), out + ".launch.log",
-                  {"CYCLONEDDS_URI=file://" + out + "/traced.xml"});
+      group.start(launcher_argv("6T-2R", out, 151, {"--secure", certs, "--rate-hz", "100"}, 60),
+                  out + ".launch.log", {"CYCLONEDDS_URI=file://" + out + "/traced.xml"});
   const std::optional<int> code = group.wait(launcher, 80s);
   std::ifstream pids(out + "/pids");
   std::map<pid_t, std::string> labels;
@@ -128,13 +126,7 @@ TEST(SecureRemoteChecks, FleetRefusesEndpointsAPermissiveMiddlewareCreated) {
   EXPECT_EQ(count_lines(out + "/eavesdropped.jsonl"), 0) << read_text(out + "/eavesdropped.jsonl");
 
   // No sample reached a validator, and nothing changed.
-  for (const std::string name : {"sim", "coordinator", "r0", "r1"}) {
-    const std::string log = read_text(out + "/logs/" + name + ".log");
-    EXPECT_EQ(log.find("rejected"), std::string::npos) << name << ":\n" << log;
-  }
-  EXPECT_TRUE(read_text(plain_out + "/trajectory.jsonl") == read_text(out + "/trajectory.jsonl"))
-      << "the mission changed";
-  EXPECT_TRUE(read_json(out + "/report.json")["pois"].empty());
+  expect_injections_changed_nothing(plain_out, out);
 
   // The refusals are the fleet's own access control's, of the intruders' endpoints only.
   ASSERT_EQ(labels.size(), 4u) << read_text(out + "/pids");
@@ -162,6 +154,8 @@ TEST(SecureRemoteChecks, FleetRefusesEndpointsAPermissiveMiddlewareCreated) {
   EXPECT_EQ(readers["sim"].count("sim/truth"), 1u);
   EXPECT_EQ(readers["coordinator"].count("mission/status"), 1u);
   EXPECT_EQ(participants.size(), 2u) << "refusals of endpoints not of the two intruders";
+  // The traces (about 10 MB) are kept only to diagnose a failure.
+  if (!::testing::Test::HasFailure()) std::filesystem::remove_all(out + "/trace");
 }
 
 }  // namespace
