@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Test tool: DDS configurations of an intruder into a fleet secured by scripts/make-certs.sh
 # CERTS, which has an identity "intruder" (signed by the fleet's CA, granted nothing):
-#   OUT/lenient.xml  its own governance turns access control off (as a middleware that
-#                    skips its local permission checks would behave)
+#   OUT/lenient.xml  its own governance turns access control off (signed by the fleet's CA,
+#                    but it no longer matches the fleet's governance)
 #   OUT/forged.xml   permissions granting it every topic, signed by a CA of its own
 #   OUT/permissive.xml  (with PERMISSIVE_AC, the library of tests/security/permissive_ac.c)
 #                    its valid identity and permissions, but an access-control plugin that
@@ -10,8 +10,10 @@
 #                    the fleet's checks of remote writers and readers can refuse it
 #   tests/security/forge_intruder.sh CERTS OUT [PERMISSIVE_AC]
 set -euo pipefail
-certs="$(cd "${1:?CERTS folder missing}" && pwd)"
-mkdir -p "${2:?OUT folder missing}"
+case "${1:-}" in -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
+[ $# -ge 2 ] && [ $# -le 3 ] || { echo "forge_intruder: CERTS OUT [PERMISSIVE_AC] (see --help)" >&2; exit 2; }
+certs="$(cd "$1" 2>/dev/null && pwd)" || { echo "forge_intruder: $1: CERTS folder not found" >&2; exit 2; }
+mkdir -p "$2"
 out="$(cd "$2" && pwd)"
 repo="$(cd "$(dirname "$0")/../.." && pwd)"
 loopback="$repo/configs/dds/loopback.xml"
