@@ -42,8 +42,10 @@ void TruthPublisher::publish(const World& world, int plan_id,
                              const std::string& end_reason, bool hold) {
   const auto& bodies = world.bodies();
   robots_.resize(bodies.size());
+  lost_.clear();
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const Body& b = bodies[i];
+    if (b.lost) lost_.push_back(b.id);
     tcf_msg_RobotTruth& r = robots_[i];
     r.robot_id = b.id;
     r.type = const_cast<char*>(to_string(b.type));  // static string, only read
@@ -81,6 +83,8 @@ void TruthPublisher::publish(const World& world, int plan_id,
   snapshot.finished = finished;
   snapshot.end_reason = dds::borrow(end_reason);
   snapshot.hold = hold;
+  std::sort(lost_.begin(), lost_.end());
+  dds::borrow(snapshot.lost_robots, lost_);
   writer_.write(snapshot);
 }
 

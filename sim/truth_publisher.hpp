@@ -60,6 +60,7 @@ class TruthPublisher {
   std::vector<int> near_;
   std::vector<tcf_msg_RobotTruth> neighbours_;
   std::vector<int32_t> done_, newly_done_, newly_failed_;
+  std::vector<int32_t> lost_;  // ids of lost robots, ascending (sim/truth lost_robots)
   int plan_id_ = 0;  // of the last publish()
 };
 

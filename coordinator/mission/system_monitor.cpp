@@ -1,5 +1,7 @@
 #include "coordinator/mission/system_monitor.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -162,40 +164,40 @@ void SystemMonitor::take_statuses(MissionTracker* tracker) {
   });
 }
 
+// Why a snapshot is refused: its step-level numbers and lost ids always; its robot entries
+// only when they are read (`with_robots`).
+std::optional<std::string> SystemMonitor::truth_rejection(const tcf_msg_TruthSnapshot& msg,
+                                                          bool with_robots) const {
+  if (!std::isfinite(msg.time_s) || !(msg.dt_s > 0.0) || !std::isfinite(msg.dt_s) ||
+      std::isnan(msg.min_separation_m) || std::isnan(msg.min_clearance_m)) {
+    return std::string("non-finite time, step length or separation");
+  }
+  for (const int32_t id : dds::view(msg.lost_robots)) {
+    if (scenario_.robot_index(id) < 0) return fmt::format("unknown lost robot id {}", id);
+  }
+  if (!with_robots) return std::nullopt;
+  for (const tcf_msg_RobotTruth& r : dds::view(msg.robots)) {
+    if (!finite_pose(r.pose) || !std::isfinite(r.usage_m) || !std::isfinite(r.travelled_m)) {
+      return fmt::format("robot {} has a non-finite pose", r.robot_id);
+    }
+    if (scenario_.robot_index(r.robot_id) < 0) {
+      return fmt::format("unknown robot id {}", r.robot_id);
+    }
+  }
+  return std::nullopt;
+}
+
 void SystemMonitor::take_truth(MissionTracker* tracker) {
   truth_reader_.take_each([&](const tcf_msg_TruthSnapshot& msg) {
     if (msg.plan_id <= 0) return;  // no mission yet
-    TruthView view;
-    view.step = msg.step;
-    view.plan_id = msg.plan_id;
-    view.hold = msg.hold;
-    view.time_s = msg.time_s;
-    view.dt_s = msg.dt_s;
-    for (const tcf_msg_RobotTruth& r : dds::view(msg.robots)) {
-      if (!finite_pose(r.pose) || !std::isfinite(r.usage_m) || !std::isfinite(r.travelled_m)) {
-        log::error("rejected sim/truth step {}: robot {} has a non-finite pose", msg.step,
-                   r.robot_id);
-        return;
-      }
-      if (scenario_.robot_index(r.robot_id) < 0) {
-        log::error("rejected sim/truth step {}: unknown robot id {}", msg.step, r.robot_id);
-        return;
-      }
-      if (r.lost) view.lost.insert(r.robot_id);
-      RobotTruthView& robot = view.robots[r.robot_id];
-      robot.position_m = Eigen::Vector3d(r.pose.x, r.pose.y, r.pose.z);
-      robot.task_id = r.task_id;
-      robot.phase = r.phase;
-      robot.usage_m = r.usage_m;
-      robot.poi_revision = r.poi_revision;
-      robot.lost = r.lost;
-      view.usage_m[r.robot_id] = r.usage_m;
-      view.travelled_m[r.robot_id] = r.travelled_m;
+    // Per step the coordinator follows the step, the hold, the end, the lost set and the
+    // done set: O(1) plus what changed. The robots' entries are read where it uses them, at
+    // a hold (the re-plan) and at the end (the report); between, fleet/state has them.
+    const bool with_robots = msg.hold || msg.finished;
+    if (auto reason = truth_rejection(msg, with_robots)) {
+      log::error("rejected sim/truth step {}: {}", msg.step, *reason);
+      return;
     }
-    view.min_separation_m = msg.min_separation_m;
-    view.min_clearance_m = msg.min_clearance_m;
-    view.finished = msg.finished;
-    view.end_reason = dds::text(msg.end_reason);
     // The done set only grows: a snapshot whose list is as long as the last one the tracker
     // took whole adds nothing, so most steps cost O(1) here instead of O(done tasks). A list
     // with a rejected id is taken again with the next snapshot.
@@ -211,12 +213,42 @@ void SystemMonitor::take_truth(MissionTracker* tracker) {
     }
     // Keep the newest; the last snapshot wins over anything older, and at one step the
     // real snapshot wins over its hold.
-    if (truth_ && view.step == truth_->step && view.hold && !truth_->hold) return;
-    if (!truth_ || view.step >= truth_->step || view.finished) {
-      if (truth_ && truth_->finished && !view.finished) return;
-      truth_ = std::move(view);
-    }
+    if (truth_ && msg.step == truth_->step && msg.hold && !truth_->hold) return;
+    if (truth_ && !(msg.step >= truth_->step || msg.finished)) return;
+    if (truth_ && truth_->finished && !msg.finished) return;
+    update_truth(msg, with_robots);
   });
+}
+
+void SystemMonitor::update_truth(const tcf_msg_TruthSnapshot& msg, bool with_robots) {
+  TruthView& view = truth_ ? *truth_ : truth_.emplace();
+  view.step = msg.step;
+  view.plan_id = msg.plan_id;
+  view.hold = msg.hold;
+  view.time_s = msg.time_s;
+  view.dt_s = msg.dt_s;
+  view.min_separation_m = msg.min_separation_m;
+  view.min_clearance_m = msg.min_clearance_m;
+  view.finished = msg.finished;
+  if (msg.finished) view.end_reason = dds::text(msg.end_reason);
+  // Robots are never found again once lost: the same length is the same set.
+  if (msg.lost_robots._length != view.lost.size()) {
+    view.lost.clear();
+    for (const int32_t id : dds::view(msg.lost_robots)) view.lost.insert(id);
+  }
+  if (!with_robots) return;
+  for (const tcf_msg_RobotTruth& r : dds::view(msg.robots)) {
+    RobotTruthView& robot = view.robots[r.robot_id];  // after the first time: no allocation
+    robot.position_m = Eigen::Vector3d(r.pose.x, r.pose.y, r.pose.z);
+    robot.task_id = r.task_id;
+    robot.phase = r.phase;
+    robot.usage_m = r.usage_m;
+    robot.poi_revision = r.poi_revision;
+    robot.lost = r.lost;
+    view.usage_m[r.robot_id] = r.usage_m;
+    view.travelled_m[r.robot_id] = r.travelled_m;
+  }
+  view.robots_step = msg.step;
 }
 
 std::vector<int> SystemMonitor::missing_announces() const {
