@@ -6,5 +6,5 @@ add_library(tcf_mission coordinator.cpp mission_planner.cpp mission_report.cpp
                         poi_sample_check.cpp request_check.cpp)
 target_include_directories(tcf_mission PUBLIC ${TCF_SOURCE_DIR})
 target_link_libraries(tcf_mission PUBLIC tcf_dds tcf_allocation tcf_motion_model
-                                         tcf_perception_common tcf_scenario
+                                         tcf_perception_common tcf_poi_messages tcf_scenario
                                          nlohmann_json::nlohmann_json PRIVATE fmt::fmt)

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/dds/sequence.hpp"
+#include "common/perception/poi_messages.hpp"
 
 namespace tcf::mission {
 namespace {
@@ -26,15 +27,7 @@ Checked<perception::PoiEstimate> check_poi_estimate(const tcf_msg_PoiEstimate& m
     return fmt::format("robot {}: tag {} not in tag36h11 (0..{})", msg.robot_id, msg.tag_id,
                        kMaxTagId);
   }
-  perception::PoiEstimate e;
-  e.id = msg.tag_id;
-  e.tag_id = msg.tag_id;
-  e.position_m = Eigen::Vector3d(msg.x, msg.y, msg.z);
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) e.covariance_m2(r, c) = msg.covariance_m2[3 * r + c];
-  }
-  e.observations = msg.observations;
-  return e;
+  return perception::from_message(msg);
 }
 
 Checked<std::vector<perception::RawObservation>> check_poi_detections(
@@ -52,13 +45,7 @@ Checked<std::vector<perception::RawObservation>> check_poi_detections(
       return fmt::format("robot {} step {}: tag {} not in tag36h11 (0..{})", msg.robot_id, msg.step,
                          d.tag_id, kMaxTagId);
     }
-    perception::RawObservation o;
-    o.tag_id = d.tag_id;
-    o.position_m = Eigen::Vector3d(d.x, d.y, d.z);
-    o.range_m = d.range_m;
-    o.step = static_cast<long>(msg.step);
-    o.robot_id = msg.robot_id;
-    out.push_back(o);
+    out.push_back(perception::from_message(d, msg.robot_id, msg.step));
   }
   return out;
 }

@@ -9,6 +9,7 @@
 #include "common/dds/shutdown.hpp"
 #include "common/dds/topic_names.hpp"
 #include "common/perception/camera_model.hpp"
+#include "common/perception/poi_messages.hpp"
 
 namespace tcf::agent {
 namespace {
@@ -99,8 +100,7 @@ void PoiObserver::publish_detections(const std::vector<perception::RawObservatio
   std::vector<tcf_msg_PoiDetection> detections;
   detections.reserve(seen.size());
   for (const perception::RawObservation& o : seen) {
-    detections.push_back(
-        {o.tag_id, o.position_m.x(), o.position_m.y(), o.position_m.z(), o.range_m});
+    detections.push_back(perception::to_message(o));
   }
   tcf_msg_PoiDetections msg{};
   msg.robot_id = robot_id_;
@@ -112,19 +112,7 @@ void PoiObserver::publish_detections(const std::vector<perception::RawObservatio
 void PoiObserver::publish_estimates(const std::vector<int>& tag_ids, long long step) {
   if (tag_ids.empty()) return;
   for (const perception::PoiEstimate& e : localizer_.estimates(tag_ids)) {
-    tcf_msg_PoiEstimate msg{};
-    msg.robot_id = robot_id_;
-    msg.tag_id = e.tag_id;
-    msg.x = e.position_m.x();
-    msg.y = e.position_m.y();
-    msg.z = e.position_m.z();
-    msg.observations = e.observations;
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) msg.covariance_m2[3 * r + c] = e.covariance_m2(r, c);
-    }
-    msg.step = step;
-    msg.revision = ++revision_;
-    estimate_writer_.write(msg);
+    estimate_writer_.write(perception::to_message(e, robot_id_, step, ++revision_));
   }
 }
 
