@@ -2,26 +2,16 @@
 // files that are no text files are refused with a message instead of read.
 #include <gtest/gtest.h>
 
-#include <functional>
-
-#include "common/core/error.hpp"
 #include "common/scenario/scenario_io.hpp"
 #include "common/scenario/yaml_reader.hpp"
+#include "tests/scenario/input_error.hpp"
 
 namespace tcf {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kOrigin = fs::path(TCF_SOURCE_DIR) / "configs/scenarios/inline.yaml";
-
-std::string message_of(const std::function<void()>& read) {
-  try {
-    read();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "accepted";
-}
+using scenario_test::kOrigin;
+using scenario_test::message_of;
 
 TEST(ScenarioInputs, names_that_need_quotes_round_trip) {
   Scenario s =

@@ -1,14 +1,14 @@
 // events:, poi_tasks: and the one-task reader parse_task_text / task_to_yaml.
 #include <gtest/gtest.h>
 
-#include "common/core/error.hpp"
 #include "common/scenario/scenario_io.hpp"
+#include "tests/scenario/input_error.hpp"
 
 namespace tcf {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kOrigin = fs::path(TCF_SOURCE_DIR) / "configs/scenarios/inline.yaml";
+using scenario_test::kOrigin;
 
 const char* kBase = R"(name: requests
 robots:
@@ -24,12 +24,7 @@ pois:
 Scenario with(const std::string& extra) { return parse_scenario(kBase + extra, kOrigin); }
 
 std::string message_of(const std::string& extra) {
-  try {
-    with(extra);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "accepted";
+  return scenario_test::message_of([&] { with(extra); });
 }
 
 TEST(Events, are_read_sorted_by_step_and_stable) {
@@ -132,12 +127,7 @@ TEST(ParseTaskText, reads_like_a_tasks_entry) {
 TEST(ParseTaskText, gives_file_less_key_reason_messages) {
   const Scenario s = with("");
   auto message = [&](const std::string& text) {
-    try {
-      parse_task_text(text, s);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+    return scenario_test::message_of([&] { parse_task_text(text, s); });
   };
   EXPECT_EQ(message("{id: 1, type: Q, location: [3, 4]}"), "task.type: unknown task type 'Q'");
   EXPECT_EQ(message("{id: 1, type: B, location: 3}"),

@@ -2,26 +2,16 @@
 // name the file, line and key, and the writer's round trip.
 #include <gtest/gtest.h>
 
-#include <functional>
-
-#include "common/core/error.hpp"
 #include "common/scenario/scenario_io.hpp"
+#include "tests/scenario/input_error.hpp"
 
 namespace tcf {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kOrigin = fs::path(TCF_SOURCE_DIR) / "configs/scenarios/inline.yaml";
+using scenario_test::kOrigin;
+using scenario_test::message_of;
 const std::string kHead = "name: x\nrobots: [{id: 0, type: alpha, start: [0, 0]}]\ntasks: []\n";
-
-std::string message_of(const std::function<void()>& read) {
-  try {
-    read();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "accepted";
-}
 
 TEST(ScenarioSensing, absent_is_the_default_model_and_every_uav_camera_gets_its_lens) {
   const Scenario s = parse_scenario(kHead, kOrigin);
