@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "common/core/command_line.hpp"
 #include "common/core/error.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/process.hpp"
@@ -83,11 +84,7 @@ int main(int argc, char** argv) {
                "Load and allocate as at start-up, print one JSON line (load_s, allocate_s, "
                "allocated, objective, planned makespan) and exit; no DDS");
   tcf::dds::add_dds_options(app, dds);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : tcf::kExitBadInput;
-  }
+  if (const auto code = tcf::parse_command_line(app, argc, argv)) return *code;
 
   return tcf::process::run_main("coordinator", [&] {
     config.allocation.algorithm = *tcf::alloc::algorithm_from_string(algorithm);

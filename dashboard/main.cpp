@@ -13,6 +13,7 @@
 #include <memory>
 #include <thread>
 
+#include "common/core/command_line.hpp"
 #include "common/core/error.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/shutdown.hpp"
@@ -180,12 +181,7 @@ int main(int argc, char** argv) {
                  "Plain mode: seconds between summary lines")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : tcf::kExitBadInput;
-  }
+  if (const auto code = tcf::parse_command_line(app, argc, argv)) return *code;
   tcf::dds::install_stop_handlers();
   try {
     return run(flags);

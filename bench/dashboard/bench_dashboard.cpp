@@ -10,8 +10,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "common/core/command_line.hpp"
 #include "common/core/cpu_time.hpp"
-#include "common/core/error.hpp"
 #include "dashboard/state/state_json.hpp"
 #include "dashboard/state/synthetic_fleet.hpp"
 #include "dashboard/state/web_frames.hpp"
@@ -121,12 +121,7 @@ int main(int argc, char** argv) {
   app.add_option("--repeats", repeats, "Runs; the fastest counts")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : tcf::kExitBadInput;
-  }
+  if (const auto code = tcf::parse_command_line(app, argc, argv)) return *code;
   std::cout << run(options, repeats).dump(2) << "\n";
   return 0;
 }
