@@ -9,6 +9,21 @@ namespace {
 
 double squared(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return (a - b).squaredNorm(); }
 
+// Labels p with the centre nearest to it (the first of equals; kept when none is nearer than
+// infinity) and returns the squared distance.
+double assign_nearest(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& centers,
+                      int& label) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int m = 0; m < static_cast<int>(centers.size()); ++m) {
+    const double d = squared(p, centers[m]);
+    if (d < best) {
+      best = d;
+      label = m;
+    }
+  }
+  return best;
+}
+
 // k-means++ seeding: each next centre drawn with probability proportional to D(x)^2.
 std::vector<Eigen::Vector2d> seed_plus_plus(const std::vector<Eigen::Vector2d>& points, int n,
                                             Rng& rng) {
@@ -43,14 +58,7 @@ KMeansResult lloyd(const std::vector<Eigen::Vector2d>& points, std::vector<Eigen
   r.labels.assign(points.size(), 0);
   for (int it = 0; it < params.max_iterations; ++it) {
     for (std::size_t i = 0; i < points.size(); ++i) {  // assignment step
-      double best = std::numeric_limits<double>::infinity();
-      for (int m = 0; m < n; ++m) {
-        const double d = squared(points[i], centers[m]);
-        if (d < best) {
-          best = d;
-          r.labels[i] = m;
-        }
-      }
+      assign_nearest(points[i], centers, r.labels[i]);
     }
     std::vector<Eigen::Vector2d> sums(n, Eigen::Vector2d::Zero());
     std::vector<int> counts(n, 0);
@@ -70,14 +78,7 @@ KMeansResult lloyd(const std::vector<Eigen::Vector2d>& points, std::vector<Eigen
   r.counts.assign(n, 0);
   r.inertia = 0.0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    double best = std::numeric_limits<double>::infinity();
-    for (int m = 0; m < n; ++m) {
-      const double d = squared(points[i], centers[m]);
-      if (d < best) {
-        best = d;
-        r.labels[i] = m;
-      }
-    }
+    const double best = assign_nearest(points[i], centers, r.labels[i]);
     ++r.counts[r.labels[i]];
     r.inertia += best;  // eq. 4.46
   }
