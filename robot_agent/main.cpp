@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/core/command_line.hpp"
 #include "common/core/error.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/process.hpp"
@@ -55,11 +56,7 @@ int main(int argc, char** argv) {
   app.add_option("--pose-noise-seed", config.pose_noise_seed, "Seed of that error (plus the id)")
       ->capture_default_str();
   tcf::dds::add_dds_options(app, dds);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : tcf::kExitBadInput;
-  }
+  if (const auto code = tcf::parse_command_line(app, argc, argv)) return *code;
   config.planner = *tcf::motion::planner_from_string(planner);
   if (id_option->count() == 0 && ids_option->count() == 0) {
     fmt::print(stderr, "robot_agent: --id or --ids is required (see --help)\n");

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "common/core/command_line.hpp"
 #include "common/core/error.hpp"
 #include "common/dds/log.hpp"
 #include "common/dds/participant.hpp"
@@ -76,11 +77,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.01, 86400.0))
       ->capture_default_str();
   tcf::dds::add_dds_options(app, dds);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : tcf::kExitBadInput;
-  }
+  if (const auto code = tcf::parse_command_line(app, argc, argv)) return *code;
 
   return tcf::process::run_main("sim", [&] {
     const tcf::Scenario scenario = tcf::process::load_scenario_arg(scenario_path, robots_csv);

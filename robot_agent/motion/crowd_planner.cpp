@@ -34,6 +34,14 @@ CrowdPlanner::CrowdPlanner(const CrowdParams& params)
 
 CrowdPlanner::~CrowdPlanner() = default;
 
+double CrowdPlanner::planning_radius(const AgentParams& params) const {
+  // A differential-drive ORCA agent keeps clear by its radius plus its tracking error bound
+  // (it may be that far off the holonomic path).
+  const bool ddr =
+      params.planner == Planner::kOrca && params.model == KinematicModel::kDifferentialDrive;
+  return params.radius_m + (ddr ? params_crowd_.ddr_tracking_error_m : 0.0);
+}
+
 std::size_t CrowdPlanner::at(int id) const {
   if (id < 0 || id >= size())
     throw std::out_of_range("CrowdPlanner: no agent " + std::to_string(id));
@@ -43,11 +51,8 @@ std::size_t CrowdPlanner::at(int id) const {
 void CrowdPlanner::set_radius(int id, double radius_m) {
   if (!(radius_m > 0.0)) throw std::invalid_argument("CrowdPlanner::set_radius: radius <= 0");
   const std::size_t i = at(id);
-  const AgentParams& params = params_[i];
-  const bool ddr =
-      params.planner == Planner::kOrca && params.model == KinematicModel::kDifferentialDrive;
   params_[i].radius_m = radius_m;
-  body_[i].radius = radius_m + (ddr ? params_crowd_.ddr_tracking_error_m : 0.0);
+  body_[i].radius = planning_radius(params_[i]);
 }
 
 int CrowdPlanner::add_agent(const Eigen::Vector2d& position_m, const AgentParams& params,
@@ -65,12 +70,8 @@ int CrowdPlanner::add_agent(const Eigen::Vector2d& position_m, const AgentParams
   new_vel_.emplace_back(0.0, 0.0);
   heading_vel_.emplace_back(0.0, 0.0);
   yaw_.push_back(yaw_rad);
-  // A differential-drive ORCA agent keeps clear by its radius plus its tracking error bound
-  // (it may be that far off the holonomic path).
-  const bool ddr =
-      params.planner == Planner::kOrca && params.model == KinematicModel::kDifferentialDrive;
   Body body{};
-  body.radius = params.radius_m + (ddr ? params_crowd_.ddr_tracking_error_m : 0.0);
+  body.radius = planning_radius(params);
   body.flags = params.cooperative ? kCooperative : 0;
   body_.push_back(body);
   has_goal_.push_back(0);

@@ -98,7 +98,6 @@ class CrowdPlanner {
   const Eigen::Vector2d& position(int id) const { return pos_[at(id)]; }
   const Eigen::Vector2d& velocity(int id) const { return vel_[at(id)]; }
   double yaw(int id) const { return yaw_[at(id)]; }
-  const AgentParams& params(int id) const { return params_[at(id)]; }
   /// At the goal, or stopped next to an agent settled on it (as of the last compute).
   bool arrived(int id) const { return arrived_[at(id)] != 0; }
   bool all_arrived() const;
@@ -120,6 +119,8 @@ class CrowdPlanner {
     std::vector<int> leaves;  ///< candidate k-d tree leaves of the current work item
   };
   std::size_t at(int id) const;
+  /// R_i as the planners keep it clear (Body::radius).
+  double planning_radius(const AgentParams& params) const;
   void prepare();
   /// Phase 1 for agent i; `leaves` (or nullptr: full search) restricts the neighbour search.
   void compute_one(std::size_t i, Scratch& s, const std::vector<int>* leaves);
