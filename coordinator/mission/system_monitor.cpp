@@ -7,37 +7,10 @@
 #include "common/dds/qos.hpp"
 #include "common/dds/sequence.hpp"
 #include "common/dds/topic_names.hpp"
+#include "coordinator/mission/fleet_sample_check.hpp"
 #include "coordinator/mission/poi_sample_check.hpp"
 
 namespace tcf::mission {
-namespace {
-bool finite_pose(const tcf_msg_Pose& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.roll) &&
-         std::isfinite(p.pitch) && std::isfinite(p.yaw);
-}
-
-std::optional<TaskPhase> phase_of(tcf_msg_TaskState state) {
-  switch (state) {
-    case tcf_msg_TASK_ASSIGNED:
-      return TaskPhase::kAssigned;
-    case tcf_msg_TASK_TRAVELLING:
-      return TaskPhase::kTravelling;
-    case tcf_msg_TASK_WAITING:
-      return TaskPhase::kWaiting;
-    case tcf_msg_TASK_ACTIVE:
-      return TaskPhase::kActive;
-    case tcf_msg_TASK_DONE:
-      return TaskPhase::kDone;
-    case tcf_msg_TASK_FAILED:
-      return TaskPhase::kFailed;
-    case tcf_msg_TASK_CANCELLED:
-      return TaskPhase::kCancelled;
-  }
-  return std::nullopt;
-}
-
-}  // namespace
-
 SystemMonitor::SystemMonitor(const dds::Participant& participant, const Scenario& scenario)
     : scenario_(scenario),
       announce_topic_(participant, topics::kAnnounce),
@@ -97,19 +70,8 @@ void SystemMonitor::take_poi_estimates() {
 
 void SystemMonitor::take_announces() {
   announce_reader_.take_each([&](const tcf_msg_RobotAnnounce& msg) {
-    const int index = scenario_.robot_index(msg.robot_id);
-    if (index < 0) {
-      log::error("rejected fleet/announce: unknown robot id {}", msg.robot_id);
-      return;
-    }
-    const Robot& robot = scenario_.robots[static_cast<std::size_t>(index)];
-    if (dds::text(msg.type) != to_string(robot.type)) {
-      log::error("rejected fleet/announce of robot {}: type '{}' but the scenario says '{}'",
-                 msg.robot_id, dds::text(msg.type), to_string(robot.type));
-      return;
-    }
-    if (!finite_pose(msg.start) || std::isnan(msg.capacity_m)) {
-      log::error("rejected fleet/announce of robot {}: non-finite pose or capacity", msg.robot_id);
+    if (auto reason = check_announce(msg, scenario_)) {
+      log::error("rejected fleet/announce: {}", *reason);
       return;
     }
     if (announced_.insert(msg.robot_id).second) {
@@ -124,12 +86,8 @@ void SystemMonitor::take_states() {
   };
   state_reader_.take_each_noting_lost(
       [&](const tcf_msg_RobotState& msg) {
-        if (scenario_.robot_index(msg.robot_id) < 0) {
-          log::error("rejected fleet/state: unknown robot id {}", msg.robot_id);
-          return;
-        }
-        if (!finite_pose(msg.pose) || !std::isfinite(msg.usage_m)) {
-          log::error("rejected fleet/state of robot {}: non-finite pose or usage", msg.robot_id);
+        if (auto reason = check_state(msg, scenario_)) {
+          log::error("rejected fleet/state of robot {}: {}", msg.robot_id, *reason);
           return;
         }
         RobotView& view = robots_[msg.robot_id];
@@ -145,18 +103,15 @@ void SystemMonitor::take_states() {
 
 void SystemMonitor::take_statuses(MissionTracker* tracker) {
   status_reader_.take_each([&](const tcf_msg_TaskStatus& msg) {
-    if (scenario_.task_index(msg.task_id) < 0) {
-      log::error("rejected mission/task_status: unknown task id {}", msg.task_id);
+    const auto phase = check_status(msg, scenario_);
+    if (const std::string* reason = rejection(phase)) {
+      log::error("rejected mission/task_status: {}", *reason);
       return;
     }
     if (tracker == nullptr) return;
-    const auto phase = phase_of(msg.state);
-    if (!phase) {
-      log::error("rejected mission/task_status of task {}: unknown state", msg.task_id);
-      return;
-    }
-    if (auto reason = tracker->on_status(msg.task_id, msg.robot_id, msg.plan_id, *phase,
-                                         msg.start_step, msg.finish_step)) {
+    if (auto reason =
+            tracker->on_status(msg.task_id, msg.robot_id, msg.plan_id, std::get<TaskPhase>(phase),
+                               msg.start_step, msg.finish_step)) {
       log::error("rejected mission/task_status from robot {}: {}", msg.robot_id, *reason);
     }
   });
@@ -165,6 +120,10 @@ void SystemMonitor::take_statuses(MissionTracker* tracker) {
 void SystemMonitor::take_truth(MissionTracker* tracker) {
   truth_reader_.take_each([&](const tcf_msg_TruthSnapshot& msg) {
     if (msg.plan_id <= 0) return;  // no mission yet
+    if (auto reason = check_truth(msg, scenario_)) {
+      log::error("rejected sim/truth step {}: {}", msg.step, *reason);
+      return;
+    }
     TruthView view;
     view.step = msg.step;
     view.plan_id = msg.plan_id;
@@ -172,15 +131,6 @@ void SystemMonitor::take_truth(MissionTracker* tracker) {
     view.time_s = msg.time_s;
     view.dt_s = msg.dt_s;
     for (const tcf_msg_RobotTruth& r : dds::view(msg.robots)) {
-      if (!finite_pose(r.pose) || !std::isfinite(r.usage_m) || !std::isfinite(r.travelled_m)) {
-        log::error("rejected sim/truth step {}: robot {} has a non-finite pose", msg.step,
-                   r.robot_id);
-        return;
-      }
-      if (scenario_.robot_index(r.robot_id) < 0) {
-        log::error("rejected sim/truth step {}: unknown robot id {}", msg.step, r.robot_id);
-        return;
-      }
       if (r.lost) view.lost.insert(r.robot_id);
       RobotTruthView& robot = view.robots[r.robot_id];
       robot.position_m = Eigen::Vector3d(r.pose.x, r.pose.y, r.pose.z);

@@ -1,0 +1,156 @@
+#include "coordinator/mission/fleet_sample_check.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "common/dds/sequence.hpp"
+
+namespace tcf::mission {
+namespace {
+bool finite_pose(const tcf_msg_Pose& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.roll) &&
+         std::isfinite(p.pitch) && std::isfinite(p.yaw);
+}
+
+bool finite_twist(const tcf_msg_Twist& v) {
+  return std::isfinite(v.vx) && std::isfinite(v.vy) && std::isfinite(v.vz) &&
+         std::isfinite(v.yaw_rate);
+}
+
+std::optional<TaskPhase> phase_of(tcf_msg_TaskState state) {
+  switch (state) {
+    case tcf_msg_TASK_ASSIGNED:
+      return TaskPhase::kAssigned;
+    case tcf_msg_TASK_TRAVELLING:
+      return TaskPhase::kTravelling;
+    case tcf_msg_TASK_WAITING:
+      return TaskPhase::kWaiting;
+    case tcf_msg_TASK_ACTIVE:
+      return TaskPhase::kActive;
+    case tcf_msg_TASK_DONE:
+      return TaskPhase::kDone;
+    case tcf_msg_TASK_FAILED:
+      return TaskPhase::kFailed;
+    case tcf_msg_TASK_CANCELLED:
+      return TaskPhase::kCancelled;
+  }
+  return std::nullopt;
+}
+
+bool known_phase(tcf_msg_AgentPhase p) {
+  return p == tcf_msg_PHASE_IDLE || p == tcf_msg_PHASE_TRAVELLING || p == tcf_msg_PHASE_WAITING ||
+         p == tcf_msg_PHASE_ACTIVE;
+}
+
+// One robot of a snapshot; `seen` marks scenario robots already listed (ids unique).
+std::optional<std::string> check_robot(const tcf_msg_RobotTruth& r, const Scenario& scenario,
+                                       std::vector<bool>& seen) {
+  if (!finite_pose(r.pose) || !std::isfinite(r.usage_m) || !std::isfinite(r.travelled_m)) {
+    return fmt::format("robot {} has a non-finite pose", r.robot_id);
+  }
+  const int index = scenario.robot_index(r.robot_id);
+  if (index < 0) return fmt::format("unknown robot id {}", r.robot_id);
+  if (seen[static_cast<std::size_t>(index)]) {
+    return fmt::format("robots: robot {} listed twice", r.robot_id);
+  }
+  seen[static_cast<std::size_t>(index)] = true;
+  if (!finite_twist(r.velocity) || !std::isfinite(r.radius_m) || !(r.radius_m > 0.0) ||
+      !std::isfinite(r.body_radius_m) || !(r.body_radius_m >= 0.0)) {
+    return fmt::format("robot {}: non-finite velocity or bad radius_m/body_radius_m", r.robot_id);
+  }
+  if (!known_phase(r.phase)) {
+    return fmt::format("robot {}: unknown phase {}", r.robot_id, static_cast<int>(r.phase));
+  }
+  if (r.task_id < -1) return fmt::format("robot {}: task_id {} < -1", r.robot_id, r.task_id);
+  if (r.poi_revision < 0) {
+    return fmt::format("robot {}: negative poi_revision {}", r.robot_id, r.poi_revision);
+  }
+  return std::nullopt;
+}
+}  // namespace
+
+std::optional<std::string> check_announce(const tcf_msg_RobotAnnounce& msg,
+                                          const Scenario& scenario) {
+  const int index = scenario.robot_index(msg.robot_id);
+  if (index < 0) return fmt::format("unknown robot id {}", msg.robot_id);
+  const Robot& robot = scenario.robots[static_cast<std::size_t>(index)];
+  if (dds::text(msg.type) != to_string(robot.type)) {
+    return fmt::format("robot {}: type '{}' but the scenario says '{}'", msg.robot_id,
+                       dds::text(msg.type), to_string(robot.type));
+  }
+  // capacity_m is +inf when unlimited (eq. 3.14), never NaN or negative.
+  if (!finite_pose(msg.start) || !(msg.capacity_m >= 0.0)) {
+    return fmt::format("robot {}: non-finite start pose or capacity_m {}", msg.robot_id,
+                       msg.capacity_m);
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> check_state(const tcf_msg_RobotState& msg, const Scenario& scenario) {
+  if (scenario.robot_index(msg.robot_id) < 0) return std::string("robot_id not in the scenario");
+  if (!finite_pose(msg.pose) || !std::isfinite(msg.usage_m) || !finite_twist(msg.velocity)) {
+    return std::string("non-finite pose, velocity or usage_m");
+  }
+  if (msg.step < 0 || msg.plan_id < 0 || msg.tasks_done < 0) {
+    return fmt::format("negative step {}, plan_id {} or tasks_done {}", msg.step, msg.plan_id,
+                       msg.tasks_done);
+  }
+  if (msg.current_task < -1) return fmt::format("current_task {} < -1", msg.current_task);
+  return std::nullopt;
+}
+
+Checked<TaskPhase> check_status(const tcf_msg_TaskStatus& msg, const Scenario& scenario) {
+  if (scenario.task_index(msg.task_id) < 0) return fmt::format("unknown task id {}", msg.task_id);
+  if (scenario.robot_index(msg.robot_id) < 0) {
+    return fmt::format("task {}: unknown robot id {}", msg.task_id, msg.robot_id);
+  }
+  const auto phase = phase_of(msg.state);
+  if (!phase) {
+    return fmt::format("task {}: unknown state {}", msg.task_id, static_cast<int>(msg.state));
+  }
+  if (msg.start_step < -1 || msg.finish_step < -1 || msg.plan_id < 0) {
+    return fmt::format("task {}: start_step {}, finish_step {} below -1 or negative plan_id {}",
+                       msg.task_id, msg.start_step, msg.finish_step, msg.plan_id);
+  }
+  if (!std::isfinite(msg.usage_m)) return fmt::format("task {}: non-finite usage_m", msg.task_id);
+  return *phase;
+}
+
+std::optional<std::string> check_truth(const tcf_msg_TruthSnapshot& msg, const Scenario& scenario) {
+  if (msg.step < 0 || msg.plan_id < 0) {
+    return fmt::format("negative step {} or plan_id {}", msg.step, msg.plan_id);
+  }
+  if (!std::isfinite(msg.time_s) || msg.time_s < 0.0 || !std::isfinite(msg.dt_s) ||
+      !(msg.dt_s > 0.0)) {
+    return fmt::format("time_s {} must be finite and >= 0, dt_s {} finite and > 0", msg.time_s,
+                       msg.dt_s);
+  }
+  // The sim writes 1e9 rather than infinity when no pair exists (a single robot).
+  if (!std::isfinite(msg.min_separation_m) || msg.min_separation_m < 0.0 ||
+      !std::isfinite(msg.min_clearance_m)) {
+    return fmt::format("min_separation_m {} or min_clearance_m {} not finite (or negative)",
+                       msg.min_separation_m, msg.min_clearance_m);
+  }
+  std::vector<bool> seen(scenario.robots.size(), false);
+  for (const tcf_msg_RobotTruth& r : dds::view(msg.robots)) {
+    if (auto reason = check_robot(r, scenario, seen)) return reason;
+  }
+  long long previous = -1;  // ids >= 0 and strictly ascending: unique without a set
+  for (const int32_t id : dds::view(msg.done_tasks)) {
+    if (id <= previous) {
+      return fmt::format("done_tasks: {} after {} (not strictly ascending)", id, previous);
+    }
+    if (scenario.task_index(id) < 0) return fmt::format("done_tasks: unknown task id {}", id);
+    previous = id;
+  }
+  if (msg.end_reason != nullptr &&
+      strnlen(msg.end_reason, kMaxEndReasonChars + 1) > kMaxEndReasonChars) {
+    return fmt::format("end_reason longer than {} characters", kMaxEndReasonChars);
+  }
+  return std::nullopt;
+}
+
+}  // namespace tcf::mission
