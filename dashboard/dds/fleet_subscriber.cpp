@@ -1,8 +1,10 @@
 #include "dashboard/dds/fleet_subscriber.hpp"
 
+#include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/topic_names.hpp"
 #include "dashboard/dds/convert.hpp"
+#include "dashboard/dds/sample_check.hpp"
 
 namespace tcf::dash {
 namespace {
@@ -17,6 +19,15 @@ dds::Qos with_history(dds::Qos qos, int depth) {
 
 constexpr int kTruthHistory = 4096;  ///< snapshots buffered between two polls
 constexpr int kStateHistory = 256;   ///< robot states per robot between two polls
+
+/// False (with one logged line) when `m` is malformed: the sample is then dropped, so that
+/// no NaN, unknown enum value or negative robot id reaches the views or a topic name.
+template <class T>
+bool valid(const T& m, const std::string& topic) {
+  const auto reason = check_sample(m);
+  if (reason) log::error("dashboard rejected {}: {}", topic, *reason);
+  return !reason;
+}
 
 }  // namespace
 
@@ -60,28 +71,43 @@ int FleetSubscriber::poll(std::chrono::duration<double> timeout, const Sink& sin
   };
   // Announcements first: they name the robots whose sequences to read.
   announce_.reader.take_each([&](const tcf_msg_RobotAnnounce& m) {
+    if (!valid(m, topics::kAnnounce)) return;
     watch_robot(m.robot_id);
     deliver(from_dds(m));
   });
-  mission_status_.reader.take_each([&](const tcf_msg_MissionStatus& m) { deliver(from_dds(m)); });
+  mission_status_.reader.take_each([&](const tcf_msg_MissionStatus& m) {
+    if (valid(m, topics::kMissionStatus)) deliver(from_dds(m));
+  });
   for (auto& [id, stream] : sequences_) {
-    stream->reader.take_each([&](const tcf_msg_TaskSequence& m) { deliver(from_dds(m)); });
+    stream->reader.take_each([&](const tcf_msg_TaskSequence& m) {
+      if (valid(m, topics::task_sequence(id))) deliver(from_dds(m));
+    });
   }
   truth_.reader.take_each([&](const tcf_msg_TruthSnapshot& m) {
+    if (!valid(m, topics::kTruth)) return;
     TruthMsg truth = from_dds(m);
     for (const RobotTruthMsg& r : truth.robots) watch_robot(r.robot_id);
     deliver(truth);
   });
   state_.reader.take_each([&](const tcf_msg_RobotState& m) {
+    if (!valid(m, topics::kState)) return;
     watch_robot(m.robot_id);
     deliver(from_dds(m));
   });
   // Re-plans after the sequences they explain, before the statuses (a cancelled state
   // then finds its re-plan).
-  replan_.reader.take_each([&](const ReplanSample& m) { deliver(from_dds(m)); });
-  reply_.reader.take_each([&](const RequestReplySample& m) { deliver(from_dds(m)); });
-  task_status_.reader.take_each([&](const tcf_msg_TaskStatus& m) { deliver(from_dds(m)); });
-  poi_.reader.take_each([&](const tcf_msg_PoiEstimate& m) { deliver(from_dds(m)); });
+  replan_.reader.take_each([&](const ReplanSample& m) {
+    if (valid(m, topics::kReplan)) deliver(from_dds(m));
+  });
+  reply_.reader.take_each([&](const RequestReplySample& m) {
+    if (valid(m, topics::kTaskRequestReply)) deliver(from_dds(m));
+  });
+  task_status_.reader.take_each([&](const tcf_msg_TaskStatus& m) {
+    if (valid(m, topics::kTaskStatus)) deliver(from_dds(m));
+  });
+  poi_.reader.take_each([&](const tcf_msg_PoiEstimate& m) {
+    if (valid(m, topics::kPoiEstimates)) deliver(from_dds(m));
+  });
   return delivered;
 }
 

@@ -1,0 +1,34 @@
+#pragma once
+// Validation of every sample the dashboard subscribes to (fleet_subscriber.hpp), before
+// convert.hpp turns it into a state-model message: pure (no DDS call) so that libFuzzer
+// drives it (tests/fuzz/fuzz_dds_samples.cpp). The dashboard has no scenario, so ids are
+// checked for range (>= 0, or -1 where the IDL says "none"), not membership; what passes
+// converts to a message with no NaN, no unknown enum value and no oversize list.
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "common/dds/messages.hpp"
+
+namespace tcf::dash {
+
+/// Longest sequence accepted (tasks, robots, id lists), elements; a fleet of thousands of
+/// robots and tasks stays far below it.
+inline constexpr std::size_t kMaxSampleItems = 100000;
+/// Longest free text accepted (reasons, scenario and algorithm names), characters.
+inline constexpr std::size_t kMaxSampleTextChars = 65536;
+/// Largest tag36h11 code id (as coordinator/mission/poi_sample_check.hpp).
+inline constexpr int kMaxPoiTagId = 586;
+
+/// Why the sample is rejected (the field and the reason), or nullopt when it is valid.
+std::optional<std::string> check_sample(const tcf_msg_RobotAnnounce& m);
+std::optional<std::string> check_sample(const tcf_msg_RobotState& m);
+std::optional<std::string> check_sample(const tcf_msg_TaskSequence& m);
+std::optional<std::string> check_sample(const tcf_msg_TaskStatus& m);
+std::optional<std::string> check_sample(const tcf_msg_MissionStatus& m);
+std::optional<std::string> check_sample(const tcf_msg_PoiEstimate& m);
+std::optional<std::string> check_sample(const tcf_msg_TruthSnapshot& m);
+std::optional<std::string> check_sample(const tcf_msg_MissionReplan& m);
+std::optional<std::string> check_sample(const tcf_msg_TaskRequestReply& m);
+
+}  // namespace tcf::dash
