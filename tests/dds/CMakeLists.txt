@@ -7,7 +7,10 @@ gtest_discover_tests(test_dds
   ENVIRONMENT "CYCLONEDDS_URI=file://${TCF_SOURCE_DIR}/configs/dds/loopback.xml")
 
 # The pure validators of received samples (sim's are compiled into the sim executable).
-add_executable(test_sample_check sample_check_test.cpp ${TCF_SOURCE_DIR}/sim/command_check.cpp
+add_executable(test_sample_check sample_check_test.cpp fleet_sample_check_test.cpp
+                                 dashboard_sample_check_test.cpp
+                                 ${TCF_SOURCE_DIR}/sim/command_check.cpp
                                  ${TCF_SOURCE_DIR}/sim/control_check.cpp)
-target_link_libraries(test_sample_check PRIVATE tcf_agent tcf_mission GTest::gtest_main)
+target_link_libraries(test_sample_check PRIVATE tcf_agent tcf_mission tcf_dashboard_dds
+                                                GTest::gtest_main)
 gtest_discover_tests(test_sample_check PROPERTIES TIMEOUT 30)
