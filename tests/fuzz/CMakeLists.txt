@@ -57,7 +57,10 @@ add_library(tcf_fuzz_validators STATIC
             ${TCF_SOURCE_DIR}/robot_agent/agent/sequence_check.cpp
             ${TCF_SOURCE_DIR}/robot_agent/agent/local_truth_check.cpp
             ${TCF_SOURCE_DIR}/coordinator/mission/request_check.cpp
-            ${TCF_SOURCE_DIR}/coordinator/mission/poi_sample_check.cpp)
+            ${TCF_SOURCE_DIR}/coordinator/mission/poi_sample_check.cpp
+            ${TCF_SOURCE_DIR}/coordinator/mission/fleet_sample_check.cpp
+            ${TCF_SOURCE_DIR}/dashboard/dds/sample_check.cpp
+            ${TCF_SOURCE_DIR}/dashboard/dds/convert.cpp)
 target_link_libraries(tcf_fuzz_validators PUBLIC tcf_fuzz_readers tcf_idl)
 
 file(GLOB targets ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)

@@ -1,7 +1,9 @@
 // Every DDS sample a process accepts, as its validator sees it (see cdr_sample.hpp): the
 // first byte picks the type (low bits) and the byte order (bit 7), the rest is its CDR
 // payload. Each validator either rejects the sample with a reason or returns a value
-// with the properties its callers rely on (finite numbers, known ids, tag ids in range).
+// with the properties its callers rely on (finite numbers, known ids, tag ids in range);
+// the system monitor's and the dashboard's are in fleet_sample_props.hpp and
+// dashboard_sample_props.hpp.
 // TCF_FUZZ_WRITE_SEEDS=DIR writes one valid sample of each type to DIR and exits.
 #include <cmath>
 #include <filesystem>
@@ -17,12 +19,37 @@
 #include "sim/command_check.hpp"
 #include "sim/control_check.hpp"
 #include "tests/fuzz/cdr_sample.hpp"
+#include "tests/fuzz/dashboard_sample_props.hpp"
+#include "tests/fuzz/fleet_sample_props.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 
 namespace {
 using tcf::fuzz::require;
 
-enum Kind { kCommand, kControl, kSequence, kRequest, kEstimate, kDetections, kLocalTruth, kKinds };
+// New kinds go last, before kKinds (seed file names and committed inputs keep their kind).
+enum Kind {
+  kCommand,
+  kControl,
+  kSequence,
+  kRequest,
+  kEstimate,
+  kDetections,
+  kLocalTruth,
+  kAnnounce,  // the system monitor's (coordinator/mission/fleet_sample_check)
+  kState,
+  kStatus,
+  kTruth,
+  kDashAnnounce,  // the dashboard's (dashboard/dds/sample_check)
+  kDashState,
+  kDashSequence,
+  kDashTaskStatus,
+  kDashMissionStatus,
+  kDashPoi,
+  kDashTruth,
+  kDashReplan,
+  kDashReply,
+  kKinds
+};
 
 const tcf::Scenario& scenario() {
   static const tcf::Scenario s =
@@ -137,6 +164,88 @@ void write_seed(const std::filesystem::path& dir, Kind kind, const T& sample,
       << static_cast<char>(kind) << tcf::fuzz::encode(sample, desc);
 }
 
+// Samples valid for the system monitor (6T-2R) and the dashboard alike.
+void write_fleet_seeds(const std::filesystem::path& dir, const tcf_msg_TaskSequence& seq,
+                       const tcf_msg_PoiEstimate& est, std::vector<int32_t>& done) {
+  const tcf::Robot& first = scenario().robots.front();
+  tcf_msg_RobotAnnounce announce{};
+  announce.robot_id = first.id;
+  announce.type = const_cast<char*>(tcf::to_string(first.type));
+  announce.capacity_m = 10.0;
+  write_seed(dir, kAnnounce, announce, tcf_msg_RobotAnnounce_desc);
+  write_seed(dir, kDashAnnounce, announce, tcf_msg_RobotAnnounce_desc);
+  tcf_msg_RobotState state{};
+  state.robot_id = first.id;
+  state.plan_id = 1;
+  state.step = 3;
+  state.current_task = done.front();
+  write_seed(dir, kState, state, tcf_msg_RobotState_desc);
+  write_seed(dir, kDashState, state, tcf_msg_RobotState_desc);
+  tcf_msg_TaskStatus status{};
+  status.task_id = done.front();
+  status.robot_id = first.id;
+  status.plan_id = 1;
+  status.state = tcf_msg_TASK_DONE;
+  status.start_step = 2;
+  status.finish_step = 8;
+  write_seed(dir, kStatus, status, tcf_msg_TaskStatus_desc);
+  write_seed(dir, kDashTaskStatus, status, tcf_msg_TaskStatus_desc);
+  std::vector<tcf_msg_RobotTruth> robots(scenario().robots.size());
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    robots[i].robot_id = scenario().robots[i].id;
+    robots[i].type = const_cast<char*>(tcf::to_string(scenario().robots[i].type));
+    robots[i].radius_m = 0.3;
+    robots[i].task_id = -1;
+    robots[i].pose.x = 1.0 + i;
+  }
+  tcf_msg_TruthSnapshot snapshot{};
+  snapshot.step = 8;
+  snapshot.time_s = 0.8;
+  snapshot.dt_s = 0.1;
+  snapshot.plan_id = 1;
+  snapshot.min_separation_m = 1.0;
+  snapshot.end_reason = const_cast<char*>("every live robot completed its sequence");
+  tcf::dds::borrow(snapshot.robots, robots);
+  tcf::dds::borrow(snapshot.done_tasks, done);
+  write_seed(dir, kTruth, snapshot, tcf_msg_TruthSnapshot_desc);
+  write_seed(dir, kDashTruth, snapshot, tcf_msg_TruthSnapshot_desc);
+  write_seed(dir, kDashSequence, seq, tcf_msg_TaskSequence_desc);
+  write_seed(dir, kDashPoi, est, tcf_msg_PoiEstimate_desc);
+  tcf_msg_MissionStatus mission{};
+  mission.plan_id = 1;
+  mission.state = tcf_msg_MISSION_RUNNING;
+  mission.scenario = const_cast<char*>("6T-2R");
+  mission.algorithm = const_cast<char*>("greedy");
+  mission.tasks_total = 6;
+  mission.planned_makespan_s = 30.0;
+  write_seed(dir, kDashMissionStatus, mission, tcf_msg_MissionStatus_desc);
+  tcf_msg_MissionReplan replan{};
+  replan.plan_id = 2;
+  replan.step = 40;
+  replan.reason = const_cast<char*>("robot 1 lost");
+  tcf::dds::borrow(replan.tasks_moved, done);
+  write_seed(dir, kDashReplan, replan, tcf_msg_MissionReplan_desc);
+  tcf_msg_TaskRequestReply reply{};
+  reply.request_id = const_cast<char*>("host-1-1");
+  reply.accepted = true;
+  reply.task_id = 90;
+  reply.plan_id = 2;
+  reply.robot_id = first.id;
+  reply.step = 40;
+  write_seed(dir, kDashReply, reply, tcf_msg_TaskRequestReply_desc);
+  // The seeds must be accepted, or the fuzzer starts from the rejection paths only.
+  using tcf::dash::check_sample;
+  require(!tcf::mission::check_announce(announce, scenario()) &&
+              !tcf::mission::check_state(state, scenario()) &&
+              !tcf::rejection(tcf::mission::check_status(status, scenario())) &&
+              !tcf::mission::check_truth(snapshot, scenario()),
+          "the system monitor's seeds are valid");
+  require(!check_sample(announce) && !check_sample(state) && !check_sample(status) &&
+              !check_sample(snapshot) && !check_sample(seq) && !check_sample(est) &&
+              !check_sample(mission) && !check_sample(replan) && !check_sample(reply),
+          "the dashboard's seeds are valid");
+}
+
 void write_seeds(const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   std::vector<int32_t> done(task_ids().begin(), task_ids().end());
@@ -200,6 +309,61 @@ void write_seeds(const std::filesystem::path& dir) {
   tcf::dds::borrow(truth.neighbours, near);
   tcf::dds::borrow(truth.newly_done_tasks, done);
   write_seed(dir, kLocalTruth, truth, tcf_msg_LocalTruth_desc);
+  write_fleet_seeds(dir, seq, est, done);
+}
+
+// The system monitor's and the dashboard's samples.
+void fleet(int kind, const std::uint8_t* data, std::size_t size, bool bswap) {
+  using namespace tcf::fuzz;
+  switch (kind) {
+    case kAnnounce:
+      run(
+          tcf_msg_RobotAnnounce_desc, data, size, bswap,
+          +[](const tcf_msg_RobotAnnounce& m) { fleet_announce(m, scenario()); });
+      break;
+    case kState:
+      run(
+          tcf_msg_RobotState_desc, data, size, bswap,
+          +[](const tcf_msg_RobotState& m) { fleet_state(m, scenario()); });
+      break;
+    case kStatus:
+      run(
+          tcf_msg_TaskStatus_desc, data, size, bswap,
+          +[](const tcf_msg_TaskStatus& m) { fleet_status(m, scenario()); });
+      break;
+    case kTruth:
+      run(
+          tcf_msg_TruthSnapshot_desc, data, size, bswap,
+          +[](const tcf_msg_TruthSnapshot& m) { fleet_truth(m, scenario()); });
+      break;
+    case kDashAnnounce:
+      run(tcf_msg_RobotAnnounce_desc, data, size, bswap, dash_announce);
+      break;
+    case kDashState:
+      run(tcf_msg_RobotState_desc, data, size, bswap, dash_state);
+      break;
+    case kDashSequence:
+      run(tcf_msg_TaskSequence_desc, data, size, bswap, dash_sequence);
+      break;
+    case kDashTaskStatus:
+      run(tcf_msg_TaskStatus_desc, data, size, bswap, dash_task_status);
+      break;
+    case kDashMissionStatus:
+      run(tcf_msg_MissionStatus_desc, data, size, bswap, dash_mission_status);
+      break;
+    case kDashPoi:
+      run(tcf_msg_PoiEstimate_desc, data, size, bswap, dash_poi);
+      break;
+    case kDashTruth:
+      run(tcf_msg_TruthSnapshot_desc, data, size, bswap, dash_truth);
+      break;
+    case kDashReplan:
+      run(tcf_msg_MissionReplan_desc, data, size, bswap, dash_replan);
+      break;
+    default:
+      run(tcf_msg_TaskRequestReply_desc, data, size, bswap, dash_reply);
+      break;
+  }
 }
 }  // namespace
 
@@ -236,8 +400,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     case kDetections:
       run(tcf_msg_PoiDetections_desc, data, size, bswap, detections);
       break;
-    default:
+    case kLocalTruth:
       run(tcf_msg_LocalTruth_desc, data, size, bswap, local_truth);
+      break;
+    default:
+      fleet(kind, data, size, bswap);
       break;
   }
   return 0;
