@@ -20,36 +20,13 @@
 #include "sim/control_check.hpp"
 #include "tests/fuzz/cdr_sample.hpp"
 #include "tests/fuzz/dashboard_sample_props.hpp"
+#include "tests/fuzz/dds_sample_kinds.hpp"
 #include "tests/fuzz/fleet_sample_props.hpp"
+#include "tests/fuzz/fleet_sample_seeds.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 
 namespace {
-using tcf::fuzz::require;
-
-// New kinds go last, before kKinds (seed file names and committed inputs keep their kind).
-enum Kind {
-  kCommand,
-  kControl,
-  kSequence,
-  kRequest,
-  kEstimate,
-  kDetections,
-  kLocalTruth,
-  kAnnounce,  // the system monitor's (coordinator/mission/fleet_sample_check)
-  kState,
-  kStatus,
-  kTruth,
-  kDashAnnounce,  // the dashboard's (dashboard/dds/sample_check)
-  kDashState,
-  kDashSequence,
-  kDashTaskStatus,
-  kDashMissionStatus,
-  kDashPoi,
-  kDashTruth,
-  kDashReplan,
-  kDashReply,
-  kKinds
-};
+using namespace tcf::fuzz;  // Kind, write_seed, require, the property checks
 
 const tcf::Scenario& scenario() {
   static const tcf::Scenario s =
@@ -157,95 +134,6 @@ void run(const dds_topic_descriptor_t& desc, const std::uint8_t* data, std::size
   if (sample.decode(data, size, bswap)) check(sample.value());
 }
 
-template <class T>
-void write_seed(const std::filesystem::path& dir, Kind kind, const T& sample,
-                const dds_topic_descriptor_t& desc) {
-  std::ofstream(dir / ("seed_" + std::to_string(kind)), std::ios::binary)
-      << static_cast<char>(kind) << tcf::fuzz::encode(sample, desc);
-}
-
-// Samples valid for the system monitor (6T-2R) and the dashboard alike.
-void write_fleet_seeds(const std::filesystem::path& dir, const tcf_msg_TaskSequence& seq,
-                       const tcf_msg_PoiEstimate& est, std::vector<int32_t>& done) {
-  const tcf::Robot& first = scenario().robots.front();
-  tcf_msg_RobotAnnounce announce{};
-  announce.robot_id = first.id;
-  announce.type = const_cast<char*>(tcf::to_string(first.type));
-  announce.capacity_m = 10.0;
-  write_seed(dir, kAnnounce, announce, tcf_msg_RobotAnnounce_desc);
-  write_seed(dir, kDashAnnounce, announce, tcf_msg_RobotAnnounce_desc);
-  tcf_msg_RobotState state{};
-  state.robot_id = first.id;
-  state.plan_id = 1;
-  state.step = 3;
-  state.current_task = done.front();
-  write_seed(dir, kState, state, tcf_msg_RobotState_desc);
-  write_seed(dir, kDashState, state, tcf_msg_RobotState_desc);
-  tcf_msg_TaskStatus status{};
-  status.task_id = done.front();
-  status.robot_id = first.id;
-  status.plan_id = 1;
-  status.state = tcf_msg_TASK_DONE;
-  status.start_step = 2;
-  status.finish_step = 8;
-  write_seed(dir, kStatus, status, tcf_msg_TaskStatus_desc);
-  write_seed(dir, kDashTaskStatus, status, tcf_msg_TaskStatus_desc);
-  std::vector<tcf_msg_RobotTruth> robots(scenario().robots.size());
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    robots[i].robot_id = scenario().robots[i].id;
-    robots[i].type = const_cast<char*>(tcf::to_string(scenario().robots[i].type));
-    robots[i].radius_m = 0.3;
-    robots[i].task_id = -1;
-    robots[i].pose.x = 1.0 + i;
-  }
-  tcf_msg_TruthSnapshot snapshot{};
-  snapshot.step = 8;
-  snapshot.time_s = 0.8;
-  snapshot.dt_s = 0.1;
-  snapshot.plan_id = 1;
-  snapshot.min_separation_m = 1.0;
-  snapshot.end_reason = const_cast<char*>("every live robot completed its sequence");
-  tcf::dds::borrow(snapshot.robots, robots);
-  tcf::dds::borrow(snapshot.done_tasks, done);
-  write_seed(dir, kTruth, snapshot, tcf_msg_TruthSnapshot_desc);
-  write_seed(dir, kDashTruth, snapshot, tcf_msg_TruthSnapshot_desc);
-  write_seed(dir, kDashSequence, seq, tcf_msg_TaskSequence_desc);
-  write_seed(dir, kDashPoi, est, tcf_msg_PoiEstimate_desc);
-  tcf_msg_MissionStatus mission{};
-  mission.plan_id = 1;
-  mission.state = tcf_msg_MISSION_RUNNING;
-  mission.scenario = const_cast<char*>("6T-2R");
-  mission.algorithm = const_cast<char*>("greedy");
-  mission.tasks_total = 6;
-  mission.planned_makespan_s = 30.0;
-  write_seed(dir, kDashMissionStatus, mission, tcf_msg_MissionStatus_desc);
-  tcf_msg_MissionReplan replan{};
-  replan.plan_id = 2;
-  replan.step = 40;
-  replan.reason = const_cast<char*>("robot 1 lost");
-  tcf::dds::borrow(replan.tasks_moved, done);
-  write_seed(dir, kDashReplan, replan, tcf_msg_MissionReplan_desc);
-  tcf_msg_TaskRequestReply reply{};
-  reply.request_id = const_cast<char*>("host-1-1");
-  reply.accepted = true;
-  reply.task_id = 90;
-  reply.plan_id = 2;
-  reply.robot_id = first.id;
-  reply.step = 40;
-  write_seed(dir, kDashReply, reply, tcf_msg_TaskRequestReply_desc);
-  // The seeds must be accepted, or the fuzzer starts from the rejection paths only.
-  using tcf::dash::check_sample;
-  require(!tcf::mission::check_announce(announce, scenario()) &&
-              !tcf::mission::check_state(state, scenario()) &&
-              !tcf::rejection(tcf::mission::check_status(status, scenario())) &&
-              !tcf::mission::check_truth(snapshot, scenario()),
-          "the system monitor's seeds are valid");
-  require(!check_sample(announce) && !check_sample(state) && !check_sample(status) &&
-              !check_sample(snapshot) && !check_sample(seq) && !check_sample(est) &&
-              !check_sample(mission) && !check_sample(replan) && !check_sample(reply),
-          "the dashboard's seeds are valid");
-}
-
 void write_seeds(const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   std::vector<int32_t> done(task_ids().begin(), task_ids().end());
@@ -309,12 +197,11 @@ void write_seeds(const std::filesystem::path& dir) {
   tcf::dds::borrow(truth.neighbours, near);
   tcf::dds::borrow(truth.newly_done_tasks, done);
   write_seed(dir, kLocalTruth, truth, tcf_msg_LocalTruth_desc);
-  write_fleet_seeds(dir, seq, est, done);
+  write_fleet_seeds(dir, scenario(), seq, est, done);
 }
 
 // The system monitor's and the dashboard's samples.
 void fleet(int kind, const std::uint8_t* data, std::size_t size, bool bswap) {
-  using namespace tcf::fuzz;
   switch (kind) {
     case kAnnounce:
       run(
