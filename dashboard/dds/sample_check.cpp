@@ -102,6 +102,24 @@ Reason check_robot(const tcf_msg_RobotTruth& r) {
   if (r.task_id < -1) return fmt::format("robots: robot {} has task_id {}", r.robot_id, r.task_id);
   return std::nullopt;
 }
+// A list of at most kMaxSampleItems, each element valid (`check`), each id (`id_of`) once.
+template <class Seq, class Check, class IdOf>
+Reason check_listed(const Seq& seq, const char* field, const char* noun, Check check, IdOf id_of) {
+  if (seq._length > kMaxSampleItems) {
+    return fmt::format("{}: {} entries (> {})", field, seq._length, kMaxSampleItems);
+  }
+  std::vector<int> ids;
+  ids.reserve(seq._length);
+  for (const auto& element : dds::view(seq)) {
+    if (Reason reason = check(element)) return reason;
+    ids.push_back(id_of(element));
+  }
+  std::sort(ids.begin(), ids.end());
+  if (const auto twice = std::adjacent_find(ids.begin(), ids.end()); twice != ids.end()) {
+    return fmt::format("{}: {} {} listed twice", field, noun, *twice);
+  }
+  return std::nullopt;
+}
 }  // namespace
 
 std::optional<std::string> check_sample(const tcf_msg_RobotAnnounce& m) {
@@ -133,20 +151,7 @@ std::optional<std::string> check_sample(const tcf_msg_TaskSequence& m) {
   if (m.robot_id < 0) return fmt::format("robot_id: negative ({})", m.robot_id);
   if (m.plan_id <= 0) return fmt::format("plan_id: {} is not > 0", m.plan_id);
   if (!std::isfinite(m.planned_usage_m)) return std::string("planned_usage_m: not finite");
-  if (m.tasks._length > kMaxSampleItems) {
-    return fmt::format("tasks: {} entries (> {})", m.tasks._length, kMaxSampleItems);
-  }
-  std::vector<int> ids;
-  ids.reserve(m.tasks._length);
-  for (const tcf_msg_TaskSpec& t : dds::view(m.tasks)) {
-    if (Reason reason = check_task(t)) return reason;
-    ids.push_back(t.id);
-  }
-  std::sort(ids.begin(), ids.end());
-  if (const auto twice = std::adjacent_find(ids.begin(), ids.end()); twice != ids.end()) {
-    return fmt::format("tasks: task {} appears twice", *twice);
-  }
-  return std::nullopt;
+  return check_listed(m.tasks, "tasks", "task", check_task, [](const auto& t) { return t.id; });
 }
 
 std::optional<std::string> check_sample(const tcf_msg_TaskStatus& m) {
@@ -209,18 +214,9 @@ std::optional<std::string> check_sample(const tcf_msg_TruthSnapshot& m) {
     return fmt::format("min_separation_m {} or min_clearance_m {} not finite (or negative)",
                        m.min_separation_m, m.min_clearance_m);
   }
-  if (m.robots._length > kMaxSampleItems) {
-    return fmt::format("robots: {} entries (> {})", m.robots._length, kMaxSampleItems);
-  }
-  std::vector<int> ids;
-  ids.reserve(m.robots._length);
-  for (const tcf_msg_RobotTruth& r : dds::view(m.robots)) {
-    if (Reason reason = check_robot(r)) return reason;
-    ids.push_back(r.robot_id);
-  }
-  std::sort(ids.begin(), ids.end());
-  if (const auto twice = std::adjacent_find(ids.begin(), ids.end()); twice != ids.end()) {
-    return fmt::format("robots: robot {} listed twice", *twice);
+  if (Reason reason = check_listed(m.robots, "robots", "robot", check_robot,
+                                   [](const auto& r) { return r.robot_id; })) {
+    return reason;
   }
   if (Reason reason = check_ids(m.done_tasks, "done_tasks")) return reason;
   const auto done = dds::view(m.done_tasks);

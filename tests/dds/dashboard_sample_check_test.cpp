@@ -78,7 +78,7 @@ TEST(DashboardSampleCheck, SequenceTasks) {
       {[](auto& t) { t.geometry.has_height = true; }, "geometry"},
       {[](auto& t) { dds::borrow(t.prerequisites, negative_ids); },
        "tasks.prerequisites: negative id -1"},
-      {[](auto& t) { t.id = 8; }, "tasks: task 8 appears twice"},
+      {[](auto& t) { t.id = 8; }, "tasks: task 8 listed twice"},
   };
   for (const auto& [mutate, text] : cases) {
     std::vector<tcf_msg_TaskSpec> bad = specs;
