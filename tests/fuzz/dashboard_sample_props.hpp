@@ -12,7 +12,7 @@
 
 namespace tcf::fuzz {
 
-inline bool finite(const dash::Pose& p) { return std::isfinite(p.x + p.y + p.z + p.yaw_rad); }
+inline bool finite(const dash::Pose& p) { return all_finite({p.x, p.y, p.z, p.yaw_rad}); }
 inline bool ids_ok(const std::vector<int>& ids) {
   for (const int id : ids) {
     if (id < 0) return false;
@@ -43,7 +43,7 @@ inline void dash_sequence(const tcf_msg_TaskSequence& s) {
   for (const dash::TaskSpecMsg& t : m.tasks) {
     require(t.id >= 0 && ids.insert(t.id).second, "sequence task ids >= 0, unique");
     require(task_type_from_string(t.type).has_value(), "sequence task type known");
-    require(std::isfinite(t.x + t.y + t.z + t.cost_m) && ids_ok(t.prerequisites),
+    require(all_finite({t.x, t.y, t.z, t.cost_m}) && ids_ok(t.prerequisites),
             "sequence task finite, prerequisites in range");
     for (const auto& v : {t.geometry.height_m, t.geometry.width_m, t.geometry.side_m,
                           t.geometry.heading_rad, t.geometry.swath_m}) {
@@ -74,19 +74,19 @@ inline void dash_poi(const tcf_msg_PoiEstimate& s) {
   if (dash::check_sample(s)) return;
   const dash::PoiEstimateMsg m = dash::from_dds(s);
   require(m.robot_id >= 0 && m.tag_id >= -1 && m.tag_id <= dash::kMaxPoiTagId, "poi ids");
-  require(std::isfinite(m.x + m.y + m.z) && m.observations >= 1, "poi finite, observed");
+  require(all_finite({m.x, m.y, m.z}) && m.observations >= 1, "poi finite, observed");
 }
 
 inline void dash_truth(const tcf_msg_TruthSnapshot& s) {
   if (dash::check_sample(s)) return;
   const dash::TruthMsg m = dash::from_dds(s);
-  require(m.step >= 0 && m.dt_s > 0.0 && std::isfinite(m.time_s + m.dt_s), "truth time");
-  require(std::isfinite(m.min_separation_m + m.min_clearance_m), "truth separation finite");
+  require(m.step >= 0 && m.dt_s > 0.0 && all_finite({m.time_s, m.dt_s}), "truth time");
+  require(all_finite({m.min_separation_m, m.min_clearance_m}), "truth separation finite");
   require(m.robots.size() <= dash::kMaxSampleItems && ids_ok(m.done_tasks), "truth bounded");
   std::set<int> ids;
   for (const dash::RobotTruthMsg& r : m.robots) {
     require(r.robot_id >= 0 && ids.insert(r.robot_id).second, "truth robot ids >= 0, unique");
-    require(finite(r.pose) && std::isfinite(r.usage_m + r.travelled_m + r.radius_m),
+    require(finite(r.pose) && all_finite({r.usage_m, r.travelled_m, r.radius_m}),
             "truth robot finite");
   }
   for (const tcf_msg_RobotTruth& r : dds::view(s.robots)) {

@@ -14,11 +14,9 @@
 namespace tcf::fuzz {
 
 inline bool finite(const tcf_msg_Pose& p) {
-  return std::isfinite(p.x + p.y + p.z + p.roll + p.pitch + p.yaw);
+  return all_finite({p.x, p.y, p.z, p.roll, p.pitch, p.yaw});
 }
-inline bool finite(const tcf_msg_Twist& v) {
-  return std::isfinite(v.vx + v.vy + v.vz + v.yaw_rate);
-}
+inline bool finite(const tcf_msg_Twist& v) { return all_finite({v.vx, v.vy, v.vz, v.yaw_rate}); }
 
 inline void fleet_announce(const tcf_msg_RobotAnnounce& m, const Scenario& scenario) {
   if (mission::check_announce(m, scenario)) return;
@@ -53,14 +51,14 @@ inline void fleet_status(const tcf_msg_TaskStatus& m, const Scenario& scenario) 
 
 inline void fleet_truth(const tcf_msg_TruthSnapshot& m, const Scenario& scenario) {
   if (mission::check_truth(m, scenario)) return;
-  require(m.step >= 0 && m.dt_s > 0.0 && std::isfinite(m.dt_s + m.time_s) &&
-              std::isfinite(m.min_separation_m + m.min_clearance_m),
+  require(m.step >= 0 && m.dt_s > 0.0 && all_finite({m.dt_s, m.time_s}) &&
+              all_finite({m.min_separation_m, m.min_clearance_m}),
           "accepted truth has a step and finite times");
   std::set<int> robots;
   for (const tcf_msg_RobotTruth& r : dds::view(m.robots)) {
     require(scenario.robot_index(r.robot_id) >= 0, "accepted truth robot in the scenario");
     require(robots.insert(r.robot_id).second, "accepted truth lists each robot once");
-    require(finite(r.pose) && finite(r.velocity) && std::isfinite(r.usage_m + r.travelled_m),
+    require(finite(r.pose) && finite(r.velocity) && all_finite({r.usage_m, r.travelled_m}),
             "accepted truth robot finite");
     const int phase = static_cast<int>(r.phase);
     require(phase >= tcf_msg_PHASE_IDLE && phase <= tcf_msg_PHASE_ACTIVE,

@@ -49,8 +49,8 @@ void command(const tcf_msg_VelocityCommand& msg) {
   const auto checked = tcf::sim::check_command(msg, expected);
   if (tcf::rejection(checked)) return;
   const tcf::sim::Command& c = std::get<tcf::sim::Command>(checked);
-  require(std::isfinite(c.input.forward_mps + c.input.lateral_mps + c.input.vertical_mps +
-                        c.input.yaw_rate_radps + c.usage_m),
+  require(all_finite({c.input.forward_mps, c.input.lateral_mps, c.input.vertical_mps,
+                      c.input.yaw_rate_radps, c.usage_m}),
           "accepted command is finite");
   require(c.task_id == -1 || task_ids().contains(c.task_id), "accepted command's task known");
   for (const int id : c.done_tasks) require(task_ids().contains(id), "done task known");
@@ -109,14 +109,14 @@ void detections(const tcf_msg_PoiDetections& msg) {
 }
 
 bool finite_robot(const tcf_msg_RobotTruth& r) {
-  return std::isfinite(r.pose.x + r.pose.y + r.pose.z + r.pose.yaw + r.velocity.vx + r.velocity.vy +
-                       r.velocity.vz + r.velocity.yaw_rate) &&
+  return all_finite({r.pose.x, r.pose.y, r.pose.z, r.pose.yaw, r.velocity.vx, r.velocity.vy,
+                     r.velocity.vz, r.velocity.yaw_rate}) &&
          r.radius_m > 0.0 && r.body_radius_m >= 0.0;
 }
 
 void local_truth(const tcf_msg_LocalTruth& msg) {
   if (tcf::agent::check_local_truth(msg, robot())) return;
-  require(msg.step >= 0 && msg.dt_s > 0.0 && std::isfinite(msg.dt_s + msg.time_s),
+  require(msg.step >= 0 && msg.dt_s > 0.0 && all_finite({msg.dt_s, msg.time_s}),
           "accepted truth has a step and a finite time");
   require(msg.self.robot_id == robot() && finite_robot(msg.self), "accepted truth is ours");
   long long previous = -1;

@@ -4,11 +4,13 @@
 // sanitizer report) escapes and libFuzzer records the input as a crash.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <string>
 
 #include "common/core/error.hpp"
@@ -26,6 +28,14 @@ inline std::string temp_file(const std::string& contents, const std::string& nam
                                      ("tcf_fuzz_" + std::to_string(getpid()) + "_" + name);
   std::ofstream(path, std::ios::binary | std::ios::trunc) << contents;
   return path.string();
+}
+
+/// Every value finite (checked one by one: a sum of finite doubles may overflow to inf).
+inline bool all_finite(std::initializer_list<double> values) {
+  for (const double v : values) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
 }
 
 /// A property a successful read must have (e.g. written back, it reads to the same model).
