@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -67,6 +68,24 @@ std::optional<std::string> check_robot(const tcf_msg_RobotTruth& r, const Scenar
   if (r.task_id < -1) return fmt::format("robot {}: task_id {} < -1", r.robot_id, r.task_id);
   if (r.poi_revision < 0) {
     return fmt::format("robot {}: negative poi_revision {}", r.robot_id, r.poi_revision);
+  }
+  return std::nullopt;
+}
+// Whether each of `ids` (ascending) is a task of the mission. A lookup per id would scan the
+// tasks for each (Scenario::task_index finds id j at index j only): one sorted copy of the
+// task ids keeps a 4000-task snapshot at O(T log T) per step instead of O(T^2).
+std::optional<std::string> check_known_tasks(const std::vector<int>& ids,
+                                             const Scenario& scenario) {
+  if (ids.empty()) return std::nullopt;
+  std::vector<int> known;
+  known.reserve(scenario.tasks.size());
+  for (const Task& t : scenario.tasks) known.push_back(t.id);
+  std::sort(known.begin(), known.end());
+  auto from = known.begin();
+  for (const int id : ids) {
+    from = std::lower_bound(from, known.end(), id);
+    if (from == known.end() || *from != id)
+      return fmt::format("done_tasks: unknown task id {}", id);
   }
   return std::nullopt;
 }
@@ -138,14 +157,19 @@ std::optional<std::string> check_truth(const tcf_msg_TruthSnapshot& msg, const S
   for (const tcf_msg_RobotTruth& r : dds::view(msg.robots)) {
     if (auto reason = check_robot(r, scenario, seen)) return reason;
   }
-  long long previous = -1;  // ids >= 0 and strictly ascending: unique without a set
+  long long previous = -1;     // ids >= 0 and strictly ascending: unique without a set
+  std::vector<int> elsewhere;  // ids not at their own index in the mission's tasks
   for (const int32_t id : dds::view(msg.done_tasks)) {
     if (id <= previous) {
       return fmt::format("done_tasks: {} after {} (not strictly ascending)", id, previous);
     }
-    if (scenario.task_index(id) < 0) return fmt::format("done_tasks: unknown task id {}", id);
     previous = id;
+    if (static_cast<std::size_t>(id) >= scenario.tasks.size() ||
+        scenario.tasks[static_cast<std::size_t>(id)].id != id) {
+      elsewhere.push_back(id);
+    }
   }
+  if (auto reason = check_known_tasks(elsewhere, scenario)) return reason;
   if (msg.end_reason != nullptr &&
       strnlen(msg.end_reason, kMaxEndReasonChars + 1) > kMaxEndReasonChars) {
     return fmt::format("end_reason longer than {} characters", kMaxEndReasonChars);

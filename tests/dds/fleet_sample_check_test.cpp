@@ -165,6 +165,15 @@ TEST(FleetSampleCheck, TruthRejectsEachBadFieldByName) {
     const std::string reason = verdict(check_truth(bad.msg, scenario_6t2r()));
     EXPECT_NE(reason.find(text), std::string::npos) << "'" << reason << "' lacks '" << text << "'";
   }
+  // A task added while the mission runs (a POI's 1000 + tag) is not at its own index.
+  Scenario mission = scenario_6t2r();
+  mission.tasks.push_back(mission.tasks.front());
+  mission.tasks.back().id = 1003;
+  t.done = {1, 4, 1003};
+  dds::borrow(t.msg.done_tasks, t.done);
+  EXPECT_EQ(verdict(check_truth(t.msg, mission)), "");
+  EXPECT_EQ(verdict(check_truth(t.msg, scenario_6t2r())), "done_tasks: unknown task id 1003");
+  t.done = {1, 4};
   std::string long_reason(kMaxEndReasonChars + 1, 'x');
   t.msg.end_reason = dds::borrow(long_reason);
   EXPECT_EQ(verdict(check_truth(t.msg, scenario_6t2r())), "end_reason longer than 4096 characters");
