@@ -174,6 +174,7 @@ TEST(FleetSampleCheck, TruthRejectsEachBadFieldByName) {
   EXPECT_EQ(verdict(check_truth(t.msg, mission)), "");
   EXPECT_EQ(verdict(check_truth(t.msg, scenario_6t2r())), "done_tasks: unknown task id 1003");
   t.done = {1, 4};
+  dds::borrow(t.msg.done_tasks, t.done);
   std::string long_reason(kMaxEndReasonChars + 1, 'x');
   t.msg.end_reason = dds::borrow(long_reason);
   EXPECT_EQ(verdict(check_truth(t.msg, scenario_6t2r())), "end_reason longer than 4096 characters");
