@@ -138,7 +138,8 @@ Checked<TaskPhase> check_status(const tcf_msg_TaskStatus& msg, const Scenario& s
   return *phase;
 }
 
-std::optional<std::string> check_truth(const tcf_msg_TruthSnapshot& msg, const Scenario& scenario) {
+std::optional<std::string> check_truth(const tcf_msg_TruthSnapshot& msg, const Scenario& scenario,
+                                       TruthParts parts) {
   if (msg.step < 0 || msg.plan_id < 0) {
     return fmt::format("negative step {} or plan_id {}", msg.step, msg.plan_id);
   }
@@ -153,11 +154,26 @@ std::optional<std::string> check_truth(const tcf_msg_TruthSnapshot& msg, const S
     return fmt::format("min_separation_m {} or min_clearance_m {} not finite (or negative)",
                        msg.min_separation_m, msg.min_clearance_m);
   }
-  std::vector<bool> seen(scenario.robots.size(), false);
-  for (const tcf_msg_RobotTruth& r : dds::view(msg.robots)) {
-    if (auto reason = check_robot(r, scenario, seen)) return reason;
+  long long previous = -1;  // ids >= 0 and strictly ascending: unique without a set
+  for (const int32_t id : dds::view(msg.lost_robots)) {
+    if (id <= previous) {
+      return fmt::format("lost_robots: {} after {} (not strictly ascending)", id, previous);
+    }
+    if (scenario.robot_index(id) < 0) return fmt::format("unknown lost robot id {}", id);
+    previous = id;
   }
-  long long previous = -1;     // ids >= 0 and strictly ascending: unique without a set
+  if (msg.end_reason != nullptr &&
+      strnlen(msg.end_reason, kMaxEndReasonChars + 1) > kMaxEndReasonChars) {
+    return fmt::format("end_reason longer than {} characters", kMaxEndReasonChars);
+  }
+  if (parts.robots) {
+    std::vector<bool> seen(scenario.robots.size(), false);
+    for (const tcf_msg_RobotTruth& r : dds::view(msg.robots)) {
+      if (auto reason = check_robot(r, scenario, seen)) return reason;
+    }
+  }
+  if (!parts.done_tasks) return std::nullopt;
+  previous = -1;
   std::vector<int> elsewhere;  // ids not at their own index in the mission's tasks
   for (const int32_t id : dds::view(msg.done_tasks)) {
     if (id <= previous) {
@@ -169,12 +185,7 @@ std::optional<std::string> check_truth(const tcf_msg_TruthSnapshot& msg, const S
       elsewhere.push_back(id);
     }
   }
-  if (auto reason = check_known_tasks(elsewhere, scenario)) return reason;
-  if (msg.end_reason != nullptr &&
-      strnlen(msg.end_reason, kMaxEndReasonChars + 1) > kMaxEndReasonChars) {
-    return fmt::format("end_reason longer than {} characters", kMaxEndReasonChars);
-  }
-  return std::nullopt;
+  return check_known_tasks(elsewhere, scenario);
 }
 
 }  // namespace tcf::mission

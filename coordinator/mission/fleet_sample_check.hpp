@@ -34,13 +34,23 @@ std::optional<std::string> check_state(const tcf_msg_RobotState& msg, const Scen
 /// unknown state, a step below -1, a non-finite usage).
 Checked<TaskPhase> check_status(const tcf_msg_TaskStatus& msg, const Scenario& scenario);
 
-/// Why a sim/truth snapshot is rejected, or nullopt when it is valid: a negative step or
-/// plan id, a non-finite or negative time, a dt that is not > 0, a non-finite or negative
-/// separation, a non-finite clearance; a robot unknown or listed twice, with a non-finite
-/// pose, velocity, usage or travelled distance, a radius_m not > 0 or body_radius_m < 0, an unknown
-/// phase, a task below -1 or a negative POI revision; done task ids not strictly ascending or
-/// unknown; an end_reason longer than kMaxEndReasonChars. Unique known ids bound both sequences by
-/// the scenario.
-std::optional<std::string> check_truth(const tcf_msg_TruthSnapshot& msg, const Scenario& scenario);
+/// The parts of a snapshot check_truth reads beyond its step-level fields (O(1) plus the
+/// lost ids): the system monitor reads the robots only at a hold or the end, and the done
+/// list only when it grew.
+struct TruthParts {
+  bool robots = true;      ///< the robot entries, O(robots)
+  bool done_tasks = true;  ///< the done list, O(done tasks)
+};
+
+/// Why a sim/truth snapshot is rejected, or nullopt when it is valid. Always: a negative step
+/// or plan id, a non-finite or negative time, a dt that is not > 0, a non-finite or negative
+/// separation, a non-finite clearance, lost robot ids not strictly ascending or unknown, an
+/// end_reason longer than kMaxEndReasonChars. parts.robots: a robot unknown or listed twice,
+/// with a non-finite pose, velocity, usage or travelled distance, a radius_m not > 0 or a
+/// negative body_radius_m, an unknown phase, a task below -1 or a negative POI revision.
+/// parts.done_tasks: ids not strictly ascending or unknown. Unique known ids bound every
+/// list by the mission.
+std::optional<std::string> check_truth(const tcf_msg_TruthSnapshot& msg, const Scenario& scenario,
+                                       TruthParts parts = {});
 
 }  // namespace tcf::mission

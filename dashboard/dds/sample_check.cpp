@@ -218,6 +218,7 @@ std::optional<std::string> check_sample(const tcf_msg_TruthSnapshot& m) {
                                    [](const auto& r) { return r.robot_id; })) {
     return reason;
   }
+  if (Reason reason = check_ids(m.lost_robots, "lost_robots")) return reason;
   if (Reason reason = check_ids(m.done_tasks, "done_tasks")) return reason;
   const auto done = dds::view(m.done_tasks);
   if (const auto back = std::adjacent_find(done.begin(), done.end(), std::greater_equal<>());

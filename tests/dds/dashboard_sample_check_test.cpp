@@ -173,6 +173,7 @@ TEST(DashboardSampleCheck, TruthSnapshot) {
               {[](auto& m) { m.min_separation_m = INFINITY; }, "min_separation_m inf"},
               {[](auto& m) { m.robots._length = kMaxSampleItems + 1; }, "robots: 100001 entries"},
               {[](auto& m) { dds::borrow(m.done_tasks, negative_ids); }, "done_tasks: negative"},
+              {[](auto& m) { dds::borrow(m.lost_robots, negative_ids); }, "lost_robots: negative"},
               {[](auto& m) { dds::borrow(m.done_tasks, descending_ids); },
                "done_tasks: 2 after 4 (not strictly ascending)"},
               {[](auto& m) { dds::borrow(m.done_tasks, too_many_ids); }, "done_tasks: 100001"},

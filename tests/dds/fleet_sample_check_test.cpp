@@ -102,6 +102,7 @@ TEST(FleetSampleCheck, StatusGivesThePhaseOrNamesTheBadField) {
 struct Truth {
   std::vector<tcf_msg_RobotTruth> robots = std::vector<tcf_msg_RobotTruth>(2);
   std::vector<int32_t> done = {1, 4};
+  std::vector<int32_t> lost = {0, 1};
   tcf_msg_TruthSnapshot msg{};
   Truth() {
     for (int i = 0; i < 2; ++i) {
@@ -118,6 +119,7 @@ struct Truth {
     msg.min_separation_m = 1e9;  // as the sim writes when no pair has come close
     dds::borrow(msg.robots, robots);
     dds::borrow(msg.done_tasks, done);
+    dds::borrow(msg.lost_robots, lost);
   }
 };
 
@@ -162,9 +164,23 @@ TEST(FleetSampleCheck, TruthRejectsEachBadFieldByName) {
     Truth bad;
     mutate(bad);
     dds::borrow(bad.msg.done_tasks, bad.done);
+    dds::borrow(bad.msg.lost_robots, bad.lost);
     const std::string reason = verdict(check_truth(bad.msg, scenario_6t2r()));
     EXPECT_NE(reason.find(text), std::string::npos) << "'" << reason << "' lacks '" << text << "'";
   }
+  // Between holds the monitor reads neither the robots nor an unchanged done list.
+  Truth between;
+  between.robots[0].pose.x = NAN;
+  between.done = {4, 1};
+  dds::borrow(between.msg.done_tasks, between.done);
+  EXPECT_EQ(verdict(check_truth(between.msg, scenario_6t2r(), {false, false})), "");
+  EXPECT_EQ(verdict(check_truth(between.msg, scenario_6t2r(), {false, true})),
+            "done_tasks: 1 after 4 (not strictly ascending)");
+  EXPECT_EQ(verdict(check_truth(between.msg, scenario_6t2r(), {true, false})),
+            "robot 1 has a non-finite pose");
+  between.msg.dt_s = NAN;  // step-level fields are always checked
+  EXPECT_EQ(verdict(check_truth(between.msg, scenario_6t2r(), {false, false})),
+            "time_s 2 must be finite and >= 0, dt_s nan finite and > 0");
   // A task added while the mission runs (a POI's 1000 + tag) is not at its own index.
   Scenario mission = scenario_6t2r();
   mission.tasks.push_back(mission.tasks.front());

@@ -58,6 +58,7 @@ add_library(tcf_fuzz_validators STATIC
             ${TCF_SOURCE_DIR}/robot_agent/agent/local_truth_check.cpp
             ${TCF_SOURCE_DIR}/coordinator/mission/request_check.cpp
             ${TCF_SOURCE_DIR}/coordinator/mission/poi_sample_check.cpp
+            ${TCF_SOURCE_DIR}/common/perception/poi_messages.cpp
             ${TCF_SOURCE_DIR}/coordinator/mission/fleet_sample_check.cpp
             ${TCF_SOURCE_DIR}/dashboard/dds/sample_check.cpp
             ${TCF_SOURCE_DIR}/dashboard/dds/convert.cpp)

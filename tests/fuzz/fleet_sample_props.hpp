@@ -54,6 +54,11 @@ inline void fleet_truth(const tcf_msg_TruthSnapshot& m, const Scenario& scenario
   require(m.step >= 0 && m.dt_s > 0.0 && all_finite({m.dt_s, m.time_s}) &&
               all_finite({m.min_separation_m, m.min_clearance_m}),
           "accepted truth has a step and finite times");
+  long long last_lost = -1;
+  for (const int32_t id : dds::view(m.lost_robots)) {
+    require(id > last_lost && scenario.robot_index(id) >= 0, "accepted lost ids ascend, known");
+    last_lost = id;
+  }
   std::set<int> robots;
   for (const tcf_msg_RobotTruth& r : dds::view(m.robots)) {
     require(scenario.robot_index(r.robot_id) >= 0, "accepted truth robot in the scenario");
