@@ -166,10 +166,16 @@ std::optional<std::string> check_truth(const tcf_msg_TruthSnapshot& msg, const S
       strnlen(msg.end_reason, kMaxEndReasonChars + 1) > kMaxEndReasonChars) {
     return fmt::format("end_reason longer than {} characters", kMaxEndReasonChars);
   }
-  if (parts.robots) {
-    std::vector<bool> seen(scenario.robots.size(), false);
+  // The sim lists every robot of the mission: a list of another length is read whole even
+  // between holds (O(1) to notice), and refused.
+  const std::size_t fleet = scenario.robots.size();
+  if (parts.robots || msg.robots._length != fleet) {
+    std::vector<bool> seen(fleet, false);
     for (const tcf_msg_RobotTruth& r : dds::view(msg.robots)) {
       if (auto reason = check_robot(r, scenario, seen)) return reason;
+    }
+    if (msg.robots._length != fleet) {
+      return fmt::format("robots: {} listed, the mission has {}", msg.robots._length, fleet);
     }
   }
   if (!parts.done_tasks) return std::nullopt;

@@ -45,7 +45,8 @@ struct TruthParts {
 /// Why a sim/truth snapshot is rejected, or nullopt when it is valid. Always: a negative step
 /// or plan id, a non-finite or negative time, a dt that is not > 0, a non-finite or negative
 /// separation, a non-finite clearance, lost robot ids not strictly ascending or unknown, an
-/// end_reason longer than kMaxEndReasonChars. parts.robots: a robot unknown or listed twice,
+/// end_reason longer than kMaxEndReasonChars. parts.robots (or a robot list not of the
+/// mission's length): not every robot listed, a robot unknown or listed twice,
 /// with a non-finite pose, velocity, usage or travelled distance, a radius_m not > 0 or a
 /// negative body_radius_m, an unknown phase, a task below -1 or a negative POI revision.
 /// parts.done_tasks: ids not strictly ascending or unknown. Unique known ids bound every

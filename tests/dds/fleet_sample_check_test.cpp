@@ -178,6 +178,13 @@ TEST(FleetSampleCheck, TruthRejectsEachBadFieldByName) {
             "done_tasks: 1 after 4 (not strictly ascending)");
   EXPECT_EQ(verdict(check_truth(between.msg, scenario_6t2r(), {true, false})),
             "robot 1 has a non-finite pose");
+  between.robots.pop_back();  // not the fleet's list: read whole even between holds
+  dds::borrow(between.msg.robots, between.robots);
+  EXPECT_EQ(verdict(check_truth(between.msg, scenario_6t2r(), {false, false})),
+            "robot 1 has a non-finite pose");
+  between.robots[0].pose.x = 0.0;
+  EXPECT_EQ(verdict(check_truth(between.msg, scenario_6t2r(), {false, false})),
+            "robots: 1 listed, the mission has 2");
   between.msg.dt_s = NAN;  // step-level fields are always checked
   EXPECT_EQ(verdict(check_truth(between.msg, scenario_6t2r(), {false, false})),
             "time_s 2 must be finite and >= 0, dt_s nan finite and > 0");
