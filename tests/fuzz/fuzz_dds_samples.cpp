@@ -1,7 +1,9 @@
 // Every DDS sample a process accepts, as its validator sees it (see cdr_sample.hpp): the
 // first byte picks the type (low bits) and the byte order (bit 7), the rest is its CDR
 // payload. Each validator either rejects the sample with a reason or returns a value
-// with the properties its callers rely on (finite numbers, known ids, tag ids in range).
+// with the properties its callers rely on (finite numbers, known ids, tag ids in range);
+// the system monitor's and the dashboard's are in fleet_sample_props.hpp and
+// dashboard_sample_props.hpp.
 // TCF_FUZZ_WRITE_SEEDS=DIR writes one valid sample of each type to DIR and exits.
 #include <cmath>
 #include <filesystem>
@@ -17,12 +19,14 @@
 #include "sim/command_check.hpp"
 #include "sim/control_check.hpp"
 #include "tests/fuzz/cdr_sample.hpp"
+#include "tests/fuzz/dashboard_sample_props.hpp"
+#include "tests/fuzz/dds_sample_kinds.hpp"
+#include "tests/fuzz/fleet_sample_props.hpp"
+#include "tests/fuzz/fleet_sample_seeds.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 
 namespace {
-using tcf::fuzz::require;
-
-enum Kind { kCommand, kControl, kSequence, kRequest, kEstimate, kDetections, kLocalTruth, kKinds };
+using namespace tcf::fuzz;  // Kind, write_seed, require, the property checks
 
 const tcf::Scenario& scenario() {
   static const tcf::Scenario s =
@@ -45,8 +49,8 @@ void command(const tcf_msg_VelocityCommand& msg) {
   const auto checked = tcf::sim::check_command(msg, expected);
   if (tcf::rejection(checked)) return;
   const tcf::sim::Command& c = std::get<tcf::sim::Command>(checked);
-  require(std::isfinite(c.input.forward_mps + c.input.lateral_mps + c.input.vertical_mps +
-                        c.input.yaw_rate_radps + c.usage_m),
+  require(all_finite({c.input.forward_mps, c.input.lateral_mps, c.input.vertical_mps,
+                      c.input.yaw_rate_radps, c.usage_m}),
           "accepted command is finite");
   require(c.task_id == -1 || task_ids().contains(c.task_id), "accepted command's task known");
   for (const int id : c.done_tasks) require(task_ids().contains(id), "done task known");
@@ -105,14 +109,14 @@ void detections(const tcf_msg_PoiDetections& msg) {
 }
 
 bool finite_robot(const tcf_msg_RobotTruth& r) {
-  return std::isfinite(r.pose.x + r.pose.y + r.pose.z + r.pose.yaw + r.velocity.vx + r.velocity.vy +
-                       r.velocity.vz + r.velocity.yaw_rate) &&
+  return all_finite({r.pose.x, r.pose.y, r.pose.z, r.pose.yaw, r.velocity.vx, r.velocity.vy,
+                     r.velocity.vz, r.velocity.yaw_rate}) &&
          r.radius_m > 0.0 && r.body_radius_m >= 0.0;
 }
 
 void local_truth(const tcf_msg_LocalTruth& msg) {
   if (tcf::agent::check_local_truth(msg, robot())) return;
-  require(msg.step >= 0 && msg.dt_s > 0.0 && std::isfinite(msg.dt_s + msg.time_s),
+  require(msg.step >= 0 && msg.dt_s > 0.0 && all_finite({msg.dt_s, msg.time_s}),
           "accepted truth has a step and a finite time");
   require(msg.self.robot_id == robot() && finite_robot(msg.self), "accepted truth is ours");
   long long previous = -1;
@@ -128,13 +132,6 @@ void run(const dds_topic_descriptor_t& desc, const std::uint8_t* data, std::size
          void (*check)(const T&)) {
   tcf::fuzz::CdrSample<T> sample(desc);
   if (sample.decode(data, size, bswap)) check(sample.value());
-}
-
-template <class T>
-void write_seed(const std::filesystem::path& dir, Kind kind, const T& sample,
-                const dds_topic_descriptor_t& desc) {
-  std::ofstream(dir / ("seed_" + std::to_string(kind)), std::ios::binary)
-      << static_cast<char>(kind) << tcf::fuzz::encode(sample, desc);
 }
 
 void write_seeds(const std::filesystem::path& dir) {
@@ -200,6 +197,60 @@ void write_seeds(const std::filesystem::path& dir) {
   tcf::dds::borrow(truth.neighbours, near);
   tcf::dds::borrow(truth.newly_done_tasks, done);
   write_seed(dir, kLocalTruth, truth, tcf_msg_LocalTruth_desc);
+  write_fleet_seeds(dir, scenario(), seq, est, done);
+}
+
+// The system monitor's and the dashboard's samples.
+void fleet(int kind, const std::uint8_t* data, std::size_t size, bool bswap) {
+  switch (kind) {
+    case kAnnounce:
+      run(
+          tcf_msg_RobotAnnounce_desc, data, size, bswap,
+          +[](const tcf_msg_RobotAnnounce& m) { fleet_announce(m, scenario()); });
+      break;
+    case kState:
+      run(
+          tcf_msg_RobotState_desc, data, size, bswap,
+          +[](const tcf_msg_RobotState& m) { fleet_state(m, scenario()); });
+      break;
+    case kStatus:
+      run(
+          tcf_msg_TaskStatus_desc, data, size, bswap,
+          +[](const tcf_msg_TaskStatus& m) { fleet_status(m, scenario()); });
+      break;
+    case kTruth:
+      run(
+          tcf_msg_TruthSnapshot_desc, data, size, bswap,
+          +[](const tcf_msg_TruthSnapshot& m) { fleet_truth(m, scenario()); });
+      break;
+    case kDashAnnounce:
+      run(tcf_msg_RobotAnnounce_desc, data, size, bswap, dash_announce);
+      break;
+    case kDashState:
+      run(tcf_msg_RobotState_desc, data, size, bswap, dash_state);
+      break;
+    case kDashSequence:
+      run(tcf_msg_TaskSequence_desc, data, size, bswap, dash_sequence);
+      break;
+    case kDashTaskStatus:
+      run(tcf_msg_TaskStatus_desc, data, size, bswap, dash_task_status);
+      break;
+    case kDashMissionStatus:
+      run(tcf_msg_MissionStatus_desc, data, size, bswap, dash_mission_status);
+      break;
+    case kDashPoi:
+      run(tcf_msg_PoiEstimate_desc, data, size, bswap, dash_poi);
+      break;
+    case kDashTruth:
+      run(tcf_msg_TruthSnapshot_desc, data, size, bswap, dash_truth);
+      break;
+    case kDashReplan:
+      run(tcf_msg_MissionReplan_desc, data, size, bswap, dash_replan);
+      break;
+    default:
+      run(tcf_msg_TaskRequestReply_desc, data, size, bswap, dash_reply);
+      break;
+  }
 }
 }  // namespace
 
@@ -236,8 +287,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     case kDetections:
       run(tcf_msg_PoiDetections_desc, data, size, bswap, detections);
       break;
-    default:
+    case kLocalTruth:
       run(tcf_msg_LocalTruth_desc, data, size, bswap, local_truth);
+      break;
+    default:
+      fleet(kind, data, size, bswap);
       break;
   }
   return 0;
