@@ -122,7 +122,7 @@ export CYCLONEDDS_URI="${CYCLONEDDS_URI:-file://$repo/configs/dds/loopback.xml}"
 if [ ! -x "$bin/sim" ] || [ ! -x "$bin/robot_agent" ] || [ ! -x "$bin/coordinator" ]; then
   echo "launch: executables missing in $bin: installing packages (scripts/setup.sh), then building"
   echo "launch: the mission's processes and tcf only (tests and benchmarks: scripts/test.sh)"
-  bash "$repo/scripts/setup.sh"
+  bash "$repo/scripts/setup.sh" --main
   bash "$repo/scripts/build.sh" sim robot_agent coordinator dashboard tcf
   bin="$repo/build/bin"
 fi

@@ -1,14 +1,27 @@
 #!/usr/bin/env bash
-# Installs every Debian package TCF needs, only those missing. Idempotent, noninteractive.
+# Installs the Debian packages TCF needs, only those missing. Idempotent, noninteractive.
+#   scripts/setup.sh          everything: the main job, tests, benchmarks, tools
+#   scripts/setup.sh --main   what scripts/launch.sh needs to build and run a mission and tcf
+# The main set is about 450 packages instead of 560 (no chromium, clang, tshark), so a fresh
+# machine reaches its first mission sooner (docs/benchmarks/build.md).
 set -euo pipefail
-packages=(
+main_packages=(
   build-essential cmake pkg-config git
   cyclonedds-dev cyclonedds-tools
   libeigen3-dev libopencv-dev libapriltag-dev libyaml-cpp-dev
-  libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev libnanoflann-dev libcpp-httplib-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libtinyxml2-dev chromium libxml2-utils
+  libcli11-dev nlohmann-json3-dev libfmt-dev libcpp-httplib-dev
+  libgtest-dev libgmock-dev libtinyxml2-dev  # the configure step finds them (tests/)
+)
+test_packages=(
+  libspdlog-dev libnanoflann-dev libbenchmark-dev chromium libxml2-utils
   iproute2 nftables tshark openssl clang-14 libclang-rt-14-dev
 )
+case "${1:-}" in
+  "") packages=("${main_packages[@]}" "${test_packages[@]}") ;;
+  --main) packages=("${main_packages[@]}") ;;
+  -h | --help) sed -n '2,6s/^# \{0,1\}//p' "$0"; exit 0 ;;
+  *) echo "setup: unknown option $1 (see --help)" >&2; exit 2 ;;
+esac
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

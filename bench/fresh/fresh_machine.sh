@@ -47,7 +47,7 @@ command -v debootstrap >/dev/null || die "debootstrap missing: apt-get install d
 [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 230 ] || die "--domain: $domain is not in 0..230"
 if [ -z "$mirror" ]; then
   mirror="$(cat /etc/apt/sources.list /etc/apt/sources.list.d/*.sources /etc/apt/sources.list.d/*.list 2>/dev/null |
-    awk '/^URIs:/ { print $2; exit } /^deb / { for (i = 2; i <= NF; i++) if ($i ~ /^http/) { print $i; exit } }')"
+    awk '/^URIs:/ { print $2; exit } /^deb / { for (i = 2; i <= NF; i++) if ($i ~ /^http/) { print $i; exit } }' || true)"
   [ -n "$mirror" ] || die "no Debian mirror in /etc/apt/sources.list*; give --mirror"
 fi
 [ -n "$log" ] || log="$root.log"

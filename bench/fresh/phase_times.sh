@@ -13,8 +13,10 @@ case "${0##*/}" in
       }
       tcf_phase_end() {
         local status=$? own children
-        own=$(times | sed -n 1p)
-        children=$(times | sed -n 2p)
+        # Not $(times): that would time the command substitution's subshell.
+        times >"$TCF_PHASE_LOG.times"
+        { read -r own; read -r children; } <"$TCF_PHASE_LOG.times"
+        rm -f "$TCF_PHASE_LOG.times"
         local cpu
         cpu=$(awk -v a="$(tcf_phase_seconds "${own% *}")" -v b="$(tcf_phase_seconds "${own#* }")" \
           -v c="$(tcf_phase_seconds "${children% *}")" -v d="$(tcf_phase_seconds "${children#* }")" \
