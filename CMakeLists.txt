@@ -42,6 +42,14 @@ endfunction()
 enable_testing()
 
 # Libraries first (no DDS in them), then the DDS layer, the processes, the CLI.
+# The main job's targets are unity builds (TCF_UNITY, default on): a library's sources are
+# compiled a few at a time in one translation unit, so the heavy headers (Eigen, OpenCV,
+# nlohmann_json, CLI11) are parsed once per batch instead of once per file; the first build
+# on a fresh machine takes about half the CPU time (docs/benchmarks/build.md). Same code,
+# same results; the tests and benchmarks keep one translation unit per file.
+option(TCF_UNITY "unity builds for the main job's libraries and processes" ON)
+set(CMAKE_UNITY_BUILD ${TCF_UNITY})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 add_subdirectory(common)
 add_subdirectory(idl)
 add_subdirectory(coordinator)
@@ -49,5 +57,8 @@ add_subdirectory(robot_agent)
 add_subdirectory(sim)
 add_subdirectory(dashboard)
 add_subdirectory(tools/tcf)
+set(CMAKE_UNITY_BUILD OFF)
+# crowd_planner.cpp and crowd_step.cpp both define kTiny in an anonymous namespace.
+set_target_properties(tcf_motion PROPERTIES UNITY_BUILD OFF)
 add_subdirectory(tests)
 add_subdirectory(bench)

@@ -13,9 +13,9 @@
 namespace tcf::plot {
 namespace {
 
-constexpr double kWidthPx = 980.0;
-constexpr double kHeightPx = 680.0;
-constexpr Rect kMapArea{80.0, 70.0, 620.0, 540.0};
+constexpr double kPlanWidthPx = 980.0;
+constexpr double kPlanHeightPx = 680.0;
+constexpr Rect kPlanMapArea{80.0, 70.0, 620.0, 540.0};
 constexpr double kLegendX = 730.0;
 constexpr double kLegendWidth = 230.0;
 
@@ -51,16 +51,16 @@ Bounds map_bounds(const PlanPlotInput& input) {
 SvgDocument plan_plot(const PlanPlotInput& input) {
   check_input(input);
   const Scenario& scenario = *input.scenario;
-  SvgDocument svg(kWidthPx, kHeightPx, input.title.empty() ? "Task allocation" : input.title);
-  svg.text({kMapArea.x, 28.0}, input.title, TextStyle{16.0, "#111", Anchor::kStart, true},
+  SvgDocument svg(kPlanWidthPx, kPlanHeightPx, input.title.empty() ? "Task allocation" : input.title);
+  svg.text({kPlanMapArea.x, 28.0}, input.title, TextStyle{16.0, "#111", Anchor::kStart, true},
            {{"class", "title"}});
-  svg.text({kMapArea.x, 48.0}, input.subtitle, TextStyle{12.0, "#444"}, {{"class", "subtitle"}});
+  svg.text({kPlanMapArea.x, 48.0}, input.subtitle, TextStyle{12.0, "#444"}, {{"class", "subtitle"}});
 
   const Bounds bounds = map_bounds(input);
   AxesOptions options;
   options.equal_aspect = true;
   options.padding = 0.08;
-  const Axes axes(kMapArea, bounds.x(), bounds.y(), options);
+  const Axes axes(kPlanMapArea, bounds.x(), bounds.y(), options);
   axes.draw(svg);
 
   // Which robot performs each task, and where in its sequence.
@@ -154,7 +154,7 @@ SvgDocument plan_plot(const PlanPlotInput& input) {
     robots.push_back(
         {label, Style{robot_colour(static_cast<int>(r)), "none", 2.0}, LegendSymbol::kLine});
   }
-  double y = kMapArea.y;
+  double y = kPlanMapArea.y;
   y += draw_legend(svg, {kLegendX, y}, kLegendWidth, robots, "Robots (start: triangle)") + 10.0;
   std::vector<LegendEntry> tasks;
   for (const TaskType type : types_present) {

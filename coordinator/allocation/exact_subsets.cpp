@@ -12,7 +12,7 @@
 namespace tcf::alloc::detail {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kInfCost = std::numeric_limits<double>::infinity();
 using Mask = std::uint32_t;
 
 // Leg back to the start after `task` when routes return to start (part of u_i, eq. 3.10).
@@ -30,7 +30,7 @@ void held_karp(const AllocationProblem& p, int robot, const std::vector<int>& ta
   const int k = static_cast<int>(tasks.size());
   const std::size_t states = std::size_t{1} << k;
   const double cap = p.capacity(robot);
-  dp.assign(states * k, kInf);
+  dp.assign(states * k, kInfCost);
   if (parent) parent->assign(states * k, -1);
   for (int a = 0; a < k; ++a) {
     const double v = p.start_distance(robot, tasks[a]) + p.task_cost(tasks[a]);  // eq. 3.8
@@ -39,7 +39,7 @@ void held_karp(const AllocationProblem& p, int robot, const std::vector<int>& ta
   for (std::size_t s = 1; s < states; ++s) {
     for (int a = 0; a < k; ++a) {
       const double v = dp[s * k + a];
-      if (v == kInf) continue;
+      if (v == kInfCost) continue;
       for (int b = 0; b < k; ++b) {
         if (s >> b & 1) continue;
         const double w = v + p.task_distance(tasks[a], tasks[b]) + p.task_cost(tasks[b]);
@@ -62,7 +62,7 @@ std::vector<double> best_usage_per_subset(const AllocationProblem& p, int robot)
   for (int j = 0; j < n; ++j) {
     if (p.allowed(robot, j)) tasks.push_back(j);
   }
-  std::vector<double> g(std::size_t{1} << n, kInf);
+  std::vector<double> g(std::size_t{1} << n, kInfCost);
   g[0] = 0.0;
   const int k = static_cast<int>(tasks.size());
   if (k == 0) return g;
@@ -72,7 +72,7 @@ std::vector<double> best_usage_per_subset(const AllocationProblem& p, int robot)
   std::vector<Mask> global(states, 0);
   for (std::size_t s = 1; s < states; ++s) {
     global[s] = global[s & (s - 1)] | (Mask{1} << tasks[std::countr_zero(s)]);
-    double best = kInf;
+    double best = kInfCost;
     for (int a = 0; a < k; ++a) {
       if (s >> a & 1) best = std::min(best, dp[s * k + a] + home_leg(p, robot, tasks[a]));
     }
@@ -94,7 +94,7 @@ std::vector<int> best_route(const AllocationProblem& p, int robot, Mask subset) 
   held_karp(p, robot, tasks, dp, &parent);
   const std::size_t full = (std::size_t{1} << k) - 1;
   int end = -1;
-  double best = kInf;
+  double best = kInfCost;
   for (int a = 0; a < k; ++a) {
     const double v = dp[full * k + a] + home_leg(p, robot, tasks[a]);
     if (v < best) {
@@ -135,14 +135,14 @@ class SubsetSearch {
     }
     const std::size_t size = std::size_t{1} << n_;
     for (int k = m_ - 2; k >= 1; --k) {
-      sum_[k].assign(size, kInf);
-      max_[k].assign(size, kInf);
+      sum_[k].assign(size, kInfCost);
+      max_[k].assign(size, kInfCost);
       for (std::size_t u = 0; u < size; ++u) {
         const Mask a = static_cast<Mask>(u) & allowed_[k];
-        double s = kInf, x = kInf;
+        double s = kInfCost, x = kInfCost;
         for (Mask t = a;; t = (t - 1) & a) {
           const double gt = g_[k][t];
-          if (gt < kInf) {
+          if (gt < kInfCost) {
             const Mask rest = static_cast<Mask>(u) ^ t;
             s = std::min(s, gt + sum_[k + 1][rest]);
             x = std::min(x, std::max(gt, max_[k + 1][rest]));
@@ -159,7 +159,7 @@ class SubsetSearch {
     Mask possible = 0;  // tasks some robot can do alone
     for (int j = 0; j < n_; ++j) {
       for (int i = 0; i < m_; ++i) {
-        if (g_[i][Mask{1} << j] < kInf) possible |= Mask{1} << j;
+        if (g_[i][Mask{1} << j] < kInfCost) possible |= Mask{1} << j;
       }
     }
     for (Mask target : targets(possible)) search(0, target, 0.0, 0.0);
@@ -189,24 +189,24 @@ class SubsetSearch {
   }
 
   bool feasible_at_root(std::size_t u) const {
-    if (m_ == 1) return g_[0][u] < kInf;
+    if (m_ == 1) return g_[0][u] < kInfCost;
     const Mask a = static_cast<Mask>(u) & allowed_[0];
     for (Mask t = a;; t = (t - 1) & a) {
-      if (g_[0][t] < kInf && max_[1][static_cast<Mask>(u) ^ t] < kInf) return true;
+      if (g_[0][t] < kInfCost && max_[1][static_cast<Mask>(u) ^ t] < kInfCost) return true;
       if (t == 0) break;
     }
     return false;
   }
 
   bool beats_best(double bound) const {
-    return best_ == kInf || bound < best_ - 1e-9 * std::max(1.0, std::abs(best_));
+    return best_ == kInfCost || bound < best_ - 1e-9 * std::max(1.0, std::abs(best_));
   }
 
   // Robots k.. take exactly `u`; robots before took usages summing to `sum`, max `mx`.
   void search(int k, Mask u, double sum, double mx) {
     if (k == m_ - 1) {
       const double v = g_[k][u];
-      if (v == kInf) return;
+      if (v == kInfCost) return;
       const double f = objective_of(objective_, sum + v, std::max(mx, v));
       if (beats_best(f)) {
         best_ = f;
@@ -219,7 +219,7 @@ class SubsetSearch {
       const Mask a = u & allowed_[k];
       for (Mask t = a;; t = (t - 1) & a) {
         const double gt = g_[k][t], last = g_[k + 1][u ^ t];
-        if (gt < kInf && last < kInf) {
+        if (gt < kInfCost && last < kInfCost) {
           const double f = objective_of(objective_, sum + gt + last, std::max({mx, gt, last}));
           if (beats_best(f)) {
             best_ = f;
@@ -241,7 +241,7 @@ class SubsetSearch {
     for (Mask t = a;; t = (t - 1) & a) {
       const double gt = g_[k][t];
       const Mask rest = u ^ t;
-      if (gt < kInf && sum_[k + 1][rest] < kInf) {
+      if (gt < kInfCost && sum_[k + 1][rest] < kInfCost) {
         const double bound = objective_of(objective_, sum + gt + sum_[k + 1][rest],
                                           std::max({mx, gt, max_[k + 1][rest]}));
         if (beats_best(bound)) candidates.push_back({bound, t});
@@ -266,7 +266,7 @@ class SubsetSearch {
   std::vector<Mask> allowed_;
   std::vector<std::vector<double>> sum_;
   std::vector<std::vector<double>> max_;
-  double best_ = kInf;
+  double best_ = kInfCost;
   std::vector<Mask> choice_ = std::vector<Mask>(m_, 0);
   std::vector<Mask> best_choice_ = std::vector<Mask>(m_, 0);
 };
