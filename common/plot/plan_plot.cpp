@@ -51,10 +51,12 @@ Bounds map_bounds(const PlanPlotInput& input) {
 SvgDocument plan_plot(const PlanPlotInput& input) {
   check_input(input);
   const Scenario& scenario = *input.scenario;
-  SvgDocument svg(kPlanWidthPx, kPlanHeightPx, input.title.empty() ? "Task allocation" : input.title);
+  SvgDocument svg(kPlanWidthPx, kPlanHeightPx,
+                  input.title.empty() ? "Task allocation" : input.title);
   svg.text({kPlanMapArea.x, 28.0}, input.title, TextStyle{16.0, "#111", Anchor::kStart, true},
            {{"class", "title"}});
-  svg.text({kPlanMapArea.x, 48.0}, input.subtitle, TextStyle{12.0, "#444"}, {{"class", "subtitle"}});
+  svg.text({kPlanMapArea.x, 48.0}, input.subtitle, TextStyle{12.0, "#444"},
+           {{"class", "subtitle"}});
 
   const Bounds bounds = map_bounds(input);
   AxesOptions options;
