@@ -8,6 +8,7 @@
 #include "common/dds/arrival_gate.hpp"
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
+#include "common/dds/sample_check.hpp"
 #include "common/dds/sequence.hpp"
 #include "common/dds/shutdown.hpp"
 #include "common/dds/topic.hpp"
@@ -57,6 +58,10 @@ struct Lockstep::Impl {
   std::optional<std::string> poll_mission() {
     std::optional<std::string> ended;
     mission_reader.take_each([&](const tcf_msg_MissionStatus& msg) {
+      if (auto reason = dds::check_sample(msg)) {
+        log::error("rejected mission/status: {}", *reason);
+        return;
+      }
       if (msg.state == tcf_msg_MISSION_RUNNING && plan_id == 0 && msg.plan_id > 0) {
         plan_id = msg.plan_id;
       }

@@ -2,9 +2,9 @@
 
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
+#include "common/dds/sample_check.hpp"
 #include "common/dds/topic_names.hpp"
 #include "dashboard/dds/convert.hpp"
-#include "dashboard/dds/sample_check.hpp"
 
 namespace tcf::dash {
 namespace {
@@ -24,7 +24,7 @@ constexpr int kStateHistory = 256;   ///< robot states per robot between two pol
 /// no NaN, unknown enum value or negative robot id reaches the views or a topic name.
 template <class T>
 bool valid(const T& m, const std::string& topic) {
-  const auto reason = check_sample(m);
+  const auto reason = dds::check_sample(m);
   if (reason) log::error("dashboard rejected {}: {}", topic, *reason);
   return !reason;
 }

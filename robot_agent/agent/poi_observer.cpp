@@ -10,6 +10,7 @@
 #include "common/dds/topic_names.hpp"
 #include "common/perception/camera_model.hpp"
 #include "common/perception/poi_messages.hpp"
+#include "robot_agent/agent/frame_check.hpp"
 
 namespace tcf::agent {
 namespace {
@@ -46,17 +47,9 @@ PoiObserver::PoiObserver(const dds::Participant& participant, int robot_id,
 }
 
 bool PoiObserver::valid(const tcf_msg_CameraFrame& frame) const {
-  const auto reject = [&](const char* reason) {
-    log::error("rejected {} step {}: {}", frame_topic_.name(), frame.step, reason);
+  if (auto reason = check_camera_frame(frame, {robot_id_, camera_.width_px, camera_.height_px})) {
+    log::error("rejected {} step {}: {}", frame_topic_.name(), frame.step, *reason);
     return false;
-  };
-  if (frame.robot_id != robot_id_) return reject("addressed to another robot");
-  if (dds::text(frame.encoding) != "mono8") return reject("encoding is not mono8");
-  if (frame.width != camera_.width_px || frame.height != camera_.height_px) {
-    return reject("image size differs from the camera's");
-  }
-  if (frame.pixels._length != static_cast<std::uint32_t>(frame.width * frame.height)) {
-    return reject("pixel count is not width * height");
   }
   return true;
 }

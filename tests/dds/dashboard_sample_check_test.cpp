@@ -1,14 +1,14 @@
-// The dashboard's validators of every sample it subscribes to (dashboard/dds/sample_check):
+// The dashboard's validators of every sample it subscribes to (common/dds/sample_check):
 // a valid sample passes, and each bad field is rejected with a reason that names it.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 
+#include "common/dds/sample_check.hpp"
 #include "common/dds/sequence.hpp"
-#include "dashboard/dds/sample_check.hpp"
 
-namespace tcf::dash {
+namespace tcf::dds {
 namespace {
 
 template <class T>
@@ -209,4 +209,4 @@ TEST(DashboardSampleCheck, ReplanAndRequestReply) {
 }
 
 }  // namespace
-}  // namespace tcf::dash
+}  // namespace tcf::dds

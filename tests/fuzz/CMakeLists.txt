@@ -55,12 +55,13 @@ add_library(tcf_fuzz_validators STATIC
             ${TCF_SOURCE_DIR}/sim/command_check.cpp
             ${TCF_SOURCE_DIR}/sim/control_check.cpp
             ${TCF_SOURCE_DIR}/robot_agent/agent/sequence_check.cpp
+            ${TCF_SOURCE_DIR}/robot_agent/agent/frame_check.cpp
             ${TCF_SOURCE_DIR}/robot_agent/agent/local_truth_check.cpp
             ${TCF_SOURCE_DIR}/coordinator/mission/request_check.cpp
             ${TCF_SOURCE_DIR}/coordinator/mission/poi_sample_check.cpp
             ${TCF_SOURCE_DIR}/common/perception/poi_messages.cpp
             ${TCF_SOURCE_DIR}/coordinator/mission/fleet_sample_check.cpp
-            ${TCF_SOURCE_DIR}/dashboard/dds/sample_check.cpp
+            ${TCF_SOURCE_DIR}/common/dds/sample_check.cpp
             ${TCF_SOURCE_DIR}/dashboard/dds/convert.cpp)
 target_link_libraries(tcf_fuzz_validators PUBLIC tcf_fuzz_readers tcf_idl)
 

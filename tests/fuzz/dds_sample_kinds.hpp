@@ -22,7 +22,7 @@ enum Kind {
   kState,
   kStatus,
   kTruth,
-  kDashAnnounce,  // the dashboard's (dashboard/dds/sample_check)
+  kDashAnnounce,  // the dashboard's (common/dds/sample_check)
   kDashState,
   kDashSequence,
   kDashTaskStatus,
@@ -31,6 +31,7 @@ enum Kind {
   kDashTruth,
   kDashReplan,
   kDashReply,
+  kCameraFrame,  // the agent's (robot_agent/agent/frame_check)
   kKinds
 };
 

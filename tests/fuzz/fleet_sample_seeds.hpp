@@ -5,7 +5,7 @@
 
 #include "common/dds/sequence.hpp"
 #include "coordinator/mission/fleet_sample_check.hpp"
-#include "dashboard/dds/sample_check.hpp"
+#include "common/dds/sample_check.hpp"
 #include "tests/fuzz/dds_sample_kinds.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 
@@ -82,7 +82,7 @@ inline void write_fleet_seeds(const std::filesystem::path& dir, const Scenario& 
   reply.step = 40;
   write_seed(dir, kDashReply, reply, tcf_msg_TaskRequestReply_desc);
   // The seeds must be accepted, or the fuzzer starts from the rejection paths only.
-  using dash::check_sample;
+  using dds::check_sample;
   require(!mission::check_announce(announce, scenario) && !mission::check_state(state, scenario) &&
               !rejection(mission::check_status(status, scenario)) &&
               !mission::check_truth(snapshot, scenario),

@@ -14,6 +14,7 @@
 #include "common/scenario/scenario_io.hpp"
 #include "coordinator/mission/poi_sample_check.hpp"
 #include "coordinator/mission/request_check.hpp"
+#include "robot_agent/agent/frame_check.hpp"
 #include "robot_agent/agent/local_truth_check.hpp"
 #include "robot_agent/agent/sequence_check.hpp"
 #include "sim/command_check.hpp"
@@ -198,6 +199,26 @@ void write_seeds(const std::filesystem::path& dir) {
   tcf::dds::borrow(truth.newly_done_tasks, done);
   write_seed(dir, kLocalTruth, truth, tcf_msg_LocalTruth_desc);
   write_fleet_seeds(dir, scenario(), seq, est, done);
+  std::vector<std::uint8_t> pixels(12, 128);
+  tcf_msg_CameraFrame frame{};
+  frame.robot_id = robot();
+  frame.step = 3;
+  frame.width = 4;
+  frame.height = 3;
+  frame.encoding = const_cast<char*>("mono8");
+  frame.camera_pose.z = 2.0;
+  tcf::dds::borrow(frame.pixels, pixels);
+  write_seed(dir, kCameraFrame, frame, tcf_msg_CameraFrame_desc);
+}
+
+// A 4 x 3 camera: an accepted frame has exactly its pixels, mono8 and a finite pose.
+void camera_frame(const tcf_msg_CameraFrame& f) {
+  if (tcf::agent::check_camera_frame(f, {robot(), 4, 3})) return;
+  require(f.pixels._length == 12 && f.pixels._buffer != nullptr, "accepted frame has 4 x 3 pixels");
+  const tcf_msg_Pose& p = f.camera_pose;
+  for (const double v : {p.x, p.y, p.z, p.roll, p.pitch, p.yaw}) {
+    require(std::isfinite(v), "accepted frame has a finite pose");
+  }
 }
 
 // The system monitor's and the dashboard's samples.
@@ -289,6 +310,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       break;
     case kLocalTruth:
       run(tcf_msg_LocalTruth_desc, data, size, bswap, local_truth);
+      break;
+    case kCameraFrame:
+      run(tcf_msg_CameraFrame_desc, data, size, bswap, camera_frame);
       break;
     default:
       fleet(kind, data, size, bswap);

@@ -13,6 +13,7 @@
 #include "common/dds/error.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/qos.hpp"
+#include "common/dds/sample_check.hpp"
 #include "common/dds/sequence.hpp"
 #include "common/dds/topic.hpp"
 #include "common/dds/topic_names.hpp"
@@ -102,6 +103,10 @@ void send(const RequestOptions& options, bool cancel) {
     bool answered = false;
     reader.take_each([&](const tcf_msg_TaskRequestReply& reply) {
       if (answered || tcf::dds::text(reply.request_id) != id) return;
+      if (auto reason = tcf::dds::check_sample(reply)) {
+        std::cerr << "tcf request: rejected mission/task_request_reply: " << *reason << "\n";
+        return;
+      }
       answered = true;
       print_reply(reply, options.json);
       tcf::cli::set_exit_code(reply.accepted ? 0 : tcf::kExitBadInput);

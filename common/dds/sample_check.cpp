@@ -1,4 +1,4 @@
-#include "dashboard/dds/sample_check.hpp"
+#include "common/dds/sample_check.hpp"
 
 #include <fmt/format.h>
 
@@ -12,7 +12,7 @@
 #include "common/dds/sequence.hpp"
 #include "common/scenario/scenario.hpp"
 
-namespace tcf::dash {
+namespace tcf::dds {
 namespace {
 using Reason = std::optional<std::string>;
 
@@ -256,4 +256,4 @@ std::optional<std::string> check_sample(const tcf_msg_TaskRequestReply& m) {
   return check_text(m.reason, "reason");
 }
 
-}  // namespace tcf::dash
+}  // namespace tcf::dds

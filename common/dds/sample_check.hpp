@@ -1,16 +1,17 @@
 #pragma once
-// Validation of every sample the dashboard subscribes to (fleet_subscriber.hpp), before
-// convert.hpp turns it into a state-model message: pure (no DDS call) so that libFuzzer
-// drives it (tests/fuzz/fuzz_dds_samples.cpp). The dashboard has no scenario, so ids are
-// checked for range (>= 0, or -1 where the IDL says "none"), not membership; what passes
-// converts to a message with no NaN, no unknown enum value and no oversize list.
+// Validation of a sample by its own content, for readers that have no scenario to check ids
+// against: every sample the dashboard subscribes to (dashboard/dds/fleet_subscriber.hpp),
+// mission/status as the sim reads it, mission/task_request_reply as `tcf request` reads it.
+// Pure (no DDS call) so that libFuzzer drives it (tests/fuzz/fuzz_dds_samples.cpp). Ids are
+// checked for range (>= 0, or -1 where the IDL says "none"), not membership; what passes has
+// no NaN, no unknown enum value and no oversize list or text.
 #include <cstddef>
 #include <optional>
 #include <string>
 
 #include "common/dds/messages.hpp"
 
-namespace tcf::dash {
+namespace tcf::dds {
 
 /// Longest sequence accepted (tasks, robots, id lists), elements; a fleet of thousands of
 /// robots and tasks stays far below it.
@@ -31,4 +32,4 @@ std::optional<std::string> check_sample(const tcf_msg_TruthSnapshot& m);
 std::optional<std::string> check_sample(const tcf_msg_MissionReplan& m);
 std::optional<std::string> check_sample(const tcf_msg_TaskRequestReply& m);
 
-}  // namespace tcf::dash
+}  // namespace tcf::dds
