@@ -9,22 +9,13 @@
 #include <utility>
 #include <vector>
 
+#include "common/dds/finite.hpp"
 #include "common/dds/sequence.hpp"
 #include "common/scenario/scenario.hpp"
 
 namespace tcf::dds {
 namespace {
 using Reason = std::optional<std::string>;
-
-bool finite_pose(const tcf_msg_Pose& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.roll) &&
-         std::isfinite(p.pitch) && std::isfinite(p.yaw);
-}
-
-bool finite_twist(const tcf_msg_Twist& v) {
-  return std::isfinite(v.vx) && std::isfinite(v.vy) && std::isfinite(v.vz) &&
-         std::isfinite(v.yaw_rate);
-}
 
 std::size_t length(const char* text, std::size_t limit) {
   return text == nullptr ? 0 : strnlen(text, limit + 1);
@@ -86,7 +77,7 @@ Reason check_robot(const tcf_msg_RobotTruth& r) {
     return fmt::format("robots: robot {} has unknown type '{}'", r.robot_id,
                        dds::text(r.type).substr(0, 20));
   }
-  if (!finite_pose(r.pose) || !finite_twist(r.velocity) || !std::isfinite(r.usage_m) ||
+  if (!dds::finite(r.pose) || !dds::finite(r.velocity) || !std::isfinite(r.usage_m) ||
       !std::isfinite(r.travelled_m)) {
     return fmt::format("robots: robot {} has a non-finite pose, velocity, usage or distance",
                        r.robot_id);
@@ -127,7 +118,7 @@ std::optional<std::string> check_sample(const tcf_msg_RobotAnnounce& m) {
   if (!robot_type_from_string(dds::text(m.type))) {
     return fmt::format("type: unknown robot type '{}'", dds::text(m.type).substr(0, 20));
   }
-  if (!finite_pose(m.start)) return std::string("start: non-finite pose");
+  if (!dds::finite(m.start)) return std::string("start: non-finite pose");
   // +inf is an unlimited capacity (eq. 3.14); NaN and negative values are not capacities.
   if (!(m.capacity_m >= 0.0)) return fmt::format("capacity_m: {} is not >= 0", m.capacity_m);
   return std::nullopt;
@@ -139,7 +130,7 @@ std::optional<std::string> check_sample(const tcf_msg_RobotState& m) {
     return fmt::format("plan_id {}, step {} or tasks_done {} negative", m.plan_id, m.step,
                        m.tasks_done);
   }
-  if (!finite_pose(m.pose) || !finite_twist(m.velocity)) {
+  if (!dds::finite(m.pose) || !dds::finite(m.velocity)) {
     return std::string("pose: non-finite pose or velocity");
   }
   if (!std::isfinite(m.usage_m)) return std::string("usage_m: not finite");

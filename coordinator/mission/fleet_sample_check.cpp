@@ -7,20 +7,11 @@
 #include <cstring>
 #include <vector>
 
+#include "common/dds/finite.hpp"
 #include "common/dds/sequence.hpp"
 
 namespace tcf::mission {
 namespace {
-bool finite_pose(const tcf_msg_Pose& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.roll) &&
-         std::isfinite(p.pitch) && std::isfinite(p.yaw);
-}
-
-bool finite_twist(const tcf_msg_Twist& v) {
-  return std::isfinite(v.vx) && std::isfinite(v.vy) && std::isfinite(v.vz) &&
-         std::isfinite(v.yaw_rate);
-}
-
 std::optional<TaskPhase> phase_of(tcf_msg_TaskState state) {
   switch (state) {
     case tcf_msg_TASK_ASSIGNED:
@@ -49,7 +40,7 @@ bool known_phase(tcf_msg_AgentPhase p) {
 // One robot of a snapshot; `seen` marks scenario robots already listed (ids unique).
 std::optional<std::string> check_robot(const tcf_msg_RobotTruth& r, const Scenario& scenario,
                                        std::vector<bool>& seen) {
-  if (!finite_pose(r.pose) || !std::isfinite(r.usage_m) || !std::isfinite(r.travelled_m)) {
+  if (!dds::finite(r.pose) || !std::isfinite(r.usage_m) || !std::isfinite(r.travelled_m)) {
     return fmt::format("robot {} has a non-finite pose", r.robot_id);
   }
   const int index = scenario.robot_index(r.robot_id);
@@ -58,7 +49,7 @@ std::optional<std::string> check_robot(const tcf_msg_RobotTruth& r, const Scenar
     return fmt::format("robots: robot {} listed twice", r.robot_id);
   }
   seen[static_cast<std::size_t>(index)] = true;
-  if (!finite_twist(r.velocity) || !std::isfinite(r.radius_m) || !(r.radius_m > 0.0) ||
+  if (!dds::finite(r.velocity) || !std::isfinite(r.radius_m) || !(r.radius_m > 0.0) ||
       !std::isfinite(r.body_radius_m) || !(r.body_radius_m >= 0.0)) {
     return fmt::format("robot {}: non-finite velocity or bad radius_m/body_radius_m", r.robot_id);
   }
@@ -101,7 +92,7 @@ std::optional<std::string> check_announce(const tcf_msg_RobotAnnounce& msg,
                        dds::text(msg.type), to_string(robot.type));
   }
   // capacity_m is +inf when unlimited (eq. 3.14), never NaN or negative.
-  if (!finite_pose(msg.start) || !(msg.capacity_m >= 0.0)) {
+  if (!dds::finite(msg.start) || !(msg.capacity_m >= 0.0)) {
     return fmt::format("robot {}: non-finite start pose or capacity_m {}", msg.robot_id,
                        msg.capacity_m);
   }
@@ -110,7 +101,7 @@ std::optional<std::string> check_announce(const tcf_msg_RobotAnnounce& msg,
 
 std::optional<std::string> check_state(const tcf_msg_RobotState& msg, const Scenario& scenario) {
   if (scenario.robot_index(msg.robot_id) < 0) return std::string("robot_id not in the scenario");
-  if (!finite_pose(msg.pose) || !std::isfinite(msg.usage_m) || !finite_twist(msg.velocity)) {
+  if (!dds::finite(msg.pose) || !std::isfinite(msg.usage_m) || !dds::finite(msg.velocity)) {
     return std::string("non-finite pose, velocity or usage_m");
   }
   if (msg.step < 0 || msg.plan_id < 0 || msg.tasks_done < 0) {

@@ -1,7 +1,5 @@
 #include "coordinator/mission/system_monitor.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
 

@@ -1,7 +1,8 @@
 #include "robot_agent/agent/frame_check.hpp"
 
-#include <cmath>
 #include <cstring>
+
+#include "common/dds/finite.hpp"
 
 namespace tcf::agent {
 
@@ -20,10 +21,7 @@ std::optional<std::string> check_camera_frame(const tcf_msg_CameraFrame& frame,
       (frame.pixels._length > 0 && frame.pixels._buffer == nullptr)) {
     return std::string("pixel count is not width * height");
   }
-  const tcf_msg_Pose& p = frame.camera_pose;
-  for (const double v : {p.x, p.y, p.z, p.roll, p.pitch, p.yaw}) {
-    if (!std::isfinite(v)) return std::string("non-finite camera pose");
-  }
+  if (!dds::finite(frame.camera_pose)) return std::string("non-finite camera pose");
   return std::nullopt;
 }
 

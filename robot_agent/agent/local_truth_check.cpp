@@ -4,14 +4,14 @@
 
 #include <cmath>
 
+#include "common/dds/finite.hpp"
 #include "common/dds/sequence.hpp"
 
 namespace tcf::agent {
 namespace {
 bool finite_truth(const tcf_msg_RobotTruth& r) {
-  for (const double v : {r.pose.x, r.pose.y, r.pose.z, r.pose.roll, r.pose.pitch, r.pose.yaw,
-                         r.velocity.vx, r.velocity.vy, r.velocity.vz, r.velocity.yaw_rate,
-                         r.radius_m, r.body_radius_m, r.usage_m, r.travelled_m}) {
+  if (!dds::finite(r.pose) || !dds::finite(r.velocity)) return false;
+  for (const double v : {r.radius_m, r.body_radius_m, r.usage_m, r.travelled_m}) {
     if (!std::isfinite(v)) return false;
   }
   return r.radius_m > 0.0 && r.body_radius_m >= 0.0;

@@ -13,13 +13,18 @@ RobotState at(double x, double y, double z = 0.0, double yaw = 0.0) {
   return s;
 }
 
-TEST(WaypointFollower, PatrolAdvancesCornerByCorner) {
+// A ground robot's follower of the patrol of side 2 m around the origin.
+WaypointFollower patrol_follower() {
   TaskPath path;
   path.type = TaskType::kD;
   for (const auto& p : patrol_waypoints({0, 0}, 2.0)) path.waypoints.push_back({p, {}});
   ArrivalTolerance tol;
   tol.check_height = false;
-  WaypointFollower f(path, tol);
+  return WaypointFollower(path, tol);
+}
+
+TEST(WaypointFollower, PatrolAdvancesCornerByCorner) {
+  WaypointFollower f = patrol_follower();
   EXPECT_EQ(f.index(), 0u);
   EXPECT_FALSE(f.update(at(0, 0)));
   EXPECT_EQ(f.index(), 0u);
@@ -47,12 +52,7 @@ TEST(WaypointFollower, ObservationNeedsHeightAndYaw) {
 // A robot parked on a patrol corner (the stall of `tcf generate --tasks 400 --robots 100
 // --seed 7`): the corner counts as reached once the patroller touches it, within the margin.
 TEST(WaypointFollower, CornerUnderAStandingRobotIsReachedNextToIt) {
-  TaskPath path;
-  path.type = TaskType::kD;
-  for (const auto& p : patrol_waypoints({0, 0}, 2.0)) path.waypoints.push_back({p, {}});
-  ArrivalTolerance tol;
-  tol.check_height = false;
-  WaypointFollower f(path, tol);
+  WaypointFollower f = patrol_follower();
   ASSERT_TRUE(f.update(at(-1, -1)) == false && f.index() == 1u);  // corner 0 by position
   // Corner 1 is (-1, 1); a robot stands on it, reach 0.6 m, margin 0.1 m.
   const StandingRobot parked{{-1.0, 1.0, 0.0}, 0.6};
