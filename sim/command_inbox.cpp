@@ -2,13 +2,17 @@
 
 #include <algorithm>
 
+#include "common/dds/host_check.hpp"
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
+#include "common/dds/sequence.hpp"
 #include "common/dds/topic_names.hpp"
 
 namespace tcf::sim {
 
-CommandInbox::CommandInbox(const dds::Participant& participant, const Scenario& scenario) {
+CommandInbox::CommandInbox(const dds::Participant& participant, const Scenario& scenario)
+    : host_topic_(participant, topics::kHostCmdVel),
+      host_reader_(participant, host_topic_, dds::qos::lockstep()) {
   for (const Task& task : scenario.tasks) task_ids_.insert(task.id);
   topics_.reserve(scenario.robots.size());
   readers_.reserve(scenario.robots.size());
@@ -38,19 +42,51 @@ void CommandInbox::collect(long long step, int plan_id) {
 }
 
 void CommandInbox::collect_one(std::size_t i, long long step, int plan_id) {
-  {
-    readers_[i].take_each([&](const tcf_msg_VelocityCommand& msg) {
-      const CommandExpectation expected{robot_ids_[i], step, plan_id, &task_ids_};
-      if (is_stale(msg, expected)) return;
-      // Checked into scratch_, so that a rejected command leaves an accepted one intact.
-      if (auto reason = check_command_into(msg, expected, &scratch_)) {
-        log::error("rejected command on {}: {}", readers_[i].topic_name(), *reason);
-        return;
-      }
-      std::swap(answers_[i], scratch_);
-      answered_[i] = 1;
-    });
+  readers_[i].take_each([&](const tcf_msg_VelocityCommand& msg) {
+    accept(i, msg, step, plan_id, readers_[i].topic_name());
+  });
+}
+
+void CommandInbox::accept(std::size_t i, const tcf_msg_VelocityCommand& msg, long long step,
+                          int plan_id, const std::string& topic) {
+  const CommandExpectation expected{robot_ids_[i], step, plan_id, &task_ids_};
+  if (is_stale(msg, expected)) return;
+  // Checked into scratch_, so that a rejected command leaves an accepted one intact.
+  if (auto reason = check_command_into(msg, expected, &scratch_)) {
+    log::error("rejected command on {}: {}", topic, *reason);
+    return;
   }
+  std::swap(answers_[i], scratch_);
+  answered_[i] = 1;
+}
+
+void CommandInbox::add_host(const AgentHost& host) {
+  const auto at = std::lower_bound(hosts_.begin(), hosts_.end(), host.host_id,
+                                   [](const AgentHost& h, int id) { return h.host_id < id; });
+  hosts_.insert(at, host);
+}
+
+void CommandInbox::collect_hosts(long long step, int plan_id) {
+  host_reader_.take_each([&](const tcf_msg_HostCommands& msg) {
+    const auto at = std::lower_bound(hosts_.begin(), hosts_.end(), msg.host_id,
+                                     [](const AgentHost& h, int id) { return h.host_id < id; });
+    if (at == hosts_.end() || at->host_id != msg.host_id) {
+      log::error("rejected {}: no agent host {} said hello", host_reader_.topic_name(),
+                 msg.host_id);
+      return;
+    }
+    if (auto reason = dds::check_host_commands(msg, at->robot_ids)) {
+      log::error("rejected {} of host {}: {}", host_reader_.topic_name(), msg.host_id, *reason);
+      return;
+    }
+    // Ids ascend in both lists: one pass pairs each command with its robot's index.
+    std::size_t k = 0;
+    for (const tcf_msg_VelocityCommand& command : dds::view(msg.commands)) {
+      while (at->robot_ids[k] != command.robot_id) ++k;
+      accept(static_cast<std::size_t>(at->indices[k]), command, step, plan_id,
+             host_reader_.topic_name());
+    }
+  });
 }
 
 }  // namespace tcf::sim

@@ -10,6 +10,7 @@
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
 #include "common/scenario/scenario.hpp"
+#include "sim/agent_hosts.hpp"
 #include "sim/command_check.hpp"
 
 namespace tcf::sim {
@@ -33,6 +34,14 @@ class CommandInbox {
     return answered_[static_cast<std::size_t>(index)] ? &answers_[static_cast<std::size_t>(index)]
                                                       : nullptr;
   }
+  /// The reader of sim/host_cmd_vel, where agent hosts answer for all their robots.
+  dds_entity_t host_reader() const { return host_reader_.get(); }
+  /// Accepts the commands of `host`'s robots from sim/host_cmd_vel from now on.
+  void add_host(const AgentHost& host);
+  /// Takes every HostCommands received, keeps the commands of step `step` and plan
+  /// `plan_id` in their robots' slots, as collect_one does for a robot's own reader.
+  void collect_hosts(long long step, int plan_id);
+
   /// Forgets all answers (call before waiting for the next step).
   void clear();
   /// Task ids added to the mission at run time (requests, POIs) become valid in commands.
@@ -46,6 +55,12 @@ class CommandInbox {
   std::vector<Command> answers_;  // per robot; storage reused from step to step
   std::vector<char> answered_;    // per robot: answers_ holds this step's command
   Command scratch_;               // a command being checked
+  dds::Topic<tcf_msg_HostCommands> host_topic_;
+  dds::Reader<tcf_msg_HostCommands> host_reader_;
+  std::vector<AgentHost> hosts_;  // accepted hosts, by host id
+  // Keeps the command in slot `i` when it answers `step`; logs why when it is rejected.
+  void accept(std::size_t i, const tcf_msg_VelocityCommand& msg, long long step, int plan_id,
+              const std::string& topic);
 };
 
 }  // namespace tcf::sim

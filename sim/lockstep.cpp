@@ -14,6 +14,7 @@
 #include "common/dds/topic.hpp"
 #include "common/dds/topic_names.hpp"
 #include "common/dds/waitset.hpp"
+#include "sim/agent_hosts.hpp"
 #include "sim/command_inbox.hpp"
 #include "sim/control_inbox.hpp"
 #include "sim/truth_publisher.hpp"
@@ -33,7 +34,9 @@ struct Lockstep::Impl {
         log(log),
         params(params),
         hook(std::move(hook)),
+        participant(participant),
         inbox(participant, scenario),
+        hosts(participant, scenario),
         control(participant),
         truth(participant, world),
         mission_topic(participant, topics::kMissionStatus),
@@ -48,6 +51,8 @@ struct Lockstep::Impl {
     for (std::size_t i = 0; i < commands.size(); ++i) {
       commands_arrived.watch(commands[i], static_cast<int>(i));
     }
+    host_commands_index = static_cast<int>(commands.size());
+    commands_arrived.watch(inbox.host_reader(), host_commands_index);
     waitset.attach(commands_arrived.condition(), kCommandsArg);
     waitset.attach(mission_reader.data_available(), kMissionArg);
     waitset.attach(control.data_available(), kControlArg);
@@ -78,7 +83,6 @@ struct Lockstep::Impl {
       if (world.bodies()[i].id != robot_id || world.bodies()[i].lost) continue;
       log::error("robot {} lost at step {}: {}", robot_id, world.step(), why);
       world.set_lost(static_cast<int>(i));
-      ++lost_count;
       reports[i].phase = tcf_msg_PHASE_IDLE;
       replan_due = true;
     }
@@ -162,40 +166,68 @@ struct Lockstep::Impl {
     return std::nullopt;
   }
 
-  // Waits until every live robot answered step k; marks the silent ones lost. Returns an
-  // end reason when the mission ended or a stop was requested meanwhile.
-  // Robots still to answer step k; recounted in full only when the lost set may have changed.
-  std::size_t count_pending() {
-    std::size_t pending = 0;
+  // Agent processes that said hello since the last step get their robots' truth and
+  // commands batched from this step on (the same contents: the trajectory does not change).
+  void poll_hosts() {
+    for (const AgentHost& host : hosts.poll()) {
+      truth.add_host(participant, host);
+      inbox.add_host(host);
+    }
+  }
+
+  // Robots still to answer step k, and the samples that can answer them: one per robot on
+  // its own topic, one per agent host with a robot still to answer.
+  struct Pending {
+    std::size_t robots = 0;
+    std::size_t sources = 0;
+  };
+  Pending count_pending() {
+    Pending pending;
+    host_waiting.assign(hosts.size(), 0);
     for (std::size_t i = 0; i < world.bodies().size(); ++i) {
-      if (!world.bodies()[i].lost && !inbox.answer(static_cast<int>(i))) ++pending;
+      if (world.bodies()[i].lost || inbox.answer(static_cast<int>(i))) continue;
+      ++pending.robots;
+      const int host = hosts.host_of(i);
+      if (host < 0) {
+        ++pending.sources;
+      } else if (!host_waiting[static_cast<std::size_t>(host)]) {
+        host_waiting[static_cast<std::size_t>(host)] = 1;
+        ++pending.sources;
+      }
     }
     return pending;
   }
 
+  void collect_arrived(long long k) {
+    for (const int index : arrived) {
+      if (index == host_commands_index) {
+        inbox.collect_hosts(k, plan_id);
+      } else {
+        inbox.collect_one(static_cast<std::size_t>(index), k, plan_id);
+      }
+    }
+  }
+
+  // Waits until every live robot answered step k; marks the silent ones lost. Returns an
+  // end reason when the mission ended or a stop was requested meanwhile.
   std::optional<std::string> gather(long long k, double timeout_s) {
     inbox.clear();
     const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
     commands_arrived.drain(&arrived);  // whatever came so far, the full collect takes
     inbox.collect(k, plan_id);
-    std::size_t pending = count_pending();
+    inbox.collect_hosts(k, plan_id);
     for (;;) {
       if (auto ended = poll_mission()) return ended;
-      const std::size_t lost_before = lost_count;
       poll_control();  // a robot the coordinator found lost is not waited for
-      if (lost_count != lost_before) pending = count_pending();
-      if (pending == 0) return std::nullopt;
+      // O(robots) per wake-up, and a step wakes the sim about once.
+      const Pending pending = count_pending();
+      if (pending.robots == 0) return std::nullopt;
       if (dds::stop_requested()) return "interrupted by a stop signal";
       if (Clock::now() >= deadline) break;
-      commands_arrived.arm(pending);
+      commands_arrived.arm(pending.sources);
       waitset.wait(deadline - Clock::now());
       commands_arrived.drain(&arrived);
-      for (const int index : arrived) {
-        const auto i = static_cast<std::size_t>(index);
-        const bool had = inbox.answer(static_cast<int>(i)) != nullptr;
-        inbox.collect_one(i, k, plan_id);
-        if (!had && inbox.answer(static_cast<int>(i)) && !world.bodies()[i].lost) --pending;
-      }
+      collect_arrived(k);
     }
     for (std::size_t i = 0; i < world.bodies().size(); ++i) {
       const Body& body = world.bodies()[i];
@@ -284,6 +316,7 @@ struct Lockstep::Impl {
           break;
         }
       }
+      poll_hosts();
       const std::vector<bool> frames = hook ? hook(world) : std::vector<bool>();
       truth.publish(world, plan_id, reports, done, frames, false, "");
       truth.publish_local(world, newly_done, newly_failed, false, "");
@@ -328,7 +361,9 @@ struct Lockstep::Impl {
   TrajectoryLog& log;
   LockstepParams params;
   StepHook hook;
+  const dds::Participant& participant;
   CommandInbox inbox;
+  AgentHosts hosts;  // agent processes hosting several robots
   ControlInbox control;
   TruthPublisher truth;
   dds::Topic<tcf_msg_MissionStatus> mission_topic;
@@ -348,8 +383,9 @@ struct Lockstep::Impl {
   long long last_hold_step = 0;
   std::vector<int> revisions_at_hold;  // per body: poi_revision at the last hold
   int holds = 0;
-  std::size_t lost_count = 0;                // robots marked lost so far
   std::vector<int> arrived;                  // robot indices of the last drain, reused
+  int host_commands_index = 0;               // arrival index of sim/host_cmd_vel
+  std::vector<char> host_waiting;            // per host: a robot of it still to answer
   std::vector<motion::ControlInput> inputs;  // per step, reused
   std::vector<AgentReport> rows;             // the log's rows of a step, reused
   std::vector<std::vector<int>> done_now;    // per step, reused

@@ -33,6 +33,19 @@ TruthPublisher::TruthPublisher(const dds::Participant& participant, const World&
     local_topics_.emplace_back(participant, topics::truth(body.id));
     local_writers_.emplace_back(participant, local_topics_.back(), dds::qos::lockstep());
   }
+  host_of_.assign(world.bodies().size(), -1);
+  host_neighbours_.resize(world.bodies().size());
+  hosted_.resize(world.bodies().size());
+}
+
+void TruthPublisher::add_host(const dds::Participant& participant, const AgentHost& host) {
+  dds::Topic<tcf_msg_HostTruth> topic(participant, topics::host_truth(host.host_id));
+  dds::Writer<tcf_msg_HostTruth> writer(participant, topic, dds::qos::lockstep());
+  hosts_.push_back(
+      std::make_unique<HostWriter>(HostWriter{host, std::move(topic), std::move(writer), {}}));
+  for (const int index : host.indices) {
+    host_of_[static_cast<std::size_t>(index)] = static_cast<int>(hosts_.size() - 1);
+  }
 }
 
 void TruthPublisher::publish(const World& world, int plan_id,
@@ -99,8 +112,10 @@ void TruthPublisher::publish_local(const World& world, const std::vector<int>& n
   newly_failed_.assign(newly_failed.begin(), newly_failed.end());
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     grid_.query(i, near_);
-    neighbours_.clear();
-    for (const int j : near_) neighbours_.push_back(robots_[static_cast<std::size_t>(j)]);
+    const int host = host_of_[i];
+    std::vector<tcf_msg_RobotTruth>& neighbours = host < 0 ? neighbours_ : host_neighbours_[i];
+    neighbours.clear();
+    for (const int j : near_) neighbours.push_back(robots_[static_cast<std::size_t>(j)]);
     tcf_msg_LocalTruth msg{};
     msg.robot_id = bodies[i].id;
     msg.step = world.step();
@@ -108,12 +123,27 @@ void TruthPublisher::publish_local(const World& world, const std::vector<int>& n
     msg.dt_s = world.dt_s();
     msg.plan_id = plan_id_;
     msg.self = robots_[i];
-    dds::borrow(msg.neighbours, neighbours_);
+    dds::borrow(msg.neighbours, neighbours);
     dds::borrow(msg.newly_done_tasks, newly_done_);
     dds::borrow(msg.newly_failed_tasks, newly_failed_);
     msg.finished = finished;
     msg.end_reason = dds::borrow(end_reason);
-    local_writers_[i].write(msg);
+    if (host < 0) {
+      local_writers_[i].write(msg);
+    } else {
+      hosted_[i] = msg;
+    }
+  }
+  // In the order of the host's robot ids (ascending), whatever the scenario's order.
+  for (auto& host : hosts_) {
+    host->batch.clear();
+    for (const int index : host->host.indices) {
+      host->batch.push_back(hosted_[static_cast<std::size_t>(index)]);
+    }
+    tcf_msg_HostTruth batch{};
+    batch.host_id = host->host.host_id;
+    dds::borrow(batch.robots, host->batch);
+    host->writer.write(batch);
   }
 }
 
@@ -133,6 +163,7 @@ void TruthPublisher::wait_for_acks(double timeout_s) const {
   for (std::size_t i = 0; i < local_writers_.size(); ++i) {
     wait(local_writers_[i].get(), local_topics_[i].name());
   }
+  for (const auto& host : hosts_) wait(host->writer.get(), host->topic.name());
 }
 
 }  // namespace tcf::sim

@@ -2,12 +2,14 @@
 // Publishes the ground-truth snapshot of step k on sim/truth (the motion-capture feed of
 // the thesis's testbed): every robot's pose and velocity, what its agent last reported,
 // the fleet's done tasks and the separation so far.
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
 #include "common/motion/neighbourhood.hpp"
+#include "sim/agent_hosts.hpp"
 #include "sim/world/world.hpp"
 
 namespace tcf::sim {
@@ -45,6 +47,10 @@ class TruthPublisher {
                      const std::vector<int>& newly_failed, bool finished,
                      const std::string& end_reason);
 
+  /// From the next publish_local on, the robots of `host` get their truth in one
+  /// h<host>/truth sample instead of their own r<i>/truth.
+  void add_host(const dds::Participant& participant, const AgentHost& host);
+
   /// Blocks until every matched reader acknowledged what was written, or `timeout_s`.
   void wait_for_acks(double timeout_s) const;
 
@@ -61,7 +67,19 @@ class TruthPublisher {
   std::vector<tcf_msg_RobotTruth> neighbours_;
   std::vector<int32_t> done_, newly_done_, newly_failed_;
   std::vector<int32_t> lost_;  // ids of lost robots, ascending (sim/truth lost_robots)
-  int plan_id_ = 0;  // of the last publish()
+  // Agent hosts: each one's writer and robot indices; per body its host slot (-1: none).
+  struct HostWriter {
+    AgentHost host;
+    dds::Topic<tcf_msg_HostTruth> topic;
+    dds::Writer<tcf_msg_HostTruth> writer;
+    std::vector<tcf_msg_LocalTruth> batch;  // per step, reused
+  };
+  std::vector<std::unique_ptr<HostWriter>> hosts_;
+  std::vector<int> host_of_;
+  // Per body, reused: the neighbours of a hosted robot stay until its host's batch is written.
+  std::vector<std::vector<tcf_msg_RobotTruth>> host_neighbours_;
+  std::vector<tcf_msg_LocalTruth> hosted_;  // per body: its entry of a host's batch
+  int plan_id_ = 0;                         // of the last publish()
 };
 
 }  // namespace tcf::sim

@@ -5,17 +5,19 @@
 
 namespace tcf::topics {
 
-inline constexpr const char* kAnnounce = "fleet/announce";         ///< RobotAnnounce
-inline constexpr const char* kState = "fleet/state";               ///< RobotState
-inline constexpr const char* kTaskStatus = "mission/task_status";  ///< TaskStatus
-inline constexpr const char* kMissionStatus = "mission/status";    ///< MissionStatus
-inline constexpr const char* kTruth = "sim/truth";                 ///< TruthSnapshot
-inline constexpr const char* kPoiEstimates = "poi/estimates";      ///< PoiEstimate
-inline constexpr const char* kPoiDetections = "poi/detections";    ///< PoiDetections
-inline constexpr const char* kSimControl = "sim/control";          ///< SimControl
-inline constexpr const char* kTaskRequest = "mission/task_request";  ///< TaskRequest
+inline constexpr const char* kAnnounce = "fleet/announce";                      ///< RobotAnnounce
+inline constexpr const char* kState = "fleet/state";                            ///< RobotState
+inline constexpr const char* kTaskStatus = "mission/task_status";               ///< TaskStatus
+inline constexpr const char* kMissionStatus = "mission/status";                 ///< MissionStatus
+inline constexpr const char* kTruth = "sim/truth";                              ///< TruthSnapshot
+inline constexpr const char* kPoiEstimates = "poi/estimates";                   ///< PoiEstimate
+inline constexpr const char* kPoiDetections = "poi/detections";                 ///< PoiDetections
+inline constexpr const char* kSimControl = "sim/control";                       ///< SimControl
+inline constexpr const char* kTaskRequest = "mission/task_request";             ///< TaskRequest
 inline constexpr const char* kTaskRequestReply = "mission/task_request_reply";  ///< reply
-inline constexpr const char* kReplan = "mission/replan";           ///< MissionReplan
+inline constexpr const char* kReplan = "mission/replan";                        ///< MissionReplan
+inline constexpr const char* kAgentHosts = "sim/agent_hosts";                   ///< AgentHostHello
+inline constexpr const char* kHostCmdVel = "sim/host_cmd_vel";                  ///< HostCommands
 
 /// Namespace of robot `robot_id`: "r<id>".
 std::string robot_namespace(int robot_id);
@@ -25,6 +27,8 @@ std::string task_sequence(int robot_id);
 std::string cmd_vel(int robot_id);
 /// "r<id>/truth": LocalTruth, sim -> agent (its entry and neighbourhood of sim/truth).
 std::string truth(int robot_id);
+/// "h<host_id>/truth": HostTruth, sim -> an agent process hosting several robots.
+std::string host_truth(int host_id);
 /// "r<id>/camera/image": CameraFrame, sim -> UAV agent.
 std::string camera_image(int robot_id);
 

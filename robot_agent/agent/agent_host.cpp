@@ -9,8 +9,13 @@
 
 #include "common/core/error.hpp"
 #include "common/dds/arrival_gate.hpp"
+#include "common/dds/host_check.hpp"
 #include "common/dds/log.hpp"
+#include "common/dds/qos.hpp"
+#include "common/dds/sequence.hpp"
 #include "common/dds/shutdown.hpp"
+#include "common/dds/topic.hpp"
+#include "common/dds/topic_names.hpp"
 #include "common/dds/waitset.hpp"
 
 namespace tcf::agent {
@@ -54,24 +59,77 @@ std::vector<int> parse_robot_ids(const std::string& text, const std::string& fla
   return ids;
 }
 
+struct AgentHost::Batched {
+  Batched(const dds::Participant& participant, int host_id)
+      : host_id(host_id),
+        hello_topic(participant, topics::kAgentHosts),
+        hello_writer(participant, hello_topic, dds::qos::latched()),
+        truth_topic(participant, topics::host_truth(host_id)),
+        truth_reader(participant, truth_topic, dds::qos::lockstep()),
+        command_topic(participant, topics::kHostCmdVel),
+        command_writer(participant, command_topic, dds::qos::lockstep()) {}
+  int host_id;
+  dds::Topic<tcf_msg_AgentHostHello> hello_topic;
+  dds::Writer<tcf_msg_AgentHostHello> hello_writer;
+  dds::Topic<tcf_msg_HostTruth> truth_topic;
+  dds::Reader<tcf_msg_HostTruth> truth_reader;
+  dds::Topic<tcf_msg_HostCommands> command_topic;
+  dds::Writer<tcf_msg_HostCommands> command_writer;
+  std::vector<tcf_msg_VelocityCommand> commands;  // of one batch, reused
+};
+
 AgentHost::AgentHost(const dds::Participant& participant, const Scenario& scenario,
                      const std::vector<int>& robot_ids, const AgentConfig& config)
-    : participant_(participant) {
+    : participant_(participant), robot_ids_(robot_ids) {
   agents_.reserve(robot_ids.size());
   for (const int id : robot_ids) {
     AgentConfig own = config;
     own.robot_id = id;
     agents_.push_back(std::make_unique<RobotAgent>(participant, scenario, own));
   }
+  if (robot_ids.size() > 1) batched_ = std::make_unique<Batched>(participant, robot_ids.front());
 }
 
 AgentHost::~AgentHost() = default;
+
+void AgentHost::answer_batches(const std::function<void(std::size_t, AgentStatus)>& done) {
+  Batched& b = *batched_;
+  b.truth_reader.take_each([&](const tcf_msg_HostTruth& msg) {
+    if (auto reason = dds::check_host_truth(msg, b.host_id, robot_ids_)) {
+      log::error("rejected {}: {}", b.truth_reader.topic_name(), *reason);
+      return;
+    }
+    b.commands.clear();
+    // Ids ascend in both lists: one pass pairs each entry with its agent.
+    std::size_t i = 0;
+    for (const tcf_msg_LocalTruth& truth : dds::view(msg.robots)) {
+      while (robot_ids_[i] != truth.robot_id) ++i;
+      if (!agents_[i]) continue;  // it ended already
+      done(i, agents_[i]->answer_batched(truth, b.truth_reader.topic_name(), &b.commands));
+    }
+    if (b.commands.empty()) return;
+    tcf_msg_HostCommands answers{};
+    answers.host_id = b.host_id;
+    dds::borrow(answers.commands, b.commands);
+    b.command_writer.write(answers);
+  });
+}
 
 int AgentHost::run() {
   // The process wakes once every agent's truth of a step has come, not once per robot
   // (ArrivalGate); the sweep below still polls each agent at least every second.
   dds::ArrivalGate truth_arrived(participant_);
   dds::WaitSet waitset(participant_);
+  const int batch_index = static_cast<int>(agents_.size());  // arrival index of the batches
+  if (batched_) {
+    // Before the announces: the sim knows the host by the time the mission starts.
+    std::vector<int32_t> ids(robot_ids_.begin(), robot_ids_.end());
+    tcf_msg_AgentHostHello hello{};
+    hello.host_id = batched_->host_id;
+    dds::borrow(hello.robot_ids, ids);
+    batched_->hello_writer.write(hello);
+    truth_arrived.watch(batched_->truth_reader.get(), batch_index);
+  }
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     agents_[i]->announce();
     truth_arrived.watch(agents_[i]->truth_reader(), static_cast<int>(i));
@@ -80,15 +138,16 @@ int AgentHost::run() {
   std::size_t active = agents_.size();
   int exit_code = 0;
   std::vector<int> arrived;
-  auto poll = [&](std::size_t i) {
-    if (!agents_[i]) return;
-    const AgentStatus status = agents_[i]->poll();
+  auto settle = [&](std::size_t i, AgentStatus status) {
     if (status == AgentStatus::kRunning) return;
     if (status == AgentStatus::kFailed) exit_code = 1;
     // It leaves the fleet now: its writers go, so the coordinator sees its liveliness end.
     truth_arrived.unwatch(agents_[i]->truth_reader());
     agents_[i].reset();
     --active;
+  };
+  auto poll = [&](std::size_t i) {
+    if (agents_[i]) settle(i, agents_[i]->poll());
   };
   // Every agent is polled at least this often, for its idle timeout.
   constexpr std::chrono::duration<double> kSweep(1.0);
@@ -98,16 +157,20 @@ int AgentHost::run() {
       log::info("stopped by a signal");
       return 0;
     }
+    if (batched_) answer_batches(settle);
     if (std::chrono::steady_clock::now() >= next_sweep) {
       for (std::size_t i = 0; i < agents_.size(); ++i) poll(i);
       next_sweep = std::chrono::steady_clock::now() +
                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(kSweep);
     } else {
-      for (const int i : arrived) poll(static_cast<std::size_t>(i));
+      for (const int i : arrived) {
+        if (i != batch_index) poll(static_cast<std::size_t>(i));
+      }
     }
     if (active == 0) break;
-    // Each agent polled has taken all its truth: every live one now waits for one more.
-    truth_arrived.arm(active);
+    // Each agent polled has taken all its truth: every live one now waits for one more
+    // (a host of several waits for its batch, or for any robot's own truth).
+    truth_arrived.arm(batched_ ? 1 : active);
     waitset.wait(kSweep);
     truth_arrived.drain(&arrived);
   }

@@ -3,7 +3,11 @@
 // (--ids 0-99) - on one DDS participant and one thread. Each agent keeps its own topics,
 // state and logic; the host only waits on all their truth readers at once and lets each
 // agent answer the steps that reached it, so a process with K agents behaves like K
-// processes with one (same commands, same trajectories).
+// processes with one (same commands, same trajectories). A host of several robots also
+// says hello on sim/agent_hosts: the sim then sends their truth of a step as one sample
+// (h<host>/truth) and the host answers with one (sim/host_cmd_vel), since DDS costs about
+// as much per sample as per robot's worth of data (docs/benchmarks/fleet.md).
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,8 +35,14 @@ class AgentHost {
   int run();
 
  private:
+  struct Batched;  // the batched lockstep of a host of several robots
+  // Answers the batches that came; done(i, status) for each agent that answered.
+  void answer_batches(const std::function<void(std::size_t, AgentStatus)>& done);
+
   const dds::Participant& participant_;
+  std::vector<int> robot_ids_;  // ascending, one per agent
   std::vector<std::unique_ptr<RobotAgent>> agents_;
+  std::unique_ptr<Batched> batched_;  // null for one robot
 };
 
 }  // namespace tcf::agent

@@ -53,23 +53,32 @@ PoseReporter::PoseReporter(const dds::Participant& participant, int robot_id)
 const Observation* PoseReporter::poll(long long after_step) {
   bool taken = false;
   truth_reader_.take_each([&](const tcf_msg_LocalTruth& msg) {
-    if (msg.step <= after_step && !msg.finished) return;
-    if (auto reason = check_local_truth(msg, robot_id_)) {
-      log::error("rejected {} step {}: {}", truth_reader_.topic_name(), msg.step, *reason);
-      return;
-    }
-    // Lockstep: the sim starts at step 0 and after step k only k + 1 can come; anything
-    // further ahead is not from the sim this agent follows, and taking it would make the
-    // agent ignore the real next steps (and miss their done tasks).
-    if (msg.step > after_step + 1 && !msg.finished) {
-      log::error("rejected {} step {}: the next step is {}", truth_reader_.topic_name(), msg.step,
-                 after_step + 1);
-      return;
-    }
-    update(observation_, msg);
-    taken = true;
+    taken = accept(msg, after_step, truth_reader_.topic_name()) || taken;
   });
   return taken ? &observation_ : nullptr;
+}
+
+const Observation* PoseReporter::offer(const tcf_msg_LocalTruth& msg, long long after_step,
+                                       const std::string& topic) {
+  return accept(msg, after_step, topic) ? &observation_ : nullptr;
+}
+
+bool PoseReporter::accept(const tcf_msg_LocalTruth& msg, long long after_step,
+                          const std::string& topic) {
+  if (msg.step <= after_step && !msg.finished) return false;
+  if (auto reason = check_local_truth(msg, robot_id_)) {
+    log::error("rejected {} step {}: {}", topic, msg.step, *reason);
+    return false;
+  }
+  // Lockstep: the sim starts at step 0 and after step k only k + 1 can come; anything
+  // further ahead is not from the sim this agent follows, and taking it would make the
+  // agent ignore the real next steps (and miss their done tasks).
+  if (msg.step > after_step + 1 && !msg.finished) {
+    log::error("rejected {} step {}: the next step is {}", topic, msg.step, after_step + 1);
+    return false;
+  }
+  update(observation_, msg);
+  return true;
 }
 
 void PoseReporter::publish_state(const Observation& observation, const StateReport& report) {

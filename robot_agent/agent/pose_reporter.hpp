@@ -3,6 +3,8 @@
 // neighbourhood from the sim's r<i>/truth, and reports the robot's state on fleet/state for
 // the system monitor. A malformed snapshot (non-finite pose, another robot's, duplicate id)
 // is rejected with a logged error (local_truth_check.hpp).
+#include <string>
+
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
 #include "robot_agent/agent/observation.hpp"
@@ -29,11 +31,19 @@ class PoseReporter {
   /// Steps further ahead are logged and dropped.
   const Observation* poll(long long after_step);
 
+  /// The same for one robot's entry of a batch its agent host took (h<host>/truth), named
+  /// `topic` in the log.
+  const Observation* offer(const tcf_msg_LocalTruth& msg, long long after_step,
+                           const std::string& topic);
+
   /// Publishes fleet/state for the observation when the robot's plan, availability, task or
   /// count of done tasks changed (the pose and usage of a step are in sim/truth).
   void publish_state(const Observation& observation, const StateReport& report);
 
  private:
+  // Checks `msg` and adds it to the observation; false when it is dropped or rejected.
+  bool accept(const tcf_msg_LocalTruth& msg, long long after_step, const std::string& topic);
+
   int robot_id_;
   Observation observation_;
   dds::Topic<tcf_msg_LocalTruth> truth_topic_;

@@ -88,14 +88,31 @@ struct RobotAgent::Impl {
     const Progress& progress = manager.progress();
     reporter.publish_state(obs, {usage.usage_m(), manager.available(), progress.task_id,
                                  static_cast<int>(progress.done_tasks.size())});
-    velocity.publish(obs.step, plan_id, input, progress, usage.usage_m(),
-                     observer ? observer->revision() : 0);
+    const int revision = observer ? observer->revision() : 0;
+    if (batch) {
+      batch->push_back(
+          velocity.compose(obs.step, plan_id, input, progress, usage.usage_m(), revision));
+    } else {
+      velocity.publish(obs.step, plan_id, input, progress, usage.usage_m(), revision);
+    }
     return true;
   }
 
-  AgentStatus poll() {
+  AgentStatus poll() { return handle(reporter.poll(last_step)); }
+
+  AgentStatus answer_batched(const tcf_msg_LocalTruth& msg, const std::string& topic,
+                             std::vector<tcf_msg_VelocityCommand>* commands) {
+    const Observation* obs = reporter.offer(msg, last_step, topic);
+    if (!obs) return AgentStatus::kRunning;  // dropped or rejected: as if it had not come
+    batch = commands;
+    const AgentStatus status = handle(obs);
+    batch = nullptr;
+    return status;
+  }
+
+  // Answers `obs` (nullptr: nothing came; checks the idle timeout).
+  AgentStatus handle(const Observation* obs) {
     using Clock = std::chrono::steady_clock;
-    const Observation* obs = reporter.poll(last_step);
     if (!obs) {
       const auto idle = std::chrono::duration<double>(Clock::now() - last_truth).count();
       if (idle < config.idle_timeout_s) return AgentStatus::kRunning;
@@ -132,6 +149,8 @@ struct RobotAgent::Impl {
   std::unique_ptr<PoiObserver> observer;  // UAVs with a camera
   int plan_id = 0;
   long long last_step = -1;
+  // While answering an agent host's batch: where the command goes instead of r<i>/cmd_vel.
+  std::vector<tcf_msg_VelocityCommand>* batch = nullptr;
   std::chrono::steady_clock::time_point last_truth = std::chrono::steady_clock::now();
 };
 
@@ -148,5 +167,9 @@ void RobotAgent::announce() {
 }
 dds_entity_t RobotAgent::truth_reader() const { return impl_->reporter.truth_reader(); }
 AgentStatus RobotAgent::poll() { return impl_->poll(); }
+AgentStatus RobotAgent::answer_batched(const tcf_msg_LocalTruth& msg, const std::string& topic,
+                                       std::vector<tcf_msg_VelocityCommand>* commands) {
+  return impl_->answer_batched(msg, topic, commands);
+}
 
 }  // namespace tcf::agent

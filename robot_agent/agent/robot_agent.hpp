@@ -5,9 +5,12 @@
 //   PoseReporter -> RobotUsage -> StatusTaskManager (+ TaskListSubscriber)
 //   -> RvoPlanner -> VelocityPublisher.
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "common/dds/participant.hpp"
 #include "common/scenario/scenario.hpp"
+#include "idl/sim.h"
 #include "robot_agent/motion/crowd_planner.hpp"
 #include "robot_agent/perception/pose_noise.hpp"
 
@@ -51,6 +54,11 @@ class RobotAgent {
   dds_entity_t truth_reader() const;
   /// Answers the step that arrived, if any; fails when no truth came for idle_timeout_s.
   AgentStatus poll();
+  /// Answers this robot's entry of an agent host's batch (h<host>/truth, named `topic` in
+  /// the log) like a sample of its own r<i>/truth, but appends the command to `commands`
+  /// instead of writing it (valid until this agent answers again).
+  AgentStatus answer_batched(const tcf_msg_LocalTruth& msg, const std::string& topic,
+                             std::vector<tcf_msg_VelocityCommand>* commands);
 
  private:
   struct Impl;

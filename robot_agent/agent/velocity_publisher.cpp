@@ -32,9 +32,17 @@ motion::ControlInput VelocityPublisher::to_input(const Observation& observation,
 
 void VelocityPublisher::publish(long long step, int plan_id, const motion::ControlInput& input,
                                 const Progress& progress, double usage_m, int poi_revision) {
+  writer_.write(compose(step, plan_id, input, progress, usage_m, poi_revision));
+}
+
+const tcf_msg_VelocityCommand& VelocityPublisher::compose(long long step, int plan_id,
+                                                          const motion::ControlInput& input,
+                                                          const Progress& progress, double usage_m,
+                                                          int poi_revision) {
   done_.assign(progress.done_tasks.begin(), progress.done_tasks.end());
   failed_.assign(progress.failed_tasks.begin(), progress.failed_tasks.end());
-  tcf_msg_VelocityCommand msg{};
+  tcf_msg_VelocityCommand& msg = msg_;
+  msg = tcf_msg_VelocityCommand{};
   msg.robot_id = robot_id_;
   msg.step = step;
   msg.plan_id = plan_id;
@@ -49,7 +57,7 @@ void VelocityPublisher::publish(long long step, int plan_id, const motion::Contr
   dds::borrow(msg.failed_tasks, failed_);
   msg.sequence_complete = progress.sequence_complete;
   msg.poi_revision = poi_revision;
-  writer_.write(msg);
+  return msg;
 }
 
 }  // namespace tcf::agent

@@ -30,6 +30,12 @@ class VelocityPublisher {
   /// written so far (the sim relays it so the coordinator knows when it has them all).
   void publish(long long step, int plan_id, const motion::ControlInput& input,
                const Progress& progress, double usage_m, int poi_revision);
+  /// The same command, not written: for the batch of an agent host. Its task lists borrow
+  /// this publisher's storage, valid until the next compose() or publish().
+  const tcf_msg_VelocityCommand& compose(long long step, int plan_id,
+                                         const motion::ControlInput& input,
+                                         const Progress& progress, double usage_m,
+                                         int poi_revision);
 
  private:
   int robot_id_;
@@ -38,6 +44,7 @@ class VelocityPublisher {
   dds::Topic<tcf_msg_VelocityCommand> topic_;
   dds::Writer<tcf_msg_VelocityCommand> writer_;
   std::vector<int32_t> done_, failed_;  // reused per step
+  tcf_msg_VelocityCommand msg_{};       // the last composed
 };
 
 }  // namespace tcf::agent
