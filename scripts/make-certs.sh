@@ -116,7 +116,7 @@ everything=('*' '*/*' '*/*/*')
 # Topics of each identity: what it publishes | what it reads.
 publishes() {  # name
   case "$1" in
-    sim) topics sim/truth 'r*/truth' 'r*/camera/image' ;;
+    sim) topics sim/truth 'r*/truth' 'h*/truth' 'r*/camera/image' ;;
     coordinator) topics 'r*/task_sequence' mission/status mission/task_status mission/replan \
                    mission/task_request_reply sim/control ;;
     request) topics mission/task_request ;;
@@ -126,7 +126,9 @@ publishes() {  # name
 }
 subscribes() {  # name
   case "$1" in
-    sim) topics 'r*/cmd_vel' 'mission/*' 'fleet/*' sim/control ;;
+    # sim/agent_hosts, sim/host_cmd_vel: the batched lockstep of an agent process hosting
+    # several robots, which no robot identity may write (each robot is its own identity).
+    sim) topics 'r*/cmd_vel' 'mission/*' 'fleet/*' sim/control sim/agent_hosts sim/host_cmd_vel ;;
     coordinator|dashboard) topics "${everything[@]}" ;;
     request) topics mission/task_request_reply mission/status ;;
     r*) topics "$1/truth" sim/control "$1/task_sequence" "$1/camera/image" 'mission/*' 'fleet/*' \

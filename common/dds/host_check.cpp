@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
 
 #include "common/dds/sequence.hpp"
 
@@ -12,7 +13,7 @@ namespace {
 template <class Entries, class IdOf>
 std::optional<std::string> check_ids(const Entries& entries, std::span<const int> allowed,
                                      const char* what, IdOf id_of) {
-  long long previous = -1;
+  long long previous = std::numeric_limits<long long>::min();
   for (const auto& entry : entries) {
     const long long id = id_of(entry);
     if (id <= previous) {

@@ -62,6 +62,7 @@ add_library(tcf_fuzz_validators STATIC
             ${TCF_SOURCE_DIR}/common/perception/poi_messages.cpp
             ${TCF_SOURCE_DIR}/coordinator/mission/fleet_sample_check.cpp
             ${TCF_SOURCE_DIR}/common/dds/sample_check.cpp
+            ${TCF_SOURCE_DIR}/common/dds/host_check.cpp
             ${TCF_SOURCE_DIR}/dashboard/dds/convert.cpp)
 target_link_libraries(tcf_fuzz_validators PUBLIC tcf_fuzz_readers tcf_idl)
 

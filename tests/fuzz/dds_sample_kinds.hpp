@@ -32,6 +32,9 @@ enum Kind {
   kDashReplan,
   kDashReply,
   kCameraFrame,  // the agent's (robot_agent/agent/frame_check)
+  kHostHello,    // the batched lockstep's (common/dds/host_check)
+  kHostTruth,
+  kHostCommands,
   kKinds
 };
 

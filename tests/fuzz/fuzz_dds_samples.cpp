@@ -5,6 +5,7 @@
 // the system monitor's and the dashboard's are in fleet_sample_props.hpp and
 // dashboard_sample_props.hpp.
 // TCF_FUZZ_WRITE_SEEDS=DIR writes one valid sample of each type to DIR and exits.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +26,7 @@
 #include "tests/fuzz/fleet_sample_props.hpp"
 #include "tests/fuzz/fleet_sample_seeds.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
+#include "tests/fuzz/host_sample_props.hpp"
 
 namespace {
 using namespace tcf::fuzz;  // Kind, write_seed, require, the property checks
@@ -43,6 +45,15 @@ const std::set<int>& task_ids() {
   return ids;
 }
 int robot() { return scenario().robots.front().id; }
+const std::vector<int>& scenario_ids() {  // sorted
+  static const std::vector<int> ids = [] {
+    std::vector<int> out;
+    for (const tcf::Robot& r : scenario().robots) out.push_back(r.id);
+    std::sort(out.begin(), out.end());
+    return out;
+  }();
+  return ids;
+}
 
 void command(const tcf_msg_VelocityCommand& msg) {
   const tcf::sim::CommandExpectation expected{robot(), 10, 1, &task_ids()};
@@ -209,6 +220,7 @@ void write_seeds(const std::filesystem::path& dir) {
   frame.camera_pose.z = 2.0;
   tcf::dds::borrow(frame.pixels, pixels);
   write_seed(dir, kCameraFrame, frame, tcf_msg_CameraFrame_desc);
+  write_host_seeds(dir, std::vector<int32_t>(scenario_ids().begin(), scenario_ids().end()));
 }
 
 // A 4 x 3 camera: an accepted frame has exactly its pixels, mono8 and a finite pose.
@@ -264,6 +276,22 @@ void fleet(int kind, const std::uint8_t* data, std::size_t size, bool bswap) {
       break;
     case kDashTruth:
       run(tcf_msg_TruthSnapshot_desc, data, size, bswap, dash_truth);
+      break;
+    case kHostHello:
+      run(
+          tcf_msg_AgentHostHello_desc, data, size, bswap,
+          +[](const tcf_msg_AgentHostHello& m) { host_hello(m, scenario_ids()); });
+      break;
+    case kHostTruth:
+      run(
+          tcf_msg_HostTruth_desc, data, size, bswap, +[](const tcf_msg_HostTruth& m) {
+            host_truth(m, scenario_ids().front(), scenario_ids());
+          });
+      break;
+    case kHostCommands:
+      run(
+          tcf_msg_HostCommands_desc, data, size, bswap,
+          +[](const tcf_msg_HostCommands& m) { host_commands(m, scenario_ids()); });
       break;
     case kDashReplan:
       run(tcf_msg_MissionReplan_desc, data, size, bswap, dash_replan);

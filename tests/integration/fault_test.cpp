@@ -67,9 +67,13 @@ TEST(Faults, MalformedMessagesAreRejectedAndChangeNothing) {
   EXPECT_NE(coordinator.find("rejected fleet/announce: unknown robot id 77"), std::string::npos);
   EXPECT_NE(coordinator.find("rejected fleet/state of robot 0: non-finite"), std::string::npos);
   EXPECT_NE(sim.find("rejected command on r0/cmd_vel: non-finite"), std::string::npos);
-  EXPECT_NE(r0.find("rejected r0/task_sequence plan 5: task 0: non-finite"), std::string::npos);
-  EXPECT_NE(r0.find("rejected r0/truth step 1000000: its own pose, velocity or radius is not valid"),
+  EXPECT_NE(sim.find("rejected sim/agent_hosts: host 77: robot 77 is not in the scenario"),
             std::string::npos);
+  EXPECT_NE(sim.find("rejected sim/host_cmd_vel: no agent host 55 said hello"), std::string::npos);
+  EXPECT_NE(r0.find("rejected r0/task_sequence plan 5: task 0: non-finite"), std::string::npos);
+  EXPECT_NE(
+      r0.find("rejected r0/truth step 1000000: its own pose, velocity or radius is not valid"),
+      std::string::npos);
   EXPECT_NE(coordinator.find("rejected sim/truth step 1000000: robot 0 has a non-finite pose"),
             std::string::npos);
   EXPECT_NE(coordinator.find("rejected poi/estimates: robot 0 tag 3: non-finite"),

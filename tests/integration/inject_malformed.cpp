@@ -1,6 +1,7 @@
 // tcf_inject_malformed: test tool that joins a TCF domain and publishes one malformed
 // message of every kind the fleet must reject (unknown task id, unknown robot id,
-// non-finite poses, commands and POI estimates), then stays until --linger-s has passed so that
+// non-finite poses, commands and POI estimates, agent hosts that claim no scenario robot or
+// never said hello), then stays until --linger-s has passed so that
 // late-joining readers still receive them (all are latched or transient-local).
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -129,6 +130,24 @@ int main(int argc, char** argv) {
     dds::borrow(detections.detections, seen);
     detections_writer.write(detections);
 
+    // The batched lockstep: a hello naming a robot the scenario lacks, commands of a host
+    // that never said hello.
+    dds::Topic<tcf_msg_AgentHostHello> hello_topic(participant, topics::kAgentHosts);
+    dds::Writer<tcf_msg_AgentHostHello> hello_writer(participant, hello_topic, dds::qos::latched());
+    std::vector<int32_t> claimed = {77};
+    tcf_msg_AgentHostHello hello{};
+    hello.host_id = 77;
+    dds::borrow(hello.robot_ids, claimed);
+    hello_writer.write(hello);
+    dds::Topic<tcf_msg_HostCommands> host_cmd_topic(participant, topics::kHostCmdVel);
+    dds::Writer<tcf_msg_HostCommands> host_cmd_writer(participant, host_cmd_topic,
+                                                      dds::qos::lockstep());
+    std::vector<tcf_msg_VelocityCommand> host_cmds = {cmd};
+    host_cmds[0].v_forward_mps = 0.0;
+    tcf_msg_HostCommands host_answers{};
+    host_answers.host_id = 55;
+    dds::borrow(host_answers.commands, host_cmds);
+
     // fleet/state is volatile: repeat it while lingering so the coordinator sees it. The
     // command too: the sim may take its latched copy only after it has left step 0.
     tcf_msg_RobotState state{};
@@ -139,6 +158,7 @@ int main(int argc, char** argv) {
     while (std::chrono::steady_clock::now() < deadline && !dds::stop_requested()) {
       state_writer.write(state);
       cmd_writer.write(cmd);  // also while the sim steps, whenever it joined
+      host_cmd_writer.write(host_answers);
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
     return 0;

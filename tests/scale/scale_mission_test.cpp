@@ -1,6 +1,7 @@
 // Many agents in one process (robot_agent --ids, launch.sh --agents-per-process K) run the
 // same code as one process per robot: a generated 12-robot fleet flies byte-identical
-// trajectories both ways, and a generated 100-robot fleet in 4 processes completes every task.
+// trajectories both ways (the 4-robot processes with their lockstep batched per process),
+// and a generated 100-robot fleet in 4 processes completes every task.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -28,6 +29,17 @@ int agent_processes(const std::string& out) {
   return n;
 }
 
+// Agent hosts the sim accepted (sim/agent_hosts): each batches its robots' lockstep.
+int agent_hosts(const std::string& out) {
+  const std::string log = read_text(out + "/logs/sim.log");
+  int n = 0;
+  for (std::size_t at = log.find("info: agent host "); at != std::string::npos;
+       at = log.find("info: agent host ", at + 1)) {
+    ++n;
+  }
+  return n;
+}
+
 TEST(ScaleMission, TwelveRobotsSameTrajectoryInOneOrThreeProcesses) {
   const std::string dir = fresh_dir("scale_twelve");
   const std::string scenario = generated(dir, 24, 12, 3, 30);
@@ -40,6 +52,9 @@ TEST(ScaleMission, TwelveRobotsSameTrajectoryInOneOrThreeProcesses) {
       << read_text(dir + "/grouped.launch.log");
   EXPECT_EQ(agent_processes(dir + "/single"), 12);
   EXPECT_EQ(agent_processes(dir + "/grouped"), 3);
+  // One sample per robot and step each way, against one per process of 4 (batched).
+  EXPECT_EQ(agent_hosts(dir + "/single"), 0);
+  EXPECT_EQ(agent_hosts(dir + "/grouped"), 3);
   const std::string single = read_text(dir + "/single/trajectory.jsonl");
   EXPECT_GT(count_lines(dir + "/single/trajectory.jsonl"), 100);
   EXPECT_TRUE(single == read_text(dir + "/grouped/trajectory.jsonl"))
