@@ -55,6 +55,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--pose-noise-seed", config.pose_noise_seed, "Seed of that error (plus the id)")
       ->capture_default_str();
+  bool per_robot_lockstep = false;
+  app.add_flag("--per-robot-lockstep", per_robot_lockstep,
+               "With several --ids: keep each robot's own r<i>/truth and r<i>/cmd_vel instead of "
+               "one batch per step each way for the process (same results, slower)");
   tcf::dds::add_dds_options(app, dds);
   if (const auto code = tcf::parse_command_line(app, argc, argv)) return *code;
   config.planner = *tcf::motion::planner_from_string(planner);
@@ -70,7 +74,7 @@ int main(int argc, char** argv) {
                                      : tcf::agent::parse_robot_ids(ids_text, "--ids");
     const tcf::Scenario scenario = tcf::process::load_scenario_arg(scenario_path, robots_csv);
     tcf::dds::Participant participant(dds, "robot_agent " + label);
-    tcf::agent::AgentHost host(participant, scenario, ids, config);
+    tcf::agent::AgentHost host(participant, scenario, ids, config, !per_robot_lockstep);
     return host.run();
   });
 }

@@ -34,7 +34,10 @@
 # --coordinator-first  start the coordinator before the agents (default: after)
 # --agents-per-process K  run the robots' agents K to a process (robot_agent --ids), for
 #                      fleets of hundreds; same trajectories as one process per robot
-#                      (default 1)
+#                      (default 1); such a process gets its robots' truth of a step as
+#                      one sample and answers with one (batched lockstep)
+# --per-robot-lockstep with --agents-per-process: each robot keeps its own r<i>/truth and
+#                      r<i>/cmd_vel (one sample per robot and step each way; benchmarks)
 # --bin DIR            folder with the sim, robot_agent, coordinator executables
 #                      (default $TCF_BIN_DIR, else build/bin; built with scripts/build.sh
 #                      when missing)
@@ -70,6 +73,7 @@ sim_extra=()
 respawn=1
 max_restarts=3
 agents_per_process=1
+per_robot_lockstep=0
 bin="${TCF_BIN_DIR:-$repo/build/bin}"
 
 usage() { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; }
@@ -100,6 +104,7 @@ while [ $# -gt 0 ]; do
     --max-steps) sim_extra+=(--max-steps "${2:?--max-steps needs a value}"); shift 2 ;;
     --coordinator-first) coordinator_first=1; shift ;;
     --agents-per-process) agents_per_process="${2:?--agents-per-process needs a value}"; shift 2 ;;
+    --per-robot-lockstep) per_robot_lockstep=1; shift ;;
     --bin) bin="${2:?--bin needs a value}"; shift 2 ;;
     --hosts|--loss|--netem|--dds-loss|--secure) hosts_parse_option "$@"; shift "$HOSTS_SHIFT" ;;
     -*) die "unknown option $1 (see --help)" ;;
@@ -246,6 +251,7 @@ fi
 [ -n "$image_noise" ] && sim_args+=(--image-noise-gray "$image_noise")
 [ -n "$camera" ] && sim_args+=(--camera "$camera")
 agent_args=()
+[ "$per_robot_lockstep" -eq 1 ] && agent_args+=(--per-robot-lockstep)
 [ -n "$pose_noise_m" ] && agent_args+=(--pose-noise-m "$pose_noise_m")
 [ -n "$pose_noise_rad" ] && agent_args+=(--pose-noise-rad "$pose_noise_rad")
 

@@ -141,6 +141,14 @@ nlohmann::json run_scale_missions(const ScaleOptions& options) {
   std::vector<Mission> missions = {
       {"100 robots, one process each", 400, 100, 7, 1, 600},
       {"100 robots, 10 processes of 10", 400, 100, 7, 10, 600},
+      // The same with a sample per robot and step each way, as before the batched lockstep.
+      {"100 robots, 10 processes of 10, per-robot lockstep",
+       400,
+       100,
+       7,
+       10,
+       600,
+       {"--per-robot-lockstep"}},
   };
   if (options.thousand) {
     // GrdTA: the default GrdGenTA needs about 6 s at this size (docs/benchmarks/fleet.md).

@@ -79,7 +79,8 @@ struct AgentHost::Batched {
 };
 
 AgentHost::AgentHost(const dds::Participant& participant, const Scenario& scenario,
-                     const std::vector<int>& robot_ids, const AgentConfig& config)
+                     const std::vector<int>& robot_ids, const AgentConfig& config,
+                     bool batch_lockstep)
     : participant_(participant), robot_ids_(robot_ids) {
   agents_.reserve(robot_ids.size());
   for (const int id : robot_ids) {
@@ -87,7 +88,8 @@ AgentHost::AgentHost(const dds::Participant& participant, const Scenario& scenar
     own.robot_id = id;
     agents_.push_back(std::make_unique<RobotAgent>(participant, scenario, own));
   }
-  if (robot_ids.size() > 1) batched_ = std::make_unique<Batched>(participant, robot_ids.front());
+  if (batch_lockstep && robot_ids.size() > 1)
+    batched_ = std::make_unique<Batched>(participant, robot_ids.front());
 }
 
 AgentHost::~AgentHost() = default;

@@ -25,9 +25,11 @@ std::vector<int> parse_robot_ids(const std::string& text, const std::string& fla
 class AgentHost {
  public:
   /// One agent per id (each id must be in the scenario: InputError otherwise); `config`'s
-  /// robot_id is replaced by each id.
+  /// robot_id is replaced by each id. `batch_lockstep`: with several ids, one truth and one
+  /// command sample per step for all of them (false: each robot's own topics).
   AgentHost(const dds::Participant& participant, const Scenario& scenario,
-            const std::vector<int>& robot_ids, const AgentConfig& config);
+            const std::vector<int>& robot_ids, const AgentConfig& config,
+            bool batch_lockstep = true);
   ~AgentHost();
 
   /// Runs until every agent finished or failed: 0 when all finished, 1 when one failed (it

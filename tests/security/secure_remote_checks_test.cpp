@@ -46,9 +46,9 @@ std::vector<Refusal> refusals(const std::string& trace) {
 
 // What tcf_inject_malformed --robot 0 writes.
 const std::set<std::string> kInjectedTopics = {
-    "sim/truth",           "r0/truth",      "r0/cmd_vel",
-    "r0/task_sequence",    "fleet/state",   "fleet/announce",
-    "mission/task_status", "poi/estimates", "poi/detections"};
+    "sim/truth",      "r0/truth",        "r0/cmd_vel",          "r0/task_sequence",
+    "fleet/state",    "fleet/announce",  "mission/task_status", "poi/estimates",
+    "poi/detections", "sim/agent_hosts", "sim/host_cmd_vel"};
 
 // The attacker's middleware skips its own permission checks: the intruder (valid identity and
 // permissions of the fleet's CA, granted nothing) makes every writer of the injector, and a
@@ -147,6 +147,8 @@ TEST(SecureRemoteChecks, FleetRefusesEndpointsAPermissiveMiddlewareCreated) {
   // the fleet's state and statuses; the sim's truth writer and the coordinator's status writer
   // refuse the eavesdropper.
   EXPECT_EQ(writers["sim"].count("r0/cmd_vel"), 1u);
+  EXPECT_EQ(writers["sim"].count("sim/agent_hosts"), 1u);
+  EXPECT_EQ(writers["sim"].count("sim/host_cmd_vel"), 1u);
   EXPECT_EQ(writers["r0"].count("r0/truth"), 1u);
   EXPECT_EQ(writers["r0"].count("r0/task_sequence"), 1u);
   EXPECT_EQ(writers["coordinator"].count("fleet/state"), 1u);
