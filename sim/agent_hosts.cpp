@@ -4,51 +4,86 @@
 
 #include "common/dds/host_check.hpp"
 #include "common/dds/log.hpp"
+#include "common/dds/matched.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/sequence.hpp"
 #include "common/dds/topic_names.hpp"
 
 namespace tcf::sim {
+namespace {
+std::vector<int> ids_of(const Scenario& scenario) {
+  std::vector<int> ids;
+  for (const Robot& robot : scenario.robots) ids.push_back(robot.id);
+  return ids;
+}
+// Steps a hello may wait for its robots' command writers before the sim says so (once).
+constexpr int kPatientTries = 100;
+}  // namespace
 
-AgentHosts::AgentHosts(const dds::Participant& participant, const Scenario& scenario)
-    : topic_(participant, topics::kAgentHosts),
-      reader_(participant, topic_, dds::qos::latched()),
-      host_of_(scenario.robots.size(), -1) {
-  for (const Robot& robot : scenario.robots) ids_.push_back(robot.id);
-  sorted_ids_ = ids_;
+AgentHosts::AgentHosts(const dds::Participant& participant, const Scenario& scenario,
+                       std::vector<dds_entity_t> command_readers)
+    : sorted_ids_(ids_of(scenario)),
+      command_readers_(std::move(command_readers)),
+      claims_(ids_of(scenario)),
+      topic_(participant, topics::kAgentHosts),
+      reader_(participant, topic_, dds::qos::latched()) {
   std::sort(sorted_ids_.begin(), sorted_ids_.end());
 }
 
-std::vector<AgentHost> AgentHosts::poll() {
-  std::vector<AgentHost> accepted;
-  reader_.take_each([&](const tcf_msg_AgentHostHello& msg) {
+void AgentHosts::take_hellos() {
+  reader_.take_each([&](const tcf_msg_AgentHostHello& msg, const dds_sample_info_t& info) {
     if (auto reason = dds::check_host_hello(msg, sorted_ids_)) {
       log::error("rejected {}: {}", reader_.topic_name(), *reason);
       return;
     }
-    AgentHost host;
-    host.host_id = msg.host_id;
-    for (const int32_t id : dds::view(msg.robot_ids)) {
-      const auto at = std::find(ids_.begin(), ids_.end(), id);
-      const auto index = static_cast<std::size_t>(at - ids_.begin());
-      if (host_of_[index] >= 0) {
-        // A repeated hello of the same host is not news; another host's claim is refused.
-        if (hosts_[static_cast<std::size_t>(host_of_[index])].host_id != msg.host_id) {
-          log::error("rejected {} of host {}: robot {} is hosted by host {}", reader_.topic_name(),
-                     msg.host_id, id, hosts_[static_cast<std::size_t>(host_of_[index])].host_id);
-        }
-        return;
-      }
-      host.robot_ids.push_back(id);
-      host.indices.push_back(static_cast<int>(index));
+    const auto participant = dds::writer_participant(reader_.get(), info.publication_handle);
+    if (!participant) return;  // its writer is gone already
+    const auto ids = dds::view(msg.robot_ids);
+    Waiting hello{msg.host_id, std::vector<int>(ids.begin(), ids.end()), *participant, 0};
+    // One waiting hello per host id (a scenario robot's): the newest replaces an older one,
+    // so hellos cannot pile up.
+    const auto same = std::find_if(waiting_.begin(), waiting_.end(),
+                                   [&](const Waiting& w) { return w.host_id == msg.host_id; });
+    if (same != waiting_.end()) {
+      *same = std::move(hello);
+    } else {
+      waiting_.push_back(std::move(hello));
     }
-    const int slot = static_cast<int>(hosts_.size());
-    for (const int index : host.indices) host_of_[static_cast<std::size_t>(index)] = slot;
-    log::info("agent host {}: {} robots in one process, one sample per step each way", host.host_id,
-              host.robot_ids.size());
-    hosts_.push_back(host);
-    accepted.push_back(std::move(host));
   });
+}
+
+bool AgentHosts::from_the_agents_process(const Waiting& hello) const {
+  return std::all_of(hello.robot_ids.begin(), hello.robot_ids.end(), [&](int id) {
+    const int index = claims_.index_of(id);
+    return dds::has_writer_of(command_readers_[static_cast<std::size_t>(index)], hello.participant);
+  });
+}
+
+std::vector<AgentHost> AgentHosts::poll() {
+  take_hellos();
+  std::vector<AgentHost> accepted;
+  for (auto it = waiting_.begin(); it != waiting_.end();) {
+    if (!from_the_agents_process(*it)) {
+      if (++it->tries == kPatientTries) {
+        log::warn(
+            "{} of host {}: not every robot's r<i>/cmd_vel writer is in its process yet; its "
+            "robots keep their own topics until they are",
+            reader_.topic_name(), it->host_id);
+      }
+      ++it;
+      continue;
+    }
+    const HostClaims::Result result = claims_.claim(it->host_id, it->robot_ids);
+    if (result.outcome == HostClaims::Outcome::kRefused) {
+      log::error("rejected {} of host {}: {}", reader_.topic_name(), it->host_id, result.reason);
+    } else if (result.outcome == HostClaims::Outcome::kAccepted) {
+      const AgentHost& host = claims_.host(claims_.size() - 1);
+      log::info("agent host {}: {} robots in one process, one sample per step each way",
+                host.host_id, host.robot_ids.size());
+      accepted.push_back(host);
+    }
+    it = waiting_.erase(it);
+  }
   return accepted;
 }
 

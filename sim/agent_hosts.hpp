@@ -1,42 +1,51 @@
 #pragma once
-// The agent processes that host several robots (sim/agent_hosts, idl/sim.idl): which robots
-// each claims, so that the sim writes their truth as one HostTruth and takes their answers
-// as one HostCommands per step. A hello that fails its check (common/dds/host_check.hpp) or
-// claims a robot another host has is rejected with a logged error; those robots stay on
-// their own r<i>/ topics.
+// The agent processes that host several robots (sim/agent_hosts, idl/sim.idl): the sim
+// writes their robots' truth as one HostTruth and takes their answers as one HostCommands
+// per step. A hello is accepted when it passes its check (common/dds/host_check.hpp), its
+// claim is free (HostClaims), and it comes from the process that writes each claimed robot's
+// own r<i>/cmd_vel, so that no other participant can take a robot's lockstep away from its
+// agent. Until then (discovery of those writers may lag the hello) it waits; robots without
+// a host keep their own r<i>/ topics.
+#include <dds/dds.h>
+
 #include <vector>
 
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
 #include "common/scenario/scenario.hpp"
+#include "sim/host_claims.hpp"
 
 namespace tcf::sim {
 
-struct AgentHost {
-  int host_id = 0;
-  std::vector<int> robot_ids;  ///< ascending
-  std::vector<int> indices;    ///< the robots' indices in scenario order, same order
-};
-
 class AgentHosts {
  public:
-  AgentHosts(const dds::Participant& participant, const Scenario& scenario);
+  /// `command_readers`: the sim's r<i>/cmd_vel reader of each robot, in scenario order.
+  AgentHosts(const dds::Participant& participant, const Scenario& scenario,
+             std::vector<dds_entity_t> command_readers);
 
-  /// Takes the hellos received; returns the hosts accepted now (in arrival order).
+  /// Takes the hellos received, tries those still waiting; returns the hosts accepted now.
   std::vector<AgentHost> poll();
 
-  /// The host slot (index into the hosts accepted so far) of robot index `i`, -1 when the
-  /// robot has none.
-  int host_of(std::size_t i) const { return host_of_[i]; }
-  std::size_t size() const { return hosts_.size(); }
+  /// The host slot of robot index `i`, -1 when the robot has none.
+  int host_of(std::size_t i) const { return claims_.host_of(i); }
+  std::size_t size() const { return claims_.size(); }
 
  private:
+  struct Waiting {
+    int host_id = 0;
+    std::vector<int> robot_ids;
+    dds_guid_t participant{};  // of the hello's writer
+    int tries = 0;
+  };
+  void take_hellos();
+  bool from_the_agents_process(const Waiting& hello) const;
+
   std::vector<int> sorted_ids_;  // the scenario's robot ids, ascending
-  std::vector<int> ids_;         // in scenario order
+  std::vector<dds_entity_t> command_readers_;
+  HostClaims claims_;
   dds::Topic<tcf_msg_AgentHostHello> topic_;
   dds::Reader<tcf_msg_AgentHostHello> reader_;
-  std::vector<AgentHost> hosts_;
-  std::vector<int> host_of_;  // per robot index
+  std::vector<Waiting> waiting_;
 };
 
 }  // namespace tcf::sim

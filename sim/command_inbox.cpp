@@ -37,10 +37,6 @@ void CommandInbox::add_task_ids(const std::vector<int>& ids) {
 
 void CommandInbox::clear() { std::fill(answered_.begin(), answered_.end(), 0); }
 
-void CommandInbox::collect(long long step, int plan_id) {
-  for (std::size_t i = 0; i < readers_.size(); ++i) collect_one(i, step, plan_id);
-}
-
 void CommandInbox::collect_one(std::size_t i, long long step, int plan_id) {
   readers_[i].take_each([&](const tcf_msg_VelocityCommand& msg) {
     accept(i, msg, step, plan_id, readers_[i].topic_name());
@@ -48,12 +44,16 @@ void CommandInbox::collect_one(std::size_t i, long long step, int plan_id) {
 }
 
 void CommandInbox::accept(std::size_t i, const tcf_msg_VelocityCommand& msg, long long step,
-                          int plan_id, const std::string& topic) {
+                          int plan_id, const std::string& topic, int host_id) {
   const CommandExpectation expected{robot_ids_[i], step, plan_id, &task_ids_};
   if (is_stale(msg, expected)) return;
   // Checked into scratch_, so that a rejected command leaves an accepted one intact.
   if (auto reason = check_command_into(msg, expected, &scratch_)) {
-    log::error("rejected command on {}: {}", topic, *reason);
+    if (host_id < 0) {
+      log::error("rejected command on {}: {}", topic, *reason);
+    } else {
+      log::error("rejected command on {} of host {}: {}", topic, host_id, *reason);
+    }
     return;
   }
   std::swap(answers_[i], scratch_);
@@ -82,9 +82,10 @@ void CommandInbox::collect_hosts(long long step, int plan_id) {
     // Ids ascend in both lists: one pass pairs each command with its robot's index.
     std::size_t k = 0;
     for (const tcf_msg_VelocityCommand& command : dds::view(msg.commands)) {
-      while (at->robot_ids[k] != command.robot_id) ++k;
+      while (k < at->robot_ids.size() && at->robot_ids[k] != command.robot_id) ++k;
+      if (k == at->robot_ids.size()) break;  // cannot happen after the check; never past the end
       accept(static_cast<std::size_t>(at->indices[k]), command, step, plan_id,
-             host_reader_.topic_name());
+             host_reader_.topic_name(), msg.host_id);
     }
   });
 }

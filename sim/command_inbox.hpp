@@ -10,8 +10,8 @@
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
 #include "common/scenario/scenario.hpp"
-#include "sim/agent_hosts.hpp"
 #include "sim/command_check.hpp"
+#include "sim/host_claims.hpp"
 
 namespace tcf::sim {
 
@@ -23,10 +23,9 @@ class CommandInbox {
   /// The readers, one per robot in scenario order (for an ArrivalGate).
   std::vector<dds_entity_t> readers() const;
 
-  /// Takes everything received; keeps commands stamped `step` of plan `plan_id` in the
-  /// slot of their robot (index in scenario order); drops stale ones; rejects the rest.
-  void collect(long long step, int plan_id);
-  /// The same for the robot of index `i` only (its reader triggered).
+  /// Takes what robot `i`'s reader received; keeps a command stamped `step` of plan
+  /// `plan_id` in the robot's slot (index in scenario order); drops stale ones; rejects the
+  /// rest.
   void collect_one(std::size_t i, long long step, int plan_id);
 
   /// The command robot `index` sent for the step last collected; nullptr when none.
@@ -60,7 +59,7 @@ class CommandInbox {
   std::vector<AgentHost> hosts_;  // accepted hosts, by host id
   // Keeps the command in slot `i` when it answers `step`; logs why when it is rejected.
   void accept(std::size_t i, const tcf_msg_VelocityCommand& msg, long long step, int plan_id,
-              const std::string& topic);
+              const std::string& topic, int host_id = -1);
 };
 
 }  // namespace tcf::sim

@@ -36,7 +36,7 @@ struct Lockstep::Impl {
         hook(std::move(hook)),
         participant(participant),
         inbox(participant, scenario),
-        hosts(participant, scenario),
+        hosts(participant, scenario, inbox.readers()),
         control(participant),
         truth(participant, world),
         mission_topic(participant, topics::kMissionStatus),
@@ -214,7 +214,11 @@ struct Lockstep::Impl {
     inbox.clear();
     const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
     commands_arrived.drain(&arrived);  // whatever came so far, the full collect takes
-    inbox.collect(k, plan_id);
+    // Hosted robots answer in their host's batch: their own readers get nothing to take
+    // (what does come is noted by the gate and taken below).
+    for (std::size_t i = 0; i < world.bodies().size(); ++i) {
+      if (hosts.host_of(i) < 0) inbox.collect_one(i, k, plan_id);
+    }
     inbox.collect_hosts(k, plan_id);
     for (;;) {
       if (auto ended = poll_mission()) return ended;

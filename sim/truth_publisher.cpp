@@ -34,6 +34,9 @@ TruthPublisher::TruthPublisher(const dds::Participant& participant, const World&
     local_writers_.emplace_back(participant, local_topics_.back(), dds::qos::lockstep());
   }
   host_of_.assign(world.bodies().size(), -1);
+  const auto& bodies = world.bodies();
+  ids_ascending_ = std::is_sorted(bodies.begin(), bodies.end(),
+                                  [](const Body& a, const Body& b) { return a.id < b.id; });
   host_neighbours_.resize(world.bodies().size());
   hosted_.resize(world.bodies().size());
 }
@@ -112,6 +115,12 @@ void TruthPublisher::publish_local(const World& world, const std::vector<int>& n
   newly_failed_.assign(newly_failed.begin(), newly_failed.end());
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     grid_.query(i, near_);
+    // Neighbours go by id (check_local_truth requires it), the grid gives scenario indices.
+    if (!ids_ascending_) {
+      std::sort(near_.begin(), near_.end(), [&](int a, int b) {
+        return bodies[static_cast<std::size_t>(a)].id < bodies[static_cast<std::size_t>(b)].id;
+      });
+    }
     const int host = host_of_[i];
     std::vector<tcf_msg_RobotTruth>& neighbours = host < 0 ? neighbours_ : host_neighbours_[i];
     neighbours.clear();

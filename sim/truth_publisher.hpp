@@ -9,7 +9,7 @@
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
 #include "common/motion/neighbourhood.hpp"
-#include "sim/agent_hosts.hpp"
+#include "sim/host_claims.hpp"
 #include "sim/world/world.hpp"
 
 namespace tcf::sim {
@@ -80,6 +80,7 @@ class TruthPublisher {
   std::vector<std::vector<tcf_msg_RobotTruth>> host_neighbours_;
   std::vector<tcf_msg_LocalTruth> hosted_;  // per body: its entry of a host's batch
   int plan_id_ = 0;                         // of the last publish()
+  bool ids_ascending_ = true;  // the scenario lists its robots by ascending id
 };
 
 }  // namespace tcf::sim

@@ -18,8 +18,8 @@ ArrivalGate::~ArrivalGate() {
   for (const auto& slot : slots_) dds_set_listener(slot->reader, nullptr);
 }
 
-void ArrivalGate::watch(dds_entity_t reader, int index) {
-  slots_.push_back(std::make_unique<Slot>(Slot{this, index, reader}));
+void ArrivalGate::watch(dds_entity_t reader, int index, std::size_t weight) {
+  slots_.push_back(std::make_unique<Slot>(Slot{this, index, reader, weight}));
   dds_listener_t* listener = dds_create_listener(slots_.back().get());
   dds_lset_data_available(listener, &ArrivalGate::on_data_available);
   const dds_return_t rc = dds_set_listener(reader, listener);
@@ -38,13 +38,15 @@ void ArrivalGate::unwatch(dds_entity_t reader) {
 
 void ArrivalGate::on_data_available(dds_entity_t /*reader*/, void* arg) {
   const Slot* slot = static_cast<const Slot*>(arg);
-  slot->gate->note(slot->index);
+  slot->gate->note(slot->index, slot->weight);
 }
 
-void ArrivalGate::note(int index) {
+void ArrivalGate::note(int index, std::size_t weight) {
   const std::lock_guard<std::mutex> lock(mutex_);
   noted_.push_back(index);
-  if (noted_.size() == target_) trigger_locked();
+  const std::size_t before = count_;
+  count_ += weight;
+  if (before < target_ && count_ >= target_) trigger_locked();
 }
 
 void ArrivalGate::trigger_locked() {
@@ -54,7 +56,7 @@ void ArrivalGate::trigger_locked() {
 void ArrivalGate::arm(std::size_t count) {
   const std::lock_guard<std::mutex> lock(mutex_);
   target_ = count;
-  if (noted_.size() >= target_) trigger_locked();
+  if (count_ >= target_) trigger_locked();
 }
 
 void ArrivalGate::drain(std::vector<int>* arrived) {
@@ -62,6 +64,7 @@ void ArrivalGate::drain(std::vector<int>* arrived) {
   const std::lock_guard<std::mutex> lock(mutex_);
   arrived->swap(noted_);  // both keep their capacity: no allocation once warmed up
   target_ = std::numeric_limits<std::size_t>::max();
+  count_ = 0;
   bool was_set = false;
   check(dds_take_guardcondition(guard_.get(), &was_set), "dds_take_guardcondition");
 }

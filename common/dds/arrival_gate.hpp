@@ -7,7 +7,7 @@
 // listener on each reader, run in Cyclone's receive thread, notes the reader's index; the
 // gate's guard condition triggers when as many have arrived as the waiter asked for.
 //
-//   gate.watch(reader, i)       for each reader, once
+//   gate.watch(reader, i[, w])  for each reader, once; a sample of it counts w arrivals
 //   waitset.attach(gate.condition(), arg)
 //   gate.drain(&arrived)        the indices noted since the last drain (resets the gate)
 //   gate.arm(n)                 trigger once n indices are noted (at once when already)
@@ -34,14 +34,15 @@ class ArrivalGate {
   ArrivalGate& operator=(const ArrivalGate&) = delete;
 
   /// Notes `index` whenever a sample arrives on `reader` (it must outlive the gate or be
-  /// unwatched first).
-  void watch(dds_entity_t reader, int index);
+  /// unwatched first), counting `weight` arrivals towards arm()'s count: an agent host's
+  /// batch stands for all its robots' truths.
+  void watch(dds_entity_t reader, int index, std::size_t weight = 1);
   /// Stops noting arrivals on `reader` (e.g. its robot's agent ended).
   void unwatch(dds_entity_t reader);
 
   /// The guard condition to attach to a WaitSet.
   dds_entity_t condition() const { return guard_.get(); }
-  /// Triggers the condition once `count` arrivals are noted since the last drain.
+  /// Triggers the condition once arrivals weighing `count` are noted since the last drain.
   void arm(std::size_t count);
   /// Moves the indices noted since the last drain into `arrived` (in arrival order, an
   /// index once per sample) and resets the condition and the target.
@@ -52,15 +53,17 @@ class ArrivalGate {
     ArrivalGate* gate;
     int index;
     dds_entity_t reader;
+    std::size_t weight;
   };
   static void on_data_available(dds_entity_t reader, void* arg);
-  void note(int index);
+  void note(int index, std::size_t weight);
   void trigger_locked();
 
   Entity guard_;
   std::vector<std::unique_ptr<Slot>> slots_;  // stable addresses: the listeners' args
   std::mutex mutex_;
   std::vector<int> noted_;  // guarded by mutex_
+  std::size_t count_ = 0;   // guarded by mutex_: the weight of noted_
   std::size_t target_;      // guarded by mutex_; SIZE_MAX when not armed
 };
 

@@ -36,7 +36,7 @@ std::optional<std::string> check_host_hello(const tcf_msg_AgentHostHello& msg,
   if (ids.front() != msg.host_id) {
     return fmt::format("host {}: its first robot is {}, not the host id", msg.host_id, ids.front());
   }
-  long long previous = -1;
+  long long previous = std::numeric_limits<long long>::min();
   for (const int32_t id : ids) {
     if (id <= previous) return fmt::format("host {}: robot ids not ascending", msg.host_id);
     if (!std::binary_search(scenario_ids.begin(), scenario_ids.end(), id)) {

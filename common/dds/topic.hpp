@@ -5,6 +5,7 @@
 
 #include <array>
 #include <string>
+#include <type_traits>
 
 #include "common/dds/entity.hpp"
 #include "common/dds/error.hpp"
@@ -111,7 +112,11 @@ class Reader {
         for (int i = 0; i < n; ++i) {
           if (infos[i].valid_data) {
             ++valid;
-            fn(*static_cast<const T*>(samples[i]));
+            if constexpr (std::is_invocable_v<F, const T&, const dds_sample_info_t&>) {
+              fn(*static_cast<const T*>(samples[i]), infos[i]);
+            } else {
+              fn(*static_cast<const T*>(samples[i]));
+            }
           } else if (infos[i].instance_state == DDS_NOT_ALIVE_NO_WRITERS_INSTANCE_STATE) {
             T key{};
             if (dds_instance_get_key(reader_.get(), infos[i].instance_handle, &key) == 0) {
@@ -124,7 +129,8 @@ class Reader {
     }
   }
 
-  /// Takes every available sample and calls fn(const T&) for each valid one, oldest first.
+  /// Takes every available sample and calls fn(const T&) for each valid one, oldest first
+  /// (or fn(const T&, const dds_sample_info_t&), e.g. for the writer's publication_handle).
   /// The sample is lent: copy what outlives the call. Returns how many were valid.
   template <class F>
   int take_each(F&& fn) {

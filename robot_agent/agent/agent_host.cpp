@@ -82,6 +82,11 @@ AgentHost::AgentHost(const dds::Participant& participant, const Scenario& scenar
                      const std::vector<int>& robot_ids, const AgentConfig& config,
                      bool batch_lockstep)
     : participant_(participant), robot_ids_(robot_ids) {
+  // The batches pair entries with agents by ascending id (parse_robot_ids gives them so).
+  if (std::adjacent_find(robot_ids.begin(), robot_ids.end(), std::greater_equal<>()) !=
+      robot_ids.end()) {
+    throw InputError("robot ids of an agent process must ascend without repeats");
+  }
   agents_.reserve(robot_ids.size());
   for (const int id : robot_ids) {
     AgentConfig own = config;
@@ -94,7 +99,7 @@ AgentHost::AgentHost(const dds::Participant& participant, const Scenario& scenar
 
 AgentHost::~AgentHost() = default;
 
-void AgentHost::answer_batches(const std::function<void(std::size_t, AgentStatus)>& done) {
+void AgentHost::answer_batches(std::vector<std::pair<std::size_t, AgentStatus>>* ended) {
   Batched& b = *batched_;
   b.truth_reader.take_each([&](const tcf_msg_HostTruth& msg) {
     if (auto reason = dds::check_host_truth(msg, b.host_id, robot_ids_)) {
@@ -105,9 +110,12 @@ void AgentHost::answer_batches(const std::function<void(std::size_t, AgentStatus
     // Ids ascend in both lists: one pass pairs each entry with its agent.
     std::size_t i = 0;
     for (const tcf_msg_LocalTruth& truth : dds::view(msg.robots)) {
-      while (robot_ids_[i] != truth.robot_id) ++i;
-      if (!agents_[i]) continue;  // it ended already
-      done(i, agents_[i]->answer_batched(truth, b.truth_reader.topic_name(), &b.commands));
+      while (i < robot_ids_.size() && robot_ids_[i] != truth.robot_id) ++i;
+      if (i == robot_ids_.size()) break;  // cannot happen after the check; never past the end
+      if (!agents_[i]) continue;          // it ended already
+      const AgentStatus status =
+          agents_[i]->answer_batched(truth, b.truth_reader.topic_name(), &b.commands);
+      if (status != AgentStatus::kRunning) ended->emplace_back(i, status);
     }
     if (b.commands.empty()) return;
     tcf_msg_HostCommands answers{};
@@ -124,13 +132,15 @@ int AgentHost::run() {
   dds::WaitSet waitset(participant_);
   const int batch_index = static_cast<int>(agents_.size());  // arrival index of the batches
   if (batched_) {
-    // Before the announces: the sim knows the host by the time the mission starts.
+    // Before the announces, so that the sim usually knows the host before step 0; whatever
+    // steps it sends before, come on the robots' own topics, which the agents keep.
     std::vector<int32_t> ids(robot_ids_.begin(), robot_ids_.end());
     tcf_msg_AgentHostHello hello{};
     hello.host_id = batched_->host_id;
     dds::borrow(hello.robot_ids, ids);
     batched_->hello_writer.write(hello);
-    truth_arrived.watch(batched_->truth_reader.get(), batch_index);
+    // A batch is every robot's truth at once, as much as all their own readers' samples.
+    truth_arrived.watch(batched_->truth_reader.get(), batch_index, agents_.size());
   }
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     agents_[i]->announce();
@@ -140,6 +150,7 @@ int AgentHost::run() {
   std::size_t active = agents_.size();
   int exit_code = 0;
   std::vector<int> arrived;
+  std::vector<std::pair<std::size_t, AgentStatus>> ended;
   auto settle = [&](std::size_t i, AgentStatus status) {
     if (status == AgentStatus::kRunning) return;
     if (status == AgentStatus::kFailed) exit_code = 1;
@@ -159,7 +170,11 @@ int AgentHost::run() {
       log::info("stopped by a signal");
       return 0;
     }
-    if (batched_) answer_batches(settle);
+    if (batched_) {
+      ended.clear();
+      answer_batches(&ended);
+      for (const auto& [i, status] : ended) settle(i, status);
+    }
     if (std::chrono::steady_clock::now() >= next_sweep) {
       for (std::size_t i = 0; i < agents_.size(); ++i) poll(i);
       next_sweep = std::chrono::steady_clock::now() +
@@ -171,8 +186,8 @@ int AgentHost::run() {
     }
     if (active == 0) break;
     // Each agent polled has taken all its truth: every live one now waits for one more
-    // (a host of several waits for its batch, or for any robot's own truth).
-    truth_arrived.arm(batched_ ? 1 : active);
+    // (its own, or its entry of a batch).
+    truth_arrived.arm(active);
     waitset.wait(kSweep);
     truth_arrived.drain(&arrived);
   }

@@ -7,9 +7,9 @@
 // says hello on sim/agent_hosts: the sim then sends their truth of a step as one sample
 // (h<host>/truth) and the host answers with one (sim/host_cmd_vel), since DDS costs about
 // as much per sample as per robot's worth of data (docs/benchmarks/fleet.md).
-#include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/dds/participant.hpp"
@@ -25,8 +25,9 @@ std::vector<int> parse_robot_ids(const std::string& text, const std::string& fla
 class AgentHost {
  public:
   /// One agent per id (each id must be in the scenario: InputError otherwise); `config`'s
-  /// robot_id is replaced by each id. `batch_lockstep`: with several ids, one truth and one
-  /// command sample per step for all of them (false: each robot's own topics).
+  /// robot_id is replaced by each id; ids ascend (InputError otherwise). `batch_lockstep`: with
+  /// several ids, one truth and one command sample per step for all of them (false: each robot's
+  /// own topics).
   AgentHost(const dds::Participant& participant, const Scenario& scenario,
             const std::vector<int>& robot_ids, const AgentConfig& config,
             bool batch_lockstep = true);
@@ -38,8 +39,8 @@ class AgentHost {
 
  private:
   struct Batched;  // the batched lockstep of a host of several robots
-  // Answers the batches that came; done(i, status) for each agent that answered.
-  void answer_batches(const std::function<void(std::size_t, AgentStatus)>& done);
+  // Answers the batches that came; notes in `ended` each agent that finished or failed.
+  void answer_batches(std::vector<std::pair<std::size_t, AgentStatus>>* ended);
 
   const dds::Participant& participant_;
   std::vector<int> robot_ids_;  // ascending, one per agent

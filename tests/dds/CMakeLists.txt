@@ -8,7 +8,8 @@ gtest_discover_tests(test_dds
 
 # The pure validators of received samples (sim's are compiled into the sim executable).
 add_executable(test_sample_check sample_check_test.cpp poi_messages_test.cpp frame_check_test.cpp
-                                 host_check_test.cpp
+                                 host_check_test.cpp host_claims_test.cpp
+                                 ${TCF_SOURCE_DIR}/sim/host_claims.cpp
                                  fleet_sample_check_test.cpp dashboard_sample_check_test.cpp
                                  ${TCF_SOURCE_DIR}/sim/command_check.cpp
                                  ${TCF_SOURCE_DIR}/sim/control_check.cpp)
