@@ -6,6 +6,7 @@
 #include <charconv>
 #include <chrono>
 #include <functional>
+#include <thread>
 
 #include "common/core/error.hpp"
 #include "common/dds/arrival_gate.hpp"
@@ -87,14 +88,17 @@ AgentHost::AgentHost(const dds::Participant& participant, const Scenario& scenar
       robot_ids.end()) {
     throw InputError("robot ids of an agent process must ascend without repeats");
   }
+  // The host's endpoints first: discovery announces them before the agents' many, so the
+  // sim tends to have the hello before the mission starts.
+  if (batch_lockstep && robot_ids.size() > 1) {
+    batched_ = std::make_unique<Batched>(participant, robot_ids.front());
+  }
   agents_.reserve(robot_ids.size());
   for (const int id : robot_ids) {
     AgentConfig own = config;
     own.robot_id = id;
     agents_.push_back(std::make_unique<RobotAgent>(participant, scenario, own));
   }
-  if (batch_lockstep && robot_ids.size() > 1)
-    batched_ = std::make_unique<Batched>(participant, robot_ids.front());
 }
 
 AgentHost::~AgentHost() = default;
@@ -139,6 +143,13 @@ int AgentHost::run() {
     hello.host_id = batched_->host_id;
     dds::borrow(hello.robot_ids, ids);
     batched_->hello_writer.write(hello);
+    // Announcing starts the mission: give the sim's reader a moment to match the hello
+    // first (bounded: a sim started later still gets it, transient-local, from its next step).
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    while (batched_->hello_writer.matched_readers() == 0 &&
+           std::chrono::steady_clock::now() < until && !dds::stop_requested()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
     // A batch is every robot's truth at once, as much as all their own readers' samples.
     truth_arrived.watch(batched_->truth_reader.get(), batch_index, agents_.size());
   }

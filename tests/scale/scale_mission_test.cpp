@@ -119,7 +119,9 @@ TEST(ScaleMission, KilledAgentHostLosesItsRobotsAndTheOthersFinish) {
   ProcessGroup group;
   const pid_t launcher = group.start(argv, out + ".launch.log", {dds_env()});
   const auto deadline = std::chrono::steady_clock::now() + 60s;
-  while (count_lines(out + "/trajectory.jsonl") < 60 &&
+  // Mid-mission, with every host batched (a late hello would leave robots on their own
+  // topics for a few steps).
+  while ((count_lines(out + "/trajectory.jsonl") < 60 || agent_hosts(out) < 3) &&
          std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(20ms);
   }
@@ -127,12 +129,12 @@ TEST(ScaleMission, KilledAgentHostLosesItsRobotsAndTheOthersFinish) {
   for (const auto& [label, pid] : pids) group.adopt(pid);
   ASSERT_TRUE(pids.contains("r4-7")) << read_text(out + ".launch.log");
   ASSERT_GE(count_lines(out + "/trajectory.jsonl"), 60) << "mission did not start";
+  ASSERT_EQ(agent_hosts(out), 3) << read_text(out + "/logs/sim.log");
   group.signal(pids["r4-7"], SIGKILL);
 
   const std::optional<int> code = group.wait(launcher, 90s);
   ASSERT_TRUE(code.has_value()) << "launcher did not end within 90 s of the kill";
   EXPECT_EQ(*code, 0) << read_text(out + ".launch.log");
-  EXPECT_EQ(agent_hosts(out), 3);
   const nlohmann::json report = read_json(out + "/report.json");
   EXPECT_TRUE(report["completed"].get<bool>());
   EXPECT_EQ(report["lost_robots"], nlohmann::json::array({4, 5, 6, 7}));
