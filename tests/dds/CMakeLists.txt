@@ -1,6 +1,6 @@
 # Unit tests of the DDS layer (common/dds): real participants on the loopback
 # configuration, each test binary in its own domain (140-149 belong to this folder).
-add_executable(test_dds dds_roundtrip_test.cpp dds_config_test.cpp)
+add_executable(test_dds dds_roundtrip_test.cpp dds_config_test.cpp arrival_gate_test.cpp)
 target_link_libraries(test_dds PRIVATE tcf_dds GTest::gtest_main)
 gtest_discover_tests(test_dds
   PROPERTIES TIMEOUT 60 LABELS "dds"
