@@ -19,6 +19,7 @@
 #include "coordinator/allocation/allocator.hpp"
 #include "tools/tcf/command.hpp"
 
+namespace tcf::cli::cmd_allocate {
 namespace {
 
 using tcf::alloc::AllocationResult;
@@ -191,3 +192,4 @@ void setup(CLI::App& app) {
 const bool registered = tcf::cli::register_command(setup);
 
 }  // namespace
+}  // namespace tcf::cli::cmd_allocate

@@ -27,6 +27,7 @@
 #include "coordinator/allocation/tsplib.hpp"
 #include "tools/tcf/command.hpp"
 
+namespace tcf::cli::cmd_bench_tsplib {
 namespace {
 
 using nlohmann::json;
@@ -304,3 +305,4 @@ void setup(CLI::App& app) {
 const bool registered = tcf::cli::register_command(setup);
 
 }  // namespace
+}  // namespace tcf::cli::cmd_bench_tsplib

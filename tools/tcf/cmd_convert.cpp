@@ -4,6 +4,7 @@
 #include "common/scenario/scenario_io.hpp"
 #include "tools/tcf/command.hpp"
 
+namespace tcf::cli::cmd_convert {
 namespace {
 
 void setup(CLI::App& app) {
@@ -29,3 +30,4 @@ void setup(CLI::App& app) {
 const bool registered = tcf::cli::register_command(setup);
 
 }  // namespace
+}  // namespace tcf::cli::cmd_convert

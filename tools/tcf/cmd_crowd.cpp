@@ -8,6 +8,7 @@
 #include "robot_agent/motion/crowd_scenarios.hpp"
 #include "tools/tcf/command.hpp"
 
+namespace tcf::cli::cmd_crowd {
 namespace {
 
 struct CrowdFlags {
@@ -67,3 +68,4 @@ const bool registered = tcf::cli::register_command([](CLI::App& app) {
 });
 
 }  // namespace
+}  // namespace tcf::cli::cmd_crowd

@@ -13,6 +13,7 @@
 #include "coordinator/allocation/generator.hpp"
 #include "tools/tcf/command.hpp"
 
+namespace tcf::cli::cmd_generate {
 namespace {
 
 struct Flags {
@@ -79,3 +80,4 @@ void setup(CLI::App& app) {
 const bool registered = tcf::cli::register_command(setup);
 
 }  // namespace
+}  // namespace tcf::cli::cmd_generate

@@ -8,6 +8,7 @@
 #include "coordinator/allocation/tsplib.hpp"
 #include "tools/tcf/command.hpp"
 
+namespace tcf::cli::cmd_import_tsplib {
 namespace {
 
 struct Flags {
@@ -49,3 +50,4 @@ void setup(CLI::App& app) {
 const bool registered = tcf::cli::register_command(setup);
 
 }  // namespace
+}  // namespace tcf::cli::cmd_import_tsplib

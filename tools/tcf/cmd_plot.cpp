@@ -24,6 +24,7 @@
 #include "coordinator/allocation/allocator.hpp"
 #include "tools/tcf/command.hpp"
 
+namespace tcf::cli::cmd_plot {
 namespace {
 
 void emit(const tcf::plot::SvgDocument& svg, const std::string& out) {
@@ -201,3 +202,4 @@ void setup(CLI::App& app) {
 const bool registered = tcf::cli::register_command(setup);
 
 }  // namespace
+}  // namespace tcf::cli::cmd_plot

@@ -20,6 +20,7 @@
 #include "common/dds/waitset.hpp"
 #include "tools/tcf/command.hpp"
 
+namespace tcf::cli::cmd_request {
 namespace {
 
 struct RequestOptions {
@@ -162,3 +163,4 @@ void setup(CLI::App& app) {
 const bool registered = tcf::cli::register_command(setup);
 
 }  // namespace
+}  // namespace tcf::cli::cmd_request

@@ -5,6 +5,7 @@
 #include "common/scenario/scenario_io.hpp"
 #include "tools/tcf/command.hpp"
 
+namespace tcf::cli::cmd_validate {
 namespace {
 
 void setup(CLI::App& app) {
@@ -24,3 +25,4 @@ void setup(CLI::App& app) {
 const bool registered = tcf::cli::register_command(setup);
 
 }  // namespace
+}  // namespace tcf::cli::cmd_validate

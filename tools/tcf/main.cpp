@@ -2,15 +2,16 @@
 // the running coordinator). Sub-commands live in cmd_*.cpp and register themselves
 // (command.hpp).
 #include <iostream>
-#include <vector>
+#include <map>
+#include <string>
 
 #include "common/core/error.hpp"
 #include "tools/tcf/command.hpp"
 
 namespace tcf::cli {
 namespace {
-std::vector<CommandSetup>& registry() {
-  static std::vector<CommandSetup> commands;
+std::multimap<std::string, CommandSetup>& registry() {  // by source file name
+  static std::multimap<std::string, CommandSetup> commands;
   return commands;
 }
 int& exit_code() {
@@ -19,8 +20,8 @@ int& exit_code() {
 }
 }  // namespace
 
-bool register_command(CommandSetup setup) {
-  registry().push_back(std::move(setup));
+bool register_command(CommandSetup setup, std::source_location where) {
+  registry().emplace(where.file_name(), std::move(setup));
   return true;
 }
 
@@ -31,7 +32,7 @@ void set_exit_code(int code) { exit_code() = code; }
 int main(int argc, char** argv) {
   CLI::App app{"tcf: task coordination framework for heterogeneous UAV/UGV fleets"};
   app.require_subcommand(1);
-  for (const auto& setup : tcf::cli::registry()) setup(app);
+  for (const auto& [file, setup] : tcf::cli::registry()) setup(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
