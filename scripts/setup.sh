@@ -2,24 +2,28 @@
 # Installs the Debian packages TCF needs, only those missing. Idempotent, noninteractive.
 #   scripts/setup.sh          everything: the main job, tests, benchmarks, tools
 #   scripts/setup.sh --main   what scripts/launch.sh needs to build and run a mission and tcf
-# The main set is about 450 packages instead of 560 (no chromium, clang, tshark), so a fresh
-# machine reaches its first mission sooner (docs/benchmarks/build.md).
+# The main set is about 170 packages instead of 560 (no chromium, clang, tshark, and of OpenCV
+# only core, imgproc and calib3d's run-time library: libopencv-dev pulls Qt, GTK, VTK, ffmpeg;
+# cmake/TcfOpenCV.cmake), so a fresh machine reaches its first mission sooner
+# (docs/benchmarks/build.md).
 set -euo pipefail
 main_packages=(
   build-essential cmake pkg-config git
   cyclonedds-dev cyclonedds-tools
-  libeigen3-dev libopencv-dev libapriltag-dev libyaml-cpp-dev
+  libeigen3-dev libapriltag-dev libyaml-cpp-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d406  # Debian 12's OpenCV 4.6
   libcli11-dev nlohmann-json3-dev libfmt-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libtinyxml2-dev  # the configure step finds them (tests/)
 )
 test_packages=(
+  libopencv-dev  # OpenCV's CMake config and every module's header (calib3d.hpp's checks)
   libspdlog-dev libnanoflann-dev libbenchmark-dev chromium libxml2-utils
   iproute2 nftables tshark openssl clang-14 libclang-rt-14-dev
 )
 case "${1:-}" in
   "") packages=("${main_packages[@]}" "${test_packages[@]}") ;;
   --main) packages=("${main_packages[@]}") ;;
-  -h | --help) sed -n '2,6s/^# \{0,1\}//p' "$0"; exit 0 ;;
+  -h | --help) sed -n '2,8s/^# \{0,1\}//p' "$0"; exit 0 ;;
   *) echo "setup: unknown option $1 (see --help)" >&2; exit 2 ;;
 esac
 missing=()

@@ -1,10 +1,10 @@
 #include "robot_agent/perception/localization.hpp"
 
 #include <cmath>
-#include <opencv2/calib3d.hpp>
 #include <vector>
 
 #include "common/perception/camera_model.hpp"
+#include "robot_agent/perception/calib3d.hpp"
 
 namespace tcf::perception {
 
@@ -32,7 +32,8 @@ std::optional<Eigen::Vector3d> tag_center_in_camera(const CameraConfig& camera,
   for (const auto& c : detection.corners_px) image.emplace_back(c.x(), c.y());
   const cv::Matx33d k(camera.focal_px, 0, camera.cx_px, 0, camera.focal_px, camera.cy_px, 0, 0, 1);
   cv::Vec3d rvec, tvec;
-  if (!cv::solvePnP(object, image, k, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_IPPE_SQUARE)) {
+  if (!cv::solvePnP(object, image, k, cv::noArray(), rvec, tvec, false,
+                    calib3d::kSolvePnpIppeSquare)) {
     return std::nullopt;
   }
   return Eigen::Vector3d(tvec[0], tvec[1], tvec[2]);

@@ -1,7 +1,8 @@
 #include "robot_agent/perception/undistortion.hpp"
 
 #include <Eigen/Geometry>
-#include <opencv2/calib3d.hpp>
+
+#include "robot_agent/perception/calib3d.hpp"
 
 namespace tcf::perception {
 
