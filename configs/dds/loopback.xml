@@ -10,6 +10,9 @@
     <Discovery>
       <ParticipantIndex>auto</ParticipantIndex>
       <MaxAutoParticipantIndex>120</MaxAutoParticipantIndex>
+      <!-- Agents list only indices 0-4 as peers, so one that starts after the coordinator's
+           first announcement hears of it only at the next: every 1 s, not Cyclone's 8 s. -->
+      <SPDPInterval>1s</SPDPInterval>
       <Peers><Peer address="127.0.0.1"/></Peers>
     </Discovery>
   </Domain>
