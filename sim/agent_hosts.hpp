@@ -26,9 +26,8 @@ class AgentHosts {
   /// Takes the hellos received, tries those still waiting; returns the hosts accepted now.
   std::vector<AgentHost> poll();
 
-  /// The host slot of robot index `i`, -1 when the robot has none.
-  int host_of(std::size_t i) const { return claims_.host_of(i); }
-  std::size_t size() const { return claims_.size(); }
+  /// The hosts accepted so far and their robots.
+  const HostClaims& claims() const { return claims_; }
 
  private:
   struct Waiting {

@@ -60,17 +60,10 @@ void CommandInbox::accept(std::size_t i, const tcf_msg_VelocityCommand& msg, lon
   answered_[i] = 1;
 }
 
-void CommandInbox::add_host(const AgentHost& host) {
-  const auto at = std::lower_bound(hosts_.begin(), hosts_.end(), host.host_id,
-                                   [](const AgentHost& h, int id) { return h.host_id < id; });
-  hosts_.insert(at, host);
-}
-
-void CommandInbox::collect_hosts(long long step, int plan_id) {
+void CommandInbox::collect_hosts(long long step, int plan_id, const HostClaims& hosts) {
   host_reader_.take_each([&](const tcf_msg_HostCommands& msg) {
-    const auto at = std::lower_bound(hosts_.begin(), hosts_.end(), msg.host_id,
-                                     [](const AgentHost& h, int id) { return h.host_id < id; });
-    if (at == hosts_.end() || at->host_id != msg.host_id) {
+    const AgentHost* at = hosts.find(msg.host_id);
+    if (at == nullptr) {
       log::error("rejected {}: no agent host {} said hello", host_reader_.topic_name(),
                  msg.host_id);
       return;
@@ -79,11 +72,10 @@ void CommandInbox::collect_hosts(long long step, int plan_id) {
       log::error("rejected {} of host {}: {}", host_reader_.topic_name(), msg.host_id, *reason);
       return;
     }
-    // Ids ascend in both lists: one pass pairs each command with its robot's index.
     std::size_t k = 0;
     for (const tcf_msg_VelocityCommand& command : dds::view(msg.commands)) {
-      while (k < at->robot_ids.size() && at->robot_ids[k] != command.robot_id) ++k;
-      if (k == at->robot_ids.size()) break;  // cannot happen after the check; never past the end
+      k = dds::position_from(at->robot_ids, k, command.robot_id);
+      if (k == at->robot_ids.size()) break;  // cannot happen after the check
       accept(static_cast<std::size_t>(at->indices[k]), command, step, plan_id,
              host_reader_.topic_name(), msg.host_id);
     }

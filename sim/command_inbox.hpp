@@ -35,11 +35,10 @@ class CommandInbox {
   }
   /// The reader of sim/host_cmd_vel, where agent hosts answer for all their robots.
   dds_entity_t host_reader() const { return host_reader_.get(); }
-  /// Accepts the commands of `host`'s robots from sim/host_cmd_vel from now on.
-  void add_host(const AgentHost& host);
-  /// Takes every HostCommands received, keeps the commands of step `step` and plan
-  /// `plan_id` in their robots' slots, as collect_one does for a robot's own reader.
-  void collect_hosts(long long step, int plan_id);
+  /// Takes every HostCommands received; of the hosts in `hosts`, keeps the commands of step
+  /// `step` and plan `plan_id` in their robots' slots, as collect_one does for a robot's
+  /// own reader.
+  void collect_hosts(long long step, int plan_id, const HostClaims& hosts);
 
   /// Forgets all answers (call before waiting for the next step).
   void clear();
@@ -56,7 +55,6 @@ class CommandInbox {
   Command scratch_;               // a command being checked
   dds::Topic<tcf_msg_HostCommands> host_topic_;
   dds::Reader<tcf_msg_HostCommands> host_reader_;
-  std::vector<AgentHost> hosts_;  // accepted hosts, by host id
   // Keeps the command in slot `i` when it answers `step`; logs why when it is rejected.
   void accept(std::size_t i, const tcf_msg_VelocityCommand& msg, long long step, int plan_id,
               const std::string& topic, int host_id = -1);

@@ -13,14 +13,20 @@ int HostClaims::index_of(int id) const {
   return at == ids_.end() ? -1 : static_cast<int>(at - ids_.begin());
 }
 
-HostClaims::Result HostClaims::claim(int host_id, std::span<const int> robot_ids) {
+const AgentHost* HostClaims::find(int host_id) const {
   for (const AgentHost& h : hosts_) {
-    if (h.host_id != host_id) continue;
-    if (std::equal(h.robot_ids.begin(), h.robot_ids.end(), robot_ids.begin(), robot_ids.end())) {
+    if (h.host_id == host_id) return &h;
+  }
+  return nullptr;
+}
+
+HostClaims::Result HostClaims::claim(int host_id, std::span<const int> robot_ids) {
+  if (const AgentHost* h = find(host_id)) {
+    if (std::equal(h->robot_ids.begin(), h->robot_ids.end(), robot_ids.begin(), robot_ids.end())) {
       return {Outcome::kRepeated, ""};
     }
     return {Outcome::kRefused,
-            fmt::format("host {} already has robots {}", host_id, fmt::join(h.robot_ids, ","))};
+            fmt::format("host {} already has robots {}", host_id, fmt::join(h->robot_ids, ","))};
   }
   AgentHost host{host_id, {}, {}};
   for (const int id : robot_ids) {

@@ -33,6 +33,8 @@ class HostClaims {
   int host_of(std::size_t i) const { return host_of_[i]; }
   std::size_t size() const { return hosts_.size(); }
   const AgentHost& host(std::size_t slot) const { return hosts_[slot]; }
+  /// The accepted host `host_id`, nullptr when none said hello (or it was refused).
+  const AgentHost* find(int host_id) const;
   /// The scenario index of robot `id`, -1 when it has none.
   int index_of(int id) const;
 

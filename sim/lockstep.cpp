@@ -171,7 +171,6 @@ struct Lockstep::Impl {
   void poll_hosts() {
     for (const AgentHost& host : hosts.poll()) {
       truth.add_host(participant, host);
-      inbox.add_host(host);
     }
   }
 
@@ -183,11 +182,11 @@ struct Lockstep::Impl {
   };
   Pending count_pending() {
     Pending pending;
-    host_waiting.assign(hosts.size(), 0);
+    host_waiting.assign(hosts.claims().size(), 0);
     for (std::size_t i = 0; i < world.bodies().size(); ++i) {
       if (world.bodies()[i].lost || inbox.answer(static_cast<int>(i))) continue;
       ++pending.robots;
-      const int host = hosts.host_of(i);
+      const int host = hosts.claims().host_of(i);
       if (host < 0) {
         ++pending.sources;
       } else if (!host_waiting[static_cast<std::size_t>(host)]) {
@@ -201,7 +200,7 @@ struct Lockstep::Impl {
   void collect_arrived(long long k) {
     for (const int index : arrived) {
       if (index == host_commands_index) {
-        inbox.collect_hosts(k, plan_id);
+        inbox.collect_hosts(k, plan_id, hosts.claims());
       } else {
         inbox.collect_one(static_cast<std::size_t>(index), k, plan_id);
       }
@@ -217,9 +216,9 @@ struct Lockstep::Impl {
     // Hosted robots answer in their host's batch: their own readers get nothing to take
     // (what does come is noted by the gate and taken below).
     for (std::size_t i = 0; i < world.bodies().size(); ++i) {
-      if (hosts.host_of(i) < 0) inbox.collect_one(i, k, plan_id);
+      if (hosts.claims().host_of(i) < 0) inbox.collect_one(i, k, plan_id);
     }
-    inbox.collect_hosts(k, plan_id);
+    inbox.collect_hosts(k, plan_id, hosts.claims());
     for (;;) {
       if (auto ended = poll_mission()) return ended;
       poll_control();  // a robot the coordinator found lost is not waited for

@@ -33,21 +33,23 @@ TruthPublisher::TruthPublisher(const dds::Participant& participant, const World&
     local_topics_.emplace_back(participant, topics::truth(body.id));
     local_writers_.emplace_back(participant, local_topics_.back(), dds::qos::lockstep());
   }
-  host_of_.assign(world.bodies().size(), -1);
+  batch_slot_.resize(world.bodies().size());
   const auto& bodies = world.bodies();
   ids_ascending_ = std::is_sorted(bodies.begin(), bodies.end(),
                                   [](const Body& a, const Body& b) { return a.id < b.id; });
   host_neighbours_.resize(world.bodies().size());
-  hosted_.resize(world.bodies().size());
 }
 
 void TruthPublisher::add_host(const dds::Participant& participant, const AgentHost& host) {
   dds::Topic<tcf_msg_HostTruth> topic(participant, topics::host_truth(host.host_id));
   dds::Writer<tcf_msg_HostTruth> writer(participant, topic, dds::qos::lockstep());
-  hosts_.push_back(
-      std::make_unique<HostWriter>(HostWriter{host, std::move(topic), std::move(writer), {}}));
-  for (const int index : host.indices) {
-    host_of_[static_cast<std::size_t>(index)] = static_cast<int>(hosts_.size() - 1);
+  const int slot = static_cast<int>(hosts_.size());
+  hosts_.push_back(std::make_unique<HostWriter>(
+      HostWriter{host.host_id, std::move(topic), std::move(writer), {}}));
+  // Entries in the order of the host's robot ids (ascending), whatever the scenario's order.
+  hosts_.back()->batch.resize(host.indices.size());
+  for (std::size_t k = 0; k < host.indices.size(); ++k) {
+    batch_slot_[static_cast<std::size_t>(host.indices[k])] = {slot, static_cast<int>(k)};
   }
 }
 
@@ -121,8 +123,8 @@ void TruthPublisher::publish_local(const World& world, const std::vector<int>& n
         return bodies[static_cast<std::size_t>(a)].id < bodies[static_cast<std::size_t>(b)].id;
       });
     }
-    const int host = host_of_[i];
-    std::vector<tcf_msg_RobotTruth>& neighbours = host < 0 ? neighbours_ : host_neighbours_[i];
+    const BatchSlot& slot = batch_slot_[i];
+    std::vector<tcf_msg_RobotTruth>& neighbours = slot.host < 0 ? neighbours_ : host_neighbours_[i];
     neighbours.clear();
     for (const int j : near_) neighbours.push_back(robots_[static_cast<std::size_t>(j)]);
     tcf_msg_LocalTruth msg{};
@@ -137,20 +139,16 @@ void TruthPublisher::publish_local(const World& world, const std::vector<int>& n
     dds::borrow(msg.newly_failed_tasks, newly_failed_);
     msg.finished = finished;
     msg.end_reason = dds::borrow(end_reason);
-    if (host < 0) {
+    if (slot.host < 0) {
       local_writers_[i].write(msg);
     } else {
-      hosted_[i] = msg;
+      hosts_[static_cast<std::size_t>(slot.host)]->batch[static_cast<std::size_t>(slot.entry)] =
+          msg;
     }
   }
-  // In the order of the host's robot ids (ascending), whatever the scenario's order.
   for (auto& host : hosts_) {
-    host->batch.clear();
-    for (const int index : host->host.indices) {
-      host->batch.push_back(hosted_[static_cast<std::size_t>(index)]);
-    }
     tcf_msg_HostTruth batch{};
-    batch.host_id = host->host.host_id;
+    batch.host_id = host->host_id;
     dds::borrow(batch.robots, host->batch);
     host->writer.write(batch);
   }

@@ -67,19 +67,23 @@ class TruthPublisher {
   std::vector<tcf_msg_RobotTruth> neighbours_;
   std::vector<int32_t> done_, newly_done_, newly_failed_;
   std::vector<int32_t> lost_;  // ids of lost robots, ascending (sim/truth lost_robots)
-  // Agent hosts: each one's writer and robot indices; per body its host slot (-1: none).
+  // Agent hosts: each one's writer and its batch, whose entries are its robots' by
+  // ascending id; per body where its entry goes (host -1: its own r<i>/truth).
   struct HostWriter {
-    AgentHost host;
+    int host_id;
     dds::Topic<tcf_msg_HostTruth> topic;
     dds::Writer<tcf_msg_HostTruth> writer;
     std::vector<tcf_msg_LocalTruth> batch;  // per step, reused
   };
+  struct BatchSlot {
+    int host = -1;
+    int entry = 0;
+  };
   std::vector<std::unique_ptr<HostWriter>> hosts_;
-  std::vector<int> host_of_;
+  std::vector<BatchSlot> batch_slot_;
   // Per body, reused: the neighbours of a hosted robot stay until its host's batch is written.
   std::vector<std::vector<tcf_msg_RobotTruth>> host_neighbours_;
-  std::vector<tcf_msg_LocalTruth> hosted_;  // per body: its entry of a host's batch
-  int plan_id_ = 0;                         // of the last publish()
+  int plan_id_ = 0;            // of the last publish()
   bool ids_ascending_ = true;  // the scenario lists its robots by ascending id
 };
 

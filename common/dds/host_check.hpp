@@ -27,4 +27,11 @@ std::optional<std::string> check_host_truth(const tcf_msg_HostTruth& msg, int ho
 std::optional<std::string> check_host_commands(const tcf_msg_HostCommands& msg,
                                                std::span<const int> hosted);
 
+/// Where `id` is in `ids` (sorted), searching from `from` on: batches that passed their check
+/// list ids ascending, so one pass pairs each entry with its robot. ids.size() when absent.
+inline std::size_t position_from(std::span<const int> ids, std::size_t from, long long id) {
+  while (from < ids.size() && ids[from] != id) ++from;
+  return from;
+}
+
 }  // namespace tcf::dds

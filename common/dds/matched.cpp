@@ -1,7 +1,7 @@
 #include "common/dds/matched.hpp"
 
+#include <array>
 #include <cstring>
-#include <vector>
 
 namespace tcf::dds {
 
@@ -16,7 +16,7 @@ std::optional<dds_guid_t> writer_participant(dds_entity_t reader,
 
 bool has_writer_of(dds_entity_t reader, const dds_guid_t& participant) {
   // A robot's command topic has one writer, two while a stray one is about: a few slots.
-  std::vector<dds_instance_handle_t> handles(8);
+  std::array<dds_instance_handle_t, 8> handles{};
   const dds_return_t n = dds_get_matched_publications(reader, handles.data(), handles.size());
   for (dds_return_t i = 0; i < n && i < static_cast<dds_return_t>(handles.size()); ++i) {
     const auto found = writer_participant(reader, handles[static_cast<std::size_t>(i)]);

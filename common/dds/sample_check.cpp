@@ -15,6 +15,7 @@
 
 namespace tcf::dds {
 namespace {
+using dds::known;  // the exported overload (AgentPhase), beside the ones below
 using Reason = std::optional<std::string>;
 
 std::size_t length(const char* text, std::size_t limit) {
@@ -45,9 +46,6 @@ bool known(tcf_msg_TaskState s) {
 bool known(tcf_msg_MissionState s) {
   return static_cast<int>(s) >= tcf_msg_MISSION_ALLOCATING &&
          static_cast<int>(s) <= tcf_msg_MISSION_ABORTED;
-}
-bool known(tcf_msg_AgentPhase p) {
-  return static_cast<int>(p) >= tcf_msg_PHASE_IDLE && static_cast<int>(p) <= tcf_msg_PHASE_ACTIVE;
 }
 
 Reason check_task(const tcf_msg_TaskSpec& t) {
@@ -191,7 +189,11 @@ std::optional<std::string> check_sample(const tcf_msg_PoiEstimate& m) {
   return std::nullopt;
 }
 
-std::optional<std::string> check_sample(const tcf_msg_TruthSnapshot& m) {
+bool known(tcf_msg_AgentPhase p) {
+  return static_cast<int>(p) >= tcf_msg_PHASE_IDLE && static_cast<int>(p) <= tcf_msg_PHASE_ACTIVE;
+}
+
+std::optional<std::string> check_truth_header(const tcf_msg_TruthSnapshot& m) {
   if (m.step < 0 || m.plan_id < 0) {
     return fmt::format("step {} or plan_id {} negative", m.step, m.plan_id);
   }
@@ -205,6 +207,11 @@ std::optional<std::string> check_sample(const tcf_msg_TruthSnapshot& m) {
     return fmt::format("min_separation_m {} or min_clearance_m {} not finite (or negative)",
                        m.min_separation_m, m.min_clearance_m);
   }
+  return std::nullopt;
+}
+
+std::optional<std::string> check_sample(const tcf_msg_TruthSnapshot& m) {
+  if (Reason reason = check_truth_header(m)) return reason;
   if (Reason reason = check_listed(m.robots, "robots", "robot", check_robot,
                                    [](const auto& r) { return r.robot_id; })) {
     return reason;

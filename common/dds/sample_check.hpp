@@ -18,8 +18,14 @@ namespace tcf::dds {
 inline constexpr std::size_t kMaxSampleItems = 100000;
 /// Longest free text accepted (reasons, scenario and algorithm names), characters.
 inline constexpr std::size_t kMaxSampleTextChars = 65536;
-/// Largest tag36h11 code id (as coordinator/mission/poi_sample_check.hpp).
+/// Largest tag36h11 code id (0..586).
 inline constexpr int kMaxPoiTagId = 586;
+
+/// Whether a received enum (any 32-bit value) is one of AgentPhase's.
+bool known(tcf_msg_AgentPhase p);
+/// The checks of a sim/truth snapshot's own fields (step, plan, time, separation), which the
+/// dashboard and the system monitor share; nullopt when they are valid.
+std::optional<std::string> check_truth_header(const tcf_msg_TruthSnapshot& m);
 
 /// Why the sample is rejected (the field and the reason), or nullopt when it is valid.
 std::optional<std::string> check_sample(const tcf_msg_RobotAnnounce& m);

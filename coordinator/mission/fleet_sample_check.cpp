@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/dds/finite.hpp"
+#include "common/dds/sample_check.hpp"
 #include "common/dds/sequence.hpp"
 
 namespace tcf::mission {
@@ -32,11 +33,6 @@ std::optional<TaskPhase> phase_of(tcf_msg_TaskState state) {
   return std::nullopt;
 }
 
-bool known_phase(tcf_msg_AgentPhase p) {
-  return p == tcf_msg_PHASE_IDLE || p == tcf_msg_PHASE_TRAVELLING || p == tcf_msg_PHASE_WAITING ||
-         p == tcf_msg_PHASE_ACTIVE;
-}
-
 // One robot of a snapshot; `seen` marks scenario robots already listed (ids unique).
 std::optional<std::string> check_robot(const tcf_msg_RobotTruth& r, const Scenario& scenario,
                                        std::vector<bool>& seen) {
@@ -53,7 +49,7 @@ std::optional<std::string> check_robot(const tcf_msg_RobotTruth& r, const Scenar
       !std::isfinite(r.body_radius_m) || !(r.body_radius_m >= 0.0)) {
     return fmt::format("robot {}: non-finite velocity or bad radius_m/body_radius_m", r.robot_id);
   }
-  if (!known_phase(r.phase)) {
+  if (!dds::known(r.phase)) {
     return fmt::format("robot {}: unknown phase {}", r.robot_id, static_cast<int>(r.phase));
   }
   if (r.task_id < -1) return fmt::format("robot {}: task_id {} < -1", r.robot_id, r.task_id);
@@ -131,20 +127,7 @@ Checked<TaskPhase> check_status(const tcf_msg_TaskStatus& msg, const Scenario& s
 
 std::optional<std::string> check_truth(const tcf_msg_TruthSnapshot& msg, const Scenario& scenario,
                                        TruthParts parts) {
-  if (msg.step < 0 || msg.plan_id < 0) {
-    return fmt::format("negative step {} or plan_id {}", msg.step, msg.plan_id);
-  }
-  if (!std::isfinite(msg.time_s) || msg.time_s < 0.0 || !std::isfinite(msg.dt_s) ||
-      !(msg.dt_s > 0.0)) {
-    return fmt::format("time_s {} must be finite and >= 0, dt_s {} finite and > 0", msg.time_s,
-                       msg.dt_s);
-  }
-  // The sim writes 1e9 rather than infinity when no pair exists (a single robot).
-  if (!std::isfinite(msg.min_separation_m) || msg.min_separation_m < 0.0 ||
-      !std::isfinite(msg.min_clearance_m)) {
-    return fmt::format("min_separation_m {} or min_clearance_m {} not finite (or negative)",
-                       msg.min_separation_m, msg.min_clearance_m);
-  }
+  if (auto reason = dds::check_truth_header(msg)) return reason;
   long long previous = -1;  // ids >= 0 and strictly ascending: unique without a set
   for (const int32_t id : dds::view(msg.lost_robots)) {
     if (id <= previous) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/core/checked.hpp"
+#include "common/dds/sample_check.hpp"
 #include "common/perception/poi_estimate.hpp"
 #include "common/scenario/scenario.hpp"
 #include "idl/perception.h"
@@ -12,7 +13,7 @@
 namespace tcf::mission {
 
 /// Largest tag36h11 code id; the POI task of a tag has id first_task_id + tag_id.
-inline constexpr int kMaxTagId = 586;
+inline constexpr int kMaxTagId = dds::kMaxPoiTagId;
 
 /// The estimate converted, or why it is rejected.
 Checked<perception::PoiEstimate> check_poi_estimate(const tcf_msg_PoiEstimate& msg,

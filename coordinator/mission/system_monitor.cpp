@@ -117,30 +117,24 @@ void SystemMonitor::take_statuses(MissionTracker* tracker) {
   });
 }
 
-// Why a snapshot is refused: its step-level numbers and lost ids always; its robot entries
-// only when they are read (`with_robots`), its done list only when the tracker reads it (a
-// new length) or with the robots.
-std::optional<std::string> SystemMonitor::truth_rejection(const tcf_msg_TruthSnapshot& msg,
-                                                          bool with_robots) const {
-  return check_truth(msg, scenario_,
-                     {with_robots, with_robots || msg.done_tasks._length != done_seen_});
-}
-
 void SystemMonitor::take_truth(MissionTracker* tracker) {
   truth_reader_.take_each([&](const tcf_msg_TruthSnapshot& msg) {
     if (msg.plan_id <= 0) return;  // no mission yet
     // Per step the coordinator follows the step, the hold, the end, the lost set and the
     // done set: O(1) plus what changed. The robots' entries are read where it uses them, at
     // a hold (the re-plan) and at the end (the report); between, fleet/state has them.
+    // Its step-level numbers and lost ids are always checked; its robot entries only when
+    // they are read, its done list only when the tracker reads it (a new length).
     const bool with_robots = msg.hold || msg.finished;
-    if (auto reason = truth_rejection(msg, with_robots)) {
+    const bool new_done = msg.done_tasks._length != done_seen_;
+    if (auto reason = check_truth(msg, scenario_, {with_robots, with_robots || new_done})) {
       log::error("rejected sim/truth step {}: {}", msg.step, *reason);
       return;
     }
     // The done set only grows: a snapshot whose list is as long as the last one the tracker
     // took whole adds nothing, so most steps cost O(1) here instead of O(done tasks). A list
     // with a rejected id is taken again with the next snapshot.
-    if (tracker != nullptr && msg.done_tasks._length != done_seen_) {
+    if (tracker != nullptr && new_done) {
       bool all_taken = true;
       for (const int32_t id : dds::view(msg.done_tasks)) {
         if (auto reason = tracker->on_done(id)) {
@@ -187,7 +181,6 @@ void SystemMonitor::update_truth(const tcf_msg_TruthSnapshot& msg, bool with_rob
     view.usage_m[r.robot_id] = r.usage_m;
     view.travelled_m[r.robot_id] = r.travelled_m;
   }
-  view.robots_step = msg.step;
 }
 
 std::vector<int> SystemMonitor::missing_announces() const {

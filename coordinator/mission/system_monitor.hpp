@@ -39,14 +39,13 @@ struct RobotTruthView {
 };
 
 /// The latest truth snapshot, summarised. The robots' entries (robots, usage_m,
-/// travelled_m) are those of the last hold or final snapshot (robots_step): the coordinator
-/// reads them only there; step by step, fleet/state carries each robot's state.
+/// travelled_m) are those of the last hold or final snapshot: the coordinator reads them
+/// only there; step by step, fleet/state carries each robot's state.
 struct TruthView {
   long long step = 0;
   int plan_id = 0;
   bool hold = false;  ///< the sim waits at `step` for a re-plan
   std::map<int, RobotTruthView> robots;
-  long long robots_step = -1;  ///< step of the snapshot the robots' entries come from
   double time_s = 0.0;
   double dt_s = 0.1;
   std::set<int> lost;                 ///< robots lost so far
@@ -90,8 +89,6 @@ class SystemMonitor {
   void take_states();
   void take_statuses(MissionTracker* tracker);
   void take_truth(MissionTracker* tracker);
-  std::optional<std::string> truth_rejection(const tcf_msg_TruthSnapshot& msg,
-                                             bool with_robots) const;
   void update_truth(const tcf_msg_TruthSnapshot& msg, bool with_robots);
   void take_poi_estimates();
   void take_poi_detections();

@@ -1,5 +1,7 @@
 #include "dashboard/dds/fleet_subscriber.hpp"
 
+#include <string_view>
+
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/sample_check.hpp"
@@ -23,7 +25,7 @@ constexpr int kStateHistory = 256;   ///< robot states per robot between two pol
 /// False (with one logged line) when `m` is malformed: the sample is then dropped, so that
 /// no NaN, unknown enum value or negative robot id reaches the views or a topic name.
 template <class T>
-bool valid(const T& m, const std::string& topic) {
+bool valid(const T& m, std::string_view topic) {
   const auto reason = dds::check_sample(m);
   if (reason) log::error("dashboard rejected {}: {}", topic, *reason);
   return !reason;
@@ -80,7 +82,7 @@ int FleetSubscriber::poll(std::chrono::duration<double> timeout, const Sink& sin
   });
   for (auto& [id, stream] : sequences_) {
     stream->reader.take_each([&](const tcf_msg_TaskSequence& m) {
-      if (valid(m, topics::task_sequence(id))) deliver(from_dds(m));
+      if (valid(m, stream->reader.topic_name())) deliver(from_dds(m));
     });
   }
   truth_.reader.take_each([&](const tcf_msg_TruthSnapshot& m) {

@@ -111,11 +111,10 @@ void AgentHost::answer_batches(std::vector<std::pair<std::size_t, AgentStatus>>*
       return;
     }
     b.commands.clear();
-    // Ids ascend in both lists: one pass pairs each entry with its agent.
     std::size_t i = 0;
     for (const tcf_msg_LocalTruth& truth : dds::view(msg.robots)) {
-      while (i < robot_ids_.size() && robot_ids_[i] != truth.robot_id) ++i;
-      if (i == robot_ids_.size()) break;  // cannot happen after the check; never past the end
+      i = dds::position_from(robot_ids_, i, truth.robot_id);
+      if (i == robot_ids_.size()) break;  // cannot happen after the check
       if (!agents_[i]) continue;          // it ended already
       const AgentStatus status =
           agents_[i]->answer_batched(truth, b.truth_reader.topic_name(), &b.commands);
@@ -129,6 +128,23 @@ void AgentHost::answer_batches(std::vector<std::pair<std::size_t, AgentStatus>>*
   });
 }
 
+void AgentHost::say_hello() {
+  // Before the announces, so that the sim usually knows the host before step 0; whatever
+  // steps it sends before, come on the robots' own topics, which the agents keep.
+  std::vector<int32_t> ids(robot_ids_.begin(), robot_ids_.end());
+  tcf_msg_AgentHostHello hello{};
+  hello.host_id = batched_->host_id;
+  dds::borrow(hello.robot_ids, ids);
+  batched_->hello_writer.write(hello);
+  // Announcing starts the mission: give the sim's reader a moment to match the hello first
+  // (bounded: a sim started later still gets it, transient-local, from its next step).
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  while (batched_->hello_writer.matched_readers() == 0 &&
+         std::chrono::steady_clock::now() < until && !dds::stop_requested()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
 int AgentHost::run() {
   // The process wakes once every agent's truth of a step has come, not once per robot
   // (ArrivalGate); the sweep below still polls each agent at least every second.
@@ -136,20 +152,7 @@ int AgentHost::run() {
   dds::WaitSet waitset(participant_);
   const int batch_index = static_cast<int>(agents_.size());  // arrival index of the batches
   if (batched_) {
-    // Before the announces, so that the sim usually knows the host before step 0; whatever
-    // steps it sends before, come on the robots' own topics, which the agents keep.
-    std::vector<int32_t> ids(robot_ids_.begin(), robot_ids_.end());
-    tcf_msg_AgentHostHello hello{};
-    hello.host_id = batched_->host_id;
-    dds::borrow(hello.robot_ids, ids);
-    batched_->hello_writer.write(hello);
-    // Announcing starts the mission: give the sim's reader a moment to match the hello
-    // first (bounded: a sim started later still gets it, transient-local, from its next step).
-    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
-    while (batched_->hello_writer.matched_readers() == 0 &&
-           std::chrono::steady_clock::now() < until && !dds::stop_requested()) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
+    say_hello();
     // A batch is every robot's truth at once, as much as all their own readers' samples.
     truth_arrived.watch(batched_->truth_reader.get(), batch_index, agents_.size());
   }

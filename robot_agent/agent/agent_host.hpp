@@ -39,6 +39,8 @@ class AgentHost {
 
  private:
   struct Batched;  // the batched lockstep of a host of several robots
+  // Writes the hello on sim/agent_hosts and waits (bounded) for the sim to match it.
+  void say_hello();
   // Answers the batches that came; notes in `ended` each agent that finished or failed.
   void answer_batches(std::vector<std::pair<std::size_t, AgentStatus>>* ended);
 

@@ -3,9 +3,10 @@
 // Where libopencv-calib3d-dev is installed (scripts/setup.sh) this is OpenCV's header, and
 // the static_asserts below check the signatures and the flag value given here against it.
 // `scripts/setup.sh --main` installs only calib3d's run-time library (libopencv-calib3d406):
-// its -dev package pulls features2d-dev -> highgui-dev (Qt, GTK, VTK, ffmpeg), 234 packages
-// (cmake/TcfOpenCV.cmake). There is no calib3d header then, and the two functions are
-// declared here with the same signatures, so the same symbols of the same library are called.
+// its -dev package pulls features2d-dev -> highgui-dev (Qt, GTK, VTK, ffmpeg): 404 instead
+// of 170 packages for the main job (cmake/TcfOpenCV.cmake, docs/benchmarks/build.md). There
+// is no calib3d header then, and the two functions are declared here with the same
+// signatures, so the same symbols of the same library are called.
 #include <opencv2/core.hpp>
 #include <type_traits>
 

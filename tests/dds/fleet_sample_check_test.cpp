@@ -127,7 +127,7 @@ TEST(FleetSampleCheck, TruthRejectsEachBadFieldByName) {
   Truth t;
   ASSERT_EQ(verdict(check_truth(t.msg, scenario_6t2r())), "");
   const std::vector<std::pair<std::function<void(Truth&)>, std::string>> cases = {
-      {[](Truth& b) { b.msg.step = -1; }, "negative step -1"},
+      {[](Truth& b) { b.msg.step = -1; }, "step -1 or plan_id 1 negative"},
       {[](Truth& b) { b.msg.plan_id = -4; }, "plan_id -4"},
       {[](Truth& b) { b.msg.time_s = NAN; }, "time_s nan"},
       {[](Truth& b) { b.msg.time_s = -1.0; }, "time_s -1"},

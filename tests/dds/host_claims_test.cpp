@@ -36,7 +36,10 @@ TEST(HostClaims, RepeatsAreNotNewsAndConflictsAreRefusedWithTheReason) {
   EXPECT_EQ(taken.outcome, Outcome::kRefused);
   EXPECT_EQ(taken.reason, "robot 1 is hosted by host 0");
   EXPECT_EQ(claims.host_of(2), -1) << "a refused claim takes nothing";
+  EXPECT_EQ(claims.find(1), nullptr) << "refused hosts are not found";
   EXPECT_EQ(claims.claim(2, free).outcome, Outcome::kAccepted);
+  ASSERT_NE(claims.find(2), nullptr);
+  EXPECT_EQ(claims.find(2)->indices, std::vector<int>({2, 3}));
   EXPECT_EQ(claims.size(), 2u);
   const std::vector<int> unknown = {9};
   EXPECT_EQ(claims.claim(9, unknown).reason, "robot 9 is not in the scenario");
