@@ -42,7 +42,7 @@ void held_karp(const AllocationProblem& p, int robot, const std::vector<int>& ta
       if (v == kInfCost) continue;
       for (int b = 0; b < k; ++b) {
         if (s >> b & 1) continue;
-        const double w = v + p.task_distance(tasks[a], tasks[b]) + p.task_cost(tasks[b]);
+        const double w = v + p.task_distance(robot, tasks[a], tasks[b]) + p.task_cost(tasks[b]);
         if (w + home_leg(p, robot, tasks[b]) > cap) continue;
         const std::size_t slot = (s | std::size_t{1} << b) * k + b;
         if (w < dp[slot]) {

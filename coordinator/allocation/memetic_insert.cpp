@@ -35,8 +35,8 @@ bool Inserter::insert(Routes& routes, int task) {
     for (int k = lo; k <= hi; ++k) {
       const int before = routes.node(r, k - 1);
       const int after = routes.node(r, k);
-      const double added = routes.leg(before, task) + problem_.task_cost(task) +
-                           routes.leg(task, after) - routes.leg(before, after);
+      const double added = routes.leg(r, before, task) + problem_.task_cost(task) +
+                           routes.leg(r, task, after) - routes.leg(r, before, after);
       if (usage + added > problem_.capacity(r)) continue;  // eq. 3.14
       const double f = objective_of(problem_.objective(), total + added,
                                     std::max(top, usage + committed + added));

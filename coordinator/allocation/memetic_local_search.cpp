@@ -141,18 +141,19 @@ bool LocalSearch::relocate(int ru, int a, int b, int rv, int p, bool reversed) {
   const int in = reversed ? xb : xa, out = reversed ? xa : xb;
   const int before = R.node(ru, a - 1), after = R.node(ru, b + 1);
   const int y = R.node(rv, p), z = R.node(rv, p + 1);
-  const double removed = R.leg(before, after) - R.leg(before, xa) - R.leg(xb, after);
+  const double removed = R.leg(ru, before, after) - R.leg(ru, before, xa) - R.leg(ru, xb, after);
   const Piece segment{ru, a, b, reversed};
   if (ru != rv) {
     const double inner = R.inner(ru, a, b);
     const double c1 = R.usage(ru) + removed - inner;
-    const double c2 = R.usage(rv) - R.leg(y, z) + R.leg(y, in) + inner + R.leg(out, z);
+    const double c2 = R.usage(rv) - R.leg(rv, y, z) + R.leg(rv, y, in) + R.inner_as(rv, ru, a, b) +
+                      R.leg(rv, out, z);
     if (!accepts(ru, c1, rv, c2)) return false;
     const Piece from[] = {{ru, 0, a - 1}, {ru, b + 1, R.size(ru) - 1}};
     const Piece to[] = {{rv, 0, p}, segment, {rv, p + 1, R.size(rv) - 1}};
     return commit(ru, c1, from, rv, c2, to);
   }
-  const double c = R.usage(ru) + removed - R.leg(y, z) + R.leg(y, in) + R.leg(out, z);
+  const double c = R.usage(ru) + removed - R.leg(ru, y, z) + R.leg(ru, y, in) + R.leg(ru, out, z);
   if (!accepts(ru, c, -1, 0.0)) return false;
   const int last = R.size(ru) - 1;
   if (p < a) {
@@ -171,10 +172,10 @@ bool LocalSearch::exchange(int ru, int a1, int b1, int rv, int a2, int b2, bool 
   const int pu = R.node(ru, a1 - 1), nu = R.node(ru, b1 + 1);
   const int pv = R.node(rv, a2 - 1), nv = R.node(rv, b2 + 1);
   const double i1 = R.inner(ru, a1, b1), i2 = R.inner(rv, a2, b2);
-  const double c1 =
-      R.usage(ru) - R.leg(pu, u1) - i1 - R.leg(u2, nu) + R.leg(pu, in2) + i2 + R.leg(out2, nu);
-  const double c2 =
-      R.usage(rv) - R.leg(pv, v1) - i2 - R.leg(v2, nv) + R.leg(pv, u1) + i1 + R.leg(u2, nv);
+  const double c1 = R.usage(ru) - R.leg(ru, pu, u1) - i1 - R.leg(ru, u2, nu) + R.leg(ru, pu, in2) +
+                    R.inner_as(ru, rv, a2, b2) + R.leg(ru, out2, nu);
+  const double c2 = R.usage(rv) - R.leg(rv, pv, v1) - i2 - R.leg(rv, v2, nv) + R.leg(rv, pv, u1) +
+                    R.inner_as(rv, ru, a1, b1) + R.leg(rv, u2, nv);
   if (!accepts(ru, c1, rv, c2)) return false;
   const Piece to_u[] = {{ru, 0, a1 - 1}, {rv, a2, b2, reversed2}, {ru, b1 + 1, R.size(ru) - 1}};
   const Piece to_v[] = {{rv, 0, a2 - 1}, {ru, a1, b1}, {rv, b2 + 1, R.size(rv) - 1}};
@@ -186,11 +187,13 @@ bool LocalSearch::exchange(int ru, int a1, int b1, int rv, int a2, int b2, bool 
 double LocalSearch::prefix_then(int robot, int r, int k, int s, int first, int last,
                                 bool reversed) const {
   const Routes& R = *routes_;
-  const double head = k >= 0 ? R.inner(r, 0, k) + R.leg(R.start_node(robot), R.route(r)[0]) : 0.0;
+  const double head =
+      k >= 0 ? R.inner_as(robot, r, 0, k) + R.leg(robot, R.start_node(robot), R.route(r)[0]) : 0.0;
   const int from = R.node(r, k);
-  if (first > last) return head + R.leg(from, R.end_node(robot));
+  if (first > last) return head + R.leg(robot, from, R.end_node(robot));
   const int in = R.route(s)[reversed ? last : first], out = R.route(s)[reversed ? first : last];
-  return head + R.leg(from, in) + R.inner(s, first, last) + R.leg(out, R.end_node(robot));
+  return head + R.leg(robot, from, in) + R.inner_as(robot, s, first, last) +
+         R.leg(robot, out, R.end_node(robot));
 }
 
 bool LocalSearch::two_opt_star(int ru, int iu, int rv, int iv, bool reversing) {
@@ -214,8 +217,10 @@ bool LocalSearch::two_opt_star(int ru, int iu, int rv, int iv, bool reversing) {
   } else {
     const int head_in = R.route(ru)[lu], head_out = R.route(ru)[iu + 1];
     const int next = R.node(rv, iv + 1);
-    c2 = R.leg(R.start_node(rv), head_in) + R.inner(ru, iu + 1, lu) + R.leg(head_out, next) +
-         (iv + 1 <= lv ? R.inner(rv, iv + 1, lv) + R.leg(R.route(rv)[lv], R.end_node(rv)) : 0.0);
+    c2 =
+        R.leg(rv, R.start_node(rv), head_in) + R.inner_as(rv, ru, iu + 1, lu) +
+        R.leg(rv, head_out, next) +
+        (iv + 1 <= lv ? R.inner(rv, iv + 1, lv) + R.leg(rv, R.route(rv)[lv], R.end_node(rv)) : 0.0);
   }
   if (!accepts(ru, c1, rv, c2)) return false;
   const Piece to_u[] = {{ru, 0, iu}, {rv, 0, iv, true}};
@@ -227,8 +232,8 @@ bool LocalSearch::two_opt(int r, int i, int j) {
   const Routes& R = *routes_;
   const int before = R.node(r, i - 1), after = R.node(r, j + 1);
   const int xi = R.route(r)[i], xj = R.route(r)[j];
-  const double c =
-      R.usage(r) - R.leg(before, xi) - R.leg(xj, after) + R.leg(before, xj) + R.leg(xi, after);
+  const double c = R.usage(r) - R.leg(r, before, xi) - R.leg(r, xj, after) + R.leg(r, before, xj) +
+                   R.leg(r, xi, after);
   if (!accepts(r, c, -1, 0.0)) return false;
   const Piece pieces[] = {{r, 0, i - 1}, {r, i, j, true}, {r, j + 1, R.size(r) - 1}};
   return commit(r, c, pieces, -1, 0.0, {});

@@ -18,16 +18,22 @@ Routes::Routes(const AllocationProblem& problem)
   for (int t = 0; t < n; ++t) {
     constrained_[t] = !problem.prerequisites(t).empty() || !problem.dependants(t).empty();
   }
-  legs_.assign(static_cast<std::size_t>(width_) * width_, 0.0);
-  for (int a = 0; a < n; ++a) {
-    for (int b = 0; b < n; ++b) legs_[a * width_ + b] = problem.task_distance(a, b);
-  }
-  for (int r = 0; r < m; ++r) {
-    for (int t = 0; t < n; ++t) {
-      legs_[(n + r) * width_ + t] = problem.start_distance(r, t);
-      legs_[t * width_ + n + r] = problem.start_distance(r, t);
+  const int classes = problem.class_count();
+  legs_.assign(classes, std::vector<double>(static_cast<std::size_t>(width_) * width_, 0.0));
+  for (int c = 0; c < classes; ++c) {
+    std::vector<double>& legs = legs_[c];
+    for (int a = 0; a < n; ++a) {
+      for (int b = 0; b < n; ++b) legs[a * width_ + b] = problem.class_task_distance(c, a, b);
     }
   }
+  for (int r = 0; r < m; ++r) {
+    std::vector<double>& legs = legs_[problem.robot_class(r)];
+    for (int t = 0; t < n; ++t) {
+      legs[(n + r) * width_ + t] = problem.start_distance(r, t);
+      legs[t * width_ + n + r] = problem.start_distance(r, t);
+    }
+  }
+  if (classes > 1) class_prefix_.assign(classes, std::vector<std::vector<double>>(m));
 }
 
 void Routes::assign(const std::vector<std::vector<int>>& sequences) {
@@ -47,14 +53,24 @@ void Routes::refresh(int r) {
   double cost = 0.0;
   int from = start_node(r);
   for (int k = 0; k < static_cast<int>(seq.size()); ++k) {
-    cost += leg(from, seq[k]) + problem_.task_cost(seq[k]);  // eq. 3.8
+    cost += leg(r, from, seq[k]) + problem_.task_cost(seq[k]);  // eq. 3.8
     prefix[k] = cost;
     before[k + 1] = before[k] + constrained_[seq[k]];
     route_of_[seq[k]] = r;
     position_of_[seq[k]] = k;
     from = seq[k];
   }
-  usage_[r] = cost + leg(from, end_node(r));  // eq. 3.10
+  usage_[r] = cost + leg(r, from, end_node(r));  // eq. 3.10
+  for (int c = 0; c < static_cast<int>(class_prefix_.size()); ++c) {
+    std::vector<double>& other = class_prefix_[c][r];
+    other.resize(seq.size());
+    double sum = 0.0;
+    for (int k = 0; k < static_cast<int>(seq.size()); ++k) {
+      if (k > 0) sum += legs_[c][seq[k - 1] * width_ + seq[k]];
+      sum += problem_.task_cost(seq[k]);
+      other[k] = sum;
+    }
+  }
   allocated_ = 0;
   for (const auto& s : solution_.sequences) allocated_ += static_cast<int>(s.size());
 }
@@ -66,10 +82,10 @@ double Routes::assemble_cost(int robot, std::span<const Piece> pieces) const {
     if (p.first > p.last) continue;
     const std::vector<int>& seq = solution_.sequences[p.route];
     const int in = p.reversed ? seq[p.last] : seq[p.first];
-    cost += leg(previous, in) + inner(p.route, p.first, p.last);
+    cost += leg(robot, previous, in) + inner_as(robot, p.route, p.first, p.last);
     previous = p.reversed ? seq[p.first] : seq[p.last];
   }
-  return cost + leg(previous, end_node(robot));
+  return cost + leg(robot, previous, end_node(robot));
 }
 
 void Routes::assemble(std::span<const Piece> pieces, std::vector<int>& out) const {

@@ -43,12 +43,23 @@ class Routes {
   int node(int r, int k) const {
     return k < 0 ? start_node(r) : (k >= size(r) ? end_node(r) : solution_.sequences[r][k]);
   }
-  /// Leg length between two nodes (eq. 3.9), one table lookup.
-  double leg(int from, int to) const { return legs_[from * width_ + to]; }
+  /// Leg length between two nodes (eq. 3.9) as robot `robot` travels it (its distance
+  /// class: with obstacles an aerial and a ground robot have different legs), one lookup.
+  double leg(int robot, int from, int to) const {
+    return legs_[problem_.robot_class(robot)][from * width_ + to];
+  }
   /// Legs and task costs inside positions a..b of route r (0 when a > b).
   double inner(int r, int a, int b) const {
     if (a > b) return 0.0;
     return prefix_[r][b] - prefix_[r][a] + problem_.task_cost(solution_.sequences[r][a]);
+  }
+  /// inner(r, a, b) as robot `robot` would travel it (a segment moving to another route).
+  double inner_as(int robot, int r, int a, int b) const {
+    const int cls = problem_.robot_class(robot);
+    if (cls == problem_.robot_class(r)) return inner(r, a, b);
+    if (a > b) return 0.0;
+    const std::vector<double>& prefix = class_prefix_[cls][r];
+    return prefix[b] - prefix[a] + problem_.task_cost(solution_.sequences[r][a]);
   }
   /// u_i of a route for `robot` made of `pieces` of the current routes, in order.
   double assemble_cost(int robot, std::span<const Piece> pieces) const;
@@ -89,12 +100,17 @@ class Routes {
   const AllocationProblem& problem_;
   bool return_;
   int task_count_;
-  int width_;                 // N + M + 1
-  std::vector<double> legs_;  // width_ x width_ leg lengths between nodes
+  int width_;  // N + M + 1
+  // Per distance class: width_ x width_ leg lengths between nodes (a robot's start node only
+  // in its own class's table).
+  std::vector<std::vector<double>> legs_;
   Solution solution_;
   std::vector<int> route_of_;
   std::vector<int> position_of_;
-  std::vector<std::vector<double>> prefix_;           // prefix_[r][k]: start through position k
+  std::vector<std::vector<double>> prefix_;  // prefix_[r][k]: start through position k
+  // With several classes: [class][r][k], legs and costs of positions 0..k in that class
+  // (no start leg); empty with one class.
+  std::vector<std::vector<std::vector<double>>> class_prefix_;
   std::vector<char> constrained_;                     // per task
   std::vector<std::vector<int>> constrained_before_;  // [r][k]: constrained in 0..k-1
   std::vector<double> usage_;

@@ -67,7 +67,7 @@ void Splitter::split(const std::vector<int>& tour, Routes& routes) {
     // hi: usage of a single route through the whole tour, an upper bound on any usage.
     int last = -1;
     for (int t : tour) {
-      hi += problem_.task_distance(last < 0 ? t : last, t);
+      hi += problem_.max_task_distance(last < 0 ? t : last, t);
       last = t;
     }
     double far = 0.0;

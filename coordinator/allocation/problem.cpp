@@ -126,6 +126,7 @@ AllocationProblem::AllocationProblem(const Scenario& scenario, const ProblemOpti
       for (int j = 0; j < n; ++j) start_distance_[i * n + j] = planar(start_xy_[i], task_xy_[j]);
     }
   }
+  if (options.legs) use_leg_distances(*options.legs);
   suitability_ = scenario.suitability;
   for (int r = 0; r < kRobotTypeCount; ++r) {
     for (int t = 0; t < kTaskTypeCount; ++t) {
@@ -188,6 +189,30 @@ AllocationProblem::AllocationProblem(const Scenario& scenario, const ProblemOpti
     }
     for (auto& list : prerequisites_) std::sort(list.begin(), list.end());
     for (auto& list : dependants_) std::sort(list.begin(), list.end());
+  }
+}
+
+void AllocationProblem::use_leg_distances(const LegDistances& legs) {
+  const std::size_t n = task_count_, m = robot_count_;
+  const int classes = static_cast<int>(legs.task_task_m.size());
+  if (classes < 1 || legs.robot_class.size() != m || legs.start_task_m.size() != m * n) {
+    throw InputError("legs: need one class per robot, N x N per class and M x N starts");
+  }
+  for (const auto& table : legs.task_task_m) {
+    if (table.size() != n * n) throw InputError("legs: a class table is not N x N");
+  }
+  for (int c : legs.robot_class) {
+    if (c < 0 || c >= classes) throw InputError("legs: robot class out of range");
+  }
+  class_count_ = classes;
+  robot_class_ = legs.robot_class;
+  class_task_distance_ = legs.task_task_m;
+  start_distance_ = legs.start_task_m;
+  task_distance_ = class_task_distance_[0];  // per entry the minimum over classes
+  for (int c = 1; c < classes; ++c) {
+    for (std::size_t e = 0; e < n * n; ++e) {
+      task_distance_[e] = std::min(task_distance_[e], class_task_distance_[c][e]);
+    }
   }
 }
 

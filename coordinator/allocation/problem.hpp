@@ -3,7 +3,8 @@
 // every solver sees only dense indices and precomputed tables:
 //   tasks 0..N-1 (eq. 3.1-3.2) and robots 0..M-1 (eq. 3.3-3.4), in scenario order;
 //   planar distances task-task and robot-start-task (eq. 3.9): tables up to a few million
-//   entries, computed on demand beyond (4000 tasks would need 128 MB), bit-identical;
+//   entries, computed on demand beyond (4000 tasks would need 128 MB), bit-identical; or, in
+//   a world with obstacles, the planned path lengths per robot class (LegDistances);
 //   the admissible (robot, task) mask: suitability s_ij >= s_min (eq. 3.15) and Task::only_robots;
 //   prerequisites P_j and dependants as index lists (eq. 3.16);
 //   capacities u_i,max (eq. 3.14); the objective (MinMax eq. 3.12 or MinCost eq. 3.26).
@@ -14,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -61,6 +63,20 @@ struct CommittedWork {
   std::vector<double> release_s;
 };
 
+/// Beyond the thesis: travel lengths in a world with obstacles, where the leg between two
+/// places is the planned path of the robot's class (inflated by its radius, aerial or ground),
+/// not the straight line of eq. 3.9. Built once per mission by the caller (the environment
+/// library plans the paths) and shared by every solver and the re-planner.
+struct LegDistances {
+  /// Distance class of each robot, scenario order, in [0, task_task_m.size()).
+  std::vector<int> robot_class;
+  /// Per class: task-to-task path lengths, N x N row-major, metres; infinity: no path.
+  std::vector<std::vector<double>> task_task_m;
+  /// Robot start to task, in the robot's own class, M x N row-major, metres; infinity: no path
+  /// (the task is then not allowed to that robot).
+  std::vector<double> start_task_m;
+};
+
 /// How the problem is built from a scenario.
 struct ProblemOptions {
   Objective objective = Objective::kMinMax;
@@ -69,6 +85,8 @@ struct ProblemOptions {
   std::optional<double> min_suitability;
   /// Work committed before this problem's sequences begin (re-planning); default none.
   CommittedWork committed = {};
+  /// Planned path lengths (obstacles); null: planar distances (eq. 3.9), one class.
+  std::shared_ptr<const LegDistances> legs = {};
 };
 
 class AllocationProblem {
@@ -83,20 +101,45 @@ class AllocationProblem {
   /// Routes end at each robot's start: usage includes the final leg home.
   bool return_to_start() const { return return_to_start_; }
 
-  /// Δs between task locations a and b (eq. 3.9, planar), metres.
-  double task_distance(int a, int b) const {
+  /// Distance classes: robots of one class travel the same legs (1 in an empty world).
+  int class_count() const { return class_count_; }
+  int robot_class(int robot) const { return robot_class_.empty() ? 0 : robot_class_[robot]; }
+  /// Δs between task locations a and b for robots of class `cls`, metres: eq. 3.9's planar
+  /// distance in an empty world, the planned path length with obstacles.
+  double class_task_distance(int cls, int a, int b) const {
+    if (!class_task_distance_.empty()) {
+      return class_task_distance_[cls][static_cast<std::size_t>(a) * task_count_ + b];
+    }
     return task_distance_.empty() ? planar(task_xy_[a], task_xy_[b])
                                   : task_distance_[static_cast<std::size_t>(a) * task_count_ + b];
   }
-  /// Δs from robot i's start to task j (eq. 3.9, planar), metres.
+  /// Δs between task locations a and b travelled by robot i, metres.
+  double task_distance(int robot, int a, int b) const {
+    return class_task_distance(robot_class(robot), a, b);
+  }
+  /// The shortest Δs between a and b over every class, metres: a lower bound on any robot's
+  /// leg (and the planar distance of eq. 3.9 in an empty world). Heuristics and bounds only.
+  double task_distance(int a, int b) const {
+    return class_task_distance_.empty()
+               ? class_task_distance(0, a, b)
+               : task_distance_[static_cast<std::size_t>(a) * task_count_ + b];
+  }
+  /// The longest Δs between a and b over every class, metres (upper bounds only).
+  double max_task_distance(int a, int b) const {
+    double longest = class_task_distance(0, a, b);
+    for (int c = 1; c < class_count_; ++c)
+      longest = std::max(longest, class_task_distance(c, a, b));
+    return longest;
+  }
+  /// Δs from robot i's start to task j (eq. 3.9, planar, or its class's path), metres.
   double start_distance(int robot, int task) const {
     return start_distance_.empty()
                ? planar(start_xy_[robot], task_xy_[task])
                : start_distance_[static_cast<std::size_t>(robot) * task_count_ + task];
   }
-  /// Δs from `from` (a task index, or -1 for the robot's start) to task j.
+  /// Δs from `from` (a task index, or -1 for the robot's start) to task j for robot i.
   double leg_distance(int robot, int from, int task) const {
-    return from < 0 ? start_distance(robot, task) : task_distance(from, task);
+    return from < 0 ? start_distance(robot, task) : task_distance(robot, from, task);
   }
   /// Planar location of task j / robot i's start (x, y), metres.
   double task_x(int task) const { return task_xy_[task].x; }
@@ -105,9 +148,11 @@ class AllocationProblem {
   double start_y(int robot) const { return start_xy_[robot].y; }
   /// c_j: distance travelled while performing task j (eq. 3.8), metres.
   double task_cost(int task) const { return task_cost_[task]; }
-  /// May robot i take task j: suitability (if enforced) and Task::only_robots (always).
+  /// May robot i take task j: suitability (if enforced), Task::only_robots (always) and, with
+  /// LegDistances, a path from its start.
   bool allowed(int robot, int task) const {
     if (!type_allowed_[robot_type_[robot]][task_type_[task]]) return false;
+    if (!class_task_distance_.empty() && !std::isfinite(start_distance(robot, task))) return false;
     const int listed = only_list_[task];
     return listed < 0 ||
            std::binary_search(only_robots_[listed].begin(), only_robots_[listed].end(), robot);
@@ -144,6 +189,8 @@ class AllocationProblem {
   const std::string& scenario_name() const { return scenario_name_; }
 
  private:
+  void use_leg_distances(const LegDistances& legs);
+
   int task_count_ = 0;
   int robot_count_ = 0;
   Objective objective_ = Objective::kMinMax;
@@ -159,7 +206,11 @@ class AllocationProblem {
   static double planar(const Point& a, const Point& b) { return std::hypot(b.x - a.x, b.y - a.y); }
   std::vector<Point> task_xy_;
   std::vector<Point> start_xy_;
-  std::vector<double> task_distance_;   // N x N, empty: computed on demand
+  std::vector<double> task_distance_;  // N x N, empty: computed on demand; with classes the
+                                       // per-entry minimum over classes
+  std::vector<std::vector<double>> class_task_distance_;  // per class N x N (LegDistances)
+  std::vector<int> robot_class_;                          // per robot (LegDistances), or empty
+  int class_count_ = 1;
   std::vector<double> start_distance_;  // M x N, empty: computed on demand
   std::vector<double> task_cost_;
   std::vector<int> robot_type_;  // RobotType per robot

@@ -99,8 +99,8 @@ std::string reason_unplaced(const AllocationProblem& problem, const Routes& rout
   for (int r : problem.allowed_robots(j)) {
     for (int k = 0; k <= routes.size(r); ++k) {
       const int before = routes.node(r, k - 1), after = routes.node(r, k);
-      const double added = routes.leg(before, j) + problem.task_cost(j) + routes.leg(j, after) -
-                           routes.leg(before, after);
+      const double added = routes.leg(r, before, j) + problem.task_cost(j) +
+                           routes.leg(r, j, after) - routes.leg(r, before, after);
       if (routes.usage(r) + added <= problem.capacity(r)) {
         return "no place keeps prerequisite order and the wait-for graph acyclic";
       }

@@ -96,7 +96,7 @@ int polish_makespan(const AllocationProblem& problem, Routes& routes, const Poli
       for (int r : problem.allowed_robots(t)) {
         const double front = problem.start_distance(r, t);
         const int last = routes.size(r) > 0 ? routes.route(r).back() : -1;
-        const double end = last < 0 ? front : problem.task_distance(last, t);
+        const double end = last < 0 ? front : problem.task_distance(r, last, t);
         ends.push_back({front, r, 0});
         ends.push_back({end, r, routes.size(r)});
       }
@@ -116,8 +116,8 @@ int polish_makespan(const AllocationProblem& problem, Routes& routes, const Poli
         }
         if (k < lo || k > hi) continue;
         const int before = routes.node(r, k - 1), after = routes.node(r, k);
-        const double usage = routes.usage(r) + routes.leg(before, t) + problem.task_cost(t) +
-                             routes.leg(t, after) - routes.leg(before, after);
+        const double usage = routes.usage(r) + routes.leg(r, before, t) + problem.task_cost(t) +
+                             routes.leg(r, t, after) - routes.leg(r, before, after);
         if (usage > problem.capacity(r)) continue;  // eq. 3.14
         // Robot r alone needs ready + u / V_max (waits only add): no shorter than the best?
         if (problem.ready_s(r) + usage / problem.max_speed_mps(r) >= best.makespan_s) continue;
