@@ -126,7 +126,7 @@ AllocationProblem::AllocationProblem(const Scenario& scenario, const ProblemOpti
       for (int j = 0; j < n; ++j) start_distance_[i * n + j] = planar(start_xy_[i], task_xy_[j]);
     }
   }
-  if (options.legs) use_leg_distances(*options.legs);
+  if (options.legs) use_leg_distances(options.legs->distances(scenario));
   suitability_ = scenario.suitability;
   for (int r = 0; r < kRobotTypeCount; ++r) {
     for (int t = 0; t < kTaskTypeCount; ++t) {

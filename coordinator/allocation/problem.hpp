@@ -65,8 +65,7 @@ struct CommittedWork {
 
 /// Beyond the thesis: travel lengths in a world with obstacles, where the leg between two
 /// places is the planned path of the robot's class (inflated by its radius, aerial or ground),
-/// not the straight line of eq. 3.9. Built once per mission by the caller (the environment
-/// library plans the paths) and shared by every solver and the re-planner.
+/// not the straight line of eq. 3.9. The tables of one problem's robots and tasks.
 struct LegDistances {
   /// Distance class of each robot, scenario order, in [0, task_task_m.size()).
   std::vector<int> robot_class;
@@ -75,6 +74,17 @@ struct LegDistances {
   /// Robot start to task, in the robot's own class, M x N row-major, metres; infinity: no path
   /// (the task is then not allowed to that robot).
   std::vector<double> start_task_m;
+};
+
+/// Where the leg tables come from: asked once per problem, for that problem's scenario (a
+/// mission, or a re-plan's remainder whose robots start where they stand). An implementation
+/// plans paths and caches them (coordinator/allocation/environment_legs.hpp), so every solver,
+/// the exact one, the memetic and the re-planner, reads the same lengths.
+class LegModel {
+ public:
+  virtual ~LegModel() = default;
+  /// Tables for the scenario's robots and tasks, in scenario order.
+  virtual LegDistances distances(const Scenario& scenario) const = 0;
 };
 
 /// How the problem is built from a scenario.
@@ -86,7 +96,7 @@ struct ProblemOptions {
   /// Work committed before this problem's sequences begin (re-planning); default none.
   CommittedWork committed = {};
   /// Planned path lengths (obstacles); null: planar distances (eq. 3.9), one class.
-  std::shared_ptr<const LegDistances> legs = {};
+  std::shared_ptr<const LegModel> legs = {};
 };
 
 class AllocationProblem {

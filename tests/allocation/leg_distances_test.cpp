@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 
@@ -23,9 +24,10 @@ double planar(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 
 // Class 0 travels straight lines; class 1 travels `stretch` times as far, plus `detour_m` on
 // every leg that crosses x = 5 (a wall with a gate far away).
-std::shared_ptr<LegDistances> stretched_legs(const Scenario& s, const std::vector<int>& classes,
-                                             double stretch, double detour_m) {
-  auto legs = std::make_shared<LegDistances>();
+LegDistances stretched_tables(const Scenario& s, const std::vector<int>& classes, double stretch,
+                              double detour_m) {
+  LegDistances tables;
+  LegDistances* legs = &tables;
   const std::size_t n = s.tasks.size(), m = s.robots.size();
   legs->robot_class = classes;
   auto length = [&](int cls, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
@@ -47,7 +49,29 @@ std::shared_ptr<LegDistances> stretched_legs(const Scenario& s, const std::vecto
       legs->start_task_m[i * n + j] = length(classes[i], s.robots[i].start, s.tasks[j].location);
     }
   }
-  return legs;
+  return tables;
+}
+
+// A LegModel with the tables above, optionally edited by the test.
+class StretchedLegs : public LegModel {
+ public:
+  StretchedLegs(std::vector<int> classes, double stretch, double detour_m)
+      : classes_(std::move(classes)), stretch_(stretch), detour_m_(detour_m) {}
+  LegDistances distances(const Scenario& s) const override {
+    LegDistances tables = stretched_tables(s, classes_, stretch_, detour_m_);
+    if (edit) edit(tables);
+    return tables;
+  }
+  std::function<void(LegDistances&)> edit;
+
+ private:
+  std::vector<int> classes_;
+  double stretch_, detour_m_;
+};
+
+std::shared_ptr<StretchedLegs> stretched_legs(const Scenario&, std::vector<int> classes,
+                                              double stretch, double detour_m) {
+  return std::make_shared<StretchedLegs>(std::move(classes), stretch, detour_m);
 }
 
 Scenario two_robots_two_tasks() {
@@ -92,7 +116,7 @@ TEST(LegDistances, UnreachableTaskIsNotAllowedToThatRobot) {
   ProblemOptions o;
   o.constraints.suitability = false;
   auto legs = stretched_legs(s, {0, 1}, 1.0, 0.0);
-  legs->start_task_m[1 * 2 + 1] = kInf;  // robot 1 cannot reach task 1
+  legs->edit = [](LegDistances& t) { t.start_task_m[1 * 2 + 1] = kInf; };  // robot 1: no path
   o.legs = legs;
   const AllocationProblem problem(s, o);
   EXPECT_TRUE(problem.allowed(1, 0));
@@ -105,7 +129,7 @@ TEST(LegDistances, MalformedTablesAreRefused) {
   const Scenario s = two_robots_two_tasks();
   ProblemOptions o;
   auto legs = stretched_legs(s, {0, 1}, 1.0, 0.0);
-  legs->robot_class = {0, 2};
+  legs->edit = [](LegDistances& t) { t.robot_class = {0, 2}; };
   o.legs = legs;
   EXPECT_THROW(AllocationProblem(s, o), InputError);
 }
@@ -158,7 +182,7 @@ TEST(LegDistances, PlanarLegsGiveTheSamePlans) {
       Rng rng_a(seed), rng_b(seed);
       const AllocationResult plain = allocate(s, o, rng_a);
       auto legs = stretched_legs(s, std::vector<int>(s.robots.size(), 0), 1.0, 0.0);
-      legs->task_task_m.resize(1);
+      legs->edit = [](LegDistances& t) { t.task_task_m.resize(1); };
       o.problem.legs = legs;
       const AllocationResult with_legs = allocate(s, o, rng_b);
       ASSERT_EQ(plain.robots.size(), with_legs.robots.size());
