@@ -61,6 +61,14 @@ seed_all() {
   seed fuzz_ground_truth "$repo"/configs/scenarios/*.yaml "$repo"/configs/pois/*.yaml
   seed fuzz_jsonl "$repo"/docs/benchmarks/*/*.jsonl "$repo"/tests/fuzz/seeds/jsonl/*
   seed fuzz_recording "$repo"/tests/fuzz/seeds/recording/*
+  seed fuzz_occupancy_map "$repo"/tests/fuzz/seeds/occupancy_map/*
+  # Each shipped map YAML, a NUL, its image.
+  dir="$build/corpus/fuzz_occupancy_map"
+  for map in "$repo"/configs/scenarios/*-map.yaml; do
+    [ -f "$map" ] || continue
+    image="$(dirname "$map")/$(sed -n 's/^image: *//p' "$map")"
+    [ -f "$image" ] && { cat "$map"; printf '\0'; cat "$image"; } >"$dir/$(basename "$map")"
+  done
   seed fuzz_config_tables "$repo"/configs/*.yaml "$repo"/tests/data/bad/tables/*.yaml
   # One valid sample of each DDS type, serialized by Cyclone from the generated C structs.
   TCF_FUZZ_WRITE_SEEDS="$build/corpus/fuzz_dds_samples" "$build/fuzz_dds_samples"

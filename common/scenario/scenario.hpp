@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/scenario/environment.hpp"
 #include "common/scenario/sensing.hpp"
 
 namespace tcf {
@@ -137,6 +138,11 @@ struct Scenario {
   std::vector<ScenarioEvent> events;     ///< sorted by step (stable), from `events:`
   std::optional<PoiTaskRule> poi_tasks;  ///< from `poi_tasks:`
   SensingModel sensing;                  ///< from `sensing:` (default model if absent)
+  Environment environment;               ///< from `obstacles:` and `map:` (issue 20)
+  /// Source line of each robots: / tasks: entry (empty when not read from YAML), for the
+  /// messages of checks made after reading (validate_environment).
+  std::vector<int> robot_lines;
+  std::vector<int> task_lines;
 
   const RobotTypeParams& params(RobotType type) const {
     return robot_types[static_cast<int>(type)];

@@ -7,6 +7,7 @@
 
 #include "common/core/error.hpp"
 #include "common/scenario/config_tables.hpp"
+#include "common/scenario/environment_yaml.hpp"
 #include "common/scenario/scenario_requests.hpp"
 #include "common/scenario/scenario_validate.hpp"
 #include "common/scenario/sensing_yaml.hpp"
@@ -82,9 +83,9 @@ fs::path default_config_dir() {
 Scenario parse_scenario(const std::string& yaml_text, const fs::path& origin) {
   const std::string file = origin.string();
   const YamlField root{parse_yaml_text(yaml_text, file), file, ""};
-  root.expect_map({"name", "robots"}, {"min_suitability", "suitability", "robot_types", "tasks",
-                                       "pois", "return_to_start", "events", "poi_tasks",
-                                       "sensing"});
+  root.expect_map({"name", "robots"},
+                  {"min_suitability", "suitability", "robot_types", "tasks", "pois",
+                   "return_to_start", "events", "poi_tasks", "sensing", "obstacles", "map"});
   // A file without tasks: is more likely cut short than meant to be empty.
   if (!root.has("tasks")) {
     root.child("tasks").fail("missing key (an empty mission is written 'tasks: []')");
@@ -109,6 +110,9 @@ Scenario parse_scenario(const std::string& yaml_text, const fs::path& origin) {
   scenario.tasks = read_list<Task>(root, "tasks", read_task, lines.task_lines);
   scenario.pois = read_list<Poi>(root, "pois", read_poi, lines.poi_lines);
   validate_scenario(scenario, lines);
+  scenario.robot_lines = lines.robot_lines;
+  scenario.task_lines = lines.task_lines;
+  scenario.environment = read_environment(root, origin);
   read_scenario_requests(root, scenario);
   return scenario;
 }

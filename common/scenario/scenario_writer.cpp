@@ -9,6 +9,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "common/scenario/environment_yaml.hpp"
 #include "common/scenario/scenario_io.hpp"
 #include "common/scenario/sensing_yaml.hpp"
 #include "common/scenario/task_yaml.hpp"
@@ -95,6 +96,7 @@ std::string to_yaml(const Scenario& scenario) {
         to_string(rule->type), rule->min_observations, rule->cost, rule->relocate_m,
         rule->first_task_id, geometry_to_yaml(rule->geometry));
   }
+  out << environment_to_yaml(scenario.environment);
   return out.str();
 }
 

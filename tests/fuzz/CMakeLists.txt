@@ -4,7 +4,7 @@
 # into build-fuzz/, builds the targets and runs each for a bounded time.
 if(NOT CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   add_test(NAME fuzz_readers COMMAND bash ${TCF_SOURCE_DIR}/scripts/fuzz.sh 10)
-  # Builds build-fuzz/ on a clean clone (~2 min on 2 cores), then 10 targets x 10 s (the
+  # Builds build-fuzz/ on a clean clone (~2 min on 2 cores), then 11 targets x 10 s (the
   # 108 s of 9 targets x 12 s before fuzz_dds_samples came).
   set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 900 LABELS fuzz)
   return()
@@ -42,6 +42,7 @@ add_library(tcf_fuzz_readers STATIC ${scenario_sources}
             ${TCF_SOURCE_DIR}/dashboard/state/message_json.cpp
             ${TCF_SOURCE_DIR}/dashboard/state/messages.cpp
             ${TCF_SOURCE_DIR}/common/geometry/transforms.cpp
+            ${TCF_SOURCE_DIR}/common/geometry/polygon.cpp
             ${TCF_SOURCE_DIR}/common/perception/camera_model.cpp
             ${TCF_SOURCE_DIR}/robot_agent/perception/camera_library.cpp)
 target_include_directories(tcf_fuzz_readers PUBLIC ${TCF_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})

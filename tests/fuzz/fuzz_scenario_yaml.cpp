@@ -25,5 +25,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   tcf::fuzz::require(again.robots.size() == scenario.robots.size(), "robots round-trip");
   tcf::fuzz::require(again.events.size() == scenario.events.size(), "events round-trip");
   tcf::fuzz::require(again.sensing == scenario.sensing, "sensing round-trips");
+  tcf::fuzz::require(again.environment == scenario.environment, "obstacles and map round-trip");
   return 0;
 }
