@@ -1,5 +1,6 @@
 // Every file of tests/data/bad is rejected with the message listed in expected.tsv, both by
-// the library and by `tcf validate` (exit code 2).
+// the library (load_scenario, then validate_environment as tcf validate calls it) and by
+// `tcf validate` (exit code 2).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -7,6 +8,8 @@
 #include <sstream>
 
 #include "common/core/error.hpp"
+#include "common/environment/environment_validate.hpp"
+#include "common/motion/task_waypoints.hpp"
 #include "common/scenario/scenario_io.hpp"
 
 namespace tcf {
@@ -48,7 +51,8 @@ TEST(BadCorpus, library_rejects_each_with_its_message) {
   for (const BadCase& c : bad_cases()) {
     const fs::path path = fs::path(TCF_SOURCE_DIR) / "tests/data/bad" / c.file;
     try {
-      load_scenario(path);
+      const Scenario scenario = load_scenario(path);
+      environment::validate_environment(scenario, motion::task_waypoints(scenario));
       ADD_FAILURE() << c.file << " was accepted";
     } catch (const InputError& e) {
       EXPECT_TRUE(ends_with(e.what(), c.message_end))

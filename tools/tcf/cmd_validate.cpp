@@ -1,7 +1,10 @@
-// tcf validate FILE...: reads and validates scenario files; prints "FILE: ok" or the error.
+// tcf validate FILE...: reads and validates scenario files (the reader's checks, then the
+// environment's: robots and task paths reachable); prints "FILE: ok" or the error.
 #include <iostream>
 
 #include "common/core/error.hpp"
+#include "common/environment/environment_validate.hpp"
+#include "common/motion/task_waypoints.hpp"
 #include "common/scenario/scenario_io.hpp"
 #include "tools/tcf/command.hpp"
 
@@ -16,6 +19,7 @@ void setup(CLI::App& app) {
   sub->callback([] {
     for (const auto& file : files) {
       const tcf::Scenario scenario = tcf::load_scenario(file);
+      tcf::environment::validate_environment(scenario, tcf::motion::task_waypoints(scenario));
       std::cout << file << ": ok (" << scenario.robots.size() << " robots, "
                 << scenario.tasks.size() << " tasks, " << scenario.pois.size() << " pois)\n";
     }

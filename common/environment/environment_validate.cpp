@@ -1,0 +1,159 @@
+#include "common/environment/environment_validate.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "common/core/error.hpp"
+#include "common/environment/path_planner.hpp"
+#include "common/geometry/polygon.hpp"
+
+namespace tcf::environment {
+namespace {
+
+/// One planner per robot type and flight height, built on first use.
+class PlannerCache {
+ public:
+  explicit PlannerCache(const Scenario& scenario) : scenario_(scenario) {}
+  const PathPlanner& get(RobotType type, double altitude_m) {
+    const RobotClass robot = robot_class(scenario_, type, altitude_m);
+    auto& slot = planners_[{static_cast<int>(type), robot.altitude_m}];
+    if (!slot) slot = std::make_unique<PathPlanner>(scenario_.environment, robot);
+    return *slot;
+  }
+
+ private:
+  const Scenario& scenario_;
+  std::map<std::pair<int, double>, std::unique_ptr<PathPlanner>> planners_;
+};
+
+[[noreturn]] void fail(const Scenario& s, const std::vector<int>& lines, std::size_t index,
+                       const std::string& key, const std::string& reason) {
+  const int line = index < lines.size() ? lines[index] : 0;
+  throw InputError(fmt::format("{}:{}: {}: {}", s.source_path, line, key, reason));
+}
+
+/// What p is inside of for the class: "obstacles[k]" or "an occupied cell of the map".
+std::string blocker_at(const Scenario& s, const RobotClass& robot, const Eigen::Vector2d& p) {
+  for (std::size_t k = 0; k < s.environment.obstacles.size(); ++k) {
+    const Obstacle& obstacle = s.environment.obstacles[k];
+    if (blocks(obstacle, robot) && geometry::signed_distance(obstacle.vertices, p) < 0.0) {
+      return fmt::format("obstacles[{}]", k);
+    }
+  }
+  return "an occupied cell of the map";
+}
+
+void check_robot_starts(const Scenario& s) {
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    const Robot& robot = s.robots[i];
+    const RobotClass at_start = robot_class(s, robot.type, robot.start.z());
+    const ObstacleSet obstacles(s.environment, at_start);
+    const Eigen::Vector2d p = robot.start.head<2>();
+    const double clearance_m = obstacles.clearance_m(p);
+    const double body_m = s.params(robot.type).body_radius_m;
+    if (clearance_m < 0.0) {
+      fail(s, s.robot_lines, i, fmt::format("robots[{}].start", i),
+           fmt::format("inside {}", blocker_at(s, at_start, p)));
+    }
+    if (clearance_m < body_m) {
+      fail(s, s.robot_lines, i, fmt::format("robots[{}].start", i),
+           fmt::format("the body overlaps an obstacle ({:.3g} m from it, body radius {:.3g} m)",
+                       clearance_m, body_m));
+    }
+  }
+}
+
+bool may_take(const Scenario& s, const Robot& robot, const Task& task) {
+  if (s.suitability_of(robot.type, task.type) < s.min_suitability) return false;
+  return task.only_robots.empty() || std::find(task.only_robots.begin(), task.only_robots.end(),
+                                               robot.id) != task.only_robots.end();
+}
+
+/// Why this robot cannot do the task along these waypoints, or nothing if it can.
+struct Refusal {
+  bool inside = false;  ///< a waypoint is inside an obstacle (else: no path)
+  std::size_t waypoint = 0;
+  std::string reason;
+  Eigen::Vector2d point{0.0, 0.0};  ///< the waypoint inside
+};
+
+/// The key of a refusal: the task, its location when that is the waypoint inside, else the
+/// observation point (B) or the waypoint's number (C, D paths).
+std::string refusal_key(const Task& task, std::size_t j, const Refusal& refusal) {
+  if (!refusal.inside) return fmt::format("tasks[{}]", j);
+  if (refusal.point == task.location.head<2>()) return fmt::format("tasks[{}].location", j);
+  if (task.type == TaskType::kB) return fmt::format("tasks[{}]: observation point", j);
+  return fmt::format("tasks[{}]: waypoint {}", j, refusal.waypoint);
+}
+
+std::optional<Refusal> refusal(const Scenario& s, PlannerCache& planners, const Robot& robot,
+                               const std::vector<Eigen::Vector3d>& waypoints) {
+  for (std::size_t k = 0; k < waypoints.size(); ++k) {
+    const PathPlanner& planner = planners.get(robot.type, waypoints[k].z());
+    if (!planner.snap(waypoints[k].head<2>())) {
+      const RobotClass at = robot_class(s, robot.type, waypoints[k].z());
+      return Refusal{true, k,
+                     fmt::format("inside {} for every robot that may take it",
+                                 blocker_at(s, at, waypoints[k].head<2>())),
+                     waypoints[k].head<2>()};
+    }
+  }
+  Eigen::Vector2d from = robot.start.head<2>();
+  for (std::size_t k = 0; k < waypoints.size(); ++k) {
+    const PathPlanner& planner = planners.get(robot.type, waypoints[k].z());
+    if (!std::isfinite(planner.path_length_m(from, waypoints[k].head<2>()))) {
+      return Refusal{false,
+                     k,
+                     k == 0 ? fmt::format("not reachable by any robot that may take it (no "
+                                          "path from robot {}'s start)",
+                                          robot.id)
+                            : fmt::format("not reachable by any robot that may take it (no "
+                                          "path to waypoint {} for robot {})",
+                                          k, robot.id),
+                     {}};
+    }
+    from = waypoints[k].head<2>();
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> location_only(const Scenario& scenario, const Task& task,
+                                           const Robot& robot) {
+  Eigen::Vector3d point = task.location;
+  if (is_aerial(robot.type) && point.z() == 0.0)
+    point.z() = scenario.params(robot.type).cruise_height_m;
+  if (!is_aerial(robot.type)) point.z() = 0.0;
+  return {point};
+}
+
+void validate_environment(const Scenario& s, const TaskWaypoints& waypoints) {
+  if (s.environment.empty()) return;
+  check_robot_starts(s);
+  PlannerCache planners(s);
+  for (std::size_t j = 0; j < s.tasks.size(); ++j) {
+    const Task& task = s.tasks[j];
+    std::optional<Refusal> first;
+    bool doable = false;
+    for (const Robot& robot : s.robots) {
+      if (!may_take(s, robot, task)) continue;
+      const auto points = waypoints ? waypoints(task, robot) : location_only(s, task, robot);
+      auto why = refusal(s, planners, robot, points);
+      if (!why) {
+        doable = true;
+        break;
+      }
+      if (!first || (first->inside && !why->inside)) first = why;
+    }
+    if (doable || !first) continue;  // no robot may take it: the allocator reports that
+    fail(s, s.task_lines, j, refusal_key(task, j, *first), first->reason);
+  }
+}
+
+}  // namespace tcf::environment

@@ -1,0 +1,34 @@
+#pragma once
+// The environment checks of a scenario that need the planner (issue 20 §1): the reader
+// already refused bad polygons and maps; these refuse a robot whose body starts in an
+// obstacle that blocks it, and a task whose location or path no suitable robot can reach.
+// Call after load_scenario wherever a scenario enters a process (tcf validate does).
+#include <Eigen/Core>
+#include <functional>
+#include <vector>
+
+#include "common/scenario/scenario.hpp"
+
+namespace tcf::environment {
+
+/// The points a robot visits to do a task, the first one the goal of its travel (3-D: an
+/// aerial robot's z is its flight height there). tcf validate passes the motion library's
+/// task paths (motion::plan_task_path: raster, patrol, the B observation point).
+using TaskWaypoints = std::function<std::vector<Eigen::Vector3d>(const Task&, const Robot&)>;
+
+/// Default waypoints: the task's location alone, at location.z, or for an aerial robot
+/// its cruise_height_m when location.z is 0.
+std::vector<Eigen::Vector3d> location_only(const Scenario& scenario, const Task& task,
+                                           const Robot& robot);
+
+/// Throws InputError "file:line: key: reason" (the source lines of Scenario::robot_lines,
+/// task_lines) on the first of:
+///  - robots[i].start: the body (body_radius_m) overlaps an obstacle that blocks it;
+///  - tasks[j].location (or tasks[j]: waypoint k for a task path's other points): inside an
+///    obstacle for every robot that may take the task (suitable type, only_robots);
+///  - tasks[j]: no such robot has a path from its start to the first waypoint and between
+///    consecutive ones.
+/// Does nothing for an empty environment.
+void validate_environment(const Scenario& scenario, const TaskWaypoints& waypoints = {});
+
+}  // namespace tcf::environment

@@ -1,0 +1,4 @@
+name: map-png-image
+robots: [{id: 0, type: beta, start: [0, 0]}]
+tasks: [{id: 0, type: A1, location: [5, 0]}]
+map: maps/png.yaml

@@ -1,0 +1,5 @@
+name: obstacle-too-few-vertices
+robots: [{id: 0, type: beta, start: [0, 0]}]
+tasks: [{id: 0, type: A1, location: [5, 0]}]
+obstacles:
+  - {vertices: [[2, -1], [3, 1]], height_m: 3}
