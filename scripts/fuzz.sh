@@ -64,7 +64,7 @@ seed_all() {
   seed fuzz_occupancy_map "$repo"/tests/fuzz/seeds/occupancy_map/*
   # Each shipped map YAML, a NUL, its image.
   dir="$build/corpus/fuzz_occupancy_map"
-  for map in "$repo"/configs/scenarios/*-map.yaml; do
+  for map in "$repo"/configs/maps/*.yaml; do
     [ -f "$map" ] || continue
     image="$(dirname "$map")/$(sed -n 's/^image: *//p' "$map")"
     [ -f "$image" ] && { cat "$map"; printf '\0'; cat "$image"; } >"$dir/$(basename "$map")"

@@ -8,4 +8,4 @@ obstacles:
   - {vertices: [[2, -1], [3, -1], [3, 1], [2, 1]], height_m: 4, blocks: all}
   - {vertices: [[4, 2], [5, 2], [4.5, 3]], blocks: aerial}
   - {vertices: [[4, -3], [5, -2], [4, -2]], blocks: ground}
-map: {file: warehouse-map.yaml, blocks: ground}
+map: {file: ../maps/warehouse-map.yaml, blocks: ground}
