@@ -5,11 +5,15 @@ add_library(tcf_motion
   kd_tree.cpp
   linear_program.cpp
   orca.cpp
+  obstacle_set.cpp
+  orca_obstacle.cpp
+  roadmap.cpp
   rvo.cpp
   worker_pool.cpp
   crowd_planner.cpp
   crowd_step.cpp
-  crowd_scenarios.cpp)
+  crowd_scenarios.cpp
+  rvo2_examples.cpp)
 target_include_directories(tcf_motion PUBLIC ${TCF_SOURCE_DIR})
 target_link_libraries(tcf_motion PUBLIC tcf_motion_model tcf_scenario tcf_geometry tcf_core Eigen3::Eigen
                                         Threads::Threads nlohmann_json::nlohmann_json)

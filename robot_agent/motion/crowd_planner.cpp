@@ -58,8 +58,8 @@ void CrowdPlanner::set_radius(int id, double radius_m) {
 int CrowdPlanner::add_agent(const Eigen::Vector2d& position_m, const AgentParams& params,
                             double yaw_rad) {
   if (!(params.radius_m > 0.0 && params.max_speed_mps > 0.0 && params.time_horizon_s > 0.0 &&
-        params.neighbor_dist_m > 0.0 && params.max_neighbors >= 0 &&
-        params.goal_tolerance_m > 0.0)) {
+        params.time_horizon_obst_s > 0.0 && params.neighbor_dist_m > 0.0 &&
+        params.max_neighbors >= 0 && params.goal_tolerance_m > 0.0)) {
     throw std::invalid_argument("CrowdPlanner::add_agent: parameter out of range");
   }
   params_.push_back(params);
@@ -90,6 +90,18 @@ int CrowdPlanner::add_agent(const Eigen::Vector2d& position_m, const AgentParams
   return size() - 1;
 }
 
+int CrowdPlanner::add_obstacle(const std::vector<Eigen::Vector2d>& vertices_ccw) {
+  return obstacles_.add(vertices_ccw);
+}
+
+void CrowdPlanner::process_obstacles() { obstacles_.process(); }
+
+void CrowdPlanner::set_obstacles(const std::vector<std::vector<Eigen::Vector2d>>& polygons) {
+  obstacles_.clear();
+  for (const auto& polygon : polygons) obstacles_.add(polygon);
+  obstacles_.process();
+}
+
 void CrowdPlanner::set_goal(int id, const Eigen::Vector2d& goal_m) {
   goal_[at(id)] = goal_m;
   has_goal_[at(id)] = 1;
@@ -114,6 +126,7 @@ bool CrowdPlanner::all_arrived() const {
 }
 
 void CrowdPlanner::prepare() {
+  if (obstacles_.dirty()) obstacles_.process();
   const int interval = std::max(1, params_crowd_.tree_rebuild_interval);
   if (tree_.size() != pos_.size() || computes_ % interval == 0) {
     tree_.build(pos_);

@@ -15,6 +15,7 @@
 #include "common/motion/kinematics.hpp"
 #include "robot_agent/motion/kd_tree.hpp"
 #include "robot_agent/motion/linear_program.hpp"
+#include "robot_agent/motion/obstacle_set.hpp"
 #include "robot_agent/motion/rvo.hpp"
 
 namespace tcf::motion {
@@ -34,6 +35,8 @@ struct AgentParams {
   double neighbor_dist_m = 15.0;     ///< neighbours farther than this are ignored, > 0
   int max_neighbors = 10;            ///< at most this many nearest neighbours, >= 0
   double time_horizon_s = 10.0;      ///< ORCA tau, > 0
+  double time_horizon_obst_s = 5.0;  ///< ORCA tau of static obstacles, > 0 (RVO2's Blocks and
+                                     ///< Roadmap examples); edges within tau V_max + R count
   double goal_tolerance_m = 0.05;    ///< arrived when this close to the goal, > 0
   bool cooperative = true;           ///< false: keeps its preferred velocity, others avoid it fully
 };
@@ -83,6 +86,25 @@ class CrowdPlanner {
   void set_state(int id, const Eigen::Vector2d& position_m, const Eigen::Vector2d& velocity_mps,
                  double yaw_rad);
 
+  /// Static obstacles (RVO2's convention): a polygon with counter-clockwise vertices, or a
+  /// line segment of 2 vertices. Returns the index of its first vertex. Takes effect at
+  /// process_obstacles() (or the next compute, which processes what was added). Every ORCA
+  /// agent keeps out of them with hard half-planes (orca_obstacle.hpp); an RVO agent's sampled
+  /// velocity is projected onto the same half-planes.
+  int add_obstacle(const std::vector<Eigen::Vector2d>& vertices_ccw);
+  /// Builds the obstacle partition over everything added (a few ms for 1000 edges).
+  void process_obstacles();
+  /// Replaces every obstacle by `polygons` and processes them: for an agent that gets the
+  /// polygons near it from a map each step (cost linear in their edges for a handful).
+  void set_obstacles(const std::vector<std::vector<Eigen::Vector2d>>& polygons);
+  void clear_obstacles() { obstacles_.clear(); }
+  const ObstacleSet& obstacles() const { return obstacles_; }
+  /// Can a disc of radius_m move from a to b without entering an obstacle (RVO2's
+  /// queryVisibility; processed obstacles only)?
+  bool visible(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double radius_m) const {
+    return obstacles_.visible(a, b, radius_m);
+  }
+
   /// Phase 1: new velocities of all agents from the current snapshot.
   void compute_velocities();
   /// Phase 1 for one agent only; returns its new velocity.
@@ -116,6 +138,8 @@ class CrowdPlanner {
     std::vector<KdTree::Neighbor> neighbors;
     std::vector<HalfPlane> lines, soft, lp3;
     std::vector<RvoNeighbor> rvo;
+    std::vector<ObstacleSet::Neighbor> obstacle_near;  ///< edges in range, nearest first
+    std::vector<HalfPlane> obstacle_lines;             ///< for the RVO projection
     std::vector<int> leaves;  ///< candidate k-d tree leaves of the current work item
   };
   std::size_t at(int id) const;
@@ -135,6 +159,8 @@ class CrowdPlanner {
   Eigen::Vector2d orca(std::size_t i, const Eigen::Vector2d& pref, Scratch& s, int count,
                        Eigen::Vector2d* in_strip) const;
   Eigen::Vector2d rvo(std::size_t i, const Eigen::Vector2d& pref, Scratch& s, int count) const;
+  /// The velocity nearest `v` that keeps the obstacle half-planes of agent i.
+  Eigen::Vector2d keep_off_obstacles(std::size_t i, const Eigen::Vector2d& v, Scratch& s) const;
   bool anchored(std::size_t i) const { return (body_[i].flags & kAnchored) != 0; }
   bool cooperative(std::size_t i) const { return (body_[i].flags & kCooperative) != 0; }
 
@@ -146,6 +172,7 @@ class CrowdPlanner {
   double bias_cos_ = 1.0, bias_sin_ = 0.0;
   long computes_ = 0;  ///< calls of prepare(), for the tree rebuild schedule
   KdTree tree_;
+  ObstacleSet obstacles_;
   std::vector<Body> body_;  ///< radius set by add_agent(), the rest by prepare()
   std::vector<Scratch> scratch_;
   std::unique_ptr<class WorkerPool> pool_;

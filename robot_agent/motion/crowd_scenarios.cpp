@@ -9,12 +9,14 @@
 
 #include "common/core/cpu_time.hpp"
 #include "common/core/error.hpp"
+#include "robot_agent/motion/obstacle_set.hpp"
+#include "robot_agent/motion/rvo2_examples.hpp"
 
 namespace tcf::motion {
 
 std::vector<std::string> crowd_scenario_names() {
-  return {"circle",      "table-a17-1", "table-a17-2", "table-a17-3",
-          "table-a22-1", "table-a22-2", "table-a22-3"};
+  return {"circle",      "table-a17-1", "table-a17-2", "table-a17-3", "table-a22-1",
+          "table-a22-2", "table-a22-3", "blocks",      "roadmap"};
 }
 
 CrowdScenario circle_scenario(int n, Planner planner) {
@@ -101,12 +103,14 @@ CrowdScenario table_a22_scenario(int which, Planner planner) {
 
 CrowdScenario make_crowd_scenario(const std::string& name, int n, Planner planner) {
   if (name == "circle") return circle_scenario(n, planner);
+  if (name == "blocks") return blocks_scenario(planner);
+  if (name == "roadmap") return roadmap_scenario(planner);
   for (int k = 1; k <= 3; ++k) {
     if (name == "table-a17-" + std::to_string(k)) return table_a17_scenario(k, planner);
     if (name == "table-a22-" + std::to_string(k)) return table_a22_scenario(k, planner);
   }
   throw InputError("unknown crowd scenario '" + name +
-                   "' (circle, table-a17-1..3, table-a22-1..3)");
+                   "' (circle, table-a17-1..3, table-a22-1..3, blocks, roadmap)");
 }
 
 namespace {
@@ -133,7 +137,19 @@ void measure(const CrowdPlanner& planner, const CrowdScenario& s, KdTree& tree,
       const double b = bi + s.agents[static_cast<std::size_t>(j)].body_radius_m;
       if (d2 < b * b) ++r.collisions;
     });
+    for (const auto& polygon : s.obstacles) {
+      const double d = polygon_distance(polygon, pos[ui]);
+      r.min_obstacle_clearance_m = std::min(r.min_obstacle_clearance_m, d - bi);
+      if (d < bi - 1e-6) ++r.obstacle_violations;
+    }
   }
+}
+
+bool reached(const CrowdPlanner& planner, const CrowdScenario& s, int i) {
+  if (!s.make_steering) return planner.arrived(i);
+  const double r = s.reach_radius_m;
+  return (planner.position(i) - s.agents[static_cast<std::size_t>(i)].goal_m).squaredNorm() <=
+         r * r;
 }
 
 }  // namespace
@@ -146,12 +162,20 @@ CrowdRunResult run_crowd(const CrowdScenario& scenario, const CrowdRunOptions& o
     const int id = planner.add_agent(a.start_m, a.params, a.yaw_rad);
     planner.set_goal(id, a.goal_m);
   }
+  for (const auto& polygon : scenario.obstacles) planner.add_obstacle(polygon);
+  planner.process_obstacles();
+  std::unique_ptr<CrowdSteering> steering;
+  if (scenario.make_steering) {
+    steering = scenario.make_steering(scenario.seed);
+    steering->start(planner);
+  }
   CrowdRunResult r;
   r.scenario = scenario.name;
   r.planner = scenario.agents.empty() ? "" : to_string(scenario.agents[0].params.planner);
   r.agents = planner.size();
   r.threads = crowd.threads;
   r.min_separation_m = std::numeric_limits<double>::infinity();
+  r.min_obstacle_clearance_m = std::numeric_limits<double>::infinity();
   r.arrival_step.assign(scenario.agents.size(), -1);
   const int steps_max = options.steps_max >= 0 ? options.steps_max : scenario.default_steps_max;
   KdTree metric_tree;
@@ -167,13 +191,17 @@ CrowdRunResult run_crowd(const CrowdScenario& scenario, const CrowdRunOptions& o
   for (int step = 0;; ++step) {
     const auto t0 = Clock::now();
     const double c0 = process_cpu_s();
+    if (steering) steering->steer(planner);
     planner.compute_velocities();
+    bool all_reached = true;
     for (int i = 0; i < planner.size(); ++i) {
-      if (planner.arrived(i) && r.arrival_step[static_cast<std::size_t>(i)] < 0) {
+      const bool in = reached(planner, scenario, i);
+      all_reached = all_reached && in;
+      if (in && r.arrival_step[static_cast<std::size_t>(i)] < 0) {
         r.arrival_step[static_cast<std::size_t>(i)] = step;
       }
     }
-    if (settle_left < 0 && planner.all_arrived()) {
+    if (settle_left < 0 && all_reached) {
       r.all_arrived = true;
       r.steps = step;
       settle_left = options.settle_steps;
@@ -210,18 +238,23 @@ CrowdRunResult run_crowd(const CrowdScenario& scenario, const CrowdRunOptions& o
 }
 
 nlohmann::json to_json(const CrowdRunResult& r) {
-  return {{"scenario", r.scenario},
-          {"agents", r.agents},
-          {"planner", r.planner},
-          {"threads", r.threads},
-          {"steps", r.steps},
-          {"all_arrived", r.all_arrived},
-          {"collisions", r.collisions},
-          {"min_separation_m", r.min_separation_m},
-          {"max_goal_error_m", r.max_goal_error_m},
-          {"settle_motion_m", r.settle_motion_m},
-          {"ms_per_step", r.ms_per_step},
-          {"cpu_ms_per_step", r.cpu_ms_per_step}};
+  nlohmann::json j = {{"scenario", r.scenario},
+                      {"agents", r.agents},
+                      {"planner", r.planner},
+                      {"threads", r.threads},
+                      {"steps", r.steps},
+                      {"all_arrived", r.all_arrived},
+                      {"collisions", r.collisions},
+                      {"min_separation_m", r.min_separation_m},
+                      {"max_goal_error_m", r.max_goal_error_m},
+                      {"settle_motion_m", r.settle_motion_m},
+                      {"ms_per_step", r.ms_per_step},
+                      {"cpu_ms_per_step", r.cpu_ms_per_step}};
+  if (std::isfinite(r.min_obstacle_clearance_m)) {  // the scenario has obstacles
+    j["obstacle_violations"] = r.obstacle_violations;
+    j["min_obstacle_clearance_m"] = r.min_obstacle_clearance_m;
+  }
+  return j;
 }
 
 }  // namespace tcf::motion

@@ -4,6 +4,7 @@
 
 #include "robot_agent/motion/crowd_planner.hpp"
 #include "robot_agent/motion/orca.hpp"
+#include "robot_agent/motion/orca_obstacle.hpp"
 
 namespace tcf::motion {
 
@@ -51,17 +52,25 @@ void CrowdPlanner::compute_one(std::size_t i, Scratch& s, const std::vector<int>
   }
   blocked_[i] = is_blocked ? 1 : 0;
   arrived_[i] = arrived;
-  if (count == 0) {
+  s.obstacle_near.clear();
+  if (!obstacles_.empty()) {
+    // RVO2's obstacle range: what the agent could reach within tau_obst, plus its radius.
+    const double range = a.time_horizon_obst_s * a.max_speed_mps + body_[i].radius;
+    obstacles_.neighbors(pos_[i], range * range, s.obstacle_near);
+  }
+  if (count == 0 && s.obstacle_near.empty()) {
     new_vel_[i] = heading_vel_[i] = clamp_speed(pref, a.max_speed_mps);
     return;
   }
   if (a.planner == Planner::kRvo) {
-    if (params_crowd_.symmetry_bias_rad > 0.0 && pref.squaredNorm() > kTiny &&
+    if (params_crowd_.symmetry_bias_rad > 0.0 && pref.squaredNorm() > kTiny && count > 0 &&
         on_collision_course(i, pref, s, count)) {
       pref = Eigen::Vector2d(bias_cos_ * pref.x() + bias_sin_ * pref.y(),
                              -bias_sin_ * pref.x() + bias_cos_ * pref.y());  // keep right
     }
-    new_vel_[i] = heading_vel_[i] = rvo(i, pref, s, count);
+    const Eigen::Vector2d v =
+        count > 0 ? rvo(i, pref, s, count) : clamp_speed(pref, a.max_speed_mps);
+    new_vel_[i] = heading_vel_[i] = s.obstacle_near.empty() ? v : keep_off_obstacles(i, v, s);
   } else if (a.model == KinematicModel::kDifferentialDrive) {
     heading_vel_[i] = orca(i, pref, s, count, &new_vel_[i]);
   } else {
@@ -124,7 +133,18 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
   HalfPlane* strip_lines = s.lines.data();
   HalfPlane* lines = strip_lines + kStrip;
   HalfPlane* soft_lines = s.soft.data();
+  // Obstacle half-planes first, hard (as RVO2: the 3-D fallback never relaxes them).
+  const std::size_t room = kStrip + s.obstacle_near.size() + 2 * static_cast<std::size_t>(count);
+  if (s.lines.size() < room) {
+    s.lines.resize(room);
+    strip_lines = s.lines.data();
+    lines = strip_lines + kStrip;
+  }
   std::size_t hard = 0, soft = 0;
+  if (!s.obstacle_near.empty()) {
+    hard = obstacle_half_planes(obstacles_, s.obstacle_near, Eigen::Vector2d(me.x, me.y), v_i,
+                                me.radius, 1.0 / a.time_horizon_obst_s, lines);
+  }
   bool conflict = false;
   for (int n = 0; n < count; ++n) {
     const KdTree::Neighbor& nbr = s.neighbors[static_cast<std::size_t>(n)];
@@ -194,6 +214,18 @@ Eigen::Vector2d CrowdPlanner::rvo(std::size_t i, const Eigen::Vector2d& pref, Sc
     s.rvo.push_back(nb);
   }
   return rvo_velocity(pref, params_[i].max_speed_mps, s.rvo, params_crowd_.rvo).velocity_mps;
+}
+
+Eigen::Vector2d CrowdPlanner::keep_off_obstacles(std::size_t i, const Eigen::Vector2d& v,
+                                                 Scratch& s) const {
+  s.obstacle_lines.resize(s.obstacle_near.size());
+  const std::size_t n =
+      obstacle_half_planes(obstacles_, s.obstacle_near, pos_[i], vel_[i], body_[i].radius,
+                           1.0 / params_[i].time_horizon_obst_s, s.obstacle_lines.data());
+  Eigen::Vector2d result;
+  solve_lp2(std::span<const HalfPlane>(s.obstacle_lines.data(), n), params_[i].max_speed_mps, v,
+            false, result);
+  return result;
 }
 
 ControlInput CrowdPlanner::control_input(int id) const {

@@ -52,7 +52,8 @@ const bool registered = tcf::cli::register_command([](CLI::App& app) {
   auto* sub = app.add_subcommand(
       "crowd", "Run a crowd (no DDS) with RVO or ORCA; exit 1 if not all arrive or any collide");
   sub->add_option("--scenario", flags->scenario,
-                  "circle | table-a17-1..3 | table-a22-1..3 (default circle)");
+                  "circle | table-a17-1..3 | table-a22-1..3 | blocks | roadmap (RVO2 examples) "
+                  "(default circle)");
   sub->add_option("--agents", flags->agents, "number of agents (circle; default 100)")
       ->check(CLI::Range(2, 1000000));
   sub->add_option("--planner", flags->planner, "rvo (thesis Appendix A3) | orca (default)");
