@@ -1,6 +1,8 @@
 // bench_motion_crowd: the circle scenario (N agents on a circle of radius 0.8 N m swap to
 // antipodal points; radius 1.5 m, V_max 2 m/s, preferred speed 1 m/s, neighbour distance
-// 15 m, 10 neighbours, tau 10 s, dt 0.25 s) for several N, planners and thread counts.
+// 15 m, 10 neighbours, tau 10 s, dt 0.25 s) for several N, planners and thread counts, and
+// with --scenarios blocks roadmap RVO2's obstacle examples (rvo2_examples.hpp; fixed 100
+// agents, so --agents does not apply to them).
 // Prints one JSON object per run (one line each) and, with --out, writes them as an array.
 #include <CLI/CLI.hpp>
 #include <fstream>
@@ -18,11 +20,13 @@ int main(int argc, char** argv) {
   std::vector<int> agents{100, 250, 1000, 5000};
   std::vector<std::string> planners{"orca"};
   std::vector<int> threads{1, 2};
+  std::vector<std::string> scenarios{"circle"};
   int steps_max = -1;
   std::string out;
   app.add_option("--agents", agents, "agent counts (default 100 250 1000 5000)");
   app.add_option("--planners", planners, "orca and/or rvo (default orca)");
   app.add_option("--threads", threads, "thread counts (default 1 2)");
+  app.add_option("--scenarios", scenarios, "circle, blocks, roadmap, ... (default circle)");
   app.add_option("--steps-max", steps_max, "cap on steps per run (default: the scenario's)");
   app.add_option("--out", out, "write the results as a JSON array to this file");
   CLI11_PARSE(app, argc, argv);
@@ -32,16 +36,20 @@ int main(int argc, char** argv) {
     for (const std::string& name : planners) {
       const auto planner = tcf::motion::planner_from_string(name);
       if (!planner) throw tcf::InputError("--planners: '" + name + "' is not rvo or orca");
-      for (const int n : agents) {
-        for (const int t : threads) {
-          tcf::motion::CrowdRunOptions options;
-          options.threads = t;
-          options.steps_max = steps_max;
-          const auto r = tcf::motion::run_crowd(tcf::motion::circle_scenario(n, *planner), options);
-          nlohmann::json j = tcf::motion::to_json(r);
-          j["hardware_threads"] = std::thread::hardware_concurrency();
-          std::cout << j.dump() << std::endl;
-          all.push_back(j);
+      for (const std::string& scenario : scenarios) {
+        const bool circle = scenario == "circle";
+        for (const int n : circle ? agents : std::vector<int>{0}) {
+          for (const int t : threads) {
+            tcf::motion::CrowdRunOptions options;
+            options.threads = t;
+            options.steps_max = steps_max;
+            const auto r = tcf::motion::run_crowd(
+                tcf::motion::make_crowd_scenario(scenario, n, *planner), options);
+            nlohmann::json j = tcf::motion::to_json(r);
+            j["hardware_threads"] = std::thread::hardware_concurrency();
+            std::cout << j.dump() << std::endl;
+            all.push_back(j);
+          }
         }
       }
     }
