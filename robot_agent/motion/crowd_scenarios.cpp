@@ -115,9 +115,32 @@ CrowdScenario make_crowd_scenario(const std::string& name, int n, Planner planne
 
 namespace {
 
-// Collisions and the smallest centre distance of the current positions.
+// Bounding box of an obstacle polygon, for the audit's cheap rejection.
+struct PolygonBox {
+  Eigen::Vector2d min, max;
+  double distance(const Eigen::Vector2d& p) const {
+    return (p - p.cwiseMax(min).cwiseMin(max)).norm();
+  }
+};
+
+std::vector<PolygonBox> polygon_boxes(const CrowdScenario& s) {
+  std::vector<PolygonBox> boxes;
+  for (const auto& polygon : s.obstacles) {
+    PolygonBox b{polygon.front(), polygon.front()};
+    for (const Eigen::Vector2d& v : polygon) {
+      b.min = b.min.cwiseMin(v);
+      b.max = b.max.cwiseMax(v);
+    }
+    boxes.push_back(b);
+  }
+  return boxes;
+}
+
+// Collisions and the smallest centre distance of the current positions; clearance from the
+// obstacles.
 void measure(const CrowdPlanner& planner, const CrowdScenario& s, KdTree& tree,
-             std::vector<Eigen::Vector2d>& pos, CrowdRunResult& r) {
+             const std::vector<PolygonBox>& boxes, std::vector<Eigen::Vector2d>& pos,
+             CrowdRunResult& r) {
   const int n = planner.size();
   double max_body = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -137,8 +160,12 @@ void measure(const CrowdPlanner& planner, const CrowdScenario& s, KdTree& tree,
       const double b = bi + s.agents[static_cast<std::size_t>(j)].body_radius_m;
       if (d2 < b * b) ++r.collisions;
     });
-    for (const auto& polygon : s.obstacles) {
-      const double d = polygon_distance(polygon, pos[ui]);
+    for (std::size_t k = 0; k < boxes.size(); ++k) {
+      // The box is no farther than the polygon: skip it if even the box is clear of the body
+      // by more than the smallest clearance so far.
+      const double d_box = boxes[k].distance(pos[ui]);
+      if (d_box >= bi && d_box - bi >= r.min_obstacle_clearance_m) continue;
+      const double d = polygon_distance(s.obstacles[k], pos[ui]);
       r.min_obstacle_clearance_m = std::min(r.min_obstacle_clearance_m, d - bi);
       if (d < bi - 1e-6) ++r.obstacle_violations;
     }
@@ -179,8 +206,9 @@ CrowdRunResult run_crowd(const CrowdScenario& scenario, const CrowdRunOptions& o
   r.arrival_step.assign(scenario.agents.size(), -1);
   const int steps_max = options.steps_max >= 0 ? options.steps_max : scenario.default_steps_max;
   KdTree metric_tree;
+  const std::vector<PolygonBox> boxes = polygon_boxes(scenario);
   std::vector<Eigen::Vector2d> pos(scenario.agents.size());
-  measure(planner, scenario, metric_tree, pos, r);
+  measure(planner, scenario, metric_tree, boxes, pos, r);
   if (options.record) r.trajectory.push_back(pos);
 
   using Clock = std::chrono::steady_clock;
@@ -218,7 +246,7 @@ CrowdRunResult run_crowd(const CrowdScenario& scenario, const CrowdRunOptions& o
       busy += (t2 - t0);
       cpu_ms += (process_cpu_s() - c0) * 1e3;
     }
-    measure(planner, scenario, metric_tree, pos, r);
+    measure(planner, scenario, metric_tree, boxes, pos, r);
     if (options.record) r.trajectory.push_back(pos);
     if (settle_left >= 0) {
       for (std::size_t i = 0; i < pos.size(); ++i) {
