@@ -12,14 +12,23 @@
 //                         step from one snapshot, optional worker threads
 //   rvo.hpp               the thesis's sampled RVO (eq. A.4-A.20)
 //   orca.hpp              ORCA half-planes and the one-step separation barrier
+//   obstacle_set.hpp      static polygons as RVO2 keeps them (vertex rings, edge partition),
+//                         neighbour edges and visibility queries
+//   orca_obstacle.hpp     RVO2's obstacle half-planes (hard, before the agents' ones)
+//   roadmap.hpp           RVO2's Roadmap example planning: visibility graph + Dijkstra
 //   linear_program.hpp    ORCA's incremental 2-D LP and 3-D fallback
 //   kd_tree.hpp           neighbour search
 //   crowd_scenarios.hpp   circle / Table A.17 / Table A.22 crowds and run_crowd()
+//   rvo2_examples.hpp     RVO2's Blocks and Roadmap examples as crowd scenarios
 //
 // A robot agent per step: WaypointFollower::update(state) -> target; CrowdPlanner with
 // set_state() for every robot in the snapshot, set_goal(own, target.xy),
 // compute_velocity(own) -> v_opt; quadcopter_control() / diff_drive_control() (or
 // CrowdPlanner::control_input(own) for the ORCA differential-drive adaptation) -> v_in.
+// Obstacles: add_obstacle() every polygon of the site once and process_obstacles() (5 ms for
+// 100 polygons), or each step set_obstacles(the polygons near the robot) before
+// compute_velocity(own): the same velocity when the set holds every polygon within
+// time_horizon_obst_s * max_speed_mps + radius_m of it.
 #include "common/motion/kinematics.hpp"
 #include "common/motion/task_path.hpp"
 #include "robot_agent/motion/crowd_planner.hpp"
