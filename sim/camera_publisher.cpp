@@ -8,7 +8,7 @@
 
 namespace tcf::sim {
 namespace {
-/// The renderer's settings: the flags', with the scenario's sensing model (issue 14) for the
+/// The renderer's settings: the flags', with the scenario's sensing model (sensing.hpp) for the
 /// exposure and, unless the flags set one, the sensor noise.
 RenderParams with_sensing(RenderParams render, const SensingModel& sensing) {
   render.exposure_s = sensing.exposure_s;

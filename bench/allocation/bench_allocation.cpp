@@ -1,4 +1,4 @@
-// bench_allocation: the speed and quality targets of issue 2 against the thesis's Python
+// bench_allocation: the speed and quality targets against the thesis's Python
 // (Section 3.3.1: GrdTA 1.71 s on eil51-m5, 12.3 ms per GA iteration, best GrdGenTA 698.19
 // after 120 s; Table 3.2 for the other algorithms). Reports wall time and process CPU time (CPU
 // time is robust to other load on a shared machine). Prints one JSON object.
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
   int fleet_rounds = 3;
   app.add_flag("--fleet", fleet,
                "Only the fleet-scale runs: read + GrdTA on generated 1000x50, 4000x1000 and "
-               "(reading only) 50000x10000 missions, seed 11 (issue 12)");
+               "(reading only) 50000x10000 missions, seed 11");
   app.add_option("--fleet-rounds", fleet_rounds, "Runs per fleet-scale stage (median, best)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -1,5 +1,5 @@
-// bench_allocation --fleet: the fleet-scale targets of issue 12 on the missions `tcf generate
-// --tasks T --robots R --seed 11` writes: reading the scenario file (YAML through the
+// bench_allocation --fleet: the fleet-scale targets (docs/benchmarks.md) on the missions `tcf
+// generate --tasks T --robots R --seed 11` writes: reading the scenario file (YAML through the
 // scenario reader), building the allocation problem, and GrdTA through alloc::allocate()
 // as the coordinator's mission planner calls it (target: < 1 s for 1000 x 50 and
 // 4000 x 1000). Each stage: median and best of `rounds` runs, wall and process CPU time.

@@ -1,4 +1,4 @@
-# Benchmarks of the exact and memetic allocators (issue 5); results and how to run them in
+# Benchmarks of the exact and memetic allocators; results and how to run them in
 # docs/benchmarks/allocation_advanced.md. The TSPLIB benchmark itself is `tcf bench-tsplib`.
 foreach(bench convergence_bench scale_bench)
   add_executable(${bench} ${bench}.cpp)

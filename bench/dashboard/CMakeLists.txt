@@ -1,4 +1,4 @@
-# Dashboard benchmark (issue 12): a seeded synthetic 1000-robot mission through the state,
+# Dashboard benchmark: a seeded synthetic 1000-robot mission through the state,
 # the web frames and the terminal view. Prints JSON (docs/benchmarks/dashboard.md).
 add_executable(bench_dashboard bench_dashboard.cpp)
 target_include_directories(bench_dashboard PRIVATE ${TCF_SOURCE_DIR})

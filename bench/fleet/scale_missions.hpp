@@ -1,7 +1,7 @@
 #pragma once
 // bench_fleet --scale: generated fleets of 100 and 1000 robots through scripts/launch.sh,
 // one agent process per robot and K agents per process; step rate, start-up (launch to the
-// first step), announce time and peak memory per robot (issue 12's targets).
+// first step), announce time and peak memory per robot (docs/benchmarks/fleet.md).
 #include <nlohmann/json.hpp>
 
 namespace tcf::bench {

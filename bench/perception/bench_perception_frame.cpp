@@ -1,7 +1,7 @@
 // bench_perception_frame: time of detection + localisation (PoiLocalizer::process) of one
 // 640x480 8-bit frame, and of rendering it (CameraRenderer::render). Frames come from the
 // offline flights of 16T-3R (Hector downward camera) and the RB5 replica (45 deg tracking
-// camera), ideal and with the default sensing model (issue 14: lens, motion blur, gain,
+// camera), ideal and with the default sensing model (lens, motion blur, gain,
 // noise; the localiser then also undistorts); only frames with a whole tag in view are timed. Both
 // wall time and the thread's CPU time are reported (the CPU time is robust to other load on a
 // shared machine); OpenCV runs single-threaded here so both measure one core. Prints JSON.

@@ -1,8 +1,8 @@
 // bench_sensing_sweep: the localisation error against each source of the sensing model
-// (issue 14). Flies the offline 16T-3R and RB5 replica missions (tests/perception/harness,
-// as perception_offline) once per row: ideal, the default model, each source of it alone,
-// and sweeps of the pose bias, the exposure and the lens with and without undistortion.
-// Prints JSON, or with --markdown the table of docs/benchmarks/perception.md.
+// (common/scenario/sensing.hpp). Flies the offline 16T-3R and RB5 replica missions
+// (tests/perception/harness, as perception_offline) once per row: ideal, the default model, each
+// source of it alone, and sweeps of the pose bias, the exposure and the lens with and without
+// undistortion. Prints JSON, or with --markdown the table of docs/benchmarks/perception.md.
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <iostream>
@@ -72,7 +72,7 @@ std::vector<Row> rows() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Localisation error against each source of the sensing model (issue 14)"};
+  CLI::App app{"Localisation error against each source of the scenario's sensing model"};
   bool markdown = false;
   std::string only_row;
   app.add_flag("--markdown", markdown, "print the markdown table instead of JSON");

@@ -75,7 +75,8 @@ int main(int argc, char** argv) {
                  "std dev of its roll, pitch, yaw (rad)");
   std::string sensing = "scenario";
   app.add_option("--sensing", sensing,
-                 "sensing model: scenario (the scenario's), default or ideal (issue 14)")
+                 "sensing model: scenario (the scenario's), default or ideal (lens, blur, gain, "
+                 "noise, pose error)")
       ->check(CLI::IsMember({"scenario", "default", "ideal"}))
       ->capture_default_str();
   app.add_option("--gate", run.observation.evaluation.gate_m, "match gate (m)");

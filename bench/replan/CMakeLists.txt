@@ -1,4 +1,4 @@
-# Re-plan benchmark (issue 11): replan() time on 16T-3R and 1000 x 50, makespan against a
+# Re-plan benchmark: replan() time on 16T-3R and 1000 x 50, makespan against a
 # from-scratch plan of the same remainder. Prints JSON (docs/benchmarks/replan.md).
 add_executable(bench_replan bench_replan.cpp mission_state.cpp)
 target_include_directories(bench_replan PRIVATE ${TCF_SOURCE_DIR})

@@ -1,4 +1,4 @@
-// bench_replan: the re-plan targets of issue 11 (docs/benchmarks/replan.md). A mission is
+// bench_replan: the re-plan targets (docs/benchmarks/replan.md). A mission is
 // planned as the coordinator plans it (GrdGenTA, default iterations, seed 1), interrupted with
 // every robot a share of the way through its sequence, robots lost; then
 //   (1) 16T-3R, each of the 3 robots lost in turn: replan() time, target < 20 ms;
@@ -125,7 +125,7 @@ void compare(nlohmann::json& c, const ReplanRequest& request, const ReplanResult
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "Re-plan benchmarks (issue 11): replan() time on 16T-3R and on 1000 tasks x 50 robots, "
+      "Re-plan benchmarks: replan() time on 16T-3R and on 1000 tasks x 50 robots, "
       "and the re-plan's makespan against a from-scratch plan of the same remainder. Prints "
       "JSON"};
   std::string scenario_path = std::string(TCF_SOURCE_DIR) + "/configs/scenarios/16T-3R.yaml";

@@ -1,6 +1,6 @@
 #pragma once
 // What the mission and convergence plots read from disk: the coordinator's report.json
-// (keys of issue 4: robots, tasks, pois, poi_detections, makespan_s, ...), the sim's
+// (the keys the plots read: robots, tasks, pois, poi_detections, makespan_s, ...), the sim's
 // trajectory.jsonl (one line per step: {"step", "t", "robots": [{"id", "x", "y", ...}]}), and
 // allocation progress logs (JSON lines {"time_s", "objective"[, "allocated", "algorithm"]}). Every
 // reader throws tcf::InputError "file[:line]: key: reason".

@@ -1,6 +1,6 @@
 #pragma once
-// The sensing model of a scenario (issue 14): how far what a UAV senses is from the truth the
-// sim integrates. `default` models a small real UAV (values and their sources in
+// The sensing model of a scenario (its sensing: block): how far what a UAV senses is from the truth
+// the sim integrates. `default` models a small real UAV (values and their sources in
 // docs/benchmarks/perception.md); `ideal` is the exact pinhole camera at the exact pose.
 // The sim applies the lens, blur, noise and exposure when it renders; the agent applies the
 // pose error when it localises, and undistorts with the camera's calibration.

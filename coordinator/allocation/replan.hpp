@@ -1,5 +1,5 @@
 #pragma once
-// Re-allocation of a running mission after robots are lost (beyond the thesis; issue 11).
+// Re-allocation of a running mission after robots are lost (beyond the thesis).
 // The remainder is every task neither done, cancelled (excluded) nor frozen on a live robot;
 // it becomes an AllocationProblem whose robots are the live ones, each starting where its
 // frozen task ends (or where it is), with the capacity it has left and its usage so far

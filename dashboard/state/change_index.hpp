@@ -1,6 +1,6 @@
 #pragma once
 // Which entries (robots, tasks) changed after a given state version, in time proportional
-// to the changes rather than to the fleet: the web view sends only those (issue 12, 1000
+// to the changes rather than to the fleet: the web view sends only those (at 1000
 // robots). Touching is amortised O(1); the log is compacted when it outgrows the entries.
 #include <algorithm>
 #include <unordered_map>

@@ -1,5 +1,5 @@
 #pragma once
-// A seeded synthetic mission of many robots, as the messages the dashboard is fed (issue 12:
+// A seeded synthetic mission of many robots, as the messages the dashboard is fed (for
 // the dashboard at 1000 robots, tested and benchmarked without running 1000 agents). Each
 // robot drives in straight lines at its speed to its tasks (each near the previous one),
 // performs each for a few steps, and reports task status on every change; a few robots are

@@ -1,5 +1,5 @@
 #pragma once
-// The frames the web page is sent (issue 12: 1000 robots). A full frame holds everything the
+// The frames the web page is sent (small enough for 1000 robots). A full frame holds everything the
 // page draws, robots and tasks as arrays of rows (the field names once, in *_fields); a
 // delta frame holds only the rows that changed since the previous frame, the new trail
 // points and the mission row, and costs time and bytes in proportion to the changes.

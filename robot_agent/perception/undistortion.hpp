@@ -1,6 +1,6 @@
 #pragma once
-// Undistortion of detected tags with the camera's lens calibration (issue 14): the detector
-// runs on the distorted frame, as on a real camera, and the localiser works on pinhole
+// Undistortion of detected tags with the camera's lens calibration (the sensing model's lens): the
+// detector runs on the distorted frame, as on a real camera, and the localiser works on pinhole
 // pixels, so the corners are undistorted (OpenCV cv::undistortPoints) and the centre is
 // recomputed from them.
 #include <Eigen/Core>

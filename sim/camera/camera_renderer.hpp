@@ -3,8 +3,8 @@
 // the textured ground plane z = 0 as a camera at a given pose sees it, with every POI
 // drawn as its tag36h11 marker of known side length at its pose (the tag's corners are
 // projected and its bitmap warped onto them), as an 8-bit gray image. The sensing model
-// (issue 14) adds, in the order light meets them: motion blur over the exposure, the lens's
-// distortion (camera.distortion), the exposure's gain, and seeded sensor noise.
+// (common/scenario/sensing.hpp) adds, in the order light meets them: motion blur over the exposure,
+// the lens's distortion (camera.distortion), the exposure's gain, and seeded sensor noise.
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
-// The lens of the sim's camera (issue 14): the renderer draws the pinhole image on a canvas
-// large enough to hold every ray the distorted image sees, then resamples it through the
+// The lens of the sim's camera (the sensing model's lens): the renderer draws the pinhole image on
+// a canvas large enough to hold every ray the distorted image sees, then resamples it through the
 // Brown-Conrady model (camera_model.hpp distort/undistort), so the frame shows the lens's
 // distortion as a real one does. Built once per camera; without distortion it is the
 // identity and costs nothing.

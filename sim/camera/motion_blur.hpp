@@ -1,7 +1,7 @@
 #pragma once
-// Motion blur of a frame (issue 14): during the exposure the camera moves from one pose to
-// another, so each world point sweeps a segment of the image. The blur is the average of the
-// image over that sweep: a line kernel per region, exact for a translating camera over flat
+// Motion blur of a frame (the sensing model's exposure): during the exposure the camera moves from
+// one pose to another, so each world point sweeps a segment of the image. The blur is the average
+// of the image over that sweep: a line kernel per region, exact for a translating camera over flat
 // ground and, per tag, to first order for any motion (the kernel of the tag's own centre).
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>

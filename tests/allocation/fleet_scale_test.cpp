@@ -1,5 +1,5 @@
-// GrdTA at fleet scale (issue 12): a generated 2500 tasks x 500 robots mission, large enough
-// that the problem computes its distances on demand and GrdTA searches its task grids, gives
+// GrdTA at fleet scale (hundreds of robots): a generated 2500 tasks x 500 robots mission, large
+// enough that the problem computes its distances on demand and GrdTA searches its task grids, gives
 // exactly the allocation of the direct implementation (the values below were printed by
 // `tcf allocate FILE --algorithm grdta --json` built from main before the grids, on the file
 // `tcf generate --tasks 2500 --robots 500 --seed 11 [...]` writes), and that allocation is

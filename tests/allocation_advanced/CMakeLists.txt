@@ -1,4 +1,4 @@
-# Tests of the exact and memetic allocators and the scenario generator (issue 5).
+# Tests of the exact and memetic allocators and the scenario generator.
 file(GLOB allocation_advanced_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(allocation_advanced_tests ${allocation_advanced_test_sources} brute_force.cpp
                small_instances.cpp)

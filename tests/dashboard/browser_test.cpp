@@ -2,8 +2,8 @@
 // headless Chromium loads the page; the canvas map must have drawn every robot and task,
 // every robot and task must have its table row, and the screenshot must be a 1600x1000 PNG
 // (docs/dashboard.png is this screenshot). Then a seeded synthetic 1000-robot recording
-// (issue 12) is replayed: /api/state holds 1000 robots and the generator's task counts, and
-// the page draws 1000 robots on its canvas. Skipped only when chromium is not installed
+// (the dashboard at fleet scale) is replayed: /api/state holds 1000 robots and the generator's task
+// counts, and the page draws 1000 robots on its canvas. Skipped only when chromium is not installed
 // (scripts/setup.sh installs it).
 // The fleet fixture (Eigen, via the scenario model) comes before httplib.h: the OpenSSL
 // headers httplib pulls in define macros that break Eigen's headers included after them.

@@ -1,4 +1,4 @@
-// The dashboard at 1000 robots (issue 12), on a seeded synthetic mission (synthetic_fleet):
+// The dashboard at 1000 robots, on a seeded synthetic mission (synthetic_fleet):
 // the state counts what the generator counted, the web frames rebuild the full state from
 // deltas of bounded size, and the terminal shows the fleet summary and exactly the top rows
 // that fit. No timing here (bench/dashboard measures the speed).

@@ -1,6 +1,6 @@
 // Aerial observation in the running fleet (thesis 6.1.2, 6.1.3): the sim renders the UAVs'
 // camera frames in lockstep, the agents localise the AprilTags, the coordinator fuses the
-// estimates into the report. Targets of issues 6 and 14, with the default sensing model
+// estimates into the report. Targets of the aerial observation, with the default sensing model
 // (pose error, lens, motion blur, noise): 16T-3R all 30 tags found, none spurious, mean
 // error <= 0.05 m, none above 0.15 m; RB5 replica mean <= 0.05 m; deterministic.
 #include <gtest/gtest.h>

@@ -98,7 +98,7 @@ TEST_P(FullMission, CompletesSafelyWithPlannedUsageAndPrerequisiteOrder) {
     }
     EXPECT_NEAR(actual, path_planned, 0.10 * path_planned) << "robot " << robot["id"];
   }
-  // Aerial observation (issue 6 and 14 targets, with the default sensing model): a scenario
+  // Aerial observation (with the default sensing model): a scenario
   // with POIs flies its UAV cameras.
   EXPECT_EQ(report["sensing"]["model"], "default");
   if (!scenario.pois.empty()) {

@@ -1,5 +1,5 @@
-// The lens (issue 14): Brown-Conrady distortion, its inverse (ours and OpenCV's), the sim's
-// distorted frames, and the localiser's undistortion.
+// The lens of the sensing model: Brown-Conrady distortion, its inverse (ours and OpenCV's), the
+// sim's distorted frames, and the localiser's undistortion.
 #include <gtest/gtest.h>
 
 #include "common/perception/camera_model.hpp"

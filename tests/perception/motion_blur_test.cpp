@@ -1,4 +1,4 @@
-// Motion blur (issue 14): the sweep of a point during the exposure and its line kernel.
+// Motion blur of the sim's camera: the sweep of a point during the exposure and its line kernel.
 #include "sim/camera/motion_blur.hpp"
 
 #include <gtest/gtest.h>

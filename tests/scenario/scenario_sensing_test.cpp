@@ -1,4 +1,4 @@
-// The scenario's sensing: block (issue 14): default on, `ideal` off, overrides, errors that
+// The scenario's sensing: block: default on, `ideal` off, overrides, errors that
 // name the file, line and key, and the writer's round trip.
 #include <gtest/gtest.h>
 

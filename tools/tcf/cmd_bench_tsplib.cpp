@@ -39,8 +39,8 @@ struct Reference {
   double value;  // best known (depot) or thesis GrdGenTA (thesis)
 };
 
-// Standard min-max mTSP, longest tour (issue 5 table; eil51 m7, berlin52 m5/m7, eil76 m7
-// provably optimal: twice the distance to the farthest city).
+// Standard min-max mTSP, longest tour (docs/benchmarks/allocation_advanced.md; eil51 m7, berlin52
+// m5/m7, eil76 m7 provably optimal: twice the distance to the farthest city).
 const Reference kDepot[] = {
     {"eil51", 3, 159.57},     {"eil51", 5, 118.13},     {"eil51", 7, 112.07},
     {"berlin52", 3, 3069.59}, {"berlin52", 5, 2440.92}, {"berlin52", 7, 2440.92},

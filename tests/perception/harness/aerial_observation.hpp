@@ -30,8 +30,8 @@ struct AerialObservationParams {
   /// Skip frames in which no part of any marker can appear (they could only add false
   /// detections on bare ground, which tests check separately); saves most transit frames.
   bool skip_empty_frames = true;
-  /// The sensing model (issue 14): lens (replaces each UAV camera's distortion), motion blur
-  /// over the exposure (velocities from the trajectory), gain, sensor noise unless
+  /// The sensing model (common/scenario/sensing.hpp): lens (replaces each UAV camera's distortion),
+  /// motion blur over the exposure (velocities from the trajectory), gain, sensor noise unless
   /// render.noise_sigma_gray is set, the pose error of the localiser's camera pose, undistortion.
   SensingModel sensing = SensingModel::ideal();
   /// White Gaussian error per frame of the camera pose the localiser is given instead of
