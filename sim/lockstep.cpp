@@ -135,10 +135,20 @@ struct Lockstep::Impl {
            params.holds.poi_due(k, last_hold_step, new_estimates());
   }
 
+  // The sim/truth snapshot of this step, without camera frames.
+  SnapshotContent snapshot(SnapshotKind kind) const {
+    SnapshotContent content;
+    content.kind = kind;
+    content.plan_id = plan_id;
+    content.reports = reports;
+    content.done_tasks = done;
+    return content;
+  }
+
   // Publishes the hold of step k and waits for the coordinator's release. Returns an end
   // reason when the mission ended or a stop was requested meanwhile.
   std::optional<std::string> hold(long long k) {
-    truth.publish(world, plan_id, reports, done, {}, false, "", true);
+    truth.publish(world, snapshot(SnapshotKind::kHold));
     const auto deadline = Clock::now() + std::chrono::duration<double>(params.hold_timeout_s);
     for (;;) {
       poll_control();
@@ -321,8 +331,10 @@ struct Lockstep::Impl {
       }
       poll_hosts();
       const std::vector<bool> frames = hook ? hook(world) : std::vector<bool>();
-      truth.publish(world, plan_id, reports, done, frames, false, "");
-      truth.publish_local(world, newly_done, newly_failed, false, "");
+      SnapshotContent step = snapshot(SnapshotKind::kStep);
+      step.camera_frames = &frames;
+      truth.publish(world, step);
+      truth.publish_local(world, {SnapshotKind::kStep, newly_done, newly_failed, ""});
       const double timeout = k == 0 ? params.start_timeout_s : params.step_timeout_s;
       if (auto ended = gather(k, timeout)) {
         reason = *ended;
@@ -346,8 +358,10 @@ struct Lockstep::Impl {
     }
     // The log is complete on disk before anyone learns that the mission ended.
     log.write_end(world, log_reports(), reason);
-    truth.publish(world, plan_id, reports, done, {}, true, reason);
-    truth.publish_local(world, newly_done, newly_failed, true, reason);
+    SnapshotContent last = snapshot(SnapshotKind::kFinal);
+    last.end_reason = reason;
+    truth.publish(world, last);
+    truth.publish_local(world, {SnapshotKind::kFinal, newly_done, newly_failed, reason});
     LockstepResult result;
     result.steps = world.step();
     result.end_reason = reason;

@@ -53,11 +53,11 @@ void TruthPublisher::add_host(const dds::Participant& participant, const AgentHo
   }
 }
 
-void TruthPublisher::publish(const World& world, int plan_id,
-                             const std::vector<RobotReport>& reports,
-                             const std::vector<int>& done_tasks,
-                             const std::vector<bool>& camera_frames, bool finished,
-                             const std::string& end_reason, bool hold) {
+void TruthPublisher::publish(const World& world, const SnapshotContent& content) {
+  const std::span<const RobotReport> reports = content.reports;
+  const std::vector<bool> no_frames;
+  const std::vector<bool>& camera_frames =
+      content.camera_frames != nullptr ? *content.camera_frames : no_frames;
   const auto& bodies = world.bodies();
   robots_.resize(bodies.size());
   lost_.clear();
@@ -85,36 +85,34 @@ void TruthPublisher::publish(const World& world, int plan_id,
     r.camera_frame = i < camera_frames.size() && camera_frames[i];
     r.poi_revision = reports[i].poi_revision;
   }
-  plan_id_ = plan_id;
-  done_.assign(done_tasks.begin(), done_tasks.end());
+  plan_id_ = content.plan_id;
+  done_.assign(content.done_tasks.begin(), content.done_tasks.end());
   const auto& separation = world.separation().record();
   tcf_msg_TruthSnapshot snapshot{};
   snapshot.step = world.step();
   snapshot.time_s = world.time_s();
   snapshot.dt_s = world.dt_s();
-  snapshot.plan_id = plan_id;
+  snapshot.plan_id = content.plan_id;
   dds::borrow(snapshot.robots, robots_);
   dds::borrow(snapshot.done_tasks, done_);
   // A single robot has no pair: report a large finite number rather than infinity.
   snapshot.min_separation_m = std::isfinite(separation.distance_m) ? separation.distance_m : 1e9;
   snapshot.min_clearance_m = std::isfinite(separation.clearance_m) ? separation.clearance_m : 1e9;
-  snapshot.finished = finished;
-  snapshot.end_reason = dds::borrow(end_reason);
-  snapshot.hold = hold;
+  snapshot.finished = content.kind == SnapshotKind::kFinal;
+  snapshot.end_reason = dds::borrow(content.end_reason);
+  snapshot.hold = content.kind == SnapshotKind::kHold;
   std::sort(lost_.begin(), lost_.end());
   dds::borrow(snapshot.lost_robots, lost_);
   writer_.write(snapshot);
 }
 
-void TruthPublisher::publish_local(const World& world, const std::vector<int>& newly_done,
-                                   const std::vector<int>& newly_failed, bool finished,
-                                   const std::string& end_reason) {
+void TruthPublisher::publish_local(const World& world, const LocalContent& content) {
   const auto& bodies = world.bodies();
   planar_.resize(bodies.size());
   for (std::size_t i = 0; i < bodies.size(); ++i) planar_[i] = bodies[i].state.position_m.head<2>();
   grid_.build(planar_, motion::kNeighbourhoodRadiusM);
-  newly_done_.assign(newly_done.begin(), newly_done.end());
-  newly_failed_.assign(newly_failed.begin(), newly_failed.end());
+  newly_done_.assign(content.newly_done.begin(), content.newly_done.end());
+  newly_failed_.assign(content.newly_failed.begin(), content.newly_failed.end());
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     grid_.query(i, near_);
     // Neighbours go by id (check_local_truth requires it), the grid gives scenario indices.
@@ -137,8 +135,8 @@ void TruthPublisher::publish_local(const World& world, const std::vector<int>& n
     dds::borrow(msg.neighbours, neighbours);
     dds::borrow(msg.newly_done_tasks, newly_done_);
     dds::borrow(msg.newly_failed_tasks, newly_failed_);
-    msg.finished = finished;
-    msg.end_reason = dds::borrow(end_reason);
+    msg.finished = content.kind == SnapshotKind::kFinal;
+    msg.end_reason = dds::borrow(content.end_reason);
     if (slot.host < 0) {
       local_writers_[i].write(msg);
     } else {

@@ -3,6 +3,7 @@
 // the thesis's testbed): every robot's pose and velocity, what its agent last reported,
 // the fleet's done tasks and the separation so far.
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,33 @@ struct RobotReport {
   int poi_revision = 0;  ///< PoiEstimate samples the agent had written
 };
 
+/// Which snapshot of a step is written.
+enum class SnapshotKind {
+  kStep,   ///< the agents answer it with their commands
+  kHold,   ///< the sim waits at this step for a re-plan; the agents do not answer it
+  kFinal,  ///< the last one: the mission ended, for `end_reason`
+};
+
+/// What a sim/truth snapshot carries besides the world.
+struct SnapshotContent {
+  SnapshotKind kind = SnapshotKind::kStep;
+  int plan_id = 0;
+  std::span<const RobotReport> reports;  ///< per body
+  std::span<const int> done_tasks;       ///< sorted
+  /// Per body: a camera frame of this step was published for it (kStep; nullptr or shorter
+  /// than the bodies: none).
+  const std::vector<bool>* camera_frames = nullptr;
+  std::string end_reason;  ///< kFinal: why the mission ended
+};
+
+/// What the robots' own truth (r<i>/truth, h<host>/truth) carries besides the world.
+struct LocalContent {
+  SnapshotKind kind = SnapshotKind::kStep;  ///< kStep or kFinal (a hold has no local truth)
+  std::span<const int> newly_done;          ///< sorted
+  std::span<const int> newly_failed;        ///< sorted
+  std::string end_reason;                   ///< kFinal: why the mission ended
+};
+
 /// Trajectory-log name of a phase.
 const char* phase_name(tcf_msg_AgentPhase phase);
 
@@ -31,21 +59,13 @@ class TruthPublisher {
   /// sim/truth, and r<i>/truth for every robot of the world (in body order).
   TruthPublisher(const dds::Participant& participant, const World& world);
 
-  /// Writes the snapshot of world.step(). `done_tasks` sorted; `finished` marks the last
-  /// snapshot, with `end_reason`.
-  /// `camera_frames[i]`: a camera frame of this step was published for body i (may be
-  /// shorter than the bodies: false). `hold`: the sim waits at this step for a re-plan
-  /// (agents do not answer it).
-  void publish(const World& world, int plan_id, const std::vector<RobotReport>& reports,
-               const std::vector<int>& done_tasks, const std::vector<bool>& camera_frames,
-               bool finished, const std::string& end_reason, bool hold = false);
+  /// Writes the snapshot of world.step() on sim/truth.
+  void publish(const World& world, const SnapshotContent& content);
 
   /// Writes each robot's r<i>/truth of the snapshot publish() wrote last (not a hold): its
   /// entry, the robots within kNeighbourhoodRadiusM of it, and the tasks found done and
-  /// failed in the commands of the step before (sorted).
-  void publish_local(const World& world, const std::vector<int>& newly_done,
-                     const std::vector<int>& newly_failed, bool finished,
-                     const std::string& end_reason);
+  /// failed in the commands of the step before.
+  void publish_local(const World& world, const LocalContent& content);
 
   /// From the next publish_local on, the robots of `host` get their truth in one
   /// h<host>/truth sample instead of their own r<i>/truth.
