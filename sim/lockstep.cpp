@@ -26,6 +26,11 @@ using Clock = std::chrono::steady_clock;
 constexpr dds_attach_t kMissionArg = -1;
 constexpr dds_attach_t kControlArg = -2;
 constexpr dds_attach_t kCommandsArg = -3;
+// How long the sim waits at its end for every reader to acknowledge the final snapshot: its
+// history dies with the sim's writers, so an agent or coordinator that has not taken it by
+// then never learns that the mission ended. On loopback acknowledgements take milliseconds;
+// 3 s covers a loaded machine and still bounds the exit when a reader is gone for good.
+constexpr double kFinalAckTimeoutS = 3.0;
 
 struct Lockstep::Impl {
   Impl(const dds::Participant& participant, const Scenario& scenario, World& world,
@@ -370,7 +375,7 @@ struct Lockstep::Impl {
     for (const Body& body : world.bodies()) {
       if (body.lost) result.lost_robots.push_back(body.id);
     }
-    truth.wait_for_acks(3.0);
+    truth.wait_for_acks(kFinalAckTimeoutS);
     return result;
   }
 

@@ -22,6 +22,21 @@ namespace tcf::mission {
 using Clock = std::chrono::steady_clock;
 
 namespace {
+// A queued request whose hold has not come within this many sim steps is asked for again:
+// the sim keeps only the newest sim/control sample, so a release it had not read yet can
+// overtake the request. It holds at the first step after it read one, so a few steps
+// without a hold mean the request was overtaken; asking twice costs at most an empty hold.
+constexpr long long kHoldRequestRetrySteps = 5;
+// At a hold, wait at most this long for the POI estimates the truth says the agents wrote.
+// They were written before the step was answered and normally arrive within milliseconds;
+// 10 s covers a loaded machine, after which the hold goes on without the missing ones.
+constexpr double kEstimatesTimeoutS = 10.0;
+// At the end, statuses and detections travel apart from the sim's last snapshot: they get
+// at least kDrainSettleS to come in and at most kDrainTimeoutS, so one that never comes
+// (its writer died) does not keep the report from being written.
+constexpr double kDrainSettleS = 0.3;
+constexpr double kDrainTimeoutS = 2.0;
+
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -111,7 +126,8 @@ struct Coordinator::Impl {
     // A request sample can be overtaken by a release the sim had not read yet (it keeps the
     // newest control sample only): ask again when no hold came within a few steps.
     const auto& truth = monitor.truth();
-    if (online.has_queued() && truth && !truth->hold && truth->step > hold_requested_at + 5) {
+    if (online.has_queued() && truth && !truth->hold &&
+        truth->step > hold_requested_at + kHoldRequestRetrySteps) {
       channels.request_hold(planner.plan_id());
       hold_requested_at = truth->step;
     }
@@ -131,9 +147,9 @@ struct Coordinator::Impl {
         }
       }
       if (!missing) return;
-      if (seconds_since(start) > 10.0 || dds::stop_requested()) {
-        log::error("step {}: POI estimates still missing after 10 s; going on without them",
-                   truth.step);
+      if (seconds_since(start) > kEstimatesTimeoutS || dds::stop_requested()) {
+        log::error("step {}: POI estimates still missing after {} s; going on without them",
+                   truth.step, kEstimatesTimeoutS);
         return;
       }
       waitset.wait(std::chrono::duration<double>(0.05));
@@ -258,9 +274,9 @@ struct Coordinator::Impl {
   // Statuses travel separately from the sim's snapshot: give the last ones a moment.
   void drain() {
     const auto start = Clock::now();
-    while (seconds_since(start) < 2.0 && !dds::stop_requested()) {
+    while (seconds_since(start) < kDrainTimeoutS && !dds::stop_requested()) {
       monitor.poll(&online.tracker());
-      if (seconds_since(start) < 0.3) {  // estimates and statuses still in flight
+      if (seconds_since(start) < kDrainSettleS) {  // estimates and statuses still in flight
         waitset.wait(std::chrono::duration<double>(0.05));
         continue;
       }
