@@ -58,7 +58,5 @@ add_subdirectory(sim)
 add_subdirectory(dashboard)
 add_subdirectory(tools/tcf)
 set(CMAKE_UNITY_BUILD OFF)
-# crowd_planner.cpp and crowd_step.cpp both define kTiny in an anonymous namespace.
-set_target_properties(tcf_motion PROPERTIES UNITY_BUILD OFF)
 add_subdirectory(tests)
 add_subdirectory(bench)

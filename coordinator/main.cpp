@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "common/core/clock.hpp"
 #include "common/core/command_line.hpp"
 #include "common/core/error.hpp"
 #include "common/dds/participant.hpp"
@@ -95,8 +96,7 @@ int main(int argc, char** argv) {
     config.allocation.problem.constraints = tcf::alloc::constraints_ignoring(ignore);
     const auto load_started = std::chrono::steady_clock::now();
     tcf::Scenario scenario = tcf::process::load_scenario_arg(scenario_path, robots_csv);
-    const double load_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - load_started).count();
+    const double load_s = tcf::seconds_since(load_started);
     // A plan made without prerequisites is executed without them: waiting for them could
     // deadlock robots whose orders were never checked against each other.
     if (!config.allocation.problem.constraints.prerequisites) {

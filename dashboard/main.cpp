@@ -9,13 +9,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <memory>
 #include <thread>
 
+#include "common/core/clock.hpp"
 #include "common/core/command_line.hpp"
 #include "common/core/error.hpp"
 #include "common/dds/participant.hpp"
+#include "common/dds/process.hpp"
 #include "common/dds/shutdown.hpp"
 #include "common/scenario/config_tables.hpp"
 #include "common/scenario/scenario_io.hpp"
@@ -26,6 +27,8 @@
 #include "dashboard/view_driver.hpp"
 
 namespace {
+
+using tcf::seconds_since;
 
 using Clock = std::chrono::steady_clock;
 
@@ -46,10 +49,6 @@ struct Flags {
   double refresh_hz = 10.0;
   double plain_period_s = 5.0;
 };
-
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 void write_file(const std::string& path, const std::string& text) {
   std::ofstream out(path);
@@ -182,14 +181,5 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   if (const auto code = tcf::parse_command_line(app, argc, argv)) return *code;
-  tcf::dds::install_stop_handlers();
-  try {
-    return run(flags);
-  } catch (const tcf::InputError& e) {
-    std::cerr << "dashboard: " << e.what() << "\n";
-    return tcf::kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "dashboard: " << e.what() << "\n";
-    return 1;
-  }
+  return tcf::process::run_main("dashboard", [&] { return run(flags); });
 }

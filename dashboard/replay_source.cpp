@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "common/core/clock.hpp"
+
 namespace tcf::dash {
 
 ReplaySource::ReplaySource(const std::string& path, double speed)
@@ -13,7 +15,7 @@ double ReplaySource::due_s(std::size_t i) const {
 }
 
 int ReplaySource::deliver_due(const std::function<void(const Message&)>& sink) {
-  const double now_s = std::chrono::duration<double>(Clock::now() - start_).count();
+  const double now_s = seconds_since(start_);
   int n = 0;
   while (next_ < messages_.size() && due_s(next_) <= now_s) {
     sink(messages_[next_].message);
@@ -25,7 +27,7 @@ int ReplaySource::deliver_due(const std::function<void(const Message&)>& sink) {
 
 std::chrono::duration<double> ReplaySource::until_next() const {
   if (done()) return std::chrono::duration<double>(0.0);
-  const double now_s = std::chrono::duration<double>(Clock::now() - start_).count();
+  const double now_s = seconds_since(start_);
   return std::chrono::duration<double>(std::max(0.0, due_s(next_) - now_s));
 }
 

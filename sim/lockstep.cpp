@@ -5,6 +5,7 @@
 #include <optional>
 #include <thread>
 
+#include "common/core/clock.hpp"
 #include "common/dds/arrival_gate.hpp"
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
@@ -370,7 +371,7 @@ struct Lockstep::Impl {
     LockstepResult result;
     result.steps = world.step();
     result.end_reason = reason;
-    result.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
+    result.wall_time_s = seconds_since(start);
     result.holds = holds;
     for (const Body& body : world.bodies()) {
       if (body.lost) result.lost_robots.push_back(body.id);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bench/allocation/fleet_sizes.hpp"
+#include "common/core/clock.hpp"
 #include "common/core/cpu_time.hpp"
 #include "coordinator/allocation/allocator.hpp"
 #include "coordinator/allocation/genetic.hpp"
@@ -35,7 +36,7 @@ nlohmann::json time_us(int rounds, int count, Body&& body) {
     const double c0 = process_cpu_s();
     for (int k = 0; k < count; ++k) body();
     cpu.push_back((process_cpu_s() - c0) * 1e6 / count);
-    wall.push_back(std::chrono::duration<double>(Clock::now() - w0).count() * 1e6 / count);
+    wall.push_back(tcf::seconds_since(w0) * 1e6 / count);
   }
   std::sort(wall.begin(), wall.end());
   std::sort(cpu.begin(), cpu.end());

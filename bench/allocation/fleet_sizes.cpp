@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/core/clock.hpp"
 #include "common/core/cpu_time.hpp"
 #include "common/scenario/scenario_io.hpp"
 #include "coordinator/allocation/allocator.hpp"
@@ -30,7 +31,7 @@ nlohmann::json seconds(int rounds, Body&& body) {
     const double c0 = process_cpu_s();
     body();
     cpu.push_back(process_cpu_s() - c0);
-    wall.push_back(std::chrono::duration<double>(Clock::now() - w0).count());
+    wall.push_back(seconds_since(w0));
   }
   std::sort(wall.begin(), wall.end());
   std::sort(cpu.begin(), cpu.end());

@@ -15,6 +15,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "common/core/clock.hpp"
 #include "common/core/error.hpp"
 #include "common/plot/convergence_plot.hpp"
 #include "common/plot/mission_data.hpp"
@@ -59,7 +60,7 @@ tcf::plot::ProgressSeries run(const tcf::alloc::AllocationProblem& problem, Algo
     tcf::Rng rng(flags.seed);
     const auto started = Clock::now();
     const auto outcome = tcf::alloc::solve(problem, algorithm, params, rng);
-    const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
+    const double elapsed = tcf::seconds_since(started);
     if (elapsed > flags.time_limit_s) break;
     if (outcome.solution.eval.objective < best) {
       best = outcome.solution.eval.objective;

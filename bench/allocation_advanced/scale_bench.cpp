@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "common/core/clock.hpp"
 #include "common/core/error.hpp"
 #include "coordinator/allocation/generator.hpp"
 #include "coordinator/allocation/greedy.hpp"
@@ -24,11 +25,9 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using tcf::seconds_since;
 
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
+using Clock = std::chrono::steady_clock;
 
 }  // namespace
 

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/fleet/scale_missions.hpp"
+#include "common/core/clock.hpp"
 #include "common/core/error.hpp"
 #include "tests/integration/harness.hpp"
 
@@ -86,8 +87,7 @@ int main(int argc, char** argv) {
       const auto start = std::chrono::steady_clock::now();
       const int code =
           tcf::test::run_launcher(scenario_path(m.scenario), dir, domain + run, m.extra, 300.0);
-      launcher_s.push_back(
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      launcher_s.push_back(tcf::seconds_since(start));
       ++run;
       const nlohmann::json report = tcf::test::read_json(dir + "/report.json");
       completed = completed && code == 0 && report["completed"].get<bool>();

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/core/clock.hpp"
 #include "tests/integration/harness.hpp"
 
 namespace tcf::bench {
@@ -102,7 +103,7 @@ nlohmann::json run_one(const Mission& m, int rounds, int& domain) {
                                        std::to_string(m.agents_per_process)};
       args.insert(args.end(), m.extra.begin(), m.extra.end());
       test::run_launcher(scenario, out, domain++, args, 900.0);
-      launcher = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      launcher = seconds_since(start);
       peaks = sampler.peaks_kb();
     }
     const nlohmann::json report = test::read_json(out + "/report.json");

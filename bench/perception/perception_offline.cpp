@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "common/core/clock.hpp"
 #include "common/core/error.hpp"
 #include "common/perception/poi_report.hpp"
 #include "robot_agent/perception/camera_library.hpp"
@@ -105,8 +106,7 @@ int main(int argc, char** argv) {
       throw InputError("--period needs --camera");
     }
     const OfflineRunResult r = run_offline(run);
-    const double wall_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall_s = tcf::seconds_since(t0);
     nlohmann::json out = {{"scenario", r.scenario.name},
                           {"method", method},
                           {"noise_sigma_gray", run.observation.render.noise_sigma_gray},

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "bench/replan/mission_state.hpp"
+#include "common/core/clock.hpp"
 #include "common/core/cpu_time.hpp"
 #include "common/core/error.hpp"
 #include "common/scenario/scenario_io.hpp"
@@ -55,7 +56,7 @@ nlohmann::json time_replan(const ReplanRequest& request, int runs, ReplanResult&
     const double c0 = process_cpu_s();
     result = replan(request, rng);
     cpu.push_back((process_cpu_s() - c0) * 1e3);
-    wall.push_back(std::chrono::duration<double>(Clock::now() - w0).count() * 1e3);
+    wall.push_back(tcf::seconds_since(w0) * 1e3);
   }
   return {{"runs", runs}, {"wall_ms", spread(wall)}, {"cpu_ms", spread(cpu)}};
 }

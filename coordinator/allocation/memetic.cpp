@@ -6,6 +6,7 @@
 #include <chrono>
 #include <numeric>
 
+#include "common/core/clock.hpp"
 #include "common/core/error.hpp"
 #include "coordinator/allocation/greedy.hpp"
 #include "coordinator/allocation/memetic_crossover.hpp"
@@ -78,9 +79,7 @@ class Memetic {
     if (made_ >= params_.iterations) return false;
     return params_.time_limit_s <= 0.0 || elapsed_s() < params_.time_limit_s;
   }
-  double elapsed_s() const {
-    return std::chrono::duration<double>(Clock::now() - started_).count();
-  }
+  double elapsed_s() const { return seconds_since(started_); }
   void report() {
     if (progress_) progress_(elapsed_s(), best_.eval.objective, best_.eval.allocated);
   }
@@ -185,8 +184,7 @@ MemeticResult memetic_allocate(const AllocationProblem& problem, const MemeticPa
   const Clock::time_point started = Clock::now();
   Solution greedy = greedy_allocate(problem);
   if (progress) {
-    progress(std::chrono::duration<double>(Clock::now() - started).count(), greedy.eval.objective,
-             greedy.eval.allocated);
+    progress(seconds_since(started), greedy.eval.objective, greedy.eval.allocated);
   }
   return Memetic(problem, params, rng, progress, started, std::move(greedy)).run();
 }

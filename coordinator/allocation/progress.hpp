@@ -4,6 +4,7 @@
 // every iteration; the callback fires only when it is a new best in the thesis order.
 #include <chrono>
 
+#include "common/core/clock.hpp"
 #include "coordinator/allocation/memetic_params.hpp"
 #include "coordinator/allocation/solution.hpp"
 
@@ -32,8 +33,7 @@ class ProgressReporter {
     reported_ = true;
     allocated_ = e.allocated;
     objective_ = e.objective;
-    callback_(std::chrono::duration<double>(Clock::now() - started_).count(), e.objective,
-              e.allocated);
+    callback_(seconds_since(started_), e.objective, e.allocated);
   }
 
  private:

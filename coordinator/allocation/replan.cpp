@@ -7,6 +7,7 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "common/core/clock.hpp"
 #include "coordinator/allocation/greedy.hpp"
 #include "coordinator/allocation/memetic_insert.hpp"
 #include "coordinator/allocation/memetic_local_search.hpp"
@@ -186,8 +187,7 @@ ReplanResult replan(const ReplanRequest& request, Rng& rng) {
     const int now = b == new_robot.end() ? -1 : b->second;
     if (was != now) result.moved.push_back(id);
   }
-  result.runtime_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  result.runtime_s = seconds_since(started);
   return result;
 }
 

@@ -1,10 +1,13 @@
 #include "coordinator/mission/coordinator.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <set>
 
+#include "common/core/clock.hpp"
 #include "common/core/error.hpp"
 #include "common/dds/log.hpp"
 #include "common/dds/shutdown.hpp"
@@ -37,18 +40,6 @@ constexpr double kEstimatesTimeoutS = 10.0;
 constexpr double kDrainSettleS = 0.3;
 constexpr double kDrainTimeoutS = 2.0;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::string join(const std::vector<int>& ids) {
-  std::string out;
-  for (const int id : ids) {
-    if (!out.empty()) out += ", ";
-    out += fmt::format("{}", id);
-  }
-  return out;
-}
 }  // namespace
 
 struct Coordinator::Impl {
@@ -81,7 +72,7 @@ struct Coordinator::Impl {
         log::error(
             "robots {} did not announce on fleet/announce within {} s (are their "
             "robot_agent processes running in this DDS domain?)",
-            join(missing), config.announce_timeout_s);
+            fmt::join(missing, ", "), config.announce_timeout_s);
         return false;
       }
       waitset.wait(std::chrono::duration<double>(0.2));
@@ -97,7 +88,8 @@ struct Coordinator::Impl {
         alloc::to_string(a.algorithm), a.allocated_tasks, mission().tasks.size(), a.total_cost,
         a.objective_value, a.makespan_s, a.runtime_s);
     for (const alloc::RobotPlan& plan : a.robots) {
-      log::info("  r{}: [{}] u = {:.2f} m", plan.robot_id, join(plan.task_ids), plan.usage);
+      log::info("  r{}: [{}] u = {:.2f} m", plan.robot_id, fmt::join(plan.task_ids, ", "),
+                plan.usage);
     }
     online.tracker().set_plan(planner.plan_id(), planner.sequences());
   }
@@ -181,7 +173,7 @@ struct Coordinator::Impl {
           outcome.record.added.size(), outcome.record.cancelled.size(),
           outcome.record.unallocatable.size(), outcome.record.runtime_s * 1e3);
       for (const auto& [robot, ids] : outcome.sequences) {
-        log::info("  r{}: [{}]", robot, join(ids));
+        log::info("  r{}: [{}]", robot, fmt::join(ids, ", "));
       }
     }
     for (const TaskRequestReplyOut& reply : outcome.replies) online.remember_reply(reply);
@@ -202,7 +194,8 @@ struct Coordinator::Impl {
     }
     if (silent.empty() || silent == declared_lost) return;
     declared_lost = silent;
-    log::error("fleet/state liveliness of robots [{}] ended: reporting them lost", join(silent));
+    log::error("fleet/state liveliness of robots [{}] ended: reporting them lost",
+               fmt::join(silent, ", "));
     channels.declare_lost(planner.plan_id(), silent);
   }
 
@@ -255,8 +248,7 @@ struct Coordinator::Impl {
         log::error("{}", reason);
         planner.publish_status({tcf_msg_MISSION_ABORTED, tracker.done_count(), reason});
       }
-      if (std::chrono::duration<double>(Clock::now() - last_progress).count() >=
-          config.progress_period_s) {
+      if (seconds_since(last_progress) >= config.progress_period_s) {
         print_progress(start);
         last_progress = Clock::now();
       }
@@ -264,8 +256,7 @@ struct Coordinator::Impl {
       if (seconds_since(start) >= config.mission_timeout_s) {
         return fmt::format("mission timeout of {} s", config.mission_timeout_s);
       }
-      if (std::chrono::duration<double>(Clock::now() - last_truth_change).count() >=
-          config.silence_timeout_s) {
+      if (seconds_since(last_truth_change) >= config.silence_timeout_s) {
         return fmt::format("no progress from the sim for {} s", config.silence_timeout_s);
       }
     }

@@ -2,15 +2,16 @@
 
 #include <chrono>
 
+#include "common/core/clock.hpp"
 #include "common/core/error.hpp"
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/topic.hpp"
 #include "common/dds/topic_names.hpp"
+#include "robot_agent/agent/avoidance_planner.hpp"
 #include "robot_agent/agent/poi_observer.hpp"
 #include "robot_agent/agent/pose_reporter.hpp"
 #include "robot_agent/agent/robot_usage.hpp"
-#include "robot_agent/agent/rvo_planner.hpp"
 #include "robot_agent/agent/status_task_manager.hpp"
 #include "robot_agent/agent/task_list_subscriber.hpp"
 #include "robot_agent/agent/velocity_publisher.hpp"
@@ -114,7 +115,7 @@ struct RobotAgent::Impl {
   AgentStatus handle(const Observation* obs) {
     using Clock = std::chrono::steady_clock;
     if (!obs) {
-      const auto idle = std::chrono::duration<double>(Clock::now() - last_truth).count();
+      const auto idle = seconds_since(last_truth);
       if (idle < config.idle_timeout_s) return AgentStatus::kRunning;
       log::error("r{}: no truth snapshot for {} s: giving up", robot.id, config.idle_timeout_s);
       return AgentStatus::kFailed;
@@ -143,7 +144,7 @@ struct RobotAgent::Impl {
   PoseReporter reporter;
   TaskListSubscriber tasks;
   StatusTaskManager manager;
-  RvoPlanner planner;
+  AvoidancePlanner planner;
   VelocityPublisher velocity;
   RobotUsage usage;
   std::unique_ptr<PoiObserver> observer;  // UAVs with a camera

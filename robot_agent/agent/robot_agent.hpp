@@ -3,7 +3,7 @@
 // sequence, and answers every lockstep truth snapshot with a velocity command (an
 // AgentHost drives one or many of them in a process):
 //   PoseReporter -> RobotUsage -> StatusTaskManager (+ TaskListSubscriber)
-//   -> RvoPlanner -> VelocityPublisher.
+//   -> AvoidancePlanner -> VelocityPublisher.
 #include <memory>
 #include <string>
 #include <vector>

@@ -197,7 +197,7 @@ void StatusTaskManager::note_standing(const Observation& observation) {
   standing_.clear();  // keeps its capacity: no allocation once the neighbourhood is known
   for (const Neighbour& n : observation.neighbours) {
     if (!n.standing) continue;
-    // A lost robot only keeps its body clear (RvoPlanner), so it covers only that much.
+    // A lost robot only keeps its body clear (AvoidancePlanner), so it covers only that much.
     const double reach =
         n.lost ? n.body_radius_m + params_.body_radius_m : n.radius_m + params_.radius_m;
     standing_.push_back({n.position_m, reach});

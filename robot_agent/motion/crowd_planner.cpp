@@ -10,7 +10,6 @@
 namespace tcf::motion {
 
 namespace {
-constexpr double kTiny = 1e-12;
 constexpr int kChunk = 64;          // agents per work item of the parallel loop
 constexpr double kAnchor_m = 1e-3;  // this close to its goal an agent counts as anchored
 }  // namespace

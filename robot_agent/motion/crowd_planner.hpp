@@ -111,6 +111,7 @@ class CrowdPlanner {
     int flags;
   };
   static constexpr int kCooperative = 1, kAnchored = 2;
+  static constexpr double kTiny = 1e-12;  ///< a squared speed or distance below it is zero
   /// Per-thread working storage of phase 1.
   struct Scratch {
     std::vector<KdTree::Neighbor> neighbors;

@@ -8,8 +8,6 @@
 namespace tcf::motion {
 
 namespace {
-constexpr double kTiny = 1e-12;
-
 Eigen::Vector2d clamp_speed(const Eigen::Vector2d& v, double max_speed) {
   const double s2 = v.squaredNorm();
   return s2 > max_speed * max_speed ? Eigen::Vector2d(v * (max_speed / std::sqrt(s2))) : v;

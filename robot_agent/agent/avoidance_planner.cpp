@@ -1,4 +1,4 @@
-#include "robot_agent/agent/rvo_planner.hpp"
+#include "robot_agent/agent/avoidance_planner.hpp"
 
 #include <cmath>
 
@@ -11,15 +11,15 @@ namespace {
 const Eigen::Vector2d kFarAway(1e7, 1e7);
 }  // namespace
 
-RvoPlanner::RvoPlanner(RobotType type, const RobotTypeParams& params, motion::Planner planner,
-                       double time_horizon_s)
+AvoidancePlanner::AvoidancePlanner(RobotType type, const RobotTypeParams& params,
+                                   motion::Planner planner, double time_horizon_s)
     : type_(type), params_(params), planner_kind_(planner), time_horizon_s_(time_horizon_s) {}
 
 // The sim sends only robots this close (planar); ORCA must not look farther, or results
 // would depend on the neighbourhood radius.
 static_assert(motion::AgentParams{}.neighbor_dist_m <= motion::kNeighbourhoodRadiusM);
 
-int RvoPlanner::planner_id(const Neighbour& neighbour) {
+int AvoidancePlanner::planner_id(const Neighbour& neighbour) {
   const auto it = neighbour_ids_.find(neighbour.id);
   if (it != neighbour_ids_.end()) return it->second;
   if (!free_ids_.empty()) {
@@ -45,7 +45,7 @@ int RvoPlanner::planner_id(const Neighbour& neighbour) {
   return id;
 }
 
-void RvoPlanner::release_unseen(long long step) {
+void AvoidancePlanner::release_unseen(long long step) {
   for (std::size_t id = 0; id < slot_robot_.size(); ++id) {
     if (slot_robot_[id] < 0 || seen_step_[id] == step) continue;
     crowd_->set_state(static_cast<int>(id), kFarAway, Eigen::Vector2d::Zero(), 0.0);
@@ -55,8 +55,8 @@ void RvoPlanner::release_unseen(long long step) {
   }
 }
 
-Eigen::Vector2d RvoPlanner::compute(const Observation& observation,
-                                    const std::optional<motion::Waypoint>& target) {
+Eigen::Vector2d AvoidancePlanner::compute(const Observation& observation,
+                                          const std::optional<motion::Waypoint>& target) {
   const motion::RobotState& self = observation.self;
   if (!crowd_) {
     motion::CrowdParams crowd;
@@ -98,6 +98,8 @@ Eigen::Vector2d RvoPlanner::compute(const Observation& observation,
   return crowd_->compute_velocity(self_);
 }
 
-motion::ControlInput RvoPlanner::control_input() const { return crowd_->control_input(self_); }
+motion::ControlInput AvoidancePlanner::control_input() const {
+  return crowd_->control_input(self_);
+}
 
 }  // namespace tcf::agent

@@ -1,5 +1,5 @@
 #pragma once
-// RvoPlanner (Table 5.2 RVO_planner): the robot's collision-free velocity v_opt from its
+// AvoidancePlanner (Table 5.2 RVO_planner): the robot's collision-free velocity v_opt from its
 // goal and the poses and velocities of the robots around it, through the motion library's
 // CrowdPlanner (thesis RVO of Appendix A3, or ORCA). Robots far apart in height (a UAV
 // above a UGV) cannot collide and are left out. The planner holds one agent per robot in
@@ -18,11 +18,11 @@
 
 namespace tcf::agent {
 
-class RvoPlanner {
+class AvoidancePlanner {
  public:
   /// `time_horizon_s` is ORCA's tau (how far ahead collisions are avoided), > 0.
-  RvoPlanner(RobotType type, const RobotTypeParams& params, motion::Planner planner,
-             double time_horizon_s);
+  AvoidancePlanner(RobotType type, const RobotTypeParams& params, motion::Planner planner,
+                   double time_horizon_s);
 
   /// v_opt for step k towards `target` (hold position when nullopt).
   Eigen::Vector2d compute(const Observation& observation,
