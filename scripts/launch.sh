@@ -142,16 +142,20 @@ mkdir -p "$out/logs"
 rm -f "$out/report.json" "$out/trajectory.jsonl" "$out/pids" "$out/dds/agents.xml"
 
 pids=()
+wait_for_exit() {  # tenths of a second at most: returns once none of pids is alive
+  local _ pid alive
+  for _ in $(seq "$1"); do
+    alive=0
+    for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null && alive=1; done
+    [ "$alive" -eq 0 ] && return 0
+    sleep 0.1
+  done
+}
 cleanup() {
   local status=$?
   trap - EXIT INT TERM
   for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
-  for _ in $(seq 20); do
-    local alive=0
-    for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null && alive=1; done
-    [ "$alive" -eq 0 ] && break
-    sleep 0.1
-  done
+  wait_for_exit 20
   for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
   wait 2>/dev/null || true
   hosts_cleanup
@@ -166,11 +170,14 @@ dds_args=(--domain "$domain")
 pdeathsig=()
 command -v setpriv >/dev/null && pdeathsig=(setpriv --pdeathsig TERM)
 labels=()
-start_process() {  # name, command...
+start_process() {  # [--append] name, command... (--append: add to the log, do not replace it)
+  local append=0
+  [ "$1" = --append ] && append=1 && shift
   local label="$1"
   shift
   process_prefix "$label"  # the process's emulated host and DDS configuration, if any
-  "${pdeathsig[@]}" "${PROCESS_PREFIX[@]}" "$@" >"$out/logs/$label.log" 2>&1 &
+  [ "$append" -eq 1 ] || : >"$out/logs/$label.log"
+  "${pdeathsig[@]}" "${PROCESS_PREFIX[@]}" "$@" >>"$out/logs/$label.log" 2>&1 &
   pids+=("$!")
   labels+=("$label")
   echo "$label $!" >>"$out/pids"
@@ -259,13 +266,16 @@ echo "launch: $name, robots [$robots], domain $domain, output $out"
 hosts_setup "$out" $robots
 start_process sim "$bin/sim" "${sim_args[@]}"
 [ "$coordinator_first" -eq 0 ] && start_agents
+# Shows the coordinator's progress (and errors) while it runs, from line $1 of its log.
+follow_coordinator() {
+  coordinator_pid="${pids[-1]}"
+  tail -n "$1" -s 0.2 -f --pid="$coordinator_pid" "$out/logs/coordinator.log" &
+  tail_pid=$!
+  pids+=("$tail_pid")
+  labels+=(tail)
+}
 start_process coordinator "$bin/coordinator" "${coordinator_args[@]}"
-coordinator_pid="${pids[-1]}"
-# Show the coordinator's progress (and errors) while it runs.
-tail -n +1 -s 0.2 -f --pid="$coordinator_pid" "$out/logs/coordinator.log" &
-tail_pid=$!
-pids+=("$tail_pid")
-labels+=(tail)
+follow_coordinator +1
 [ "$coordinator_first" -eq 1 ] && start_agents
 
 # Wait for the coordinator (it ends when the sim sends its last snapshot), bounded. One
@@ -291,23 +301,11 @@ while :; do
   fi
   restarts=$((restarts + 1))
   echo "launch: the coordinator died (exit $coordinator_status); restart $restarts of $max_restarts" >&2
-  "${pdeathsig[@]}" "$bin/coordinator" "${coordinator_args[@]}" --resume >>"$out/logs/coordinator.log" 2>&1 &
-  coordinator_pid=$!
-  pids+=("$coordinator_pid")
-  labels+=("coordinator")
-  echo "coordinator $coordinator_pid" >>"$out/pids"
-  tail -n 0 -s 0.2 -f --pid="$coordinator_pid" "$out/logs/coordinator.log" &
-  tail_pid=$!
-  pids+=("$tail_pid")
-  labels+=(tail)
+  start_process --append coordinator "$bin/coordinator" "${coordinator_args[@]}" --resume
+  follow_coordinator 0
 done
 # The sim and the agents stop by themselves after the last snapshot; give them a moment.
-for _ in $(seq 30); do
-  alive=0
-  for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null && alive=1; done
-  [ "$alive" -eq 0 ] && break
-  sleep 0.1
-done
+wait_for_exit 30
 
 report="$out/report.json"
 if [ ! -f "$report" ]; then
@@ -315,11 +313,13 @@ if [ ! -f "$report" ]; then
   [ "$coordinator_status" -eq 2 ] && exit 2
   exit 1
 fi
-steps="$(sed -n 's/^  "steps": \([0-9]*\),*$/\1/p' "$report")"
-wall="$(sed -n 's/^  "wall_time_s": \([0-9.eE+-]*\),*$/\1/p' "$report")"
+read -r steps wall completed < <(python3 -c 'import json, sys
+r = json.load(open(sys.argv[1]))
+print(r["steps"], r["wall_time_s"], "yes" if r["completed"] is True else "no")' "$report") ||
+  true  # unreadable: reported as not completed below
 rate="$(awk -v s="$steps" -v w="$wall" 'BEGIN { if (w > 0) printf "%.0f", s / w; else print 0 }')"
 echo "launch: step rate $rate steps/s ($steps steps in $wall s); report $report"
-if grep -q '^  "completed": true' "$report"; then
+if [ "$completed" = yes ]; then
   echo "launch: mission completed"
   exit 0
 fi

@@ -8,7 +8,7 @@
 # (docs/benchmarks/build.md).
 set -euo pipefail
 main_packages=(
-  build-essential cmake pkg-config git
+  build-essential cmake pkg-config git python3  # python3: launch.sh reads report.json
   cyclonedds-dev cyclonedds-tools
   libeigen3-dev libapriltag-dev libyaml-cpp-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d406  # Debian 12's OpenCV 4.6
