@@ -1,5 +1,5 @@
-// bench_allocation --fleet: the fleet-scale targets of issue 12 on the missions `tcf generate
-// --tasks T --robots R --seed 11` writes: reading the scenario file (YAML through the
+// bench_allocation --fleet: the fleet-scale targets (docs/benchmarks.md) on the missions `tcf
+// generate --tasks T --robots R --seed 11` writes: reading the scenario file (YAML through the
 // scenario reader), building the allocation problem, and GrdTA through alloc::allocate()
 // as the coordinator's mission planner calls it (target: < 1 s for 1000 x 50 and
 // 4000 x 1000). Each stage: median and best of `rounds` runs, wall and process CPU time.
@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/core/clock.hpp"
 #include "common/core/cpu_time.hpp"
 #include "common/scenario/scenario_io.hpp"
 #include "coordinator/allocation/allocator.hpp"
@@ -30,7 +31,7 @@ nlohmann::json seconds(int rounds, Body&& body) {
     const double c0 = process_cpu_s();
     body();
     cpu.push_back(process_cpu_s() - c0);
-    wall.push_back(std::chrono::duration<double>(Clock::now() - w0).count());
+    wall.push_back(seconds_since(w0));
   }
   std::sort(wall.begin(), wall.end());
   std::sort(cpu.begin(), cpu.end());

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "common/core/clock.hpp"
 #include "common/core/error.hpp"
 #include "common/perception/poi_report.hpp"
 #include "robot_agent/perception/camera_library.hpp"
@@ -75,7 +76,8 @@ int main(int argc, char** argv) {
                  "std dev of its roll, pitch, yaw (rad)");
   std::string sensing = "scenario";
   app.add_option("--sensing", sensing,
-                 "sensing model: scenario (the scenario's), default or ideal (issue 14)")
+                 "sensing model: scenario (the scenario's), default or ideal (lens, blur, gain, "
+                 "noise, pose error)")
       ->check(CLI::IsMember({"scenario", "default", "ideal"}))
       ->capture_default_str();
   app.add_option("--gate", run.observation.evaluation.gate_m, "match gate (m)");
@@ -104,8 +106,7 @@ int main(int argc, char** argv) {
       throw InputError("--period needs --camera");
     }
     const OfflineRunResult r = run_offline(run);
-    const double wall_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall_s = tcf::seconds_since(t0);
     nlohmann::json out = {{"scenario", r.scenario.name},
                           {"method", method},
                           {"noise_sigma_gray", run.observation.render.noise_sigma_gray},

@@ -1,4 +1,4 @@
-// bench_replan: the re-plan targets of issue 11 (docs/benchmarks/replan.md). A mission is
+// bench_replan: the re-plan targets (docs/benchmarks/replan.md). A mission is
 // planned as the coordinator plans it (GrdGenTA, default iterations, seed 1), interrupted with
 // every robot a share of the way through its sequence, robots lost; then
 //   (1) 16T-3R, each of the 3 robots lost in turn: replan() time, target < 20 ms;
@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "bench/replan/mission_state.hpp"
+#include "common/core/clock.hpp"
 #include "common/core/cpu_time.hpp"
 #include "common/core/error.hpp"
 #include "common/scenario/scenario_io.hpp"
@@ -55,7 +56,7 @@ nlohmann::json time_replan(const ReplanRequest& request, int runs, ReplanResult&
     const double c0 = process_cpu_s();
     result = replan(request, rng);
     cpu.push_back((process_cpu_s() - c0) * 1e3);
-    wall.push_back(std::chrono::duration<double>(Clock::now() - w0).count() * 1e3);
+    wall.push_back(tcf::seconds_since(w0) * 1e3);
   }
   return {{"runs", runs}, {"wall_ms", spread(wall)}, {"cpu_ms", spread(cpu)}};
 }
@@ -125,7 +126,7 @@ void compare(nlohmann::json& c, const ReplanRequest& request, const ReplanResult
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "Re-plan benchmarks (issue 11): replan() time on 16T-3R and on 1000 tasks x 50 robots, "
+      "Re-plan benchmarks: replan() time on 16T-3R and on 1000 tasks x 50 robots, "
       "and the re-plan's makespan against a from-scratch plan of the same remainder. Prints "
       "JSON"};
   std::string scenario_path = std::string(TCF_SOURCE_DIR) + "/configs/scenarios/16T-3R.yaml";

@@ -1,10 +1,13 @@
 #include "coordinator/mission/coordinator.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <set>
 
+#include "common/core/clock.hpp"
 #include "common/core/error.hpp"
 #include "common/dds/log.hpp"
 #include "common/dds/shutdown.hpp"
@@ -22,18 +25,21 @@ namespace tcf::mission {
 using Clock = std::chrono::steady_clock;
 
 namespace {
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+// A queued request whose hold has not come within this many sim steps is asked for again:
+// the sim keeps only the newest sim/control sample, so a release it had not read yet can
+// overtake the request. It holds at the first step after it read one, so a few steps
+// without a hold mean the request was overtaken; asking twice costs at most an empty hold.
+constexpr long long kHoldRequestRetrySteps = 5;
+// At a hold, wait at most this long for the POI estimates the truth says the agents wrote.
+// They were written before the step was answered and normally arrive within milliseconds;
+// 10 s covers a loaded machine, after which the hold goes on without the missing ones.
+constexpr double kEstimatesTimeoutS = 10.0;
+// At the end, statuses and detections travel apart from the sim's last snapshot: they get
+// at least kDrainSettleS to come in and at most kDrainTimeoutS, so one that never comes
+// (its writer died) does not keep the report from being written.
+constexpr double kDrainSettleS = 0.3;
+constexpr double kDrainTimeoutS = 2.0;
 
-std::string join(const std::vector<int>& ids) {
-  std::string out;
-  for (const int id : ids) {
-    if (!out.empty()) out += ", ";
-    out += fmt::format("{}", id);
-  }
-  return out;
-}
 }  // namespace
 
 struct Coordinator::Impl {
@@ -66,7 +72,7 @@ struct Coordinator::Impl {
         log::error(
             "robots {} did not announce on fleet/announce within {} s (are their "
             "robot_agent processes running in this DDS domain?)",
-            join(missing), config.announce_timeout_s);
+            fmt::join(missing, ", "), config.announce_timeout_s);
         return false;
       }
       waitset.wait(std::chrono::duration<double>(0.2));
@@ -82,7 +88,8 @@ struct Coordinator::Impl {
         alloc::to_string(a.algorithm), a.allocated_tasks, mission().tasks.size(), a.total_cost,
         a.objective_value, a.makespan_s, a.runtime_s);
     for (const alloc::RobotPlan& plan : a.robots) {
-      log::info("  r{}: [{}] u = {:.2f} m", plan.robot_id, join(plan.task_ids), plan.usage);
+      log::info("  r{}: [{}] u = {:.2f} m", plan.robot_id, fmt::join(plan.task_ids, ", "),
+                plan.usage);
     }
     online.tracker().set_plan(planner.plan_id(), planner.sequences());
   }
@@ -111,7 +118,8 @@ struct Coordinator::Impl {
     // A request sample can be overtaken by a release the sim had not read yet (it keeps the
     // newest control sample only): ask again when no hold came within a few steps.
     const auto& truth = monitor.truth();
-    if (online.has_queued() && truth && !truth->hold && truth->step > hold_requested_at + 5) {
+    if (online.has_queued() && truth && !truth->hold &&
+        truth->step > hold_requested_at + kHoldRequestRetrySteps) {
       channels.request_hold(planner.plan_id());
       hold_requested_at = truth->step;
     }
@@ -131,9 +139,9 @@ struct Coordinator::Impl {
         }
       }
       if (!missing) return;
-      if (seconds_since(start) > 10.0 || dds::stop_requested()) {
-        log::error("step {}: POI estimates still missing after 10 s; going on without them",
-                   truth.step);
+      if (seconds_since(start) > kEstimatesTimeoutS || dds::stop_requested()) {
+        log::error("step {}: POI estimates still missing after {} s; going on without them",
+                   truth.step, kEstimatesTimeoutS);
         return;
       }
       waitset.wait(std::chrono::duration<double>(0.05));
@@ -165,7 +173,7 @@ struct Coordinator::Impl {
           outcome.record.added.size(), outcome.record.cancelled.size(),
           outcome.record.unallocatable.size(), outcome.record.runtime_s * 1e3);
       for (const auto& [robot, ids] : outcome.sequences) {
-        log::info("  r{}: [{}]", robot, join(ids));
+        log::info("  r{}: [{}]", robot, fmt::join(ids, ", "));
       }
     }
     for (const TaskRequestReplyOut& reply : outcome.replies) online.remember_reply(reply);
@@ -186,7 +194,8 @@ struct Coordinator::Impl {
     }
     if (silent.empty() || silent == declared_lost) return;
     declared_lost = silent;
-    log::error("fleet/state liveliness of robots [{}] ended: reporting them lost", join(silent));
+    log::error("fleet/state liveliness of robots [{}] ended: reporting them lost",
+               fmt::join(silent, ", "));
     channels.declare_lost(planner.plan_id(), silent);
   }
 
@@ -239,8 +248,7 @@ struct Coordinator::Impl {
         log::error("{}", reason);
         planner.publish_status({tcf_msg_MISSION_ABORTED, tracker.done_count(), reason});
       }
-      if (std::chrono::duration<double>(Clock::now() - last_progress).count() >=
-          config.progress_period_s) {
+      if (seconds_since(last_progress) >= config.progress_period_s) {
         print_progress(start);
         last_progress = Clock::now();
       }
@@ -248,8 +256,7 @@ struct Coordinator::Impl {
       if (seconds_since(start) >= config.mission_timeout_s) {
         return fmt::format("mission timeout of {} s", config.mission_timeout_s);
       }
-      if (std::chrono::duration<double>(Clock::now() - last_truth_change).count() >=
-          config.silence_timeout_s) {
+      if (seconds_since(last_truth_change) >= config.silence_timeout_s) {
         return fmt::format("no progress from the sim for {} s", config.silence_timeout_s);
       }
     }
@@ -258,9 +265,9 @@ struct Coordinator::Impl {
   // Statuses travel separately from the sim's snapshot: give the last ones a moment.
   void drain() {
     const auto start = Clock::now();
-    while (seconds_since(start) < 2.0 && !dds::stop_requested()) {
+    while (seconds_since(start) < kDrainTimeoutS && !dds::stop_requested()) {
       monitor.poll(&online.tracker());
-      if (seconds_since(start) < 0.3) {  // estimates and statuses still in flight
+      if (seconds_since(start) < kDrainSettleS) {  // estimates and statuses still in flight
         waitset.wait(std::chrono::duration<double>(0.05));
         continue;
       }
