@@ -12,8 +12,6 @@ namespace tcf::motion {
 
 namespace {
 
-constexpr double kEpsilon = 1e-5;  // RVO2's RVO_EPSILON: collinear tolerance of the partition
-
 // > 0 if c is left of the directed line a -> b.
 double left_of(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
   return det2(a - c, b - a);
@@ -76,9 +74,9 @@ int ObstacleSet::build(const std::vector<int>& edges) {
       const ObstacleVertex& c = vertices_[static_cast<std::size_t>(edges[j])];
       const double l1 = left_of(a.point, b, c.point);
       const double l2 = left_of(a.point, b, vertices_[static_cast<std::size_t>(c.next)].point);
-      if (l1 >= -kEpsilon && l2 >= -kEpsilon) {
+      if (l1 >= -kRvoEpsilon && l2 >= -kRvoEpsilon) {
         ++left;
-      } else if (l1 <= kEpsilon && l2 <= kEpsilon) {
+      } else if (l1 <= kRvoEpsilon && l2 <= kRvoEpsilon) {
         ++right;
       } else {
         ++left;
@@ -107,9 +105,9 @@ int ObstacleSet::build(const std::vector<int>& edges) {
     const Eigen::Vector2d c2 = vertices_[static_cast<std::size_t>(e2)].point;
     const double l1 = left_of(a, b, c1);
     const double l2 = left_of(a, b, c2);
-    if (l1 >= -kEpsilon && l2 >= -kEpsilon) {
+    if (l1 >= -kRvoEpsilon && l2 >= -kRvoEpsilon) {
       left_edges.push_back(e);
-    } else if (l1 <= kEpsilon && l2 <= kEpsilon) {
+    } else if (l1 <= kRvoEpsilon && l2 <= kRvoEpsilon) {
       right_edges.push_back(e);
     } else {
       // Split edge e where it crosses the line: a new (convex, straight) vertex between.

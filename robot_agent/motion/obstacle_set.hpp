@@ -11,6 +11,10 @@
 
 namespace tcf::motion {
 
+/// RVO2's RVO_EPSILON: the collinear tolerance of the obstacle partition and of ORCA's
+/// "already covered" test of obstacle lines.
+inline constexpr double kRvoEpsilon = 1e-5;
+
 /// One polygon vertex and the edge from it to its successor.
 struct ObstacleVertex {
   Eigen::Vector2d point = Eigen::Vector2d::Zero();

@@ -3,11 +3,11 @@
 #include <cmath>
 #include <limits>
 
+#include "robot_agent/motion/obstacle_set.hpp"
+
 namespace tcf::motion {
 
 namespace {
-
-constexpr double kEpsilon = 1e-5;  // RVO2's tolerance of the "already covered" test
 
 Eigen::Vector2d perp(const Eigen::Vector2d& v) { return {-v.y(), v.x()}; }
 
@@ -43,10 +43,10 @@ std::size_t obstacle_half_planes(const ObstacleSet& obstacles,
     // Skip an edge whose cut-off disc centres both lie beyond a half-plane already made.
     bool covered = false;
     for (std::size_t j = 0; j < count && !covered; ++j) {
-      covered =
-          det2(inv_horizon * rel1 - out[j].point, out[j].direction) - inv_horizon * r >=
-              -kEpsilon &&
-          det2(inv_horizon * rel2 - out[j].point, out[j].direction) - inv_horizon * r >= -kEpsilon;
+      covered = det2(inv_horizon * rel1 - out[j].point, out[j].direction) - inv_horizon * r >=
+                    -kRvoEpsilon &&
+                det2(inv_horizon * rel2 - out[j].point, out[j].direction) - inv_horizon * r >=
+                    -kRvoEpsilon;
     }
     if (covered) continue;
     const double dist_sq1 = rel1.squaredNorm();
