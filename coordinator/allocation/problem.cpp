@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "common/core/error.hpp"
+#include "coordinator/allocation/environment_legs.hpp"
 
 namespace tcf::alloc {
 
@@ -126,7 +127,11 @@ AllocationProblem::AllocationProblem(const Scenario& scenario, const ProblemOpti
       for (int j = 0; j < n; ++j) start_distance_[i * n + j] = planar(start_xy_[i], task_xy_[j]);
     }
   }
-  if (options.legs) use_leg_distances(options.legs->distances(scenario));
+  if (options.legs) {
+    use_leg_distances(options.legs->distances(scenario));
+  } else if (!scenario.environment.empty()) {
+    use_leg_distances(EnvironmentLegs(scenario).distances(scenario));
+  }
   suitability_ = scenario.suitability;
   for (int r = 0; r < kRobotTypeCount; ++r) {
     for (int t = 0; t < kTaskTypeCount; ++t) {

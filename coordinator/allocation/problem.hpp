@@ -85,6 +85,9 @@ class LegModel {
   virtual ~LegModel() = default;
   /// Tables for the scenario's robots and tasks, in scenario order.
   virtual LegDistances distances(const Scenario& scenario) const = 0;
+  /// Length of the path a robot of `type` travels between two places, m (infinity: none).
+  virtual double travel_m(const Scenario& scenario, RobotType type, const Eigen::Vector3d& from,
+                          const Eigen::Vector3d& to) const = 0;
 };
 
 /// How the problem is built from a scenario.
@@ -95,7 +98,9 @@ struct ProblemOptions {
   std::optional<double> min_suitability;
   /// Work committed before this problem's sequences begin (re-planning); default none.
   CommittedWork committed = {};
-  /// Planned path lengths (obstacles); null: planar distances (eq. 3.9), one class.
+  /// Planned path lengths (obstacles); null: planar distances (eq. 3.9), one class, or, when
+  /// the scenario has obstacles or a map, a leg model made for this problem alone (callers
+  /// that build many problems keep one: leg_model_for(), environment_legs.hpp).
   std::shared_ptr<const LegModel> legs = {};
 };
 

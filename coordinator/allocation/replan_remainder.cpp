@@ -88,6 +88,7 @@ Remainder build_remainder(const ReplanRequest& request) {
   out.scenario.suitability = s.suitability;
   out.scenario.robot_types = s.robot_types;
   out.scenario.return_to_start = s.return_to_start;
+  out.scenario.environment = s.environment;
   ProblemOptions remainder_options = options;
   CommittedWork& committed = remainder_options.committed;
   committed = CommittedWork{};
@@ -101,7 +102,10 @@ Remainder build_remainder(const ReplanRequest& request) {
     double usage = live.usage_m, ready = 0.0;
     robot.start = live.position_m;
     if (f >= 0) {  // eq. 3.8: the leg to the frozen task and its cost are committed
-      const double work = planar(live.position_m, s.tasks[f].location) + s.tasks[f].cost;
+      const double leg_m =
+          options.legs ? options.legs->travel_m(s, robot.type, live.position_m, s.tasks[f].location)
+                       : planar(live.position_m, s.tasks[f].location);
+      const double work = leg_m + s.tasks[f].cost;
       usage += work;
       ready = work / speed;
       ready_of_task[f] = ready;
@@ -174,8 +178,11 @@ Remainder build_remainder(const ReplanRequest& request) {
         suitable = suitable || ok_type;
         if (!ok_type || !ok_list) continue;
         both = true;
-        const double alone = planar(robot.start, task.location) + task.cost +
-                             (s.return_to_start ? planar(task.location, robot.start) : 0.0);
+        const auto leg_m = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+          return options.legs ? options.legs->travel_m(s, robot.type, a, b) : planar(a, b);
+        };
+        const double alone = leg_m(robot.start, task.location) + task.cost +
+                             (s.return_to_start ? leg_m(task.location, robot.start) : 0.0);
         fits = fits || !options.constraints.capacity || alone <= robot.capacity;  // eq. 3.14
       }
       if (out.scenario.robots.empty()) {

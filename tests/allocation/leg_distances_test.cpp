@@ -62,6 +62,10 @@ class StretchedLegs : public LegModel {
     if (edit) edit(tables);
     return tables;
   }
+  double travel_m(const Scenario&, RobotType, const Eigen::Vector3d& from,
+                  const Eigen::Vector3d& to) const override {
+    return planar(from, to);
+  }
   std::function<void(LegDistances&)> edit;
 
  private:
