@@ -116,6 +116,24 @@ TEST(CrowdObstacles, AnAgentDrivenAtAWallStopsAtItsRadius) {
   }
 }
 
+TEST(CrowdObstacles, ADifferentialDriveAgentKeepsOffTheWallsOfACorridorBend) {
+  // ORCA's differential-drive adaptation (heading strip as two more hard half-planes, the
+  // obstacle ones after them): an L-shaped bend, goal round the corner; the agent slides
+  // along the outer wall and round the corner.
+  CrowdScenario s;
+  s.obstacles = {rect(-10, 1, 1, 2), rect(-10, -2, 4, -1), rect(1, 1, 2, 10), rect(4, -2, 5, 10)};
+  CrowdAgentSpec a = agent({-8, 0}, {3, 8}, 0.4, Planner::kOrca);
+  a.params.model = KinematicModel::kDifferentialDrive;
+  a.params.max_yaw_rate_radps = 1.82;
+  s.agents = {a};
+  CrowdRunOptions o;
+  o.steps_max = 400;
+  const CrowdRunResult r = run_crowd(s, o);
+  EXPECT_TRUE(r.all_arrived);
+  EXPECT_EQ(r.obstacle_violations, 0);
+  EXPECT_GE(r.min_obstacle_clearance_m, -1e-6);
+}
+
 TEST(CrowdObstacles, ObstaclesOutOfRangeLeaveTheTrajectoryBitIdentical) {
   CrowdScenario s = circle_scenario(20, Planner::kOrca);
   CrowdRunOptions o;
