@@ -55,13 +55,16 @@ TEST(Rvo2Examples, RoadmapEveryoneArrivesWithoutTouchingAgentsOrObstacles) {
   EXPECT_GE(r.min_separation_m, 4.0);
 }
 
-TEST(Rvo2Examples, TheSameSeedGivesTheSameRunAnotherSeedAnotherRun) {
+TEST(Rvo2Examples, TheSameSeedGivesTheSameRunOnOneOrTwoThreadsAnotherSeedAnotherRun) {
   CrowdRunOptions o;
   o.record = true;
   o.steps_max = 200;
   CrowdScenario s = blocks_scenario(Planner::kOrca);
   const CrowdRunResult a = run_crowd(s, o), b = run_crowd(s, o);
   EXPECT_EQ(a.trajectory, b.trajectory);
+  o.threads = 2;  // the parallel step reads the same obstacle partition
+  EXPECT_EQ(run_crowd(s, o).trajectory, a.trajectory);
+  o.threads = 1;
   s.seed = 2;
   const CrowdRunResult c = run_crowd(s, o);
   EXPECT_NE(a.trajectory, c.trajectory);  // the 1e-4 m/s perturbation is drawn from the seed
