@@ -80,11 +80,12 @@ TEST(Rvo2Examples, ThesisRvoKeepsOutOfTheObstacles) {
   EXPECT_EQ(r.obstacle_violations, 0);
 }
 
-// Two agents meet head-on in a corridor 2.5 diameters wide (walls 1 m thick, 20 m long).
+// Two agents of radius 0.5 m meet head-on in a corridor 2.1 m wide (4.2 radii: 5 % more than
+// two side by side need; walls 1 m thick, 20 m long).
 CrowdScenario corridor(Planner planner) {
   CrowdScenario s;
   s.name = "corridor";
-  const double radius = 0.5, half_width = 1.25;
+  const double radius = 0.5, half_width = 1.05;
   s.obstacles = {rect(-10, half_width, 10, half_width + 1),
                  rect(-10, -half_width - 1, 10, -half_width)};
   s.agents = {agent({-9, 0}, {9, 0}, radius, planner), agent({9, 0}, {-9, 0}, radius, planner)};
