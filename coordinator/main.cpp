@@ -10,8 +10,11 @@
 #include "common/core/error.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/process.hpp"
+#include "common/environment/environment_validate.hpp"
+#include "common/motion/task_waypoints.hpp"
 #include "common/perception/poi_report.hpp"
 #include "coordinator/allocation/allocator.hpp"
+#include "coordinator/allocation/environment_legs.hpp"
 #include "coordinator/mission/coordinator.hpp"
 
 int main(int argc, char** argv) {
@@ -101,6 +104,10 @@ int main(int argc, char** argv) {
     // deadlock robots whose orders were never checked against each other.
     if (!config.allocation.problem.constraints.prerequisites) {
       for (tcf::Task& task : scenario.tasks) task.prerequisites.clear();
+    }
+    if (!scenario.environment.empty()) {  // reachable tasks, robots clear of obstacles
+      tcf::environment::validate_environment(scenario, tcf::motion::task_waypoints(scenario));
+      config.allocation.problem.legs = tcf::alloc::leg_model_for(scenario);  // kept for re-plans
     }
     if (print_robots) {
       for (std::size_t i = 0; i < scenario.robots.size(); ++i) {

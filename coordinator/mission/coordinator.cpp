@@ -361,6 +361,7 @@ struct Coordinator::Impl {
     in.seed = config.seed;
     in.coordinator_restarts = header.restarts;
     in.constraints = config.allocation.problem.constraints;
+    in.legs = config.allocation.problem.legs.get();
     in.wall_time_s = wall_time_s;
     in.announce_wall_s = announce_wall_s;
     in.end_reason = reason;

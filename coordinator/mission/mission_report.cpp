@@ -95,18 +95,19 @@ json make_report(const ReportInputs& in) {
     actual_max = std::max(actual_max, actual);
     const bool lost =
         std::binary_search(in.lost_robots.begin(), in.lost_robots.end(), plan.robot_id);
-    robots.push_back({{"id", plan.robot_id},
-                      {"type", to_string(robot.type)},
-                      {"sequence", plan.task_ids},
-                      {"planned_usage", plan.usage},
-                      {"planned_path_usage", path_usage(scenario, plan.robot_id, plan.task_ids)},
-                      {"actual_usage", actual},
-                      {"travelled_m", travelled},
-                      {"tasks_done", done},
-                      {"lost", lost},
-                      {"unfinished_tasks", tracker.unfinished_of(plan.robot_id)},
-                      {"final_sequence", tracker.sequence_of(plan.robot_id)},
-                      {"planned_finish_s", plan.finish_s}});
+    robots.push_back(
+        {{"id", plan.robot_id},
+         {"type", to_string(robot.type)},
+         {"sequence", plan.task_ids},
+         {"planned_usage", plan.usage},
+         {"planned_path_usage", path_usage(scenario, plan.robot_id, plan.task_ids, in.legs)},
+         {"actual_usage", actual},
+         {"travelled_m", travelled},
+         {"tasks_done", done},
+         {"lost", lost},
+         {"unfinished_tasks", tracker.unfinished_of(plan.robot_id)},
+         {"final_sequence", tracker.sequence_of(plan.robot_id)},
+         {"planned_finish_s", plan.finish_s}});
   }
 
   json tasks = json::array();

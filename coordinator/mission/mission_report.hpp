@@ -35,7 +35,8 @@ struct ReportInputs {
   std::vector<perception::PoiEstimate> poi_estimates;  ///< every robot's, all tags
   /// Every raw detection (robot_id, step, tag_id, position_m); reported by step, then robot.
   std::vector<perception::RawObservation> poi_detections;
-  std::vector<Poi> ground_truth_pois;  ///< to evaluate the fused map against (may be empty)
+  std::vector<Poi> ground_truth_pois;     ///< to evaluate the fused map against (may be empty)
+  const alloc::LegModel* legs = nullptr;  ///< planned paths between tasks (obstacles), or null
 };
 
 nlohmann::json make_report(const ReportInputs& in);
