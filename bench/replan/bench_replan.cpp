@@ -21,6 +21,7 @@
 #include "common/core/error.hpp"
 #include "common/scenario/scenario_io.hpp"
 #include "coordinator/allocation/allocator.hpp"
+#include "coordinator/allocation/environment_legs.hpp"
 #include "coordinator/allocation/generator.hpp"
 #include "coordinator/allocation/replan.hpp"
 #include "coordinator/allocation/replan_remainder.hpp"
@@ -139,6 +140,8 @@ int main(int argc, char** argv) {
                  "ReplanRequest::makespan_f_tolerance (< 0: no makespan polish)")
       ->capture_default_str();
   app.add_option("--scenario", scenario_path, "The small scenario")->capture_default_str();
+  std::string campus_path = std::string(TCF_SOURCE_DIR) + "/configs/scenarios/campus.yaml";
+  app.add_option("--campus", campus_path, "The scenario with obstacles")->capture_default_str();
   app.add_option("--runs", runs, "Timed runs per 16T-3R case")->check(CLI::PositiveNumber);
   app.add_option("--large-runs", large_runs, "Timed runs of the 1000 x 50 case")
       ->check(CLI::PositiveNumber);
@@ -171,6 +174,27 @@ int main(int argc, char** argv) {
     out["16t_3r"] = {{"cases", cases},
                      {"target_wall_ms_at_most", 20.0},
                      {"median_wall_ms_at_40_percent", spread(worst_ms)}};
+
+    // The campus (buildings, a no-fly zone, UAVs and UGVs): re-plans on planned path lengths
+    // with the coordinator's one leg model, each robot lost in turn at 40 %.
+    const Scenario campus = load_scenario(campus_path);
+    const Plan campus_plan = coordinator_plan(campus);
+    const auto campus_legs = leg_model_for(campus);
+    nlohmann::json campus_cases = nlohmann::json::array();
+    std::vector<double> campus_ms;
+    for (const Robot& lost : campus.robots) {
+      ReplanRequest request = interrupt(campus, campus_plan, 0.4, {lost.id});
+      request.problem.legs = campus_legs;
+      ReplanResult result;
+      nlohmann::json c = {{"lost", {lost.id}}, {"share_done_per_robot", 0.4}};
+      c["time"] = time_replan(request, runs, result);
+      c["result"] = describe(request, result);
+      campus_ms.push_back(c["time"]["wall_ms"]["median"]);
+      campus_cases.push_back(c);
+    }
+    out["campus"] = {{"cases", campus_cases},
+                     {"target_wall_ms_at_most", 50.0},
+                     {"median_wall_ms", spread(campus_ms)}};
 
     // (2) 1000 x 50 as `tcf generate --tasks 1000 --robots 50 --seed 11`, 10 robots lost
     // (every fifth), 30 % of every sequence done.

@@ -36,18 +36,31 @@ const environment::PathPlanner& EnvironmentLegs::planner(RobotType type) const {
   return *classes_[class_of_type_[static_cast<int>(type)]].planner;
 }
 
-const std::vector<double>& EnvironmentLegs::task_table(
-    Class& cls, const std::vector<Eigen::Vector2d>& tasks_xy) const {
-  if (cls.tasks_xy != tasks_xy || cls.task_task_m.size() != tasks_xy.size() * tasks_xy.size()) {
-    const environment::PathCostTable table(*cls.planner, tasks_xy, threads_);
-    const std::size_t n = tasks_xy.size();
-    cls.task_task_m.assign(n * n, 0.0);
-    for (std::size_t a = 0; a < n; ++a) {
-      for (std::size_t b = 0; b < n; ++b) cls.task_task_m[a * n + b] = table.length_m(a, b);
-    }
-    cls.tasks_xy = tasks_xy;
+std::vector<double> EnvironmentLegs::task_table(Class& cls,
+                                                const std::vector<Eigen::Vector2d>& xy) const {
+  bool all_known = true;
+  for (const Eigen::Vector2d& p : xy) {
+    if (cls.index_of.contains({p.x(), p.y()})) continue;
+    all_known = false;
+    cls.index_of.emplace(std::make_pair(p.x(), p.y()), cls.known_xy.size());
+    cls.known_xy.push_back(p);
   }
-  return cls.task_task_m;
+  const std::size_t known = cls.known_xy.size();
+  if (!all_known || cls.known_m.size() != known * known) {
+    const environment::PathCostTable table(*cls.planner, cls.known_xy, threads_);
+    cls.known_m.assign(known * known, 0.0);
+    for (std::size_t a = 0; a < known; ++a) {
+      for (std::size_t b = 0; b < known; ++b) cls.known_m[a * known + b] = table.length_m(a, b);
+    }
+  }
+  const std::size_t n = xy.size();
+  std::vector<std::size_t> index(n);
+  for (std::size_t j = 0; j < n; ++j) index[j] = cls.index_of.at({xy[j].x(), xy[j].y()});
+  std::vector<double> out(n * n);
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = 0; b < n; ++b) out[a * n + b] = cls.known_m[index[a] * known + index[b]];
+  }
+  return out;
 }
 
 LegDistances EnvironmentLegs::distances(const Scenario& scenario) const {

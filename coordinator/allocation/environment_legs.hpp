@@ -2,11 +2,14 @@
 // The allocation's leg lengths in a world with obstacles: the planned path of each robot's
 // class (common/environment), not eq. 3.9's straight line. Built once per mission (the
 // coordinator keeps it for every re-plan, tcf allocate builds the same), it plans each class's
-// table of places on both cores and keeps it: a problem over the same places (the mission,
-// a re-plan's remainder) reuses the task-to-task lengths and plans only the new starts.
+// table of task places on both cores and keeps it: a problem over known places (the mission,
+// a re-plan's remainder) reads the task-to-task lengths from it, one with new places (an added
+// task) plans the table again over old and new, and only the robots' starts are planned per
+// problem.
 #include <map>
 #include <memory>
 #include <mutex>
+#include <utility>
 #include <vector>
 
 #include "common/environment/path_planner.hpp"
@@ -32,12 +35,13 @@ class EnvironmentLegs : public LegModel {
   struct Class {
     environment::RobotClass robot;
     std::unique_ptr<environment::PathPlanner> planner;
-    // Task-to-task lengths of the last task list asked about, row-major.
-    std::vector<Eigen::Vector2d> tasks_xy;
-    std::vector<double> task_task_m;
+    // Every task place asked about so far, its index in the table, and the table (row-major).
+    std::vector<Eigen::Vector2d> known_xy;
+    std::map<std::pair<double, double>, std::size_t> index_of;
+    std::vector<double> known_m;
   };
   int class_of(const Scenario& scenario, RobotType type) const;
-  const std::vector<double>& task_table(Class& cls, const std::vector<Eigen::Vector2d>& xy) const;
+  std::vector<double> task_table(Class& cls, const std::vector<Eigen::Vector2d>& xy) const;
 
   int threads_;
   mutable std::mutex mutex_;            // distances() may be asked from several threads
