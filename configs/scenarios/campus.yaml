@@ -26,7 +26,7 @@ tasks:
   - {id: 2, type: B, location: [-19, 1], cost: 0, width_m: 2}
   - {id: 3, type: B, location: [11, -12], cost: 0, width_m: 2}
   - {id: 4, type: B, location: [-8.5, -1], cost: 0, width_m: 2}
-  - {id: 5, type: C, location: [10, 0], cost: 24, side_m: 4, swath_m: 0.8, height_m: 2}
+  - {id: 5, type: C, location: [12, 0], cost: 24, side_m: 4, swath_m: 0.8, height_m: 2}
   - {id: 6, type: C, location: [-19, -3], cost: 24, side_m: 4, swath_m: 0.8, height_m: 2}
   - {id: 7, type: D, location: [0, -20], cost: 12, side_m: 3}
   - {id: 8, type: D, location: [-2, 22], cost: 12, side_m: 3}
