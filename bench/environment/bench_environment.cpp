@@ -6,13 +6,15 @@
 //   (2) a campus of 100 buildings (seeded convex polygons, rotated, not overlapping) in
 //       250 x 250 m; target < 0.5 s for planner -> PathCostTable.
 // Each is timed (wall, steady clock) with 2 threads and with 1; the two tables must be
-// equal element for element (thread-count independence). Prints one JSON object.
+// equal element for element (thread-count independence). Wall times (steady clock) and
+// the process's CPU time (all threads) of planner + table. Prints one JSON object.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "common/core/cpu_time.hpp"
 #include "common/core/rng.hpp"
 #include "common/environment/grid_polygons.hpp"
 #include "common/environment/path_cost_table.hpp"
@@ -90,11 +92,13 @@ std::vector<Eigen::Vector2d> free_places(const ObstacleSet& obstacles, Rng& rng,
 nlohmann::json time_costs(const ObstacleSet& obstacles, const std::vector<Eigen::Vector2d>& places,
                           int threads, std::vector<double>& flat) {
   const auto start = Clock::now();
+  const double cpu_start_s = process_cpu_s();
   const PathPlanner planner(obstacles);
   const double planner_ms = ms_since(start);
   const auto table_start = Clock::now();
   const PathCostTable table(planner, places, threads);
   const double table_ms = ms_since(table_start);
+  const double cpu_ms = (process_cpu_s() - cpu_start_s) * 1e3;
   flat.clear();
   std::size_t unreachable = 0;
   for (std::size_t i = 0; i < table.size(); ++i) {
@@ -107,6 +111,7 @@ nlohmann::json time_costs(const ObstacleSet& obstacles, const std::vector<Eigen:
           {"planner_ms", planner_ms},
           {"table_ms", table_ms},
           {"total_ms", planner_ms + table_ms},
+          {"cpu_ms", cpu_ms},
           {"graph_vertices", planner.graph().vertices().size()},
           {"graph_edges", planner.graph().edge_count()},
           {"unreachable_pairs", unreachable}};
