@@ -5,6 +5,7 @@
 
 #include "common/core/rng.hpp"
 #include "common/environment/obstacle_set.hpp"
+#include "common/scenario/occupancy_map.hpp"
 
 namespace tcf::environment {
 namespace {
@@ -54,6 +55,21 @@ TEST(GridRectangles, cover_exactly_the_occupied_cells_of_a_random_grid) {
           << column << "," << row;
     }
   }
+}
+
+TEST(GridRectangles, the_shipped_warehouse_map_is_its_four_walls_and_eight_shelves) {
+  const OccupancyGrid grid =
+      load_occupancy_map(std::filesystem::path(TCF_SOURCE_DIR) / "configs/maps/warehouse-map.yaml");
+  ASSERT_EQ(grid.width_cells, 600);
+  ASSERT_EQ(grid.height_cells, 400);
+  const auto rectangles = grid_rectangles(grid);
+  EXPECT_EQ(rectangles.size(), 12u);
+  // The shelf x 3-12, y 3-4 (flipped from the image's top-down rows).
+  const bool shelf = std::any_of(rectangles.begin(), rectangles.end(), [](const auto& r) {
+    return (r[0] - Eigen::Vector2d(3, 3)).norm() < 1e-9 &&
+           (r[2] - Eigen::Vector2d(12, 4)).norm() < 1e-9;
+  });
+  EXPECT_TRUE(shelf);
 }
 
 }  // namespace
