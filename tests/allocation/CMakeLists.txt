@@ -12,6 +12,7 @@ add_executable(allocation_cli_tests cli_checks.cpp)
 target_link_libraries(allocation_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(allocation_cli_tests PRIVATE
   TCF_CLI_PATH="$<TARGET_FILE:tcf>"
+  TCF_COORDINATOR_PATH="$<TARGET_FILE:coordinator>"
   TCF_ALLOCATION_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-add_dependencies(allocation_cli_tests tcf)
+add_dependencies(allocation_cli_tests tcf coordinator)
 gtest_discover_tests(allocation_cli_tests PROPERTIES TIMEOUT 120 LABELS "allocation;cli")

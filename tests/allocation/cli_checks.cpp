@@ -14,6 +14,7 @@
 namespace {
 
 const std::string kTcf = TCF_CLI_PATH;
+const std::string kCoordinator = TCF_COORDINATOR_PATH;
 const std::string kScenarios = std::string(TCF_SOURCE_DIR) + "/configs/scenarios/";
 const std::string kEil51 = std::string(TCF_ALLOCATION_DATA_DIR) + "/eil51.tsp";
 
@@ -30,19 +31,21 @@ std::string slurp(const std::filesystem::path& path) {
   return text.str();
 }
 
-Outcome run(const std::string& args) {
+Outcome run_program(const std::string& program, const std::string& args) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("tcf_alloc_cli_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto out = dir / "out", err = dir / "err";
   const int status =
-      std::system((kTcf + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
+      std::system((program + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
   Outcome r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(out);
   r.err = slurp(err);
   return r;
 }
+
+Outcome run(const std::string& args) { return run_program(kTcf, args); }
 
 TEST(allocation_cli, allocate_json_has_the_documented_keys_and_table_3_5_values) {
   const Outcome r = run("allocate " + kScenarios +
@@ -130,3 +133,18 @@ TEST(allocation_cli, import_tsplib_names_file_and_line_of_bad_input) {
 }
 
 }  // namespace
+
+// A world with obstacles: tcf allocate prints the plan the coordinator flies (the same
+// planned path lengths, the same objective), and it is not the open plane's.
+TEST(allocation_cli, allocate_on_obstacles_matches_the_coordinators_plan) {
+  const std::string campus = kScenarios + "campus.yaml";
+  const Outcome tcf = run("allocate " + campus + " -a grdgenta --json");
+  ASSERT_EQ(tcf.code, 0) << tcf.err;
+  const Outcome coordinator = run_program(kCoordinator, "--scenario " + campus + " --plan-only");
+  ASSERT_EQ(coordinator.code, 0) << coordinator.err;
+  const auto plan = nlohmann::json::parse(tcf.out);
+  const auto line = nlohmann::json::parse(coordinator.out);
+  EXPECT_EQ(plan["objective_value"].get<double>(), line["objective"].get<double>());
+  EXPECT_EQ(plan["allocated_tasks"].get<int>(), line["allocated"].get<int>());
+  EXPECT_EQ(plan["makespan_s"].get<double>(), line["planned_makespan_s"].get<double>());
+}

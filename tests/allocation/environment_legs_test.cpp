@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "common/scenario/scenario_io.hpp"
 #include "coordinator/allocation/allocator.hpp"
 #include "tests/allocation/random_scenarios.hpp"
 
@@ -90,6 +91,31 @@ TEST(EnvironmentLegs, AModelGivenOrMadeGivesTheSamePlan) {
     EXPECT_EQ(with_model.robots[i].usage, without.robots[i].usage);
   }
   EXPECT_EQ(leg_model_for(Scenario{}), nullptr);  // the open plane: planar legs
+}
+
+// The shipped campus: the coordinator's one model (kept for re-plans) and a model made per
+// problem give the same tables and the same plan.
+TEST(EnvironmentLegs, ShippedCampusPlansTheSameWithAKeptModel) {
+  const Scenario s = load_scenario(std::string(TCF_ALLOCATION_DATA_DIR) +
+                                   "/../../../configs/scenarios/campus.yaml");
+  AllocatorOptions kept;
+  kept.problem.legs = leg_model_for(s);
+  AllocatorOptions made = kept;
+  made.problem.legs = nullptr;
+  Rng a(1), b(1);
+  EXPECT_EQ(allocate(s, kept, a).objective_value, allocate(s, made, b).objective_value);
+  const LegDistances first = kept.problem.legs->distances(s);
+  const LegDistances fresh = EnvironmentLegs(s).distances(s);
+  EXPECT_EQ(first.start_task_m, fresh.start_task_m);
+  EXPECT_EQ(first.task_task_m, fresh.task_task_m);
+  const std::size_t n = s.tasks.size();
+  for (std::size_t j = 0; j < n; ++j) {  // validate_environment: someone reaches every task
+    bool reached = false;
+    for (std::size_t i = 0; i < s.robots.size(); ++i) {
+      reached = reached || std::isfinite(first.start_task_m[i * n + j]);
+    }
+    EXPECT_TRUE(reached) << "task " << s.tasks[j].id;
+  }
 }
 
 }  // namespace
