@@ -9,6 +9,7 @@
 // headers httplib pulls in define macros that break Eigen's headers included after them.
 #include "dashboard/state/synthetic_fleet.hpp"
 #include "tests/dashboard/fleet_fixture.hpp"
+#include "tests/dds_domains.hpp"
 // clang-format off
 #include <gtest/gtest.h>
 #include <httplib.h>
@@ -58,7 +59,8 @@ TEST(DashboardBrowser, ReplayOf16T3RShowsEveryRobotAndTaskMarker) {
   if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (scripts/setup.sh installs it)";
 
   tcf::test::ProcessGroup group;
-  const auto run = test::run_watched_mission(group, "16T-3R", "dashboard_browser_16T-3R", 181);
+  const auto run = test::run_watched_mission(group, "16T-3R", "dashboard_browser_16T-3R",
+                                             tcf::test::domain::kDashboardBrowser);
   ASSERT_EQ(run.launcher_exit, 0) << "see " << run.out << "/mission.launch.log";
   ASSERT_TRUE(run.dashboard_exit.has_value() && *run.dashboard_exit == 0)
       << "see " << run.out << ".dashboard.log";

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/dashboard/fleet_fixture.hpp"
+#include "tests/dds_domains.hpp"
 
 namespace tcf::dash {
 namespace {
@@ -11,7 +12,8 @@ using nlohmann::json;
 
 TEST(DashboardMission, FinalStateOf6T2REqualsTheCoordinatorsReport) {
   tcf::test::ProcessGroup group;
-  const auto run = test::run_watched_mission(group, "6T-2R", "dashboard_6T-2R", 180);
+  const auto run = test::run_watched_mission(group, "6T-2R", "dashboard_6T-2R",
+                                             tcf::test::domain::kDashboardMission);
   ASSERT_TRUE(test::watched_run_ok(run));
 
   const json report = tcf::test::read_json(run.out + "/mission/report.json");

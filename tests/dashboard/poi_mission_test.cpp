@@ -7,6 +7,7 @@
 #include <map>
 
 #include "tests/dashboard/fleet_fixture.hpp"
+#include "tests/dds_domains.hpp"
 
 namespace tcf::dash {
 namespace {
@@ -15,7 +16,8 @@ using nlohmann::json;
 
 TEST(DashboardPoiMission, LivePoiTableOfRb5ReplicaEqualsTheReport) {
   tcf::test::ProcessGroup group;
-  const auto run = test::run_watched_mission(group, "rb5-replica", "dashboard_rb5_pois", 188);
+  const auto run = test::run_watched_mission(group, "rb5-replica", "dashboard_rb5_pois",
+                                             tcf::test::domain::kDashboardRb5Pois);
   ASSERT_TRUE(test::watched_run_ok(run));
 
   const json report = tcf::test::read_json(run.out + "/mission/report.json");

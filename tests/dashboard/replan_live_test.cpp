@@ -22,6 +22,7 @@
 #include "common/dds/topic.hpp"
 #include "common/dds/topic_names.hpp"
 #include "dashboard/dds/online_samples.hpp"
+#include "tests/dds_domains.hpp"
 
 namespace tcf::dash {
 namespace {
@@ -32,7 +33,7 @@ using nlohmann::json;
 /// range); TCF_DASHBOARD_LIVE_DOMAIN overrides it.
 int live_domain() {
   const char* env = std::getenv("TCF_DASHBOARD_LIVE_DOMAIN");
-  return env != nullptr && *env != '\0' ? std::atoi(env) : 223;
+  return env != nullptr && *env != '\0' ? std::atoi(env) : tcf::test::domain::kDashboardReplanLive;
 }
 
 /// Writers of everything the test publishes; samples stay latched while it lives.

@@ -13,6 +13,7 @@
 #include "common/dds/qos.hpp"
 #include "common/dds/topic.hpp"
 #include "tests/dashboard/fleet_fixture.hpp"
+#include "tests/dds_domains.hpp"
 
 namespace tcf::dash {
 namespace {
@@ -39,12 +40,13 @@ TEST(DashboardSubscriberOnly, ReadsEveryFleetTopicAndWritesNone) {
   tcf::test::ProcessGroup group;
   const std::string out = tcf::test::fresh_dir("dashboard_subscriber_only");
   const pid_t dashboard =
-      group.start({test::dashboard_bin(), "--domain", "182", "--quiet", "--timeout-s", "60",
-                   "--scenario", tcf::test::scenario_path("6T-2R")},
+      group.start({test::dashboard_bin(), "--domain",
+                   std::to_string(tcf::test::domain::kDashboardSubscriberOnly), "--quiet",
+                   "--timeout-s", "60", "--scenario", tcf::test::scenario_path("6T-2R")},
                   out + "/dashboard.log", {tcf::test::dds_env()});
 
   dds::DdsOptions options;
-  options.domain_id = 182;
+  options.domain_id = tcf::test::domain::kDashboardSubscriberOnly;
   dds::Participant observer(options, "observer");
   const dds_entity_t participants =
       dds_create_reader(observer.get(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr);

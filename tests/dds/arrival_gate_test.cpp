@@ -12,6 +12,7 @@
 #include "common/dds/qos.hpp"
 #include "common/dds/topic.hpp"
 #include "common/dds/waitset.hpp"
+#include "tests/dds_domains.hpp"
 
 namespace tcf::dds {
 namespace {
@@ -20,7 +21,7 @@ using namespace std::chrono_literals;
 
 TEST(ArrivalGate, TriggersWhenTheArrivalsWeighTheArmedCount) {
   DdsOptions options;
-  options.domain_id = 143;
+  options.domain_id = tcf::test::domain::kDdsArrivalGate;
   Participant participant(options, "test_arrival_gate");
   Topic<tcf_msg_SimControl> topic_a(participant, "test/a"), topic_b(participant, "test/b");
   Writer<tcf_msg_SimControl> writer_a(participant, topic_a, qos::lockstep());

@@ -10,6 +10,7 @@
 #include "common/dds/sequence.hpp"
 #include "common/dds/topic.hpp"
 #include "common/dds/waitset.hpp"
+#include "tests/dds_domains.hpp"
 
 namespace tcf::dds {
 namespace {
@@ -21,7 +22,7 @@ DdsOptions options_for(int domain) {
 }
 
 TEST(DdsRoundTrip, LatchedSampleReachesLateReaderWithSequenceAndString) {
-  const DdsOptions options = options_for(140);
+  const DdsOptions options = options_for(tcf::test::domain::kDdsLatched);
   Participant writer_side(options, "test_writer");
   Topic<tcf_msg_TaskSequence> topic_w(writer_side, "r7/task_sequence");
   Writer<tcf_msg_TaskSequence> writer(writer_side, topic_w, qos::latched());
@@ -69,7 +70,7 @@ TEST(DdsRoundTrip, LatchedSampleReachesLateReaderWithSequenceAndString) {
 }
 
 TEST(DdsRoundTrip, KeepLastOnePerKeyDeliversNewestOnly) {
-  const DdsOptions options = options_for(141);
+  const DdsOptions options = options_for(tcf::test::domain::kDdsKeepLast);
   Participant participant(options, "test_status");
   Topic<tcf_msg_TaskStatus> topic(participant, "mission/task_status");
   Writer<tcf_msg_TaskStatus> writer(participant, topic, qos::latched());
@@ -90,7 +91,7 @@ TEST(DdsRoundTrip, KeepLastOnePerKeyDeliversNewestOnly) {
 }
 
 TEST(DdsRoundTrip, WaitTimesOutWithoutData) {
-  const DdsOptions options = options_for(142);
+  const DdsOptions options = options_for(tcf::test::domain::kDdsWaitTimeout);
   Participant participant(options, "test_timeout");
   Topic<tcf_msg_TruthSnapshot> topic(participant, "sim/truth");
   Reader<tcf_msg_TruthSnapshot> reader(participant, topic, qos::lockstep());

@@ -11,22 +11,13 @@
 #include <map>
 #include <thread>
 
+#include "tests/dds_domains.hpp"
 #include "tests/hosts/hosts_harness.hpp"
 
 namespace tcf::test {
 namespace {
 
 using namespace std::chrono_literals;
-
-// Waits (bounded) until the mission has written `lines` steps.
-bool wait_for_steps(const std::string& out, long long lines, std::chrono::seconds bound) {
-  const auto deadline = std::chrono::steady_clock::now() + bound;
-  while (count_lines(out + "/trajectory.jsonl") < lines) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(20ms);
-  }
-  return true;
-}
 
 bool wait_until_gone(const std::string& prefix, std::chrono::seconds bound) {
   const auto deadline = std::chrono::steady_clock::now() + bound;
@@ -55,10 +46,11 @@ TEST_F(HostsCleanup, SigkillOfTheLauncherLeavesNoNamespace) {
   TCF_SKIP_WITHOUT_NETNS();
   const std::string out = fresh_dir("hosts_sigkill");
   ProcessGroup group;
-  const pid_t launcher = group.start(launcher_argv("31T-6R50", out, 214, {"--hosts"}),
-                                     out + ".launch.log", {dds_env()});
+  const pid_t launcher =
+      group.start(launcher_argv("31T-6R50", out, domain::kHostsSigkill, {"--hosts"}),
+                  out + ".launch.log", {dds_env()});
   const std::string prefix = fmt::format("tcf-{}-", launcher);
-  ASSERT_TRUE(wait_for_steps(out, 100, 60s)) << read_text(out + ".launch.log");
+  ASSERT_TRUE(wait_for_steps(out, 100, 60.0)) << read_text(out + ".launch.log");
   const std::map<std::string, pid_t> pids = read_pids(out);
   for (const auto& [label, pid] : pids) group.adopt(pid);
   ASSERT_EQ(namespaces_with_prefix(prefix).size(), 9u) << "bridge, sim, coordinator, 6 robots";
@@ -79,11 +71,11 @@ TEST_F(HostsCleanup, PartitionedRobotIsReportedLost) {
   TCF_SKIP_WITHOUT_NETNS();
   const std::string out = fresh_dir("hosts_partition");
   ProcessGroup group;
-  const pid_t launcher =
-      group.start(launcher_argv("31T-6R50", out, 215, {"--hosts", "--step-timeout-s", "2"}),
-                  out + ".launch.log", {dds_env()});
+  const pid_t launcher = group.start(
+      launcher_argv("31T-6R50", out, domain::kHostsPartition, {"--hosts", "--step-timeout-s", "2"}),
+      out + ".launch.log", {dds_env()});
   const std::string prefix = fmt::format("tcf-{}-", launcher);
-  ASSERT_TRUE(wait_for_steps(out, 400, 60s)) << read_text(out + ".launch.log");
+  ASSERT_TRUE(wait_for_steps(out, 400, 60.0)) << read_text(out + ".launch.log");
   for (const auto& [label, pid] : read_pids(out)) group.adopt(pid);
   // r1's cable is pulled on the bridge side and stays out for the rest of the mission,
   // longer than the 5 s liveliness lease of fleet/state and the 2 s step timeout.
@@ -115,7 +107,8 @@ TEST_F(HostsCleanup, WithoutRootTheLauncherExits2AndSaysWhy) {
   if (run_command(probe, out + "/probe.log", 10s) != 0) {
     GTEST_SKIP() << "user 65534 cannot read this checkout, so it cannot run the launcher";
   }
-  const std::vector<std::string> launch = launcher_argv("6T-2R", out + "/run", 216, {"--hosts"});
+  const std::vector<std::string> launch =
+      launcher_argv("6T-2R", out + "/run", domain::kHostsWithoutRoot, {"--hosts"});
   argv.insert(argv.end(), launch.begin(), launch.end());
   const int code = run_command(argv, out + "/launch.log", 30s, {dds_env()});
   const std::string log = read_text(out + "/launch.log");
@@ -126,8 +119,8 @@ TEST_F(HostsCleanup, WithoutRootTheLauncherExits2AndSaysWhy) {
 TEST_F(HostsCleanup, NetemRunsOrSaysTheKernelLacksIt) {
   TCF_SKIP_WITHOUT_NETNS();
   const std::string out = fresh_dir("hosts_netem");
-  const int code =
-      run_launcher(scenario_path("6T-2R"), out, 216, {"--hosts", "--netem", "delay 2ms 1ms"}, 60);
+  const int code = run_launcher(scenario_path("6T-2R"), out, domain::kHostsNetem,
+                                {"--hosts", "--netem", "delay 2ms 1ms"}, 60);
   const std::string log = read_text(out + ".launch.log");
   if (code == 0) {
     EXPECT_NE(log.find("netem delay 2ms 1ms"), std::string::npos) << log;

@@ -5,6 +5,7 @@
 
 #include <fstream>
 
+#include "tests/dds_domains.hpp"
 #include "tests/hosts/hosts_harness.hpp"
 
 namespace tcf::test {
@@ -59,10 +60,12 @@ class HostsMission : public ::testing::Test {
 };
 
 TEST_F(HostsMission, LockstepHoldsOverLossyHosts6T2R) {
-  expect_identical("6T-2R", 210, 211, /*dds_loss=*/true);
+  expect_identical("6T-2R", domain::kHosts6T2RLoopback, domain::kHosts6T2RLossy, /*dds_loss=*/true);
 }
 
-TEST_F(HostsMission, LockstepHoldsOverLossyHosts16T3R) { expect_identical("16T-3R", 212, 213); }
+TEST_F(HostsMission, LockstepHoldsOverLossyHosts16T3R) {
+  expect_identical("16T-3R", domain::kHosts16T3RLoopback, domain::kHosts16T3RLossy);
+}
 
 }  // namespace
 }  // namespace tcf::test

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "common/scenario/scenario_io.hpp"
+#include "tests/dds_domains.hpp"
 #include "tests/integration/harness.hpp"
 
 namespace tcf::test {
@@ -19,7 +20,7 @@ namespace {
 TEST(AerialObservation, MultiUav16T3RFindsEveryTagAccuratelyWithImageAndPoseNoise) {
   const std::string out = fresh_dir("aerial_16T-3R_noise");
   ASSERT_EQ(load_scenario(scenario_path("16T-3R")).pois.size(), 30u);
-  ASSERT_EQ(run_launcher(scenario_path("16T-3R"), out, 172,
+  ASSERT_EQ(run_launcher(scenario_path("16T-3R"), out, domain::kAerial16T3R,
                          {"--algorithm", "grdgenta", "--image-noise-gray", "8", "--pose-noise-m",
                           "0.05", "--pose-noise-rad", "0.02"}),
             0)
@@ -40,8 +41,10 @@ TEST(AerialObservation, MultiUav16T3RFindsEveryTagAccuratelyWithImageAndPoseNois
 TEST(AerialObservation, Rb5ReplicaIsAccurateAndDeterministic) {
   const std::string a = fresh_dir("aerial_rb5_a");
   const std::string b = fresh_dir("aerial_rb5_b");
-  ASSERT_EQ(run_launcher(scenario_path("rb5-replica"), a, 173), 0) << read_text(a + ".launch.log");
-  ASSERT_EQ(run_launcher(scenario_path("rb5-replica"), b, 173), 0) << read_text(b + ".launch.log");
+  ASSERT_EQ(run_launcher(scenario_path("rb5-replica"), a, domain::kAerialRb5), 0)
+      << read_text(a + ".launch.log");
+  ASSERT_EQ(run_launcher(scenario_path("rb5-replica"), b, domain::kAerialRb5), 0)
+      << read_text(b + ".launch.log");
   const nlohmann::json report = read_json(a + "/report.json");
   const nlohmann::json& e = report["poi_evaluation"];
   EXPECT_EQ(e["found"], e["pois"]);

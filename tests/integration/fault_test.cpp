@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "common/scenario/scenario_io.hpp"
+#include "tests/dds_domains.hpp"
 #include "tests/integration/harness.hpp"
 
 namespace tcf::test {
@@ -19,18 +20,15 @@ using namespace std::chrono_literals;
 TEST(Faults, KilledAgentIsReportedLostAndItsTasksAreDoneBySurvivors) {
   const std::string out = fresh_dir("fault_kill");
   ProcessGroup group;
-  const pid_t launcher = group.start(launcher_argv("31T-6R50", out, 167, {"--step-timeout-s", "2"}),
-                                     out + ".launch.log", {dds_env()});
+  const pid_t launcher = group.start(
+      launcher_argv("31T-6R50", out, domain::kFaultKilledAgent, {"--step-timeout-s", "2"}),
+      out + ".launch.log", {dds_env()});
   // Mid-mission: wait for a few hundred steps in the log.
-  const auto deadline = std::chrono::steady_clock::now() + 60s;
-  while (count_lines(out + "/trajectory.jsonl") < 400 &&
-         std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(20ms);
-  }
+  const bool started = wait_for_steps(out, 400, 60.0);
   std::map<std::string, pid_t> pids = read_pids(out);
   for (const auto& [label, pid] : pids) group.adopt(pid);
   ASSERT_TRUE(pids.contains("r1")) << read_text(out + ".launch.log");
-  ASSERT_GE(count_lines(out + "/trajectory.jsonl"), 400) << "mission did not start";
+  ASSERT_TRUE(started) << "mission did not start";
   group.signal(pids["r1"], SIGKILL);
 
   const std::optional<int> code = group.wait(launcher, 90s);
@@ -49,14 +47,16 @@ TEST(Faults, KilledAgentIsReportedLostAndItsTasksAreDoneBySurvivors) {
 
 TEST(Faults, MalformedMessagesAreRejectedAndChangeNothing) {
   const std::string clean_out = fresh_dir("fault_clean");
-  ASSERT_EQ(run_launcher(scenario_path("11T-2R"), clean_out, 168), 0);
+  ASSERT_EQ(run_launcher(scenario_path("11T-2R"), clean_out, domain::kFaultClean), 0);
 
   const std::string out = fresh_dir("fault_malformed");
   ProcessGroup group;
-  group.start({TCF_INJECT_BIN, "--domain", "169", "--robot", "0", "--linger-s", "60"},
+  group.start({TCF_INJECT_BIN, "--domain", std::to_string(domain::kFaultMalformed), "--robot", "0",
+               "--linger-s", "60"},
               out + "/inject.log", {dds_env()});
   std::this_thread::sleep_for(500ms);  // its latched samples are waiting for readers
-  ASSERT_EQ(run_launcher(scenario_path("11T-2R"), out, 169), 0) << read_text(out + ".launch.log");
+  ASSERT_EQ(run_launcher(scenario_path("11T-2R"), out, domain::kFaultMalformed), 0)
+      << read_text(out + ".launch.log");
   group.kill_all();
 
   const std::string coordinator = read_text(out + "/logs/coordinator.log");
@@ -118,8 +118,10 @@ std::string mission_with_order(bool coordinator_first, const std::string& name, 
 }
 
 TEST(Faults, CoordinatorBeforeOrAfterAgentsGivesTheSameMission) {
-  const std::string after = mission_with_order(false, "order_agents_first", 170);
-  const std::string before = mission_with_order(true, "order_coordinator_first", 171);
+  const std::string after =
+      mission_with_order(false, "order_agents_first", domain::kOrderAgentsFirst);
+  const std::string before =
+      mission_with_order(true, "order_coordinator_first", domain::kOrderCoordinatorFirst);
   ASSERT_GT(after.size(), 1000u);
   EXPECT_TRUE(after == before) << "trajectory logs differ with the start order";
 }
@@ -129,13 +131,13 @@ TEST(Faults, RobotsThatNeverAnnounceAreNamedAndTheCoordinatorExitsTwo) {
   const std::string scenario = scenario_path("6T-2R");
   ProcessGroup group;
   // Only robot 0 comes up.
-  group.start({bin_dir() + "/robot_agent", "--id", "0", "--scenario", scenario, "--domain", "174",
-               "--idle-timeout-s", "20"},
+  group.start({bin_dir() + "/robot_agent", "--id", "0", "--scenario", scenario, "--domain",
+               std::to_string(domain::kNeverAnnounce), "--idle-timeout-s", "20"},
               out + "/r0.log", {dds_env()});
-  const pid_t coordinator =
-      group.start({bin_dir() + "/coordinator", "--scenario", scenario, "--domain", "174", "--out",
-                   out, "--announce-timeout-s", "3"},
-                  out + "/coordinator.log", {dds_env()});
+  const pid_t coordinator = group.start(
+      {bin_dir() + "/coordinator", "--scenario", scenario, "--domain",
+       std::to_string(domain::kNeverAnnounce), "--out", out, "--announce-timeout-s", "3"},
+      out + "/coordinator.log", {dds_env()});
   EXPECT_EQ(group.wait(coordinator, 30s), std::optional<int>(2));
   EXPECT_NE(read_text(out + "/coordinator.log").find("robots 1 did not announce"),
             std::string::npos)

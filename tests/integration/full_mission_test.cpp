@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "common/scenario/scenario_io.hpp"
+#include "tests/dds_domains.hpp"
 #include "tests/integration/harness.hpp"
 
 namespace tcf::test {
@@ -115,16 +116,17 @@ TEST_P(FullMission, CompletesSafelyWithPlannedUsageAndPrerequisiteOrder) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Thesis, FullMission,
-                         ::testing::Values(MissionCase{"6T-2R", "grdta", 160, true},
-                                           // Section 6.2.2: no suitability, no prerequisites;
-                                           // Tables 6.8 and 6.10: F = 27.85.
-                                           MissionCase{"6T-2R", "grdta", 166, true,
-                                                       "suitability,prerequisites", 27.85},
-                                           MissionCase{"11T-2R", "grdta", 161, true},
-                                           MissionCase{"16T-3R", "grdgenta", 162, false},
-                                           MissionCase{"31T-6R50", "grdgenta", 163, true}),
-                         [](const auto& info) { return info.param.label(); });
+INSTANTIATE_TEST_SUITE_P(
+    Thesis, FullMission,
+    ::testing::Values(MissionCase{"6T-2R", "grdta", domain::kMission6T2R, true},
+                      // Section 6.2.2: no suitability, no prerequisites;
+                      // Tables 6.8 and 6.10: F = 27.85.
+                      MissionCase{"6T-2R", "grdta", domain::kMission6T2RAsThesis, true,
+                                  "suitability,prerequisites", 27.85},
+                      MissionCase{"11T-2R", "grdta", domain::kMission11T2R, true},
+                      MissionCase{"16T-3R", "grdgenta", domain::kMission16T3R, false},
+                      MissionCase{"31T-6R50", "grdgenta", domain::kMission31T6R50, true}),
+    [](const auto& info) { return info.param.label(); });
 
 }  // namespace
 }  // namespace tcf::test

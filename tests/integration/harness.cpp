@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 #include <signal.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "common/scenario/scenario_io.hpp"
 
@@ -100,6 +102,15 @@ long long count_lines(const std::string& path) {
   std::string line;
   while (std::getline(in, line)) ++n;
   return n;
+}
+
+bool wait_for_steps(const std::string& out, long long lines, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (count_lines(out + "/trajectory.jsonl") < lines) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
 }
 
 TrajectoryFacts read_trajectory(const std::string& path, const Scenario& scenario) {

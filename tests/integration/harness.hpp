@@ -39,6 +39,9 @@ std::map<std::string, pid_t> read_pids(const std::string& out);
 
 long long count_lines(const std::string& path);
 
+/// Waits (bounded by `timeout_s`) until OUT/trajectory.jsonl has `lines` lines.
+bool wait_for_steps(const std::string& out, long long lines, double timeout_s = 90.0);
+
 /// What the trajectory log says.
 struct TrajectoryFacts {
   long long lines = 0;

@@ -4,18 +4,8 @@
 
 #include <chrono>
 #include <fstream>
-#include <thread>
 
 namespace tcf::test {
-
-bool wait_for_steps(const std::string& out, long long lines, double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (count_lines(out + "/trajectory.jsonl") < lines) {
-    if (std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return true;
-}
 
 int run_tcf(const std::vector<std::string>& args, const std::string& log) {
   std::vector<std::string> argv = {bin_dir() + "/tcf"};

@@ -1,6 +1,6 @@
 #pragma once
 // What the online-coordination tests share beyond the integration harness (which starts a
-// launcher in the background and reads its pids): waiting for steps, the tcf client, and
+// launcher in the background, reads its pids and waits for steps): the tcf client, and
 // the checks a mission with re-plans must pass.
 #include <map>
 #include <nlohmann/json.hpp>
@@ -11,9 +11,6 @@
 #include "tests/integration/harness.hpp"
 
 namespace tcf::test {
-
-/// Waits (bounded by `timeout_s`) until OUT/trajectory.jsonl has `lines` lines.
-bool wait_for_steps(const std::string& out, long long lines, double timeout_s = 90.0);
 
 /// Runs `build/bin/tcf ARGS...` to completion (bounded); its exit code, output in `log`.
 int run_tcf(const std::vector<std::string>& args, const std::string& log);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "common/scenario/scenario_io.hpp"
+#include "tests/dds_domains.hpp"
 #include "tests/online/online_harness.hpp"
 
 namespace tcf::test {
@@ -12,7 +13,7 @@ namespace {
 
 TEST(PoiTasks, EveryTagBecomesAGroundTaskDoneNearIt) {
   const std::string out = fresh_dir("poi_tasks_2ugv");
-  ASSERT_EQ(run_launcher(scenario_path("16T-3R-2UGV"), out, 205, {}, 280.0), 0)
+  ASSERT_EQ(run_launcher(scenario_path("16T-3R-2UGV"), out, domain::kPoiTasks, {}, 280.0), 0)
       << read_text(out + ".launch.log");
   const nlohmann::json report = read_json(out + "/report.json");
   const Scenario scenario = load_scenario(scenario_path("16T-3R-2UGV"));

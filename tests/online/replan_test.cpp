@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "common/scenario/scenario_io.hpp"
+#include "tests/dds_domains.hpp"
 #include "tests/online/online_harness.hpp"
 
 namespace tcf::test {
@@ -36,35 +37,41 @@ void expect_survivors_finished(int lost, const std::string& out, const nlohmann:
   EXPECT_LT(first["runtime_s"].get<double>(), 1.0);
 }
 
-TEST(Replan, Robot0LostAtStep800SurvivorsFinish) {
-  const std::string out = fresh_dir("replan_fail0");
-  ASSERT_EQ(run_launcher(scenario_path("16T-3R"), out, 190, {"--camera", "off", "--fail", "0@800"}),
+// Each robot of 16T-3R in turn is lost at step 800, each run in its own DDS domain.
+struct LostRobot {
+  int robot;
+  int domain;
+};
+
+// Keeps ctest's test list readable (gtest would print the struct's bytes).
+void PrintTo(const LostRobot& c, std::ostream* os) { *os << "robot " << c.robot; }
+
+class ReplanLostRobot : public ::testing::TestWithParam<LostRobot> {};
+
+TEST_P(ReplanLostRobot, SurvivorsFinish) {
+  const LostRobot& c = GetParam();
+  const std::string out = fresh_dir(fmt::format("replan_fail{}", c.robot));
+  ASSERT_EQ(run_launcher(scenario_path("16T-3R"), out, c.domain,
+                         {"--camera", "off", "--fail", fmt::format("{}@800", c.robot)}),
             0)
       << read_text(out + ".launch.log");
-  expect_survivors_finished(0, out, read_json(out + "/report.json"));
+  expect_survivors_finished(c.robot, out, read_json(out + "/report.json"));
 }
 
-TEST(Replan, Robot1LostAtStep800SurvivorsFinish) {
-  const std::string out = fresh_dir("replan_fail1");
-  ASSERT_EQ(run_launcher(scenario_path("16T-3R"), out, 191, {"--camera", "off", "--fail", "1@800"}),
-            0)
-      << read_text(out + ".launch.log");
-  expect_survivors_finished(1, out, read_json(out + "/report.json"));
-}
-
-TEST(Replan, Robot2LostAtStep800SurvivorsFinish) {
-  const std::string out = fresh_dir("replan_fail2");
-  ASSERT_EQ(run_launcher(scenario_path("16T-3R"), out, 192, {"--camera", "off", "--fail", "2@800"}),
-            0)
-      << read_text(out + ".launch.log");
-  expect_survivors_finished(2, out, read_json(out + "/report.json"));
-}
+INSTANTIATE_TEST_SUITE_P(Replan, ReplanLostRobot,
+                         ::testing::Values(LostRobot{0, domain::kReplanLost0},
+                                           LostRobot{1, domain::kReplanLost1},
+                                           LostRobot{2, domain::kReplanLost2}),
+                         [](const auto& info) {
+                           return fmt::format("Robot{}LostAtStep800", info.param.robot);
+                         });
 
 TEST(Replan, SameFaultsGiveByteIdenticalTrajectories) {
   std::string logs[2];
   for (int run = 0; run < 2; ++run) {
     const std::string out = fresh_dir(fmt::format("replan_repeat{}", run));
-    ASSERT_EQ(run_launcher(scenario_path("16T-3R"), out, 193 + run,
+    ASSERT_EQ(run_launcher(scenario_path("16T-3R"), out,
+                           run == 0 ? domain::kReplanRepeatFirst : domain::kReplanRepeatSecond,
                            {"--camera", "off", "--fail", "1@800", "--fail", "2@1500"}),
               0)
         << read_text(out + ".launch.log");
@@ -80,9 +87,10 @@ TEST(Replan, SameFaultsGiveByteIdenticalTrajectories) {
 TEST(Replan, KilledAgentIsReplannedAroundAndTheMissionCompletes) {
   const std::string out = fresh_dir("replan_kill");
   ProcessGroup group;
-  const pid_t launcher = group.start(
-      launcher_argv("16T-3R", out, 195, {"--camera", "off", "--step-timeout-s", "2"}, 200),
-      out + ".launch.log", {dds_env()});
+  const pid_t launcher =
+      group.start(launcher_argv("16T-3R", out, domain::kReplanKilledAgent,
+                                {"--camera", "off", "--step-timeout-s", "2"}, 200),
+                  out + ".launch.log", {dds_env()});
   ASSERT_TRUE(wait_for_steps(out, 600)) << read_text(out + ".launch.log");
   std::map<std::string, pid_t> pids = read_pids(out);
   for (const auto& [label, pid] : pids) group.adopt(pid);

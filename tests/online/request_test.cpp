@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "common/scenario/scenario_io.hpp"
+#include "tests/dds_domains.hpp"
 #include "tests/online/online_harness.hpp"
 
 namespace tcf::test {
@@ -68,12 +69,13 @@ int active_task(const std::string& out) {
 
 TEST(Requests, RejectedRequestsChangeNothing) {
   const std::string clean = fresh_dir("request_clean");
-  ASSERT_EQ(run_launcher(scenario_path("16T-3R"), clean, 196, {"--camera", "off"}), 0);
+  ASSERT_EQ(
+      run_launcher(scenario_path("16T-3R"), clean, domain::kRequestClean, {"--camera", "off"}), 0);
   const std::string out = fresh_dir("request_bad");
   ProcessGroup group;
-  const pid_t launcher =
-      group.start(launcher_argv("16T-3R", out, 197, {"--camera", "off", "--rate-hz", "300"}, 200),
-                  out + ".launch.log", {dds_env()});
+  const pid_t launcher = group.start(launcher_argv("16T-3R", out, domain::kRequestRejected,
+                                                   {"--camera", "off", "--rate-hz", "300"}, 200),
+                                     out + ".launch.log", {dds_env()});
   ASSERT_TRUE(wait_for_steps(out, 50)) << read_text(out + ".launch.log");
   send_bad_requests(out, 197);
   const std::optional<int> code = group.wait(launcher, 150s);
@@ -90,9 +92,9 @@ TEST(Requests, RejectedRequestsChangeNothing) {
 TEST(Requests, AddedTaskIsDoneQueuedAndRunningTasksAreCancelled) {
   const std::string out = fresh_dir("request_live");
   ProcessGroup group;
-  const pid_t launcher =
-      group.start(launcher_argv("16T-3R", out, 198, {"--camera", "off", "--rate-hz", "200"}, 200),
-                  out + ".launch.log", {dds_env()});
+  const pid_t launcher = group.start(launcher_argv("16T-3R", out, domain::kRequestAdded,
+                                                   {"--camera", "off", "--rate-hz", "200"}, 200),
+                                     out + ".launch.log", {dds_env()});
   ASSERT_TRUE(wait_for_steps(out, 50)) << read_text(out + ".launch.log");
   const std::string d = "198";
   // A task a robot is performing right now.
@@ -162,7 +164,10 @@ TEST(Requests, ScriptedEventsHappenAtTheirStepsReproducibly) {
   for (int run = 0; run < 2; ++run) {
     const std::string out = fresh_dir(fmt::format("request_events{}", run));
     const std::string scenario = events_scenario(out);
-    ASSERT_EQ(run_launcher(scenario, out, 199 + run, {"--camera", "off"}), 0)
+    ASSERT_EQ(run_launcher(scenario, out,
+                           run == 0 ? domain::kRequestEventsFirst : domain::kRequestEventsSecond,
+                           {"--camera", "off"}),
+              0)
         << read_text(out + ".launch.log");
     const nlohmann::json report = read_json(out + "/report.json");
     EXPECT_TRUE(report["completed"].get<bool>());

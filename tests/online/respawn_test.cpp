@@ -8,6 +8,7 @@
 #include <signal.h>
 
 #include "common/scenario/scenario_io.hpp"
+#include "tests/dds_domains.hpp"
 #include "tests/online/online_harness.hpp"
 
 namespace tcf::test {
@@ -25,15 +26,16 @@ std::set<int> done_tasks(const nlohmann::json& report) {
 
 TEST(Respawn, KilledCoordinatorIsRestartedAndTheReportIsComplete) {
   const std::string clean = fresh_dir("respawn_clean");
-  ASSERT_EQ(run_launcher(scenario_path("16T-3R"), clean, 202, {"--fail", "2@1200"}), 0)
+  ASSERT_EQ(
+      run_launcher(scenario_path("16T-3R"), clean, domain::kRespawnClean, {"--fail", "2@1200"}), 0)
       << read_text(clean + ".launch.log");
   const nlohmann::json clean_report = read_json(clean + "/report.json");
 
   const std::string out = fresh_dir("respawn_kill");
   ProcessGroup group;
-  const pid_t launcher =
-      group.start(launcher_argv("16T-3R", out, 203, {"--fail", "2@1200", "--rate-hz", "400"}, 200),
-                  out + ".launch.log", {dds_env()});
+  const pid_t launcher = group.start(launcher_argv("16T-3R", out, domain::kRespawnKilled,
+                                                   {"--fail", "2@1200", "--rate-hz", "400"}, 200),
+                                     out + ".launch.log", {dds_env()});
   ASSERT_TRUE(wait_for_steps(out, 400)) << read_text(out + ".launch.log");
   std::map<std::string, pid_t> pids = read_pids(out);
   for (const auto& [label, pid] : pids) group.adopt(pid);
@@ -63,7 +65,7 @@ TEST(Respawn, NoRespawnEndsWithoutAReport) {
   const std::string out = fresh_dir("respawn_off");
   ProcessGroup group;
   const pid_t launcher =
-      group.start(launcher_argv("16T-3R", out, 204,
+      group.start(launcher_argv("16T-3R", out, domain::kRespawnNoRespawn,
                                 {"--camera", "off", "--rate-hz", "400", "--no-respawn"}, 200),
                   out + ".launch.log", {dds_env()});
   ASSERT_TRUE(wait_for_steps(out, 200)) << read_text(out + ".launch.log");

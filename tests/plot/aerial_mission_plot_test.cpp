@@ -10,6 +10,7 @@
 
 #include "common/perception/poi_estimate.hpp"
 #include "common/scenario/scenario_io.hpp"
+#include "tests/dds_domains.hpp"
 #include "tests/integration/harness.hpp"
 #include "tests/plot/svg_xml.hpp"
 
@@ -22,7 +23,9 @@ namespace svg_test = tcf::plot::test;
 TEST(AerialMissionPlot, Rb5RawDetectionsReachTheReportAndThePlot) {
   const std::string out = tcf::test::fresh_dir("plot_rb5_detections");
   const Scenario scenario = load_scenario(tcf::test::scenario_path("rb5-replica"));
-  ASSERT_EQ(tcf::test::run_launcher(tcf::test::scenario_path("rb5-replica"), out, 186), 0)
+  ASSERT_EQ(tcf::test::run_launcher(tcf::test::scenario_path("rb5-replica"), out,
+                                    tcf::test::domain::kPlotRb5),
+            0)
       << tcf::test::read_text(out + ".launch.log");
   const json report = tcf::test::read_json(out + "/report.json");
   ASSERT_TRUE(report.contains("poi_detections"));

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "common/scenario/scenario_io.hpp"
+#include "tests/dds_domains.hpp"
 #include "tests/integration/harness.hpp"
 
 namespace tcf::test {
@@ -78,15 +79,15 @@ TEST(ScaleMission, TwelveRobotsSameTrajectoryInOneOrThreeProcesses) {
   const std::string scenario = with_robots_reversed(generated(dir, 24, 12, 3, 30));
   ASSERT_EQ(read_text(scenario).find("robots:\n  - {id: 11,"), read_text(scenario).find("robots:"));
   const std::vector<std::string> off = {"--camera", "off"};
-  ASSERT_EQ(run_launcher(scenario, dir + "/single", 113, off), 0)
+  ASSERT_EQ(run_launcher(scenario, dir + "/single", domain::kScaleOneProcess, off), 0)
       << read_text(dir + "/single.launch.log");
   std::vector<std::string> grouped = off;
   grouped.insert(grouped.end(), {"--agents-per-process", "4"});
-  ASSERT_EQ(run_launcher(scenario, dir + "/grouped", 114, grouped), 0)
+  ASSERT_EQ(run_launcher(scenario, dir + "/grouped", domain::kScaleGrouped, grouped), 0)
       << read_text(dir + "/grouped.launch.log");
   std::vector<std::string> unbatched = grouped;
   unbatched.push_back("--per-robot-lockstep");
-  ASSERT_EQ(run_launcher(scenario, dir + "/unbatched", 117, unbatched), 0)
+  ASSERT_EQ(run_launcher(scenario, dir + "/unbatched", domain::kScaleUnbatched, unbatched), 0)
       << read_text(dir + "/unbatched.launch.log");
   EXPECT_EQ(agent_processes(dir + "/single"), 12);
   EXPECT_EQ(agent_processes(dir + "/grouped"), 3);
@@ -113,8 +114,9 @@ TEST(ScaleMission, TwelveRobotsSameTrajectoryInOneOrThreeProcesses) {
 TEST(ScaleMission, KilledAgentHostLosesItsRobotsAndTheOthersFinish) {
   const std::string dir = fresh_dir("scale_kill_host");
   const std::string out = dir + "/out";
-  std::vector<std::string> argv = launcher_argv(
-      "6T-2R", out, 118, {"--camera", "off", "--agents-per-process", "4", "--step-timeout-s", "2"});
+  std::vector<std::string> argv =
+      launcher_argv("6T-2R", out, domain::kScaleKilledHost,
+                    {"--camera", "off", "--agents-per-process", "4", "--step-timeout-s", "2"});
   argv[2] = generated(dir, 24, 12, 3, 30);  // the scenario argument
   ProcessGroup group;
   const pid_t launcher = group.start(argv, out + ".launch.log", {dds_env()});
@@ -145,8 +147,9 @@ TEST(ScaleMission, HundredRobotsInFourProcessesCompleteEveryTask) {
   const std::string dir = fresh_dir("scale_hundred");
   const std::string scenario = generated(dir, 100, 100, 5, 60);
   const std::string out = dir + "/out";
-  ASSERT_EQ(
-      run_launcher(scenario, out, 115, {"--camera", "off", "--agents-per-process", "25"}, 200.0), 0)
+  ASSERT_EQ(run_launcher(scenario, out, domain::kScaleHundredRobots,
+                         {"--camera", "off", "--agents-per-process", "25"}, 200.0),
+            0)
       << read_text(out + ".launch.log");
   EXPECT_EQ(agent_processes(out), 4);
   const nlohmann::json report = read_json(out + "/report.json");
@@ -171,7 +174,7 @@ TEST(ScaleMission, GeneratedSeedSevenWithParkedRobotsOnCornersCompletes) {
       bin_dir() + "/tcf generate --tasks 400 --robots 100 --seed 7 --out " + path;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const std::string out = dir + "/out";
-  ASSERT_EQ(run_launcher(path, out, 116,
+  ASSERT_EQ(run_launcher(path, out, domain::kScaleSeedSeven,
                          {"--camera", "off", "--agents-per-process", "25", "--algorithm", "grdta"},
                          200.0),
             0)

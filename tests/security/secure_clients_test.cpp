@@ -6,6 +6,7 @@
 // byte-identical. DDS domains 224-227.
 #include <gtest/gtest.h>
 
+#include "tests/dds_domains.hpp"
 #include "tests/online/online_harness.hpp"
 #include "tests/security/secure_harness.hpp"
 
@@ -34,15 +35,19 @@ TEST(SecureClients, DashboardFollowsAMissionWithASecuredRequest) {
   const std::string out = fresh_dir("security_clients");
   ProcessGroup group;
   const pid_t dashboard = group.start(
-      {bin_dir() + "/dashboard", "--domain", "224", "--plain", "--exit-when-done", "--timeout-s",
-       "100", "--state-out", out + "/dashboard_state.json", "--record", out + "/dashboard.jsonl"},
+      {bin_dir() + "/dashboard", "--domain", std::to_string(domain::kSecureClientsDashboard),
+       "--plain", "--exit-when-done", "--timeout-s", "100", "--state-out",
+       out + "/dashboard_state.json", "--record", out + "/dashboard.jsonl"},
       out + "/dashboard.log", {secure_env(certs, "dashboard", out + "/dashboard.xml")});
-  const pid_t launcher = group.start(
-      launcher_argv("6T-2R", out + "/mission", 224, {"--secure", certs, "--rate-hz", "100"}, 90),
-      out + "/mission.launch.log", {dds_env()});
+  const pid_t launcher =
+      group.start(launcher_argv("6T-2R", out + "/mission", domain::kSecureClientsDashboard,
+                                {"--secure", certs, "--rate-hz", "100"}, 90),
+                  out + "/mission.launch.log", {dds_env()});
   ASSERT_TRUE(wait_for_steps(out + "/mission", 20)) << read_text(out + "/mission.launch.log");
   const std::string request_log = out + "/request.log";
-  ASSERT_EQ(request_add(224, secure_env(certs, "request", out + "/request.xml"), request_log), 0)
+  ASSERT_EQ(request_add(domain::kSecureClientsDashboard,
+                        secure_env(certs, "request", out + "/request.xml"), request_log),
+            0)
       << read_text(request_log);
   const nlohmann::json reply = nlohmann::json::parse(read_text(request_log), nullptr, false);
   ASSERT_TRUE(reply.is_object()) << read_text(request_log);
@@ -85,16 +90,17 @@ TEST(SecureClients, IdentityWithoutRequestPermissionChangesNothing) {
   // request replies included, but publish none.
   const std::string certs = make_certs("security_unpermitted_certs");
   const std::string reference = fresh_dir("security_unpermitted_reference");
-  ASSERT_EQ(run_launcher(scenario_path("6T-2R"), reference, 226), 0);
+  ASSERT_EQ(run_launcher(scenario_path("6T-2R"), reference, domain::kSecureClientsReference), 0);
   const std::string out = fresh_dir("security_unpermitted");
   ProcessGroup group;
-  const pid_t launcher =
-      group.start(launcher_argv("6T-2R", out, 227, {"--secure", certs, "--rate-hz", "100"}, 90),
-                  out + ".launch.log", {dds_env()});
+  const pid_t launcher = group.start(launcher_argv("6T-2R", out, domain::kSecureClientsUnpermitted,
+                                                   {"--secure", certs, "--rate-hz", "100"}, 90),
+                                     out + ".launch.log", {dds_env()});
   ASSERT_TRUE(wait_for_steps(out, 20)) << read_text(out + ".launch.log");
   const std::string request_log = out + "/request.log";
   const int request_code =
-      request_add(227, secure_env(certs, "dashboard", out + "/unpermitted.xml"), request_log);
+      request_add(domain::kSecureClientsUnpermitted,
+                  secure_env(certs, "dashboard", out + "/unpermitted.xml"), request_log);
   // Refused by its own access control plugin when it makes the writer (the coordinator's
   // plugin would refuse the remote writer too: the same CA-signed permissions document).
   EXPECT_EQ(request_code, 1) << read_text(request_log);

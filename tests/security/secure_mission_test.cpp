@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "tests/dds_domains.hpp"
 #include "tests/hosts/hosts_harness.hpp"
 #include "tests/security/secure_harness.hpp"
 
@@ -56,10 +57,11 @@ TEST(Secure, MissionIsUnchangedAndACaptureShowsNoTopicOrPayload) {
   const std::string certs = make_certs("security_capture");
   int code = -1;
   const std::string plain_out = fresh_dir("security_capture_plain");
-  const std::string plain = captured_mission(plain_out, 217, {}, &code);
+  const std::string plain = captured_mission(plain_out, domain::kSecurePlainCapture, {}, &code);
   ASSERT_EQ(code, 0) << read_text(plain_out + ".launch.log");
   const std::string secure_out = fresh_dir("security_capture_secure");
-  const std::string secure = captured_mission(secure_out, 218, {"--secure", certs}, &code);
+  const std::string secure =
+      captured_mission(secure_out, domain::kSecureCapture, {"--secure", certs}, &code);
   ASSERT_EQ(code, 0) << read_text(secure_out + ".launch.log");
 
   // The capture works: the plain mission's names and payload are there to be read.
@@ -79,7 +81,7 @@ TEST(Secure, WritersWithoutIdentityOrPermissionChangeNothing) {
   const std::string forged = forge_intruder(certs, "security_forged");
   ASSERT_FALSE(::testing::Test::HasFailure());
   const std::string plain_out = fresh_dir("security_reference");
-  ASSERT_EQ(run_launcher(scenario_path("6T-2R"), plain_out, 219), 0);
+  ASSERT_EQ(run_launcher(scenario_path("6T-2R"), plain_out, domain::kSecureIntrudersPlain), 0);
 
   // Four writers of malformed truth, sequences, commands, statuses ... on the fleet's domain.
   const std::string out = fresh_dir("security_injected");
@@ -93,11 +95,14 @@ TEST(Secure, WritersWithoutIdentityOrPermissionChangeNothing) {
     const std::vector<std::string> env = {
         config.empty() ? secure_env(certs, "intruder", out + "/granted_nothing.xml")
                        : "CYCLONEDDS_URI=file://" + config};
-    intruders.start({TCF_INJECT_BIN, "--domain", "220", "--robot", "0", "--linger-s", "60"},
+    intruders.start({TCF_INJECT_BIN, "--domain", std::to_string(domain::kSecureIntruders),
+                     "--robot", "0", "--linger-s", "60"},
                     out + "/inject_" + name + ".log", env);
   }
   std::this_thread::sleep_for(1s);  // their latched samples are waiting for readers
-  ASSERT_EQ(run_launcher(scenario_path("6T-2R"), out, 220, {"--secure", certs}, 60), 0)
+  ASSERT_EQ(
+      run_launcher(scenario_path("6T-2R"), out, domain::kSecureIntruders, {"--secure", certs}, 60),
+      0)
       << read_text(out + ".launch.log");
   intruders.kill_all();
 
@@ -120,9 +125,9 @@ TEST(Secure, SecureFleetOnLossyEmulatedHosts) {
   TCF_SKIP_WITHOUT_NETNS();
   const std::string certs = make_certs("security_hosts_certs");
   const std::string plain_out = fresh_dir("security_hosts_reference");
-  ASSERT_EQ(run_launcher(scenario_path("6T-2R"), plain_out, 222), 0);
+  ASSERT_EQ(run_launcher(scenario_path("6T-2R"), plain_out, domain::kSecureLossyHostsPlain), 0);
   const std::string out = fresh_dir("security_hosts");
-  ASSERT_EQ(run_launcher(scenario_path("6T-2R"), out, 221,
+  ASSERT_EQ(run_launcher(scenario_path("6T-2R"), out, domain::kSecureLossyHosts,
                          {"--hosts", "--loss", "10", "--secure", certs}, 60),
             0)
       << read_text(out + ".launch.log");

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/dds_domains.hpp"
 #include "tests/security/secure_harness.hpp"
 
 namespace tcf::test {
@@ -64,7 +65,7 @@ TEST(SecureRemoteChecks, FleetRefusesEndpointsAPermissiveMiddlewareCreated) {
   const std::string forged = forge_intruder(certs, "security_permissive_forged", permissive_ac);
   ASSERT_FALSE(::testing::Test::HasFailure());
   const std::string plain_out = fresh_dir("security_permissive_reference");
-  ASSERT_EQ(run_launcher(scenario_path("6T-2R"), plain_out, 150), 0);
+  ASSERT_EQ(run_launcher(scenario_path("6T-2R"), plain_out, domain::kSecureRemotePlain), 0);
 
   // The fleet's profile: loopback plus Cyclone's "trace" category into a file per process,
   // where a refused remote endpoint is logged (as a trace, not an error: its topic is
@@ -80,17 +81,19 @@ TEST(SecureRemoteChecks, FleetRefusesEndpointsAPermissiveMiddlewareCreated) {
   ProcessGroup group;
   const std::string intruder_env = "CYCLONEDDS_URI=file://" + forged + "/permissive.xml";
   const pid_t injector =
-      group.start({TCF_INJECT_BIN, "--domain", "151", "--robot", "0", "--linger-s", "60"},
+      group.start({TCF_INJECT_BIN, "--domain", std::to_string(domain::kSecureRemote), "--robot",
+                   "0", "--linger-s", "60"},
                   out + "/inject_permissive.log", {intruder_env});
   const pid_t eavesdropper =
-      group.start({bin_dir() + "/dashboard", "--domain", "151", "--quiet", "--timeout-s", "90",
-                   "--record", out + "/eavesdropped.jsonl"},
+      group.start({bin_dir() + "/dashboard", "--domain", std::to_string(domain::kSecureRemote),
+                   "--quiet", "--timeout-s", "90", "--record", out + "/eavesdropped.jsonl"},
                   out + "/eavesdropper.log", {intruder_env});
   std::this_thread::sleep_for(1s);  // the injector's latched samples are waiting for readers
   // Paced (the trajectory does not depend on it): the fleet's handshakes with the intruders,
   // and so their refusals, happen while the mission runs, also on a loaded machine.
   const pid_t launcher =
-      group.start(launcher_argv("6T-2R", out, 151, {"--secure", certs, "--rate-hz", "100"}, 60),
+      group.start(launcher_argv("6T-2R", out, domain::kSecureRemote,
+                                {"--secure", certs, "--rate-hz", "100"}, 60),
                   out + ".launch.log", {"CYCLONEDDS_URI=file://" + out + "/traced.xml"});
   const std::optional<int> code = group.wait(launcher, 80s);
   std::ifstream pids(out + "/pids");
