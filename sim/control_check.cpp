@@ -10,7 +10,11 @@ Checked<ControlState> check_control(const tcf_msg_SimControl& msg) {
   ControlState s;
   s.plan_id = msg.plan_id;
   s.release_step = msg.release_step;
+  if (msg.released_hold_request < 0 || msg.released_hold_request > msg.hold_request) {
+    return std::string("released hold request outside [0, hold_request]");
+  }
   s.hold_request = msg.hold_request;
+  s.released_hold_request = msg.released_hold_request;
   for (const int32_t id : dds::view(msg.lost_robots)) {
     if (id < 0) return std::string("negative robot id");
     s.lost_robots.push_back(id);

@@ -1,6 +1,7 @@
 #pragma once
 // Validation of one sim/control sample, pure (no DDS call) so that libFuzzer drives it:
-// a plan id > 0, a release step >= -1, no negative robot or task id.
+// a plan id > 0, a release step >= -1, no negative robot or task id, a released hold
+// request count in [0, hold_request].
 #include <vector>
 
 #include "common/core/checked.hpp"
@@ -13,6 +14,7 @@ struct ControlState {
   int plan_id = 0;
   long long release_step = -1;
   long hold_request = 0;
+  long released_hold_request = 0;  ///< hold_request count answered by the release
   std::vector<int> lost_robots;
   std::vector<int> added_tasks;
 };

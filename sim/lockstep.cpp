@@ -140,6 +140,7 @@ struct Lockstep::Impl {
   std::optional<std::string> hold(long long k) {
     truth.publish(world, plan_id, reports, done, {}, false, "", true);
     const auto deadline = Clock::now() + std::chrono::duration<double>(params.hold_timeout_s);
+    bool asked_again = false;  // a hold request the release does not answer
     for (;;) {
       poll_control();
       if (auto ended = poll_mission()) return ended;
@@ -148,6 +149,9 @@ struct Lockstep::Impl {
         if (c->plan_id != plan_id) log::info("step {}: plan {} -> {}", k, plan_id, c->plan_id);
         plan_id = c->plan_id;
         inbox.add_task_ids(c->added_tasks);
+        // A request the coordinator took after this hold's re-plan asked for a hold that
+        // may have come in the same sample as the release: it is the next step's hold.
+        asked_again = c->hold_request != c->released_hold_request;
         break;
       }
       if (dds::stop_requested()) return "interrupted by a stop signal";
@@ -159,7 +163,7 @@ struct Lockstep::Impl {
       waitset.wait(deadline - Clock::now());
     }
     replan_due = false;
-    hold_requested = false;
+    hold_requested = asked_again;
     last_hold_step = k;
     for (std::size_t i = 0; i < reports.size(); ++i) revisions_at_hold[i] = reports[i].poi_revision;
     ++holds;

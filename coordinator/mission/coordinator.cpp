@@ -89,25 +89,35 @@ struct Coordinator::Impl {
 
   // Run-time requests: checked at once; a bad one is answered now and changes nothing, a
   // good one waits for the hold the sim makes at its next step.
+  // A burst costs one hold request and one journal write, whatever its size.
   void take_requests() {
+    std::vector<TaskRequestReplyOut> replies;
+    bool queued = false;
+    bool rejected = false;
     for (const TaskRequestIn& request : channels.take_requests()) {
       if (const auto it = online.answered().find(request.request_id);
           it != online.answered().end()) {
-        channels.reply(it->second);  // a repeated request gets the same answer
+        replies.push_back(it->second);  // a repeated request gets the same answer
         continue;
       }
+      // Sent again before its hold: the reply, keyed by the id, answers both.
+      if (online.is_queued(request.request_id)) continue;
       if (auto reason = online.check_and_queue(request)) {
         const TaskRequestReplyOut reply{
             request.request_id, false, request.task_id, 0, -1, -1, *reason};
-        channels.reply(reply);
         online.remember_reply(reply);
-        save_journal();
+        replies.push_back(reply);
+        rejected = true;
         continue;
       }
+      queued = true;
+    }
+    if (queued) {
       channels.request_hold(planner.plan_id());
       hold_requested_at = monitor.truth() ? monitor.truth()->step : 0;
-      save_journal();
     }
+    if (queued || rejected) save_journal();
+    for (const TaskRequestReplyOut& reply : replies) channels.reply(reply);
     // A request sample can be overtaken by a release the sim had not read yet (it keeps the
     // newest control sample only): ask again when no hold came within a few steps.
     const auto& truth = monitor.truth();

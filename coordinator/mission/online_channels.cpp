@@ -59,6 +59,7 @@ void OnlineChannels::write_control(int plan_id) {
   msg.plan_id = plan_id;
   msg.release_step = release_step_;
   msg.hold_request = hold_counter_;
+  msg.released_hold_request = released_hold_counter_;
   dds::borrow(msg.lost_robots, lost);
   dds::borrow(msg.added_tasks, added);
   control_writer_.write(msg);
@@ -66,6 +67,7 @@ void OnlineChannels::write_control(int plan_id) {
 
 void OnlineChannels::release(int plan_id, long long step) {
   release_step_ = step;
+  released_hold_counter_ = hold_counter_;  // every request taken so far is in this plan
   write_control(plan_id);
 }
 

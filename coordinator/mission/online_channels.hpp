@@ -44,6 +44,7 @@ class OnlineChannels {
   void reply(const TaskRequestReplyOut& reply);
 
   /// sim/control: the hold at `step` is answered; the robots execute `plan_id` from it.
+  /// Hold requests made after this call ask for the next hold (released_hold_request).
   void release(int plan_id, long long step);
   /// sim/control: asks the sim to hold at its next step (a request is waiting).
   void request_hold(int plan_id);
@@ -53,7 +54,7 @@ class OnlineChannels {
   void set_added_tasks(const std::vector<int>& ids) { added_tasks_ = ids; }
   /// The hold-request counter (a restarted coordinator continues its predecessor's).
   long hold_counter() const { return hold_counter_; }
-  void set_hold_counter(long counter) { hold_counter_ = counter; }
+  void set_hold_counter(long counter) { hold_counter_ = released_hold_counter_ = counter; }
 
   void publish_replan(const ReplanRecord& record);
 
@@ -70,6 +71,7 @@ class OnlineChannels {
   dds::Writer<tcf_msg_MissionReplan> replan_writer_;
   long long release_step_ = -1;
   long hold_counter_ = 0;
+  long released_hold_counter_ = 0;  // hold_counter_ at the last release
   std::vector<int> lost_;
   std::vector<int> added_tasks_;
 };

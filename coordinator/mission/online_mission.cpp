@@ -26,20 +26,33 @@ OnlineMission::OnlineMission(const Scenario& scenario,
                              const alloc::ProblemOptions& problem, std::uint64_t seed)
     : mission_(scenario), tracker_(scenario, first_plan), problem_(problem), rng_(seed + 1) {}
 
-std::optional<std::string> OnlineMission::check_add(const Task& task) const {
-  const auto queued_add = [&](int id) {
-    return std::any_of(queued_.begin(), queued_.end(),
-                       [&](const QueuedRequest& q) { return q.task && q.task->id == id; });
-  };
-  if (tracker_.find(task.id) != nullptr || queued_add(task.id)) {
+// Whether one of the first `visible` queued requests adds (cancels) the task.
+bool OnlineMission::queued_add(int task_id, std::size_t visible) const {
+  const auto end = queued_.begin() + static_cast<std::ptrdiff_t>(std::min(visible, queued_.size()));
+  return std::any_of(queued_.begin(), end,
+                     [&](const QueuedRequest& q) { return q.task && q.task->id == task_id; });
+}
+
+bool OnlineMission::queued_cancel(int task_id, std::size_t visible) const {
+  const auto end = queued_.begin() + static_cast<std::ptrdiff_t>(std::min(visible, queued_.size()));
+  return std::any_of(queued_.begin(), end, [&](const QueuedRequest& q) {
+    return q.request.cancel && q.request.task_id == task_id;
+  });
+}
+
+// `visible`: the queued requests applied before this one (it may build on them); a task id
+// is a duplicate of any queued add.
+std::optional<std::string> OnlineMission::check_add(const Task& task, std::size_t visible) const {
+  if (tracker_.find(task.id) != nullptr || queued_add(task.id, queued_.size())) {
     return fmt::format("task.id: duplicate task id {}", task.id);
   }
   for (const int p : task.prerequisites) {
     const TaskRecord* record = tracker_.find(p);
-    if (record == nullptr && !queued_add(p)) {
+    if (record == nullptr && !queued_add(p, visible)) {
       return fmt::format("task.prerequisites: unknown task {}", p);
     }
-    if (record != nullptr && record->phase == TaskPhase::kCancelled) {
+    if ((record != nullptr && record->phase == TaskPhase::kCancelled) ||
+        queued_cancel(p, visible)) {
       return fmt::format("task.prerequisites: task {} is cancelled", p);
     }
   }
@@ -58,8 +71,13 @@ std::optional<std::string> OnlineMission::check_add(const Task& task) const {
   return std::nullopt;
 }
 
-std::optional<std::string> OnlineMission::check_cancel(int task_id) const {
+// A task whose add waits for the same hold can be cancelled: the queue applies in order.
+std::optional<std::string> OnlineMission::check_cancel(int task_id, std::size_t visible) const {
+  if (queued_cancel(task_id, visible)) {
+    return fmt::format("task_id: task {} is already cancelled", task_id);
+  }
   const TaskRecord* record = tracker_.find(task_id);
+  if (record == nullptr && queued_add(task_id, visible)) return std::nullopt;
   if (record == nullptr) return fmt::format("task_id: unknown task {}", task_id);
   if (record->phase == TaskPhase::kDone) return fmt::format("task_id: task {} is done", task_id);
   if (record->phase == TaskPhase::kCancelled) {
@@ -71,17 +89,22 @@ std::optional<std::string> OnlineMission::check_cancel(int task_id) const {
 std::optional<std::string> OnlineMission::check_and_queue(const TaskRequestIn& request) {
   QueuedRequest queued{request, std::nullopt, TaskSource::kRequest};
   if (request.cancel) {
-    if (auto reason = check_cancel(request.task_id)) return reason;
+    if (auto reason = check_cancel(request.task_id, queued_.size())) return reason;
   } else {
     try {
       queued.task = parse_task_text(request.task_yaml, mission_);
     } catch (const InputError& e) {
       return std::string(e.what());
     }
-    if (auto reason = check_add(*queued.task)) return reason;
+    if (auto reason = check_add(*queued.task, queued_.size())) return reason;
   }
   queued_.push_back(std::move(queued));
   return std::nullopt;
+}
+
+bool OnlineMission::is_queued(const std::string& request_id) const {
+  return std::any_of(queued_.begin(), queued_.end(),
+                     [&](const QueuedRequest& q) { return q.request.request_id == request_id; });
 }
 
 void OnlineMission::add_task(const Task& task, TaskSource source, long long step, int source_tag) {
@@ -147,18 +170,21 @@ HoldOutcome OnlineMission::on_hold(const TruthView& truth,
   for (const int robot : truth.lost) {
     if (lost_.insert(robot).second) reasons.push_back(fmt::format("robot {} lost", robot));
   }
-  // Scripted events first (in scenario order), then run-time requests (in arrival order).
+  // Scripted events first (in scenario order), then run-time requests (in arrival order):
+  // each event goes in after the events before it, so it may name a task they add.
+  std::size_t events_queued = 0;
   for (const ScenarioEvent& event : mission_.events) {
     if (event.step != truth.step || event.kind == ScenarioEvent::Kind::kFail) continue;
     TaskRequestIn in;
     in.request_id = fmt::format("event@{}", event.step);
     in.cancel = event.kind == ScenarioEvent::Kind::kCancel;
     in.task_id = in.cancel ? event.task_id : event.task.id;
-    if (auto reason = in.cancel ? check_cancel(event.task_id) : check_add(event.task)) {
+    if (auto reason = in.cancel ? check_cancel(event.task_id, events_queued)
+                                : check_add(event.task, events_queued)) {
       reasons.push_back(fmt::format("event at step {} skipped: {}", event.step, *reason));
       continue;
     }
-    queued_.insert(queued_.begin(),
+    queued_.insert(queued_.begin() + static_cast<std::ptrdiff_t>(events_queued++),
                    {in, in.cancel ? std::nullopt : std::optional(event.task), TaskSource::kEvent});
   }
   for (const QueuedRequest& q : queued_) {

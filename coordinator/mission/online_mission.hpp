@@ -44,6 +44,8 @@ class OnlineMission {
   /// rejected, else queues it for the next hold.
   std::optional<std::string> check_and_queue(const TaskRequestIn& request);
   bool has_queued() const { return !queued_.empty(); }
+  /// True when a request with this id waits for the next hold.
+  bool is_queued(const std::string& request_id) const;
 
   /// Applies what is due at the hold of `truth.step` and re-plans when anything changed.
   /// `fused_pois`: the fused estimate of every tag seen (for poi_tasks).
@@ -77,8 +79,10 @@ class OnlineMission {
   void restore(const Saved& saved);
 
  private:
-  std::optional<std::string> check_add(const Task& task) const;
-  std::optional<std::string> check_cancel(int task_id) const;
+  bool queued_add(int task_id, std::size_t visible) const;
+  bool queued_cancel(int task_id, std::size_t visible) const;
+  std::optional<std::string> check_add(const Task& task, std::size_t visible) const;
+  std::optional<std::string> check_cancel(int task_id, std::size_t visible) const;
   void add_task(const Task& task, TaskSource source, long long step, int source_tag);
   std::vector<std::string> apply_poi_tasks(const std::vector<perception::PoiEstimate>& fused,
                                            long long step, ReplanRecord& record);

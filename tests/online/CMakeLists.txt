@@ -13,5 +13,6 @@ endfunction()
 
 tcf_online_test(replan_test 240)
 tcf_online_test(request_test 240)
+tcf_online_test(request_burst_test 240)
 tcf_online_test(poi_tasks_test 300)
 tcf_online_test(respawn_test 240)

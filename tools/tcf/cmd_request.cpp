@@ -25,7 +25,8 @@ namespace {
 
 struct RequestOptions {
   tcf::dds::DdsOptions dds;
-  std::string task;  // add: YAML flow map; cancel: the task id
+  std::string task;        // add: YAML flow map; cancel: the task id
+  std::string request_id;  // empty: a fresh one (make_request_id)
   double timeout_s = 10.0;
   bool json = false;
 };
@@ -39,7 +40,8 @@ std::string make_request_id() {
                      std::chrono::duration_cast<std::chrono::nanoseconds>(now).count());
 }
 
-void print_reply(const tcf_msg_TaskRequestReply& reply, bool as_json) {
+// `answer_s`: seconds from the request's write to its reply's arrival.
+void print_reply(const tcf_msg_TaskRequestReply& reply, bool as_json, double answer_s) {
   const std::string reason = tcf::dds::text(reply.reason);
   if (!reply.accepted) {
     std::cerr << "tcf request: rejected: " << reason << "\n";
@@ -52,7 +54,8 @@ void print_reply(const tcf_msg_TaskRequestReply& reply, bool as_json) {
                           {"plan_id", reply.plan_id},
                           {"robot", reply.robot_id},
                           {"step", reply.step},
-                          {"reason", reason}};
+                          {"reason", reason},
+                          {"answer_s", answer_s}};
     std::cout << out.dump(2) << "\n";
     return;
   }
@@ -64,7 +67,10 @@ void print_reply(const tcf_msg_TaskRequestReply& reply, bool as_json) {
 // Sends one request and waits for its reply; sets the exit code.
 void send(const RequestOptions& options, bool cancel) {
   tcf_msg_TaskRequest request{};
-  const std::string id = make_request_id();
+  if (options.request_id.size() > 200) {
+    throw tcf::InputError("--request-id: more than 200 characters");
+  }
+  const std::string id = options.request_id.empty() ? make_request_id() : options.request_id;
   request.request_id = tcf::dds::borrow(id);
   request.kind = cancel ? tcf_msg_REQUEST_CANCEL : tcf_msg_REQUEST_ADD;
   std::string yaml;
@@ -97,6 +103,7 @@ void send(const RequestOptions& options, bool cancel) {
   tcf::dds::WaitSet waitset(participant);
   waitset.attach(reader.data_available());
   writer.write(request);  // transient-local: a coordinator that matches later still gets it
+  const auto written = std::chrono::steady_clock::now();
 
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(options.timeout_s);
@@ -109,7 +116,9 @@ void send(const RequestOptions& options, bool cancel) {
         return;
       }
       answered = true;
-      print_reply(reply, options.json);
+      print_reply(
+          reply, options.json,
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - written).count());
       tcf::cli::set_exit_code(reply.accepted ? 0 : tcf::kExitBadInput);
     });
     if (answered) return;
@@ -139,7 +148,10 @@ void add_common(CLI::App* sub, RequestOptions& options, const char* task_help) {
   sub->add_option("--timeout-s", options.timeout_s, "Wait this long for the coordinator's answer")
       ->check(CLI::Range(0.1, 3600.0))
       ->capture_default_str();
-  sub->add_flag("--json", options.json, "Print the reply as JSON");
+  sub->add_option("--request-id", options.request_id,
+                  "The request's id (1 to 200 characters; default: host-pid-nanoseconds). Sending "
+                  "an id again gets the first answer again, so a client may retry safely");
+  sub->add_flag("--json", options.json, "Print the reply as JSON (answer_s: write to reply, s)");
   tcf::dds::add_dds_options(*sub, options.dds);
 }
 

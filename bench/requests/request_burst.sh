@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# Request storm benchmark: a mission runs at full speed (scripts/launch.sh) and N
+# `tcf request` clients are started at the same moment, each its own process: adds of new
+# tasks mixed with cancels (every fifth client cancels an add of the same burst, which is
+# accepted or, when it overtakes that add, rejected as unknown). Prints one JSON object:
+# how many were answered, accepted and rejected, and the answer time of each client (its
+# write of the request to its reply's arrival, the `answer_s` of `tcf request --json`):
+# p50, p99, max. Also the wall time from starting the clients to the last exit.
+#
+#   bench/requests/request_burst.sh [--clients N] [--scenario FILE] [--domain D] [--out DIR]
+#                                   [--timeout-s S] [-- launch.sh options]
+set -euo pipefail
+
+repo="$(cd "$(dirname "$0")/../.." && pwd)"
+clients=100
+scenario="$repo/configs/scenarios/16T-3R.yaml"
+domain=211
+out=/tmp/tcf_request_burst
+timeout_s=60
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --clients) clients="$2"; shift 2 ;;
+    --scenario) scenario="$2"; shift 2 ;;
+    --domain) domain="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    --timeout-s) timeout_s="$2"; shift 2 ;;
+    --) shift; break ;;
+    *) echo "request_burst: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+export CYCLONEDDS_URI="file://$repo/configs/dds/loopback.xml"
+tcf="$repo/build/bin/tcf"
+rm -rf "$out"
+mkdir -p "$out/clients"
+
+pids=()
+cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; }
+trap cleanup EXIT
+
+"$repo/scripts/launch.sh" "$scenario" --domain "$domain" --out "$out/mission" "$@" \
+  >"$out/launch.log" 2>&1 &
+launcher=$!
+pids+=("$launcher")
+# The burst lands while the robots work: after 100 steps.
+for _ in $(seq 600); do
+  [[ -f "$out/mission/trajectory.jsonl" ]] && (($(wc -l <"$out/mission/trajectory.jsonl") >= 100)) && break
+  sleep 0.1
+done
+
+start=$(date +%s.%N)
+client_pids=()
+for i in $(seq 0 $((clients - 1))); do
+  if ((i % 5 == 4)); then
+    args=(cancel --task $((100000 + i - 1)))
+  else
+    args=(add --task "{id: $((100000 + i)), type: B, location: [$((i % 20 - 10)), $((i / 20 - 2))]}")
+  fi
+  "$tcf" request "${args[@]}" --domain "$domain" --json --timeout-s "$timeout_s" \
+    >"$out/clients/$i.json" 2>"$out/clients/$i.err" &
+  client_pids+=($!)
+done
+answered=0
+for p in "${client_pids[@]}"; do
+  code=0
+  wait "$p" || code=$?
+  ((code == 0 || code == 2)) && answered=$((answered + 1))
+done
+wall_s=$(echo "$(date +%s.%N) - $start" | bc)
+wait "$launcher" || true
+pids=()
+
+python3 - "$out" "$clients" "$answered" "$wall_s" <<'PY'
+import json, sys, pathlib
+out, clients, answered, wall = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4])
+times, accepted, rejected = [], 0, 0
+for f in sorted(pathlib.Path(out, "clients").glob("*.json")):
+    try:
+        r = json.loads(f.read_text())
+    except ValueError:
+        continue
+    times.append(r["answer_s"])
+    accepted += r["accepted"]
+    rejected += not r["accepted"]
+times.sort()
+pick = lambda q: times[min(len(times) - 1, int(q * len(times)))] if times else None
+report = json.loads(pathlib.Path(out, "mission", "report.json").read_text())
+print(json.dumps({"clients": clients, "answered": answered, "accepted": accepted,
+                  "rejected": rejected, "answer_p50_s": pick(0.5), "answer_p99_s": pick(0.99),
+                  "answer_max_s": times[-1] if times else None, "burst_wall_s": round(wall, 3),
+                  "mission_completed": report.get("completed"),
+                  "tasks": len(report.get("tasks", []))}))
+PY
