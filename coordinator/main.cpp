@@ -64,7 +64,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1.0, 86400.0))
       ->capture_default_str();
   app.add_option("--stall-timeout-s", config.stall_timeout_s,
-                 "Abort when no task is completed for this much simulated time")
+                 "Abort when no robot makes progress against its plan (a task done, a task phase "
+                 "changed, a robot closer to its next task) for this much simulated time")
       ->check(CLI::Range(1.0, 1e9))
       ->capture_default_str();
   app.add_option("--progress-period-s", config.progress_period_s, "Progress line period")

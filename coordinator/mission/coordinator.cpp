@@ -15,6 +15,7 @@
 #include "coordinator/mission/mission_tracker.hpp"
 #include "coordinator/mission/online_channels.hpp"
 #include "coordinator/mission/online_mission.hpp"
+#include "coordinator/mission/progress_watch.hpp"
 #include "coordinator/mission/system_monitor.hpp"
 
 namespace tcf::mission {
@@ -212,6 +213,25 @@ struct Coordinator::Impl {
     std::fflush(stdout);
   }
 
+  // What each live robot does against its plan (fleet/state and the task book), for the
+  // stall detector: once per second of simulated time, O(robots).
+  void watch_progress(ProgressWatch& watch, const TruthView& truth) {
+    watch.observe_done(online.tracker().done_count(), truth.time_s);
+    for (const auto& [id, robot] : monitor.robots()) {
+      if (online.lost().contains(id) || truth.lost.contains(id)) continue;
+      RobotProgress now;
+      now.task_id = robot.current_task;
+      const TaskRecord* record = now.task_id >= 0 ? online.tracker().find(now.task_id) : nullptr;
+      const int index = record != nullptr ? mission().task_index(now.task_id) : -1;
+      if (index >= 0) {
+        now.phase = record->phase;
+        const Eigen::Vector3d& goal = mission().tasks[static_cast<std::size_t>(index)].location;
+        now.distance_m = (robot.position_m - goal).head<2>().norm();
+      }
+      watch.observe(id, now, truth.time_s);
+    }
+  }
+
   // Follows the mission until the sim's last snapshot or a timeout; returns the reason.
   std::string follow(Clock::time_point start) {
     MissionTracker& tracker = online.tracker();
@@ -220,8 +240,8 @@ struct Coordinator::Impl {
     long long last_step = -1;
     long long last_hold = online.last_hold_step();
     bool aborted = false;
-    int last_done = -1;
-    double last_done_time_s = 0.0;
+    ProgressWatch progress(config.stall_timeout_s);
+    double watched_at_s = -1.0;
     for (;;) {
       waitset.wait(std::chrono::duration<double>(0.2));
       monitor.poll(&tracker);
@@ -238,14 +258,16 @@ struct Coordinator::Impl {
         answer_hold(*truth);
         last_truth_change = Clock::now();
       }
-      if (truth && tracker.done_count() != last_done) {
-        last_done = tracker.done_count();
-        last_done_time_s = truth->time_s;
+      if (truth && (watched_at_s < 0.0 || truth->time_s >= watched_at_s + 1.0)) {
+        watched_at_s = truth->time_s;
+        watch_progress(progress, *truth);
       }
-      if (!aborted && truth && truth->time_s - last_done_time_s >= config.stall_timeout_s) {
+      if (!aborted && truth && progress.stalled(truth->time_s)) {
         aborted = true;
         const std::string reason = fmt::format(
-            "stalled: no task completed in {} s of simulated time", config.stall_timeout_s);
+            "stalled: no robot made progress against its plan in {} s of simulated time (no "
+            "task done, no task phase changed, no robot closer to its next task)",
+            config.stall_timeout_s);
         log::error("{}", reason);
         planner.publish_status({tcf_msg_MISSION_ABORTED, tracker.done_count(), reason});
       }
