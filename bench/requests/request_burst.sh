@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Request storm benchmark: a mission runs at full speed (scripts/launch.sh) and N
-# `tcf request` clients are started at the same moment, each its own process: adds of new
+# `tcf request` clients are started at the same moment, each its own process (with
+# --one-process: build/bin/bench_requests writes the N requests at once): adds of new
 # tasks mixed with cancels (every fifth client cancels an add of the same burst, which is
 # accepted or, when it overtakes that add, rejected as unknown). Prints one JSON object:
 # how many were answered, accepted and rejected, and the answer time of each client (its
@@ -8,7 +9,7 @@
 # p50, p99, max. Also the wall time from starting the clients to the last exit.
 #
 #   bench/requests/request_burst.sh [--clients N] [--scenario FILE] [--domain D] [--out DIR]
-#                                   [--timeout-s S] [-- launch.sh options]
+#                                   [--timeout-s S] [--one-process] [-- launch.sh options]
 set -euo pipefail
 
 repo="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -17,6 +18,7 @@ scenario="$repo/configs/scenarios/16T-3R.yaml"
 domain=211
 out=/tmp/tcf_request_burst
 timeout_s=60
+one_process=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --clients) clients="$2"; shift 2 ;;
@@ -24,6 +26,7 @@ while [[ $# -gt 0 ]]; do
     --domain) domain="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --timeout-s) timeout_s="$2"; shift 2 ;;
+    --one-process) one_process=1; shift ;;
     --) shift; break ;;
     *) echo "request_burst: unknown option $1" >&2; exit 2 ;;
   esac
@@ -47,6 +50,17 @@ for _ in $(seq 600); do
   sleep 0.1
 done
 
+if ((one_process)); then
+  result=$("$repo/build/bin/bench_requests" --domain "$domain" --requests "$clients" \
+    --timeout-s "$timeout_s") || true
+  wait "$launcher" || true
+  pids=()
+  python3 -c 'import json,sys; r=json.loads(sys.argv[1]); m=json.load(open(sys.argv[2]));
+r.update(mission_completed=m.get("completed"), tasks=len(m.get("tasks", []))); print(json.dumps(r))' \
+    "$result" "$out/mission/report.json"
+  exit 0
+fi
+
 start=$(date +%s.%N)
 client_pids=()
 for i in $(seq 0 $((clients - 1))); do
@@ -55,7 +69,7 @@ for i in $(seq 0 $((clients - 1))); do
   else
     args=(add --task "{id: $((100000 + i)), type: B, location: [$((i % 20 - 10)), $((i / 20 - 2))]}")
   fi
-  "$tcf" request "${args[@]}" --domain "$domain" --json --timeout-s "$timeout_s" \
+  CYCLONEDDS_URI="${CLIENT_DDS_URI:-$CYCLONEDDS_URI}" "$tcf" request "${args[@]}" --domain "$domain" --json --timeout-s "$timeout_s" \
     >"$out/clients/$i.json" 2>"$out/clients/$i.err" &
   client_pids+=($!)
 done

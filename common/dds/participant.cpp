@@ -27,6 +27,7 @@ std::string default_config_path() {
 }
 
 std::string resolve_config(const DdsOptions& options) {
+  if (!options.config_text.empty()) return options.config_text;
   std::string path = options.config_path;
   if (path.empty()) {
     const char* env = std::getenv("CYCLONEDDS_URI");

@@ -19,6 +19,9 @@ struct DdsOptions {
   /// Cyclone configuration file. Empty: $CYCLONEDDS_URI if set, else the repository's
   /// configs/dds/loopback.xml (loopback only, no multicast).
   std::string config_path;
+  /// Cyclone configuration as a string (XML or "file://..."); wins over config_path. For
+  /// programs that derive their profile (client_config).
+  std::string config_text;
   /// DDS domain id, 0..230; each test uses its own.
   int domain_id = 0;
 };

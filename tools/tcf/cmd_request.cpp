@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/core/error.hpp"
+#include "common/dds/client_config.hpp"
 #include "common/dds/error.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/qos.hpp"
@@ -92,7 +93,9 @@ void send(const RequestOptions& options, bool cancel) {
   }
   request.task_yaml = tcf::dds::borrow(yaml);
 
-  tcf::dds::Participant participant(options.dds, "tcf-request");
+  tcf::dds::DdsOptions dds = options.dds;
+  dds.config_text = tcf::dds::client_config(tcf::dds::resolve_config(dds), dds.domain_id);
+  tcf::dds::Participant participant(dds, "tcf-request");
   tcf::dds::Topic<tcf_msg_TaskRequest> request_topic(participant, tcf::topics::kTaskRequest);
   tcf::dds::Writer<tcf_msg_TaskRequest> writer(participant, request_topic,
                                                tcf::dds::qos::latched_keep_all());
