@@ -13,12 +13,14 @@ main_packages=(
   libeigen3-dev libapriltag-dev libyaml-cpp-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d406  # Debian 12's OpenCV 4.6
   libcli11-dev nlohmann-json3-dev libfmt-dev libcpp-httplib-dev
+  libzstd-dev  # MCAP recordings: zstd chunks (common/record)
   libgtest-dev libgmock-dev libtinyxml2-dev  # the configure step finds them (tests/)
 )
 test_packages=(
   libopencv-dev  # OpenCV's CMake config and every module's header (calib3d.hpp's checks)
   libspdlog-dev libnanoflann-dev libbenchmark-dev chromium libxml2-utils
   iproute2 nftables tshark openssl clang-14 libclang-rt-14-dev
+  nodejs npm  # tests/record: the official MCAP, CDR and ros2idl readers from npm
 )
 case "${1:-}" in
   "") packages=("${main_packages[@]}" "${test_packages[@]}") ;;
