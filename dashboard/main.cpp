@@ -20,6 +20,7 @@
 #include "common/scenario/config_tables.hpp"
 #include "common/scenario/scenario_io.hpp"
 #include "dashboard/dds/fleet_subscriber.hpp"
+#include "dashboard/record/mission_recorder.hpp"
 #include "dashboard/replay_source.hpp"
 #include "dashboard/state/recording.hpp"
 #include "dashboard/state/state_json.hpp"
@@ -35,6 +36,7 @@ struct Flags {
   bool plain = false;
   bool quiet = false;
   std::string record;
+  std::string record_compression = "zstd";
   std::string replay;
   double replay_speed = 1.0;
   std::string scenario;
@@ -49,6 +51,10 @@ struct Flags {
 
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+bool is_mcap(const std::string& path) {
+  return path.size() >= 5 && path.compare(path.size() - 5, 5, ".mcap") == 0;
 }
 
 void write_file(const std::string& path, const std::string& text) {
@@ -85,11 +91,21 @@ int run(const Flags& flags) {
   tcf::dash::ViewDriver views(view_options, web.get(), stdout);
 
   std::unique_ptr<tcf::dash::Recorder> recorder;
-  if (!flags.record.empty()) recorder = std::make_unique<tcf::dash::Recorder>(flags.record);
+  std::unique_ptr<tcf::dash::MissionRecorder> mcap;
+  if (is_mcap(flags.record)) {
+    if (!flags.replay.empty()) throw tcf::InputError("--record FILE.mcap: only live from DDS");
+    tcf::dash::RecordOptions options;
+    options.compression = tcf::record::parse_compression(flags.record_compression);
+    mcap = std::make_unique<tcf::dash::MissionRecorder>(flags.record, options);
+  } else if (!flags.record.empty()) {
+    recorder = std::make_unique<tcf::dash::Recorder>(flags.record);
+  }
   const auto start = Clock::now();
   auto sink = [&](const tcf::dash::Message& m) {
     if (recorder) recorder->write(m, seconds_since(start));
-    for (const auto& text : state.apply(m)) views.note(state, text);
+    const auto notes = state.apply(m);
+    if (mcap) mcap->view(state, m, notes);
+    for (const auto& text : notes) views.note(state, text);
   };
 
   std::unique_ptr<tcf::dash::ReplaySource> replay;
@@ -98,6 +114,10 @@ int run(const Flags& flags) {
     replay = std::make_unique<tcf::dash::ReplaySource>(flags.replay, flags.replay_speed);
   } else {
     fleet = std::make_unique<tcf::dash::FleetSubscriber>(flags.dds);
+    if (mcap) {
+      fleet->set_raw_sink([&](const std::string& topic, const char* type, std::string cdr,
+                              long long step) { mcap->raw(topic, type, std::move(cdr), step); });
+    }
     if (scenario) {
       for (const tcf::Robot& r : scenario->robots) fleet->watch_robot(r.id);
     }
@@ -131,6 +151,13 @@ int run(const Flags& flags) {
     }
   }
   views.update(state, progress(), true);
+  if (mcap) {
+    mcap->close();
+    if (mcap->late() > 0) {
+      std::fprintf(stderr, "[dashboard] %lld samples arrived too late to keep their step\n",
+                   mcap->late());
+    }
+  }
   if (!flags.state_out.empty()) {
     write_file(flags.state_out, tcf::dash::final_state_json(state).dump(2) + "\n");
   }
@@ -152,7 +179,13 @@ int main(int argc, char** argv) {
                  "address is accepted");
   app.add_flag("--plain", flags.plain, "Plain log lines instead of the refreshing screen");
   app.add_flag("--quiet", flags.quiet, "No terminal output");
-  app.add_option("--record", flags.record, "Write every message seen to FILE (JSON lines)");
+  app.add_option("--record", flags.record,
+                 "Record the mission: FILE.mcap (MCAP for Foxglove: raw DDS samples as CDR, "
+                 "transforms, scene, log) or any other name (JSON lines, for --replay)");
+  app.add_option("--record-compression", flags.record_compression,
+                 "MCAP chunk compression: zstd or none")
+      ->check(CLI::IsMember({"zstd", "none"}))
+      ->capture_default_str();
   app.add_option("--replay", flags.replay, "Play a recording instead of joining DDS")
       ->check(CLI::ExistingFile);
   app.add_option("--replay-speed", flags.replay_speed,

@@ -1,11 +1,13 @@
 #include "dashboard/dds/fleet_subscriber.hpp"
 
+#include <algorithm>
 #include <string_view>
 
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/sample_check.hpp"
 #include "common/dds/topic_names.hpp"
+#include "dashboard/dds/cdr.hpp"
 #include "dashboard/dds/convert.hpp"
 
 namespace tcf::dash {
@@ -31,7 +33,17 @@ bool valid(const T& m, std::string_view topic) {
   return !reason;
 }
 
+/// A task status's own step: finished, else started, else none (-1).
+long long own_step(const tcf_msg_TaskStatus& m) {
+  return m.finish_step >= 0 ? m.finish_step : m.start_step;
+}
+
 }  // namespace
+
+template <class T>
+void FleetSubscriber::to_raw(const std::string& topic, const T& sample, long long step) {
+  if (raw_) raw_(topic, type_name<T>(), to_cdr(sample), step >= 0 ? step : truth_step_);
+}
 
 FleetSubscriber::FleetSubscriber(const dds::DdsOptions& options)
     : participant_(options, "dashboard"),
@@ -74,41 +86,57 @@ int FleetSubscriber::poll(std::chrono::duration<double> timeout, const Sink& sin
   // Announcements first: they name the robots whose sequences to read.
   announce_.reader.take_each([&](const tcf_msg_RobotAnnounce& m) {
     if (!valid(m, topics::kAnnounce)) return;
+    to_raw(topics::kAnnounce, m, -1);
     watch_robot(m.robot_id);
     deliver(from_dds(m));
   });
   mission_status_.reader.take_each([&](const tcf_msg_MissionStatus& m) {
-    if (valid(m, topics::kMissionStatus)) deliver(from_dds(m));
+    if (!valid(m, topics::kMissionStatus)) return;
+    to_raw(topics::kMissionStatus, m, -1);
+    deliver(from_dds(m));
   });
   for (auto& [id, stream] : sequences_) {
     stream->reader.take_each([&](const tcf_msg_TaskSequence& m) {
-      if (valid(m, stream->reader.topic_name())) deliver(from_dds(m));
+      if (!valid(m, stream->reader.topic_name())) return;
+      to_raw(stream->reader.topic_name(), m, -1);
+      deliver(from_dds(m));
     });
   }
   truth_.reader.take_each([&](const tcf_msg_TruthSnapshot& m) {
     if (!valid(m, topics::kTruth)) return;
+    truth_step_ = std::max(truth_step_, static_cast<long long>(m.step));
+    to_raw(topics::kTruth, m, m.step);
     TruthMsg truth = from_dds(m);
     for (const RobotTruthMsg& r : truth.robots) watch_robot(r.robot_id);
     deliver(truth);
   });
   state_.reader.take_each([&](const tcf_msg_RobotState& m) {
     if (!valid(m, topics::kState)) return;
+    to_raw(topics::kState, m, m.step);
     watch_robot(m.robot_id);
     deliver(from_dds(m));
   });
   // Re-plans after the sequences they explain, before the statuses (a cancelled state
   // then finds its re-plan).
   replan_.reader.take_each([&](const ReplanSample& m) {
-    if (valid(m, topics::kReplan)) deliver(from_dds(m));
+    if (!valid(m, topics::kReplan)) return;
+    to_raw(topics::kReplan, m, m.step);
+    deliver(from_dds(m));
   });
   reply_.reader.take_each([&](const RequestReplySample& m) {
-    if (valid(m, topics::kTaskRequestReply)) deliver(from_dds(m));
+    if (!valid(m, topics::kTaskRequestReply)) return;
+    to_raw(topics::kTaskRequestReply, m, m.step);
+    deliver(from_dds(m));
   });
   task_status_.reader.take_each([&](const tcf_msg_TaskStatus& m) {
-    if (valid(m, topics::kTaskStatus)) deliver(from_dds(m));
+    if (!valid(m, topics::kTaskStatus)) return;
+    to_raw(topics::kTaskStatus, m, own_step(m));
+    deliver(from_dds(m));
   });
   poi_.reader.take_each([&](const tcf_msg_PoiEstimate& m) {
-    if (valid(m, topics::kPoiEstimates)) deliver(from_dds(m));
+    if (!valid(m, topics::kPoiEstimates)) return;
+    to_raw(topics::kPoiEstimates, m, m.step);
+    deliver(from_dds(m));
   });
   return delivered;
 }

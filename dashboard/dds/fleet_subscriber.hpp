@@ -2,7 +2,10 @@
 // The dashboard's only DDS participant: readers (never writers) on every fleet topic of the
 // topic table (common/dds/topic_names.hpp) with the writers' QoS presets, and one
 // r<i>/task_sequence reader per robot id it learns of (announce, state, truth, scenario).
-// Each received sample is converted (convert.hpp) and handed to a callback.
+// Each received sample is converted (convert.hpp) and handed to a callback; with a raw sink
+// each valid sample also goes there as CDR (cdr.hpp), stamped with a sim step: its own
+// (state, truth, POI estimate, re-plan, reply, task status once started), else the newest
+// sim/truth step taken so far (0 before the first).
 #include <chrono>
 #include <functional>
 #include <map>
@@ -20,6 +23,8 @@ namespace tcf::dash {
 class FleetSubscriber {
  public:
   using Sink = std::function<void(const Message&)>;
+  /// (topic, IDL type name, CDR bytes, sim step).
+  using RawSink = std::function<void(const std::string&, const char*, std::string, long long)>;
 
   explicit FleetSubscriber(const dds::DdsOptions& options);
   ~FleetSubscriber();
@@ -31,7 +36,13 @@ class FleetSubscriber {
   /// reader, and calls sink for each. Returns how many messages were delivered.
   int poll(std::chrono::duration<double> timeout, const Sink& sink);
 
+  /// Also hands every valid sample over as CDR (recordings).
+  void set_raw_sink(RawSink raw) { raw_ = std::move(raw); }
+
  private:
+  template <class T>
+  void to_raw(const std::string& topic, const T& sample, long long step);
+
   template <class T>
   struct Stream {
     Stream(const dds::Participant& p, const std::string& name, const dds::Qos& qos)
@@ -51,6 +62,8 @@ class FleetSubscriber {
   Stream<ReplanSample> replan_;
   Stream<RequestReplySample> reply_;
   std::map<int, std::unique_ptr<Stream<tcf_msg_TaskSequence>>> sequences_;
+  RawSink raw_;
+  long long truth_step_ = 0;  // newest sim/truth step taken
 };
 
 }  // namespace tcf::dash

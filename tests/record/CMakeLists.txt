@@ -2,7 +2,7 @@
 # and a walk over every record of written files (offsets, lengths, CRCs, zstd chunks).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
-add_executable(record_tests mcap_writer_test.cpp)
+add_executable(record_tests mcap_writer_test.cpp ros2idl_test.cpp)
 target_include_directories(record_tests PRIVATE ${TCF_SOURCE_DIR})
 target_link_libraries(record_tests PRIVATE tcf_record PkgConfig::ZSTD GTest::gtest_main)
 gtest_discover_tests(record_tests PROPERTIES TIMEOUT 120 LABELS record)

@@ -1,0 +1,85 @@
+#pragma once
+// `dashboard --record FILE.mcap`: the mission as an MCAP file Foxglove opens. Two families:
+//   - every DDS sample the dashboard reads, on its topic (fleet/state, sim/truth, ...,
+//     r<i>/task_sequence), `cdr` with the IDL type as a `ros2idl` schema;
+//   - Foxglove views as `json` with `jsonschema` schemas: /tf (foxglove.FrameTransform
+//     world -> r<id>, one per robot per truth step), /scene (foxglove.SceneUpdate when what
+//     it shows changed), /log (foxglove.Log, the state's notes: re-plans, requests, losses,
+//     task changes).
+// Reproducible: log and publish times are the sim's clock, step x dt, in ns. Samples are
+// held back `lag_steps` behind the newest truth and written sorted by (step, topic, bytes),
+// so arrival order between topics does not change the file; channels and schemas get their
+// ids in that order too.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "common/record/mcap_writer.hpp"
+#include "common/record/ros2idl.hpp"
+#include "dashboard/state/dashboard_state.hpp"
+
+namespace tcf::dash {
+
+struct RecordOptions {
+  record::Compression compression = record::Compression::kZstd;
+  /// Samples are written once the newest truth is this many steps past them.
+  long long lag_steps = 200;
+};
+
+class MissionRecorder {
+ public:
+  /// Throws tcf::InputError naming `path` if it cannot be created.
+  MissionRecorder(const std::string& path, RecordOptions options = {});
+  ~MissionRecorder();
+
+  /// A raw DDS sample of `topic`, IDL type `type` ("tcf::msg::RobotState"), serialised CDR
+  /// with its 4-byte encapsulation header, stamped with sim step `step` (>= 0).
+  void raw(const std::string& topic, const std::string& type, std::string cdr, long long step);
+  /// After `state` applied `message` and returned `notes`: the Foxglove views.
+  void view(const DashboardState& state, const Message& message,
+            const std::vector<std::string>& notes);
+  /// Writes what is held back and closes the file. Idempotent.
+  void close();
+
+  /// Samples that arrived after later steps were written (stamped with the last written).
+  long long late() const { return late_; }
+
+ private:
+  struct Spec {
+    std::string schema_name, schema_encoding, schema_data, message_encoding;
+  };
+  struct Pending {
+    long long step;
+    std::string topic;
+    std::string data;
+    bool operator<(const Pending& o) const {
+      return std::tie(step, topic, data) < std::tie(o.step, o.topic, o.data);
+    }
+  };
+
+  void add(long long step, const std::string& topic, std::string data);
+  void json_spec(const std::string& topic, const std::string& schema_name,
+                 const std::string& schema);
+  void flush(long long before_step);
+  std::uint16_t channel(const std::string& topic);
+  std::uint64_t ns(long long step) const;
+
+  record::McapWriter writer_;
+  RecordOptions options_;
+  std::vector<record::IdlDeclaration> idl_;
+  std::map<std::string, Spec> specs_;  // by topic
+  std::map<std::string, std::uint16_t> schemas_;
+  std::map<std::string, std::uint16_t> channels_;
+  std::multiset<Pending> pending_;
+  double dt_s_ = 0.0;
+  long long newest_step_ = 0;
+  long long written_step_ = 0;
+  long long late_ = 0;
+  long scene_structure_ = -1, scene_pois_ = -1, scene_tasks_ = -1;
+  std::string last_scene_;
+};
+
+}  // namespace tcf::dash
