@@ -9,7 +9,8 @@
 # SCENARIO  scenario YAML (default configs/scenarios/16T-3R.yaml), or the thesis's CSV
 #           task list together with --robots-csv FILE
 # --algorithm A        allocation algorithm (grdta, hcta, genta, grdhcta, grdgenta, ...)
-# --out DIR            report.json, trajectory.jsonl, logs/ (default out/<scenario name>/)
+# --out DIR            report.json, trajectory.jsonl, mission.mcap, logs/ (default
+#                      out/<scenario name>/)
 # --domain N           DDS domain id (default 0)
 # --seed S             allocation seed (default 1)
 # --ignore LIST        constraints the allocation switches off: prerequisites,suitability,
@@ -48,6 +49,10 @@
 #                      the kernel has netem
 # --dds-loss PERCENT   Cyclone itself drops PERCENT % of what it sends (also on loopback)
 # --secure DIR         DDS Security with the identities of scripts/make-certs.sh DIR
+# --no-record          no DIR/mission.mcap (default: a dashboard records the mission as MCAP
+#                      for Foxglove / Lichtblick; it only reads, the lockstep never waits on
+#                      it; not with --hosts or --secure)
+# --record-compression C  MCAP chunks: zstd (default) or none
 set -euo pipefail
 
 repo="$(cd "$(dirname "$0")/.." && pwd)"
@@ -75,6 +80,8 @@ max_restarts=3
 agents_per_process=1
 per_robot_lockstep=0
 bin="${TCF_BIN_DIR:-$repo/build/bin}"
+record=1
+record_compression=zstd
 
 usage() { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; }
 die() { echo "launch: $*" >&2; exit 2; }
@@ -106,6 +113,8 @@ while [ $# -gt 0 ]; do
     --agents-per-process) agents_per_process="${2:?--agents-per-process needs a value}"; shift 2 ;;
     --per-robot-lockstep) per_robot_lockstep=1; shift ;;
     --bin) bin="${2:?--bin needs a value}"; shift 2 ;;
+    --no-record) record=0; shift ;;
+    --record-compression) record_compression="${2:?--record-compression needs a value}"; shift 2 ;;
     --hosts|--loss|--netem|--dds-loss|--secure) hosts_parse_option "$@"; shift "$HOSTS_SHIFT" ;;
     -*) die "unknown option $1 (see --help)" ;;
     *) scenario="$1"; shift ;;
@@ -139,7 +148,7 @@ name="$(basename "$scenario")"
 name="${name%.*}"
 [ -n "$out" ] || out="$repo/out/$name"
 mkdir -p "$out/logs"
-rm -f "$out/report.json" "$out/trajectory.jsonl" "$out/pids" "$out/dds/agents.xml"
+rm -f "$out/report.json" "$out/trajectory.jsonl" "$out/mission.mcap" "$out/pids" "$out/dds/agents.xml"
 
 pids=()
 cleanup() {
@@ -257,6 +266,22 @@ agent_args=()
 
 echo "launch: $name, robots [$robots], domain $domain, output $out"
 hosts_setup "$out" $robots
+# The recording dashboard first, so that it has joined before the sim's first snapshot.
+dashboard_pid=""
+if [ "$record" -eq 1 ] && { [ "$hosts" -eq 1 ] || [ -n "$hosts_secure" ]; }; then
+  echo "launch: not recording: --hosts and --secure have no host or identity for a dashboard"
+  record=0
+elif [ "$record" -eq 1 ] && [ ! -x "$bin/dashboard" ]; then
+  echo "launch: not recording: no $bin/dashboard (scripts/build.sh dashboard, or --no-record)"
+  record=0
+fi
+if [ "$record" -eq 1 ]; then
+  dashboard_args=(--quiet --exit-when-done --linger-s 1 --record "$out/mission.mcap"
+    --record-compression "$record_compression" "${dds_args[@]}")
+  [ -z "$robots_csv" ] && dashboard_args+=(--scenario "$scenario")
+  start_process dashboard "$bin/dashboard" "${dashboard_args[@]}"
+  dashboard_pid="${pids[-1]}"
+fi
 start_process sim "$bin/sim" "${sim_args[@]}"
 [ "$coordinator_first" -eq 0 ] && start_agents
 start_process coordinator "$bin/coordinator" "${coordinator_args[@]}"
@@ -308,6 +333,15 @@ for _ in $(seq 30); do
   [ "$alive" -eq 0 ] && break
   sleep 0.1
 done
+
+# The recording dashboard exits by itself a second after the mission's end, once its file
+# is flushed; stop it (by pid, SIGTERM also flushes) if it has not after 30 s.
+if [ -n "$dashboard_pid" ]; then
+  for _ in $(seq 300); do kill -0 "$dashboard_pid" 2>/dev/null || break; sleep 0.1; done
+  kill -TERM "$dashboard_pid" 2>/dev/null || true
+  wait "$dashboard_pid" 2>/dev/null || echo "launch: the recording dashboard failed (logs/dashboard.log)" >&2
+  [ -f "$out/mission.mcap" ] && echo "launch: recording $out/mission.mcap"
+fi
 
 report="$out/report.json"
 if [ ! -f "$report" ]; then

@@ -33,11 +33,6 @@ bool valid(const T& m, std::string_view topic) {
   return !reason;
 }
 
-/// A task status's own step: finished, else started, else none (-1).
-long long own_step(const tcf_msg_TaskStatus& m) {
-  return m.finish_step >= 0 ? m.finish_step : m.start_step;
-}
-
 }  // namespace
 
 template <class T>
@@ -130,7 +125,7 @@ int FleetSubscriber::poll(std::chrono::duration<double> timeout, const Sink& sin
   });
   task_status_.reader.take_each([&](const tcf_msg_TaskStatus& m) {
     if (!valid(m, topics::kTaskStatus)) return;
-    to_raw(topics::kTaskStatus, m, own_step(m));
+    to_raw(topics::kTaskStatus, m, -1);  // re-sent on re-plans: its steps are old
     deliver(from_dds(m));
   });
   poi_.reader.take_each([&](const tcf_msg_PoiEstimate& m) {

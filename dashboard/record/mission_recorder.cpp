@@ -84,8 +84,11 @@ void MissionRecorder::view(const DashboardState& state, const Message& message,
   const long long step = std::max(state.mission().step, 0LL);
   if (const auto* truth = std::get_if<TruthMsg>(&message)) {
     if (dt_s_ == 0.0) dt_s_ = truth->dt_s;
+    // One transform per robot and step: the sim's closing snapshot repeats the last step.
+    const bool new_step = truth->step > tf_step_;
+    tf_step_ = std::max(tf_step_, truth->step);
     newest_step_ = std::max(newest_step_, truth->step);
-    for (const RobotTruthMsg& r : truth->robots) {
+    for (const RobotTruthMsg& r : new_step ? truth->robots : std::vector<RobotTruthMsg>{}) {
       const auto tf =
           fox::frame_transform(ns(truth->step), "world", "r" + std::to_string(r.robot_id), r.pose.x,
                                r.pose.y, r.pose.z, r.pose.yaw_rad);

@@ -3,7 +3,7 @@
 //   - every DDS sample the dashboard reads, on its topic (fleet/state, sim/truth, ...,
 //     r<i>/task_sequence), `cdr` with the IDL type as a `ros2idl` schema;
 //   - Foxglove views as `json` with `jsonschema` schemas: /tf (foxglove.FrameTransform
-//     world -> r<id>, one per robot per truth step), /scene (foxglove.SceneUpdate when what
+//     world -> r<id>, one per robot per step), /scene (foxglove.SceneUpdate when what
 //     it shows changed), /log (foxglove.Log, the state's notes: re-plans, requests, losses,
 //     task changes).
 // Reproducible: log and publish times are the sim's clock, step x dt, in ns. Samples are
@@ -76,6 +76,7 @@ class MissionRecorder {
   std::multiset<Pending> pending_;
   double dt_s_ = 0.0;
   long long newest_step_ = 0;
+  long long tf_step_ = -1;  // step of the newest transforms
   long long written_step_ = 0;
   long long late_ = 0;
   long scene_structure_ = -1, scene_pois_ = -1, scene_tasks_ = -1;
