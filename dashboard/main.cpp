@@ -42,6 +42,7 @@ struct Flags {
   std::string scenario;
   std::string state_out;
   std::string port_file;
+  std::string ready_file;
   bool exit_when_done = false;
   double linger_s = 1.0;
   double timeout_s = 0.0;
@@ -128,6 +129,7 @@ int run(const Flags& flags) {
   };
 
   int exit_code = 0;
+  bool ready = false;
   std::optional<Clock::time_point> finished_at;
   while (!tcf::dds::stop_requested()) {
     if (replay) {
@@ -137,6 +139,10 @@ int run(const Flags& flags) {
       std::this_thread::sleep_for(replay->done() ? std::chrono::duration<double>(0.05) : wait);
     } else {
       fleet->poll(std::chrono::milliseconds(50), sink);
+      if (!ready && !flags.ready_file.empty() && fleet->truth_writers() > 0) {
+        write_file(flags.ready_file, "sim/truth matched\n");
+        ready = true;
+      }
     }
     views.update(state, progress());
     if (fleet && flags.exit_when_done && state.finished()) {
@@ -198,6 +204,9 @@ int main(int argc, char** argv) {
   app.add_option("--state-out", flags.state_out,
                  "On exit, write the final state as JSON in report.json's keys");
   app.add_option("--port-file", flags.port_file, "Write the bound HTTP port to FILE");
+  app.add_option("--ready-file", flags.ready_file,
+                 "Write FILE once the sim's sim/truth writer is matched (launch.sh starts the "
+                 "fleet after it, so a recording has every step)");
   app.add_flag("--exit-when-done", flags.exit_when_done,
                "Exit when the mission ends (live: after --linger-s; replay: when played)");
   app.add_option("--linger-s", flags.linger_s, "Seconds to keep reading after the mission ends")

@@ -276,13 +276,25 @@ elif [ "$record" -eq 1 ] && [ ! -x "$bin/dashboard" ]; then
   record=0
 fi
 if [ "$record" -eq 1 ]; then
+  rm -f "$out/logs/dashboard.ready"
   dashboard_args=(--quiet --exit-when-done --linger-s 1 --record "$out/mission.mcap"
+    --ready-file "$out/logs/dashboard.ready"
     --record-compression "$record_compression" "${dds_args[@]}")
   [ -z "$robots_csv" ] && dashboard_args+=(--scenario "$scenario")
   start_process dashboard "$bin/dashboard" "${dashboard_args[@]}"
   dashboard_pid="${pids[-1]}"
 fi
 start_process sim "$bin/sim" "${sim_args[@]}"
+# sim/truth keeps only its newest snapshot for late readers: the fleet (whose plan lets the
+# sim step) starts once the recording dashboard has matched the sim, bounded by 30 s.
+if [ -n "$dashboard_pid" ]; then
+  for _ in $(seq 300); do
+    [ -f "$out/logs/dashboard.ready" ] || ! kill -0 "$dashboard_pid" 2>/dev/null && break
+    sleep 0.1
+  done
+  [ -f "$out/logs/dashboard.ready" ] ||
+    echo "launch: the recording dashboard has not matched the sim; it may miss the first steps" >&2
+fi
 [ "$coordinator_first" -eq 0 ] && start_agents
 start_process coordinator "$bin/coordinator" "${coordinator_args[@]}"
 coordinator_pid="${pids[-1]}"

@@ -63,6 +63,12 @@ FleetSubscriber::FleetSubscriber(const dds::DdsOptions& options)
 
 FleetSubscriber::~FleetSubscriber() = default;
 
+int FleetSubscriber::truth_writers() const {
+  dds_subscription_matched_status_t status{};
+  if (dds_get_subscription_matched_status(truth_.reader.get(), &status) != DDS_RETCODE_OK) return 0;
+  return static_cast<int>(status.current_count);
+}
+
 void FleetSubscriber::watch_robot(int robot_id) {
   if (sequences_.count(robot_id) != 0) return;
   auto stream = std::make_unique<Stream<tcf_msg_TaskSequence>>(

@@ -36,6 +36,9 @@ class FleetSubscriber {
   /// reader, and calls sink for each. Returns how many messages were delivered.
   int poll(std::chrono::duration<double> timeout, const Sink& sink);
 
+  /// sim/truth writers matched (the sim is discovered: a recording then misses no step).
+  int truth_writers() const;
+
   /// Also hands every valid sample over as CDR (recordings).
   void set_raw_sink(RawSink raw) { raw_ = std::move(raw); }
 
