@@ -37,6 +37,7 @@ struct Flags {
   bool quiet = false;
   std::string record;
   std::string record_compression = "zstd";
+  double record_camera_hz = 2.0;
   std::string replay;
   double replay_speed = 1.0;
   std::string scenario;
@@ -97,6 +98,7 @@ int run(const Flags& flags) {
     if (!flags.replay.empty()) throw tcf::InputError("--record FILE.mcap: only live from DDS");
     tcf::dash::RecordOptions options;
     options.compression = tcf::record::parse_compression(flags.record_compression);
+    options.camera_hz = flags.record_camera_hz;
     mcap = std::make_unique<tcf::dash::MissionRecorder>(flags.record, options);
   } else if (!flags.record.empty()) {
     recorder = std::make_unique<tcf::dash::Recorder>(flags.record);
@@ -118,6 +120,12 @@ int run(const Flags& flags) {
     if (mcap) {
       fleet->set_raw_sink([&](const std::string& topic, const char* type, std::string cdr,
                               long long step) { mcap->raw(topic, type, std::move(cdr), step); });
+      if (flags.record_camera_hz > 0.0) {
+        fleet->set_camera_sink(
+            [&](int robot, long long step, int width, int height, const std::uint8_t* pixels) {
+              mcap->camera(robot, step, width, height, pixels);
+            });
+      }
     }
     if (scenario) {
       for (const tcf::Robot& r : scenario->robots) fleet->watch_robot(r.id);
@@ -191,6 +199,10 @@ int main(int argc, char** argv) {
   app.add_option("--record-compression", flags.record_compression,
                  "MCAP chunk compression: zstd or none")
       ->check(CLI::IsMember({"zstd", "none"}))
+      ->capture_default_str();
+  app.add_option("--record-camera-hz", flags.record_camera_hz,
+                 "MCAP: UAV camera frames kept per second of sim time, as JPEG; 0: none")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--replay", flags.replay, "Play a recording instead of joining DDS")
       ->check(CLI::ExistingFile);

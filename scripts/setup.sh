@@ -13,7 +13,7 @@ main_packages=(
   libeigen3-dev libapriltag-dev libyaml-cpp-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d406  # Debian 12's OpenCV 4.6
   libcli11-dev nlohmann-json3-dev libfmt-dev libcpp-httplib-dev
-  libzstd-dev  # MCAP recordings: zstd chunks (common/record)
+  libzstd-dev libjpeg62-turbo-dev  # MCAP recordings: zstd chunks, JPEG camera frames
   libgtest-dev libgmock-dev libtinyxml2-dev  # the configure step finds them (tests/)
 )
 test_packages=(

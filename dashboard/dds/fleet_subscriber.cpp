@@ -75,6 +75,12 @@ void FleetSubscriber::watch_robot(int robot_id) {
       participant_, topics::task_sequence(robot_id), dds::qos::latched());
   waitset_.attach(stream->reader.data_available());
   sequences_[robot_id] = std::move(stream);
+  if (camera_) {
+    auto camera = std::make_unique<Stream<tcf_msg_CameraFrame>>(
+        participant_, topics::camera_image(robot_id), dds::qos::lockstep());
+    waitset_.attach(camera->reader.data_available());
+    cameras_[robot_id] = std::move(camera);
+  }
 }
 
 int FleetSubscriber::poll(std::chrono::duration<double> timeout, const Sink& sink) {
@@ -139,6 +145,17 @@ int FleetSubscriber::poll(std::chrono::duration<double> timeout, const Sink& sin
     to_raw(topics::kPoiEstimates, m, m.step);
     deliver(from_dds(m));
   });
+  for (auto& [id, stream] : cameras_) {
+    stream->reader.take_each([&](const tcf_msg_CameraFrame& f) {
+      const bool mono8 = f.encoding != nullptr && std::string_view(f.encoding) == "mono8";
+      if (!mono8 || f.width <= 0 || f.height <= 0 ||
+          f.pixels._length != static_cast<std::uint32_t>(f.width) * f.height) {
+        log::error("dashboard rejected {}: not a mono8 frame", stream->reader.topic_name());
+        return;
+      }
+      camera_(f.robot_id, f.step, f.width, f.height, f.pixels._buffer);
+    });
+  }
   return delivered;
 }
 

@@ -7,6 +7,7 @@
 // (state, truth, POI estimate, re-plan, reply), else the newest
 // sim/truth step taken so far (0 before the first).
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -23,6 +24,8 @@ namespace tcf::dash {
 class FleetSubscriber {
  public:
   using Sink = std::function<void(const Message&)>;
+  /// (robot id, step, width, height, mono8 pixels row-major).
+  using CameraSink = std::function<void(int, long long, int, int, const std::uint8_t*)>;
   /// (topic, IDL type name, CDR bytes, sim step).
   using RawSink = std::function<void(const std::string&, const char*, std::string, long long)>;
 
@@ -41,6 +44,9 @@ class FleetSubscriber {
 
   /// Also hands every valid sample over as CDR (recordings).
   void set_raw_sink(RawSink raw) { raw_ = std::move(raw); }
+  /// Also reads r<id>/camera/image of every robot watched from now on (call before
+  /// watch_robot) and hands each mono8 frame over.
+  void set_camera_sink(CameraSink camera) { camera_ = std::move(camera); }
 
  private:
   template <class T>
@@ -66,6 +72,8 @@ class FleetSubscriber {
   Stream<RequestReplySample> reply_;
   std::map<int, std::unique_ptr<Stream<tcf_msg_TaskSequence>>> sequences_;
   RawSink raw_;
+  CameraSink camera_;
+  std::map<int, std::unique_ptr<Stream<tcf_msg_CameraFrame>>> cameras_;
   long long truth_step_ = 0;  // newest sim/truth step taken
 };
 

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "common/core/error.hpp"
+#include "dashboard/record/camera_image.hpp"
 #include "dashboard/record/foxglove_json.hpp"
 #include "dashboard/record/idl_texts.hpp"
 #include "dashboard/record/scene_view.hpp"
@@ -112,6 +113,22 @@ void MissionRecorder::view(const DashboardState& state, const Message& message,
     add(step, kLog, fox::log(ns(step), level_of(note), note, "dashboard").dump());
   }
   if (dt_s_ > 0.0) flush(newest_step_ - options_.lag_steps);
+}
+
+void MissionRecorder::camera(int robot_id, long long step, int width, int height,
+                             const std::uint8_t* pixels) {
+  if (options_.camera_hz <= 0.0 || dt_s_ <= 0.0) return;
+  const long long period_steps = std::max(1LL, std::llround(1.0 / (options_.camera_hz * dt_s_)));
+  const auto last = camera_step_.find(robot_id);
+  if (last != camera_step_.end() && step < last->second + period_steps) return;
+  camera_step_[robot_id] = step;
+  const std::string topic = "r" + std::to_string(robot_id) + "/camera/compressed";
+  if (specs_.count(topic) == 0) {
+    specs_[topic] = {"sensor_msgs/msg/CompressedImage", "ros2idl", compressed_image_schema(),
+                     "cdr"};
+  }
+  const std::string jpeg = encode_jpeg_gray(pixels, width, height, options_.jpeg_quality);
+  add(step, topic, compressed_image_cdr(ns(step), "r" + std::to_string(robot_id), "jpeg", jpeg));
 }
 
 std::uint16_t MissionRecorder::channel(const std::string& topic) {

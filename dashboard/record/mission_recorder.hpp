@@ -5,7 +5,8 @@
 //   - Foxglove views as `json` with `jsonschema` schemas: /tf (foxglove.FrameTransform
 //     world -> r<id>, one per robot per step), /scene (foxglove.SceneUpdate when what
 //     it shows changed), /log (foxglove.Log, the state's notes: re-plans, requests, losses,
-//     task changes).
+//     task changes), r<id>/camera/compressed (UAV frames as JPEG, sensor_msgs/msg/
+//     CompressedImage in cdr, at most `camera_hz` per second of sim time).
 // Reproducible: log and publish times are the sim's clock, step x dt, in ns. Samples are
 // held back `lag_steps` behind the newest truth and written sorted by (step, topic, bytes),
 // so arrival order between topics does not change the file; channels and schemas get their
@@ -15,6 +16,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "common/record/mcap_writer.hpp"
@@ -27,6 +29,9 @@ struct RecordOptions {
   record::Compression compression = record::Compression::kZstd;
   /// Samples are written once the newest truth is this many steps past them.
   long long lag_steps = 200;
+  /// Camera frames kept per UAV and second of sim time; 0: none.
+  double camera_hz = 2.0;
+  int jpeg_quality = 75;
 };
 
 class MissionRecorder {
@@ -41,6 +46,8 @@ class MissionRecorder {
   /// After `state` applied `message` and returned `notes`: the Foxglove views.
   void view(const DashboardState& state, const Message& message,
             const std::vector<std::string>& notes);
+  /// A UAV camera frame (mono8, row-major) of sim step `step`.
+  void camera(int robot_id, long long step, int width, int height, const std::uint8_t* pixels);
   /// Writes what is held back and closes the file. Idempotent.
   void close();
 
@@ -76,7 +83,8 @@ class MissionRecorder {
   std::multiset<Pending> pending_;
   double dt_s_ = 0.0;
   long long newest_step_ = 0;
-  long long tf_step_ = -1;  // step of the newest transforms
+  long long tf_step_ = -1;                // step of the newest transforms
+  std::map<int, long long> camera_step_;  // robot -> step of the last frame kept
   long long written_step_ = 0;
   long long late_ = 0;
   long scene_structure_ = -1, scene_pois_ = -1, scene_tasks_ = -1;

@@ -9,7 +9,9 @@
 // - every jsonschema compiles (ajv) and every json message validates against it;
 // - every cdr message decodes with @foxglove/ros2idl-parser + rosmsg2-serialization without
 //   trailing bytes, and each robot's pose in sim/truth and /tf equals trajectory.jsonl's;
-// - the last poi/estimates sample of each tag has report.json's observations.
+// - the last poi/estimates samples of each tag add up to report.json's observations;
+// - r<id>/camera/compressed holds, as JPEG, exactly the frames sim/truth says the sim
+//   published for that UAV, thinned to 2 per second of sim time (the default rate).
 // Exits 1 with one line per failed check.
 "use strict";
 const fs = require("fs");
@@ -91,6 +93,8 @@ async function main() {
   const dtNs = BigInt(Math.round(report.dt_s * 1e9));
   let checkedPoses = 0;
   const truthSteps = new Set();
+  const published = new Map();  // robot -> steps with a frame, from sim/truth
+  const recorded = new Map();  // robot -> steps of its recorded frames
   let lastTime = -1n;
   for await (const m of reader.readMessages()) {
     const e = channels.get(m.channelId);
@@ -132,7 +136,26 @@ async function main() {
         `/tf: ${decoded.child_frame_id} at step ${step} = trajectory.jsonl`,
       );
     }
-    if (topic === "sim/truth") truthSteps.add(Number(decoded.step));
+    if (topic === "sim/truth") {
+      truthSteps.add(Number(decoded.step));
+      for (const r of decoded.robots) {
+        if (!r.camera_frame) continue;
+        if (!published.has(r.robot_id)) published.set(r.robot_id, new Set());
+        published.get(r.robot_id).add(Number(decoded.step));
+      }
+    }
+    const camera = /^r(\d+)\/camera\/compressed$/.exec(topic);
+    if (camera) {
+      const robot = Number(camera[1]);
+      if (!recorded.has(robot)) recorded.set(robot, []);
+      recorded.get(robot).push(Number(m.logTime / dtNs));
+      const stampNs = BigInt(decoded.header.stamp.sec) * 1000000000n + BigInt(decoded.header.stamp.nanosec);
+      check(stampNs === m.logTime, `${topic}: stamp = log time`);
+      check(decoded.header.frame_id === `r${robot}` && decoded.format === "jpeg", `${topic}: frame id, jpeg`);
+      const d = decoded.data;
+      check(d.length > 100 && d[0] === 0xff && d[1] === 0xd8 && d[d.length - 2] === 0xff && d[d.length - 1] === 0xd9,
+        `${topic}: a whole JPEG (SOI ... EOI)`);
+    }
     if (topic === "poi/estimates") {
       e.last ??= new Map();
       e.last.set(`${decoded.tag_id}/${decoded.robot_id}`, decoded);
@@ -178,6 +201,19 @@ async function main() {
     const sum = last.filter((d) => d.tag_id === poi.id).reduce((n, d) => n + d.observations, 0);
     check(sum === poi.observations, `poi/estimates: tag ${poi.id}: ${sum} = ${poi.observations} observations`);
   }
+
+  const periodSteps = Math.max(1, Math.round(1 / (2 * report.dt_s)));
+  check(published.size > 0, "sim/truth: the UAVs published camera frames");
+  for (const [robot, steps] of published) {
+    const expected = [];
+    for (const step of [...steps].sort((a, b) => a - b)) {
+      if (expected.length === 0 || step >= expected[expected.length - 1] + periodSteps) expected.push(step);
+    }
+    const got = recorded.get(robot) ?? [];
+    check(got.length === expected.length && got.every((s, i) => s === expected[i]),
+      `r${robot}/camera/compressed: ${got.length} frames = the ${expected.length} published at 2 Hz`);
+  }
+  check([...recorded.keys()].every((r) => published.has(r)), "camera channels only for UAVs that published");
 
   const summary = [...channels.values()].map((e) => `${e.channel.topic}=${e.count}`).join(" ");
   console.log(`check_mission: ${streamed} messages, ${channels.size} channels: ${summary}`);
