@@ -31,7 +31,7 @@ struct RecordOptions {
   long long lag_steps = 200;
   /// Camera frames kept per UAV and second of sim time; 0: none.
   double camera_hz = 2.0;
-  int jpeg_quality = 75;
+  int jpeg_quality = 50;  // 16T-3R: about 30 KB a frame at 640 x 480
 };
 
 class MissionRecorder {

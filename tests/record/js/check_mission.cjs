@@ -149,7 +149,8 @@ async function main() {
       const robot = Number(camera[1]);
       if (!recorded.has(robot)) recorded.set(robot, []);
       recorded.get(robot).push(Number(m.logTime / dtNs));
-      const stampNs = BigInt(decoded.header.stamp.sec) * 1000000000n + BigInt(decoded.header.stamp.nanosec);
+      const { sec, nanosec, nsec } = decoded.header.stamp;  // rosmsg2-serialization names it nsec
+      const stampNs = BigInt(sec) * 1000000000n + BigInt(nanosec ?? nsec);
       check(stampNs === m.logTime, `${topic}: stamp = log time`);
       check(decoded.header.frame_id === `r${robot}` && decoded.format === "jpeg", `${topic}: frame id, jpeg`);
       const d = decoded.data;
