@@ -1,6 +1,8 @@
 #include "dashboard/record/mission_recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "common/core/error.hpp"

@@ -1,10 +1,12 @@
 # Tests of tcf_record (the MCAP writer): hand-checked bytes of a tiny file, CRC check values,
-# and a walk over every record of written files (offsets, lengths, CRCs, zstd chunks).
+# a walk over every record of written files (offsets, lengths, CRCs, zstd chunks), ros2idl
+# schemas, and the camera frames' CDR and JPEG.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
-add_executable(record_tests mcap_writer_test.cpp ros2idl_test.cpp)
+add_executable(record_tests camera_image_test.cpp mcap_writer_test.cpp ros2idl_test.cpp)
 target_include_directories(record_tests PRIVATE ${TCF_SOURCE_DIR})
-target_link_libraries(record_tests PRIVATE tcf_record PkgConfig::ZSTD GTest::gtest_main)
+target_link_libraries(record_tests PRIVATE tcf_record tcf_dashboard_record PkgConfig::ZSTD
+                      GTest::gtest_main)
 gtest_discover_tests(record_tests PROPERTIES TIMEOUT 120 LABELS record)
 
 # A real 16T-3R mission's mission.mcap checked by the official readers from npm (labels
