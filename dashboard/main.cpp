@@ -2,6 +2,7 @@
 // topic) or replays a recording, and shows robots, tasks, mission progress and POI
 // estimates in the terminal (80x24 screen, or plain lines for logs) and, with --http, as a
 // live web page with a canvas map served on 127.0.0.1.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -167,6 +168,12 @@ int run(const Flags& flags) {
   views.update(state, progress(), true);
   if (mcap) {
     mcap->close();
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const double cpu_s = usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+                         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+    std::fprintf(stderr, "[dashboard] recorded %llu messages to %s; %.2f s CPU\n",
+                 static_cast<unsigned long long>(mcap->messages()), flags.record.c_str(), cpu_s);
     if (mcap->late() > 0) {
       std::fprintf(stderr, "[dashboard] %lld samples arrived too late to keep their step\n",
                    mcap->late());

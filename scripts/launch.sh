@@ -53,6 +53,7 @@
 #                      for Foxglove / Lichtblick; it only reads, the lockstep never waits on
 #                      it; not with --hosts or --secure)
 # --record-compression C  MCAP chunks: zstd (default) or none
+# --record-camera-hz HZ  UAV camera frames kept per second of sim time (default 2; 0: none)
 set -euo pipefail
 
 repo="$(cd "$(dirname "$0")/.." && pwd)"
@@ -82,6 +83,7 @@ per_robot_lockstep=0
 bin="${TCF_BIN_DIR:-$repo/build/bin}"
 record=1
 record_compression=zstd
+record_camera_hz=2
 
 usage() { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; }
 die() { echo "launch: $*" >&2; exit 2; }
@@ -115,6 +117,7 @@ while [ $# -gt 0 ]; do
     --bin) bin="${2:?--bin needs a value}"; shift 2 ;;
     --no-record) record=0; shift ;;
     --record-compression) record_compression="${2:?--record-compression needs a value}"; shift 2 ;;
+    --record-camera-hz) record_camera_hz="${2:?--record-camera-hz needs a value}"; shift 2 ;;
     --hosts|--loss|--netem|--dds-loss|--secure) hosts_parse_option "$@"; shift "$HOSTS_SHIFT" ;;
     -*) die "unknown option $1 (see --help)" ;;
     *) scenario="$1"; shift ;;
@@ -279,7 +282,7 @@ if [ "$record" -eq 1 ]; then
   rm -f "$out/logs/dashboard.ready"
   dashboard_args=(--quiet --exit-when-done --linger-s 1 --record "$out/mission.mcap"
     --ready-file "$out/logs/dashboard.ready"
-    --record-compression "$record_compression" "${dds_args[@]}")
+    --record-compression "$record_compression" --record-camera-hz "$record_camera_hz" "${dds_args[@]}")
   [ -z "$robots_csv" ] && dashboard_args+=(--scenario "$scenario")
   start_process dashboard "$bin/dashboard" "${dashboard_args[@]}"
   dashboard_pid="${pids[-1]}"

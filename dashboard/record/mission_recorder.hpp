@@ -51,6 +51,8 @@ class MissionRecorder {
   /// Writes what is held back and closes the file. Idempotent.
   void close();
 
+  /// Messages written so far.
+  std::uint64_t messages() const { return writer_.message_count(); }
   /// Samples that arrived after later steps were written (stamped with the last written).
   long long late() const { return late_; }
 
