@@ -2,6 +2,7 @@
 // topic) or replays a recording, and shows robots, tasks, mission progress and POI
 // estimates in the terminal (80x24 screen, or plain lines for logs) and, with --http, as a
 // live web page with a canvas map served on 127.0.0.1.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -21,6 +22,7 @@
 #include "common/scenario/config_tables.hpp"
 #include "common/scenario/scenario_io.hpp"
 #include "dashboard/dds/fleet_subscriber.hpp"
+#include "dashboard/record/mission_recorder.hpp"
 #include "dashboard/replay_source.hpp"
 #include "dashboard/state/recording.hpp"
 #include "dashboard/state/state_json.hpp"
@@ -38,17 +40,24 @@ struct Flags {
   bool plain = false;
   bool quiet = false;
   std::string record;
+  std::string record_compression = "zstd";
+  double record_camera_hz = 2.0;
   std::string replay;
   double replay_speed = 1.0;
   std::string scenario;
   std::string state_out;
   std::string port_file;
+  std::string ready_file;
   bool exit_when_done = false;
   double linger_s = 1.0;
   double timeout_s = 0.0;
   double refresh_hz = 10.0;
   double plain_period_s = 5.0;
 };
+
+bool is_mcap(const std::string& path) {
+  return path.size() >= 5 && path.compare(path.size() - 5, 5, ".mcap") == 0;
+}
 
 void write_file(const std::string& path, const std::string& text) {
   std::ofstream out(path);
@@ -84,11 +93,22 @@ int run(const Flags& flags) {
   tcf::dash::ViewDriver views(view_options, web.get(), stdout);
 
   std::unique_ptr<tcf::dash::Recorder> recorder;
-  if (!flags.record.empty()) recorder = std::make_unique<tcf::dash::Recorder>(flags.record);
+  std::unique_ptr<tcf::dash::MissionRecorder> mcap;
+  if (is_mcap(flags.record)) {
+    if (!flags.replay.empty()) throw tcf::InputError("--record FILE.mcap: only live from DDS");
+    tcf::dash::RecordOptions options;
+    options.compression = tcf::record::parse_compression(flags.record_compression);
+    options.camera_hz = flags.record_camera_hz;
+    mcap = std::make_unique<tcf::dash::MissionRecorder>(flags.record, options);
+  } else if (!flags.record.empty()) {
+    recorder = std::make_unique<tcf::dash::Recorder>(flags.record);
+  }
   const auto start = Clock::now();
   auto sink = [&](const tcf::dash::Message& m) {
     if (recorder) recorder->write(m, seconds_since(start));
-    for (const auto& text : state.apply(m)) views.note(state, text);
+    const auto notes = state.apply(m);
+    if (mcap) mcap->view(state, m, notes);
+    for (const auto& text : notes) views.note(state, text);
   };
 
   std::unique_ptr<tcf::dash::ReplaySource> replay;
@@ -97,6 +117,16 @@ int run(const Flags& flags) {
     replay = std::make_unique<tcf::dash::ReplaySource>(flags.replay, flags.replay_speed);
   } else {
     fleet = std::make_unique<tcf::dash::FleetSubscriber>(flags.dds);
+    if (mcap) {
+      fleet->set_raw_sink([&](const std::string& topic, const char* type, std::string cdr,
+                              long long step) { mcap->raw(topic, type, std::move(cdr), step); });
+      if (flags.record_camera_hz > 0.0) {
+        fleet->set_camera_sink(
+            [&](int robot, long long step, int width, int height, const std::uint8_t* pixels) {
+              mcap->camera(robot, step, width, height, pixels);
+            });
+      }
+    }
     if (scenario) {
       for (const tcf::Robot& r : scenario->robots) fleet->watch_robot(r.id);
     }
@@ -107,6 +137,7 @@ int run(const Flags& flags) {
   };
 
   int exit_code = 0;
+  bool ready = false;
   std::optional<Clock::time_point> finished_at;
   while (!tcf::dds::stop_requested()) {
     if (replay) {
@@ -116,6 +147,10 @@ int run(const Flags& flags) {
       std::this_thread::sleep_for(replay->done() ? std::chrono::duration<double>(0.05) : wait);
     } else {
       fleet->poll(std::chrono::milliseconds(50), sink);
+      if (!ready && !flags.ready_file.empty() && fleet->truth_writers() > 0) {
+        write_file(flags.ready_file, "sim/truth matched\n");
+        ready = true;
+      }
     }
     views.update(state, progress());
     if (fleet && flags.exit_when_done && state.finished()) {
@@ -130,6 +165,19 @@ int run(const Flags& flags) {
     }
   }
   views.update(state, progress(), true);
+  if (mcap) {
+    mcap->close();
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const double cpu_s = usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+                         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+    std::fprintf(stderr, "[dashboard] recorded %llu messages to %s; %.2f s CPU\n",
+                 static_cast<unsigned long long>(mcap->messages()), flags.record.c_str(), cpu_s);
+    if (mcap->late() > 0) {
+      std::fprintf(stderr, "[dashboard] %lld samples arrived too late to keep their step\n",
+                   mcap->late());
+    }
+  }
   if (!flags.state_out.empty()) {
     write_file(flags.state_out, tcf::dash::final_state_json(state).dump(2) + "\n");
   }
@@ -151,7 +199,17 @@ int main(int argc, char** argv) {
                  "address is accepted");
   app.add_flag("--plain", flags.plain, "Plain log lines instead of the refreshing screen");
   app.add_flag("--quiet", flags.quiet, "No terminal output");
-  app.add_option("--record", flags.record, "Write every message seen to FILE (JSON lines)");
+  app.add_option("--record", flags.record,
+                 "Record the mission: FILE.mcap (MCAP for Foxglove: raw DDS samples as CDR, "
+                 "transforms, scene, log) or any other name (JSON lines, for --replay)");
+  app.add_option("--record-compression", flags.record_compression,
+                 "MCAP chunk compression: zstd or none")
+      ->check(CLI::IsMember({"zstd", "none"}))
+      ->capture_default_str();
+  app.add_option("--record-camera-hz", flags.record_camera_hz,
+                 "MCAP: UAV camera frames kept per second of sim time, as JPEG; 0: none")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--replay", flags.replay, "Play a recording instead of joining DDS")
       ->check(CLI::ExistingFile);
   app.add_option("--replay-speed", flags.replay_speed,
@@ -164,6 +222,9 @@ int main(int argc, char** argv) {
   app.add_option("--state-out", flags.state_out,
                  "On exit, write the final state as JSON in report.json's keys");
   app.add_option("--port-file", flags.port_file, "Write the bound HTTP port to FILE");
+  app.add_option("--ready-file", flags.ready_file,
+                 "Write FILE once the sim's sim/truth writer is matched (launch.sh starts the "
+                 "fleet after it, so a recording has every step)");
   app.add_flag("--exit-when-done", flags.exit_when_done,
                "Exit when the mission ends (live: after --linger-s; replay: when played)");
   app.add_option("--linger-s", flags.linger_s, "Seconds to keep reading after the mission ends")

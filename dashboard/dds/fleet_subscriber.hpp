@@ -2,8 +2,12 @@
 // The dashboard's only DDS participant: readers (never writers) on every fleet topic of the
 // topic table (common/dds/topic_names.hpp) with the writers' QoS presets, and one
 // r<i>/task_sequence reader per robot id it learns of (announce, state, truth, scenario).
-// Each received sample is converted (convert.hpp) and handed to a callback.
+// Each received sample is converted (convert.hpp) and handed to a callback; with a raw sink
+// each valid sample also goes there as CDR (cdr.hpp), stamped with a sim step: its own
+// (state, truth, POI estimate, re-plan, reply), else the newest
+// sim/truth step taken so far (0 before the first).
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -20,6 +24,10 @@ namespace tcf::dash {
 class FleetSubscriber {
  public:
   using Sink = std::function<void(const Message&)>;
+  /// (robot id, step, width, height, mono8 pixels row-major).
+  using CameraSink = std::function<void(int, long long, int, int, const std::uint8_t*)>;
+  /// (topic, IDL type name, CDR bytes, sim step).
+  using RawSink = std::function<void(const std::string&, const char*, std::string, long long)>;
 
   explicit FleetSubscriber(const dds::DdsOptions& options);
   ~FleetSubscriber();
@@ -31,7 +39,19 @@ class FleetSubscriber {
   /// reader, and calls sink for each. Returns how many messages were delivered.
   int poll(std::chrono::duration<double> timeout, const Sink& sink);
 
+  /// sim/truth writers matched (the sim is discovered: a recording then misses no step).
+  int truth_writers() const;
+
+  /// Also hands every valid sample over as CDR (recordings).
+  void set_raw_sink(RawSink raw) { raw_ = std::move(raw); }
+  /// Also reads r<id>/camera/image of every robot watched from now on (call before
+  /// watch_robot) and hands each mono8 frame over.
+  void set_camera_sink(CameraSink camera) { camera_ = std::move(camera); }
+
  private:
+  template <class T>
+  void to_raw(const std::string& topic, const T& sample, long long step);
+
   template <class T>
   struct Stream {
     Stream(const dds::Participant& p, const std::string& name, const dds::Qos& qos)
@@ -51,6 +71,10 @@ class FleetSubscriber {
   Stream<ReplanSample> replan_;
   Stream<RequestReplySample> reply_;
   std::map<int, std::unique_ptr<Stream<tcf_msg_TaskSequence>>> sequences_;
+  RawSink raw_;
+  CameraSink camera_;
+  std::map<int, std::unique_ptr<Stream<tcf_msg_CameraFrame>>> cameras_;
+  long long truth_step_ = 0;  // newest sim/truth step taken
 };
 
 }  // namespace tcf::dash
