@@ -67,6 +67,7 @@
   X(kRespawnKilled, 203)                                         \
   X(kRespawnNoRespawn, 204)                                      \
   X(kPoiTasks, 205)                                              \
+  X(kRequestBurst, 206)                                          \
   /* tests/hosts */                                              \
   X(kHosts6T2RLoopback, 210)                                     \
   X(kHosts6T2RLossy, 211)                                        \
@@ -76,6 +77,8 @@
   X(kHostsPartition, 215)                                        \
   X(kHostsWithoutRoot, 216)                                      \
   X(kHostsNetem, 229)                                            \
+  /* tests/record (mission_mcap_test.sh) */                      \
+  X(kRecordMission, 228)                                         \
   /* tests/security: secure_mission_test, secure_clients_test */ \
   X(kSecurePlainCapture, 217)                                    \
   X(kSecureCapture, 218)                                         \

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "tests/dds_domains.hpp"
 #include "tests/online/online_harness.hpp"
 
 namespace tcf::test {
@@ -13,7 +14,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-constexpr int kDomain = 206;
+constexpr int kDomain = domain::kRequestBurst;
 constexpr int kClients = 30;
 
 struct Client {

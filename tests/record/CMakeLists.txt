@@ -10,7 +10,7 @@ target_link_libraries(record_tests PRIVATE tcf_record tcf_dashboard_record PkgCo
 gtest_discover_tests(record_tests PROPERTIES TIMEOUT 120 LABELS record)
 
 # A real 16T-3R mission's mission.mcap checked by the official readers from npm (labels
-# record, integration; DDS domain 229, which belongs to this folder).
+# record, integration; DDS domain 228, which belongs to this folder).
 add_test(NAME record_mission_mcap
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mission_mcap_test.sh $<TARGET_FILE_DIR:sim>
                  ${TCF_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mission_work)

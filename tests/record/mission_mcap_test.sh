@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A real 16T-3R mission through scripts/launch.sh (DDS domain 229), its mission.mcap checked
+# A real 16T-3R mission through scripts/launch.sh (DDS domain 228), its mission.mcap checked
 # by the official readers from npm (js/check_mission.cjs): @mcap/core + @mcap/support,
 # @foxglove/ros2idl-parser + rosmsg2-serialization, ajv. The packages (pinned in
 # js/package-lock.json) are installed once into WORK/js with `npm ci` (cache WORK/npm-cache)
@@ -24,7 +24,7 @@ launcher=""
 stop() { [ -n "$launcher" ] && kill -TERM "$launcher" 2>/dev/null; wait 2>/dev/null || true; }
 trap stop EXIT
 export CYCLONEDDS_URI="file://$src/configs/dds/loopback.xml"
-bash "$src/scripts/launch.sh" "$src/configs/scenarios/16T-3R.yaml" --out "$out" --domain 229 \
+bash "$src/scripts/launch.sh" "$src/configs/scenarios/16T-3R.yaml" --out "$out" --domain 228 \
   --bin "$bin" --timeout 400 >"$work/launch.log" 2>&1 &
 launcher=$!
 status=0
