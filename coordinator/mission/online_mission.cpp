@@ -1,21 +1,17 @@
 #include "coordinator/mission/online_mission.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <chrono>
 
+#include "common/core/clock.hpp"
 #include "common/core/error.hpp"
 #include "coordinator/allocation/replan.hpp"
 
 namespace tcf::mission {
 namespace {
-std::string join(const std::vector<std::string>& parts) {
-  std::string out;
-  for (const std::string& p : parts) out += (out.empty() ? "" : "; ") + p;
-  return out;
-}
-
 bool contains(const std::vector<int>& ids, int id) {
   return std::find(ids.begin(), ids.end(), id) != ids.end();
 }
@@ -210,7 +206,7 @@ HoldOutcome OnlineMission::on_hold(const TruthView& truth,
   const std::vector<std::string> poi = apply_poi_tasks(fused_pois, truth.step, record);
   reasons.insert(reasons.end(), poi.begin(), poi.end());
   if (reasons.empty()) return out;
-  record.reason = join(reasons);
+  record.reason = fmt::format("{}", fmt::join(reasons, "; "));
   replan(truth, out);
   for (TaskRequestReplyOut& reply : out.replies) {
     reply.plan_id = plan_id_;
@@ -267,8 +263,7 @@ void OnlineMission::replan(const TruthView& truth, HoldOutcome& out) {
   out.planned_usage_m = result.usage_m;
   out.record.plan_id = plan_id_;
   out.record.moved = result.moved;
-  out.record.runtime_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.record.runtime_s = seconds_since(start);
   replans_.push_back(out.record);
 }
 
