@@ -76,8 +76,8 @@ int main(int argc, char** argv) {
                  "std dev of its roll, pitch, yaw (rad)");
   std::string sensing = "scenario";
   app.add_option("--sensing", sensing,
-                 "sensing model: scenario (the scenario's), default or ideal (lens, blur, gain, "
-                 "noise, pose error)")
+                 "sensing model: scenario (the scenario's), default (lens, blur, gain, noise, "
+                 "pose error) or ideal")
       ->check(CLI::IsMember({"scenario", "default", "ideal"}))
       ->capture_default_str();
   app.add_option("--gate", run.observation.evaluation.gate_m, "match gate (m)");
