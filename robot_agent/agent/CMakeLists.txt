@@ -3,5 +3,5 @@ add_library(tcf_agent agent_host.cpp frame_check.cpp local_truth_check.cpp poi_o
                       status_task_manager.cpp task_list_subscriber.cpp velocity_publisher.cpp
                       sequence_check.cpp)
 target_include_directories(tcf_agent PUBLIC ${TCF_SOURCE_DIR})
-target_link_libraries(tcf_agent PUBLIC tcf_dds tcf_motion tcf_perception tcf_scenario
+target_link_libraries(tcf_agent PUBLIC tcf_dds tcf_motion tcf_environment tcf_perception tcf_scenario
                       PRIVATE tcf_poi_messages fmt::fmt)

@@ -1,6 +1,7 @@
 #include "robot_agent/agent/avoidance_planner.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "common/motion/kinematics.hpp"
 #include "common/motion/neighbourhood.hpp"
@@ -12,8 +13,13 @@ const Eigen::Vector2d kFarAway(1e7, 1e7);
 }  // namespace
 
 AvoidancePlanner::AvoidancePlanner(RobotType type, const RobotTypeParams& params,
-                                   motion::Planner planner, double time_horizon_s)
-    : type_(type), params_(params), planner_kind_(planner), time_horizon_s_(time_horizon_s) {}
+                                   motion::Planner planner, double time_horizon_s,
+                                   std::vector<geometry::Polygon> obstacles)
+    : type_(type),
+      params_(params),
+      planner_kind_(planner),
+      time_horizon_s_(time_horizon_s),
+      obstacles_(std::move(obstacles)) {}
 
 // The sim sends only robots this close (planar); ORCA must not look farther, or results
 // would depend on the neighbourhood radius.
@@ -62,6 +68,10 @@ Eigen::Vector2d AvoidancePlanner::compute(const Observation& observation,
     motion::CrowdParams crowd;
     crowd.dt_s = observation.dt_s;
     crowd_ = std::make_unique<motion::CrowdPlanner>(crowd);
+    if (!obstacles_.empty()) {
+      for (const geometry::Polygon& polygon : obstacles_) crowd_->add_obstacle(polygon);
+      crowd_->process_obstacles();
+    }
     motion::AgentParams agent;
     agent.planner = planner_kind_;
     agent.model = motion::model_for(type_);

@@ -4,13 +4,15 @@
 // CrowdPlanner (thesis RVO of Appendix A3, or ORCA). Robots far apart in height (a UAV
 // above a UGV) cannot collide and are left out. The planner holds one agent per robot in
 // view: one that leaves the neighbourhood frees its agent for the next one that comes, so
-// the planner's size follows the neighbourhood, not the fleet.
+// the planner's size follows the neighbourhood, not the fleet. The obstacles that block the
+// robot's class (issue 20) are ORCA's static constraints (RVO2's obstacle lines), given once.
 #include <Eigen/Core>
 #include <map>
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include "common/geometry/polygon.hpp"
 #include "common/motion/task_path.hpp"
 #include "common/scenario/scenario.hpp"
 #include "robot_agent/agent/observation.hpp"
@@ -21,8 +23,9 @@ namespace tcf::agent {
 class AvoidancePlanner {
  public:
   /// `time_horizon_s` is ORCA's tau (how far ahead collisions are avoided), > 0.
+  /// `obstacles`: counter-clockwise polygons the robot must keep out of (none: open world).
   AvoidancePlanner(RobotType type, const RobotTypeParams& params, motion::Planner planner,
-                   double time_horizon_s);
+                   double time_horizon_s, std::vector<geometry::Polygon> obstacles = {});
 
   /// v_opt for step k towards `target` (hold position when nullopt).
   Eigen::Vector2d compute(const Observation& observation,
@@ -40,6 +43,7 @@ class AvoidancePlanner {
   RobotTypeParams params_;
   motion::Planner planner_kind_;
   double time_horizon_s_;
+  std::vector<geometry::Polygon> obstacles_;     // added to the crowd when it is made
   std::unique_ptr<motion::CrowdPlanner> crowd_;  // made at the first step (needs dt)
   int self_ = -1;
   std::map<int, int> neighbour_ids_;  // robot id -> planner agent id, robots in view

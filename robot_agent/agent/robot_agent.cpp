@@ -8,6 +8,8 @@
 #include "common/dds/qos.hpp"
 #include "common/dds/topic.hpp"
 #include "common/dds/topic_names.hpp"
+#include "common/environment/path_planner.hpp"
+#include "common/environment/robot_class.hpp"
 #include "robot_agent/agent/avoidance_planner.hpp"
 #include "robot_agent/agent/poi_observer.hpp"
 #include "robot_agent/agent/pose_reporter.hpp"
@@ -26,6 +28,23 @@ const Robot& find_robot(const Scenario& scenario, int robot_id) {
   }
   return scenario.robots[static_cast<std::size_t>(index)];
 }
+
+// The global planner of the robot's class (issue 20), built once; none when nothing in the
+// environment stops the robot, so open-world missions run exactly as before. Aerial robots
+// plan at their type's cruise_height_m, the height the coordinator's path costs assume
+// (robot_class's default): UAVs climb to a task's height along the travel leg.
+std::unique_ptr<const environment::PathPlanner> make_global_planner(const Scenario& scenario,
+                                                                    RobotType type) {
+  if (scenario.environment.empty()) return nullptr;
+  const environment::RobotClass robot_class = environment::robot_class(scenario, type);
+  environment::ObstacleSet obstacles(scenario.environment, robot_class);
+  if (obstacles.empty()) return nullptr;
+  return std::make_unique<const environment::PathPlanner>(std::move(obstacles));
+}
+
+std::vector<geometry::Polygon> blocking_polygons(const environment::PathPlanner* planner) {
+  return planner ? planner->obstacles().polygons() : std::vector<geometry::Polygon>{};
+}
 }  // namespace
 
 struct RobotAgent::Impl {
@@ -37,8 +56,11 @@ struct RobotAgent::Impl {
         announce_writer(participant, announce_topic, dds::qos::latched()),
         reporter(participant, robot.id),
         tasks(participant, robot.id),
-        manager(participant, robot.id, robot.type, params, robot.start, tasks),
-        planner(robot.type, params, config.planner, config.time_horizon_s),
+        global_planner(make_global_planner(scenario, robot.type)),
+        manager(participant, robot.id, robot.type, params, robot.start, tasks,
+                global_planner.get()),
+        planner(robot.type, params, config.planner, config.time_horizon_s,
+                blocking_polygons(global_planner.get())),
         velocity(participant, robot.id, robot.type, params) {
     if (params.camera) {
       observer = std::make_unique<PoiObserver>(participant, robot.id, *params.camera, scenario.pois,
@@ -143,6 +165,7 @@ struct RobotAgent::Impl {
   dds::Writer<tcf_msg_RobotAnnounce> announce_writer;
   PoseReporter reporter;
   TaskListSubscriber tasks;
+  std::unique_ptr<const environment::PathPlanner> global_planner;  // nullptr: open world
   StatusTaskManager manager;
   AvoidancePlanner planner;
   VelocityPublisher velocity;

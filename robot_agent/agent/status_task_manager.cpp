@@ -17,14 +17,25 @@ motion::ArrivalTolerance tolerance_for(RobotType type) {
 
 StatusTaskManager::StatusTaskManager(const dds::Participant& participant, int robot_id,
                                      RobotType type, const RobotTypeParams& params,
-                                     const Eigen::Vector3d& home_m, TaskListSubscriber& tasks)
+                                     const Eigen::Vector3d& home_m, TaskListSubscriber& tasks,
+                                     const environment::PathPlanner* planner)
     : robot_id_(robot_id),
       type_(type),
       params_(params),
       home_m_(home_m),
       tasks_(tasks),
       topic_(participant, topics::kTaskStatus),
-      writer_(participant, topic_, dds::qos::latched()) {}
+      writer_(participant, topic_, dds::qos::latched()),
+      planner_(planner) {}
+
+void StatusTaskManager::plan_route(const Observation& observation, const motion::Waypoint& goal) {
+  route_.reset();
+  if (!planner_) return;
+  route_.emplace(*planner_, observation.self.position_m, goal);
+  if (!route_->found())
+    log::warn("no global path to ({:.2f}, {:.2f}): going straight", goal.position_m.x(),
+              goal.position_m.y());
+}
 
 void StatusTaskManager::publish(int task_id, tcf_msg_TaskState state, long long start_step,
                                 long long finish_step, double usage_m) {
@@ -46,6 +57,7 @@ void StatusTaskManager::start_plan(const Observation& observation) {
   stage_ = Stage::kIdle;
   current_.reset();
   follower_.reset();
+  route_.reset();
   returned_ = false;
   own_done_.clear();
   progress_ = Progress{};
@@ -64,6 +76,7 @@ void StatusTaskManager::switch_plan(const Observation& observation) {
     if (current_) log::info("plan {}: task {} dropped", plan_id_, current_->id);
     current_.reset();
     follower_.reset();
+    route_.reset();
     stage_ = Stage::kIdle;
   }
   for (std::size_t i = carry_on ? 1 : 0; i < sequence.tasks.size(); ++i) {
@@ -81,6 +94,7 @@ void StatusTaskManager::fail_current(const char* why, int cause, double usage_m)
   publish(current_->id, tcf_msg_TASK_FAILED, -1, -1, usage_m);
   current_.reset();
   follower_.reset();
+  route_.reset();
   stage_ = Stage::kIdle;
 }
 
@@ -107,6 +121,7 @@ bool StatusTaskManager::begin_next(const Observation& observation, double usage_
     home.type = is_aerial(type_) ? TaskType::kA2 : TaskType::kA1;
     home.waypoints.push_back({home_m_, std::nullopt});
     follower_.emplace(std::move(home), tolerance_for(type_));
+    plan_route(observation, follower_->path().waypoints.front());
     stage_ = Stage::kReturning;
     return true;
   }
@@ -129,6 +144,7 @@ bool StatusTaskManager::start_travel(const Observation& observation, double usag
     fail_current("no path for it, task", current_->id, usage_m);
     return true;
   }
+  plan_route(observation, follower_->path().waypoints.front());
   stage_ = Stage::kTravel;
   publish(current_->id, tcf_msg_TASK_TRAVELLING, -1, -1, usage_m);
   return true;
@@ -157,6 +173,7 @@ bool StatusTaskManager::advance(const Observation& observation, RobotUsage& usag
     case Stage::kTravel:
       if (!follower_->reached(follower_->path().waypoints.front(), observation.self, standing_))
         return false;
+      route_.reset();
       if (prerequisites_done(observation)) {
         start_performing(observation, usage_m);
       } else {
@@ -181,12 +198,14 @@ bool StatusTaskManager::advance(const Observation& observation, RobotUsage& usag
       publish(current_->id, tcf_msg_TASK_DONE, start_step_, observation.step, usage.usage_m());
       current_.reset();
       follower_.reset();
+      route_.reset();
       stage_ = Stage::kIdle;
       return true;
     case Stage::kReturning:
       if (!follower_->update(observation.self, standing_)) return false;
       returned_ = true;
       follower_.reset();
+      route_.reset();
       stage_ = Stage::kIdle;
       return true;
   }
@@ -209,6 +228,7 @@ void StatusTaskManager::update(const Observation& observation, RobotUsage& usage
   // Every transition either consumes a task or moves one stage on, so this ends.
   while (advance(observation, usage)) {
   }
+  if (route_) route_->update(observation.self.position_m);
   progress_.task_id = current_ ? current_->id : -1;
   switch (stage_) {
     case Stage::kTravel:
@@ -232,9 +252,10 @@ void StatusTaskManager::update(const Observation& observation, RobotUsage& usage
 std::optional<motion::Waypoint> StatusTaskManager::target() const {
   switch (stage_) {
     case Stage::kTravel:
-      return follower_->path().waypoints.front();
-    case Stage::kActive:
+      return route_ ? route_->target() : follower_->path().waypoints.front();
     case Stage::kReturning:
+      return route_ ? route_->target() : follower_->target();
+    case Stage::kActive:
       return follower_->target();
     case Stage::kWaitingInPlace:
     case Stage::kWaitingAtTask:

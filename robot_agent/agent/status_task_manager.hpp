@@ -10,6 +10,10 @@
 // square the prerequisite's robot is patrolling. Prerequisites of other robots are known
 // from the lockstep truth, so every agent sees a completion at the same step. A task whose
 // prerequisite failed fails too.
+//
+// With obstacles (issue 20), travel legs (to a task's first goal pose, and home) follow the
+// global path of the robot's class planner (motion::GlobalRoute): its corners are the
+// targets until the robot sees the goal; arrival is still the task's first waypoint.
 #include <optional>
 #include <set>
 #include <vector>
@@ -19,6 +23,7 @@
 #include "robot_agent/agent/observation.hpp"
 #include "robot_agent/agent/robot_usage.hpp"
 #include "robot_agent/agent/task_list_subscriber.hpp"
+#include "robot_agent/motion/global_route.hpp"
 #include "robot_agent/motion/waypoint_follower.hpp"
 
 namespace tcf::agent {
@@ -35,9 +40,11 @@ struct Progress {
 class StatusTaskManager {
  public:
   /// `home_m` is where the robot returns after its last task when the plan asks for it.
+  /// `planner`: the global planner of the robot's class (outlives the manager), nullptr in
+  /// an empty world (travel legs are straight, as before issue 20).
   StatusTaskManager(const dds::Participant& participant, int robot_id, RobotType type,
                     const RobotTypeParams& params, const Eigen::Vector3d& home_m,
-                    TaskListSubscriber& tasks);
+                    TaskListSubscriber& tasks, const environment::PathPlanner* planner = nullptr);
 
   /// The first plan arrived: reports every task ASSIGNED and starts from its first task.
   void start_plan(const Observation& observation);
@@ -55,6 +62,9 @@ class StatusTaskManager {
   /// The waypoint to drive to now; nullopt when idle or waiting (hold position, yielding).
   std::optional<motion::Waypoint> target() const;
   const Progress& progress() const { return progress_; }
+  /// The global path of the current travel leg; nullptr when none (no obstacles, or not
+  /// travelling).
+  const motion::GlobalRoute* route() const { return route_ ? &*route_ : nullptr; }
   bool available() const { return stage_ == Stage::kIdle; }  ///< a_i
 
  private:
@@ -72,6 +82,8 @@ class StatusTaskManager {
   bool prerequisites_done(const Observation& observation) const;
   /// The neighbours that hold their position, for the waypoint follower.
   void note_standing(const Observation& observation);
+  /// A travel leg to `goal` begins: its global path, when there are obstacles.
+  void plan_route(const Observation& observation, const motion::Waypoint& goal);
 
   int robot_id_;
   RobotType type_;
@@ -84,6 +96,8 @@ class StatusTaskManager {
   Stage stage_ = Stage::kIdle;
   std::optional<Task> current_;
   std::optional<motion::WaypointFollower> follower_;
+  const environment::PathPlanner* planner_;
+  std::optional<motion::GlobalRoute> route_;     ///< while travelling, with a planner
   std::vector<motion::StandingRobot> standing_;  ///< this step's, see note_standing()
   long long start_step_ = -1;
   bool returned_ = false;

@@ -2,6 +2,7 @@
 # facade, over the kinematic models and task paths of common/motion.
 add_library(tcf_motion
   waypoint_follower.cpp
+  global_route.cpp
   kd_tree.cpp
   linear_program.cpp
   orca.cpp
@@ -15,6 +16,6 @@ add_library(tcf_motion
   crowd_scenarios.cpp
   rvo2_examples.cpp)
 target_include_directories(tcf_motion PUBLIC ${TCF_SOURCE_DIR})
-target_link_libraries(tcf_motion PUBLIC tcf_motion_model tcf_scenario tcf_geometry tcf_core Eigen3::Eigen
+target_link_libraries(tcf_motion PUBLIC tcf_motion_model tcf_environment tcf_scenario tcf_geometry tcf_core Eigen3::Eigen
                                         Threads::Threads nlohmann_json::nlohmann_json)
 set_property(GLOBAL APPEND PROPERTY TCF_CLI_LIBS tcf_motion)

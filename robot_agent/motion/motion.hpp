@@ -18,6 +18,8 @@
 //   roadmap.hpp           RVO2's Roadmap example planning: visibility graph + Dijkstra
 //   linear_program.hpp    ORCA's incremental 2-D LP and 3-D fallback
 //   kd_tree.hpp           neighbour search
+//   global_route.hpp      GlobalRoute: a travel leg's global path (environment PathPlanner),
+//                         corners handed out as targets, re-planned when pushed off it
 //   crowd_scenarios.hpp   circle / Table A.17 / Table A.22 crowds and run_crowd()
 //   rvo2_examples.hpp     RVO2's Blocks and Roadmap examples as crowd scenarios
 //
