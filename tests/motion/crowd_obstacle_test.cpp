@@ -55,13 +55,16 @@ TEST(Rvo2Examples, RoadmapEveryoneArrivesWithoutTouchingAgentsOrObstacles) {
   EXPECT_GE(r.min_separation_m, 4.0);
 }
 
-TEST(Rvo2Examples, TheSameSeedGivesTheSameRunAnotherSeedAnotherRun) {
+TEST(Rvo2Examples, TheSameSeedGivesTheSameRunOnOneOrTwoThreadsAnotherSeedAnotherRun) {
   CrowdRunOptions o;
   o.record = true;
   o.steps_max = 200;
   CrowdScenario s = blocks_scenario(Planner::kOrca);
   const CrowdRunResult a = run_crowd(s, o), b = run_crowd(s, o);
   EXPECT_EQ(a.trajectory, b.trajectory);
+  o.threads = 2;  // the parallel step reads the same obstacle partition
+  EXPECT_EQ(run_crowd(s, o).trajectory, a.trajectory);
+  o.threads = 1;
   s.seed = 2;
   const CrowdRunResult c = run_crowd(s, o);
   EXPECT_NE(a.trajectory, c.trajectory);  // the 1e-4 m/s perturbation is drawn from the seed
@@ -77,11 +80,12 @@ TEST(Rvo2Examples, ThesisRvoKeepsOutOfTheObstacles) {
   EXPECT_EQ(r.obstacle_violations, 0);
 }
 
-// Two agents meet head-on in a corridor 2.5 diameters wide (walls 1 m thick, 20 m long).
+// Two agents of radius 0.5 m meet head-on in a corridor 2.1 m wide (4.2 radii: 5 % more than
+// two side by side need; walls 1 m thick, 20 m long).
 CrowdScenario corridor(Planner planner) {
   CrowdScenario s;
   s.name = "corridor";
-  const double radius = 0.5, half_width = 1.25;
+  const double radius = 0.5, half_width = 1.05;
   s.obstacles = {rect(-10, half_width, 10, half_width + 1),
                  rect(-10, -half_width - 1, 10, -half_width)};
   s.agents = {agent({-9, 0}, {9, 0}, radius, planner), agent({9, 0}, {-9, 0}, radius, planner)};
@@ -114,6 +118,24 @@ TEST(CrowdObstacles, AnAgentDrivenAtAWallStopsAtItsRadius) {
     EXPECT_GE(r.min_obstacle_clearance_m, -1e-6);
     EXPECT_LT(r.min_obstacle_clearance_m, 0.05);  // it does get there
   }
+}
+
+TEST(CrowdObstacles, ADifferentialDriveAgentKeepsOffTheWallsOfACorridorBend) {
+  // ORCA's differential-drive adaptation (heading strip as two more hard half-planes, the
+  // obstacle ones after them): an L-shaped bend, goal round the corner; the agent slides
+  // along the outer wall and round the corner.
+  CrowdScenario s;
+  s.obstacles = {rect(-10, 1, 1, 2), rect(-10, -2, 4, -1), rect(1, 1, 2, 10), rect(4, -2, 5, 10)};
+  CrowdAgentSpec a = agent({-8, 0}, {3, 8}, 0.4, Planner::kOrca);
+  a.params.model = KinematicModel::kDifferentialDrive;
+  a.params.max_yaw_rate_radps = 1.82;
+  s.agents = {a};
+  CrowdRunOptions o;
+  o.steps_max = 400;
+  const CrowdRunResult r = run_crowd(s, o);
+  EXPECT_TRUE(r.all_arrived);
+  EXPECT_EQ(r.obstacle_violations, 0);
+  EXPECT_GE(r.min_obstacle_clearance_m, -1e-6);
 }
 
 TEST(CrowdObstacles, ObstaclesOutOfRangeLeaveTheTrajectoryBitIdentical) {
