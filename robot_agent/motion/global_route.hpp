@@ -5,6 +5,7 @@
 // one (no stop at every corner); a robot pushed off the path (ORCA, another robot), that no
 // longer sees its next corner, re-plans from where it stands. No DDS.
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "common/environment/path_planner.hpp"
@@ -34,6 +35,8 @@ class GlobalRoute {
 
  private:
   void plan(const Eigen::Vector2d& from);
+  /// Pushed off: the shorter of a fresh plan and the way back by the corner passed last.
+  void replan(const Eigen::Vector2d& from);
   /// The free point standing in for p (p itself, or its snap when within the inflation).
   Eigen::Vector2d free_stand_in(const Eigen::Vector2d& p) const;
   bool sees(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
@@ -45,6 +48,7 @@ class GlobalRoute {
   double pass_tolerance_m_;
   std::vector<Eigen::Vector2d> corners_;  // ahead, the next one first
   Waypoint corner_;
+  std::optional<Eigen::Vector2d> passed_;  // the corner passed last
   bool found_ = true;
   int replans_ = 0;
 };

@@ -1,8 +1,8 @@
 // Missions among obstacles over DDS (issue 20): the warehouse (a map_server map, UGVs) and
 // the campus (buildings, a no-fly zone, a flower bed; UAVs and UGVs) complete with every
 // task done, no robot body ever inside an obstacle that blocks it (checked from the
-// trajectory log with the environment library), flown usage near the planned one, and the
-// same trajectory byte for byte on a rerun.
+// trajectory log with the environment library), flown usage within 5 % of the planned one (issue 20
+// §3), and the same trajectory byte for byte on a rerun.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -102,7 +102,7 @@ TEST_P(EnvironmentMission, CompletesOutsideEveryObstacleAndRerunsIdentically) {
   for (const auto& robot : report["robots"]) {
     const double planned = robot["planned_path_usage"];
     if (robot["sequence"].empty()) continue;
-    EXPECT_NEAR(robot["actual_usage"].get<double>(), planned, 0.10 * planned)
+    EXPECT_NEAR(robot["actual_usage"].get<double>(), planned, 0.05 * planned)
         << "robot " << robot["id"];
   }
 
