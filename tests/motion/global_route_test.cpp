@@ -75,6 +75,29 @@ TEST(GlobalRoute, PushedOffThePathReplansFromWhereItStands) {
   EXPECT_EQ(route.replans(), 1);
 }
 
+double remaining_m(const GlobalRoute& route, const V& from) {
+  std::vector<V> path{from};
+  path.insert(path.end(), route.corners().begin(), route.corners().end());
+  path.push_back(route.goal().position_m.head<2>());
+  return environment::polyline_length_m(path);
+}
+
+// A robot within the pass tolerance of a corner but short of it passes the corner without
+// seeing the next: whatever it re-plans, the next target is in sight and the way on is no
+// longer than the original route from there (back round the corner passed).
+TEST(GlobalRoute, CornerPassedEarlyKeepsTheShortWayRound) {
+  const auto planner = square_planner();
+  GlobalRoute route(planner, V3(-3, 0, 0), at(3, 0));
+  ASSERT_EQ(route.corners().size(), 2u);
+  const V c0 = route.corners()[0], c1 = route.corners()[1];
+  const V early = c0 + (V(-3, 0) - c0).normalized() * 0.08;  // within 0.1 m, before c0
+  const double original_m = (c0 - early).norm() + (c1 - c0).norm() + (V(3, 0) - c1).norm();
+  route.update(V3(early.x(), early.y(), 0.0));
+  ASSERT_FALSE(route.corners().empty());
+  EXPECT_TRUE(planner.obstacles().segment_free(early, route.corners().front()));
+  EXPECT_LE(remaining_m(route, early), original_m + 1e-9);
+}
+
 // One ORCA agent with the square as a static obstacle drives to the route's targets.
 TEST(GlobalRoute, OrcaRobotGoesRoundTheSquareAndNeverEntersItsInflation) {
   const auto planner = square_planner();
