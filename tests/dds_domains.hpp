@@ -41,6 +41,8 @@
   X(kAerial16T3R, 172)                                           \
   X(kAerialRb5, 173)                                             \
   X(kNeverAnnounce, 174)                                         \
+  X(kEnvironmentWarehouse, 175)                                  \
+  X(kEnvironmentCampus, 176)                                     \
   /* tests/fleet/CMakeLists.txt (launch.sh bad input) */         \
   X(kLaunchBadAgentFlag, 178)                                    \
   X(kLaunchBadSimFlag, 179)                                      \

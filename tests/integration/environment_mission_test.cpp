@@ -12,6 +12,7 @@
 
 #include "common/environment/obstacle_set.hpp"
 #include "common/scenario/scenario_io.hpp"
+#include "tests/dds_domains.hpp"
 #include "tests/integration/harness.hpp"
 
 namespace tcf::test {
@@ -113,10 +114,10 @@ TEST_P(EnvironmentMission, CompletesOutsideEveryObstacleAndRerunsIdentically) {
       << "the rerun's trajectory differs";
 }
 
-// Domains 175 and 176 (tests/integration's range).
 INSTANTIATE_TEST_SUITE_P(Shipped, EnvironmentMission,
-                         ::testing::Values(EnvironmentCase{"warehouse-shelves", 175},
-                                           EnvironmentCase{"campus", 176}),
+                         ::testing::Values(EnvironmentCase{"warehouse-shelves",
+                                                           domain::kEnvironmentWarehouse},
+                                           EnvironmentCase{"campus", domain::kEnvironmentCampus}),
                          [](const auto& info) {
                            std::string name = info.param.scenario;
                            for (char& ch : name) ch = ch == '-' ? '_' : ch;
