@@ -170,8 +170,9 @@ void CrowdPlanner::compute_velocities() {
                                  .neighbor_dist_m);
           }
           tree_.leaf_candidates(l, reach, s.leaves);
+          tree_.gather(s.leaves, s.candidates);
           for (int k = first; k < last; ++k) {
-            compute_one(static_cast<std::size_t>(order[static_cast<std::size_t>(k)]), s, &s.leaves);
+            compute_one(static_cast<std::size_t>(order[static_cast<std::size_t>(k)]), s, true);
           }
         }
       });
@@ -179,7 +180,7 @@ void CrowdPlanner::compute_velocities() {
 
 Eigen::Vector2d CrowdPlanner::compute_velocity(int id) {
   prepare();
-  compute_one(at(id), scratch_[0], nullptr);
+  compute_one(at(id), scratch_[0], false);
   return new_vel_[at(id)];
 }
 

@@ -141,14 +141,16 @@ class CrowdPlanner {
     std::vector<RvoNeighbor> rvo;
     std::vector<ObstacleSet::Neighbor> obstacle_near;  ///< edges in range, nearest first
     std::vector<HalfPlane> obstacle_lines;             ///< for the RVO projection
-    std::vector<int> leaves;  ///< candidate k-d tree leaves of the current work item
+    std::vector<int> leaves;        ///< candidate k-d tree leaves of the current work item
+    KdTree::Candidates candidates;  ///< their points
   };
   std::size_t at(int id) const;
   /// R_i as the planners keep it clear (Body::radius).
   double planning_radius(const AgentParams& params) const;
   void prepare();
-  /// Phase 1 for agent i; `leaves` (or nullptr: full search) restricts the neighbour search.
-  void compute_one(std::size_t i, Scratch& s, const std::vector<int>* leaves);
+  /// Phase 1 for agent i; with `gathered` its neighbours are searched among
+  /// s.candidates only, else in the whole tree.
+  void compute_one(std::size_t i, Scratch& s, bool gathered);
   Eigen::Vector2d preferred(std::size_t i) const;
   bool blocked(std::size_t i, const Scratch& s, int count) const;
   /// i is anchored on its goal and covers k's goal: k yields fully, i does not yield to k.

@@ -27,7 +27,7 @@ bool closing_within(const Eigen::Vector2d& rel, double dist_sq, const Eigen::Vec
 
 }  // namespace
 
-void CrowdPlanner::compute_one(std::size_t i, Scratch& s, const std::vector<int>* leaves) {
+void CrowdPlanner::compute_one(std::size_t i, Scratch& s, bool gathered) {
   const AgentParams& a = params_[i];
   Eigen::Vector2d pref = preferred(i);
   if (!a.cooperative) {
@@ -37,10 +37,10 @@ void CrowdPlanner::compute_one(std::size_t i, Scratch& s, const std::vector<int>
   }
   int count = 0;
   if (a.max_neighbors > 0) {
-    count = leaves ? tree_.nearest_in(*leaves, pos_[i], static_cast<int>(i), a.neighbor_dist_m,
-                                      a.max_neighbors, s.neighbors.data())
-                   : tree_.nearest(pos_[i], static_cast<int>(i), a.neighbor_dist_m, a.max_neighbors,
-                                   s.neighbors.data());
+    count = gathered ? tree_.nearest_among(s.candidates, pos_[i], static_cast<int>(i),
+                                           a.neighbor_dist_m, a.max_neighbors, s.neighbors.data())
+                     : tree_.nearest(pos_[i], static_cast<int>(i), a.neighbor_dist_m,
+                                     a.max_neighbors, s.neighbors.data());
   }
   bool arrived = !has_goal_[i] || settled_[i];  // settled: at the goal, with hysteresis
   const bool is_blocked = !arrived && blocked(i, s, count);

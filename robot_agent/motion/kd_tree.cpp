@@ -220,4 +220,60 @@ int KdTree::nearest_in(std::span<const int> leaves, const Eigen::Vector2d& query
   return count;
 }
 
+void KdTree::gather(std::span<const int> leaves, Candidates& out) const {
+  out.x.clear();
+  out.y.clear();
+  out.slot.clear();
+  for (const int l : leaves) {
+    const Leaf& leaf = leaves_[static_cast<std::size_t>(l)];
+    for (int i = leaf.begin; i < leaf.end; ++i) {
+      out.x.push_back(xs_[static_cast<std::size_t>(i)]);
+      out.y.push_back(ys_[static_cast<std::size_t>(i)]);
+      out.slot.push_back(i);
+    }
+  }
+  out.dist_sq.resize(out.x.size());
+  out.pick.resize(out.x.size());
+}
+
+int KdTree::nearest_among(Candidates& c, const Eigen::Vector2d& query, int self, double radius_m,
+                          int max_k, Neighbor* out) const {
+  if (max_k <= 0) return 0;
+  const double qx = query.x(), qy = query.y();
+  const int self_slot = self >= 0 ? slot_[static_cast<std::size_t>(self)] : -1;
+  const std::size_t n = c.x.size();
+  const double* xs = c.x.data();
+  const double* ys = c.y.data();
+  double* d2s = c.dist_sq.data();
+  for (std::size_t j = 0; j < n; ++j) {  // branch-free, vectorised
+    const double dx = xs[j] - qx, dy = ys[j] - qy;
+    d2s[j] = dx * dx + dy * dy;
+  }
+  // The points within the radius (but self), in scan order, without a branch per point.
+  const double r2 = radius_m * radius_m;
+  int* pick = c.pick.data();
+  std::size_t m = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    pick[m] = static_cast<int>(j);
+    m += static_cast<std::size_t>((d2s[j] < r2) & (c.slot[j] != self_slot));
+  }
+  double bound = r2;
+  int count = 0, worst = 0;
+  for (std::size_t p = 0; p < m; ++p) {  // scan_leaf's rule, in the same order
+    const auto j = static_cast<std::size_t>(pick[p]);
+    const double d2 = d2s[j];
+    if (d2 >= bound) continue;
+    const int idx = index_[static_cast<std::size_t>(c.slot[j])];
+    if (count < max_k) {
+      out[count++] = {d2, idx};
+      if (count == max_k) bound = worst_of(out, max_k, worst);
+    } else {
+      out[worst] = {d2, idx};
+      bound = worst_of(out, max_k, worst);
+    }
+  }
+  sort_neighbors(out, count);
+  return count;
+}
+
 }  // namespace tcf::motion

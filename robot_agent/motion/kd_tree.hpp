@@ -49,6 +49,20 @@ class KdTree {
   int nearest_in(std::span<const int> leaves, const Eigen::Vector2d& query, int self,
                  double radius_m, int max_k, Neighbor* out) const;
 
+  /// The points of some leaves copied out in scan order (leaf by leaf, tree order within a
+  /// leaf), for the queries of one leaf's points: contiguous, so distances vectorise.
+  struct Candidates {
+    std::vector<double> x, y, dist_sq;
+    std::vector<int> slot;  ///< tree-order slot of each point
+    std::vector<int> pick;  ///< query scratch: the points within the radius
+  };
+  /// Fills `out` with the points of `leaves` (as from leaf_candidates).
+  void gather(std::span<const int> leaves, Candidates& out) const;
+  /// nearest_in() over gathered points: the same result, neighbour for neighbour (same scan
+  /// order, same k-best rule; a leaf nearest_in() skips holds no point within its bound).
+  int nearest_among(Candidates& candidates, const Eigen::Vector2d& query, int self, double radius_m,
+                    int max_k, Neighbor* out) const;
+
   /// Calls visit(index, dist_sq) for every point with distance < radius_m (any order).
   template <typename Visit>
   void within(const Eigen::Vector2d& query, double radius_m, Visit&& visit) const;

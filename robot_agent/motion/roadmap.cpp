@@ -1,5 +1,6 @@
 #include "robot_agent/motion/roadmap.hpp"
 
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -47,17 +48,20 @@ double Roadmap::distance_to_goal(int v, int g) const {
 
 int Roadmap::next_vertex(const Eigen::Vector2d& position_m, int g, const ObstacleSet& obstacles,
                          double radius_m) const {
-  double best = std::numeric_limits<double>::infinity();
-  int best_vertex = -1;
+  // The visible vertex of least total, the lowest index among equal totals: try the vertices
+  // in order of (total, index) and take the first visible one, so that visibility (the
+  // costly part) is tested for as few vertices as possible.
+  thread_local std::vector<std::pair<double, int>> by_total;
+  by_total.clear();
   for (int v = 0; v < size(); ++v) {
     const double total = (vertex(v) - position_m).norm() + distance_to_goal(v, g);
-    // The cheap test first: visibility only for a vertex that would improve.
-    if (total < best && obstacles.visible(position_m, vertex(v), radius_m)) {
-      best = total;
-      best_vertex = v;
-    }
+    if (total < std::numeric_limits<double>::infinity()) by_total.emplace_back(total, v);
   }
-  return best_vertex;
+  std::sort(by_total.begin(), by_total.end());
+  for (const auto& [total, v] : by_total) {
+    if (obstacles.visible(position_m, vertex(v), radius_m)) return v;
+  }
+  return -1;
 }
 
 }  // namespace tcf::motion
