@@ -136,6 +136,43 @@ std::vector<PolygonBox> polygon_boxes(const CrowdScenario& s) {
   return boxes;
 }
 
+// Collisions and the smallest centre distance of the current positions. A few agents: every
+// pair (cheaper than building a tree each step); many: the k-d tree. Same counts and distance.
+void measure_pairs(const CrowdScenario& s, KdTree& tree, const std::vector<Eigen::Vector2d>& pos,
+                   double max_body, CrowdRunResult& r) {
+  constexpr std::size_t kAllPairsAgents = 256;
+  const std::size_t n = pos.size();
+  if (n <= kAllPairsAgents) {
+    double min_d2 = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double bi = s.agents[i].body_radius_m;
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const double dx = pos[j].x() - pos[i].x(), dy = pos[j].y() - pos[i].y();
+        const double d2 = dx * dx + dy * dy;
+        const double b = bi + s.agents[j].body_radius_m;
+        min_d2 = std::min(min_d2, d2);
+        if (d2 < b * b) ++r.collisions;
+      }
+    }
+    if (n > 1) r.min_separation_m = std::min(r.min_separation_m, std::sqrt(min_d2));
+    return;
+  }
+  tree.build(pos);
+  KdTree::Neighbor nearest{};
+  for (std::size_t ui = 0; ui < n; ++ui) {
+    const int i = static_cast<int>(ui);
+    if (tree.nearest(pos[ui], i, std::numeric_limits<double>::infinity(), 1, &nearest) == 1) {
+      r.min_separation_m = std::min(r.min_separation_m, std::sqrt(nearest.dist_sq));
+    }
+    const double bi = s.agents[ui].body_radius_m;
+    tree.within(pos[ui], bi + max_body, [&](int j, double d2) {
+      if (j <= i) return;
+      const double b = bi + s.agents[static_cast<std::size_t>(j)].body_radius_m;
+      if (d2 < b * b) ++r.collisions;
+    });
+  }
+}
+
 // Collisions and the smallest centre distance of the current positions; clearance from the
 // obstacles.
 void measure(const CrowdPlanner& planner, const CrowdScenario& s, KdTree& tree,
@@ -147,19 +184,10 @@ void measure(const CrowdPlanner& planner, const CrowdScenario& s, KdTree& tree,
     pos[static_cast<std::size_t>(i)] = planner.position(i);
     max_body = std::max(max_body, s.agents[static_cast<std::size_t>(i)].body_radius_m);
   }
-  tree.build(pos);
-  KdTree::Neighbor nearest{};
+  measure_pairs(s, tree, pos, max_body, r);
   for (int i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
-    if (tree.nearest(pos[ui], i, std::numeric_limits<double>::infinity(), 1, &nearest) == 1) {
-      r.min_separation_m = std::min(r.min_separation_m, std::sqrt(nearest.dist_sq));
-    }
     const double bi = s.agents[ui].body_radius_m;
-    tree.within(pos[ui], bi + max_body, [&](int j, double d2) {
-      if (j <= i) return;
-      const double b = bi + s.agents[static_cast<std::size_t>(j)].body_radius_m;
-      if (d2 < b * b) ++r.collisions;
-    });
     for (std::size_t k = 0; k < boxes.size(); ++k) {
       // The box is no farther than the polygon: skip it if even the box is clear of the body
       // by more than the smallest clearance so far.

@@ -48,20 +48,28 @@ double Roadmap::distance_to_goal(int v, int g) const {
 
 int Roadmap::next_vertex(const Eigen::Vector2d& position_m, int g, const ObstacleSet& obstacles,
                          double radius_m) const {
-  // The visible vertex of least total, the lowest index among equal totals: try the vertices
-  // in order of (total, index) and take the first visible one, so that visibility (the
-  // costly part) is tested for as few vertices as possible.
-  thread_local std::vector<std::pair<double, int>> by_total;
-  by_total.clear();
+  // The visible vertex of least total, the lowest index among equal totals: take the
+  // vertices in order of (total, index), each found by a scan, until one is visible, so that
+  // visibility (the costly part) is tested for as few vertices as possible.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  thread_local std::vector<double> totals;
+  totals.resize(vertices_.size());
   for (int v = 0; v < size(); ++v) {
-    const double total = (vertex(v) - position_m).norm() + distance_to_goal(v, g);
-    if (total < std::numeric_limits<double>::infinity()) by_total.emplace_back(total, v);
+    totals[static_cast<std::size_t>(v)] = (vertex(v) - position_m).norm() + distance_to_goal(v, g);
   }
-  std::sort(by_total.begin(), by_total.end());
-  for (const auto& [total, v] : by_total) {
-    if (obstacles.visible(position_m, vertex(v), radius_m)) return v;
+  for (;;) {
+    int best = -1;
+    double best_total = kInf;
+    for (int v = 0; v < size(); ++v) {
+      if (totals[static_cast<std::size_t>(v)] < best_total) {
+        best_total = totals[static_cast<std::size_t>(v)];
+        best = v;
+      }
+    }
+    if (best < 0) return -1;  // none left that reaches the goal
+    if (obstacles.visible(position_m, vertex(best), radius_m)) return best;
+    totals[static_cast<std::size_t>(best)] = kInf;
   }
-  return -1;
 }
 
 }  // namespace tcf::motion
