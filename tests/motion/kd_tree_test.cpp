@@ -65,6 +65,43 @@ TEST(KdTree, WithinVisitsExactlyTheDiscAndOrderIsAPermutation) {
   for (int i = 0; i < 500; ++i) EXPECT_EQ(order[static_cast<std::size_t>(i)], i);
 }
 
+// The per-leaf search over gathered candidates gives nearest_in()'s neighbours, neighbour for
+// neighbour, also on a grid where many distances tie (the k-best rule decides among them).
+TEST(KdTree, NearestAmongGatheredEqualsNearestIn) {
+  Rng rng(11);
+  std::vector<Eigen::Vector2d> grid;
+  for (int x = 0; x < 30; ++x) {
+    for (int y = 0; y < 30; ++y) grid.emplace_back(2.0 * x, 2.0 * y);
+  }
+  for (const auto& pts : {random_points(1500, 120.0, rng), grid}) {
+    KdTree tree;
+    tree.build(pts);
+    std::vector<int> leaves;
+    KdTree::Candidates candidates;
+    std::vector<KdTree::Neighbor> a(10), b(10);
+    int compared = 0;
+    for (int l = 0; l < tree.leaf_count(); ++l) {
+      const double radius = 7.0;
+      tree.leaf_candidates(l, radius, leaves);
+      tree.gather(leaves, candidates);
+      const auto [first, last] = tree.leaf_slots(l);
+      for (int slot = first; slot < last; ++slot) {
+        const int i = tree.order()[static_cast<std::size_t>(slot)];
+        const Eigen::Vector2d& q = pts[static_cast<std::size_t>(i)];
+        const int na = tree.nearest_in(leaves, q, i, radius, 10, a.data());
+        const int nb = tree.nearest_among(candidates, q, i, radius, 10, b.data());
+        ASSERT_EQ(na, nb);
+        for (int k = 0; k < na; ++k) {
+          EXPECT_EQ(a[static_cast<std::size_t>(k)].index, b[static_cast<std::size_t>(k)].index);
+          EXPECT_EQ(a[static_cast<std::size_t>(k)].dist_sq, b[static_cast<std::size_t>(k)].dist_sq);
+        }
+        compared += na == 10 ? 1 : 0;
+      }
+    }
+    EXPECT_GT(compared, 100);  // the k-best limit was hit, not only short lists
+  }
+}
+
 TEST(KdTree, DuplicatePointsAndEmpty) {
   KdTree tree;
   tree.build(std::vector<Eigen::Vector2d>{});
