@@ -97,18 +97,9 @@ void MissionRecorder::view(const DashboardState& state, const Message& message,
                                r.pose.y, r.pose.z, r.pose.yaw_rad);
       add(truth->step, kTf, tf.dump());
     }
-    // The scene when what it shows may have changed (and only if it did).
-    const auto tasks_changed = state.tasks_changed_since(scene_tasks_);
-    if (state.structure_version() != scene_structure_ || state.poi_version() != scene_pois_ ||
-        !tasks_changed.empty()) {
-      scene_structure_ = state.structure_version();
-      scene_pois_ = state.poi_version();
-      scene_tasks_ = state.version();
-      std::string scene = scene_update(state, ns(truth->step)).dump();
-      if (scene != last_scene_) {
-        last_scene_ = scene;
-        add(truth->step, kScene, std::move(scene));
-      }
+    // The entities of the scene that changed, if any.
+    if (auto scene = scene_.update(state, truth->step, ns(truth->step))) {
+      add(truth->step, kScene, std::move(*scene));
     }
   }
   for (const std::string& note : notes) {

@@ -3,10 +3,10 @@
 //   - every DDS sample the dashboard reads, on its topic (fleet/state, sim/truth, ...,
 //     r<i>/task_sequence), `cdr` with the IDL type as a `ros2idl` schema;
 //   - Foxglove views as `json` with `jsonschema` schemas: /tf (foxglove.FrameTransform
-//     world -> r<id>, one per robot per step), /scene (foxglove.SceneUpdate when what
-//     it shows changed), /log (foxglove.Log, the state's notes: re-plans, requests, losses,
-//     task changes), r<id>/camera/compressed (UAV frames as JPEG, sensor_msgs/msg/
-//     CompressedImage in cdr, at most `camera_hz` per second of sim time).
+//     world -> r<id>, one per robot per step), /scene (foxglove.SceneUpdate of the
+//     entities that changed, all of them every 100 steps), /log (foxglove.Log, the state's notes:
+//     re-plans, requests, losses, task changes), r<id>/camera/compressed (UAV frames as JPEG,
+//     sensor_msgs/msg/ CompressedImage in cdr, at most `camera_hz` per second of sim time).
 // Reproducible: log and publish times are the sim's clock, step x dt, in ns. Samples are
 // held back `lag_steps` behind the newest truth and written sorted by (step, topic, bytes),
 // so arrival order between topics does not change the file; channels and schemas get their
@@ -21,6 +21,7 @@
 
 #include "common/record/mcap_writer.hpp"
 #include "common/record/ros2idl.hpp"
+#include "dashboard/record/scene_view.hpp"
 #include "dashboard/state/dashboard_state.hpp"
 
 namespace tcf::dash {
@@ -89,8 +90,7 @@ class MissionRecorder {
   std::map<int, long long> camera_step_;  // robot -> step of the last frame kept
   long long written_step_ = 0;
   long long late_ = 0;
-  long scene_structure_ = -1, scene_pois_ = -1, scene_tasks_ = -1;
-  std::string last_scene_;
+  SceneTracker scene_;
 };
 
 }  // namespace tcf::dash

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <vector>
 
 #include "dashboard/record/foxglove_json.hpp"
 
@@ -132,7 +133,63 @@ json poi_entity(const PoiEntry& p, std::uint64_t ns) {
   return e;
 }
 
+std::string robot_key(const RobotEntry& r) {
+  return r.type + (r.lost ? "/lost/" : "/") + std::to_string(r.body_radius_m);
+}
+
 }  // namespace
+
+void SceneTracker::consider(const std::string& id, json entity) {
+  auto& shown = shown_[id];
+  if (shown != entity) {
+    shown = entity;
+    changed_[id] = std::move(entity);
+  }
+}
+
+std::optional<std::string> SceneTracker::update(const DashboardState& state, long long step,
+                                                std::uint64_t ns) {
+  changed_.clear();
+  const bool structure = state.structure_version() != structure_;
+  const bool pois = state.poi_version() != pois_;
+  std::vector<int> robots = structure ? std::vector<int>{} : state.robots_changed_since(version_);
+  std::vector<int> tasks = structure ? std::vector<int>{} : state.tasks_changed_since(version_);
+  if (structure) {
+    for (const auto& [id, r] : state.robots()) robots.push_back(id);
+    for (const auto& [id, t] : state.tasks()) tasks.push_back(id);
+  }
+  structure_ = state.structure_version();
+  pois_ = state.poi_version();
+  version_ = state.version();
+  for (const int id : robots) {
+    const auto r = state.robots().find(id);
+    if (r == state.robots().end()) continue;
+    std::string key = robot_key(r->second);
+    auto& known = robot_keys_[id];
+    if (known != key) {
+      known = std::move(key);
+      consider("robot/" + std::to_string(id), robot_entity(r->second, 0));
+    }
+    if (structure) consider("route/" + std::to_string(id), route_entity(state, r->second, 0));
+  }
+  for (const int id : tasks) {
+    const auto t = state.tasks().find(id);
+    if (t != state.tasks().end()) consider("task/" + std::to_string(id), task_entity(t->second, 0));
+  }
+  if (pois) {
+    for (const auto& [tag, p] : state.pois())
+      consider("poi/" + std::to_string(tag), poi_entity(p, 0));
+  }
+  if (changed_.empty()) return std::nullopt;
+  const bool full = last_full_step_ < 0 || step - last_full_step_ >= full_every_;
+  if (full) last_full_step_ = step;
+  json entities = json::array();
+  for (const auto& [id, e] : full ? shown_ : changed_) {
+    entities.push_back(e);
+    entities.back()["timestamp"] = fox::time(ns);
+  }
+  return json{{"deletions", json::array()}, {"entities", entities}}.dump();
+}
 
 json scene_update(const DashboardState& state, std::uint64_t ns) {
   json entities = json::array();

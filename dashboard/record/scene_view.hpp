@@ -5,13 +5,39 @@
 // path (raster, patrol) as a line; each robot's planned route (start, then its sequence's
 // tasks) as a line; POI ground truth (green) and each robot's estimate (orange) as spheres
 // with text.
+// Written incrementally (SceneTracker): an update holds only the entities that changed
+// (Foxglove keeps the others), and a full one at most every `full_every_steps` so that a
+// seek shows the whole scene; at 1000 robots a full scene every step cost 0.3 s.
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
 
 #include "dashboard/state/dashboard_state.hpp"
 
 namespace tcf::dash {
 
+/// The whole scene as one SceneUpdate.
 nlohmann::json scene_update(const DashboardState& state, std::uint64_t ns);
+
+class SceneTracker {
+ public:
+  explicit SceneTracker(long long full_every_steps = 100) : full_every_(full_every_steps) {}
+
+  /// The SceneUpdate (JSON text) to write at `step` (time `ns`), or nothing when no entity
+  /// it shows changed since the last call.
+  std::optional<std::string> update(const DashboardState& state, long long step, std::uint64_t ns);
+
+ private:
+  void consider(const std::string& id, nlohmann::json entity);
+
+  long long full_every_;
+  long long last_full_step_ = -1;
+  long version_ = -1, structure_ = -1, pois_ = -1;
+  std::map<int, std::string> robot_keys_;          // robot id -> what its entity shows
+  std::map<std::string, nlohmann::json> shown_;    // entity id -> entity (timestamp 0)
+  std::map<std::string, nlohmann::json> changed_;  // of this call
+};
 
 }  // namespace tcf::dash
