@@ -291,8 +291,10 @@ start_process sim "$bin/sim" "${sim_args[@]}"
 # sim/truth keeps only its newest snapshot for late readers: the fleet (whose plan lets the
 # sim step) starts once the recording dashboard has matched the sim, bounded by 30 s.
 if [ -n "$dashboard_pid" ]; then
+  sim_pid="${pids[-1]}"
   for _ in $(seq 300); do
-    [ -f "$out/logs/dashboard.ready" ] || ! kill -0 "$dashboard_pid" 2>/dev/null && break
+    [ -f "$out/logs/dashboard.ready" ] && break
+    kill -0 "$dashboard_pid" 2>/dev/null && kill -0 "$sim_pid" 2>/dev/null || break
     sleep 0.1
   done
   [ -f "$out/logs/dashboard.ready" ] ||
