@@ -191,15 +191,4 @@ std::optional<std::string> SceneTracker::update(const DashboardState& state, lon
   return json{{"deletions", json::array()}, {"entities", entities}}.dump();
 }
 
-json scene_update(const DashboardState& state, std::uint64_t ns) {
-  json entities = json::array();
-  for (const auto& [id, r] : state.robots()) {
-    entities.push_back(robot_entity(r, ns));
-    entities.push_back(route_entity(state, r, ns));
-  }
-  for (const auto& [id, t] : state.tasks()) entities.push_back(task_entity(t, ns));
-  for (const auto& [tag, p] : state.pois()) entities.push_back(poi_entity(p, ns));
-  return {{"deletions", json::array()}, {"entities", entities}};
-}
-
 }  // namespace tcf::dash

@@ -1,5 +1,5 @@
 #pragma once
-// The mission as one foxglove.SceneUpdate: robots as cubes in their own frames r<id> (so
+// The mission as foxglove.SceneUpdate entities: robots as cubes in their own frames r<id> (so
 // they move with the /tf transforms), sized and coloured by type (aerial flat and high,
 // ground boxy), grey once lost; each task as a cube coloured by state with its label and
 // path (raster, patrol) as a line; each robot's planned route (start, then its sequence's
@@ -17,9 +17,6 @@
 #include "dashboard/state/dashboard_state.hpp"
 
 namespace tcf::dash {
-
-/// The whole scene as one SceneUpdate.
-nlohmann::json scene_update(const DashboardState& state, std::uint64_t ns);
 
 class SceneTracker {
  public:
