@@ -85,8 +85,11 @@ int main(int argc, char** argv) {
     for (int r = 0; r < rounds; ++r) {
       const std::string dir = tcf::test::fresh_dir("bench_fleet_" + std::to_string(run));
       const auto start = std::chrono::steady_clock::now();
+      // Step rates as measured before missions were recorded: no recording dashboard.
+      std::vector<std::string> extra = m.extra;
+      extra.push_back("--no-record");
       const int code =
-          tcf::test::run_launcher(scenario_path(m.scenario), dir, domain + run, m.extra, 300.0);
+          tcf::test::run_launcher(scenario_path(m.scenario), dir, domain + run, extra, 300.0);
       launcher_s.push_back(tcf::seconds_since(start));
       ++run;
       const nlohmann::json report = tcf::test::read_json(dir + "/report.json");

@@ -102,6 +102,7 @@ nlohmann::json run_one(const Mission& m, int rounds, int& domain) {
                                        "--agents-per-process",
                                        std::to_string(m.agents_per_process)};
       args.insert(args.end(), m.extra.begin(), m.extra.end());
+      args.push_back("--no-record");  // step rates without a recording dashboard
       test::run_launcher(scenario, out, domain++, args, 900.0);
       launcher = seconds_since(start);
       peaks = sampler.peaks_kb();
