@@ -5,7 +5,7 @@
 
 namespace tcf::sim {
 
-World::World(const Scenario& scenario, double dt_s) : dt_s_(dt_s) {
+World::World(const Scenario& scenario, double dt_s) : dt_s_(dt_s), obstacle_clearance_(scenario) {
   if (!(dt_s > 0.0)) throw std::invalid_argument("World: dt_s must be > 0");
   bodies_.reserve(scenario.robots.size());
   for (const Robot& robot : scenario.robots) {
@@ -22,6 +22,7 @@ World::World(const Scenario& scenario, double dt_s) : dt_s_(dt_s) {
     bodies_.push_back(body);
   }
   separation_.observe(step_, bodies_);
+  obstacle_clearance_.observe(step_, bodies_);
 }
 
 int World::index_of(int robot_id) const {
@@ -70,6 +71,7 @@ void World::advance(std::span<const motion::ControlInput> inputs) {
   }
   ++step_;
   separation_.observe(step_, bodies_);
+  obstacle_clearance_.observe(step_, bodies_);
 }
 
 }  // namespace tcf::sim

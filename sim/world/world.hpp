@@ -7,6 +7,7 @@
 
 #include "common/motion/kinematics.hpp"
 #include "common/scenario/scenario.hpp"
+#include "sim/world/obstacle_clearance.hpp"
 #include "sim/world/separation.hpp"
 
 namespace tcf::sim {
@@ -23,7 +24,7 @@ struct Body {
   /// Its agent stopped answering: a UGV stops where it is; a UAV lands where it is (a flight
   /// controller's failsafe) at its maximum vertical speed, then stays there.
   bool lost = false;
-  double travelled_m = 0.0;        ///< planar path length integrated so far, m
+  double travelled_m = 0.0;  ///< planar path length integrated so far, m
 };
 
 class World {
@@ -44,16 +45,19 @@ class World {
   void set_lost(int index);
 
   /// Integrates one step: inputs[i] drives bodies()[i] (clamped to its limits; lost
-  /// bodies stop). Then updates travelled distances and the separation monitor.
+  /// bodies stop). Then updates travelled distances and the separation and obstacle
+  /// clearance monitors.
   void advance(std::span<const motion::ControlInput> inputs);
 
   const SeparationMonitor& separation() const { return separation_; }
+  const ObstacleClearanceMonitor& obstacle_clearance() const { return obstacle_clearance_; }
 
  private:
   double dt_s_;
   long long step_ = 0;
   std::vector<Body> bodies_;
   SeparationMonitor separation_;
+  ObstacleClearanceMonitor obstacle_clearance_;
 };
 
 }  // namespace tcf::sim
