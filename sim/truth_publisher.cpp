@@ -98,6 +98,8 @@ void TruthPublisher::publish(const World& world, const SnapshotContent& content)
   // A single robot has no pair: report a large finite number rather than infinity.
   snapshot.min_separation_m = std::isfinite(separation.distance_m) ? separation.distance_m : 1e9;
   snapshot.min_clearance_m = std::isfinite(separation.clearance_m) ? separation.clearance_m : 1e9;
+  const double obstacle_m = world.obstacle_clearance().record().clearance_m;
+  snapshot.min_obstacle_clearance_m = std::isfinite(obstacle_m) ? obstacle_m : 1e9;
   snapshot.finished = content.kind == SnapshotKind::kFinal;
   snapshot.end_reason = dds::borrow(content.end_reason);
   snapshot.hold = content.kind == SnapshotKind::kHold;

@@ -207,6 +207,10 @@ std::optional<std::string> check_truth_header(const tcf_msg_TruthSnapshot& m) {
     return fmt::format("min_separation_m {} or min_clearance_m {} not finite (or negative)",
                        m.min_separation_m, m.min_clearance_m);
   }
+  // Negative when a body overlapped an obstacle (reported, not rejected), 1e9 without one.
+  if (!std::isfinite(m.min_obstacle_clearance_m)) {
+    return fmt::format("min_obstacle_clearance_m {} not finite", m.min_obstacle_clearance_m);
+  }
   return std::nullopt;
 }
 

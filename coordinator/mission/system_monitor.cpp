@@ -162,6 +162,7 @@ void SystemMonitor::update_truth(const tcf_msg_TruthSnapshot& msg, bool with_rob
   view.dt_s = msg.dt_s;
   view.min_separation_m = msg.min_separation_m;
   view.min_clearance_m = msg.min_clearance_m;
+  view.min_obstacle_clearance_m = msg.min_obstacle_clearance_m;
   view.finished = msg.finished;
   if (msg.finished) view.end_reason = dds::text(msg.end_reason);
   // Robots are never found again once lost: the same length is the same set.

@@ -53,6 +53,7 @@ struct TruthView {
   std::map<int, double> travelled_m;  ///< sim-integrated planar distance per robot
   double min_separation_m = 0.0;
   double min_clearance_m = 0.0;
+  double min_obstacle_clearance_m = 1e9;  ///< body to blocking obstacle, m (1e9: none)
   bool finished = false;
   std::string end_reason;
 };

@@ -118,6 +118,7 @@ TruthMsg from_dds(const tcf_msg_TruthSnapshot& m) {
   out.done_tasks = ints(m.done_tasks);
   out.min_separation_m = m.min_separation_m;
   out.min_clearance_m = m.min_clearance_m;
+  out.min_obstacle_clearance_m = m.min_obstacle_clearance_m;
   out.finished = m.finished;
   out.end_reason = dds::text(m.end_reason);
   return out;

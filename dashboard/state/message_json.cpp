@@ -166,6 +166,7 @@ json body(const TruthMsg& m) {
           {"done_tasks", m.done_tasks},
           {"min_separation_m", number(m.min_separation_m)},
           {"min_clearance_m", number(m.min_clearance_m)},
+          {"min_obstacle_clearance_m", number(m.min_obstacle_clearance_m)},
           {"finished", m.finished},
           {"end_reason", m.end_reason}};
 }
@@ -255,6 +256,7 @@ Message parse(const std::string& kind, const json& j) {
     m.done_tasks = get<std::vector<int>>(j, "done_tasks");
     m.min_separation_m = get<double>(j, "min_separation_m");
     m.min_clearance_m = get<double>(j, "min_clearance_m");
+    m.min_obstacle_clearance_m = get<double>(j, "min_obstacle_clearance_m");
     m.finished = get<bool>(j, "finished");
     m.end_reason = get<std::string>(j, "end_reason");
     return m;

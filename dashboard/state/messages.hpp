@@ -128,6 +128,7 @@ struct TruthMsg {
   std::vector<int> done_tasks;
   double min_separation_m = 0.0;
   double min_clearance_m = 0.0;
+  double min_obstacle_clearance_m = 1e9;  ///< body to blocking obstacle, m (1e9: none)
   bool finished = false;
   std::string end_reason;
 };

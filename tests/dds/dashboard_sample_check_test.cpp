@@ -144,7 +144,8 @@ TEST(DashboardSampleCheck, TruthSnapshot) {
   std::vector<int32_t> done = {0, 2};
   tcf_msg_TruthSnapshot truth{};
   truth.dt_s = 0.1;
-  truth.min_clearance_m = -0.2;  // bodies overlapping: negative, still finite
+  truth.min_clearance_m = -0.2;           // bodies overlapping: negative, still finite
+  truth.min_obstacle_clearance_m = -0.1;  // a body in a wall: negative, still finite
   dds::borrow(truth.robots, robots);
   dds::borrow(truth.done_tasks, done);
   ASSERT_EQ(check_sample(truth).value_or(""), "");

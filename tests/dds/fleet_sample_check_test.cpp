@@ -136,6 +136,8 @@ TEST(FleetSampleCheck, TruthRejectsEachBadFieldByName) {
       {[](Truth& b) { b.msg.min_separation_m = NAN; }, "min_separation_m nan"},
       {[](Truth& b) { b.msg.min_separation_m = -0.5; }, "min_separation_m -0.5"},
       {[](Truth& b) { b.msg.min_clearance_m = -INFINITY; }, "min_clearance_m -inf"},
+      {[](Truth& b) { b.msg.min_obstacle_clearance_m = NAN; }, "min_obstacle_clearance_m nan"},
+      {[](Truth& b) { b.msg.min_obstacle_clearance_m = INFINITY; }, "min_obstacle_clearance_m inf"},
       {[](Truth& b) { b.robots[0].pose.y = NAN; }, "robot 1 has a non-finite pose"},
       {[](Truth& b) { b.robots[1].travelled_m = INFINITY; }, "robot 0 has a non-finite pose"},
       {[](Truth& b) { b.robots[1].robot_id = 5; }, "unknown robot id 5"},

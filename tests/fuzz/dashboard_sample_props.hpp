@@ -6,8 +6,8 @@
 #include <cmath>
 #include <set>
 
-#include "dashboard/dds/convert.hpp"
 #include "common/dds/sample_check.hpp"
+#include "dashboard/dds/convert.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 
 namespace tcf::fuzz {
@@ -81,7 +81,8 @@ inline void dash_truth(const tcf_msg_TruthSnapshot& s) {
   if (dds::check_sample(s)) return;
   const dash::TruthMsg m = dash::from_dds(s);
   require(m.step >= 0 && m.dt_s > 0.0 && all_finite({m.time_s, m.dt_s}), "truth time");
-  require(all_finite({m.min_separation_m, m.min_clearance_m}), "truth separation finite");
+  require(all_finite({m.min_separation_m, m.min_clearance_m, m.min_obstacle_clearance_m}),
+          "truth separation finite");
   require(m.robots.size() <= dds::kMaxSampleItems && ids_ok(m.done_tasks), "truth bounded");
   std::set<int> ids;
   for (const dash::RobotTruthMsg& r : m.robots) {

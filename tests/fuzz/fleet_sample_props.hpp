@@ -52,7 +52,7 @@ inline void fleet_status(const tcf_msg_TaskStatus& m, const Scenario& scenario) 
 inline void fleet_truth(const tcf_msg_TruthSnapshot& m, const Scenario& scenario) {
   if (mission::check_truth(m, scenario)) return;
   require(m.step >= 0 && m.dt_s > 0.0 && all_finite({m.dt_s, m.time_s}) &&
-              all_finite({m.min_separation_m, m.min_clearance_m}),
+              all_finite({m.min_separation_m, m.min_clearance_m, m.min_obstacle_clearance_m}),
           "accepted truth has a step and finite times");
   long long last_lost = -1;
   for (const int32_t id : dds::view(m.lost_robots)) {

@@ -3,9 +3,9 @@
 // one valid sample of each, checked to pass its validator.
 #include <vector>
 
+#include "common/dds/sample_check.hpp"
 #include "common/dds/sequence.hpp"
 #include "coordinator/mission/fleet_sample_check.hpp"
-#include "common/dds/sample_check.hpp"
 #include "tests/fuzz/dds_sample_kinds.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 
@@ -52,6 +52,7 @@ inline void write_fleet_seeds(const std::filesystem::path& dir, const Scenario& 
   snapshot.dt_s = 0.1;
   snapshot.plan_id = 1;
   snapshot.min_separation_m = 1.0;
+  snapshot.min_obstacle_clearance_m = 1e9;
   snapshot.end_reason = const_cast<char*>("every live robot completed its sequence");
   dds::borrow(snapshot.robots, robots);
   dds::borrow(snapshot.done_tasks, done);

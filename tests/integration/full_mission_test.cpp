@@ -81,6 +81,8 @@ TEST_P(FullMission, CompletesSafelyWithPlannedUsageAndPrerequisiteOrder) {
   // Safety: recomputed from the log with the robots' physical radii.
   EXPECT_GT(facts.min_clearance_m, 0.0) << facts.closest;
   EXPECT_NEAR(report["min_clearance_m"].get<double>(), facts.min_clearance_m, 1e-9);
+  // An open world: no obstacle, the sim's "nothing" value.
+  EXPECT_EQ(report["min_obstacle_clearance_m"].get<double>(), 1e9);
   // Prerequisites, from the log.
   const std::vector<std::string> violations = prerequisite_violations(scenario, facts);
   EXPECT_TRUE(violations.empty()) << violations.front();
