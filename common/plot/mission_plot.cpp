@@ -9,6 +9,7 @@
 #include "common/core/error.hpp"
 #include "common/plot/axes.hpp"
 #include "common/plot/bar_chart.hpp"
+#include "common/plot/environment_layer.hpp"
 #include "common/plot/legend.hpp"
 #include "common/plot/markers.hpp"
 
@@ -37,6 +38,7 @@ Bounds map_bounds(const MissionPlotInput& in) {
   if (in.scenario != nullptr) {
     for (const Robot& r : in.scenario->robots) b.add(r.start.x(), r.start.y());
     for (const Task& t : in.scenario->tasks) b.add(t.location.x(), t.location.y());
+    add_environment_bounds(b, in.scenario->environment);
   }
   for (const Poi& p : truth_pois(in)) b.add(p.position.x(), p.position.y());
   for (const ReportPoi& p : in.report->pois) b.add(p.position.x(), p.position.y());
@@ -176,6 +178,8 @@ SvgDocument mission_plot(const MissionPlotInput& in) {
   options.padding = 0.06;
   const Axes axes(kMapArea, map_bounds(in).x(), map_bounds(in).y(), options);
   axes.draw(svg);
+  // Obstacles and map cells under everything else.
+  if (in.scenario != nullptr) draw_environment(svg, axes, in.scenario->environment);
 
   // Tasks: filled in the robot's colour when done, outlined when not.
   std::set<TaskType> types;
@@ -250,6 +254,9 @@ SvgDocument mission_plot(const MissionPlotInput& in) {
   for (const TaskType t : types) {
     entries.emplace_back(fmt::format("task {} (filled: done)", to_string(t)),
                          Style{"#222", "#bbb", 1.0}, LegendSymbol::kMarker, task_marker(t));
+  }
+  if (in.scenario != nullptr) {
+    for (LegendEntry& e : environment_legend(in.scenario->environment)) entries.push_back(e);
   }
   const bool poi_chart = !report.pois.empty() && !truth_pois(in).empty();
   const double legend_y = poi_chart ? 600.0 : 350.0;

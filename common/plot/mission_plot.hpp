@@ -3,7 +3,8 @@
 // trajectories from the sim log (one <path class="trajectory"> per robot) over the task
 // locations, planned vs actual usage per robot as bars, and, when the mission estimated
 // POIs, the raw detections (one <circle class="poi-detection"> each, in the robot's
-// colour), the filtered estimates and the ground truth (crosses) with their errors.
+// colour), the filtered estimates and the ground truth (crosses) with their errors. With a
+// scenario, its obstacles and occupancy map lie under everything (environment_layer.hpp).
 #include <Eigen/Core>
 #include <map>
 #include <string>

@@ -7,6 +7,7 @@
 
 #include "common/core/error.hpp"
 #include "common/plot/axes.hpp"
+#include "common/plot/environment_layer.hpp"
 #include "common/plot/legend.hpp"
 #include "common/plot/markers.hpp"
 
@@ -43,6 +44,7 @@ Bounds map_bounds(const PlanPlotInput& input) {
   for (const auto& [id, points] : input.task_paths) {
     for (const auto& p : points) b.add(p.x(), p.y());
   }
+  add_environment_bounds(b, input.scenario->environment);
   return b;
 }
 
@@ -64,6 +66,8 @@ SvgDocument plan_plot(const PlanPlotInput& input) {
   options.padding = 0.08;
   const Axes axes(kPlanMapArea, bounds.x(), bounds.y(), options);
   axes.draw(svg);
+  // Obstacles and map cells under the paths.
+  draw_environment(svg, axes, scenario.environment);
 
   // Which robot performs each task, and where in its sequence.
   std::map<int, std::pair<int, int>> owner;  // task id -> (robot index, position from 1)
@@ -166,6 +170,7 @@ SvgDocument plan_plot(const PlanPlotInput& input) {
   if (!input.task_paths.empty()) {
     tasks.push_back({"path while performing", Style{"#555", "none", 1.0, "3 2"}});
   }
+  for (LegendEntry& e : environment_legend(scenario.environment)) tasks.push_back(e);
   tasks.push_back(
       {"unallocated", Style{"#222", "#888", 0.8}, LegendSymbol::kMarker, MarkerShape::kCircle});
   draw_legend(svg, {kLegendX, y}, kLegendWidth, tasks, "Tasks (#: order in sequence)");

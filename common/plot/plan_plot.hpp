@@ -3,7 +3,8 @@
 // by type (marker shape) with their ids, one colour per robot, and each robot's route from
 // its start through its tasks in sequence order (one <path class="route"> per robot, an
 // arrow on every leg, the position in the sequence next to each task). Paths followed while
-// performing a task (raster, patrol square) are drawn thin in the robot's colour.
+// performing a task (raster, patrol square) are drawn thin in the robot's colour. Obstacles
+// and the occupancy map's cells lie under everything (environment_layer.hpp).
 #include <Eigen/Core>
 #include <map>
 #include <string>
