@@ -20,12 +20,15 @@ RenderParams with_sensing(RenderParams render, const SensingModel& sensing) {
 
 struct CameraPublisher::Camera {
   Camera(const dds::Participant& participant, int robot_id, const CameraConfig& config,
-         const std::vector<Poi>& pois, const RenderParams& render, std::uint64_t seed)
+         const std::vector<Poi>& pois, const RenderParams& render, std::uint64_t seed,
+         const Environment& environment)
       : config(config),
         renderer(config, pois, render),
         noise(seed),
         topic(participant, topics::camera_image(robot_id)),
-        writer(participant, topic, dds::qos::lockstep()) {}
+        writer(participant, topic, dds::qos::lockstep()) {
+    renderer.set_environment(environment);  // roofs hide the tags under them
+  }
 
   CameraConfig config;
   CameraRenderer renderer;
@@ -43,9 +46,9 @@ CameraPublisher::CameraPublisher(const dds::Participant& participant, const Scen
       cameras_.push_back(nullptr);
       continue;
     }
-    cameras_.push_back(std::make_unique<Camera>(participant, robot.id, *camera, pois,
-                                                with_sensing(render, scenario.sensing),
-                                                noise_seed + static_cast<std::uint64_t>(robot.id)));
+    cameras_.push_back(std::make_unique<Camera>(
+        participant, robot.id, *camera, pois, with_sensing(render, scenario.sensing),
+        noise_seed + static_cast<std::uint64_t>(robot.id), scenario.environment));
   }
 }
 

@@ -71,10 +71,30 @@ std::vector<int> hungarian(const Eigen::MatrixXd& cost) {
   return result;
 }
 
-PoiEvaluation evaluate(const std::vector<PoiEstimate>& estimates,
-                       const std::vector<Poi>& ground_truth, const EvaluationParams& params) {
+std::vector<geometry::Polygon> roof_footprints(const Environment& environment) {
+  std::vector<geometry::Polygon> roofs;
+  for (const Obstacle& obstacle : environment.obstacles) {
+    if (stands_above_ground(obstacle)) roofs.push_back(obstacle.vertices);
+  }
+  return roofs;
+}
+
+PoiEvaluation evaluate(const std::vector<PoiEstimate>& estimates, const std::vector<Poi>& all_truth,
+                       const EvaluationParams& params) {
   if (!(params.gate_m > 0.0)) throw std::invalid_argument("evaluate: gate_m must be > 0");
   PoiEvaluation ev;
+  std::vector<Poi> ground_truth;  // the visible ones: under no roof
+  for (const Poi& poi : all_truth) {
+    const Eigen::Vector2d at = poi.position.head<2>();
+    const bool hidden = std::any_of(params.roofs.begin(), params.roofs.end(),
+                                    [&](const auto& roof) { return geometry::contains(roof, at); });
+    if (hidden) {
+      ev.not_visible_ids.push_back(poi.id);
+    } else {
+      ground_truth.push_back(poi);
+    }
+  }
+  ev.not_visible = static_cast<int>(ev.not_visible_ids.size());
   ev.pois = static_cast<int>(ground_truth.size());
   ev.estimates = static_cast<int>(estimates.size());
   auto distance = [&](const Poi& p, const PoiEstimate& e) {
@@ -107,6 +127,7 @@ PoiEvaluation evaluate(const std::vector<PoiEstimate>& estimates,
     ev.matches.push_back(m);
   }
   ev.missed = ev.pois - ev.found;
+  ev.pois = static_cast<int>(all_truth.size());
   ev.spurious = ev.estimates - ev.found;
   if (!errors.empty()) {
     double sum = 0.0;

@@ -154,6 +154,8 @@ json evaluation_to_json(const PoiEvaluation& ev) {
           {"estimates", ev.estimates},
           {"found", ev.found},
           {"missed", ev.missed},
+          {"not_visible", ev.not_visible},
+          {"not_visible_pois", ev.not_visible_ids},
           {"spurious", ev.spurious},
           {"tag_id_mismatches", ev.tag_id_mismatches},
           {"mean_error_m", ev.mean_error_m},

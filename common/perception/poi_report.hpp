@@ -29,7 +29,8 @@ nlohmann::json estimate_to_json(const PoiEstimate& estimate);
 /// The report's `pois` list.
 nlohmann::json estimates_to_json(const std::vector<PoiEstimate>& estimates);
 
-/// The summary `evaluate-pois --json` prints (pois, found, missed, spurious, mean_error_m,
+/// The summary `evaluate-pois --json` prints (pois, found, missed, not_visible and
+/// not_visible_pois (under a roof), spurious, mean_error_m,
 /// max_error_m, ..., matches).
 nlohmann::json evaluation_to_json(const PoiEvaluation& evaluation);
 

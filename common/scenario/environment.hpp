@@ -64,6 +64,15 @@ struct OccupancyGrid {
   }
 };
 
+/// A physical thing standing above the ground, seen from above and hiding what it covers:
+/// walls and buildings (blocks: all) of any height or unbounded, ground-only obstacles given
+/// a height_m > 0. A no-fly zone is no physical thing; a flower bed without a height is flat.
+inline bool stands_above_ground(const Obstacle& obstacle) {
+  if (obstacle.blocks == Blocks::kAerial) return false;
+  if (obstacle.height_m) return *obstacle.height_m > 0.0;
+  return obstacle.blocks == Blocks::kAll;
+}
+
 struct Environment {
   std::vector<Obstacle> obstacles;
   std::optional<OccupancyGrid> map;

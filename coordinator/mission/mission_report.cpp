@@ -204,8 +204,10 @@ json make_report(const ReportInputs& in) {
   report["pois"] = perception::estimates_to_json(fused);
   report["poi_detections"] = detections_to_json(in.poi_detections);
   if (!in.ground_truth_pois.empty()) {
+    perception::EvaluationParams params;
+    params.roofs = perception::roof_footprints(scenario.environment);  // hidden from above
     report["poi_evaluation"] =
-        perception::evaluation_to_json(perception::evaluate(fused, in.ground_truth_pois));
+        perception::evaluation_to_json(perception::evaluate(fused, in.ground_truth_pois, params));
   }
   return report;
 }

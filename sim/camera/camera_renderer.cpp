@@ -70,6 +70,10 @@ cv::Mat CameraRenderer::render(const Eigen::Isometry3d& world_from_camera, Rng* 
   cv::Mat canvas(canvas_camera.height_px, canvas_camera.width_px, CV_8UC1);
   draw_ground(canvas, world_from_camera);
   for (std::size_t i = 0; i < pois_.size(); ++i) draw_tag(canvas, world_from_camera, i);
+  if (!roofs_.empty()) {
+    draw_roofs(canvas, canvas_camera, world_from_camera, roofs_, params_.roof_gray,
+               params_.wall_gray);
+  }
   if (exposure != nullptr) blur_motion(canvas, world_from_camera, *exposure);
   cv::Mat image = lens_.apply(canvas);
   if (params_.blur_sigma_px > 0.0) {

@@ -2,9 +2,11 @@
 // CameraRenderer: the sim's synthetic pinhole camera (issue: aerial observation). Renders
 // the textured ground plane z = 0 as a camera at a given pose sees it, with every POI
 // drawn as its tag36h11 marker of known side length at its pose (the tag's corners are
-// projected and its bitmap warped onto them), as an 8-bit gray image. The sensing model
-// (common/scenario/sensing.hpp) adds, in the order light meets them: motion blur over the exposure,
-// the lens's distortion (camera.distortion), the exposure's gain, and seeded sensor noise.
+// projected and its bitmap warped onto them), as an 8-bit gray image. Obstacles that stand
+// above the ground (set_environment) are drawn over them as grey prisms (roofs.hpp). The sensing
+// model (common/scenario/sensing.hpp) adds, in the order light meets them: motion blur over the
+// exposure, the lens's distortion (camera.distortion), the exposure's gain, and seeded sensor
+// noise.
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 #include <vector>
@@ -15,6 +17,7 @@
 #include "sim/camera/ground_texture.hpp"
 #include "sim/camera/lens_map.hpp"
 #include "sim/camera/motion_blur.hpp"
+#include "sim/camera/roofs.hpp"
 
 namespace tcf::sim {
 
@@ -24,6 +27,8 @@ struct RenderParams {
   double sky_gray = 200.0;         ///< intensity where a ray misses the ground, [0, 255]
   double tag_black_gray = 25.0;    ///< intensity of black tag cells, [0, 255]
   double tag_white_gray = 230.0;   ///< intensity of white tag cells, [0, 255]
+  double roof_gray = 150.0;        ///< intensity of an obstacle's roof, [0, 255]
+  double wall_gray = 105.0;        ///< intensity of an obstacle's walls, [0, 255]
   int supersample = 4;             ///< tag edges are rendered at this factor and averaged, 1..8
   double blur_sigma_px = 0.0;      ///< Gaussian blur of the whole frame (px), >= 0; 0 = off
   double noise_sigma_gray = 0.0;   ///< additive Gaussian noise (gray levels), >= 0; 0 = off
@@ -46,6 +51,10 @@ class CameraRenderer {
   /// std::out_of_range for a POI whose tag id is not in tag36h11.
   CameraRenderer(const CameraConfig& camera, std::vector<Poi> pois,
                  const RenderParams& params = {});
+
+  /// The obstacles of `environment` that stand above the ground hide the tags under them
+  /// in every later frame (none by default, as in an empty world).
+  void set_environment(const Environment& environment) { roofs_ = roofs_of(environment); }
 
   /// The frame seen from `world_from_camera` (^G H_CI, eq. 4.38) at mid-exposure; blurred
   /// by the camera's motion when `exposure` is given. `noise_rng` drives the gain and the
@@ -89,6 +98,7 @@ class CameraRenderer {
   GroundTexture ground_;
   cv::Mat tiled_texture_;         ///< ground_.tile repeated 2 x 2
   std::vector<cv::Mat> bitmaps_;  ///< CV_32FC2 (gray level, 1) per POI
+  std::vector<Roof> roofs_;       ///< physical obstacles, drawn over the tags
 };
 
 }  // namespace tcf::sim

@@ -82,3 +82,48 @@ TEST(Evaluate, FoundMissedSpuriousAndErrors) {
 
 }  // namespace
 }  // namespace tcf::perception
+
+namespace tcf::perception {
+namespace {
+
+PoiEstimate estimate_at(int tag_id, double x, double y) {
+  PoiEstimate e;
+  e.id = tag_id;
+  e.tag_id = tag_id;
+  e.position_m = {x, y, 0.0};
+  e.observations = 3;
+  return e;
+}
+
+TEST(EvaluatePois, APoiUnderARoofIsNotVisibleNotMissed) {
+  // Three tags: one in the open (found), one under a 5 m shed's roof, one under a no-fly
+  // zone, which hides nothing and, unseen here, is missed.
+  const std::vector<Poi> truth = {
+      {0, 10, {0.0, 0.0, 0.0}}, {1, 11, {10.5, 0.5, 0.0}}, {2, 12, {-10.0, 0.0, 0.0}}};
+  Environment environment;
+  Obstacle shed, zone;
+  shed.vertices = {{10.0, 0.0}, {11.0, 0.0}, {11.0, 1.0}, {10.0, 1.0}};
+  shed.height_m = 5.0;
+  zone.vertices = {{-11.0, -1.0}, {-9.0, -1.0}, {-9.0, 1.0}, {-11.0, 1.0}};
+  zone.blocks = Blocks::kAerial;
+  environment.obstacles = {shed, zone};
+  EvaluationParams params;
+  params.roofs = roof_footprints(environment);
+  ASSERT_EQ(params.roofs.size(), 1u);  // the no-fly zone is no roof
+  const PoiEvaluation ev = evaluate({estimate_at(10, 0.1, 0.0)}, truth, params);
+  EXPECT_EQ(ev.pois, 3);
+  EXPECT_EQ(ev.found, 1);
+  EXPECT_EQ(ev.not_visible, 1);
+  EXPECT_EQ(ev.not_visible_ids, std::vector<int>{1});
+  EXPECT_EQ(ev.missed, 1);  // tag 12 only
+  EXPECT_EQ(ev.spurious, 0);
+  EXPECT_EQ(ev.matches.size(), 2u);
+  EXPECT_NEAR(ev.mean_error_m, 0.1, 1e-12);
+  // Without the roofs the shed's tag counts as missed.
+  const PoiEvaluation open = evaluate({estimate_at(10, 0.1, 0.0)}, truth);
+  EXPECT_EQ(open.not_visible, 0);
+  EXPECT_EQ(open.missed, 2);
+}
+
+}  // namespace
+}  // namespace tcf::perception

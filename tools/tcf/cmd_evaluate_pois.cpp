@@ -1,7 +1,8 @@
 // tcf evaluate-pois REPORT [GROUND_TRUTH] [--json]: matches a mission report's POI
 // estimates one-to-one to the ground truth (Hungarian algorithm, as the thesis's linear
 // sum assignment) and prints found / missed / spurious and the errors. Ground truth is the
-// `pois` list of a YAML file; default: the report's scenario_file.
+// `pois` list of a YAML file; default: the report's scenario_file. POIs under a roof of
+// the report's scenario (an obstacle standing above the ground) are counted not visible.
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include "common/core/error.hpp"
 #include "common/perception/matching.hpp"
 #include "common/perception/poi_report.hpp"
+#include "common/scenario/scenario_io.hpp"
 #include "tools/tcf/command.hpp"
 
 namespace tcf::cli::cmd_evaluate_pois {
@@ -37,6 +39,10 @@ void run(const Options& o) {
   tcf::perception::EvaluationParams params;
   params.gate_m = o.gate_m;
   params.planar = !o.three_d;
+  if (!report.scenario_file.empty()) {
+    params.roofs =
+        tcf::perception::roof_footprints(load_scenario(report.scenario_file).environment);
+  }
   const auto ev = tcf::perception::evaluate(report.pois, truth, params);
   if (o.json) {
     nlohmann::json out = tcf::perception::evaluation_to_json(ev);
@@ -47,8 +53,10 @@ void run(const Options& o) {
     std::cout << out.dump() << "\n";
     return;
   }
-  std::cout << fmt::format("{}: {} POIs, {} estimates: {} found, {} missed, {} spurious\n",
-                           o.report, ev.pois, ev.estimates, ev.found, ev.missed, ev.spurious);
+  std::cout << fmt::format(
+      "{}: {} POIs, {} estimates: {} found, {} missed, {} spurious{}\n", o.report, ev.pois,
+      ev.estimates, ev.found, ev.missed, ev.spurious,
+      ev.not_visible > 0 ? fmt::format(", {} not visible (under a roof)", ev.not_visible) : "");
   std::cout << fmt::format("error ({}): mean {:.4f} m, median {:.4f} m, max {:.4f} m\n",
                            o.three_d ? "3D" : "2D", ev.mean_error_m, ev.median_error_m,
                            ev.max_error_m);
