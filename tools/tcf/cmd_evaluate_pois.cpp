@@ -12,7 +12,7 @@
 #include "common/core/error.hpp"
 #include "common/perception/matching.hpp"
 #include "common/perception/poi_report.hpp"
-#include "common/scenario/scenario_io.hpp"
+#include "common/scenario/environment_yaml.hpp"
 #include "tools/tcf/command.hpp"
 
 namespace tcf::cli::cmd_evaluate_pois {
@@ -25,6 +25,15 @@ struct Options {
   bool three_d = false;
   bool json = false;
 };
+
+// The roofs of the scenario's obstacles: only its obstacles: and map: keys are read, so a
+// POI-only YAML (no robots) serves as well, without roofs.
+std::vector<tcf::geometry::Polygon> roofs_of(const std::string& scenario_file) {
+  const tcf::YamlField root{tcf::parse_yaml_text(tcf::read_text_file(scenario_file), scenario_file),
+                            scenario_file, ""};
+  if (!root.node.IsMap()) return {};
+  return tcf::perception::roof_footprints(tcf::read_environment(root, scenario_file));
+}
 
 void run(const Options& o) {
   const tcf::perception::PoiReport report = tcf::perception::read_poi_report(o.report);
@@ -39,10 +48,7 @@ void run(const Options& o) {
   tcf::perception::EvaluationParams params;
   params.gate_m = o.gate_m;
   params.planar = !o.three_d;
-  if (!report.scenario_file.empty()) {
-    params.roofs =
-        tcf::perception::roof_footprints(load_scenario(report.scenario_file).environment);
-  }
+  if (!report.scenario_file.empty()) params.roofs = roofs_of(report.scenario_file);
   const auto ev = tcf::perception::evaluate(report.pois, truth, params);
   if (o.json) {
     nlohmann::json out = tcf::perception::evaluation_to_json(ev);
