@@ -180,6 +180,9 @@ json make_report(const ReportInputs& in) {
   report["step_rate_hz"] = in.wall_time_s > 0 ? static_cast<double>(steps) / in.wall_time_s : 0.0;
   report["min_separation_m"] = in.truth != nullptr ? in.truth->min_separation_m : 0.0;
   report["min_clearance_m"] = in.truth != nullptr ? in.truth->min_clearance_m : 0.0;
+  // Body to blocking obstacle (issue 20); 1e9, as the sim writes, when none blocks a robot.
+  report["min_obstacle_clearance_m"] =
+      in.truth != nullptr ? in.truth->min_obstacle_clearance_m : 1e9;
   report["lost_robots"] = in.lost_robots;
   report["coordinator_restarts"] = in.coordinator_restarts;
   report["replans"] = replans_to_json(in.online);
@@ -202,8 +205,10 @@ json make_report(const ReportInputs& in) {
   report["pois"] = perception::estimates_to_json(fused);
   report["poi_detections"] = detections_to_json(in.poi_detections);
   if (!in.ground_truth_pois.empty()) {
+    perception::EvaluationParams params;
+    params.roofs = perception::roof_footprints(scenario.environment);  // hidden from above
     report["poi_evaluation"] =
-        perception::evaluation_to_json(perception::evaluate(fused, in.ground_truth_pois));
+        perception::evaluation_to_json(perception::evaluate(fused, in.ground_truth_pois, params));
   }
   return report;
 }
