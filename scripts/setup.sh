@@ -20,6 +20,7 @@ test_packages=(
   libopencv-dev  # OpenCV's CMake config and every module's header (calib3d.hpp's checks)
   libspdlog-dev libnanoflann-dev libbenchmark-dev chromium libxml2-utils
   iproute2 nftables tshark openssl clang-14 libclang-rt-14-dev
+  ccache  # scripts/build.sh: a rebuild (another checkout, CI) reuses compiled objects
   nodejs npm  # tests/record: the official MCAP, CDR and ros2idl readers from npm
 )
 case "${1:-}" in

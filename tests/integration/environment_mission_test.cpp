@@ -20,10 +20,12 @@ namespace {
 
 struct EnvironmentCase {
   std::string scenario;
-  int domain;  ///< for the run and then the rerun
+  int domain;                      ///< for the run and then the rerun
+  std::vector<std::string> extra;  ///< launcher options (a scripted loss)
+  std::string name;                ///< of the test case
 };
 
-void PrintTo(const EnvironmentCase& c, std::ostream* os) { *os << c.scenario; }
+void PrintTo(const EnvironmentCase& c, std::ostream* os) { *os << c.name; }
 
 // The obstacles that stop a robot at its height, one ObstacleSet per distinct blocking set
 // (a UAV's changes with its altitude only where it crosses a roof's clearance).
@@ -88,7 +90,7 @@ TEST_P(EnvironmentMission, CompletesOutsideEveryObstacleAndRerunsIdentically) {
   const Scenario scenario = load_scenario(scenario_path(c.scenario));
   ASSERT_FALSE(scenario.environment.empty());
   const std::string out = fresh_dir("environment_" + c.scenario);
-  ASSERT_EQ(run_launcher(scenario_path(c.scenario), out, c.domain, {}, 100.0), 0)
+  ASSERT_EQ(run_launcher(scenario_path(c.scenario), out, c.domain, c.extra, 100.0), 0)
       << read_text(out + ".launch.log");
 
   const nlohmann::json report = read_json(out + "/report.json");
@@ -97,10 +99,14 @@ TEST_P(EnvironmentMission, CompletesOutsideEveryObstacleAndRerunsIdentically) {
   for (const auto& task : report["tasks"]) EXPECT_EQ(task["state"], "done") << task["id"];
   const TrajectoryFacts facts = read_trajectory(out + "/trajectory.jsonl", scenario);
   EXPECT_EQ(facts.end_reason, "every live robot completed its sequence");
+  if (!c.extra.empty()) {  // the loss was re-planned on path lengths round the shelves
+    EXPECT_GE(report["replans"].size(), 1u);
+  }
   EXPECT_GT(facts.min_clearance_m, 0.0) << facts.closest;
   const BodyClearance walls = obstacle_clearance(out + "/trajectory.jsonl", scenario);
   EXPECT_GE(walls.min_m, 0.0) << walls.where;
   for (const auto& robot : report["robots"]) {
+    if (!c.extra.empty()) break;  // with a loss the plan of the report is the first one
     const double planned = robot["planned_path_usage"];
     if (robot["sequence"].empty()) continue;
     EXPECT_NEAR(robot["actual_usage"].get<double>(), planned, 0.05 * planned)
@@ -108,7 +114,7 @@ TEST_P(EnvironmentMission, CompletesOutsideEveryObstacleAndRerunsIdentically) {
   }
 
   const std::string rerun = fresh_dir("environment_" + c.scenario + "_rerun");
-  ASSERT_EQ(run_launcher(scenario_path(c.scenario), rerun, c.domain, {}, 100.0), 0)
+  ASSERT_EQ(run_launcher(scenario_path(c.scenario), rerun, c.domain, c.extra, 100.0), 0)
       << read_text(rerun + ".launch.log");
   EXPECT_TRUE(read_text(out + "/trajectory.jsonl") == read_text(rerun + "/trajectory.jsonl"))
       << "the rerun's trajectory differs";
@@ -116,13 +122,16 @@ TEST_P(EnvironmentMission, CompletesOutsideEveryObstacleAndRerunsIdentically) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, EnvironmentMission,
                          ::testing::Values(EnvironmentCase{"warehouse-shelves",
-                                                           domain::kEnvironmentWarehouse},
-                                           EnvironmentCase{"campus", domain::kEnvironmentCampus}),
-                         [](const auto& info) {
-                           std::string name = info.param.scenario;
-                           for (char& ch : name) ch = ch == '-' ? '_' : ch;
-                           return name;
-                         });
+                                                           domain::kEnvironmentWarehouse,
+                                                           {},
+                                                           "warehouse_shelves"},
+                                           EnvironmentCase{"warehouse-shelves",
+                                                           domain::kEnvironmentWarehouseFail,
+                                                           {"--fail", "1@400"},
+                                                           "warehouse_shelves_fail"},
+                                           EnvironmentCase{
+                                               "campus", domain::kEnvironmentCampus, {}, "campus"}),
+                         [](const auto& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace tcf::test
