@@ -1,7 +1,8 @@
 // dashboard: watches a mission. Subscribes to every fleet topic over DDS (it never writes a
 // topic) or replays a recording, and shows robots, tasks, mission progress and POI
 // estimates in the terminal (80x24 screen, or plain lines for logs) and, with --http, as a
-// live web page with a canvas map served on 127.0.0.1.
+// live web page with a canvas map served on 127.0.0.1. Records the mission as MCAP
+// (--record FILE.mcap) and serves the same channels live to Foxglove (--foxglove).
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -22,6 +23,7 @@
 #include "common/scenario/config_tables.hpp"
 #include "common/scenario/scenario_io.hpp"
 #include "dashboard/dds/fleet_subscriber.hpp"
+#include "dashboard/foxglove/foxglove_server.hpp"
 #include "dashboard/record/mission_recorder.hpp"
 #include "dashboard/replay_source.hpp"
 #include "dashboard/state/recording.hpp"
@@ -37,6 +39,8 @@ using Clock = std::chrono::steady_clock;
 struct Flags {
   tcf::dds::DdsOptions dds;
   std::string http;
+  std::string foxglove;
+  std::string foxglove_port_file;
   bool plain = false;
   bool quiet = false;
   std::string record;
@@ -92,14 +96,44 @@ int run(const Flags& flags) {
                               : tcf::dash::TerminalMode::kScreen;
   tcf::dash::ViewDriver views(view_options, web.get(), stdout);
 
+  // The Foxglove channels: built once, for the MCAP file and the live server alike.
+  std::unique_ptr<tcf::dash::FoxgloveViews> fox_views;
+  if (is_mcap(flags.record) || !flags.foxglove.empty()) {
+    if (!flags.replay.empty()) {
+      throw tcf::InputError("--record FILE.mcap and --foxglove: only live from DDS");
+    }
+    fox_views = std::make_unique<tcf::dash::FoxgloveViews>(
+        tcf::dash::ViewsOptions{flags.record_camera_hz, 50});
+  }
+  std::unique_ptr<tcf::dash::FoxgloveServer> fox_server;
+  if (!flags.foxglove.empty()) {
+    const auto address = tcf::dash::parse_http_address(flags.foxglove, "--foxglove");
+    fox_server = std::make_unique<tcf::dash::FoxgloveServer>(
+        tcf::dash::FoxgloveServerOptions{address.host, address.port});
+    std::fprintf(stderr, "[dashboard] Foxglove WebSocket at ws://%s:%d\n", address.host.c_str(),
+                 fox_server->port());
+    if (!flags.foxglove_port_file.empty()) {
+      write_file(flags.foxglove_port_file, std::to_string(fox_server->port()) + "\n");
+    }
+    auto* server = fox_server.get();
+    auto* views_ptr = fox_views.get();
+    long long time_step = -1;
+    fox_views->add_sink([server, views_ptr, time_step](const tcf::dash::ChannelSpec& spec,
+                                                       long long step,
+                                                       const std::string& data) mutable {
+      if (step > time_step && views_ptr->dt_s() > 0.0) {
+        time_step = step;
+        server->publish_time(views_ptr->ns(step));
+      }
+      server->publish(spec, views_ptr->ns(step), data);
+    });
+  }
   std::unique_ptr<tcf::dash::Recorder> recorder;
   std::unique_ptr<tcf::dash::MissionRecorder> mcap;
   if (is_mcap(flags.record)) {
-    if (!flags.replay.empty()) throw tcf::InputError("--record FILE.mcap: only live from DDS");
     tcf::dash::RecordOptions options;
     options.compression = tcf::record::parse_compression(flags.record_compression);
-    options.camera_hz = flags.record_camera_hz;
-    mcap = std::make_unique<tcf::dash::MissionRecorder>(flags.record, options);
+    mcap = std::make_unique<tcf::dash::MissionRecorder>(flags.record, *fox_views, options);
   } else if (!flags.record.empty()) {
     recorder = std::make_unique<tcf::dash::Recorder>(flags.record);
   }
@@ -107,7 +141,7 @@ int run(const Flags& flags) {
   auto sink = [&](const tcf::dash::Message& m) {
     if (recorder) recorder->write(m, seconds_since(start));
     const auto notes = state.apply(m);
-    if (mcap) mcap->view(state, m, notes);
+    if (fox_views) fox_views->view(state, m, notes);
     for (const auto& text : notes) views.note(state, text);
   };
 
@@ -117,13 +151,13 @@ int run(const Flags& flags) {
     replay = std::make_unique<tcf::dash::ReplaySource>(flags.replay, flags.replay_speed);
   } else {
     fleet = std::make_unique<tcf::dash::FleetSubscriber>(flags.dds);
-    if (mcap) {
+    if (fox_views) {
       fleet->set_raw_sink([&](const std::string& topic, const char* type, std::string cdr,
-                              long long step) { mcap->raw(topic, type, std::move(cdr), step); });
+                              long long step) { fox_views->raw(topic, type, cdr, step); });
       if (flags.record_camera_hz > 0.0) {
         fleet->set_camera_sink(
             [&](int robot, long long step, int width, int height, const std::uint8_t* pixels) {
-              mcap->camera(robot, step, width, height, pixels);
+              fox_views->camera(robot, step, width, height, pixels);
             });
       }
     }
@@ -178,6 +212,20 @@ int run(const Flags& flags) {
                    mcap->late());
     }
   }
+  if (fox_server) {
+    fox_server->stop();
+    for (const auto& c : fox_server->client_stats()) {
+      std::fprintf(stderr, "[dashboard] foxglove client %d: %llu frames sent, %llu dropped%s%s\n",
+                   c.client, static_cast<unsigned long long>(c.sent),
+                   static_cast<unsigned long long>(c.dropped),
+                   c.closed.empty() ? "" : "; closed: ", c.closed.c_str());
+    }
+    if (fox_server->queue_dropped() > 0) {
+      std::fprintf(stderr,
+                   "[dashboard] foxglove: %llu messages dropped before the server took them\n",
+                   static_cast<unsigned long long>(fox_server->queue_dropped()));
+    }
+  }
   if (!flags.state_out.empty()) {
     write_file(flags.state_out, tcf::dash::final_state_json(state).dump(2) + "\n");
   }
@@ -197,6 +245,11 @@ int main(int argc, char** argv) {
   app.add_option("--http", flags.http,
                  "Serve the web view on 127.0.0.1:PORT (port 0 picks a free one); no other "
                  "address is accepted");
+  app.add_option("--foxglove", flags.foxglove,
+                 "Serve the recording's channels live over the Foxglove WebSocket protocol on "
+                 "127.0.0.1:PORT (port 0 picks a free one); no other address is accepted");
+  app.add_option("--foxglove-port-file", flags.foxglove_port_file,
+                 "Write the bound Foxglove WebSocket port to FILE");
   app.add_flag("--plain", flags.plain, "Plain log lines instead of the refreshing screen");
   app.add_flag("--quiet", flags.quiet, "No terminal output");
   app.add_option("--record", flags.record,

@@ -14,6 +14,7 @@ main_packages=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d406  # Debian 12's OpenCV 4.6
   libcli11-dev nlohmann-json3-dev libfmt-dev libcpp-httplib-dev
   libzstd-dev libjpeg62-turbo-dev  # MCAP recordings: zstd chunks, JPEG camera frames
+  libwebsocketpp-dev libasio-dev  # dashboard --foxglove: WebSocket (header-only, standalone asio)
   libgtest-dev libgmock-dev libtinyxml2-dev  # the configure step finds them (tests/)
 )
 test_packages=(

@@ -79,8 +79,10 @@
   X(kHostsPartition, 215)                                        \
   X(kHostsWithoutRoot, 216)                                      \
   X(kHostsNetem, 229)                                            \
-  /* tests/record (mission_mcap_test.sh) */                      \
+  /* tests/record (mission_mcap_test.sh, foxglove_live_test.sh) */ \
   X(kRecordMission, 228)                                         \
+  X(kRecordFoxgloveLive, 225)                                    \
+  X(kRecordFoxgloveStall, 207)                                   \
   /* tests/security: secure_mission_test, secure_clients_test */ \
   X(kSecurePlainCapture, 217)                                    \
   X(kSecureCapture, 218)                                         \

@@ -39,10 +39,11 @@ int main(int argc, char** argv) {
   const auto wall0 = std::chrono::steady_clock::now();
   std::uint64_t messages = 0;
   {
-    tcf::dash::MissionRecorder recorder(out);
+    tcf::dash::FoxgloveViews views;
+    tcf::dash::MissionRecorder recorder(out, views);
     for (const tcf::dash::RecordedMessage& m : mission.messages) {
       const auto notes = state.apply(m.message);
-      recorder.view(state, m.message, notes);
+      views.view(state, m.message, notes);
     }
     recorder.close();
     messages = recorder.messages();

@@ -12,7 +12,8 @@ add_custom_command(OUTPUT ${idl_texts_cpp}
   DEPENDS ${idl_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_idl.cmake
   COMMENT "Embedding idl/*.idl for MCAP ros2idl schemas" VERBATIM)
 find_package(JPEG REQUIRED)
-add_library(tcf_dashboard_record camera_image.cpp foxglove_json.cpp mission_recorder.cpp
+add_library(tcf_dashboard_record camera_image.cpp foxglove_json.cpp foxglove_views.cpp
+                                 mission_recorder.cpp
                                  scene_view.cpp
                                  ${idl_texts_cpp})
 target_include_directories(tcf_dashboard_record PUBLIC ${TCF_SOURCE_DIR})

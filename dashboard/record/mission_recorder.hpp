@@ -1,12 +1,7 @@
 #pragma once
-// `dashboard --record FILE.mcap`: the mission as an MCAP file Foxglove opens. Two families:
-//   - every DDS sample the dashboard reads, on its topic (fleet/state, sim/truth, ...,
-//     r<i>/task_sequence), `cdr` with the IDL type as a `ros2idl` schema;
-//   - Foxglove views as `json` with `jsonschema` schemas: /tf (foxglove.FrameTransform
-//     world -> r<id>, one per robot per step), /scene (foxglove.SceneUpdate of the
-//     entities that changed, all of them every 100 steps), /log (foxglove.Log, the state's notes:
-//     re-plans, requests, losses, task changes), r<id>/camera/compressed (UAV frames as JPEG,
-//     sensor_msgs/msg/ CompressedImage in cdr, at most `camera_hz` per second of sim time).
+// `dashboard --record FILE.mcap`: the mission as an MCAP file Foxglove opens, with the
+// channels of FoxgloveViews (foxglove_views.hpp: raw DDS samples as cdr / ros2idl, /tf,
+// /scene, /log as json, UAV camera frames).
 // Reproducible: log and publish times are the sim's clock, step x dt, in ns. Samples are
 // held back `lag_steps` behind the newest truth and written sorted by (step, topic, bytes),
 // so arrival order between topics does not change the file; channels and schemas get their
@@ -20,9 +15,7 @@
 #include <vector>
 
 #include "common/record/mcap_writer.hpp"
-#include "common/record/ros2idl.hpp"
-#include "dashboard/record/scene_view.hpp"
-#include "dashboard/state/dashboard_state.hpp"
+#include "dashboard/record/foxglove_views.hpp"
 
 namespace tcf::dash {
 
@@ -30,25 +23,17 @@ struct RecordOptions {
   record::Compression compression = record::Compression::kZstd;
   /// Samples are written once the newest truth is this many steps past them.
   long long lag_steps = 200;
-  /// Camera frames kept per UAV and second of sim time; 0: none.
-  double camera_hz = 2.0;
-  int jpeg_quality = 50;  // 16T-3R: about 30 KB a frame at 640 x 480
 };
 
 class MissionRecorder {
  public:
+  /// Records every message of `views` from now on (the recorder must not outlive it).
   /// Throws tcf::InputError naming `path` if it cannot be created.
-  MissionRecorder(const std::string& path, RecordOptions options = {});
+  MissionRecorder(const std::string& path, FoxgloveViews& views, RecordOptions options = {});
   ~MissionRecorder();
+  MissionRecorder(const MissionRecorder&) = delete;
+  MissionRecorder& operator=(const MissionRecorder&) = delete;
 
-  /// A raw DDS sample of `topic`, IDL type `type` ("tcf::msg::RobotState"), serialised CDR
-  /// with its 4-byte encapsulation header, stamped with sim step `step` (>= 0).
-  void raw(const std::string& topic, const std::string& type, std::string cdr, long long step);
-  /// After `state` applied `message` and returned `notes`: the Foxglove views.
-  void view(const DashboardState& state, const Message& message,
-            const std::vector<std::string>& notes);
-  /// A UAV camera frame (mono8, row-major) of sim step `step`.
-  void camera(int robot_id, long long step, int width, int height, const std::uint8_t* pixels);
   /// Writes what is held back and closes the file. Idempotent.
   void close();
 
@@ -58,9 +43,6 @@ class MissionRecorder {
   long long late() const { return late_; }
 
  private:
-  struct Spec {
-    std::string schema_name, schema_encoding, schema_data, message_encoding;
-  };
   struct Pending {
     long long step;
     std::string topic;
@@ -70,27 +52,20 @@ class MissionRecorder {
     }
   };
 
-  void add(long long step, const std::string& topic, std::string data);
-  void json_spec(const std::string& topic, const std::string& schema_name,
-                 const std::string& schema);
+  void add(const ChannelSpec& spec, long long step, const std::string& data);
   void flush(long long before_step);
   std::uint16_t channel(const std::string& topic);
-  std::uint64_t ns(long long step) const;
 
   record::McapWriter writer_;
   RecordOptions options_;
-  std::vector<record::IdlDeclaration> idl_;
-  std::map<std::string, Spec> specs_;  // by topic
+  const FoxgloveViews& views_;
+  std::map<std::string, ChannelSpec> specs_;  // by topic
   std::map<std::string, std::uint16_t> schemas_;
   std::map<std::string, std::uint16_t> channels_;
   std::multiset<Pending> pending_;
-  double dt_s_ = 0.0;
-  long long newest_step_ = 0;
-  long long tf_step_ = -1;                // step of the newest transforms
-  std::map<int, long long> camera_step_;  // robot -> step of the last frame kept
   long long written_step_ = 0;
   long long late_ = 0;
-  SceneTracker scene_;
+  bool closed_ = false;
 };
 
 }  // namespace tcf::dash

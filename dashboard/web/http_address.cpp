@@ -8,7 +8,7 @@
 
 namespace tcf::dash {
 
-HttpAddress parse_http_address(const std::string& text) {
+HttpAddress parse_http_address(const std::string& text, const std::string& flag) {
   HttpAddress address;
   std::string host;
   std::string port = text;
@@ -18,14 +18,14 @@ HttpAddress parse_http_address(const std::string& text) {
     port = text.substr(colon + 1);
   }
   if (!host.empty() && host != "127.0.0.1") {
-    throw InputError(fmt::format("--http: '{}': the dashboard binds 127.0.0.1 only (got host '{}')",
-                                 text, host));
+    throw InputError(fmt::format("{}: '{}': the dashboard binds 127.0.0.1 only (got host '{}')",
+                                 flag, text, host));
   }
   int value = -1;
   const auto [end, ec] = std::from_chars(port.data(), port.data() + port.size(), value);
   if (port.empty() || ec != std::errc() || end != port.data() + port.size() || value < 0 ||
       value > 65535) {
-    throw InputError(fmt::format("--http: '{}': port must be an integer in 0..65535", text));
+    throw InputError(fmt::format("{}: '{}': port must be an integer in 0..65535", flag, text));
   }
   address.port = value;
   return address;

@@ -1,6 +1,6 @@
 #pragma once
-// The --http flag: "127.0.0.1:PORT". The dashboard serves on the loopback interface only
-// (DESIGN.md, DDS on this machine): any other host is rejected.
+// The --http and --foxglove flags: "127.0.0.1:PORT". The dashboard serves on the loopback interface
+// only (DESIGN.md, DDS on this machine): any other host is rejected.
 #include <string>
 
 namespace tcf::dash {
@@ -11,7 +11,7 @@ struct HttpAddress {
 };
 
 /// Parses "127.0.0.1:PORT" (or ":PORT" / "PORT", meaning 127.0.0.1). Throws
-/// tcf::InputError "--http: ..." for another host or a bad port.
-HttpAddress parse_http_address(const std::string& text);
+/// tcf::InputError "<flag>: ..." for another host or a bad port.
+HttpAddress parse_http_address(const std::string& text, const std::string& flag = "--http");
 
 }  // namespace tcf::dash

@@ -1,11 +1,13 @@
 # Tests of tcf_record (the MCAP writer): hand-checked bytes of a tiny file, CRC check values,
 # a walk over every record of written files (offsets, lengths, CRCs, zstd chunks), ros2idl
-# schemas, and the camera frames' CDR and JPEG.
+# schemas, the camera frames' CDR and JPEG, and the Foxglove WebSocket protocol's frames.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
-add_executable(record_tests camera_image_test.cpp mcap_writer_test.cpp ros2idl_test.cpp)
+add_executable(record_tests camera_image_test.cpp mcap_writer_test.cpp ros2idl_test.cpp
+                            ws_protocol_test.cpp)
 target_include_directories(record_tests PRIVATE ${TCF_SOURCE_DIR})
-target_link_libraries(record_tests PRIVATE tcf_record tcf_dashboard_record PkgConfig::ZSTD
+target_link_libraries(record_tests PRIVATE tcf_record tcf_dashboard_record tcf_dashboard_foxglove
+                      PkgConfig::ZSTD
                       GTest::gtest_main)
 gtest_discover_tests(record_tests PROPERTIES TIMEOUT 120 LABELS record)
 
@@ -15,3 +17,17 @@ add_test(NAME record_mission_mcap
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mission_mcap_test.sh $<TARGET_FILE_DIR:sim>
                  ${TCF_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mission_work)
 set_tests_properties(record_mission_mcap PROPERTIES TIMEOUT 600 LABELS "record;integration")
+
+# `dashboard --foxglove` during a real 16T-3R mission, read with Foxglove's own client from npm
+# (@foxglove/ws-protocol): what arrives equals trajectory.jsonl (domain 225), and a client that
+# stops reading neither stops the mission nor grows the dashboard (domain 207).
+foreach(mode_domain live:225 stall:207)
+  string(REPLACE ":" ";" md ${mode_domain})
+  list(GET md 0 mode)
+  list(GET md 1 domain)
+  add_test(NAME record_foxglove_${mode}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/foxglove_live_test.sh $<TARGET_FILE_DIR:sim>
+                   ${TCF_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/foxglove_${mode}_work ${mode}
+                   ${domain})
+  set_tests_properties(record_foxglove_${mode} PROPERTIES TIMEOUT 600 LABELS "record;integration")
+endforeach()
