@@ -227,7 +227,16 @@ int run(const Flags& flags) {
     }
   }
   if (!flags.state_out.empty()) {
-    write_file(flags.state_out, tcf::dash::final_state_json(state).dump(2) + "\n");
+    auto json = tcf::dash::final_state_json(state);
+    if (fox_server) {
+      // Per Foxglove client: frames sent and dropped (it fell behind), why it closed.
+      auto& clients = json["foxglove_clients"] = nlohmann::json::array();
+      for (const auto& c : fox_server->client_stats()) {
+        clients.push_back(
+            {{"client", c.client}, {"sent", c.sent}, {"dropped", c.dropped}, {"closed", c.closed}});
+      }
+    }
+    write_file(flags.state_out, json.dump(2) + "\n");
   }
   if (web) web->stop();
   return exit_code;

@@ -30,7 +30,7 @@ fi
 cp "$here/foxglove_client.cjs" "$here/check_live.cjs" "$js/"
 
 out="$work/mission"
-rm -rf "$out" "$work/port" "$work/stalled" "$work/collected.json" "$work/memory"
+rm -rf "$out" "$work/state.json" "$work/port" "$work/stalled" "$work/collected.json" "$work/memory"
 mkdir -p "$out"
 pids=()
 stop() {
@@ -44,6 +44,7 @@ scenario="$src/configs/scenarios/16T-3R.yaml"
 
 "$bin/dashboard" --foxglove 127.0.0.1:0 --foxglove-port-file "$work/port" --domain "$domain" \
   --scenario "$scenario" --quiet --exit-when-done --linger-s 1 --timeout-s 500 \
+  --state-out "$work/state.json" \
   >"$work/dashboard.log" 2>&1 &
 dashboard=$!
 pids+=("$dashboard")
@@ -83,8 +84,8 @@ echo "foxglove_live_test: $mode: mission $steps_per_s steps/s; dashboard VmRSS $
 grep "foxglove client" "$work/dashboard.log" || true
 if [ "$mode" = stall ]; then
   [ -s "$work/stalled" ] || fail "the stuck client never got a message"
-  dropped=$(grep -oE "foxglove client [0-9]+: [0-9]+ frames sent, [0-9]+ dropped" "$work/dashboard.log" |
-    awk '{d = $(NF - 1) + 0; if (d > m) m = d} END {print m + 0}')
+  dropped=$(python3 -c 'import json, sys
+print(max(c["dropped"] for c in json.load(open(sys.argv[1]))["foxglove_clients"]))' "$work/state.json")
   [ "$dropped" -gt 0 ] || fail "no frames dropped for the stuck client"
   [ "$hwm_kb" -gt 0 ] && [ "$hwm_kb" -lt "$rss_bound_kb" ] ||
     fail "dashboard VmHWM $hwm_kb kB, bound $rss_bound_kb kB"
