@@ -27,6 +27,14 @@ TEST(HttpAddress, AcceptsLoopbackOnly) {
     EXPECT_EQ(std::string(e.what()),
               "--http: '0.0.0.0:8080': the dashboard binds 127.0.0.1 only (got host '0.0.0.0')");
   }
+  try {
+    parse_http_address("0.0.0.0:8765", "--foxglove");  // dashboard --foxglove's address
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(
+        std::string(e.what()),
+        "--foxglove: '0.0.0.0:8765': the dashboard binds 127.0.0.1 only (got host '0.0.0.0')");
+  }
   EXPECT_THROW(parse_http_address("localhost:80"), InputError);
   EXPECT_THROW(parse_http_address("127.0.0.1:70000"), InputError);
   EXPECT_THROW(parse_http_address("127.0.0.1:x"), InputError);
