@@ -30,6 +30,9 @@ class EnvironmentLegs : public LegModel {
 
   /// The class of a robot type and its planner.
   const environment::PathPlanner& planner(RobotType type) const;
+  const environment::PathPlanner* task_planner(RobotType type) const override {
+    return &planner(type);
+  }
 
  private:
   struct Class {

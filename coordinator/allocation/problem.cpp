@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "common/core/error.hpp"
+#include "common/motion/task_path_environment.hpp"
 #include "coordinator/allocation/environment_legs.hpp"
 
 namespace tcf::alloc {
@@ -127,11 +128,9 @@ AllocationProblem::AllocationProblem(const Scenario& scenario, const ProblemOpti
       for (int j = 0; j < n; ++j) start_distance_[i * n + j] = planar(start_xy_[i], task_xy_[j]);
     }
   }
-  if (options.legs) {
-    use_leg_distances(options.legs->distances(scenario));
-  } else if (!scenario.environment.empty()) {
-    use_leg_distances(EnvironmentLegs(scenario).distances(scenario));
-  }
+  std::shared_ptr<const LegModel> legs = options.legs;
+  if (!legs && !scenario.environment.empty()) legs = std::make_shared<EnvironmentLegs>(scenario);
+  if (legs) use_leg_distances(legs->distances(scenario));
   suitability_ = scenario.suitability;
   for (int r = 0; r < kRobotTypeCount; ++r) {
     for (int t = 0; t < kTaskTypeCount; ++t) {
@@ -173,6 +172,7 @@ AllocationProblem::AllocationProblem(const Scenario& scenario, const ProblemOpti
       if (allowed(i, j)) allowed_robots_[allowed_list_[j]].push_back(i);
     }
   }
+  if (legs) use_environment_task_costs(scenario, *legs);
 
   prerequisites_.assign(n, {});
   dependants_.assign(n, {});
@@ -218,6 +218,28 @@ void AllocationProblem::use_leg_distances(const LegDistances& legs) {
     for (std::size_t e = 0; e < n * n; ++e) {
       task_distance_[e] = std::min(task_distance_[e], class_task_distance_[c][e]);
     }
+  }
+}
+
+// c_j of a raster or patrol whose area an obstacle blocks: the length of the path around it
+// (environment_task_cost), the largest over the robot types allowed to take it, so no robot
+// that may take it is planned short. A task whose path nothing blocks keeps Task::cost.
+void AllocationProblem::use_environment_task_costs(const Scenario& scenario, const LegModel& legs) {
+  for (int j = 0; j < task_count_; ++j) {
+    const Task& task = scenario.tasks[j];
+    if (task.type != TaskType::kC && task.type != TaskType::kD) continue;
+    std::array<bool, kRobotTypeCount> seen{};
+    std::optional<double> cost;
+    for (const int i : allowed_robots(j)) {
+      const auto type = static_cast<RobotType>(robot_type_[i]);
+      if (seen[robot_type_[i]]) continue;
+      seen[robot_type_[i]] = true;
+      const environment::PathPlanner* planner = legs.task_planner(type);
+      if (planner == nullptr) continue;
+      const double c = motion::environment_task_cost(task, type, scenario.params(type), *planner);
+      cost = std::max(cost.value_or(c), c);
+    }
+    if (cost) task_cost_[j] = *cost;
   }
 }
 

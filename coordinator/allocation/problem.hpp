@@ -23,6 +23,10 @@
 
 #include "common/scenario/scenario.hpp"
 
+namespace tcf::environment {
+class PathPlanner;
+}
+
 namespace tcf::alloc {
 
 /// Global objective. MinMax: F = C + max u_i (eq. 3.12), local f = c_ij + u_i (eq. 3.17).
@@ -88,6 +92,9 @@ class LegModel {
   /// Length of the path a robot of `type` travels between two places, m (infinity: none).
   virtual double travel_m(const Scenario& scenario, RobotType type, const Eigen::Vector3d& from,
                           const Eigen::Vector3d& to) const = 0;
+  /// The planner of a robot type's class, whose obstacles the task paths go around
+  /// (common/motion/task_path_environment.hpp); nullptr: free-world task paths.
+  virtual const environment::PathPlanner* task_planner(RobotType) const { return nullptr; }
 };
 
 /// How the problem is built from a scenario.
@@ -205,6 +212,7 @@ class AllocationProblem {
 
  private:
   void use_leg_distances(const LegDistances& legs);
+  void use_environment_task_costs(const Scenario& scenario, const LegModel& legs);
 
   int task_count_ = 0;
   int robot_count_ = 0;

@@ -2,9 +2,21 @@
 
 #include <algorithm>
 
-#include "common/motion/task_path.hpp"
+#include "common/motion/task_path_environment.hpp"
 
 namespace tcf::mission {
+namespace {
+
+double planar_length_m(const motion::TaskPath& path) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.waypoints.size(); ++i) {
+    length += (path.waypoints[i].position_m.head<2>() - path.waypoints[i - 1].position_m.head<2>())
+                  .norm();
+  }
+  return length;
+}
+
+}  // namespace
 
 double path_usage(const Scenario& scenario, int robot_id, const std::vector<int>& task_ids,
                   const alloc::LegModel* legs) {
@@ -16,17 +28,17 @@ double path_usage(const Scenario& scenario, int robot_id, const std::vector<int>
     return legs != nullptr ? legs->travel_m(scenario, robot.type, from, to)
                            : (to.head<2>() - from.head<2>()).norm();
   };
+  const environment::PathPlanner* planner =
+      legs != nullptr ? legs->task_planner(robot.type) : nullptr;
   for (const int id : task_ids) {
     const Task& task = scenario.tasks[static_cast<std::size_t>(scenario.task_index(id))];
-    const motion::TaskPath path = motion::plan_task_path(task, robot.type, params, position);
+    const motion::TaskPath free_world = motion::plan_task_path(task, robot.type, params, position);
+    // The path the agent flies: around the class's obstacles (task_path_environment.hpp);
+    // task.cost beyond the free-world length is counted as before.
+    const motion::TaskPath path =
+        planner != nullptr ? motion::around_obstacles(free_world, *planner) : free_world;
     usage += leg_m(position, path.waypoints.front().position_m);
-    double length = 0.0;
-    for (std::size_t i = 1; i < path.waypoints.size(); ++i) {
-      length +=
-          (path.waypoints[i].position_m.head<2>() - path.waypoints[i - 1].position_m.head<2>())
-              .norm();
-    }
-    usage += length + std::max(0.0, task.cost - length);
+    usage += planar_length_m(path) + std::max(0.0, task.cost - planar_length_m(free_world));
     position = path.waypoints.back().position_m;
   }
   if (scenario.return_to_start && !task_ids.empty()) {

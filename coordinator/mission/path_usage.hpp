@@ -15,7 +15,8 @@ namespace tcf::mission {
 
 /// Path-based usage of `task_ids` for robot `robot_id`, m (0 for an empty sequence).
 /// Throws InputError when a task lacks the geometry its path needs. With `legs` (a world
-/// with obstacles) the legs between task paths are the planned paths the agent follows.
+/// with obstacles) the legs between task paths are the planned paths the agent follows, and
+/// the raster and patrol paths go around the obstacles (legs->task_planner).
 double path_usage(const Scenario& scenario, int robot_id, const std::vector<int>& task_ids,
                   const alloc::LegModel* legs = nullptr);
 

@@ -4,7 +4,7 @@
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/topic_names.hpp"
-#include "common/motion/task_path.hpp"
+#include "common/motion/task_path_environment.hpp"
 
 namespace tcf::agent {
 namespace {
@@ -137,7 +137,7 @@ bool StatusTaskManager::begin_next(const Observation& observation, double usage_
 bool StatusTaskManager::start_travel(const Observation& observation, double usage_m) {
   try {
     follower_.emplace(
-        motion::plan_task_path(*current_, type_, params_, observation.self.position_m),
+        motion::plan_task_path(*current_, type_, params_, observation.self.position_m, planner_),
         tolerance_for(type_));
   } catch (const InputError& e) {
     log::error("task {}: {}", current_->id, e.what());
