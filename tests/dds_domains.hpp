@@ -43,6 +43,7 @@
   X(kNeverAnnounce, 174)                                         \
   X(kEnvironmentWarehouse, 175)                                  \
   X(kEnvironmentCampus, 176)                                     \
+  X(kEnvironmentCampusDetours, 177)                              \
   /* tests/fleet/CMakeLists.txt (launch.sh bad input) */         \
   X(kLaunchBadAgentFlag, 178)                                    \
   X(kLaunchBadSimFlag, 179)                                      \

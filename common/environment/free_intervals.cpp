@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "common/environment/inflate.hpp"
+
 namespace tcf::environment {
 namespace {
 
@@ -73,10 +75,22 @@ std::vector<Interval> free_intervals(const ObstacleSet& obstacles, const Eigen::
   if (length_m == 0.0)
     return obstacles.free(a) ? std::vector<Interval>{{0.0, 1.0}} : std::vector<Interval>{};
   const double r = obstacles.radius_m();
+  // The visibility graph's outline (visibility_graph.cpp) circumscribes the corner arcs: a
+  // point between an arc and its outline cannot see the graph, so it counts as blocked too.
+  const double reach_m = r * (1.0 + 1e-6) + 1e-9;
+  const Eigen::Vector2d lo = a.cwiseMin(b).array() - 2.0 * reach_m;
+  const Eigen::Vector2d hi = a.cwiseMax(b).array() + 2.0 * reach_m;
   std::vector<Interval> blocked;
   for (const geometry::Polygon& polygon : obstacles.polygons()) {
+    Eigen::Vector2d box_lo = polygon.front(), box_hi = polygon.front();
+    for (const Eigen::Vector2d& p : polygon) {
+      box_lo = box_lo.cwiseMin(p);
+      box_hi = box_hi.cwiseMax(p);
+    }
+    if ((box_lo.array() > hi.array()).any() || (box_hi.array() < lo.array()).any()) continue;
     add_inside(a, d, polygon, blocked);
     if (r <= 0.0) continue;
+    add_inside(a, d, inflate(polygon, reach_m), blocked);
     for (std::size_t i = 0; i < polygon.size(); ++i) {
       add_disc(a, d, polygon[i], r, blocked);
       add_band(a, d, polygon[i], polygon[(i + 1) % polygon.size()], r, blocked);

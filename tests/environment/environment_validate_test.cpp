@@ -5,7 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
+#include "common/core/error.hpp"
 #include "common/environment/obstacle_set.hpp"
+#include "common/environment/path_planner.hpp"
 #include "common/motion/task_waypoints.hpp"
 #include "common/scenario/scenario_io.hpp"
 
@@ -63,6 +67,66 @@ TEST(ValidateEnvironment, an_open_plane_scenario_is_never_refused) {
   const Scenario s = shipped("16T-3R");
   ASSERT_TRUE(s.environment.empty());
   EXPECT_NO_THROW(validate_environment(s));
+}
+
+// The free-world corners of a path, as validation saw them before paths went around
+// obstacles.
+std::vector<Eigen::Vector3d> free_world_corners(const Scenario& s, const Task& task,
+                                                const Robot& robot) {
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& w :
+       motion::plan_task_path(task, robot.type, s.params(robot.type), robot.start).waypoints) {
+    points.push_back(w.position_m);
+  }
+  return points;
+}
+
+TEST(ValidateEnvironment, a_patrol_with_a_corner_in_a_wall_is_accepted_along_its_free_part) {
+  // The square (4, 0)-(6, 2) has its corner (6, 2) inside the wall: the path skips it.
+  const std::string path = testing::TempDir() + "/patrol_corner_in_wall.yaml";
+  std::ofstream(path) << "name: patrol-corner-in-wall\n"
+                         "robots: [{id: 0, type: beta, start: [0, 0]}]\n"
+                         "tasks:\n"
+                         "  - {id: 0, type: D, location: [5, 1], side_m: 2}\n"
+                         "obstacles:\n"
+                         "  - {vertices: [[5.5, 1.5], [7, 1.5], [7, 3], [5.5, 3]]}\n";
+  const Scenario s = load_scenario(path);
+  EXPECT_NO_THROW(validate_environment(s, motion::task_waypoints(s)));
+  const PathPlanner planner(s.environment, robot_class(s, RobotType::kBeta));
+  for (const Eigen::Vector3d& p : motion::task_waypoints(s)(s.tasks[0], s.robots[0])) {
+    EXPECT_TRUE(planner.obstacles().free(p.head<2>())) << p.transpose();
+  }
+  try {
+    validate_environment(
+        s, [&s](const Task& t, const Robot& r) { return free_world_corners(s, t, r); });
+    ADD_FAILURE() << "the free-world corners were accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tasks[0]: waypoint 2: inside obstacles[0]"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ValidateEnvironment, the_campus_detours_pass_with_every_path_point_free) {
+  const Scenario s = shipped("campus-detours");
+  EXPECT_NO_THROW(validate_environment(s, motion::task_waypoints(s)));
+  const auto waypoints = motion::task_waypoints(s);
+  for (const Robot& robot : s.robots) {
+    const PathPlanner planner(s.environment, robot_class(s, robot.type));
+    for (const Task& task : s.tasks) {
+      if (s.suitability_of(robot.type, task.type) < s.min_suitability) continue;
+      const auto points = waypoints(task, robot);
+      const auto corners = free_world_corners(s, task, robot);
+      if (task.type == TaskType::kC || task.type == TaskType::kD) {
+        EXPECT_FALSE(points == corners) << task.id << ": the path goes around";
+      } else {
+        EXPECT_TRUE(points == corners) << task.id;
+      }
+      for (const Eigen::Vector3d& p : points) {
+        EXPECT_TRUE(planner.obstacles().free(p.head<2>())) << task.id << ": " << p.transpose();
+      }
+    }
+  }
 }
 
 }  // namespace

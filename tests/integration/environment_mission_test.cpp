@@ -1,6 +1,7 @@
 // Missions among obstacles over DDS (issue 20): the warehouse (a map_server map, UGVs) and
 // the campus (buildings, a no-fly zone, a flower bed; UAVs and UGVs) complete with every
-// task done, no robot body ever inside an obstacle that blocks it (checked from the
+// task done (campus-detours: a patrol around the flower bed, a raster over a kiosk), no
+// robot body ever inside an obstacle that blocks it (checked from the
 // trajectory log with the environment library), flown usage within 5 % of the planned one
 // (issue 20 §3), and the same trajectory byte for byte on a rerun.
 #include <fmt/format.h>
@@ -114,15 +115,16 @@ TEST_P(EnvironmentMission, CompletesOutsideEveryObstacleAndRerunsIdentically) {
       << "the rerun's trajectory differs";
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, EnvironmentMission,
-                         ::testing::Values(EnvironmentCase{"warehouse-shelves",
-                                                           domain::kEnvironmentWarehouse},
-                                           EnvironmentCase{"campus", domain::kEnvironmentCampus}),
-                         [](const auto& info) {
-                           std::string name = info.param.scenario;
-                           for (char& ch : name) ch = ch == '-' ? '_' : ch;
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Shipped, EnvironmentMission,
+    ::testing::Values(EnvironmentCase{"warehouse-shelves", domain::kEnvironmentWarehouse},
+                      EnvironmentCase{"campus", domain::kEnvironmentCampus},
+                      EnvironmentCase{"campus-detours", domain::kEnvironmentCampusDetours}),
+    [](const auto& info) {
+      std::string name = info.param.scenario;
+      for (char& ch : name) ch = ch == '-' ? '_' : ch;
+      return name;
+    });
 
 }  // namespace
 }  // namespace tcf::test

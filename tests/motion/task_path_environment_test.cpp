@@ -16,7 +16,7 @@ namespace {
 using environment::ObstacleSet;
 using environment::PathPlanner;
 constexpr double kPi = std::numbers::pi;
-constexpr double kMargin = 1e-6;  // free_intervals' default margin, m
+constexpr double kMargin = 1e-3;  // free_intervals' default margin, m
 /// inflate() circumscribes arcs in steps of at most 45 degrees (planner_test.cpp).
 constexpr double kArcExcess = 1.0 / 0.92387953251128674 - 1.0;
 
@@ -63,21 +63,26 @@ bool visits(const TaskPath& path, const Eigen::Vector2d& p) {
 }
 
 TEST(FreeIntervals, a_line_through_an_inflated_box_keeps_both_ends) {
-  const ObstacleSet obstacles({box(-1, -1, 1, 1)}, 0.5);
+  const double r = 0.5;
+  const ObstacleSet obstacles({box(-1, -1, 1, 1)}, r);
+  const double outside = 1e-6 * r + 1e-9;  // the graph's outline: r (1 + 1e-6) + 1e-9
   // y = 0 crosses the box: blocked for |x| <= 1.5.
   const auto across = environment::free_intervals(obstacles, {-5, 0}, {5, 0});
   ASSERT_EQ(across.size(), 2u);
   EXPECT_EQ(across[0].first, 0.0);
-  EXPECT_NEAR(across[0].second, (3.5 - kMargin) / 10, 1e-12);
-  EXPECT_NEAR(across[1].first, (6.5 + kMargin) / 10, 1e-12);
+  EXPECT_NEAR(across[0].second, (3.5 - kMargin) / 10, outside / 10 + 1e-12);
+  EXPECT_NEAR(across[1].first, (6.5 + kMargin) / 10, outside / 10 + 1e-12);
   EXPECT_EQ(across[1].second, 1.0);
-  // y = 1.2 passes 0.2 m above the top edge: blocked where the corner discs and the edge's
-  // band reach, |x| <= 1 + sqrt(0.5^2 - 0.2^2).
-  const double reach = 1.0 + std::sqrt(0.25 - 0.04);
-  const auto grazing = environment::free_intervals(obstacles, {-5, 1.2}, {5, 1.2});
+  // y = 1.3 passes 0.3 m above the top edge. The exact inflation (corner disc) blocks
+  // |x| <= 1 + sqrt(r^2 - 0.3^2) = 1.4; the outline's chord over the corner arc, between its
+  // vertices at 22.5 and 67.5 degrees (radius r / cos 22.5), is x + y = 2 + r (1 + tan 22.5),
+  // so |x| <= 1.4071 is left out (the planner's graph goes around that outline).
+  const double chord_x = 2.0 + r * (1.0 + std::tan(kPi / 8)) - 1.3;
+  const auto grazing = environment::free_intervals(obstacles, {-5, 1.3}, {5, 1.3});
   ASSERT_EQ(grazing.size(), 2u);
-  EXPECT_NEAR(grazing[0].second, (5 - reach - kMargin) / 10, 1e-12);
-  EXPECT_NEAR(grazing[1].first, (5 + reach + kMargin) / 10, 1e-12);
+  EXPECT_LT(grazing[0].second, (5 - 1.4 - kMargin) / 10);
+  EXPECT_NEAR(grazing[0].second, (5 - chord_x - kMargin) / 10, 1e-6);
+  EXPECT_NEAR(grazing[1].first, (5 + chord_x + kMargin) / 10, 1e-6);
   // y = 1.6 clears it; a segment inside it has nothing free.
   EXPECT_EQ(environment::free_intervals(obstacles, {-5, 1.6}, {5, 1.6}),
             (std::vector<std::pair<double, double>>{{0.0, 1.0}}));
@@ -139,7 +144,7 @@ TEST(RasterAroundObstacle, a_building_in_the_area_is_left_out_of_the_sweep_lines
     EXPECT_EQ(b.z(), 2.0);
     if (a.y() == b.y() && a.y() == std::round(a.y())) swept_m += std::abs(b.x() - a.x());
   }
-  EXPECT_NEAR(swept_m, 8 * 10.0 + 3 * 7.0, 6 * kMargin + 1e-9);
+  EXPECT_NEAR(swept_m, 8 * 10.0 + 3 * 7.0 - 6 * kMargin, 1e-5);
   for (double y = -5; y <= 5; y += 1) {
     EXPECT_TRUE(visits(path, {-5, y}) && visits(path, {5, y})) << "line y = " << y;
   }
