@@ -136,8 +136,15 @@ bool StatusTaskManager::begin_next(const Observation& observation, double usage_
 
 bool StatusTaskManager::start_travel(const Observation& observation, double usage_m) {
   try {
+    // The path around the class's obstacles (task_path_environment.hpp); the non-motion part
+    // of c_j is counted against the free-world path, as the coordinator's planned usage does.
+    const motion::TaskPath free_world =
+        motion::plan_task_path(*current_, type_, params_, observation.self.position_m);
+    std::vector<Eigen::Vector3d> points;
+    for (const motion::Waypoint& w : free_world.waypoints) points.push_back(w.position_m);
+    free_world_length_m_ = planar_length(points);
     follower_.emplace(
-        motion::plan_task_path(*current_, type_, params_, observation.self.position_m, planner_),
+        planner_ != nullptr ? motion::around_obstacles(free_world, *planner_) : free_world,
         tolerance_for(type_));
   } catch (const InputError& e) {
     log::error("task {}: {}", current_->id, e.what());
@@ -189,12 +196,7 @@ bool StatusTaskManager::advance(const Observation& observation, RobotUsage& usag
       if (!follower_->update(observation.self, standing_)) return false;
       own_done_.insert(current_->id);
       progress_.done_tasks.push_back(current_->id);
-      {
-        std::vector<Eigen::Vector3d> points;
-        for (const motion::Waypoint& w : follower_->path().waypoints)
-          points.push_back(w.position_m);
-        usage.add_task(current_->cost, planar_length(points));
-      }
+      usage.add_task(current_->cost, free_world_length_m_);
       publish(current_->id, tcf_msg_TASK_DONE, start_step_, observation.step, usage.usage_m());
       current_.reset();
       follower_.reset();

@@ -96,6 +96,7 @@ class StatusTaskManager {
   Stage stage_ = Stage::kIdle;
   std::optional<Task> current_;
   std::optional<motion::WaypointFollower> follower_;
+  double free_world_length_m_ = 0.0;  ///< planar length of the current task's free-world path
   const environment::PathPlanner* planner_;
   std::optional<motion::GlobalRoute> route_;     ///< while travelling, with a planner
   std::vector<motion::StandingRobot> standing_;  ///< this step's, see note_standing()
