@@ -16,6 +16,8 @@
 //                         uninflated: the sim's overlap check), segment_free(a, b) (inflated,
 //                         exact), polygons_near(p, range) (uninflated CCW: ORCA's lines)
 //   visibility_graph.hpp  vertices at the inflated outlines' convex corners, tangent edges
+//   free_intervals.hpp    free_intervals(obstacles, a, b): the free parts of a segment (the
+//                         raster lines and patrol edges of common/motion/task_path_environment)
 //   path_planner.hpp      PathPlanner: plan(from, to) -> waypoints, path_length_m (infinity
 //                         when none), snap(p) for ends within a radius of a wall
 //   path_cost_table.hpp   PathCostTable(planner, points, threads = 2): all-pairs lengths,

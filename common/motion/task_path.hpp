@@ -5,6 +5,9 @@
 // for a task is the length of exactly this path (task_cost), so plan and execution cannot
 // drift apart; table_6_1_cost is the thesis's closed form, equal to it when L / w_s is an odd
 // integer (the test pins both).
+//
+// These are the free-world paths; task_path_environment.hpp takes them around the obstacles
+// of a robot class (the agents fly that form, the coordinator prices it).
 #include <Eigen/Core>
 #include <optional>
 #include <vector>

@@ -2,8 +2,9 @@
 // RobotUsage (Table 5.2 robot_usage): the actual usage u_i, measured the way eq. 3.10
 // counts it: the planar distance the robot travelled (eq. 3.9 measures distances in the
 // x-y plane) plus, for each completed task, the part of its actuation cost c_j that is not
-// motion (c_j minus the length of the task's path; 0 for patrol and raster tasks, whose
-// cost is their path, and c_j for e.g. a go-to-goal task that declares a cost).
+// motion (c_j minus the length of the task's free-world path, also where the robot flies
+// it around obstacles; 0 for patrol and raster tasks, whose cost is their path, and c_j for
+// e.g. a go-to-goal task that declares a cost).
 #include <Eigen/Core>
 #include <optional>
 #include <vector>
