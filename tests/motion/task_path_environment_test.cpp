@@ -106,6 +106,8 @@ TEST(PatrolAroundObstacle, a_box_on_the_middle_of_an_edge_is_walked_around) {
   // x = -3.5, the mirrored arc and 1 m back: replaces the 3 m of edge through the box.
   const double arc_m = kPi / 2 * r;
   const double exact_m = 4 * 10.0 - 3.0 + (2 * (1.0 + arc_m) + 2.0);
+  RecordProperty("length_m", std::to_string(path.length_m()));
+  RecordProperty("exact_m", std::to_string(exact_m));
   EXPECT_GT(path.length_m(), 4 * 10.0);
   EXPECT_GE(path.length_m(), exact_m - 2 * kMargin);
   EXPECT_LE(path.length_m(), exact_m + 2 * arc_m * kArcExcess);
@@ -144,6 +146,8 @@ TEST(RasterAroundObstacle, a_building_in_the_area_is_left_out_of_the_sweep_lines
     EXPECT_EQ(b.z(), 2.0);
     if (a.y() == b.y() && a.y() == std::round(a.y())) swept_m += std::abs(b.x() - a.x());
   }
+  RecordProperty("swept_m", std::to_string(swept_m));
+  RecordProperty("length_m", std::to_string(path.length_m()));
   EXPECT_NEAR(swept_m, 8 * 10.0 + 3 * 7.0 - 6 * kMargin, 1e-5);
   for (double y = -5; y <= 5; y += 1) {
     EXPECT_TRUE(visits(path, {-5, y}) && visits(path, {5, y})) << "line y = " << y;
