@@ -43,7 +43,8 @@
   X(kNeverAnnounce, 174)                                         \
   X(kEnvironmentWarehouse, 175)                                  \
   X(kEnvironmentCampus, 176)                                     \
-  X(kEnvironmentWarehouseFail, 177)                              \
+  X(kEnvironmentCampusDetours, 177)                              \
+  X(kEnvironmentWarehouseFail, 183)                              \
   /* tests/fleet/CMakeLists.txt (launch.sh bad input) */         \
   X(kLaunchBadAgentFlag, 178)                                    \
   X(kLaunchBadSimFlag, 179)                                      \

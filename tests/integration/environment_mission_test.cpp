@@ -1,6 +1,7 @@
 // Missions among obstacles over DDS (issue 20): the warehouse (a map_server map, UGVs) and
 // the campus (buildings, a no-fly zone, a flower bed; UAVs and UGVs) complete with every
-// task done, no robot body ever inside an obstacle that blocks it (checked from the
+// task done (campus-detours: a patrol around the flower bed, a raster over a kiosk), no
+// robot body ever inside an obstacle that blocks it (checked from the
 // trajectory log with the environment library), flown usage within 5 % of the planned one
 // (issue 20 §3), and the same trajectory byte for byte on a rerun.
 #include <fmt/format.h>
@@ -120,18 +121,18 @@ TEST_P(EnvironmentMission, CompletesOutsideEveryObstacleAndRerunsIdentically) {
       << "the rerun's trajectory differs";
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, EnvironmentMission,
-                         ::testing::Values(EnvironmentCase{"warehouse-shelves",
-                                                           domain::kEnvironmentWarehouse,
-                                                           {},
-                                                           "warehouse_shelves"},
-                                           EnvironmentCase{"warehouse-shelves",
-                                                           domain::kEnvironmentWarehouseFail,
-                                                           {"--fail", "1@400"},
-                                                           "warehouse_shelves_fail"},
-                                           EnvironmentCase{
-                                               "campus", domain::kEnvironmentCampus, {}, "campus"}),
-                         [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(
+    Shipped, EnvironmentMission,
+    ::testing::Values(
+        EnvironmentCase{
+            "warehouse-shelves", domain::kEnvironmentWarehouse, {}, "warehouse_shelves"},
+        EnvironmentCase{"warehouse-shelves",
+                        domain::kEnvironmentWarehouseFail,
+                        {"--fail", "1@400"},
+                        "warehouse_shelves_fail"},
+        EnvironmentCase{"campus", domain::kEnvironmentCampus, {}, "campus"},
+        EnvironmentCase{"campus-detours", domain::kEnvironmentCampusDetours, {}, "campus_detours"}),
+    [](const auto& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace tcf::test
