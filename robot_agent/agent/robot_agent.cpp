@@ -122,9 +122,12 @@ struct RobotAgent::Impl {
     }
     last_truth = Clock::now();
     if (obs->finished) {
-      log::info("r{}: sim stopped at step {}: {}; usage {:.3f} m, {} tasks done, {} camera frames",
-                robot.id, obs->step, obs->end_reason, usage.usage_m(),
-                manager.progress().done_tasks.size(), observer ? observer->frames() : 0);
+      log::info(
+          "r{}: sim stopped at step {}: {}; usage {:.3f} m, {} tasks done, {} camera frames, "
+          "{} no-progress events",
+          robot.id, obs->step, obs->end_reason, usage.usage_m(),
+          manager.progress().done_tasks.size(), observer ? observer->frames() : 0,
+          manager.progress().no_progress_events);
       return AgentStatus::kFinished;
     }
     if (obs->self_lost) {

@@ -48,7 +48,9 @@ void StatusTaskManager::start_plan(const Observation& observation) {
   follower_.reset();
   returned_ = false;
   own_done_.clear();
+  const int no_progress_events = progress_.no_progress_events;
   progress_ = Progress{};
+  progress_.no_progress_events = no_progress_events;
   log::info("plan {} at step {}: {} tasks", plan_id_, observation.step, sequence.tasks.size());
 }
 
@@ -155,8 +157,7 @@ bool StatusTaskManager::advance(const Observation& observation, RobotUsage& usag
       if (!prerequisites_done(observation)) return false;
       return start_travel(observation, usage_m);
     case Stage::kTravel:
-      if (!follower_->reached(follower_->path().waypoints.front(), observation.self, standing_))
-        return false;
+      if (!follower_->at_target(observation.self, standing_)) return false;  // index 0
       if (prerequisites_done(observation)) {
         start_performing(observation, usage_m);
       } else {
@@ -204,8 +205,19 @@ void StatusTaskManager::note_standing(const Observation& observation) {
   }
 }
 
+void StatusTaskManager::watch_progress(const Observation& observation) {
+  if (stage_ != Stage::kTravel && stage_ != Stage::kActive && stage_ != Stage::kReturning) return;
+  if (!follower_->watch_progress(observation.self, standing_, observation.dt_s)) return;
+  ++progress_.no_progress_events;
+  const bool accepted = follower_->at_target(observation.self, standing_);
+  log::info("r{}: no progress towards waypoint {} of task {} at step {}{}", robot_id_,
+            follower_->index(), current_ ? current_->id : -1, observation.step,
+            accepted ? ": a standing robot covers it, counted as reached" : "");
+}
+
 void StatusTaskManager::update(const Observation& observation, RobotUsage& usage) {
   note_standing(observation);
+  watch_progress(observation);
   // Every transition either consumes a task or moves one stage on, so this ends.
   while (advance(observation, usage)) {
   }

@@ -30,6 +30,7 @@ struct Progress {
   std::vector<int> done_tasks;     ///< this robot's completed tasks, in order
   std::vector<int> failed_tasks;   ///< this robot's tasks of the current plan that failed
   bool sequence_complete = false;  ///< nothing left to do in the plan
+  int no_progress_events = 0;      ///< WaypointFollower::watch_progress() events, all tasks
 };
 
 class StatusTaskManager {
@@ -72,6 +73,8 @@ class StatusTaskManager {
   bool prerequisites_done(const Observation& observation) const;
   /// The neighbours that hold their position, for the waypoint follower.
   void note_standing(const Observation& observation);
+  /// Feeds the follower's no-progress watch while the robot drives (issue 21).
+  void watch_progress(const Observation& observation);
 
   int robot_id_;
   RobotType type_;

@@ -17,6 +17,14 @@ struct ArrivalTolerance {
   bool check_height = true;       ///< false for ground robots (z is ignored)
   double blocked_margin_m = 0.1;  ///< a waypoint covered by a standing robot counts as reached
                                   ///< within this gap of that robot, > 0
+  /// No-progress watch (watch_progress()): this long without getting closer to the waypoint
+  /// by progress_m is a no-progress event, s, > 0.
+  double stall_s = 15.0;
+  double progress_m = 0.01;  ///< least approach that counts as progress, m, > 0
+  /// At a no-progress event the waypoint counts as reached when a standing robot is within
+  /// its reach plus this of it (it is the obstacle) and the robot came this close to the
+  /// waypoint or is this close to touching that robot, m, > 0.
+  double stall_margin_m = 0.5;
 };
 
 /// A robot that holds its position (idle, waiting or lost) near the path. Should it cover a
@@ -46,12 +54,33 @@ class WaypointFollower {
   /// that covers it.
   bool reached(const Waypoint& w, const RobotState& state,
                std::span<const StandingRobot> standing = {}) const;
+  /// reached(target()), or target() accepted at a no-progress event.
+  bool at_target(const RobotState& state, std::span<const StandingRobot> standing = {}) const;
+
+  /// No-progress watch, once per step of dt_s that the robot drives to target(): after
+  /// stall_s without getting closer, the robot can only circle or wait (ORCA keeps it off a
+  /// standing robot next to the waypoint, or a deadlock): a no-progress event. When a
+  /// standing robot is the obstacle (standing_obstacle()), target()
+  /// counts as reached from then on (at_target(), update()). Returns whether an event happened.
+  bool watch_progress(const RobotState& state, std::span<const StandingRobot> standing,
+                      double dt_s);
+  int no_progress_events() const { return no_progress_events_; }
 
  private:
+  /// A standing robot is next to `w` (within its reach plus stall_margin_m), and the robot
+  /// came within stall_margin_m of `w` or stands next to that robot (within the same).
+  bool standing_obstacle(const Waypoint& w, const RobotState& state,
+                         std::span<const StandingRobot> standing) const;
+
   TaskPath path_;
   ArrivalTolerance tolerance_;
   std::size_t index_ = 0;
   bool done_ = false;
+  std::size_t watched_ = 0;  ///< waypoint index the watch below refers to
+  double best_m_ = -1.0;     ///< closest approach to it so far, < 0: none yet
+  double since_progress_s_ = 0.0;
+  bool accepted_ = false;  ///< waypoint `watched_` accepted at a no-progress event
+  int no_progress_events_ = 0;
 };
 
 }  // namespace tcf::motion

@@ -11,6 +11,7 @@ add_executable(tcf_motion_tests
   crowd_planner_test.cpp
   crowd_scenarios_test.cpp
   obstacle_test.cpp
-  crowd_obstacle_test.cpp)
+  crowd_obstacle_test.cpp
+  parked_robot_test.cpp)
 target_link_libraries(tcf_motion_tests PRIVATE tcf_motion tcf_geometry tcf_scenario GTest::gtest_main)
 gtest_discover_tests(tcf_motion_tests PROPERTIES TIMEOUT 120 LABELS "motion;unit")
