@@ -39,8 +39,10 @@ for seed in $seeds; do
   bash "$repo/scripts/launch.sh" "$dir/fleet.yaml" --out "$dir/run" --domain "$domain" \
     --no-record --agents-per-process "$per_process" >"$dir/launch.log" 2>&1 || true
   end=$(date +%s.%N)
-  events=$(grep -ho '[0-9]* no-progress events' "$dir"/run/logs/r*.log 2>/dev/null |
-    awk '{s += $1} END {print s + 0}')
+  # Agents before the no-progress watch log no such count: 0.
+  events=$(cat "$dir"/run/logs/r*.log 2>/dev/null |
+    awk 'match($0, /[0-9]+ no-progress events/) {s += substr($0, RSTART, RLENGTH) + 0}
+         END {print s + 0}')
   line=$(python3 - "$dir/run/report.json" "$seed" "$tasks" "$robots" "$start" "$end" "$events" <<'EOF'
 import json, sys
 path, seed, tasks, robots, start, end, events = sys.argv[1:]

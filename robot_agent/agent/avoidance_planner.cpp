@@ -9,7 +9,33 @@ namespace tcf::agent {
 namespace {
 // Where a neighbour that cannot interact is parked (beyond any neighbour distance).
 const Eigen::Vector2d kFarAway(1e7, 1e7);
+// An idle robot yields to a working one this much closer than touching (the two inflated
+// radii): more than ORCA's buffer and a differential drive's tracking error keep them
+// apart (CrowdParams: (r_i + E + r_j) x 1.05), so a worker held off a waypoint next to an
+// idle robot always triggers it.
+constexpr double kYieldMarginM = 0.3;
 }  // namespace
+
+Eigen::Vector2d AvoidancePlanner::yield_velocity(const Observation& observation) const {
+  const motion::RobotState& self = observation.self;
+  const Neighbour* nearest = nullptr;
+  double nearest_gap_m = kYieldMarginM;
+  for (const Neighbour& n : observation.neighbours) {
+    if (n.standing || n.lost) continue;
+    const double reach = n.radius_m + params_.radius_m;
+    if (std::abs(n.position_m.z() - self.position_m.z()) >= reach) continue;
+    const double gap_m = (n.position_m - self.position_m).head<2>().norm() - reach;
+    if (gap_m < nearest_gap_m) {  // ties: the first in the snapshot (the same order for every run)
+      nearest_gap_m = gap_m;
+      nearest = &n;
+    }
+  }
+  if (!nearest) return Eigen::Vector2d::Zero();
+  const Eigen::Vector2d away = (self.position_m - nearest->position_m).head<2>();
+  const double norm = away.norm();
+  if (norm < 1e-9) return Eigen::Vector2d::Zero();
+  return away * (params_.max_speed_mps / norm);
+}
 
 AvoidancePlanner::AvoidancePlanner(RobotType type, const RobotTypeParams& params,
                                    motion::Planner planner, double time_horizon_s)
@@ -56,7 +82,8 @@ void AvoidancePlanner::release_unseen(long long step) {
 }
 
 Eigen::Vector2d AvoidancePlanner::compute(const Observation& observation,
-                                          const std::optional<motion::Waypoint>& target) {
+                                          const std::optional<motion::Waypoint>& target,
+                                          bool idle) {
   const motion::RobotState& self = observation.self;
   if (!crowd_) {
     motion::CrowdParams crowd;
@@ -93,7 +120,8 @@ Eigen::Vector2d AvoidancePlanner::compute(const Observation& observation,
   if (target) {
     crowd_->set_goal(self_, target->position_m.head<2>());
   } else {
-    crowd_->set_preferred_velocity(self_, Eigen::Vector2d::Zero());
+    crowd_->set_preferred_velocity(self_,
+                                   idle ? yield_velocity(observation) : Eigen::Vector2d::Zero());
   }
   return crowd_->compute_velocity(self_);
 }

@@ -24,15 +24,21 @@ class AvoidancePlanner {
   AvoidancePlanner(RobotType type, const RobotTypeParams& params, motion::Planner planner,
                    double time_horizon_s);
 
-  /// v_opt for step k towards `target` (hold position when nullopt).
+  /// v_opt for step k towards `target` (hold position when nullopt). `idle`: the robot has
+  /// nothing to do (a_i), so it yields to working robots next to it (yield_velocity());
+  /// a robot waiting for a prerequisite holds the pose its task starts from.
   Eigen::Vector2d compute(const Observation& observation,
-                          const std::optional<motion::Waypoint>& target);
+                          const std::optional<motion::Waypoint>& target, bool idle = false);
 
   /// The planner's control input for the last v_opt (ground robots).
   motion::ControlInput control_input() const;
 
  private:
   int planner_id(const Neighbour& neighbour);
+  /// Idle: the velocity that steps away from the nearest working robot within
+  /// the two radii plus kYieldMarginM (zero when none), so that it reaches a waypoint next
+  /// to this robot instead of circling it (issue 21).
+  Eigen::Vector2d yield_velocity(const Observation& observation) const;
   /// Parks and frees the agents of robots not in this step's view.
   void release_unseen(long long step);
 

@@ -83,7 +83,7 @@ struct RobotAgent::Impl {
     usage.update(obs.self.position_m);
     manager.update(obs, usage);
     const std::optional<motion::Waypoint> target = manager.target();
-    const Eigen::Vector2d v_opt = planner.compute(obs, target);
+    const Eigen::Vector2d v_opt = planner.compute(obs, target, manager.available());
     const motion::ControlInput input =
         velocity.to_input(obs, v_opt, target, planner.control_input());
     const Progress& progress = manager.progress();
