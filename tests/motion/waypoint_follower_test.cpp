@@ -71,5 +71,45 @@ TEST(WaypointFollower, CornerUnderAStandingRobotIsReachedNextToIt) {
   EXPECT_EQ(f.index(), 2u);
 }
 
+// The no-progress watch (issue 21): 15 s at 0.1 s steps without getting 0.01 m closer is
+// one event; the waypoint counts as reached only when a standing robot is the obstacle.
+TEST(WaypointFollower, NoProgressNextToAStandingRobotCountsAsReached) {
+  WaypointFollower f = patrol_follower();
+  ASSERT_FALSE(f.update(at(-1, -1)));  // corner 0; corner 1 (-1, 1) next
+  // A UAV (reach 1.0 m with a UGV) stands 0.95 m from corner 1; ORCA holds the UGV 1.1025 m
+  // from it, 0.25 m short of the corner: not touching within the 0.1 m margin.
+  const std::vector<StandingRobot> standing = {{{-1.0, 1.95, 0.0}, 1.0}};
+  const RobotState held = at(-1.0, 0.75);  // 1.2 m from the UAV
+  int first_event = -1;
+  for (int k = 0; k < 200 && first_event < 0; ++k) {
+    EXPECT_FALSE(f.at_target(held, standing));
+    if (f.watch_progress(held, standing, 0.1)) first_event = k;
+  }
+  EXPECT_GE(first_event, 149);  // 15 s after the first step
+  EXPECT_LE(first_event, 151);
+  EXPECT_EQ(f.no_progress_events(), 1);
+  EXPECT_TRUE(f.at_target(held, standing));
+  EXPECT_FALSE(f.update(held, standing));
+  EXPECT_EQ(f.index(), 2u);  // on to corner 2, with a fresh watch
+  EXPECT_FALSE(f.watch_progress(at(-1.0, 0.8), standing, 0.1));
+}
+
+TEST(WaypointFollower, NoProgressWithoutAStandingObstacleIsOnlyCounted) {
+  WaypointFollower f = patrol_follower();
+  ASSERT_FALSE(f.update(at(-1, -1)));
+  const RobotState held = at(-1.0, 0.75);
+  const std::vector<StandingRobot> far = {{{3.0, 3.0, 0.0}, 1.0}};  // 4.0 m off corner 1
+  int events = 0;
+  for (int k = 0; k < 320; ++k) events += f.watch_progress(held, far, 0.1) ? 1 : 0;
+  EXPECT_EQ(events, 2);  // one per 15 s
+  EXPECT_FALSE(f.at_target(held, far));
+  // Getting 0.01 m closer is progress: the watch starts again.
+  WaypointFollower g = patrol_follower();
+  ASSERT_FALSE(g.update(at(-1, -1)));
+  for (int k = 0; k < 300; ++k) {
+    EXPECT_FALSE(g.watch_progress(at(-1.0, 0.1 + 0.002 * k), far, 0.1));
+  }
+}
+
 }  // namespace
 }  // namespace tcf::motion
