@@ -105,7 +105,7 @@ struct RobotAgent::Impl {
     usage.update(obs.self.position_m);
     manager.update(obs, usage);
     const std::optional<motion::Waypoint> target = manager.target();
-    const Eigen::Vector2d v_opt = planner.compute(obs, target);
+    const Eigen::Vector2d v_opt = planner.compute(obs, target, manager.available());
     const motion::ControlInput input =
         velocity.to_input(obs, v_opt, target, planner.control_input());
     const Progress& progress = manager.progress();
@@ -144,9 +144,12 @@ struct RobotAgent::Impl {
     }
     last_truth = Clock::now();
     if (obs->finished) {
-      log::info("r{}: sim stopped at step {}: {}; usage {:.3f} m, {} tasks done, {} camera frames",
-                robot.id, obs->step, obs->end_reason, usage.usage_m(),
-                manager.progress().done_tasks.size(), observer ? observer->frames() : 0);
+      log::info(
+          "r{}: sim stopped at step {}: {}; usage {:.3f} m, {} tasks done, {} camera frames, "
+          "{} no-progress events",
+          robot.id, obs->step, obs->end_reason, usage.usage_m(),
+          manager.progress().done_tasks.size(), observer ? observer->frames() : 0,
+          manager.progress().no_progress_events);
       return AgentStatus::kFinished;
     }
     if (obs->self_lost) {

@@ -35,6 +35,7 @@ struct Progress {
   std::vector<int> done_tasks;     ///< this robot's completed tasks, in order
   std::vector<int> failed_tasks;   ///< this robot's tasks of the current plan that failed
   bool sequence_complete = false;  ///< nothing left to do in the plan
+  int no_progress_events = 0;      ///< WaypointFollower::watch_progress() events, all tasks
 };
 
 class StatusTaskManager {
@@ -84,6 +85,8 @@ class StatusTaskManager {
   void note_standing(const Observation& observation);
   /// A travel leg to `goal` begins: its global path, when there are obstacles.
   void plan_route(const Observation& observation, const motion::Waypoint& goal);
+  /// Feeds the follower's no-progress watch while the robot drives.
+  void watch_progress(const Observation& observation);
 
   int robot_id_;
   RobotType type_;
