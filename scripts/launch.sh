@@ -278,8 +278,8 @@ echo "launch: $name, robots [$robots], domain $domain, output $out"
 hosts_setup "$out" $robots
 # The recording dashboard first, so that it has joined before the sim's first snapshot.
 dashboard_pid=""
-if [ "$record" -eq 1 ] && { [ "$hosts" -eq 1 ] || [ -n "$hosts_secure" ]; }; then
-  echo "launch: not recording: --hosts and --secure have no host or identity for a dashboard"
+if [ "$record" -eq 1 ] && { [ "$hosts" -eq 1 ] || [ -n "$hosts_secure" ] || [ -n "$hosts_dds_loss" ]; }; then
+  echo "launch: not recording: --hosts, --secure and --dds-loss have no host, identity or DDS configuration for a dashboard"
   record=0
 elif [ "$record" -eq 1 ] && [ ! -x "$bin/dashboard" ]; then
   echo "launch: not recording: no $bin/dashboard (scripts/build.sh dashboard, or --no-record)"
