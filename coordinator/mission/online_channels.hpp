@@ -10,28 +10,10 @@
 
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
+#include "coordinator/mission/mission_views.hpp"
 #include "coordinator/mission/request_check.hpp"
 
 namespace tcf::mission {
-
-struct TaskRequestReplyOut {
-  std::string request_id;
-  bool accepted = false;
-  int task_id = -1;
-  int plan_id = 0;
-  int robot_id = -1;
-  long long step = -1;
-  std::string reason;
-};
-
-/// One re-plan, as published and reported.
-struct ReplanRecord {
-  int plan_id = 0;
-  long long step = 0;
-  std::string reason;
-  std::vector<int> moved, added, cancelled, unallocatable;
-  double runtime_s = 0.0;
-};
 
 class OnlineChannels {
  public:

@@ -245,7 +245,7 @@ void OnlineMission::replan(const TruthView& truth, HoldOutcome& out) {
       const Task& task = mission_.tasks[static_cast<std::size_t>(mission_.task_index(current->id))];
       const bool ready = std::all_of(task.prerequisites.begin(), task.prerequisites.end(),
                                      [&](int p) { return request.done.contains(p); });
-      if (seen.phase == tcf_msg_PHASE_ACTIVE || (seen.phase == tcf_msg_PHASE_TRAVELLING && ready)) {
+      if (seen.phase == AgentPhase::kActive || (seen.phase == AgentPhase::kTravelling && ready)) {
         live.frozen_task = current->id;
       }
     }

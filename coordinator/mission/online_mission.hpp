@@ -14,8 +14,7 @@
 #include "common/scenario/scenario.hpp"
 #include "coordinator/allocation/problem.hpp"
 #include "coordinator/mission/mission_tracker.hpp"
-#include "coordinator/mission/online_channels.hpp"
-#include "coordinator/mission/system_monitor.hpp"
+#include "coordinator/mission/mission_views.hpp"
 
 namespace tcf::mission {
 

@@ -5,17 +5,12 @@
 #include <string>
 
 #include "common/core/checked.hpp"
+#include "coordinator/mission/mission_views.hpp"
 #include "idl/mission.h"
 
 namespace tcf::mission {
 
 /// A request as received (not yet checked against the mission).
-struct TaskRequestIn {
-  std::string request_id;
-  bool cancel = false;
-  std::string task_yaml;  ///< add: the task as a YAML flow map
-  int task_id = -1;       ///< cancel: the task to cancel
-};
 
 /// True when the request's id can name it in a reply (1 to 200 characters).
 bool has_usable_request_id(const tcf_msg_TaskRequest& msg);

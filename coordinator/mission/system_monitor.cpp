@@ -175,7 +175,7 @@ void SystemMonitor::update_truth(const tcf_msg_TruthSnapshot& msg, bool with_rob
     RobotTruthView& robot = view.robots[r.robot_id];  // after the first time: no allocation
     robot.position_m = Eigen::Vector3d(r.pose.x, r.pose.y, r.pose.z);
     robot.task_id = r.task_id;
-    robot.phase = r.phase;
+    robot.phase = static_cast<AgentPhase>(r.phase);  // known(): one of the four, same order
     robot.usage_m = r.usage_m;
     robot.poi_revision = r.poi_revision;
     robot.lost = r.lost;

@@ -16,47 +16,9 @@
 #include "common/perception/poi_estimate.hpp"
 #include "common/scenario/scenario.hpp"
 #include "coordinator/mission/mission_tracker.hpp"
+#include "coordinator/mission/mission_views.hpp"
 
 namespace tcf::mission {
-
-/// The latest fleet/state of a robot.
-struct RobotView {
-  long long step = -1;
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
-  double usage_m = 0.0;
-  bool available = true;
-  int current_task = -1;
-};
-
-/// One robot in the latest truth snapshot.
-struct RobotTruthView {
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
-  int task_id = -1;  ///< as its agent last reported
-  tcf_msg_AgentPhase phase = tcf_msg_PHASE_IDLE;
-  double usage_m = 0.0;  ///< agent-reported usage so far, m
-  int poi_revision = 0;  ///< PoiEstimate samples the agent had written
-  bool lost = false;
-};
-
-/// The latest truth snapshot, summarised. The robots' entries (robots, usage_m,
-/// travelled_m) are those of the last hold or final snapshot: the coordinator reads them
-/// only there; step by step, fleet/state carries each robot's state.
-struct TruthView {
-  long long step = 0;
-  int plan_id = 0;
-  bool hold = false;  ///< the sim waits at `step` for a re-plan
-  std::map<int, RobotTruthView> robots;
-  double time_s = 0.0;
-  double dt_s = 0.1;
-  std::set<int> lost;                 ///< robots lost so far
-  std::map<int, double> usage_m;      ///< agent-reported usage per robot
-  std::map<int, double> travelled_m;  ///< sim-integrated planar distance per robot
-  double min_separation_m = 0.0;
-  double min_clearance_m = 0.0;
-  double min_obstacle_clearance_m = 1e9;  ///< body to blocking obstacle, m (1e9: none)
-  bool finished = false;
-  std::string end_reason;
-};
 
 class SystemMonitor {
  public:

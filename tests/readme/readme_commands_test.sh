@@ -55,6 +55,7 @@ n=0
 dashboard=0
 eval_log=""
 svg=""
+watched=""
 while IFS= read -r cmd; do
   n=$((n + 1))
   log="$work/command_$n.log"
@@ -77,6 +78,10 @@ while IFS= read -r cmd; do
   status=0
   wait "${pids[-1]}" || status=$?
   [ "$status" -eq 0 ] || { tail -n 20 "$log" >&2; fail "[$n] $cmd: exit $status"; }
+  # The first mission after the dashboard started is the one it watches.
+  if [ "$dashboard" -eq 1 ] && [ -z "$watched" ] && [[ "$cmd" == *launch.sh* ]]; then
+    watched="$(ls -t out/*/report.json | head -n 1)"
+  fi
   case "$cmd" in
     *" evaluate-pois "*) eval_log="$log" ;;
     *" plot mission "*) svg="$(echo "$cmd" | sed -n 's/.*--out \([^ ]*\).*/\1/p')" ;;
@@ -95,7 +100,8 @@ grep -Eq "\"found\": ?$pois[,}]" "$eval_log" || fail "evaluate-pois: not $pois f
 grep -Eq '"missed": ?0[,}]' "$eval_log" || fail "evaluate-pois: tags missed: $(cat "$eval_log")"
 if [ "$dashboard" -eq 1 ]; then
   # The dashboard watched the run after it: its mission row counts that report's tasks done.
-  last_report="$(ls -t out/*/report.json | head -n 1)"
+  last_report="$watched"
+  [ -n "$last_report" ] || fail "README.md: no run after the dashboard"
   [ "$last_report" != "$report" ] || fail "README.md: no run after the dashboard"
   tasks_done=$(sed -n 's/^  "tasks_done": \([0-9]*\),*$/\1/p' "$last_report")
   http_get /api/state | grep -Eq "\"tasks_done\": ?$tasks_done[,}]" ||
