@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/core/rng.hpp"
+#include "common/perception/poi_estimate.hpp"
 #include "common/scenario/scenario.hpp"
 #include "coordinator/allocation/problem.hpp"
 #include "coordinator/mission/mission_tracker.hpp"

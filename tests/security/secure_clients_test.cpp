@@ -49,7 +49,18 @@ TEST(SecureClients, DashboardFollowsAMissionWithASecuredRequest) {
                         secure_env(certs, "request", out + "/request.xml"), request_log),
             0)
       << read_text(request_log);
-  const nlohmann::json reply = nlohmann::json::parse(read_text(request_log), nullptr, false);
+  // The log holds the client's stderr too: Cyclone's security plugin may print a line there
+  // before the reply ("Remote secure participant ... not allowed", a participant of the
+  // fleet that the client's permissions do not let it match). The reply is the JSON object
+  // that starts on a line of its own (this once made the test fail with a valid reply).
+  const std::string request_text = read_text(request_log);
+  const std::size_t object = request_text.rfind("\n{") == std::string::npos
+                                 ? request_text.find('{')
+                                 : request_text.rfind("\n{") + 1;
+  const nlohmann::json reply =
+      object == std::string::npos
+          ? nlohmann::json()
+          : nlohmann::json::parse(request_text.substr(object), nullptr, false);
   ASSERT_TRUE(reply.is_object()) << read_text(request_log);
   EXPECT_TRUE(reply["accepted"].get<bool>());
   EXPECT_EQ(reply["task_id"], 100);
