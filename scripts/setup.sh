@@ -32,6 +32,9 @@ case "${1:-}" in
 esac
 missing=()
 for p in "${packages[@]}"; do
+  # A Node.js that brings its own npm (e.g. a nodejs build that bundles it) conflicts with
+  # Debian's npm package: a working npm counts as installed.
+  [ "$p" = npm ] && command -v npm >/dev/null && continue
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
