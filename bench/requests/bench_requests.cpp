@@ -18,6 +18,7 @@
 #include "common/dds/client_config.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/qos.hpp"
+#include "common/dds/request_client.hpp"
 #include "common/dds/sequence.hpp"
 #include "common/dds/topic.hpp"
 #include "common/dds/topic_names.hpp"
@@ -52,18 +53,10 @@ double quantile(std::vector<double> v, double q) {
 }
 
 int run(const Options& o) {
-  tcf::dds::DdsOptions dds = o.dds;
-  dds.config_text = tcf::dds::client_config(tcf::dds::resolve_config(dds), dds.domain_id);
-  tcf::dds::Participant participant(dds, "bench-requests");
-  tcf::dds::Topic<tcf_msg_TaskRequest> request_topic(participant, tcf::topics::kTaskRequest);
-  tcf::dds::Writer<tcf_msg_TaskRequest> writer(participant, request_topic,
-                                               tcf::dds::qos::latched_keep_all());
-  tcf::dds::Topic<tcf_msg_TaskRequestReply> reply_topic(participant,
-                                                        tcf::topics::kTaskRequestReply);
-  tcf::dds::Reader<tcf_msg_TaskRequestReply> reader(participant, reply_topic,
-                                                    tcf::dds::qos::latched());
-  tcf::dds::WaitSet waitset(participant);
-  waitset.attach(reader.data_available());
+  tcf::dds::RequestClient client(o.dds, "bench-requests");
+  auto& writer = client.writer;
+  auto& reader = client.reader;
+  auto& waitset = client.waitset;
   const auto deadline = Clock::now() + std::chrono::duration<double>(o.timeout_s);
   while (writer.matched_readers() == 0 && Clock::now() < deadline) {
     waitset.wait(std::chrono::milliseconds(20));

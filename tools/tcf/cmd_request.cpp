@@ -14,6 +14,7 @@
 #include "common/dds/error.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/qos.hpp"
+#include "common/dds/request_client.hpp"
 #include "common/dds/sample_check.hpp"
 #include "common/dds/sequence.hpp"
 #include "common/dds/topic.hpp"
@@ -93,18 +94,10 @@ void send(const RequestOptions& options, bool cancel) {
   }
   request.task_yaml = tcf::dds::borrow(yaml);
 
-  tcf::dds::DdsOptions dds = options.dds;
-  dds.config_text = tcf::dds::client_config(tcf::dds::resolve_config(dds), dds.domain_id);
-  tcf::dds::Participant participant(dds, "tcf-request");
-  tcf::dds::Topic<tcf_msg_TaskRequest> request_topic(participant, tcf::topics::kTaskRequest);
-  tcf::dds::Writer<tcf_msg_TaskRequest> writer(participant, request_topic,
-                                               tcf::dds::qos::latched_keep_all());
-  tcf::dds::Topic<tcf_msg_TaskRequestReply> reply_topic(participant,
-                                                        tcf::topics::kTaskRequestReply);
-  tcf::dds::Reader<tcf_msg_TaskRequestReply> reader(participant, reply_topic,
-                                                    tcf::dds::qos::latched());
-  tcf::dds::WaitSet waitset(participant);
-  waitset.attach(reader.data_available());
+  tcf::dds::RequestClient client(options.dds, "tcf-request");
+  auto& writer = client.writer;
+  auto& reader = client.reader;
+  auto& waitset = client.waitset;
   writer.write(request);  // transient-local: a coordinator that matches later still gets it
   const auto written = std::chrono::steady_clock::now();
 
