@@ -1,4 +1,4 @@
-// bench_environment: the path-cost targets of issue 20 (docs/benchmarks.md). For 500 task
+// bench_environment: the path-cost targets (docs/benchmarks.md). For 500 task
 // places plus 10 robot starts, sampled free with a seeded generator:
 //   (1) a warehouse map of 1000 x 1000 cells (0.05 m, 50 x 50 m): an outer wall and shelf
 //       rows of random length and gaps (seeded), planned through grid_rectangles; target

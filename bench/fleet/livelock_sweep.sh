@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Livelock sweep (issue 21): generated fleets `tcf generate --tasks T --robots R --seed S`,
+# Livelock sweep: generated fleets `tcf generate --tasks T --robots R --seed S`,
 # each run as a whole mission through scripts/launch.sh (K agents per process), one JSON
 # line per run (completed, tasks done, steps, wall and step rate, the agents' no-progress
 # events summed from their logs, end reason) and a summary line at the end. A benchmark,

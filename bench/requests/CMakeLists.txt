@@ -1,4 +1,4 @@
-# Request storms (issue 21): bench_requests writes N requests from one process;
+# Request storms: bench_requests writes N requests from one process;
 # request_burst.sh starts N `tcf request` processes (or bench_requests with --one-process)
 # against a mission it launches. JSON on stdout.
 add_executable(bench_requests bench_requests.cpp)

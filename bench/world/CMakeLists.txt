@@ -1,4 +1,4 @@
-# Per-step cost of the sim's obstacle clearance check (issue 20) at 1000 robots: empty
+# Per-step cost of the sim's obstacle clearance check at 1000 robots: empty
 # world, the campus obstacles, the warehouse map. Prints JSON.
 add_executable(bench_obstacle_clearance bench_obstacle_clearance.cpp)
 target_include_directories(bench_obstacle_clearance PRIVATE ${TCF_SOURCE_DIR})

@@ -1,4 +1,4 @@
-# Environment geometry and global planning (issue 20): which obstacles block which robot
+# Environment geometry and global planning: which obstacles block which robot
 # class, inflated outlines, grid maps as rectangles, the visibility-graph planner, all-pairs
 # path costs, and the environment checks of a scenario (no DDS).
 add_library(tcf_environment robot_class.cpp inflate.cpp grid_polygons.cpp edge_index.cpp free_intervals.cpp

@@ -1,5 +1,5 @@
 #pragma once
-// tcf_environment: the static world every process respects (issue 20). No DDS.
+// tcf_environment: the static world every process respects. No DDS.
 //
 //   common/scenario/environment.hpp  the model: Obstacle (CCW polygon, height_m, blocks),
 //                         OccupancyGrid (ROS map_server semantics), Environment; read from

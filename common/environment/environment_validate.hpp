@@ -1,5 +1,5 @@
 #pragma once
-// The environment checks of a scenario that need the planner (issue 20 §1): the reader
+// The environment checks of a scenario that need the planner: the reader
 // already refused bad polygons and maps; these refuse a robot whose body starts in an
 // obstacle that blocks it, and a task whose location or path no suitable robot can reach.
 // Call after load_scenario wherever a scenario enters a process (tcf validate does).

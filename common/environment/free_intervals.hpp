@@ -1,5 +1,5 @@
 #pragma once
-// The free parts of a segment for one robot class (issue 20 §2): what a raster line or a
+// The free parts of a segment for one robot class: what a raster line or a
 // patrol edge keeps when it crosses an obstacle. A point is blocked inside a polygon or
 // closer than radius_m to it (exact, like ObstacleSet::free), and also inside the outline
 // the planner's visibility graph goes around (inflate(), arcs circumscribed: at most

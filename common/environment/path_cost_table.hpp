@@ -1,6 +1,6 @@
 #pragma once
 // All-pairs planned path lengths between a list of places (task locations, robot starts)
-// for one robot class: the allocation cost of issue 20 §3, computed once and looked up.
+// for one robot class: the allocation cost in a world with obstacles, computed once and looked up.
 #include <vector>
 
 #include "common/environment/path_planner.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // Shortest any-angle paths for one robot class around its inflated obstacles, on the
-// visibility graph (issue 20 §2). Maps plan through grid_rectangles, so one planner serves
+// visibility graph. Maps plan through grid_rectangles, so one planner serves
 // maps and polygons.
 #include <memory>
 #include <optional>

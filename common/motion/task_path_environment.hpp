@@ -1,5 +1,5 @@
 #pragma once
-// Task paths that respect the environment (issue 20 §2): a raster search covers the free
+// Task paths that respect the environment: a raster search covers the free
 // part of its area, a patrol that crosses an obstacle goes around it.
 //
 // Rule: every leg of the free-world path (task_path.hpp) keeps its free parts

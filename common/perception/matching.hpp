@@ -2,7 +2,7 @@
 // Evaluation of POI estimates against ground truth (thesis 6.1.2): an optimal one-to-one
 // assignment minimising the summed error (the Hungarian algorithm, as SciPy's
 // linear_sum_assignment the thesis used), then per-POI and mean error, missed and
-// spurious POIs. A POI under a roof (issue 20: inside the footprint of an obstacle standing
+// spurious POIs. A POI under a roof (inside the footprint of an obstacle standing
 // above the ground) cannot be seen from above: it is not visible, neither found nor missed.
 #include <Eigen/Core>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The static world under a plot's paths (issue 20): the occupancy map's occupied cells as
+// The static world under a plot's paths: the occupancy map's occupied cells as
 // merged rectangles (dark grey, one <polygon class="map-cell"> each) and every obstacle as a
 // filled polygon (one <polygon class="obstacle" data-blocks="..."> each): walls and
 // buildings grey, no-fly zones red outlined and dashed over a pale red, ground-only ones

@@ -1,5 +1,5 @@
 #pragma once
-// The static world of a scenario (issue 20): polygon obstacles and a ROS map_server occupancy
+// The static world of a scenario: polygon obstacles and a ROS map_server occupancy
 // grid. Read and checked by the scenario reader (environment_yaml.hpp, occupancy_map.hpp);
 // geometry queries and path planning on it live in common/environment.
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// The scenario's `obstacles:` and `map:` keys (issue 20). Polygons must be simple; they
+// The scenario's `obstacles:` and `map:` keys. Polygons must be simple; they
 // are stored counter-clockwise. `map:` names a map_server YAML relative to the scenario, as
 // `map: site.yaml` or `map: {file: site.yaml, blocks: ground|all}`.
 #include <filesystem>

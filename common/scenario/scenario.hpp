@@ -138,7 +138,7 @@ struct Scenario {
   std::vector<ScenarioEvent> events;     ///< sorted by step (stable), from `events:`
   std::optional<PoiTaskRule> poi_tasks;  ///< from `poi_tasks:`
   SensingModel sensing;                  ///< from `sensing:` (default model if absent)
-  Environment environment;               ///< from `obstacles:` and `map:` (issue 20)
+  Environment environment;               ///< from `obstacles:` and `map:`
   /// Source line of each robots: / tasks: entry (empty when not read from YAML), for the
   /// messages of checks made after reading (validate_environment).
   std::vector<int> robot_lines;

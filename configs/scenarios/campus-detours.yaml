@@ -1,4 +1,4 @@
-# The campus (campus.yaml) with task paths that cross obstacles (issue 20 §2): a UGV patrol
+# The campus (campus.yaml) with task paths that cross obstacles: a UGV patrol
 # whose top edge runs through the flower bed walks around it, and a UAV raster over a 5 m
 # kiosk sweeps only the free parts of its lines. The coordinator prices both along those
 # paths (allocation c_j and planned usage) and the agents fly them.

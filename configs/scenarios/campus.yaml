@@ -1,4 +1,4 @@
-# A 70 x 50 m campus for UAVs and UGVs (issue 20): buildings of several heights (polygons
+# A 70 x 50 m campus for UAVs and UGVs: buildings of several heights (polygons
 # with height_m; a UAV crosses one only flying at least its radius, 0.7 m, above the roof:
 # at the 2 m cruise height that is the 1 m shed alone), a no-fly zone over the plaza
 # (blocks: aerial: UGVs drive under it), a flower bed (blocks: ground: UAVs fly over it).

@@ -1,4 +1,4 @@
-# A 30 x 20 m warehouse for UGVs (issue 20), its floor plan a ROS map_server map
+# A 30 x 20 m warehouse for UGVs, its floor plan a ROS map_server map
 # (configs/maps/warehouse-map.yaml + .pgm, 0.05 m cells): an outer wall 0.2 m thick and two columns of
 # four shelf rows, each 9 m long and 1 m deep (x 3-12 and 15-24; y 3-4, 7.2-8.2, 11.4-12.4,
 # 15.6-16.6), 3.2 m aisles between them, a 3 m cross aisle (x 12-15) and a loading area

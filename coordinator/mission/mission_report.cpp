@@ -180,7 +180,7 @@ json make_report(const ReportInputs& in) {
   report["step_rate_hz"] = in.wall_time_s > 0 ? static_cast<double>(steps) / in.wall_time_s : 0.0;
   report["min_separation_m"] = in.truth != nullptr ? in.truth->min_separation_m : 0.0;
   report["min_clearance_m"] = in.truth != nullptr ? in.truth->min_clearance_m : 0.0;
-  // Body to blocking obstacle (issue 20); 1e9, as the sim writes, when none blocks a robot.
+  // Body to blocking obstacle; 1e9, as the sim writes, when none blocks a robot.
   report["min_obstacle_clearance_m"] =
       in.truth != nullptr ? in.truth->min_obstacle_clearance_m : 1e9;
   report["lost_robots"] = in.lost_robots;

@@ -5,7 +5,7 @@
 // above a UGV) cannot collide and are left out. The planner holds one agent per robot in
 // view: one that leaves the neighbourhood frees its agent for the next one that comes, so
 // the planner's size follows the neighbourhood, not the fleet. The obstacles that block the
-// robot's class (issue 20) are ORCA's static constraints (RVO2's obstacle lines), given once.
+// robot's class are ORCA's static constraints (RVO2's obstacle lines), given once.
 #include <Eigen/Core>
 #include <map>
 #include <memory>
@@ -40,7 +40,7 @@ class AvoidancePlanner {
   int planner_id(const Neighbour& neighbour);
   /// Idle: the velocity that steps away from the nearest working robot within
   /// the two radii plus kYieldMarginM (zero when none), so that it reaches a waypoint next
-  /// to this robot instead of circling it (issue 21).
+  /// to this robot instead of circling it.
   Eigen::Vector2d yield_velocity(const Observation& observation) const;
   /// Parks and frees the agents of robots not in this step's view.
   void release_unseen(long long step);

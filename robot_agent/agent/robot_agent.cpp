@@ -29,7 +29,7 @@ const Robot& find_robot(const Scenario& scenario, int robot_id) {
   return scenario.robots[static_cast<std::size_t>(index)];
 }
 
-// The global planner of the robot's class (issue 20), built once; none when nothing in the
+// The global planner of the robot's class, built once; none when nothing in the
 // environment stops the robot, so open-world missions run exactly as before. Aerial robots
 // plan at their type's cruise_height_m, the height the coordinator's path costs assume
 // (robot_class's default): UAVs climb to a task's height along the travel leg.

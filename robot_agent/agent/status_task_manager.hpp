@@ -11,7 +11,7 @@
 // from the lockstep truth, so every agent sees a completion at the same step. A task whose
 // prerequisite failed fails too.
 //
-// With obstacles (issue 20), travel legs (to a task's first goal pose, and home) follow the
+// With obstacles, travel legs (to a task's first goal pose, and home) follow the
 // global path of the robot's class planner (motion::GlobalRoute): its corners are the
 // targets until the robot sees the goal; arrival is still the task's first waypoint.
 #include <optional>
@@ -42,7 +42,7 @@ class StatusTaskManager {
  public:
   /// `home_m` is where the robot returns after its last task when the plan asks for it.
   /// `planner`: the global planner of the robot's class (outlives the manager), nullptr in
-  /// an empty world (travel legs are straight, as before issue 20).
+  /// an empty world (travel legs are straight, as in the open plane).
   StatusTaskManager(const dds::Participant& participant, int robot_id, RobotType type,
                     const RobotTypeParams& params, const Eigen::Vector3d& home_m,
                     TaskListSubscriber& tasks, const environment::PathPlanner* planner = nullptr);

@@ -1,5 +1,5 @@
 #pragma once
-// The global path of one travel leg (issue 20 §2): the corners of the environment planner's
+// The global path of one travel leg: the corners of the environment planner's
 // shortest path from where the robot set off to its goal, handed out one by one as the
 // waypoint to drive to. A corner is passed once the robot is at it or already sees the next
 // one (no stop at every corner); a robot pushed off the path (ORCA, another robot), that no

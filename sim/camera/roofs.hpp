@@ -1,5 +1,5 @@
 #pragma once
-// Obstacles seen by the synthetic camera (issue 20): every obstacle that stands above the
+// Obstacles seen by the synthetic camera: every obstacle that stands above the
 // ground (stands_above_ground) is drawn as a solid prism, its walls and then its roof at
 // its height, filled grey over the ground and the tags, so a tag under a roof is hidden.
 #include <Eigen/Geometry>

@@ -1,6 +1,6 @@
 #pragma once
 // Smallest clearance between a robot body and an obstacle that blocks it, over a run
-// (issue 20): per body, the signed distance from its centre to the nearest blocking
+//: per body, the signed distance from its centre to the nearest blocking
 // obstacle's footprint minus its physical body radius; negative means the body overlapped
 // the obstacle. Which obstacles block a UAV depends on its actual altitude (a building stops
 // it only below height_m + radius_m, environment::blocks), so an aerial type keeps one

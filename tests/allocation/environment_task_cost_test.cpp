@@ -1,4 +1,4 @@
-// The allocation's c_j in a world with obstacles (issue 20 §2): a raster or patrol whose path
+// The allocation's c_j in a world with obstacles: a raster or patrol whose path
 // crosses an obstacle is priced along the path around it, the one the agent flies; a task
 // whose path nothing blocks keeps its Task::cost.
 #include <gtest/gtest.h>

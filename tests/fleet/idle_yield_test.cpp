@@ -1,4 +1,4 @@
-// An idle robot yields to a working one next to it (issue 21 item 4, AvoidancePlanner).
+// An idle robot yields to a working one next to it (AvoidancePlanner::yield_velocity).
 // `tcf generate --tasks 400 --robots 100 --seed 1`: UAV 80 never took off and stood idle on
 // the ground 0.13 m from the centre of UGV 7's patrol (task 64, a 1.511 m square). Two
 // agents' AvoidancePlanners, fed the Observation the sim would send (no DDS), and the

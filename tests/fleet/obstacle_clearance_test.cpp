@@ -1,4 +1,4 @@
-// The sim's obstacle clearance monitor (issue 20): body to blocking obstacle, per robot
+// The sim's obstacle clearance monitor: body to blocking obstacle, per robot
 // class and, for UAVs, at the altitude they actually fly.
 #include "sim/world/obstacle_clearance.hpp"
 

@@ -1,9 +1,9 @@
-// Missions among obstacles over DDS (issue 20): the warehouse (a map_server map, UGVs) and
+// Missions among obstacles over DDS: the warehouse (a map_server map, UGVs) and
 // the campus (buildings, a no-fly zone, a flower bed; UAVs and UGVs) complete with every
 // task done (campus-detours: a patrol around the flower bed, a raster over a kiosk), no
 // robot body ever inside an obstacle that blocks it (checked from the
 // trajectory log with the environment library), flown usage within 5 % of the planned one
-// (issue 20 §3), and the same trajectory byte for byte on a rerun.
+//, and the same trajectory byte for byte on a rerun.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 

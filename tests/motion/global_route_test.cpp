@@ -1,4 +1,4 @@
-// GlobalRoute (issue 20 §2): a robot driven by ORCA towards the route's targets goes round a
+// GlobalRoute: a robot driven by ORCA towards the route's targets goes round a
 // square in its way, reaches the goal and never enters the inflated square; a robot pushed
 // off the path re-plans from where it stands; a free leg has no corner.
 #include "robot_agent/motion/global_route.hpp"

@@ -1,4 +1,4 @@
-// A robot idle next to a corner of another robot's patrol (issue 21 item 4, the livelocks of
+// A robot idle next to a corner of another robot's patrol (the livelocks of
 // generated fleets). `tcf generate --tasks 400 --robots 100 --seed 1` ended stalled at
 // 397/400: UGV 7 patrolled task 64 (a 1.511 m square) around UAV 80, which never took off
 // and stood on the ground 0.13 m from the square's centre, 0.947 m from corner 0. The corner

@@ -1,4 +1,4 @@
-// Task paths around obstacles (issue 20 §2): the free parts of a segment against a hand
+// Task paths around obstacles: the free parts of a segment against a hand
 // computation, a patrol around a box on its edge, a raster over a building, and the
 // free-world paths unchanged bit for bit.
 #include "common/motion/task_path_environment.hpp"

@@ -71,7 +71,7 @@ TEST(WaypointFollower, CornerUnderAStandingRobotIsReachedNextToIt) {
   EXPECT_EQ(f.index(), 2u);
 }
 
-// The no-progress watch (issue 21): 15 s at 0.1 s steps without getting 0.01 m closer is
+// The no-progress watch: 15 s at 0.1 s steps without getting 0.01 m closer is
 // one event; the waypoint counts as reached only when a standing robot is the obstacle.
 TEST(WaypointFollower, NoProgressNextToAStandingRobotCountsAsReached) {
   WaypointFollower f = patrol_follower();

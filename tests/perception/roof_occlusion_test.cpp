@@ -1,4 +1,4 @@
-// The synthetic camera draws obstacles standing above the ground (issue 20): a tag under a
+// The synthetic camera draws obstacles standing above the ground: a tag under a
 // roof is not found; the same frame without the roof, with the roof beside the tag, or with
 // only a no-fly zone or a flat flower bed over it finds it.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Obstacles and the occupancy map in the plan and mission plots (issue 20): one polygon per
+// Obstacles and the occupancy map in the plan and mission plots: one polygon per
 // obstacle, styled by what it blocks, one per merged map rectangle, all under the paths;
 // nothing of it in an open world.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// obstacles: and map: (issue 20): polygons stored counter-clockwise, map_server maps with
+// obstacles: and map:: polygons stored counter-clockwise, map_server maps with
 // their thresholds, negate and the image flip, PGM P5/P2, the errors, the writer's round trip.
 #include <gtest/gtest.h>
 
