@@ -129,11 +129,9 @@ class AllocationProblem {
   /// Δs between task locations a and b for robots of class `cls`, metres: eq. 3.9's planar
   /// distance in an empty world, the planned path length with obstacles.
   double class_task_distance(int cls, int a, int b) const {
-    if (!class_task_distance_.empty()) {
-      return class_task_distance_[cls][static_cast<std::size_t>(a) * task_count_ + b];
-    }
-    return task_distance_.empty() ? planar(task_xy_[a], task_xy_[b])
-                                  : task_distance_[static_cast<std::size_t>(a) * task_count_ + b];
+    return class_task_distance_.empty()
+               ? task_distance(a, b)
+               : class_task_distance_[cls][static_cast<std::size_t>(a) * task_count_ + b];
   }
   /// Δs between task locations a and b travelled by robot i, metres.
   double task_distance(int robot, int a, int b) const {
@@ -142,9 +140,8 @@ class AllocationProblem {
   /// The shortest Δs between a and b over every class, metres: a lower bound on any robot's
   /// leg (and the planar distance of eq. 3.9 in an empty world). Heuristics and bounds only.
   double task_distance(int a, int b) const {
-    return class_task_distance_.empty()
-               ? class_task_distance(0, a, b)
-               : task_distance_[static_cast<std::size_t>(a) * task_count_ + b];
+    return task_distance_.empty() ? planar(task_xy_[a], task_xy_[b])
+                                  : task_distance_[static_cast<std::size_t>(a) * task_count_ + b];
   }
   /// The longest Δs between a and b over every class, metres (upper bounds only).
   double max_task_distance(int a, int b) const {

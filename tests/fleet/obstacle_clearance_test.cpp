@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "sim/world/world.hpp"
+#include "tests/fleet/uniform_robot_types.hpp"
 
 namespace tcf::sim {
 namespace {
@@ -28,12 +29,7 @@ Scenario one_robot(RobotType type, const Eigen::Vector3d& start) {
   r.type = type;
   r.start = start;
   s.robots = {r};
-  for (auto& p : s.robot_types) {
-    p.radius_m = 0.3;
-    p.body_radius_m = 0.16;
-    p.max_speed_mps = 0.26;
-    p.max_yaw_rate_radps = 1.82;
-  }
+  test::use_uniform_robot_types(s);
   return s;
 }
 

@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "tests/fleet/uniform_robot_types.hpp"
+
 namespace tcf::sim {
 namespace {
 
@@ -21,12 +23,7 @@ Scenario two_ground_robots(double gap_m) {
   b.start = Eigen::Vector3d(gap_m, 0.0, 0.0);
   b.start_yaw_rad = M_PI;
   s.robots = {a, b};
-  for (auto& p : s.robot_types) {
-    p.radius_m = 0.3;
-    p.body_radius_m = 0.16;
-    p.max_speed_mps = 0.26;
-    p.max_yaw_rate_radps = 1.82;
-  }
+  test::use_uniform_robot_types(s);
   return s;
 }
 
