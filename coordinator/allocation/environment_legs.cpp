@@ -28,12 +28,12 @@ EnvironmentLegs::EnvironmentLegs(const Scenario& scenario, int threads) : thread
   }
 }
 
-int EnvironmentLegs::class_of(const Scenario&, RobotType type) const {
+int EnvironmentLegs::class_of(RobotType type) const {
   return class_of_type_[static_cast<int>(type)];
 }
 
 const environment::PathPlanner& EnvironmentLegs::planner(RobotType type) const {
-  return *classes_[class_of_type_[static_cast<int>(type)]].planner;
+  return *classes_[class_of(type)].planner;
 }
 
 std::vector<double> EnvironmentLegs::task_table(Class& cls,
@@ -76,7 +76,7 @@ LegDistances EnvironmentLegs::distances(const Scenario& scenario) const {
   legs.start_task_m.resize(m * n);
   for (std::size_t i = 0; i < m; ++i) {
     const Robot& robot = scenario.robots[i];
-    const int c = class_of(scenario, robot.type);
+    const int c = class_of(robot.type);
     if (table_of_class[c] < 0) {
       table_of_class[c] = static_cast<int>(legs.task_task_m.size());
       legs.task_task_m.push_back(task_table(classes_[c], tasks_xy));
@@ -90,10 +90,10 @@ LegDistances EnvironmentLegs::distances(const Scenario& scenario) const {
   return legs;
 }
 
-double EnvironmentLegs::travel_m(const Scenario& scenario, RobotType type,
+double EnvironmentLegs::travel_m(const Scenario& /*scenario*/, RobotType type,
                                  const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
   const std::lock_guard lock(mutex_);
-  return classes_[class_of(scenario, type)].planner->path_length_m(xy(from), xy(to));
+  return classes_[class_of(type)].planner->path_length_m(xy(from), xy(to));
 }
 
 std::shared_ptr<const LegModel> leg_model_for(const Scenario& scenario) {

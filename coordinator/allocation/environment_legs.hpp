@@ -43,7 +43,7 @@ class EnvironmentLegs : public LegModel {
     std::map<std::pair<double, double>, std::size_t> index_of;
     std::vector<double> known_m;
   };
-  int class_of(const Scenario& scenario, RobotType type) const;
+  int class_of(RobotType type) const;
   std::vector<double> task_table(Class& cls, const std::vector<Eigen::Vector2d>& xy) const;
 
   int threads_;
