@@ -2,7 +2,8 @@
 # Installs the Debian packages TCF needs, only those missing. Idempotent, noninteractive.
 #   scripts/setup.sh          everything: the main job, tests, benchmarks, tools
 #   scripts/setup.sh --main   what scripts/launch.sh needs to build and run a mission and tcf
-# The main set is about 170 packages instead of 560 (no chromium, clang, tshark, and of OpenCV
+# The main set was about 170 packages instead of 560 before the recording packages (zstd, jpeg,
+# websocketpp, asio, python3) were added (no chromium, clang, tshark, and of OpenCV
 # only core, imgproc and calib3d's run-time library: libopencv-dev pulls Qt, GTK, VTK, ffmpeg;
 # cmake/TcfOpenCV.cmake), so a fresh machine reaches its first mission sooner
 # (docs/benchmarks/build.md).
@@ -27,7 +28,7 @@ test_packages=(
 case "${1:-}" in
   "") packages=("${main_packages[@]}" "${test_packages[@]}") ;;
   --main) packages=("${main_packages[@]}") ;;
-  -h | --help) sed -n '2,8s/^# \{0,1\}//p' "$0"; exit 0 ;;
+  -h | --help) sed -n '2,9s/^# \{0,1\}//p' "$0"; exit 0 ;;
   *) echo "setup: unknown option $1 (see --help)" >&2; exit 2 ;;
 esac
 missing=()
