@@ -22,7 +22,8 @@ using MinQueue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
 VisibilityGraph::VisibilityGraph(const ObstacleSet& obstacles) : obstacles_(&obstacles) {
   const double reach_m = obstacles.radius_m() * (1.0 + kOutside) + 1e-9;
   for (const auto& polygon : obstacles.polygons()) {
-    const geometry::Polygon outline = inflate(polygon, reach_m);
+    outlines_.push_back(inflate(polygon, reach_m));
+    const geometry::Polygon& outline = outlines_.back();
     const std::size_t n = outline.size();
     for (std::size_t i = 0; i < n; ++i) {
       const auto& before = outline[(i + n - 1) % n];
@@ -30,15 +31,26 @@ VisibilityGraph::VisibilityGraph(const ObstacleSet& obstacles) : obstacles_(&obs
       if (geometry::cross(before, outline[i], after) <= 0.0) continue;  // not convex
       if (!obstacles.free(outline[i])) continue;
       vertices_.push_back(outline[i]);
+      outline_of_.push_back(static_cast<int>(outlines_.size()) - 1);
       before_.push_back(before);
       after_.push_back(after);
     }
   }
+  outline_index_ = std::make_shared<const EdgeIndex>(outlines_, 0.0);
   const int count = static_cast<int>(vertices_.size());
+  std::vector<std::vector<int>> holding(count);
+  for (int i = 0; i < count; ++i) {
+    holding[i] = outlines_holding(vertices_[i]);
+    // A corner lies on its own outline: contains() may say either, and its own outline's
+    // test is the tangent one anyway.
+    std::erase(holding[i], outline_of_[i]);
+  }
   std::vector<std::vector<std::pair<int, double>>> adjacent(count);
   for (int i = 0; i < count; ++i) {
     for (int j = i + 1; j < count; ++j) {
-      if (!tangent(i, vertices_[j]) || !tangent(j, vertices_[i])) continue;
+      if (!tangent(i, vertices_[j], holding[j]) || !tangent(j, vertices_[i], holding[i])) {
+        continue;
+      }
       if (!obstacles.segment_free(vertices_[i], vertices_[j])) continue;
       const double length_m = (vertices_[j] - vertices_[i]).norm();
       adjacent[i].emplace_back(j, length_m);
@@ -55,16 +67,32 @@ VisibilityGraph::VisibilityGraph(const ObstacleSet& obstacles) : obstacles_(&obs
   }
 }
 
-bool VisibilityGraph::tangent(int vertex, const Eigen::Vector2d& p) const {
+std::vector<int> VisibilityGraph::outlines_holding(const Eigen::Vector2d& p) const {
+  std::vector<int> holding;
+  outline_index_->at_point(
+      p, [](const EdgeIndex::EdgeRef&) {},
+      [&](std::uint32_t id) {
+        if (geometry::contains(outlines_[id], p)) holding.push_back(static_cast<int>(id));
+      });
+  std::sort(holding.begin(), holding.end());
+  return holding;
+}
+
+bool VisibilityGraph::tangent(int vertex, const Eigen::Vector2d& p,
+                              const std::vector<int>& holding) const {
   const auto& v = vertices_[vertex];
-  return geometry::cross(v, p, before_[vertex]) * geometry::cross(v, p, after_[vertex]) >= 0.0;
+  if (geometry::cross(v, p, before_[vertex]) * geometry::cross(v, p, after_[vertex]) >= 0.0) {
+    return true;
+  }
+  return std::binary_search(holding.begin(), holding.end(), outline_of_[vertex]);
 }
 
 VisibilityGraph::Links VisibilityGraph::links_of(const Eigen::Vector2d& p) const {
   Links links;
   if (!obstacles_->free(p)) return links;
+  const std::vector<int> holding = outlines_holding(p);
   for (int v = 0; v < static_cast<int>(vertices_.size()); ++v) {
-    if (tangent(v, p) && obstacles_->segment_free(p, vertices_[v])) {
+    if (tangent(v, p, holding) && obstacles_->segment_free(p, vertices_[v])) {
       links.emplace_back(v, (vertices_[v] - p).norm());
     }
   }

@@ -1,13 +1,16 @@
 // Properties of the planner over seeded random polygon sets: a path never enters an inflated
 // obstacle (every leg segment_free, every waypoint free); its length is the shortest over
 // the full visibility graph (every vertex pair, no tangent pruning: a brute-force
-// reference); grid and polygon forms of the same geometry agree within one cell.
+// reference), also from and to points in the slivers between the inflation's arcs and the
+// outlines over them; grid and polygon forms of the same geometry agree within one cell.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "common/environment/grid_polygons.hpp"
+#include "common/environment/inflate.hpp"
 #include "common/environment/path_planner.hpp"
 #include "tests/environment/random_obstacles.hpp"
 
@@ -71,6 +74,59 @@ TEST(PlannerProperty, paths_stay_free_and_are_shortest_on_random_polygon_sets) {
     }
   }
   EXPECT_GT(paths, 100);  // the sets are mostly passable: the property was exercised
+}
+
+/// A free point inside the planner's outline of a random convex corner: at up to
+/// 1 / cos(22.5 deg) times the radius from it, over the corner's exterior angle (the sliver
+/// between the arc and the outline), or nothing after a few tries.
+std::optional<Eigen::Vector2d> sliver_point(Rng& rng,
+                                            const std::vector<geometry::Polygon>& polygons,
+                                            const PathPlanner& planner) {
+  const double r = planner.obstacles().radius_m();
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    const auto& polygon = polygons[uniform_int(rng, 0, static_cast<int>(polygons.size()) - 1)];
+    const std::size_t n = polygon.size(), k = uniform_int(rng, 0, static_cast<int>(n) - 1);
+    const Eigen::Vector2d &a = polygon[(k + n - 1) % n], &v = polygon[k], &b = polygon[(k + 1) % n];
+    if (geometry::cross(a, v, b) <= 0.0) continue;  // concave: no arc
+    const Eigen::Vector2d da = (v - a).normalized(), db = (b - v).normalized();
+    const double from_rad = std::atan2(-da.x(), da.y()), to_rad = std::atan2(-db.x(), db.y());
+    double turn_rad = to_rad - from_rad;
+    while (turn_rad < 0.0) turn_rad += 2 * M_PI;
+    const double angle = from_rad + uniform01(rng) * turn_rad;
+    const double distance_m = r * (1.0 + 0.0824 * uniform01(rng));
+    const Eigen::Vector2d p = v + distance_m * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    if (planner.obstacles().free(p) && geometry::contains(inflate(polygon, r), p)) return p;
+  }
+  return std::nullopt;
+}
+
+TEST(PlannerProperty, from_and_to_the_slivers_inside_outlines_paths_are_shortest_too) {
+  Rng rng(2021);
+  int paths = 0;
+  for (int trial = 0; trial < 25; ++trial) {
+    const double radius = 0.1 + 0.5 * uniform01(rng);
+    const auto polygons = test::random_obstacles(rng, 12, 20.0);
+    const PathPlanner planner(ObstacleSet(polygons, radius));
+    for (int pair = 0; pair < 6; ++pair) {
+      const auto from = sliver_point(rng, polygons, planner);
+      const auto to = sliver_point(rng, polygons, planner);
+      if (!from || !to) continue;
+      const auto path = planner.plan(*from, *to);
+      const double reference_m = brute_force_length(planner, *from, *to);
+      if (!path) {
+        EXPECT_EQ(reference_m, INFINITY) << "trial " << trial << " pair " << pair;
+        continue;
+      }
+      ++paths;
+      for (std::size_t k = 0; k + 1 < path->size(); ++k) {
+        EXPECT_TRUE(planner.obstacles().segment_free((*path)[k], (*path)[k + 1]))
+            << "trial " << trial << " leg " << k;
+      }
+      EXPECT_NEAR(polyline_length_m(*path), reference_m, 1e-9)
+          << "trial " << trial << " pair " << pair;
+    }
+  }
+  EXPECT_GT(paths, 80);
 }
 
 /// The polygons rasterised: a cell is occupied when its centre is inside one.

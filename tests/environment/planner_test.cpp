@@ -94,5 +94,64 @@ TEST(PathPlanner, an_end_within_the_radius_of_a_wall_is_snapped_out_and_kept) {
   EXPECT_FALSE(planner.snap({0.5, 0}));  // inside the real square
 }
 
+/// A point of the sliver between the inflation's arc at the square's corner c and the
+/// outline's corner over it (inflate() at 45 degree steps: outline corners at 22.5 and
+/// 67.5 degrees about c, r / cos(22.5 deg) from it): free, yet inside the outline.
+Eigen::Vector2d in_sliver(const Eigen::Vector2d& c, double angle_rad, double distance_m) {
+  return c + distance_m * Eigen::Vector2d(std::cos(angle_rad), std::sin(angle_rad));
+}
+
+TEST(PathPlanner, from_the_sliver_between_arc_and_outline_it_goes_by_the_corner_over_it) {
+  // Square (-1, -1)-(1, 1), r 0.5. s sits 0.52 m from the corner (1, 1) at 22.5 degrees,
+  // g mirrored at (-1, 1): 0.02 m outside the exact inflation, 0.0212 m inside the outline.
+  // No vertex of the square's outline is tangent seen from inside it, so the tangent test
+  // alone left s and g without links: no path at all (a detour when another obstacle was
+  // in sight). The shortest graph path: s radially out to the outline corner w at 22.5
+  // degrees, along the outline to its corner at 67.5 degrees, across the top, and mirrored
+  // down to g (the graph's corners sit at r' = r (1 + 1e-6) + 1e-9).
+  const double r = 0.5, t = std::tan(M_PI / 8);
+  const PathPlanner planner(ObstacleSet({box(-1, -1, 1, 1)}, r));
+  const Eigen::Vector2d s = in_sliver({1, 1}, M_PI / 8, 0.52);
+  const Eigen::Vector2d g = in_sliver({-1, 1}, M_PI - M_PI / 8, 0.52);
+  ASSERT_TRUE(planner.obstacles().free(s));
+  ASSERT_TRUE(planner.obstacles().free(g));
+  const double r_graph = r * (1 + 1e-6) + 1e-9;
+  const double reach_m = r_graph / std::cos(M_PI / 8);
+  const double expected_m = 2 * (reach_m - 0.52) + 2 * (2 * r_graph * t) + 2 * (1 + r_graph * t);
+  EXPECT_NEAR(expected_m, 3.28503, 1e-5);
+  const auto path = planner.plan(s, g);
+  ASSERT_TRUE(path);
+  EXPECT_EQ(path->size(), 6u);
+  EXPECT_NEAR(polyline_length_m(*path), expected_m, 1e-9);
+  for (std::size_t k = 0; k + 1 < path->size(); ++k) {
+    EXPECT_TRUE(planner.obstacles().segment_free((*path)[k], (*path)[k + 1])) << k;
+  }
+  // Within the arc approximation of the exact length: the tangent from s to the arc, the
+  // arc to the top (90 degrees), the 2 m top edge, mirrored.
+  const double tangent_m = std::sqrt(0.52 * 0.52 - r * r);
+  const double arc_m = r * (M_PI / 2 - (M_PI / 8 + std::acos(r / 0.52)));
+  const double exact_m = 2 * (tangent_m + arc_m) + 2.0;
+  EXPECT_GT(expected_m, exact_m);
+  EXPECT_LT(expected_m, 1.04 * exact_m);  // 3.285 against 3.185
+}
+
+TEST(PathPlanner, from_the_sliver_down_the_side_it_leaves_by_the_corner_over_it) {
+  // From the same s to (1.5 + 2e-6, -3), just outside the square's inflated right side: the
+  // straight leg cuts the arc at (1, 1) (it passes x 1.4813 at y 1, 0.4813 m from the
+  // corner), so s goes radially out to the outline corner w at 22.5 degrees and from there
+  // straight down along the outline's side x = 1 + r' (w sees the goal: x rises by 1.5e-6).
+  const PathPlanner planner(ObstacleSet({box(-1, -1, 1, 1)}, 0.5));
+  const Eigen::Vector2d s = in_sliver({1, 1}, M_PI / 8, 0.52), goal(1.5 + 2e-6, -3);
+  const double r_graph = 0.5 * (1 + 1e-6) + 1e-9;
+  const Eigen::Vector2d w = in_sliver({1, 1}, M_PI / 8, r_graph / std::cos(M_PI / 8));
+  ASSERT_FALSE(planner.obstacles().segment_free(s, goal));
+  const auto path = planner.plan(s, goal);
+  ASSERT_TRUE(path);
+  ASSERT_EQ(path->size(), 3u);
+  EXPECT_NEAR(((*path)[1] - w).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(polyline_length_m(*path), (w - s).norm() + (goal - w).norm(), 1e-12);
+  EXPECT_NEAR((w - s).norm(), 0.5 / std::cos(M_PI / 8) - 0.52, 1e-6);
+}
+
 }  // namespace
 }  // namespace tcf::environment
