@@ -45,40 +45,14 @@ const Waypoint& GlobalRoute::update(const Eigen::Vector3d& position_m) {
   while (!corners_.empty()) {
     const Eigen::Vector2d& after = corners_.size() > 1 ? corners_[1] : goal_free_;
     if ((corners_.front() - p).norm() > pass_tolerance_m_ && !sees(p, after)) break;
-    passed_ = corners_.front();
     corners_.erase(corners_.begin());
     passed = true;
   }
   if (passed) set_corner();
   // Pushed off: the next corner (or the goal) is out of sight from here.
   const Eigen::Vector2d& next = corners_.empty() ? goal_free_ : corners_.front();
-  if (found_ && !sees(p, next)) replan(p);
+  if (found_ && !sees(p, next)) plan(p);
   return target();
-}
-
-void GlobalRoute::replan(const Eigen::Vector2d& from) {
-  // Back to the corner passed last, when it is in sight, is the other way on: a robot that
-  // passed a corner within the tolerance before rounding it stands between the corner's
-  // arc and the outline's chord, where the planner's tangent links from it can miss the
-  // short way round.
-  std::vector<Eigen::Vector2d> back;
-  if (passed_ && sees(from, *passed_)) {
-    back.push_back(*passed_);
-    back.insert(back.end(), corners_.begin(), corners_.end());
-  }
-  plan(from);
-  if (back.empty()) return;
-  std::vector<Eigen::Vector2d> fresh{from}, old{from};
-  fresh.insert(fresh.end(), corners_.begin(), corners_.end());
-  fresh.push_back(goal_free_);
-  old.insert(old.end(), back.begin(), back.end());
-  old.push_back(goal_free_);
-  if (found_ && environment::polyline_length_m(fresh) <= environment::polyline_length_m(old)) {
-    return;
-  }
-  corners_ = std::move(back);
-  found_ = true;
-  set_corner();
 }
 
 }  // namespace tcf::motion

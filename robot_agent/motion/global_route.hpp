@@ -35,8 +35,6 @@ class GlobalRoute {
 
  private:
   void plan(const Eigen::Vector2d& from);
-  /// Pushed off: the shorter of a fresh plan and the way back by the corner passed last.
-  void replan(const Eigen::Vector2d& from);
   /// The free point standing in for p (p itself, or its snap when within the inflation).
   Eigen::Vector2d free_stand_in(const Eigen::Vector2d& p) const;
   bool sees(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
@@ -48,7 +46,6 @@ class GlobalRoute {
   double pass_tolerance_m_;
   std::vector<Eigen::Vector2d> corners_;  // ahead, the next one first
   Waypoint corner_;
-  std::optional<Eigen::Vector2d> passed_;  // the corner passed last
   bool found_ = true;
   int replans_ = 0;
 };

@@ -83,8 +83,10 @@ double remaining_m(const GlobalRoute& route, const V& from) {
 }
 
 // A robot within the pass tolerance of a corner but short of it passes the corner without
-// seeing the next: whatever it re-plans, the next target is in sight and the way on is no
-// longer than the original route from there (back round the corner passed).
+// seeing the next, standing inside the outline between the corner's arc and the outline
+// over it: its re-plan (the planner links such a point to the corners of the outline that
+// holds it) has the next target in sight and a way on no longer than the original route
+// from there.
 TEST(GlobalRoute, CornerPassedEarlyKeepsTheShortWayRound) {
   const auto planner = square_planner();
   GlobalRoute route(planner, V3(-3, 0, 0), at(3, 0));
