@@ -74,7 +74,7 @@ bool may_take(const Scenario& s, const Robot& robot, const Task& task) {
                                                robot.id) != task.only_robots.end();
 }
 
-/// Why this robot cannot do the task along these waypoints, or nothing if it can.
+/// Why a robot cannot do a task (refusal() below).
 struct Refusal {
   bool inside = false;  ///< a waypoint is inside an obstacle (else: no path)
   std::size_t waypoint = 0;
@@ -91,8 +91,11 @@ std::string refusal_key(const Task& task, std::size_t j, const Refusal& refusal)
   return fmt::format("tasks[{}]: waypoint {}", j, refusal.waypoint);
 }
 
+/// Why this robot cannot do the task along these waypoints, or nothing if it can. First a
+/// waypoint inside an obstacle, then the task's location inside one, then no path through
+/// the waypoints, then none to the location (so each case keeps its most telling key).
 std::optional<Refusal> refusal(const Scenario& s, PlannerCache& planners, const Robot& robot,
-                               const std::vector<Eigen::Vector3d>& waypoints) {
+                               const Task& task, const std::vector<Eigen::Vector3d>& waypoints) {
   for (std::size_t k = 0; k < waypoints.size(); ++k) {
     const PathPlanner& planner = planners.get(robot.type, waypoints[k].z());
     if (!planner.snap(waypoints[k].head<2>())) {
@@ -103,21 +106,39 @@ std::optional<Refusal> refusal(const Scenario& s, PlannerCache& planners, const 
                      waypoints[k].head<2>()};
     }
   }
+  // The allocation prices and approaches every task at its location, on the planner of the
+  // robot's class at its cruise height (coordinator/allocation/environment_legs.hpp): a
+  // location no robot can reach there leaves the task unallocatable, however flyable its
+  // path (the free part of a raster, a patrol round an obstacle, an observation point).
+  const double cruise_m = is_aerial(robot.type) ? s.params(robot.type).cruise_height_m : 0.0;
+  const PathPlanner& priced = planners.get(robot.type, cruise_m);
+  const Eigen::Vector2d location = task.location.head<2>();
+  if (!priced.snap(location)) {
+    const RobotClass at = robot_class(s, robot.type, cruise_m);
+    return Refusal{
+        true, 0,
+        fmt::format("inside {} for every robot that may take it", blocker_at(s, at, location)),
+        location};
+  }
+  const std::string unreachable = "not reachable by any robot that may take it";
   Eigen::Vector2d from = robot.start.head<2>();
   for (std::size_t k = 0; k < waypoints.size(); ++k) {
     const PathPlanner& planner = planners.get(robot.type, waypoints[k].z());
     if (!std::isfinite(planner.path_length_m(from, waypoints[k].head<2>()))) {
-      return Refusal{false,
-                     k,
-                     k == 0 ? fmt::format("not reachable by any robot that may take it (no "
-                                          "path from robot {}'s start)",
-                                          robot.id)
-                            : fmt::format("not reachable by any robot that may take it (no "
-                                          "path to waypoint {} for robot {})",
-                                          k, robot.id),
-                     {}};
+      return Refusal{
+          false, k,
+          k == 0
+              ? fmt::format("{} (no path from robot {}'s start)", unreachable, robot.id)
+              : fmt::format("{} (no path to waypoint {} for robot {})", unreachable, k, robot.id),
+          Eigen::Vector2d::Zero()};
     }
     from = waypoints[k].head<2>();
+  }
+  if (!std::isfinite(priced.path_length_m(robot.start.head<2>(), location))) {
+    return Refusal{
+        false, 0,
+        fmt::format("{} (no path from robot {}'s start to its location)", unreachable, robot.id),
+        Eigen::Vector2d::Zero()};
   }
   return std::nullopt;
 }
@@ -144,7 +165,7 @@ void validate_environment(const Scenario& s, const TaskWaypoints& waypoints) {
     for (const Robot& robot : s.robots) {
       if (!may_take(s, robot, task)) continue;
       const auto points = waypoints ? waypoints(task, robot) : location_only(s, task, robot);
-      auto why = refusal(s, planners, robot, points);
+      auto why = refusal(s, planners, robot, task, points);
       if (!why) {
         doable = true;
         break;

@@ -24,8 +24,13 @@ std::vector<Eigen::Vector3d> location_only(const Scenario& scenario, const Task&
 /// Throws InputError "file:line: key: reason" (the source lines of Scenario::robot_lines,
 /// task_lines) on the first of:
 ///  - robots[i].start: the body (body_radius_m) overlaps an obstacle that blocks it;
-///  - tasks[j].location (or tasks[j]: waypoint k for a task path's other points): inside an
-///    obstacle for every robot that may take the task (suitable type, only_robots);
+///  - tasks[j].location: inside an obstacle, or out of reach from the start, for every robot
+///    that may take the task (suitable type, only_robots), at its class's cruise height:
+///    the allocation prices and approaches every task there (eq. 3.9's legs), so a raster
+///    or patrol whose centre is blocked is refused even if part of its area is free;
+///  - tasks[j]: waypoint k (tasks[j]: observation point for B): a point of the task's path
+///    inside an obstacle for every such robot (a raster area wholly blocked, a patrol square
+///    with no free corner: task_path_environment.hpp keeps their free-world corners);
 ///  - tasks[j]: no such robot has a path from its start to the first waypoint and between
 ///    consecutive ones.
 /// Does nothing for an empty environment.

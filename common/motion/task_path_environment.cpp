@@ -46,6 +46,15 @@ bool append_join(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
   return true;
 }
 
+/// Some corner of the patrol square is free or within snapping reach of free space (a patrol
+/// whose every corner is blocked has nothing left of the square to patrol, only bits of
+/// its edges between obstacles).
+bool any_corner_free(const TaskPath& path, const environment::PathPlanner& planner) {
+  return std::any_of(path.waypoints.begin(), path.waypoints.end(), [&](const Waypoint& w) {
+    return planner.snap(w.position_m.head<2>()).has_value();
+  });
+}
+
 }  // namespace
 
 bool same_points(const TaskPath& a, const TaskPath& b) {
@@ -59,6 +68,7 @@ bool same_points(const TaskPath& a, const TaskPath& b) {
 TaskPath around_obstacles(const TaskPath& path, const environment::PathPlanner& planner) {
   if (path.type != TaskType::kC && path.type != TaskType::kD) return path;
   if (planner.obstacles().empty() || path.waypoints.size() < 2) return path;
+  if (path.type == TaskType::kD && !any_corner_free(path, planner)) return path;
   const std::vector<Piece> pieces = free_pieces(path, planner.obstacles());
   if (pieces.empty()) return path;
   TaskPath out;

@@ -8,8 +8,10 @@
 // raster keeps the free pieces of its sweep lines, a patrol edge through an obstacle
 // detours around it, and a corner inside an obstacle is skipped (the path goes from the last
 // free point before it to the first after it). A part the planner cannot reach from the
-// previous one is left out. A path with no free part, or of a task that is not a raster or
-// a patrol, is returned unchanged: validation refuses it then (environment_validate.hpp).
+// previous one is left out. A path with no free part, a patrol none of whose corners is free
+// (or within snapping reach of free space, PathPlanner::snap), or the path of a task that is
+// not a raster or a patrol, is returned unchanged: validation refuses the first two then
+// (environment_validate.hpp).
 // Where nothing blocks the path it is the free-world path, bit for bit.
 #include "common/environment/path_planner.hpp"
 #include "common/motion/task_path.hpp"

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "common/core/error.hpp"
+#include "common/environment/free_intervals.hpp"
 #include "common/environment/obstacle_set.hpp"
 #include "common/environment/path_planner.hpp"
 #include "common/motion/task_waypoints.hpp"
@@ -126,6 +127,40 @@ TEST(ValidateEnvironment, the_campus_detours_pass_with_every_path_point_free) {
         EXPECT_TRUE(planner.obstacles().free(p.head<2>())) << task.id << ": " << p.transpose();
       }
     }
+  }
+}
+
+Scenario bad_case(const std::string& file) {
+  return load_scenario(std::filesystem::path(TCF_SOURCE_DIR) / "tests/data/bad" / file);
+}
+
+TEST(ValidateEnvironment, a_raster_whose_centre_is_blocked_is_refused_though_its_path_is_free) {
+  // Every point of the raster round the tower is free: only the location, where the
+  // allocation prices and approaches the task, is out of reach.
+  const Scenario s = bad_case("raster_centre_inside.yaml");
+  const PathPlanner planner(s.environment, robot_class(s, RobotType::kAlpha));
+  const auto points = motion::task_waypoints(s)(s.tasks[0], s.robots[0]);
+  EXPECT_GT(points.size(), 10u);
+  for (const Eigen::Vector3d& p : points) EXPECT_TRUE(planner.obstacles().free(p.head<2>()));
+  EXPECT_EQ(planner.path_length_m(s.robots[0].start.head<2>(), s.tasks[0].location.head<2>()),
+            INFINITY);
+  EXPECT_THROW(validate_environment(s, motion::task_waypoints(s)), InputError);
+}
+
+TEST(ValidateEnvironment, a_patrol_with_every_corner_blocked_keeps_its_free_world_corners) {
+  // Its edges have free middles (what the path would patrol without the rule), its corners
+  // none: the path stays the free-world square, whose first corner validation refuses.
+  const Scenario s = bad_case("patrol_corners_blocked.yaml");
+  const PathPlanner planner(s.environment, robot_class(s, RobotType::kBeta));
+  const auto points = motion::task_waypoints(s)(s.tasks[0], s.robots[0]);
+  EXPECT_EQ(points, free_world_corners(s, s.tasks[0], s.robots[0]));
+  ASSERT_EQ(points.size(), 5u);
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    EXPECT_FALSE(planner.snap(points[k].head<2>())) << k;
+    EXPECT_EQ(
+        free_intervals(planner.obstacles(), points[k].head<2>(), points[k + 1].head<2>()).size(),
+        1u)
+        << "edge " << k;
   }
 }
 
