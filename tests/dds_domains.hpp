@@ -45,6 +45,7 @@
   X(kEnvironmentCampus, 176)                                     \
   X(kEnvironmentCampusDetours, 177)                              \
   X(kEnvironmentWarehouseFail, 183)                              \
+  X(kEnvironmentCampusFail, 85)                                  \
   /* tests/fleet/CMakeLists.txt (launch.sh bad input) */         \
   X(kLaunchBadAgentFlag, 178)                                    \
   X(kLaunchBadSimFlag, 179)                                      \

@@ -2,8 +2,9 @@
 // the campus (buildings, a no-fly zone, a flower bed; UAVs and UGVs) complete with every
 // task done (campus-detours: a patrol around the flower bed, a raster over a kiosk), no
 // robot body ever inside an obstacle that blocks it (checked from the
-// trajectory log with the environment library), flown usage within 5 % of the planned one
-//, and the same trajectory byte for byte on a rerun.
+// trajectory log with the environment library, and the report's min_obstacle_clearance_m),
+// flown usage within 5 % of the planned one, and the same trajectory byte for byte on a
+// rerun; the warehouse and the campus also with a robot lost mid-mission (--fail).
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -100,9 +101,13 @@ TEST_P(EnvironmentMission, CompletesOutsideEveryObstacleAndRerunsIdentically) {
   for (const auto& task : report["tasks"]) EXPECT_EQ(task["state"], "done") << task["id"];
   const TrajectoryFacts facts = read_trajectory(out + "/trajectory.jsonl", scenario);
   EXPECT_EQ(facts.end_reason, "every live robot completed its sequence");
-  if (!c.extra.empty()) {  // the loss was re-planned on path lengths round the shelves
+  if (!c.extra.empty()) {  // the loss was re-planned on path lengths round the obstacles
     EXPECT_GE(report["replans"].size(), 1u);
+    EXPECT_EQ(report["lost_robots"].size(), 1u);
+    // Every task stayed allocatable to a survivor, and was done (checked above).
+    EXPECT_EQ(report["tasks_unallocatable"].get<int>(), 0);
   }
+  EXPECT_GE(report["min_obstacle_clearance_m"].get<double>(), 0.0);  // the sim's own check
   EXPECT_GT(facts.min_clearance_m, 0.0) << facts.closest;
   const BodyClearance walls = obstacle_clearance(out + "/trajectory.jsonl", scenario);
   EXPECT_GE(walls.min_m, 0.0) << walls.where;
@@ -131,6 +136,10 @@ INSTANTIATE_TEST_SUITE_P(
                         {"--fail", "1@400"},
                         "warehouse_shelves_fail"},
         EnvironmentCase{"campus", domain::kEnvironmentCampus, {}, "campus"},
+        // The UAV with the most tasks (rho, robot 2: five B and A2 tasks) lost a quarter
+        // in: the others take its tasks round the buildings.
+        EnvironmentCase{
+            "campus", domain::kEnvironmentCampusFail, {"--fail", "2@1000"}, "campus_fail"},
         EnvironmentCase{"campus-detours", domain::kEnvironmentCampusDetours, {}, "campus_detours"}),
     [](const auto& info) { return info.param.name; });
 
