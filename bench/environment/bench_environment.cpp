@@ -5,6 +5,9 @@
 //       < 2 s on 2 cores for map -> rectangles -> planner -> PathCostTable;
 //   (2) a campus of 100 buildings (seeded convex polygons, rotated, not overlapping) in
 //       250 x 250 m; target < 0.5 s for planner -> PathCostTable.
+//   (3) with --specks N: the warehouse map with N isolated occupied cells added (seeded,
+//       none touching another occupied cell): how SLAM-like speckle scales
+//       (docs/benchmarks/environment.md, no target).
 // Each is timed (wall, steady clock) with 2 threads and with 1; the two tables must be
 // equal element for element (thread-count independence). Wall times (steady clock) and
 // the process's CPU time (all threads) of planner + table. Prints one JSON object.
@@ -52,6 +55,26 @@ OccupancyGrid warehouse_map(Rng& rng) {
     }
   }
   return grid;
+}
+
+/// SLAM-like noise: `count` isolated occupied cells scattered over the free cells (seeded),
+/// none touching another occupied cell (8-neighbourhood), so each is its own rectangle.
+void add_specks(OccupancyGrid& grid, Rng& rng, int count) {
+  const auto occupied = [&](int c, int r) {
+    return c < 0 || r < 0 || c >= grid.width_cells || r >= grid.height_cells ||
+           grid.occupied_at(c, r);
+  };
+  for (int added = 0; added < count;) {
+    const int c = uniform_int(rng, 0, grid.width_cells - 1);
+    const int r = uniform_int(rng, 0, grid.height_cells - 1);
+    bool alone = true;
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) alone = alone && !occupied(c + dc, r + dr);
+    }
+    if (!alone) continue;
+    grid.occupied[static_cast<std::size_t>(r) * grid.width_cells + c] = 1;
+    ++added;
+  }
 }
 
 std::vector<geometry::Polygon> campus_buildings(Rng& rng, int count, double side_m) {
@@ -141,9 +164,13 @@ int main(int argc, char** argv) {
   CLI::App app("bench_environment: path-cost tables on a warehouse map and a campus");
   std::uint64_t seed = 20;
   int places = 500;
+  int specks = 0;
   app.add_option("--seed", seed, "generator seed");
   app.add_option("--places", places, "task places (plus 10 robot starts)")
       ->check(CLI::Range(1, 5000));
+  app.add_option("--specks", specks,
+                 "also a noisy warehouse map: this many isolated occupied cells added")
+      ->check(CLI::Range(0, 100000));
   CLI11_PARSE(app, argc, argv);
   nlohmann::json results = nlohmann::json::array();
   {
@@ -154,6 +181,17 @@ int main(int argc, char** argv) {
     const double prep_ms = ms_since(start);
     const auto points = free_places(obstacles, rng, places + 10, {0, 0}, {50, 50});
     results.push_back(run_case("warehouse_map_1000x1000", obstacles, points, prep_ms, 2000.0));
+  }
+  if (specks > 0) {
+    Rng rng(seed);
+    OccupancyGrid grid = warehouse_map(rng);
+    add_specks(grid, rng, specks);
+    const auto start = Clock::now();
+    const ObstacleSet obstacles(grid_rectangles(grid), 0.3);
+    const double prep_ms = ms_since(start);
+    const auto points = free_places(obstacles, rng, places + 10, {0, 0}, {50, 50});
+    results.push_back(
+        run_case("warehouse_map_noisy_1000x1000", obstacles, points, prep_ms, 2000.0));
   }
   {
     Rng rng(seed);
