@@ -75,8 +75,10 @@ std::vector<Interval> free_intervals(const ObstacleSet& obstacles, const Eigen::
   if (length_m == 0.0)
     return obstacles.free(a) ? std::vector<Interval>{{0.0, 1.0}} : std::vector<Interval>{};
   const double r = obstacles.radius_m();
-  // The visibility graph's outline (visibility_graph.cpp) circumscribes the corner arcs: a
-  // point between an arc and its outline cannot see the graph, so it counts as blocked too.
+  // The visibility graph's outline (visibility_graph.cpp) circumscribes the corner arcs;
+  // the slivers between arcs and outline count as blocked too. The graph links points there
+  // now; the slivers stay blocked all the same: dropping them would change the raster and
+  // patrol paths (campus-detours' trajectory) to cover at most 0.08 r more at a corner.
   const double reach_m = r * (1.0 + 1e-6) + 1e-9;
   const Eigen::Vector2d lo = a.cwiseMin(b).array() - 2.0 * reach_m;
   const Eigen::Vector2d hi = a.cwiseMax(b).array() + 2.0 * reach_m;
