@@ -153,5 +153,38 @@ TEST(PathPlanner, from_the_sliver_down_the_side_it_leaves_by_the_corner_over_it)
   EXPECT_NEAR((w - s).norm(), 0.5 / std::cos(M_PI / 8) - 0.52, 1e-6);
 }
 
+TEST(PathPlanner, two_corners_in_each_others_slivers_are_joined_through_the_gap) {
+  // Square A (-1, -1)-(1, 1) and a square B placed so that A's outline corner wA at 22.5
+  // degrees about (1, 1) lies 0.52 m from B's lower-left corner c, at 202.5 degrees about c:
+  // B's outline corner vB there is wA's mirror, 0.52 m from A's corner, and each lies in the
+  // other's sliver (free, inside the other's outline). The corners (1, 1) and c are 1.061 m
+  // apart, the robot 1 m wide: the way through the gap runs by the edge wA-vB, which the
+  // tangent test alone dropped (each end sees the other from inside its outline), leaving
+  // the long way round a square.
+  const double r = 0.5, t = std::tan(M_PI / 8);
+  const double r_graph = r * (1 + 1e-6) + 1e-9, reach_m = r_graph / std::cos(M_PI / 8);
+  const Eigen::Vector2d u(std::cos(M_PI / 8), std::sin(M_PI / 8));
+  const Eigen::Vector2d wA = Eigen::Vector2d(1, 1) + reach_m * u;
+  const Eigen::Vector2d c = wA + 0.52 * u;
+  const PathPlanner planner(
+      ObstacleSet({box(-1, -1, 1, 1), box(c.x(), c.y(), c.x() + 2, c.y() + 2)}, r));
+  const Eigen::Vector2d vB = c - reach_m * u;                         // = (1, 1) + 0.52 u
+  const Eigen::Vector2d a_top(1 + r_graph * t, 1 + r_graph);          // A's corner at 67.5 degrees
+  const Eigen::Vector2d b_low(c.x() - r_graph * t, c.y() - r_graph);  // B's at 247.5
+  const Eigen::Vector2d s(-0.5, 2.5), g(3, 0);
+  // s round A's corner (1, 1) by its outline, through the gap, round B's corner c.
+  const double expected_m = (a_top - s).norm() + 2 * r_graph * t + (reach_m - 0.52) +
+                            2 * r_graph * t + (g - b_low).norm();
+  EXPECT_NEAR((vB - wA).norm(), reach_m - 0.52, 1e-12);
+  EXPECT_NEAR(expected_m, 4.3531, 1e-4);
+  EXPECT_NEAR((c - Eigen::Vector2d(1, 1)).norm(), 1.0612, 1e-4);
+  const auto path = planner.plan(s, g);
+  ASSERT_TRUE(path);
+  EXPECT_NEAR(polyline_length_m(*path), expected_m, 1e-9);
+  ASSERT_EQ(path->size(), 6u);
+  EXPECT_NEAR(((*path)[2] - wA).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(((*path)[3] - vB).norm(), 0.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace tcf::environment
