@@ -3,8 +3,8 @@
 // patrol edge keeps when it crosses an obstacle. A point is blocked inside a polygon or
 // closer than radius_m to it (exact, like ObstacleSet::free), and also inside the outline
 // the planner's visibility graph goes around (inflate(), arcs circumscribed: at most
-// r (1 / cos 22.5 deg - 1) = 0.08 r more at the corners), as before the graph could link
-// points there (kept so the task paths stay as they were).
+// r (1 / cos 22.5 deg - 1) = 0.08 r more at the corners): a rule from before the graph
+// could link points there, kept so that the task paths stay as they were.
 #include <utility>
 #include <vector>
 
