@@ -62,6 +62,7 @@ seed_all() {
   seed fuzz_jsonl "$repo"/docs/benchmarks/*/*.jsonl "$repo"/tests/fuzz/seeds/jsonl/*
   seed fuzz_recording "$repo"/tests/fuzz/seeds/recording/*
   seed fuzz_occupancy_map "$repo"/tests/fuzz/seeds/occupancy_map/*
+  seed fuzz_trajectory "$repo"/tests/fuzz/seeds/trajectory/*
   # Each shipped map YAML, a NUL, its image.
   dir="$build/corpus/fuzz_occupancy_map"
   for map in "$repo"/configs/maps/*.yaml; do

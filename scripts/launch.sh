@@ -30,6 +30,8 @@
 # --rate-hz R          at most R sim steps per second (default: as fast as possible)
 # --max-steps N        the sim stops after N steps (benchmarks; the mission then ends
 #                      incomplete, exit 1)
+# --compact-trajectory DIR/trajectory.tcft instead of trajectory.jsonl: the same lines
+#                      (`tcf trajectory cat`) in about 3 % of the size, for large fleets
 # --no-respawn         do not restart a coordinator that dies (default: up to 3 restarts;
 #                      the new one resumes the mission from DDS and its journal)
 # --coordinator-first  start the coordinator before the agents (default: after)
@@ -111,6 +113,7 @@ while [ $# -gt 0 ]; do
     --no-respawn) respawn=0; shift ;;
     --rate-hz) sim_extra+=(--rate-hz "${2:?--rate-hz needs a value}"); shift 2 ;;
     --max-steps) sim_extra+=(--max-steps "${2:?--max-steps needs a value}"); shift 2 ;;
+    --compact-trajectory) sim_extra+=(--trajectory-format compact); shift ;;
     --coordinator-first) coordinator_first=1; shift ;;
     --agents-per-process) agents_per_process="${2:?--agents-per-process needs a value}"; shift 2 ;;
     --per-robot-lockstep) per_robot_lockstep=1; shift ;;
@@ -151,7 +154,7 @@ name="$(basename "$scenario")"
 name="${name%.*}"
 [ -n "$out" ] || out="$repo/out/$name"
 mkdir -p "$out/logs"
-rm -f "$out/report.json" "$out/trajectory.jsonl" "$out/mission.mcap" "$out/pids" "$out/dds/agents.xml"
+rm -f "$out/report.json" "$out/trajectory.jsonl" "$out/trajectory.tcft" "$out/mission.mcap" "$out/pids" "$out/dds/agents.xml"
 
 pids=()
 wait_for_exit() {  # tenths of a second at most: returns once none of pids is alive

@@ -32,7 +32,13 @@ int main(int argc, char** argv) {
   std::uint64_t camera_seed = 7;
   app.add_option("--scenario", scenario_path, "Scenario YAML, or thesis CSV task list")->required();
   app.add_option("--robots-csv", robots_csv, "Robots CSV (Table A.4) when --scenario is a CSV");
-  app.add_option("--out", out_dir, "Folder for trajectory.jsonl")->capture_default_str();
+  app.add_option("--out", out_dir, "Folder for the trajectory log")->capture_default_str();
+  std::string trajectory_format = "jsonl";
+  app.add_option("--trajectory-format", trajectory_format,
+                 "Trajectory log: jsonl (trajectory.jsonl) or compact (trajectory.tcft, the same "
+                 "lines by `tcf trajectory cat`; for large fleets)")
+      ->check(CLI::IsMember({"jsonl", "compact"}))
+      ->capture_default_str();
   app.add_option("--dt", dt_s, "Step length in seconds")
       ->check(CLI::Range(1e-4, 10.0))
       ->capture_default_str();
@@ -84,7 +90,10 @@ int main(int argc, char** argv) {
     params.holds = tcf::sim::hold_schedule(scenario, failures);
     std::filesystem::create_directories(out_dir);
     tcf::sim::World world(scenario, dt_s);
-    tcf::sim::TrajectoryLog log(std::filesystem::path(out_dir) / "trajectory.jsonl");
+    const auto format = trajectory_format == "compact" ? tcf::sim::TrajectoryFormat::kCompact
+                                                       : tcf::sim::TrajectoryFormat::kJsonLines;
+    tcf::sim::TrajectoryLog log(
+        std::filesystem::path(out_dir) / tcf::sim::trajectory_file_name(format), format, dt_s);
     tcf::dds::Participant participant(dds, "sim");
     const std::vector<tcf::Poi> pois =
         pois_path.empty() ? scenario.pois : tcf::perception::load_ground_truth_pois(pois_path);

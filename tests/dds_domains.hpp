@@ -45,6 +45,8 @@
   X(kEnvironmentCampus, 176)                                     \
   X(kEnvironmentCampusDetours, 177)                              \
   X(kEnvironmentWarehouseFail, 183)                              \
+  /* tests/trajectory/CMakeLists.txt (compact_mission_test.sh) */ \
+  X(kCompactTrajectory, 184)                                     \
   /* tests/fleet/CMakeLists.txt (launch.sh bad input) */         \
   X(kLaunchBadAgentFlag, 178)                                    \
   X(kLaunchBadSimFlag, 179)                                      \

@@ -1,29 +1,49 @@
 #include "sim/world/trajectory_log.hpp"
 
-#include <fmt/format.h>
-
-#include <iterator>
-
 #include "common/core/error.hpp"
 
 namespace tcf::sim {
 namespace {
-// JSON string with the few escapes a reason text can need.
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      out += ' ';
-      continue;
-    }
-    out += c;
+void fill(trajectory::StepRecord& record, const World& world,
+          std::span<const AgentReport> reports) {
+  record.step = world.step();
+  record.t_s = world.time_s();
+  record.end_reason.reset();
+  const auto& bodies = world.bodies();
+  record.robots.resize(bodies.size());
+  const AgentReport empty;
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const Body& b = bodies[i];
+    const auto& s = b.state;
+    const AgentReport& report = i < reports.size() ? reports[i] : empty;
+    trajectory::RobotRecord& r = record.robots[i];
+    r.id = b.id;
+    r.x_m = s.position_m.x();
+    r.y_m = s.position_m.y();
+    r.z_m = s.position_m.z();
+    r.yaw_rad = s.yaw_rad;
+    r.vx_mps = s.velocity_mps.x();
+    r.vy_mps = s.velocity_mps.y();
+    r.vz_mps = s.velocity_mps.z();
+    r.wz_radps = s.yaw_rate_radps;
+    r.task_id = report.task_id;
+    r.phase = trajectory::phase_from_name(report.phase);
+    r.lost = b.lost;
+    r.done_now = report.done_now;
   }
-  return out + "\"";
 }
 }  // namespace
 
-TrajectoryLog::TrajectoryLog(const std::filesystem::path& path) {
+const char* trajectory_file_name(TrajectoryFormat format) {
+  return format == TrajectoryFormat::kCompact ? "trajectory.tcft" : "trajectory.jsonl";
+}
+
+TrajectoryLog::TrajectoryLog(const std::filesystem::path& path, TrajectoryFormat format,
+                             double dt_s) {
+  if (format == TrajectoryFormat::kCompact) {
+    compact_ = std::make_unique<trajectory::CompactTrajectoryWriter>(path, dt_s);
+    return;
+  }
   file_ = std::fopen(path.c_str(), "w");
   if (file_ == nullptr) throw InputError(path.string() + ": cannot create trajectory log");
 }
@@ -32,47 +52,28 @@ TrajectoryLog::~TrajectoryLog() {
   if (file_ != nullptr) std::fclose(file_);
 }
 
-void TrajectoryLog::write_robots(std::string& line, const World& world,
-                                 std::span<const AgentReport> reports) {
-  auto out = std::back_inserter(line);
-  line += "\"robots\":[";
-  const auto& bodies = world.bodies();
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
-    const Body& b = bodies[i];
-    const auto& s = b.state;
-    const AgentReport empty;
-    const AgentReport& report = i < reports.size() ? reports[i] : empty;
-    if (i > 0) line += ',';
-    fmt::format_to(out,
-                   "{{\"id\":{},\"x\":{},\"y\":{},\"z\":{},\"yaw\":{},\"vx\":{},\"vy\":{},"
-                   "\"vz\":{},\"wz\":{},\"task\":{},\"phase\":\"{}\",\"lost\":{},\"done\":[",
-                   b.id, s.position_m.x(), s.position_m.y(), s.position_m.z(), s.yaw_rad,
-                   s.velocity_mps.x(), s.velocity_mps.y(), s.velocity_mps.z(), s.yaw_rate_radps,
-                   report.task_id, report.phase, b.lost ? "true" : "false");
-    for (std::size_t d = 0; d < report.done_now.size(); ++d) {
-      if (d > 0) line += ',';
-      fmt::format_to(out, "{}", report.done_now[d]);
-    }
-    line += "]}";
+void TrajectoryLog::write(const trajectory::StepRecord& step) {
+  if (compact_) {
+    compact_->write(step);
+    return;
   }
-  line += ']';
+  line_.clear();
+  trajectory::append_json_line(line_, step);
+  std::fwrite(line_.data(), 1, line_.size(), file_);
 }
 
 void TrajectoryLog::write_step(const World& world, std::span<const AgentReport> reports) {
-  std::string line = fmt::format("{{\"step\":{},\"t\":{},", world.step(), world.time_s());
-  write_robots(line, world, reports);
-  line += "}\n";
-  std::fwrite(line.data(), 1, line.size(), file_);
+  fill(record_, world, reports);
+  write(record_);
 }
 
 void TrajectoryLog::write_end(const World& world, std::span<const AgentReport> reports,
                               const std::string& reason) {
-  std::string line = fmt::format("{{\"step\":{},\"t\":{},\"end\":{},", world.step(), world.time_s(),
-                                 quoted(reason));
-  write_robots(line, world, reports);
-  line += "}\n";
-  std::fwrite(line.data(), 1, line.size(), file_);
-  std::fflush(file_);
+  fill(record_, world, reports);
+  record_.end_reason = reason;
+  write(record_);
+  if (compact_) compact_->flush();
+  if (file_ != nullptr) std::fflush(file_);
 }
 
 }  // namespace tcf::sim

@@ -1,15 +1,16 @@
 #pragma once
-// The sim's trajectory log, one JSON object per line and step (trajectory.jsonl):
-//   {"step":k,"t":k*dt,"robots":[{"id","x","y","z","yaw","vx","vy","vz","wz","task",
-//    "phase","lost","done":[task ids this robot reported done at step k]}...]}
-// and a last line {"step":K,"t":..,"end":"<reason>","robots":[...]}. Numbers are printed
-// in shortest round-trip form, so equal runs give byte-identical files.
+// The sim's trajectory log: one record per step (common/trajectory/trajectory_step.hpp),
+// as JSON lines (trajectory.jsonl, the reference text) or in the compact form
+// (trajectory.tcft, common/trajectory/compact_trajectory_file.hpp) that `tcf trajectory cat`
+// expands to the same bytes.
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "common/trajectory/compact_trajectory_file.hpp"
 #include "sim/world/world.hpp"
 
 namespace tcf::sim {
@@ -21,10 +22,16 @@ struct AgentReport {
   std::vector<int> done_now;   ///< tasks it reported done at this step
 };
 
+enum class TrajectoryFormat { kJsonLines, kCompact };
+
+/// The file name of the log in its format: trajectory.jsonl or trajectory.tcft.
+const char* trajectory_file_name(TrajectoryFormat format);
+
 class TrajectoryLog {
  public:
   /// Creates (truncates) the file; throws tcf::InputError naming it if that fails.
-  explicit TrajectoryLog(const std::filesystem::path& path);
+  explicit TrajectoryLog(const std::filesystem::path& path,
+                         TrajectoryFormat format = TrajectoryFormat::kJsonLines, double dt_s = 0.1);
   ~TrajectoryLog();
   TrajectoryLog(const TrajectoryLog&) = delete;
   TrajectoryLog& operator=(const TrajectoryLog&) = delete;
@@ -36,8 +43,11 @@ class TrajectoryLog {
                  const std::string& reason);
 
  private:
-  void write_robots(std::string& line, const World& world, std::span<const AgentReport> reports);
-  std::FILE* file_ = nullptr;
+  void write(const trajectory::StepRecord& step);
+  std::FILE* file_ = nullptr;  // JSON lines
+  std::unique_ptr<trajectory::CompactTrajectoryWriter> compact_;
+  trajectory::StepRecord record_;  // reused: its robots' vectors keep their capacity
+  std::string line_;
 };
 
 }  // namespace tcf::sim
