@@ -4,7 +4,7 @@
 // read each other's truth and commands. Each constant is defined once in the list below;
 // the static_asserts fail the build when two ids are equal or one is beyond the --domain
 // range (Cyclone's port mapping, 7400 + 250 id, reaches id 230 at most). A new test adds
-// its constant here. Domains 178 and 179 are passed in tests/fleet/CMakeLists.txt.
+// its constant here. Domains 178 and 179 are passed in tests/fleet/CMakeLists.txt, 30 in tests/chaos.
 #include <cstddef>
 #include <iterator>
 
@@ -45,6 +45,8 @@
   X(kEnvironmentCampus, 176)                                     \
   X(kEnvironmentCampusDetours, 177)                              \
   X(kEnvironmentWarehouseFail, 183)                              \
+  /* tests/chaos/CMakeLists.txt (scripts/chaos.sh) */            \
+  X(kChaosShort, 30)                                             \
   /* tests/fleet/CMakeLists.txt (launch.sh bad input) */         \
   X(kLaunchBadAgentFlag, 178)                                    \
   X(kLaunchBadSimFlag, 179)                                      \
