@@ -4,7 +4,8 @@
 // read each other's truth and commands. Each constant is defined once in the list below;
 // the static_asserts fail the build when two ids are equal or one is beyond the --domain
 // range (Cyclone's port mapping, 7400 + 250 id, reaches id 230 at most). A new test adds
-// its constant here. Domains 178 and 179 are passed in tests/fleet/CMakeLists.txt, 30 in tests/chaos.
+// its constant here. Domains 178 and 179 are passed in tests/fleet/CMakeLists.txt,
+// 30 in tests/chaos, 184 in tests/trajectory.
 #include <cstddef>
 #include <iterator>
 
