@@ -5,7 +5,6 @@ add_library(tcf_motion
   global_route.cpp
   kd_tree.cpp
   linear_program.cpp
-  orca.cpp
   obstacle_set.cpp
   orca_obstacle.cpp
   roadmap.cpp

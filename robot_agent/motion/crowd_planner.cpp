@@ -41,10 +41,8 @@ double CrowdPlanner::planning_radius(const AgentParams& params) const {
   return params.radius_m + (ddr ? params_crowd_.ddr_tracking_error_m : 0.0);
 }
 
-std::size_t CrowdPlanner::at(int id) const {
-  if (id < 0 || id >= size())
-    throw std::out_of_range("CrowdPlanner: no agent " + std::to_string(id));
-  return static_cast<std::size_t>(id);
+void CrowdPlanner::throw_no_agent(int id) {
+  throw std::out_of_range("CrowdPlanner: no agent " + std::to_string(id));
 }
 
 void CrowdPlanner::set_radius(int id, double radius_m) {

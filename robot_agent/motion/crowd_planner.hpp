@@ -144,7 +144,13 @@ class CrowdPlanner {
     std::vector<int> leaves;        ///< candidate k-d tree leaves of the current work item
     KdTree::Candidates candidates;  ///< their points
   };
-  std::size_t at(int id) const;
+  /// Inline: the steering calls position() and set_preferred_velocity() for every agent
+  /// every step.
+  std::size_t at(int id) const {
+    if (id < 0 || id >= size()) throw_no_agent(id);
+    return static_cast<std::size_t>(id);
+  }
+  [[noreturn]] static void throw_no_agent(int id);
   /// R_i as the planners keep it clear (Body::radius).
   double planning_radius(const AgentParams& params) const;
   void prepare();

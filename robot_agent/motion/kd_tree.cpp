@@ -14,6 +14,10 @@ double worst_of(const KdTree::Neighbor* out, int k, int& worst) {
   }
   return out[worst].dist_sq;
 }
+// The order of sort_neighbors: by distance, then index.
+bool precedes(const KdTree::Neighbor& a, const KdTree::Neighbor& b) {
+  return a.dist_sq < b.dist_sq || (a.dist_sq == b.dist_sq && a.index < b.index);
+}
 }  // namespace
 
 KdTree::Box KdTree::bounds(const int* begin, const int* end,
@@ -221,19 +225,25 @@ int KdTree::nearest_in(std::span<const int> leaves, const Eigen::Vector2d& query
 }
 
 void KdTree::gather(std::span<const int> leaves, Candidates& out) const {
-  out.x.clear();
-  out.y.clear();
-  out.slot.clear();
+  std::size_t n = 0;
   for (const int l : leaves) {
     const Leaf& leaf = leaves_[static_cast<std::size_t>(l)];
-    for (int i = leaf.begin; i < leaf.end; ++i) {
-      out.x.push_back(xs_[static_cast<std::size_t>(i)]);
-      out.y.push_back(ys_[static_cast<std::size_t>(i)]);
-      out.slot.push_back(i);
+    n += static_cast<std::size_t>(leaf.end - leaf.begin);
+  }
+  out.x.resize(n);
+  out.y.resize(n);
+  out.slot.resize(n);
+  out.dist_sq.resize(n);
+  out.pick.resize(n);
+  std::size_t j = 0;
+  for (const int l : leaves) {
+    const Leaf& leaf = leaves_[static_cast<std::size_t>(l)];
+    for (int i = leaf.begin; i < leaf.end; ++i, ++j) {
+      out.x[j] = xs_[static_cast<std::size_t>(i)];
+      out.y[j] = ys_[static_cast<std::size_t>(i)];
+      out.slot[j] = i;
     }
   }
-  out.dist_sq.resize(out.x.size());
-  out.pick.resize(out.x.size());
 }
 
 int KdTree::nearest_among(Candidates& c, const Eigen::Vector2d& query, int self, double radius_m,
@@ -257,22 +267,19 @@ int KdTree::nearest_among(Candidates& c, const Eigen::Vector2d& query, int self,
     pick[m] = static_cast<int>(j);
     m += static_cast<std::size_t>((d2s[j] < r2) & (c.slot[j] != self_slot));
   }
-  double bound = r2;
-  int count = 0, worst = 0;
-  for (std::size_t p = 0; p < m; ++p) {  // scan_leaf's rule, in the same order
+  // The k least by (distance, index), kept sorted by insertion: the same neighbours in the
+  // same order as scan_leaf's k-best rule followed by sort_neighbors (they differ only when
+  // two candidates at exactly the k-th distance compete for the last place: this keeps the
+  // lower index, that the first scanned), without re-scanning for the farthest kept one.
+  int count = 0;
+  for (std::size_t p = 0; p < m; ++p) {
     const auto j = static_cast<std::size_t>(pick[p]);
-    const double d2 = d2s[j];
-    if (d2 >= bound) continue;
-    const int idx = index_[static_cast<std::size_t>(c.slot[j])];
-    if (count < max_k) {
-      out[count++] = {d2, idx};
-      if (count == max_k) bound = worst_of(out, max_k, worst);
-    } else {
-      out[worst] = {d2, idx};
-      bound = worst_of(out, max_k, worst);
-    }
+    const Neighbor x{d2s[j], index_[static_cast<std::size_t>(c.slot[j])]};
+    if (count == max_k && !precedes(x, out[count - 1])) continue;
+    int q = count < max_k ? count++ : count - 1;
+    for (; q > 0 && precedes(x, out[q - 1]); --q) out[q] = out[q - 1];
+    out[q] = x;
   }
-  sort_neighbors(out, count);
   return count;
 }
 

@@ -58,8 +58,10 @@ class KdTree {
   };
   /// Fills `out` with the points of `leaves` (as from leaf_candidates).
   void gather(std::span<const int> leaves, Candidates& out) const;
-  /// nearest_in() over gathered points: the same result, neighbour for neighbour (same scan
-  /// order, same k-best rule; a leaf nearest_in() skips holds no point within its bound).
+  /// The up to max_k points of `candidates` nearest to `query` (distance < radius_m, not
+  /// `self`), the least by (distance, index), sorted so: nearest_in()'s result, neighbour for
+  /// neighbour, unless two points at exactly the k-th distance compete for the last place
+  /// (nearest_in keeps the one it scanned first, this the lower index).
   int nearest_among(Candidates& candidates, const Eigen::Vector2d& query, int self, double radius_m,
                     int max_k, Neighbor* out) const;
 

@@ -70,11 +70,13 @@ std::size_t solve_lp2(std::span<const HalfPlane> lines, double radius,
 void solve_lp3(std::span<const HalfPlane> lines, std::size_t hard_count, std::size_t begin,
                double radius, Eigen::Vector2d& result, std::vector<HalfPlane>& scratch) {
   double distance = 0.0;
+  // The hard lines head every sub-problem and solve_lp2 leaves them unchanged: copied once.
+  scratch.assign(lines.begin(), lines.begin() + static_cast<std::ptrdiff_t>(hard_count));
   for (std::size_t i = begin; i < lines.size(); ++i) {
     if (det2(lines[i].direction, lines[i].point - result) <= distance) continue;
     // Violated by more than the current worst: optimise along line i, projecting the other
     // soft lines onto it (their bisectors with line i).
-    scratch.assign(lines.begin(), lines.begin() + static_cast<std::ptrdiff_t>(hard_count));
+    scratch.resize(hard_count);
     for (std::size_t j = hard_count; j < i; ++j) {
       HalfPlane projected;
       const double determinant = det2(lines[i].direction, lines[j].direction);

@@ -38,12 +38,15 @@ int ObstacleSet::add(std::span<const Eigen::Vector2d> vertices_ccw) {
                                  vertices_ccw[(i + 1) % n]) >= 0.0;
     vertices_.push_back(v);
   }
+  polygon_first_.push_back(first);
   dirty_ = true;
   return first;
 }
 
 void ObstacleSet::clear() {
   vertices_.clear();
+  polygon_first_.clear();
+  boxes_.clear();
   nodes_.clear();
   root_ = -1;
   dirty_ = false;
@@ -55,7 +58,54 @@ void ObstacleSet::process() {
   for (std::size_t i = 0; i < edges.size(); ++i) edges[i] = static_cast<int>(i);
   nodes_.reserve(2 * edges.size());
   root_ = build(edges);
+  fill_nodes();
+  make_boxes();
   dirty_ = false;
+}
+
+void ObstacleSet::fill_nodes() {
+  for (Node& node : nodes_) {
+    const ObstacleVertex& v1 = vertices_[static_cast<std::size_t>(node.vertex)];
+    node.q1 = v1.point;
+    node.q2 = vertices_[static_cast<std::size_t>(v1.next)].point;
+    node.edge = node.q2 - node.q1;
+    node.edge_sq = node.edge.squaredNorm();
+    node.inv_edge_sq = 1.0 / node.edge_sq;
+  }
+}
+
+void ObstacleSet::make_boxes() {
+  // Over every vertex of each ring, the split points of the partition included.
+  boxes_.clear();
+  const bool each = polygon_first_.size() <= kBoxedPolygons;
+  for (const int first : polygon_first_) {
+    if (each || boxes_.empty()) {
+      const Eigen::Vector2d& p = vertices_[static_cast<std::size_t>(first)].point;
+      boxes_.push_back({p.x(), p.x(), p.y(), p.y()});
+    }
+    Box& b = boxes_.back();
+    int v = first;
+    do {
+      const Eigen::Vector2d& p = vertices_[static_cast<std::size_t>(v)].point;
+      b.min_x = std::min(b.min_x, p.x());
+      b.max_x = std::max(b.max_x, p.x());
+      b.min_y = std::min(b.min_y, p.y());
+      b.max_y = std::max(b.max_y, p.y());
+      v = vertices_[static_cast<std::size_t>(v)].next;
+    } while (v != first);
+  }
+}
+
+bool ObstacleSet::any_box_in_range(const Eigen::Vector2d& point, double range_sq) const {
+  // An edge lies in its polygon's box, so it is no nearer than the box; the margin (1e-9
+  // relative, about 1e-7 m^2 at 12 m) dwarfs the rounding of both distances (1e-12 m^2).
+  const double limit = range_sq + 1e-9 * (range_sq + 1.0);
+  for (const Box& b : boxes_) {
+    const double dx = std::max(0.0, std::max(b.min_x - point.x(), point.x() - b.max_x));
+    const double dy = std::max(0.0, std::max(b.min_y - point.y(), point.y() - b.max_y));
+    if (dx * dx + dy * dy < limit) return true;
+  }
+  return false;
 }
 
 int ObstacleSet::build(const std::vector<int>& edges) {
@@ -127,7 +177,8 @@ int ObstacleSet::build(const std::vector<int>& edges) {
     }
   }
   const int node = static_cast<int>(nodes_.size());
-  nodes_.push_back({split, -1, -1});
+  nodes_.push_back({});
+  nodes_.back().vertex = split;
   const int l = build(left_edges);
   const int r = build(right_edges);
   nodes_[static_cast<std::size_t>(node)].left = l;
@@ -138,20 +189,19 @@ int ObstacleSet::build(const std::vector<int>& edges) {
 void ObstacleSet::neighbors(const Eigen::Vector2d& point, double range_sq,
                             std::vector<Neighbor>& out) const {
   out.clear();
-  if (root_ >= 0) query(root_, point, range_sq, out);
+  if (root_ >= 0 && any_box_in_range(point, range_sq)) query(root_, point, range_sq, out);
 }
 
 void ObstacleSet::query(int node_index, const Eigen::Vector2d& p, double range_sq,
                         std::vector<Neighbor>& out) const {
   if (node_index < 0) return;
   const Node& node = nodes_[static_cast<std::size_t>(node_index)];
-  const ObstacleVertex& v1 = vertices_[static_cast<std::size_t>(node.vertex)];
-  const Eigen::Vector2d& q1 = v1.point;
-  const Eigen::Vector2d& q2 = vertices_[static_cast<std::size_t>(v1.next)].point;
-  const double side = left_of(q1, q2, p);
+  const Eigen::Vector2d& q1 = node.q1;
+  const Eigen::Vector2d& q2 = node.q2;
+  const Eigen::Vector2d& edge = node.edge;
+  const double side = det2(q1 - p, edge);  // left_of(q1, q2, p)
   query(side >= 0.0 ? node.left : node.right, p, range_sq, out);
-  const Eigen::Vector2d edge = q2 - q1;
-  const double edge_sq = edge.squaredNorm();
+  const double edge_sq = node.edge_sq;
   if (side * side / edge_sq >= range_sq) return;  // the far side is out of range
   if (side < 0.0) {
     // Outside this edge (right of it), so it can be seen: keep it if the segment is in range.
@@ -171,38 +221,39 @@ void ObstacleSet::query(int node_index, const Eigen::Vector2d& p, double range_s
 
 bool ObstacleSet::visible(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                           double radius_m) const {
-  return visible(root_, a, b, radius_m * radius_m);
+  const Eigen::Vector2d ab = b - a;
+  const Sweep sweep{a, b, ab, 1.0 / ab.squaredNorm(), radius_m * radius_m};
+  return visible(root_, sweep);
 }
 
-bool ObstacleSet::visible(int node_index, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                          double r_sq) const {
+bool ObstacleSet::visible(int node_index, const Sweep& w) const {
   if (node_index < 0) return true;
   const Node& node = nodes_[static_cast<std::size_t>(node_index)];
-  const ObstacleVertex& v1 = vertices_[static_cast<std::size_t>(node.vertex)];
-  const Eigen::Vector2d& q1 = v1.point;
-  const Eigen::Vector2d& q2 = vertices_[static_cast<std::size_t>(v1.next)].point;
-  const double a_left = left_of(q1, q2, a);
-  const double b_left = left_of(q1, q2, b);
-  const double inv_edge_sq = 1.0 / (q2 - q1).squaredNorm();
+  const Eigen::Vector2d& q1 = node.q1;
+  const Eigen::Vector2d& q2 = node.q2;
+  const double a_left = det2(q1 - w.a, node.edge);  // left_of(q1, q2, a)
+  const double b_left = det2(q1 - w.b, node.edge);
+  const double inv_edge_sq = node.inv_edge_sq;
+  const double r_sq = w.r_sq;
   const bool clear_of_line =
       a_left * a_left * inv_edge_sq >= r_sq && b_left * b_left * inv_edge_sq >= r_sq;
   if (a_left >= 0.0 && b_left >= 0.0) {
-    return visible(node.left, a, b, r_sq) && (clear_of_line || visible(node.right, a, b, r_sq));
+    return visible(node.left, w) && (clear_of_line || visible(node.right, w));
   }
   if (a_left <= 0.0 && b_left <= 0.0) {
-    return visible(node.right, a, b, r_sq) && (clear_of_line || visible(node.left, a, b, r_sq));
+    return visible(node.right, w) && (clear_of_line || visible(node.left, w));
   }
   if (a_left >= 0.0 && b_left <= 0.0) {
     // Leaving through the edge's line from its inside: it cannot block.
-    return visible(node.left, a, b, r_sq) && visible(node.right, a, b, r_sq);
+    return visible(node.left, w) && visible(node.right, w);
   }
   // Entering from outside: blocked unless the edge lies entirely to one side of the segment's
   // line, farther than the radius.
-  const double e1 = left_of(a, b, q1);
-  const double e2 = left_of(a, b, q2);
-  const double inv_q_sq = 1.0 / (b - a).squaredNorm();
+  const double e1 = det2(w.a - q1, w.ab);  // left_of(a, b, q1)
+  const double e2 = det2(w.a - q2, w.ab);
+  const double inv_q_sq = w.inv_ab_sq;
   return e1 * e2 >= 0.0 && e1 * e1 * inv_q_sq > r_sq && e2 * e2 * inv_q_sq > r_sq &&
-         visible(node.left, a, b, r_sq) && visible(node.right, a, b, r_sq);
+         visible(node.left, w) && visible(node.right, w);
 }
 
 double polygon_distance(std::span<const Eigen::Vector2d> polygon, const Eigen::Vector2d& p) {

@@ -55,15 +55,38 @@ class ObstacleSet {
   bool visible(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double radius_m) const;
 
  private:
+  /// A partition node with its splitting edge copied in (q1 -> q2, |q2 - q1|^2 and its
+  /// inverse), so a query reads one node instead of two vertices and divides less.
   struct Node {
+    Eigen::Vector2d q1 = Eigen::Vector2d::Zero(), q2 = Eigen::Vector2d::Zero();
+    Eigen::Vector2d edge = Eigen::Vector2d::Zero();  ///< q2 - q1
+    double edge_sq = 0.0, inv_edge_sq = 0.0;
     int vertex = -1, left = -1, right = -1;
   };
+  struct Box {
+    double min_x, max_x, min_y, max_y;
+  };
+  /// Up to this many polygons the range query first tests their boxes (most agents are out
+  /// of range of all of them); more share one box.
+  static constexpr std::size_t kBoxedPolygons = 8;
   int build(const std::vector<int>& edges);
+  void fill_nodes();
+  void make_boxes();
+  /// Can any edge be closer than sqrt(range_sq) to point? false only when every box is
+  /// farther by a margin far above rounding, so the partition query would find nothing.
+  bool any_box_in_range(const Eigen::Vector2d& point, double range_sq) const;
   void query(int node, const Eigen::Vector2d& point, double range_sq,
              std::vector<Neighbor>& out) const;
-  bool visible(int node, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double r_sq) const;
+  /// A visibility query: a disc of squared radius r_sq moving from a to b (ab = b - a).
+  struct Sweep {
+    Eigen::Vector2d a, b, ab;
+    double inv_ab_sq, r_sq;
+  };
+  bool visible(int node, const Sweep& sweep) const;
 
   std::vector<ObstacleVertex> vertices_;
+  std::vector<int> polygon_first_;  ///< first vertex of each added polygon
+  std::vector<Box> boxes_;          ///< of each polygon (<= kBoxedPolygons), else of all
   std::vector<Node> nodes_;
   int root_ = -1;
   bool dirty_ = false;

@@ -3,6 +3,7 @@
 // 2011): for each neighbour, the half-plane of velocities that avoids it for the time horizon
 // tau, given that the neighbour takes `responsibility` 1 - r of the avoidance.
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 
 #include "robot_agent/motion/linear_program.hpp"
@@ -82,8 +83,21 @@ inline HalfPlane orca_half_plane(const OrcaNeighbor& neighbor,
 /// If both agents of a pair meet it, their distance along p^ shrinks by at most g over the
 /// step, so they cannot overlap by the end of it. v = 0 meets every cooperative barrier, so
 /// the hard set is never empty. Returns false if the barrier cannot bind (bound >= max_speed).
-bool step_barrier(const Eigen::Vector2d& relative_position_m, double combined_radius_m,
-                  const Eigen::Vector2d& neighbor_velocity_mps, bool cooperative, double share,
-                  double dt_s, double max_speed_mps, HalfPlane& out);
+/// Inline: it runs for every neighbour within reach of every agent every step.
+inline bool step_barrier(const Eigen::Vector2d& relative_position_m, double combined_radius_m,
+                         const Eigen::Vector2d& neighbor_velocity_mps, bool cooperative,
+                         double share, double dt_s, double max_speed_mps, HalfPlane& out) {
+  constexpr double kMargin_m = 1e-6;  // absorbs rounding so touching never reads as overlap
+  const double dist = relative_position_m.norm();
+  if (dist <= 0.0) return false;
+  const Eigen::Vector2d unit = relative_position_m / dist;
+  const double gap = std::max(0.0, dist - combined_radius_m - kMargin_m);
+  const double bound =
+      cooperative ? share * gap / dt_s : neighbor_velocity_mps.dot(unit) + gap / dt_s;
+  if (bound >= max_speed_mps) return false;
+  out.point = bound * unit;
+  out.direction = Eigen::Vector2d(-unit.y(), unit.x());  // permitted: v . unit <= bound
+  return true;
+}
 
 }  // namespace tcf::motion

@@ -54,8 +54,23 @@ int Roadmap::next_vertex(const Eigen::Vector2d& position_m, int g, const Obstacl
   constexpr double kInf = std::numeric_limits<double>::infinity();
   thread_local std::vector<double> totals;
   totals.resize(vertices_.size());
+  // While computing the totals, keep the first kFirst of that order sorted by insertion: the
+  // visible vertex is usually among them (on Roadmap 2.9 visibility tests per call on
+  // average), so the scans below seldom run.
+  constexpr int kFirst = 4;
+  std::pair<double, int> first[kFirst];
+  int n_first = 0;
   for (int v = 0; v < size(); ++v) {
-    totals[static_cast<std::size_t>(v)] = (vertex(v) - position_m).norm() + distance_to_goal(v, g);
+    const double total = (vertex(v) - position_m).norm() + distance_to_goal(v, g);
+    totals[static_cast<std::size_t>(v)] = total;
+    if (!(total < kInf) || (n_first == kFirst && !(total < first[kFirst - 1].first))) continue;
+    int q = n_first < kFirst ? n_first++ : kFirst - 1;
+    for (; q > 0 && total < first[q - 1].first; --q) first[q] = first[q - 1];
+    first[q] = {total, v};  // v ascending: among equal totals the lower index stays first
+  }
+  for (int k = 0; k < n_first; ++k) {
+    if (obstacles.visible(position_m, vertex(first[k].second), radius_m)) return first[k].second;
+    totals[static_cast<std::size_t>(first[k].second)] = kInf;
   }
   for (;;) {
     int best = -1;

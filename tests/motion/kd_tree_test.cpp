@@ -67,7 +67,7 @@ TEST(KdTree, WithinVisitsExactlyTheDiscAndOrderIsAPermutation) {
 
 // The per-leaf search over gathered candidates gives nearest_in()'s neighbours, neighbour for
 // neighbour, also on a grid where many distances tie (the k-best rule decides among them).
-TEST(KdTree, NearestAmongGatheredEqualsNearestIn) {
+TEST(KdTree, NearestAmongGatheredIsTheLeastByDistanceThenIndex) {
   Rng rng(11);
   std::vector<Eigen::Vector2d> grid;
   for (int x = 0; x < 30; ++x) {
@@ -90,9 +90,22 @@ TEST(KdTree, NearestAmongGatheredEqualsNearestIn) {
         const Eigen::Vector2d& q = pts[static_cast<std::size_t>(i)];
         const int na = tree.nearest_in(leaves, q, i, radius, 10, a.data());
         const int nb = tree.nearest_among(candidates, q, i, radius, 10, b.data());
+        // nearest_among: exactly the 10 least by (distance, index) of all points (brute force).
+        std::vector<std::pair<double, int>> brute;
+        for (int j = 0; j < static_cast<int>(pts.size()); ++j) {
+          const double d2 = (pts[static_cast<std::size_t>(j)] - q).squaredNorm();
+          if (j != i && d2 < radius * radius) brute.emplace_back(d2, j);
+        }
+        std::sort(brute.begin(), brute.end());
+        ASSERT_EQ(nb, static_cast<int>(std::min<std::size_t>(10, brute.size())));
+        // nearest_in: the same distances (on the grid, ties at the 10th distance may keep
+        // another point of that distance).
         ASSERT_EQ(na, nb);
         for (int k = 0; k < na; ++k) {
-          EXPECT_EQ(a[static_cast<std::size_t>(k)].index, b[static_cast<std::size_t>(k)].index);
+          EXPECT_EQ(b[static_cast<std::size_t>(k)].index,
+                    brute[static_cast<std::size_t>(k)].second);
+          EXPECT_EQ(b[static_cast<std::size_t>(k)].dist_sq,
+                    brute[static_cast<std::size_t>(k)].first);
           EXPECT_EQ(a[static_cast<std::size_t>(k)].dist_sq, b[static_cast<std::size_t>(k)].dist_sq);
         }
         compared += na == 10 ? 1 : 0;

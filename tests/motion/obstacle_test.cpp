@@ -2,10 +2,12 @@
 // RVO2's obstacle half-plane in a hand-computed case, the obstacle-clearance measure.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
+#include "common/core/rng.hpp"
 #include "robot_agent/motion/linear_program.hpp"
 #include "robot_agent/motion/obstacle_set.hpp"
 #include "robot_agent/motion/orca_obstacle.hpp"
@@ -78,6 +80,62 @@ TEST(ObstacleSet, VisibilityOfADiscAlongASegment) {
 
 std::vector<V> rect(double x0, double y0, double x1, double y1) {
   return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+// Brute force over every edge piece of the processed set: the distances of the edges within
+// range that `p` lies strictly outside of, ascending (what neighbors() reports).
+std::vector<double> edges_in_range(const ObstacleSet& set, const V& p, double range_sq) {
+  std::vector<double> d;
+  for (int i = 0; i < set.vertex_count(); ++i) {
+    const V& q1 = set.vertex(i).point;
+    const V& q2 = set.vertex(set.vertex(i).next).point;
+    const V edge = q2 - q1;
+    if (det2(q1 - p, edge) >= 0.0) continue;  // p is not right of (outside) the edge
+    const double s = (p - q1).dot(edge) / edge.squaredNorm();
+    const double d_sq = s < 0.0   ? (p - q1).squaredNorm()
+                        : s > 1.0 ? (p - q2).squaredNorm()
+                                  : (p - (q1 + s * edge)).squaredNorm();
+    if (d_sq < range_sq) d.push_back(d_sq);
+  }
+  std::sort(d.begin(), d.end());
+  return d;
+}
+
+TEST(ObstacleSet, NeighboursEqualBruteForceWithAndWithoutPolygonBoxes) {
+  // A few polygons (each tested by its box before the partition is walked) and many (one box
+  // of all): random rectangles, overlapping ones included, queried near and far.
+  Rng rng(7);
+  for (const int polygons : {3, 12}) {
+    ObstacleSet set;
+    for (int k = 0; k < polygons; ++k) {
+      const double x = 40.0 * uniform01(rng) - 20.0, y = 40.0 * uniform01(rng) - 20.0;
+      set.add(rect(x, y, x + 1.0 + 6.0 * uniform01(rng), y + 1.0 + 6.0 * uniform01(rng)));
+    }
+    set.process();
+    int empty = 0, found = 0;
+    std::vector<ObstacleSet::Neighbor> near;
+    for (int q = 0; q < 2000; ++q) {
+      const V p(60.0 * uniform01(rng) - 27.0, 60.0 * uniform01(rng) - 27.0);
+      const double range_sq = 9.0;
+      set.neighbors(p, range_sq, near);
+      const std::vector<double> expected = edges_in_range(set, p, range_sq);
+      ASSERT_EQ(near.size(), expected.size()) << "polygons " << polygons << " query " << q;
+      for (std::size_t k = 0; k < near.size(); ++k) EXPECT_EQ(near[k].dist_sq, expected[k]);
+      (near.empty() ? empty : found) += 1;
+    }
+    EXPECT_GT(empty, 50);
+    EXPECT_GT(found, 50);
+  }
+  // Just inside and just outside 1 m of a square's right face.
+  ObstacleSet square;
+  square.add(kSquare);
+  square.process();
+  std::vector<ObstacleSet::Neighbor> near;
+  square.neighbors(V(2.999999, 1), 1.0, near);
+  ASSERT_EQ(near.size(), 1u);
+  EXPECT_NEAR(near[0].dist_sq, 0.999998, 1e-9);
+  square.neighbors(V(3.000001, 1), 1.0, near);
+  EXPECT_TRUE(near.empty());
 }
 
 TEST(ObstacleSet, PartitionSplitsCrossingEdgesAndQueriesSeeThePieces) {
