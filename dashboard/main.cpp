@@ -26,6 +26,7 @@
 #include "dashboard/foxglove/foxglove_server.hpp"
 #include "dashboard/record/mission_recorder.hpp"
 #include "dashboard/replay_source.hpp"
+#include "dashboard/state/environment_json.hpp"
 #include "dashboard/state/recording.hpp"
 #include "dashboard/state/state_json.hpp"
 #include "dashboard/view_driver.hpp"
@@ -84,6 +85,7 @@ int run(const Flags& flags) {
   std::unique_ptr<tcf::dash::WebServer> web;
   if (!flags.http.empty()) {
     web = std::make_unique<tcf::dash::WebServer>(tcf::dash::parse_http_address(flags.http));
+    web->set_environment(tcf::dash::environment_json(state.environment()).dump());
     std::fprintf(stderr, "[dashboard] web view at %s\n", web->url().c_str());
     if (!flags.port_file.empty()) write_file(flags.port_file, std::to_string(web->port()) + "\n");
   }
@@ -279,7 +281,8 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--scenario", flags.scenario,
-                 "Scenario YAML: POI ground truth and task locations before sequences arrive")
+                 "Scenario YAML: POI ground truth, task locations before sequences arrive, and the "
+                 "obstacles and map the views draw (no topic carries them)")
       ->check(CLI::ExistingFile);
   app.add_option("--state-out", flags.state_out,
                  "On exit, write the final state as JSON in report.json's keys");

@@ -68,8 +68,8 @@ void ViewDriver::update(const DashboardState& state, const std::optional<ReplayP
 
   if (options_.terminal == TerminalMode::kScreen && version != screen_version_ &&
       (force || now - last_screen_ >= period)) {
-    const std::string frame =
-        ansi_frame(render_screen(make_tables(state), screen_size(), steps_per_s(state, now)));
+    const std::string frame = ansi_frame(
+        render_screen_with_map(state, make_tables(state), screen_size(), steps_per_s(state, now)));
     std::fwrite(frame.data(), 1, frame.size(), out_);
     std::fflush(out_);
     screen_version_ = version;

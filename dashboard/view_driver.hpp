@@ -10,6 +10,7 @@
 
 #include "dashboard/state/dashboard_state.hpp"
 #include "dashboard/state/web_frames.hpp"
+#include "dashboard/terminal/terminal_map.hpp"
 #include "dashboard/terminal/terminal_view.hpp"
 #include "dashboard/web/web_server.hpp"
 

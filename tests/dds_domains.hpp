@@ -55,6 +55,7 @@
   X(kPlotRb5, 186)                                               \
   X(kDashboardRb5Pois, 188)                                      \
   X(kDashboardReplanLive, 223)                                   \
+  X(kDashboardCampusPaths, 65)                                   \
   /* tests/online */                                             \
   X(kReplanLost0, 190)                                           \
   X(kReplanLost1, 191)                                           \

@@ -22,6 +22,7 @@ struct MessageTraits;
 
 TCF_DDS_MESSAGE(tcf_msg_RobotAnnounce)
 TCF_DDS_MESSAGE(tcf_msg_RobotState)
+TCF_DDS_MESSAGE(tcf_msg_RobotPath)
 TCF_DDS_MESSAGE(tcf_msg_TaskSequence)
 TCF_DDS_MESSAGE(tcf_msg_TaskStatus)
 TCF_DDS_MESSAGE(tcf_msg_MissionStatus)

@@ -136,6 +136,23 @@ std::optional<std::string> check_sample(const tcf_msg_RobotState& m) {
   return std::nullopt;
 }
 
+std::optional<std::string> check_sample(const tcf_msg_RobotPath& m) {
+  if (m.robot_id < 0) return fmt::format("robot_id: negative ({})", m.robot_id);
+  if (m.plan_id < 0 || m.step < 0 || m.revision < 0) {
+    return fmt::format("plan_id {}, step {} or revision {} negative", m.plan_id, m.step,
+                       m.revision);
+  }
+  if (m.task_id < -1) return fmt::format("task_id: {} < -1", m.task_id);
+  if (m.waypoints._length > kMaxSampleItems) {
+    return fmt::format("waypoints: {} entries (> {})", m.waypoints._length, kMaxSampleItems);
+  }
+  if (m.waypoints._length == 1) return std::string("waypoints: a path of one point");
+  for (const tcf_msg_Point2& p : dds::view(m.waypoints)) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return std::string("waypoints: not finite");
+  }
+  return std::nullopt;
+}
+
 std::optional<std::string> check_sample(const tcf_msg_TaskSequence& m) {
   if (m.robot_id < 0) return fmt::format("robot_id: negative ({})", m.robot_id);
   if (m.plan_id <= 0) return fmt::format("plan_id: {} is not > 0", m.plan_id);

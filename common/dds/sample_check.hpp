@@ -30,6 +30,7 @@ std::optional<std::string> check_truth_header(const tcf_msg_TruthSnapshot& m);
 /// Why the sample is rejected (the field and the reason), or nullopt when it is valid.
 std::optional<std::string> check_sample(const tcf_msg_RobotAnnounce& m);
 std::optional<std::string> check_sample(const tcf_msg_RobotState& m);
+std::optional<std::string> check_sample(const tcf_msg_RobotPath& m);
 std::optional<std::string> check_sample(const tcf_msg_TaskSequence& m);
 std::optional<std::string> check_sample(const tcf_msg_TaskStatus& m);
 std::optional<std::string> check_sample(const tcf_msg_MissionStatus& m);

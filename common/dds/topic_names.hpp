@@ -7,6 +7,7 @@ namespace tcf::topics {
 
 inline constexpr const char* kAnnounce = "fleet/announce";                      ///< RobotAnnounce
 inline constexpr const char* kState = "fleet/state";                            ///< RobotState
+inline constexpr const char* kPath = "fleet/path";                              ///< RobotPath
 inline constexpr const char* kTaskStatus = "mission/task_status";               ///< TaskStatus
 inline constexpr const char* kMissionStatus = "mission/status";                 ///< MissionStatus
 inline constexpr const char* kTruth = "sim/truth";                              ///< TruthSnapshot

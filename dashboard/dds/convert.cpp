@@ -140,4 +140,10 @@ RequestReplyMsg from_dds(const tcf_msg_TaskRequestReply& m) {
           dds::text(m.reason)};
 }
 
+PathMsg from_dds(const tcf_msg_RobotPath& m) {
+  PathMsg out{m.robot_id, m.plan_id, m.step, m.task_id, m.revision, m.found, {}};
+  for (const tcf_msg_Point2& p : dds::view(m.waypoints)) out.waypoints.push_back({p.x, p.y});
+  return out;
+}
+
 }  // namespace tcf::dash

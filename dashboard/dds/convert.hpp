@@ -15,5 +15,6 @@ PoiEstimateMsg from_dds(const tcf_msg_PoiEstimate& m);
 TruthMsg from_dds(const tcf_msg_TruthSnapshot& m);
 ReplanMsg from_dds(const tcf_msg_MissionReplan& m);
 RequestReplyMsg from_dds(const tcf_msg_TaskRequestReply& m);
+PathMsg from_dds(const tcf_msg_RobotPath& m);
 
 }  // namespace tcf::dash

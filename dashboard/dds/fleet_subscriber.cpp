@@ -45,6 +45,7 @@ FleetSubscriber::FleetSubscriber(const dds::DdsOptions& options)
       waitset_(participant_),
       announce_(participant_, topics::kAnnounce, dds::qos::latched()),
       state_(participant_, topics::kState, with_history(dds::qos::state(), kStateHistory)),
+      path_(participant_, topics::kPath, dds::qos::latched()),
       task_status_(participant_, topics::kTaskStatus, dds::qos::latched()),
       mission_status_(participant_, topics::kMissionStatus, dds::qos::latched()),
       truth_(participant_, topics::kTruth, with_history(dds::qos::lockstep(), kTruthHistory)),
@@ -53,6 +54,7 @@ FleetSubscriber::FleetSubscriber(const dds::DdsOptions& options)
       reply_(participant_, topics::kTaskRequestReply, dds::qos::latched()) {
   waitset_.attach(announce_.reader.data_available());
   waitset_.attach(state_.reader.data_available());
+  waitset_.attach(path_.reader.data_available());
   waitset_.attach(task_status_.reader.data_available());
   waitset_.attach(mission_status_.reader.data_available());
   waitset_.attach(truth_.reader.data_available());
@@ -120,6 +122,12 @@ int FleetSubscriber::poll(std::chrono::duration<double> timeout, const Sink& sin
   state_.reader.take_each([&](const tcf_msg_RobotState& m) {
     if (!valid(m, topics::kState)) return;
     to_raw(topics::kState, m, m.step);
+    watch_robot(m.robot_id);
+    deliver(from_dds(m));
+  });
+  path_.reader.take_each([&](const tcf_msg_RobotPath& m) {
+    if (!valid(m, topics::kPath)) return;
+    to_raw(topics::kPath, m, m.step);
     watch_robot(m.robot_id);
     deliver(from_dds(m));
   });

@@ -4,7 +4,7 @@
 // r<i>/task_sequence reader per robot id it learns of (announce, state, truth, scenario).
 // Each received sample is converted (convert.hpp) and handed to a callback; with a raw sink
 // each valid sample also goes there as CDR (cdr.hpp), stamped with a sim step: its own
-// (state, truth, POI estimate, re-plan, reply), else the newest
+// (state, path, truth, POI estimate, re-plan, reply), else the newest
 // sim/truth step taken so far (0 before the first).
 #include <chrono>
 #include <cstdint>
@@ -64,6 +64,7 @@ class FleetSubscriber {
   dds::WaitSet waitset_;
   Stream<tcf_msg_RobotAnnounce> announce_;
   Stream<tcf_msg_RobotState> state_;
+  Stream<tcf_msg_RobotPath> path_;
   Stream<tcf_msg_TaskStatus> task_status_;
   Stream<tcf_msg_MissionStatus> mission_status_;
   Stream<tcf_msg_TruthSnapshot> truth_;

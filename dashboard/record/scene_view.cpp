@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dashboard/record/foxglove_json.hpp"
+#include "dashboard/state/environment_json.hpp"
 
 namespace tcf::dash {
 namespace {
@@ -41,10 +42,11 @@ json text(const json& pose, const std::string& s) {
           {"text", s}};
 }
 
-json line(const std::vector<std::array<double, 3>>& points, double thickness, const json& colour) {
+json line(const std::vector<std::array<double, 3>>& points, double thickness, const json& colour,
+          fox::LineType type = fox::LineType::kStrip) {
   json pts = json::array();
   for (const auto& p : points) pts.push_back(fox::vector3(p[0], p[1], p[2]));
-  return {{"type", static_cast<int>(fox::LineType::kStrip)},
+  return {{"type", static_cast<int>(type)},
           {"pose", fox::pose(0, 0, 0)},
           {"thickness", thickness},
           {"scale_invariant", false},
@@ -133,6 +135,72 @@ json poi_entity(const PoiEntry& p, std::uint64_t ns) {
   return e;
 }
 
+// The robot's global path (fleet/path) at its flying or driving height: a thicker line than
+// the route, in the robot's colour; an empty entity once the leg ended (Foxglove keeps the
+// entity, so the old path must be overwritten, not left out).
+json path_entity(const RobotEntry& r, std::uint64_t ns) {
+  json e = entity(ns, "world", "path/" + std::to_string(r.id), false);
+  const double z = r.pose ? r.pose->z : 0.0;
+  std::vector<std::array<double, 3>> points;
+  for (const auto& p : r.path) points.push_back({p[0], p[1], z});
+  if (points.size() >= 2) e["lines"].push_back(line(points, 0.08, type_colour(r.type, 0.9)));
+  return e;
+}
+
+/// Drawn height of an obstacle without height_m (unbounded): tall enough to read as a wall.
+constexpr double kUnboundedDrawnHeightM = 5.0;
+
+json obstacle_colour(Blocks blocks, double alpha) {
+  switch (blocks) {  // as tcf plot: no-fly zones red, ground-only green, walls grey
+    case Blocks::kAerial:
+      return fox::color(0.83, 0.18, 0.18, alpha);
+    case Blocks::kGround:
+      return fox::color(0.18, 0.49, 0.20, alpha);
+    case Blocks::kAll:
+      break;
+  }
+  return fox::color(0.38, 0.38, 0.38, alpha);
+}
+
+// An obstacle as its outline at the ground and at its top joined by its vertical edges, and a
+// label "obstacle 3: all, 12 m" (a no-fly zone starts at the ground too: it forbids the
+// column of air).
+json obstacle_entity(const Obstacle& o, int index, std::uint64_t ns) {
+  json e = entity(ns, "world", "obstacle/" + std::to_string(index), false);
+  const double top = o.height_m ? *o.height_m : kUnboundedDrawnHeightM;
+  std::vector<std::array<double, 3>> bottom, roof;
+  double cx = 0.0, cy = 0.0;
+  for (const auto& v : o.vertices) {
+    bottom.push_back({v.x(), v.y(), 0.0});
+    roof.push_back({v.x(), v.y(), top});
+    e["lines"].push_back(
+        line({{v.x(), v.y(), 0.0}, {v.x(), v.y(), top}}, 0.04, obstacle_colour(o.blocks, 0.9)));
+    cx += v.x() / static_cast<double>(o.vertices.size());
+    cy += v.y() / static_cast<double>(o.vertices.size());
+  }
+  e["lines"].push_back(line(bottom, 0.06, obstacle_colour(o.blocks, 1.0), fox::LineType::kLoop));
+  e["lines"].push_back(line(roof, 0.06, obstacle_colour(o.blocks, 1.0), fox::LineType::kLoop));
+  const std::string height = o.height_m ? fmt::format("{:g} m", *o.height_m) : "unbounded";
+  e["texts"].push_back(
+      text(fox::pose(cx, cy, top + 0.3),
+           fmt::format("obstacle {}: {}, {}", index, to_string(o.blocks), height)));
+  return e;
+}
+
+/// Drawn height of the occupied map cells (a map has no heights; shelves read as boxes).
+constexpr double kMapCellDrawnHeightM = 0.5;
+
+// The occupied map cells as one entity of boxes, one per merged rectangle.
+json map_entity(const std::vector<CellBox>& cells, std::uint64_t ns) {
+  json e = entity(ns, "world", "map", false);
+  for (const auto& c : cells) {
+    const json at = fox::pose((c[0] + c[2]) / 2.0, (c[1] + c[3]) / 2.0, kMapCellDrawnHeightM / 2.0);
+    e["cubes"].push_back(
+        box(at, c[2] - c[0], c[3] - c[1], kMapCellDrawnHeightM, fox::color(0.26, 0.26, 0.26, 0.9)));
+  }
+  return e;
+}
+
 std::string robot_key(const RobotEntry& r) {
   return r.type + (r.lost ? "/lost/" : "/") + std::to_string(r.body_radius_m);
 }
@@ -150,6 +218,16 @@ void SceneTracker::consider(const std::string& id, json entity) {
 std::optional<std::string> SceneTracker::update(const DashboardState& state, long long step,
                                                 std::uint64_t ns) {
   changed_.clear();
+  if (!environment_shown_) {
+    // The static world, once: it stays in shown_, so every full scene repeats it.
+    environment_shown_ = true;
+    const Environment& env = state.environment();
+    for (std::size_t i = 0; i < env.obstacles.size(); ++i) {
+      consider("obstacle/" + std::to_string(i),
+               obstacle_entity(env.obstacles[i], static_cast<int>(i), 0));
+    }
+    if (env.map) consider("map", map_entity(map_cell_boxes(*env.map), 0));
+  }
   const bool structure = state.structure_version() != structure_;
   const bool pois = state.poi_version() != pois_;
   std::vector<int> robots = structure ? std::vector<int>{} : state.robots_changed_since(version_);
@@ -171,6 +249,11 @@ std::optional<std::string> SceneTracker::update(const DashboardState& state, lon
       consider("robot/" + std::to_string(id), robot_entity(r->second, 0));
     }
     if (structure) consider("route/" + std::to_string(id), route_entity(state, r->second, 0));
+    auto& path_shown = path_generations_[id];
+    if (path_shown != r->second.path_generation) {
+      path_shown = r->second.path_generation;
+      consider("path/" + std::to_string(id), path_entity(r->second, 0));
+    }
   }
   for (const int id : tasks) {
     const auto t = state.tasks().find(id);

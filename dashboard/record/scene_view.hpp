@@ -4,7 +4,9 @@
 // ground boxy), grey once lost; each task as a cube coloured by state with its label and
 // path (raster, patrol) as a line; each robot's planned route (start, then its sequence's
 // tasks) as a line; POI ground truth (green) and each robot's estimate (orange) as spheres
-// with text.
+// with text; each robot's global path (fleet/path) as a line; the scenario's obstacles as
+// outlines at the ground and at their height with a label, the map's occupied cells as boxes
+// (merged rectangles).
 // Written incrementally (SceneTracker): an update holds only the entities that changed
 // (Foxglove keeps the others), and a full one at most every `full_every_steps` so that a
 // seek shows the whole scene; at 1000 robots a full scene every step cost 0.3 s.
@@ -33,6 +35,8 @@ class SceneTracker {
   long long last_full_step_ = -1;
   long version_ = -1, structure_ = -1, pois_ = -1;
   std::map<int, std::string> robot_keys_;          // robot id -> what its entity shows
+  std::map<int, int> path_generations_;            // robot id -> path generation shown
+  bool environment_shown_ = false;
   std::map<std::string, nlohmann::json> shown_;    // entity id -> entity (timestamp 0)
   std::map<std::string, nlohmann::json> changed_;  // of this call
 };

@@ -18,6 +18,7 @@ void DashboardState::set_robot_types(const std::array<RobotTypeParams, kRobotTyp
 
 void DashboardState::set_scenario(const Scenario& scenario) {
   robot_types_ = scenario.robot_types;
+  environment_ = scenario.environment;
   for (const Robot& r : scenario.robots) {
     RobotEntry& entry = robot(r.id);
     entry.type = to_string(r.type);
@@ -181,6 +182,20 @@ std::vector<std::string> DashboardState::on(const TruthMsg& m) {
   mission_.sim_finished = m.finished;
   mission_.end_reason = m.end_reason;
   return notes;
+}
+
+std::vector<std::string> DashboardState::on(const PathMsg& m) {
+  RobotEntry& r = robot(m.robot_id);
+  if (m.step < r.path_step) return {};  // an older leg's path, overtaken
+  r.path.assign(m.waypoints.begin(), m.waypoints.end());
+  r.path_step = m.step;
+  r.path_task = m.task_id;
+  r.path_found = m.found;
+  ++r.path_generation;
+  if (m.found) return {};
+  return {fmt::format("r{}: no global path to {} at step {} (drives straight)", m.robot_id,
+                      m.task_id >= 0 ? fmt::format("T{}", m.task_id) : std::string("its start"),
+                      m.step)};
 }
 
 int DashboardState::tasks_done() const {

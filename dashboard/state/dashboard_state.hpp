@@ -47,7 +47,14 @@ struct RobotEntry {
   AgentPhase phase = AgentPhase::kIdle;
   int tasks_done = 0;         ///< as the agent reports it
   std::vector<Point2> trail;  ///< poses seen, at least trail spacing apart
-  int trail_generation = 0;   ///< grows when the trail is thinned (its points are rewritten)
+  /// The global path of the current travel leg (fleet/path): where the robot stood when it
+  /// planned, the corners, the goal; empty when it follows none.
+  std::vector<Point2> path;
+  long long path_step = -1;  ///< step it was planned from, -1 before one
+  int path_task = -1;        ///< its leg's task, -1 home or none
+  bool path_found = true;    ///< false: the planner found none (the leg is straight)
+  int path_generation = 0;   ///< grows with every path taken in (the views resend it)
+  int trail_generation = 0;  ///< grows when the trail is thinned (its points are rewritten)
 };
 
 struct TaskEntry {
@@ -103,8 +110,9 @@ class DashboardState {
  public:
   explicit DashboardState(const StateOptions& options = {});
 
-  /// Preloads robots, tasks and POI ground truth, and takes the robot type table (speeds for
-  /// the makespan estimate, geometry for task paths) from the scenario.
+  /// Preloads robots, tasks, POI ground truth and the environment (obstacles, map), and
+  /// takes the robot type table (speeds for the makespan estimate, geometry for task paths)
+  /// from the scenario.
   void set_scenario(const Scenario& scenario);
   /// Robot type table used when no scenario is given (configs/robot_types.yaml).
   void set_robot_types(const std::array<RobotTypeParams, kRobotTypeCount>& types);
@@ -120,6 +128,8 @@ class DashboardState {
   const std::map<int, TaskEntry>& tasks() const { return tasks_; }
   const std::map<int, PoiEntry>& pois() const { return pois_; }
   const MissionEntry& mission() const { return mission_; }
+  /// The scenario's obstacles and map (empty without a scenario: no topic carries them).
+  const Environment& environment() const { return environment_; }
   /// Re-plans by plan id (mission/replan).
   const std::map<int, ReplanMsg>& replans() const { return replans_; }
   /// Request replies in arrival order, one per request id (a repeat replaces it in place).
@@ -159,6 +169,7 @@ class DashboardState {
   std::vector<std::string> on(const TruthMsg& m);
   std::vector<std::string> on(const ReplanMsg& m);
   std::vector<std::string> on(const RequestReplyMsg& m);
+  std::vector<std::string> on(const PathMsg& m);
   RobotEntry& robot(int id);
   void assign(TaskEntry& task);
   void update_paths(const RobotEntry& robot);
@@ -176,6 +187,7 @@ class DashboardState {
   std::vector<RequestReplyMsg> replies_;
   int first_plan_id_ = 0;
   MissionEntry mission_;
+  Environment environment_;
   long version_ = 0;
   long structure_version_ = 0;
   long poi_version_ = 0;

@@ -187,6 +187,33 @@ json body(const RequestReplyMsg& m) {
           {"reason", m.reason}};
 }
 
+json body(const PathMsg& m) {
+  json points = json::array();
+  for (const auto& p : m.waypoints) points.push_back(json::array({p[0], p[1]}));
+  return {{"robot_id", m.robot_id}, {"plan_id", m.plan_id},   {"step", m.step},
+          {"task_id", m.task_id},   {"revision", m.revision}, {"found", m.found},
+          {"waypoints", points}};
+}
+
+PathMsg path_from(const json& j) {
+  PathMsg m{get<int>(j, "robot_id"),
+            get<int>(j, "plan_id"),
+            get<long long>(j, "step"),
+            get<int>(j, "task_id"),
+            get<int>(j, "revision"),
+            get<bool>(j, "found"),
+            {}};
+  const json& points = field(j, "waypoints");
+  if (!points.is_array()) throw InputError("waypoints: expected an array");
+  for (const json& p : points) {
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
+      throw InputError(fmt::format("waypoints: expected [x, y], got {}", p.dump()));
+    }
+    m.waypoints.push_back({p[0].get<double>(), p[1].get<double>()});
+  }
+  return m;
+}
+
 Message parse(const std::string& kind, const json& j) {
   if (kind == "announce") {
     return AnnounceMsg{get<int>(j, "robot_id"), get<std::string>(j, "type"), pose_from(j, "start"),
@@ -280,15 +307,16 @@ Message parse(const std::string& kind, const json& j) {
                            get<long long>(j, "step"),
                            get<std::string>(j, "reason")};
   }
+  if (kind == "path") return path_from(j);
   throw InputError(fmt::format("kind: unknown message kind '{}'", kind));
 }
 
 }  // namespace
 
 const char* kind_of(const Message& message) {
-  static constexpr const char* kKinds[] = {"announce",    "state",          "sequence",
-                                           "task_status", "mission_status", "poi",
-                                           "truth",       "replan",         "request_reply"};
+  static constexpr const char* kKinds[] = {"announce",       "state", "sequence", "task_status",
+                                           "mission_status", "poi",   "truth",    "replan",
+                                           "request_reply",  "path"};
   static_assert(std::size(kKinds) == std::variant_size_v<Message>);
   return kKinds[message.index()];
 }

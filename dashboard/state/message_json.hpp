@@ -2,7 +2,7 @@
 // JSON form of the dashboard's input messages, as recordings store them (one a line):
 //   {"kind": "state", "wall_s": 1.25, "msg": {"robot_id": 0, ...}}
 // kinds: announce, state, sequence, task_status, mission_status, poi, truth, replan,
-// request_reply. Field names are the IDL's.
+// request_reply, path. Field names are the IDL's.
 #include <nlohmann/json.hpp>
 
 #include "dashboard/state/messages.hpp"

@@ -3,6 +3,7 @@
 // (idl/fleet.idl, mission.idl, perception.idl, sim.idl). The DDS layer (dashboard/dds)
 // converts received samples into these; a recording (recording.hpp) stores them as JSON
 // lines, so the state model and its tests never need DDS.
+#include <array>
 #include <string>
 #include <variant>
 #include <vector>
@@ -156,9 +157,20 @@ struct RequestReplyMsg {
   std::string reason;   ///< why it was rejected ("key: reason"), or what else changed
 };
 
+/// fleet/path (RobotPath): the global path of a robot's current travel leg.
+struct PathMsg {
+  int robot_id = 0;
+  int plan_id = 0;
+  long long step = 0;                            ///< step whose truth it was planned from
+  int task_id = -1;                              ///< the leg's task, -1 for the way home
+  int revision = 0;                              ///< grows with every path the agent writes
+  bool found = true;                             ///< false: no path, the leg is straight
+  std::vector<std::array<double, 2>> waypoints;  ///< start, corners, goal (m); empty: no leg
+};
+
 // New kinds go at the end: a recording names kinds, and old recordings must still replay.
 using Message = std::variant<AnnounceMsg, StateMsg, SequenceMsg, TaskStatusMsg, MissionStatusMsg,
-                             PoiEstimateMsg, TruthMsg, ReplanMsg, RequestReplyMsg>;
+                             PoiEstimateMsg, TruthMsg, ReplanMsg, RequestReplyMsg, PathMsg>;
 
 const char* to_string(TaskState state);     ///< "assigned", "travelling", ...
 const char* to_string(MissionState state);  ///< "allocating", "running", ...

@@ -142,7 +142,8 @@ json map_json(const DashboardState& state) {
               {"lost", r.lost},
               {"status", row.status},
               {"current_task", r.current_task},
-              {"trail", points(r.trail)}};
+              {"trail", points(r.trail)},
+              {"path", points(r.path)}};
     if (r.pose) {
       j["x"] = r.pose->x;
       j["y"] = r.pose->y;
@@ -151,6 +152,7 @@ json map_json(const DashboardState& state) {
     }
     if (r.start) grow(r.start->x, r.start->y);
     for (const Point2& p : r.trail) grow(p[0], p[1]);
+    for (const Point2& p : r.path) grow(p[0], p[1]);
     robots.push_back(j);
   }
   json tasks = json::array();

@@ -111,6 +111,7 @@ WebFrame WebFrames::full(const DashboardState& state) {
   task_sent_.clear();
   trail_sent_.clear();
   trail_generation_.clear();
+  path_sent_.clear();
   colour_.clear();
   for (const TaskRow& row : tables.tasks) {
     count_task(row, 1);
@@ -122,7 +123,7 @@ WebFrame WebFrames::full(const DashboardState& state) {
   out["robot_info_fields"] = kRobotInfoFields;
   out["task_fields"] = kTaskFields;
   out["max_trail_points"] = state.options().max_trail_points;
-  json robots = json::array(), info = json::array(), trails = json::array();
+  json robots = json::array(), info = json::array(), trails = json::array(), paths = json::array();
   const std::size_t n = std::max<std::size_t>(1, tables.robots.size());
   const std::size_t per_robot =
       std::max<std::size_t>(16, static_cast<std::size_t>(options_.max_trail_points_total) / n);
@@ -139,19 +140,22 @@ WebFrame WebFrames::full(const DashboardState& state) {
       trails.push_back(flat_points(r.id, r.trail, 0, std::max<std::size_t>(1, stride)));
     trail_sent_[r.id] = r.trail.size();
     trail_generation_[r.id] = r.trail_generation;
+    if (!r.path.empty()) paths.push_back(flat_points(r.id, r.path));
+    path_sent_[r.id] = r.path_generation;
   }
   out["robots"] = std::move(robots);
   out["robot_info"] = std::move(info);
   out["trails"] = std::move(trails);
-  json tasks = json::array(), paths = json::array();
+  out["paths"] = std::move(paths);
+  json tasks = json::array(), task_paths = json::array();
   for (const TaskRow& row : tables.tasks) {
     const TaskEntry& t = state.tasks().at(row.id);
     tasks.push_back(task_row_json(row, t));
     task_sent_[row.id] = tasks.back().dump();
-    if (t.path.size() > 1) paths.push_back(flat_points(t.id, t.path));
+    if (t.path.size() > 1) task_paths.push_back(flat_points(t.id, t.path));
   }
   out["tasks"] = std::move(tasks);
-  out["task_paths"] = std::move(paths);
+  out["task_paths"] = std::move(task_paths);
   // Sequence order: each robot's route through the task locations it still holds.
   json routes = json::array();
   for (const auto& [id, r] : state.robots()) {
@@ -200,7 +204,7 @@ WebFrame WebFrames::next(const DashboardState& state) {
     }
   }
   out["mission"] = mission_json(make_mission_row(state, tally_));
-  json robots = json::array(), info = json::array(), trails = json::array();
+  json robots = json::array(), info = json::array(), trails = json::array(), paths = json::array();
   for (const int id : robot_ids) {
     const auto it = state.robots().find(id);
     if (it == state.robots().end()) continue;
@@ -230,10 +234,15 @@ WebFrame WebFrames::next(const DashboardState& state) {
     if (from < r.trail.size()) trails.push_back(flat_points(id, r.trail, from));
     sent = r.trail.size();
     generation = r.trail_generation;
+    // A new global path replaces the robot's whole path (a few corners).
+    int& path_generation = path_sent_[id];
+    if (path_generation != r.path_generation) paths.push_back(flat_points(id, r.path));
+    path_generation = r.path_generation;
   }
   if (!robots.empty()) out["robots"] = std::move(robots);
   if (!info.empty()) out["robot_info"] = std::move(info);
   if (!trails.empty()) out["trails"] = std::move(trails);
+  if (!paths.empty()) out["paths"] = std::move(paths);
   if (!tasks.empty()) out["tasks"] = std::move(tasks);
   if (state.poi_version() > poi_version_) {
     out["pois"] = pois_json(state, make_poi_rows(state));

@@ -6,12 +6,15 @@
 //
 // Full: {"version", "full": true, "mission", "robot_fields", "robots", "robot_info_fields",
 //        "robot_info", "trails", "max_trail_points", "task_fields", "tasks", "task_paths",
-//        "routes", "pois", "replans", "replies"}
+//        "routes", "paths", "pois", "replans", "replies"}
 // Delta: {"version", "full": false, "base" (the version it follows), "mission", and only
-//        when non-empty "robots", "robot_info", "trails", "tasks", "pois"}.
+//        when non-empty "robots", "robot_info", "trails", "paths", "tasks", "pois"}.
 // A trail entry is [robot id, x0, y0, x1, y1, ...] (a delta's are appended; the page thins
 // a trail past max_trail_points as the state does); task_paths [task id, x0, y0, ...];
-// routes [robot id, x0, y0, ...]. Positions in m to 0.01 m, yaw in rad to 0.01.
+// routes [robot id, x0, y0, ...]; paths [robot id, x0, y0, ...] each robot's global path
+// (fleet/path: where it planned from, the corners, the goal; a delta's replace the robot's,
+// [robot id] alone clears it). The static environment is not in the frames: the page gets
+// it once from /api/environment (environment_json.hpp). Positions in m to 0.01 m, yaw in rad to 0.01.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <unordered_map>
@@ -68,6 +71,7 @@ class WebFrames {
   std::unordered_map<int, InfoSent> info_sent_;
   std::unordered_map<int, std::size_t> trail_sent_;  // robot id -> trail size when sent
   std::unordered_map<int, int> trail_generation_;
+  std::unordered_map<int, int> path_sent_;  // robot id -> path generation sent
   std::unordered_map<int, std::string> colour_;  // robot id -> colour (by id order)
 };
 

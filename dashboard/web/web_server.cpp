@@ -84,6 +84,11 @@ void WebServer::publish(std::string frame_json, bool full) {
   changed_.notify_all();
 }
 
+void WebServer::set_environment(std::string environment_json) {
+  std::lock_guard lock(mutex_);
+  environment_ = std::move(environment_json);
+}
+
 long WebServer::published() const {
   std::lock_guard lock(mutex_);
   return sequence_;
@@ -132,6 +137,11 @@ void WebServer::install_routes() {
   server_->Get("/api/state", [this](const httplib::Request&, httplib::Response& res) {
     std::lock_guard lock(mutex_);
     res.set_content(frames_.front().second, "application/json");
+    res.set_header("Cache-Control", "no-store");
+  });
+  server_->Get("/api/environment", [this](const httplib::Request&, httplib::Response& res) {
+    std::lock_guard lock(mutex_);
+    res.set_content(environment_, "application/json");
     res.set_header("Cache-Control", "no-store");
   });
   server_->Get("/events", [this](const httplib::Request&, httplib::Response& res) {

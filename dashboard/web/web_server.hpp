@@ -1,6 +1,7 @@
 #pragma once
 // The dashboard's web view: an HTTP server on 127.0.0.1 that serves the page (index.html,
-// dashboard.js, dashboard.css, compiled in), the latest full frame at /api/state, and the
+// dashboard.js, dashboard.css, compiled in), the latest full frame at /api/state, the static
+// environment (obstacles, map cells: state/environment_json.hpp) at /api/environment, and the
 // frames as Server-Sent Events on /events: a page that connects gets the latest full frame
 // and every delta since, then each new frame (state/web_frames.hpp). The caller decides
 // when to publish (it throttles); the server only fans the frames out to every open page.
@@ -37,6 +38,9 @@ class WebServer {
   /// A full frame replaces everything kept (and is what /api/state and the page inline);
   /// a delta is kept after it, for pages that connect later. Wakes every event stream.
   void publish(std::string frame_json, bool full = true);
+  /// The static world /api/environment serves (the page fetches it once); before a call,
+  /// an empty one.
+  void set_environment(std::string environment_json);
   /// Frames published so far.
   long published() const;
   /// Stops serving and closes every event stream; the destructor calls it.
@@ -53,6 +57,7 @@ class WebServer {
   // The latest full frame first, then the deltas since, each with its sequence number.
   std::vector<std::pair<long, std::string>> frames_ = {{0, "{}"}};
   long sequence_ = 0;
+  std::string environment_ = R"({"obstacles":[],"map_cells":[],"bounds":null})";
   bool stopping_ = false;
 };
 

@@ -1,6 +1,6 @@
 # The robot agent's nodes (thesis Table 5.2) as classes over the motion library and DDS.
 add_library(tcf_agent agent_host.cpp frame_check.cpp local_truth_check.cpp poi_observer.cpp pose_reporter.cpp robot_agent.cpp robot_usage.cpp avoidance_planner.cpp
-                      status_task_manager.cpp task_list_subscriber.cpp velocity_publisher.cpp
+                      path_publisher.cpp status_task_manager.cpp task_list_subscriber.cpp velocity_publisher.cpp
                       sequence_check.cpp)
 target_include_directories(tcf_agent PUBLIC ${TCF_SOURCE_DIR})
 target_link_libraries(tcf_agent PUBLIC tcf_dds tcf_motion tcf_environment tcf_perception tcf_scenario

@@ -11,6 +11,7 @@
 #include "common/environment/path_planner.hpp"
 #include "common/environment/robot_class.hpp"
 #include "robot_agent/agent/avoidance_planner.hpp"
+#include "robot_agent/agent/path_publisher.hpp"
 #include "robot_agent/agent/poi_observer.hpp"
 #include "robot_agent/agent/pose_reporter.hpp"
 #include "robot_agent/agent/robot_usage.hpp"
@@ -62,6 +63,9 @@ struct RobotAgent::Impl {
         planner(robot.type, params, config.planner, config.time_horizon_s,
                 blocking_polygons(global_planner.get())),
         velocity(participant, robot.id, robot.type, params) {
+    // Only robots that plan around obstacles have a path worth drawing (an open-world leg
+    // is the straight line the dashboard's route already shows).
+    if (global_planner) paths = std::make_unique<PathPublisher>(participant, robot.id);
     if (params.camera) {
       observer = std::make_unique<PoiObserver>(participant, robot.id, *params.camera, scenario.pois,
                                                scenario.sensing, config.pose_noise,
@@ -104,6 +108,7 @@ struct RobotAgent::Impl {
     }
     usage.update(obs.self.position_m);
     manager.update(obs, usage);
+    if (paths) paths->update(obs.step, plan_id, manager.progress().task_id, manager.route());
     const std::optional<motion::Waypoint> target = manager.target();
     const Eigen::Vector2d v_opt = planner.compute(obs, target, manager.available());
     const motion::ControlInput input =
@@ -174,6 +179,7 @@ struct RobotAgent::Impl {
   VelocityPublisher velocity;
   RobotUsage usage;
   std::unique_ptr<PoiObserver> observer;  // UAVs with a camera
+  std::unique_ptr<PathPublisher> paths;   // fleet/path, with a global planner
   int plan_id = 0;
   long long last_step = -1;
   // While answering an agent host's batch: where the command goes instead of r<i>/cmd_vel.

@@ -30,6 +30,13 @@ void GlobalRoute::plan(const Eigen::Vector2d& from) {
   // it off the walls); validation refuses scenarios where that can happen at the start.
   if (path) corners_.assign(path->begin() + 1, path->end() - 1);
   set_corner();
+  set_planned(from);
+}
+
+void GlobalRoute::set_planned(const Eigen::Vector2d& from) {
+  planned_.assign(1, from);
+  planned_.insert(planned_.end(), corners_.begin(), corners_.end());
+  planned_.push_back(goal_.position_m.head<2>());
 }
 
 void GlobalRoute::set_corner() {
@@ -79,6 +86,7 @@ void GlobalRoute::replan(const Eigen::Vector2d& from) {
   corners_ = std::move(back);
   found_ = true;
   set_corner();
+  set_planned(from);
 }
 
 }  // namespace tcf::motion

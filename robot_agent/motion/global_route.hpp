@@ -30,6 +30,10 @@ class GlobalRoute {
   /// Corners still ahead (the goal not counted).
   const std::vector<Eigen::Vector2d>& corners() const { return corners_; }
   const Waypoint& goal() const { return goal_; }
+  /// The path of the last plan (or re-plan): where the robot stood, the corners, the goal
+  /// (planar). Unlike corners() it does not shrink as corners are passed, so it changes
+  /// only when the robot re-plans (what the agent publishes for the dashboard).
+  const std::vector<Eigen::Vector2d>& planned() const { return planned_; }
   bool found() const { return found_; }  ///< false: the last plan found no path
   int replans() const { return replans_; }
 
@@ -41,12 +45,15 @@ class GlobalRoute {
   Eigen::Vector2d free_stand_in(const Eigen::Vector2d& p) const;
   bool sees(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
   void set_corner();
+  /// planned_ from `from` through corners_ to the goal.
+  void set_planned(const Eigen::Vector2d& from);
 
   const environment::PathPlanner* planner_;
   Waypoint goal_;
   Eigen::Vector2d goal_free_;  // the goal's free stand-in, for the sight tests
   double pass_tolerance_m_;
   std::vector<Eigen::Vector2d> corners_;  // ahead, the next one first
+  std::vector<Eigen::Vector2d> planned_;  // see planned()
   Waypoint corner_;
   std::optional<Eigen::Vector2d> passed_;  // the corner passed last
   bool found_ = true;

@@ -4,7 +4,8 @@ file(GLOB dashboard_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 list(REMOVE_ITEM dashboard_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/mission_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/poi_mission_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/subscriber_only_test.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/replan_live_test.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/replan_live_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/paths_mission_test.cpp)
 add_executable(dashboard_tests ${dashboard_test_sources})
 target_include_directories(dashboard_tests PRIVATE ${TCF_SOURCE_DIR})
 target_link_libraries(dashboard_tests PRIVATE tcf_dashboard_state tcf_dashboard_terminal
@@ -13,13 +14,14 @@ target_link_libraries(dashboard_tests PRIVATE tcf_dashboard_state tcf_dashboard_
 gtest_discover_tests(dashboard_tests PROPERTIES TIMEOUT 120 LABELS dashboard)
 
 # Fleet tests (labels integration, dashboard): a live 6T-2R mission with the dashboard
-# attached, a live RB5-replica mission (POI table vs report, domain 188), the browser test
+# attached, a live RB5-replica mission (POI table vs report, domain 188), the campus mission's
+# global paths on fleet/path (domain 65), the browser test
 # on a recorded 16T-3R mission, and the subscriber-only check. They use the integration
 # harness (tests/integration) and DDS domains 180-189, which belong to this folder. One
 # test per executable, added with add_test so both labels stick; a GTEST_SKIP (no
 # chromium) is reported by ctest as skipped.
 set(dashboard_fleet_env "CYCLONEDDS_URI=file://${TCF_SOURCE_DIR}/configs/dds/loopback.xml")
-foreach(name mission_test poi_mission_test browser_test subscriber_only_test)
+foreach(name mission_test poi_mission_test browser_test subscriber_only_test paths_mission_test)
   add_executable(dashboard_${name} ${name}.cpp)
   target_include_directories(dashboard_${name} PRIVATE ${TCF_SOURCE_DIR})
   target_link_libraries(dashboard_${name} PRIVATE tcf_integration_harness tcf_dds

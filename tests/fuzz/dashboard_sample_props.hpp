@@ -115,4 +115,13 @@ inline void dash_reply(const tcf_msg_TaskRequestReply& s) {
   require(m.robot_id >= -1 && m.step >= -1, "reply ids in range");
 }
 
+inline void dash_path(const tcf_msg_RobotPath& s) {
+  if (dds::check_sample(s)) return;
+  const dash::PathMsg m = dash::from_dds(s);
+  require(m.robot_id >= 0 && m.step >= 0 && m.task_id >= -1, "path ids in range");
+  require(m.waypoints.size() != 1 && m.waypoints.size() <= dds::kMaxSampleItems,
+          "path empty or a polyline, bounded");
+  for (const auto& p : m.waypoints) require(all_finite({p[0], p[1]}), "path finite");
+}
+
 }  // namespace tcf::fuzz

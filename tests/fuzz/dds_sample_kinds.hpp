@@ -35,6 +35,7 @@ enum Kind {
   kHostHello,    // the batched lockstep's (common/dds/host_check)
   kHostTruth,
   kHostCommands,
+  kDashPath,  // the dashboard's fleet/path
   kKinds
 };
 

@@ -82,6 +82,17 @@ inline void write_fleet_seeds(const std::filesystem::path& dir, const Scenario& 
   reply.robot_id = first.id;
   reply.step = 40;
   write_seed(dir, kDashReply, reply, tcf_msg_TaskRequestReply_desc);
+  std::vector<tcf_msg_Point2> corners{{0.0, 0.0}, {1.5, 2.0}, {3.0, 2.0}};
+  tcf_msg_RobotPath path{};
+  path.robot_id = first.id;
+  path.plan_id = 1;
+  path.step = 12;
+  path.task_id = done.front();
+  path.revision = 1;
+  path.found = true;
+  dds::borrow(path.waypoints, corners);
+  write_seed(dir, kDashPath, path, tcf_msg_RobotPath_desc);
+  require(!dds::check_sample(path), "the fleet/path seed is valid");
   // The seeds must be accepted, or the fuzzer starts from the rejection paths only.
   using dds::check_sample;
   require(!mission::check_announce(announce, scenario) && !mission::check_state(state, scenario) &&

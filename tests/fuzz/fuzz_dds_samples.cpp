@@ -296,6 +296,9 @@ void fleet(int kind, const std::uint8_t* data, std::size_t size, bool bswap) {
     case kDashReplan:
       run(tcf_msg_MissionReplan_desc, data, size, bswap, dash_replan);
       break;
+    case kDashPath:
+      run(tcf_msg_RobotPath_desc, data, size, bswap, dash_path);
+      break;
     default:
       run(tcf_msg_TaskRequestReply_desc, data, size, bswap, dash_reply);
       break;

@@ -10,7 +10,21 @@ function drawLegend() {
   }
   document.getElementById('map-legend').innerHTML = robots +
     '<span>tasks: A &#9679; B &#9670; C &#9632; D &#9650; E &#9733; F +</span>' +
-    '<span>ring: safety radius</span><span>&#10005; POI truth, &#9675; estimate</span>';
+    '<span>ring: safety radius</span><span>&#10005; POI truth, &#9675; estimate</span>' +
+    (model.paths.size ? '<span>- - global path</span>' : '') + environmentLegend();
+}
+
+// One entry per kind of obstacle present (and the map), as the SVG plots' legend.
+function environmentLegend() {
+  if (!model.env) return '';
+  const kinds = {all: 'wall, building', aerial: 'no-fly zone', ground: 'ground-only'};
+  let out = model.env.map_cells.length ? `<span><i class="swatch" style="background:${MAP_COLOUR}"></i>map</span>` : '';
+  for (const [k, name] of Object.entries(kinds)) {
+    if (model.env.obstacles.some(o => o.blocks === k)) {
+      out += `<span><i class="swatch" style="background:${OBSTACLE_STYLE[k].fill};border:1px solid ${OBSTACLE_STYLE[k].stroke}"></i>${name}</span>`;
+    }
+  }
+  return out;
 }
 
 function row(cells, id) {
@@ -150,6 +164,8 @@ function accept(frame, now) {
 const initial = document.getElementById('initial-snapshot');
 if (initial) accept(JSON.parse(initial.textContent), true);
 window.addEventListener('resize', () => { view = null; scheduleRender(); });
+fetch('/api/environment').then(r => r.json()).then(env => { setEnvironment(env); scheduleRender(); })
+  .catch(() => {});  // no environment: the open plane
 const events = new EventSource('/events');
 events.onopen = () => showConnection(true);
 events.onerror = () => showConnection(false);

@@ -17,7 +17,8 @@ function fmt(v, d) { return v === null || v === undefined || !isFinite(v) ? '-' 
 // ---- The model, from frames ----------------------------------------------------------
 const model = {version: -1, mission: null, robots: new Map(), info: new Map(),
                trails: new Map(), tasks: new Map(), taskPaths: new Map(), routes: new Map(),
-               pois: [], replans: [], replies: [], maxTrail: 600, bounds: null, replay: null};
+               paths: new Map(), pois: [], replans: [], replies: [], maxTrail: 600, bounds: null,
+               replay: null, env: null};
 let RF = {}, IF = {}, TF = {};  // field name -> column, from the full frame
 const index = names => Object.fromEntries(names.map((n, i) => [n, i]));
 // Rows as objects with the frame's field names, for the tables.
@@ -53,7 +54,7 @@ function appendTrail(flat) {
 function applyFrame(f) {
   if (f.full) {
     RF = index(f.robot_fields); IF = index(f.robot_info_fields); TF = index(f.task_fields);
-    for (const k of ['robots', 'info', 'trails', 'tasks', 'taskPaths', 'routes']) model[k].clear();
+    for (const k of ['robots', 'info', 'trails', 'tasks', 'taskPaths', 'routes', 'paths']) model[k].clear();
     model.maxTrail = f.max_trail_points;
     model.bounds = null;
     view = null;
@@ -69,6 +70,10 @@ function applyFrame(f) {
   for (const r of f.robots || []) { model.robots.set(r[RF.id], r); grow(r[RF.x], r[RF.y]); }
   for (const i of f.robot_info || []) model.info.set(i[IF.id], i);
   for (const t of f.trails || []) appendTrail(t);
+  // A robot's global path is replaced whole; [id] alone: it follows none now.
+  for (const p of f.paths || []) {
+    if (p.length > 1) { model.paths.set(p[0], p.slice(1)); growFlat(p); } else model.paths.delete(p[0]);
+  }
   for (const t of f.tasks || []) { model.tasks.set(t[TF.id], t); if (t[TF.type]) grow(t[TF.x], t[TF.y]); }
   if (f.pois) {
     model.pois = f.pois;
@@ -78,6 +83,20 @@ function applyFrame(f) {
     }
   }
   return true;
+}
+
+// The static world (/api/environment, environment_json.hpp), fetched once: its bounds count
+// in every view, so the map shows the whole site before the robots reach its corners.
+function setEnvironment(env) {
+  model.env = env;
+  view = null;
+}
+function withEnvironment(b) {
+  const e = model.env && model.env.bounds;
+  if (!e) return b;
+  if (!b) return e;
+  return {xmin: Math.min(b.xmin, e.xmin), xmax: Math.max(b.xmax, e.xmax),
+          ymin: Math.min(b.ymin, e.ymin), ymax: Math.max(b.ymax, e.ymax)};
 }
 
 // ---- The map, on a canvas --------------------------------------------------------------
@@ -164,6 +183,67 @@ function taskShape(g, type, x, y, r, fill) {
   g.fill(); g.stroke();
 }
 
+// Obstacle styles as `tcf plot` draws them (common/plot/environment_layer.cpp): walls and
+// buildings grey, no-fly zones red dashed over pale red, ground-only ones green.
+const OBSTACLE_STYLE = {
+  all: {stroke: '#616161', fill: '#9e9e9e', alpha: 0.9, dash: []},
+  aerial: {stroke: '#d32f2f', fill: '#ef9a9a', alpha: 0.55, dash: [5, 3]},
+  ground: {stroke: '#2e7d32', fill: '#a5d6a7', alpha: 0.9, dash: []}};
+const MAP_COLOUR = '#424242';
+
+// "12 m" for a height, "no-fly" (and its ceiling) for an aerial zone, '' for an unbounded wall.
+function obstacleLabel(o) {
+  const h = o.height_m === null ? '' : `${o.height_m} m`;
+  if (o.blocks === 'aerial') return h ? `no-fly \u2264 ${h}` : 'no-fly';
+  return h;
+}
+
+// Map cells (merged rectangles), then the obstacles with their labels; returns the counts.
+function drawEnvironment(g) {
+  const drawn = {cells: 0, obstacles: 0};
+  if (!model.env) return drawn;
+  g.fillStyle = MAP_COLOUR;
+  for (const c of model.env.map_cells) {
+    g.fillRect(px(c[0]), py(c[3]), (c[2] - c[0]) * view.k, (c[3] - c[1]) * view.k);
+    ++drawn.cells;
+  }
+  g.font = '11px sans-serif'; g.textAlign = 'center';
+  for (const o of model.env.obstacles) {
+    const st = OBSTACLE_STYLE[o.blocks] || OBSTACLE_STYLE.all;
+    g.beginPath();
+    o.vertices.forEach((v, i) => i ? g.lineTo(px(v[0]), py(v[1])) : g.moveTo(px(v[0]), py(v[1])));
+    g.closePath();
+    g.globalAlpha = st.alpha; g.fillStyle = st.fill; g.fill(); g.globalAlpha = 1;
+    g.setLineDash(st.dash); g.strokeStyle = st.stroke; g.lineWidth = 1.2; g.stroke(); g.setLineDash([]);
+    const label = obstacleLabel(o);
+    if (label) {
+      let cx = 0, cy = 0;
+      for (const v of o.vertices) { cx += v[0]; cy += v[1]; }
+      g.fillStyle = '#212121';
+      g.fillText(label, px(cx / o.vertices.length), py(cy / o.vertices.length) + 4);
+    }
+    ++drawn.obstacles;
+  }
+  g.textAlign = 'left';
+  return drawn;
+}
+
+// Each robot's global path (fleet/path) in its colour, dashed, with its corners as dots.
+function drawPaths(g) {
+  let drawn = 0;
+  g.setLineDash([6, 3]); g.lineWidth = 2; g.globalAlpha = 0.9;
+  for (const [id, path] of model.paths) {
+    g.strokeStyle = colourOf(id); polyline(g, path, 0);
+    g.fillStyle = colourOf(id);
+    for (let i = 2; i + 3 < path.length; i += 2) {
+      g.beginPath(); g.arc(px(path[i]), py(path[i + 1]), 2.5, 0, 2 * Math.PI); g.fill();
+    }
+    ++drawn;
+  }
+  g.setLineDash([]); g.globalAlpha = 1;
+  return drawn;
+}
+
 function colourOf(id) { const i = model.info.get(id); return i ? i[IF.colour] : '#888888'; }
 
 function drawMap() {
@@ -176,9 +256,10 @@ function drawMap() {
   const g = canvas.getContext('2d');
   g.setTransform(dpr, 0, 0, dpr, 0, 0);
   g.clearRect(0, 0, w, h);
-  updateView(model.bounds, w, h);
+  updateView(withEnvironment(model.bounds), w, h);
   if (!view) return;
   drawGrid(g);
+  const env = drawEnvironment(g);
   const many = model.robots.size > 100;  // labels and route arrows would cover the map
   g.setLineDash([4, 3]); g.lineWidth = 1.2; g.globalAlpha = 0.8;
   for (const [id, path] of model.taskPaths) {
@@ -187,6 +268,7 @@ function drawMap() {
   }
   g.setLineDash([]); g.lineWidth = 1.5; g.globalAlpha = 0.45;
   for (const [id, route] of model.routes) { g.strokeStyle = colourOf(id); polyline(g, route, 0); }
+  const pathsDrawn = drawPaths(g);
   g.globalAlpha = 1; g.lineWidth = many ? 1 : 2.2;
   for (const [id, trail] of model.trails) { g.strokeStyle = colourOf(id); polyline(g, trail, 0); }
   let tasksDrawn = 0;
@@ -253,4 +335,7 @@ function drawMap() {
   }
   canvas.dataset.robotsDrawn = robotsDrawn;
   canvas.dataset.tasksDrawn = tasksDrawn;
+  canvas.dataset.obstaclesDrawn = env.obstacles;
+  canvas.dataset.mapCellsDrawn = env.cells;
+  canvas.dataset.pathsDrawn = pathsDrawn;
 }
