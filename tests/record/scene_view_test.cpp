@@ -32,7 +32,8 @@ Scenario scene_scenario() {
 
 std::map<std::string, json> entities(const std::string& update) {
   std::map<std::string, json> out;
-  for (const json& e : json::parse(update)["entities"]) out[e["id"]] = e;
+  const json scene = json::parse(update);  // kept: the loop must not run over a temporary's
+  for (const json& e : scene.at("entities")) out[e.at("id").get<std::string>()] = e;
   return out;
 }
 
@@ -42,7 +43,9 @@ TEST(SceneView, ObstaclesMapCellsAndGlobalPaths) {
   state.apply(PathMsg{2, 1, 0, 5, 1, true, {{0, -1}, {3, -1}, {3, 3}}});
   SceneTracker tracker(100);
   const auto first = entities(*tracker.update(state, 0, 0));
-  ASSERT_EQ(first.count("obstacle/0"), 1u);
+  std::string ids;
+  for (const auto& [id, e] : first) ids += id + " ";
+  ASSERT_EQ(first.count("obstacle/0"), 1u) << ids;
   ASSERT_EQ(first.count("obstacle/1"), 1u);
   ASSERT_EQ(first.count("map"), 1u);
   ASSERT_EQ(first.count("path/2"), 1u);
