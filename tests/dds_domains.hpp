@@ -84,6 +84,7 @@
   X(kHostsNetem, 229)                                            \
   /* tests/record (mission_mcap_test.sh, foxglove_live_test.sh) */ \
   X(kRecordMission, 228)                                         \
+  X(kRecordMissionCampus, 70)                                    \
   X(kRecordFoxgloveLive, 225)                                    \
   X(kRecordFoxgloveStall, 207)                                   \
   /* tests/security: secure_mission_test, secure_clients_test */ \

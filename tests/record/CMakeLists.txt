@@ -17,6 +17,12 @@ add_test(NAME record_mission_mcap
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mission_mcap_test.sh $<TARGET_FILE_DIR:sim>
                  ${TCF_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mission_work)
 set_tests_properties(record_mission_mcap PROPERTIES TIMEOUT 600 LABELS "record;integration")
+# The campus (obstacles): its fleet/path channel decodes with the same readers and every path
+# starts at its robot's pose of the step it was planned from (domain 70).
+add_test(NAME record_mission_mcap_campus
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mission_mcap_test.sh $<TARGET_FILE_DIR:sim>
+                 ${TCF_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mission_campus_work campus 70)
+set_tests_properties(record_mission_mcap_campus PROPERTIES TIMEOUT 600 LABELS "record;integration")
 
 # `dashboard --foxglove` during a real 16T-3R mission, read with Foxglove's own client from npm
 # (@foxglove/ws-protocol): what arrives equals trajectory.jsonl (domain 225), and a client that

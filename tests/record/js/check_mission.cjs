@@ -10,6 +10,8 @@
 // - every cdr message decodes with @foxglove/ros2idl-parser + rosmsg2-serialization without
 //   trailing bytes, and each robot's pose in sim/truth and /tf equals trajectory.jsonl's;
 // - the last poi/estimates samples of each tag add up to report.json's observations;
+// - every fleet/path sample (scenarios with obstacles) is stamped with the step it was
+//   planned from and starts at that step's pose of its robot in trajectory.jsonl;
 // - r<id>/camera/compressed holds, as JPEG, exactly the frames sim/truth says the sim
 //   published for that UAV, thinned to 2 per second of sim time (the default rate).
 // Exits 1 with one line per failed check.
@@ -92,6 +94,7 @@ async function main() {
 
   const dtNs = BigInt(Math.round(report.dt_s * 1e9));
   let checkedPoses = 0;
+  let checkedPaths = 0;
   const truthSteps = new Set();
   const published = new Map();  // robot -> steps with a frame, from sim/truth
   const recorded = new Map();  // robot -> steps of its recorded frames
@@ -142,6 +145,18 @@ async function main() {
         if (!r.camera_frame) continue;
         if (!published.has(r.robot_id)) published.set(r.robot_id, new Set());
         published.get(r.robot_id).add(Number(decoded.step));
+      }
+    }
+    if (topic === "fleet/path") {
+      const step = Number(decoded.step);
+      check(BigInt(step) * dtNs === m.logTime, "fleet/path: log time = step x dt");
+      const w = decoded.waypoints;
+      check(w.length !== 1, `fleet/path: r${decoded.robot_id} at step ${step}: a path of one point`);
+      if (w.length > 0) {
+        const t = poses.get(step)?.get(decoded.robot_id);
+        check(t && near(w[0].x, t.x) && near(w[0].y, t.y),
+          `fleet/path: r${decoded.robot_id}'s path of step ${step} starts at its pose in trajectory.jsonl`);
+        checkedPaths++;
       }
     }
     const camera = /^r(\d+)\/camera\/compressed$/.exec(topic);
@@ -195,6 +210,7 @@ async function main() {
   check(count("fleet/announce") >= robots, "fleet/announce: every robot");
   check(count("/scene") > 0 && count("/log") > 0, "/scene and /log have messages");
   check(checkedPoses === truths * robots, "every robot pose of every snapshot checked");
+  check(count("fleet/path") === 0 || checkedPaths > 0, "fleet/path: some path has waypoints");
   // report.json fuses each tag's estimates: its observations are the robots' last ones summed.
   const last = [...(byTopic.get("poi/estimates")?.last?.values() ?? [])];
   check((report.pois ?? []).length > 0 && last.length > 0, "POIs in report.json and recording");
