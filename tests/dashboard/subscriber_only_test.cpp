@@ -67,11 +67,17 @@ TEST(DashboardSubscriberOnly, ReadsEveryFleetTopicAndWritesNone) {
   std::vector<std::pair<dds_guid_t, std::string>> readers;
   std::vector<dds_guid_t> writer_owners;
   std::optional<dds_guid_t> dashboard_key;
-  const std::set<std::string> expected = {"fleet/announce",   "fleet/state",
-                                          "mission/status",   "mission/task_status",
-                                          "mission/replan",   "mission/task_request_reply",
-                                          "sim/truth",        "poi/estimates",
-                                          "r0/task_sequence", "r1/task_sequence"};
+  const std::set<std::string> expected = {"fleet/announce",
+                                          "fleet/state",
+                                          "fleet/path",
+                                          "mission/status",
+                                          "mission/task_status",
+                                          "mission/replan",
+                                          "mission/task_request_reply",
+                                          "sim/truth",
+                                          "poi/estimates",
+                                          "r0/task_sequence",
+                                          "r1/task_sequence"};
   std::set<std::string> seen;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (std::chrono::steady_clock::now() < deadline) {
