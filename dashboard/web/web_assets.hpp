@@ -18,6 +18,11 @@ const std::vector<WebAsset>& web_assets();
 /// The asset with this file name, or nullptr.
 const WebAsset* find_asset(const std::string& name);
 
+/// `page` with its `placeholder` (an HTML comment) replaced by a JSON script element with
+/// this id holding `json_text`, safe to embed in HTML; `page` unchanged without one.
+std::string inline_json(const std::string& page, const std::string& placeholder,
+                        const std::string& id, const std::string& json_text);
+
 /// `page` with its "<!--TCF_SNAPSHOT-->" placeholder replaced by a JSON script element
 /// (id "initial-snapshot") holding `snapshot_json`, safe to embed in HTML.
 std::string inline_snapshot(const std::string& page, const std::string& snapshot_json);

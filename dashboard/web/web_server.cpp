@@ -16,21 +16,23 @@ const WebAsset* find_asset(const std::string& name) {
   return nullptr;
 }
 
-std::string inline_snapshot(const std::string& page, const std::string& snapshot_json) {
-  static const std::string kPlaceholder = "<!--TCF_SNAPSHOT-->";
-  const auto at = page.find(kPlaceholder);
+std::string inline_json(const std::string& page, const std::string& placeholder,
+                        const std::string& id, const std::string& json_text) {
+  const auto at = page.find(placeholder);
   if (at == std::string::npos) return page;
   // "</" cannot appear inside a <script> element; "<\/" is the same JSON string.
   std::string safe;
-  safe.reserve(snapshot_json.size());
-  for (std::size_t i = 0; i < snapshot_json.size(); ++i) {
-    safe += snapshot_json[i];
-    if (snapshot_json[i] == '<' && i + 1 < snapshot_json.size() && snapshot_json[i + 1] == '/') {
-      safe += '\\';
-    }
+  safe.reserve(json_text.size());
+  for (std::size_t i = 0; i < json_text.size(); ++i) {
+    safe += json_text[i];
+    if (json_text[i] == '<' && i + 1 < json_text.size() && json_text[i + 1] == '/') safe += '\\';
   }
-  return page.substr(0, at) + "<script id=\"initial-snapshot\" type=\"application/json\">" + safe +
-         "</script>" + page.substr(at + kPlaceholder.size());
+  return page.substr(0, at) + "<script id=\"" + id + "\" type=\"application/json\">" + safe +
+         "</script>" + page.substr(at + placeholder.size());
+}
+
+std::string inline_snapshot(const std::string& page, const std::string& snapshot_json) {
+  return inline_json(page, "<!--TCF_SNAPSHOT-->", "initial-snapshot", snapshot_json);
 }
 
 const char* mime_type(const std::string& name) {
@@ -121,11 +123,14 @@ void WebServer::install_routes() {
   auto serve_page = [this](const httplib::Request&, httplib::Response& res) {
     const WebAsset* asset = find_asset("index.html");
     std::string page(reinterpret_cast<const char*>(asset->data), asset->size);
-    std::string snapshot;
+    std::string snapshot, environment;
     {
       std::lock_guard lock(mutex_);
       snapshot = frames_.front().second;
+      environment = environment_;
     }
+    // The environment too, so the page draws the site at load without a second request.
+    page = inline_json(page, "<!--TCF_ENVIRONMENT-->", "environment", environment);
     res.set_content(inline_snapshot(page, snapshot), mime_type("index.html"));
     res.set_header("Cache-Control", "no-store");
   };

@@ -3,10 +3,13 @@
 // every robot and task must have its table row, and the screenshot must be a 1600x1000 PNG
 // (docs/dashboard.png is this screenshot). Then a seeded synthetic 1000-robot recording
 // (the dashboard at fleet scale) is replayed: /api/state holds 1000 robots and the generator's task
-// counts, and the page draws 1000 robots on its canvas. Skipped only when chromium is not installed
-// (scripts/setup.sh installs it).
+// counts, and the page draws 1000 robots on its canvas. A replay with --scenario campus (and
+// warehouse-shelves) and two hand-made fleet/path messages: /api/environment holds every
+// obstacle (every merged map rectangle) and the page draws them and both paths. Skipped only
+// when chromium is not installed (scripts/setup.sh installs it).
 // The fleet fixture (Eigen, via the scenario model) comes before httplib.h: the OpenSSL
 // headers httplib pulls in define macros that break Eigen's headers included after them.
+#include "common/scenario/scenario_io.hpp"
 #include "dashboard/state/synthetic_fleet.hpp"
 #include "tests/dashboard/fleet_fixture.hpp"
 #include "tests/dds_domains.hpp"
@@ -15,6 +18,8 @@
 #include <httplib.h>
 #include <unistd.h>
 // clang-format on
+
+#include <fmt/format.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -185,6 +190,71 @@ TEST(DashboardBrowser, ReplayOf1000RobotsIsDrawnOnTheCanvas) {
   group.signal(server, SIGTERM);
   EXPECT_EQ(group.wait(server, std::chrono::seconds(10)), std::optional<int>(0));
   if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (the replay part passed)";
+}
+
+struct EnvironmentPage {
+  json environment;  ///< /api/environment
+  std::string html;  ///< the page as Chromium drew it, empty without chromium
+};
+
+/// Replays a mission status and two global paths (robots 0 and 2) with `scenario`'s world.
+EnvironmentPage replay_environment(const std::string& out, const std::string& scenario) {
+  {
+    Recorder recorder(out + "/paths.jsonl");
+    recorder.write(
+        MissionStatusMsg{1, MissionState::kRunning, scenario, "grdta", 1, 1, 0, 10.0, 10.0, ""},
+        0.0);
+    recorder.write(PathMsg{0, 1, 0, 1, 1, true, {{0, 0}, {5, 5}, {10, 5}}}, 0.0);
+    recorder.write(PathMsg{2, 1, 0, 2, 1, true, {{1, 0}, {6, 1}}}, 0.0);
+  }
+  tcf::test::ProcessGroup group;
+  const pid_t server =
+      group.start({test::dashboard_bin(), "--replay", out + "/paths.jsonl", "--replay-speed", "0",
+                   "--scenario", tcf::test::scenario_path(scenario), "--http", "127.0.0.1:0",
+                   "--port-file", out + "/port", "--quiet"},
+                  out + "/replay.log");
+  EnvironmentPage page;
+  const int port = test::read_port(out + "/port");
+  EXPECT_GT(port, 0) << "see " << out << "/replay.log";
+  if (port <= 0 || !replayed_frame(port).is_object()) return page;
+  httplib::Client client("127.0.0.1", port);
+  if (auto res = client.Get("/api/environment"); res && res->status == 200) {
+    page.environment = json::parse(res->body, nullptr, false);
+  }
+  const std::string chromium = find_chromium();
+  if (!chromium.empty()) {
+    auto dump = chromium_argv(chromium, out + "/profile-dom");
+    dump.insert(dump.end(), {"--dump-dom", "http://127.0.0.1:" + std::to_string(port) + "/"});
+    EXPECT_EQ(tcf::test::run_command(dump, out + "/dom.html", std::chrono::seconds(90)), 0);
+    page.html = tcf::test::read_text(out + "/dom.html");
+  }
+  group.signal(server, SIGTERM);
+  EXPECT_EQ(group.wait(server, std::chrono::seconds(10)), std::optional<int>(0));
+  return page;
+}
+
+std::string drawn(const char* what, std::size_t n) {
+  return fmt::format("data-{}-drawn=\"{}\"", what, n);
+}
+
+TEST(DashboardBrowser, ScenarioObstaclesMapCellsAndPathsAreDrawn) {
+  const Scenario campus = load_scenario(tcf::test::scenario_path("campus"));
+  const auto a = replay_environment(tcf::test::fresh_dir("dashboard_browser_campus"), "campus");
+  ASSERT_TRUE(a.environment.is_object());
+  ASSERT_EQ(a.environment["obstacles"].size(), campus.environment.obstacles.size());
+  EXPECT_TRUE(a.environment["map_cells"].empty());
+  const auto b =
+      replay_environment(tcf::test::fresh_dir("dashboard_browser_warehouse"), "warehouse-shelves");
+  ASSERT_TRUE(b.environment.is_object());
+  const std::size_t cells = b.environment["map_cells"].size();
+  EXPECT_GT(cells, 0u);
+  if (a.html.empty()) GTEST_SKIP() << "chromium is not installed (the environment JSON passed)";
+  EXPECT_NE(a.html.find(drawn("obstacles", campus.environment.obstacles.size())),
+            std::string::npos);
+  EXPECT_NE(a.html.find(drawn("paths", 2)), std::string::npos);
+  EXPECT_NE(a.html.find("no-fly zone"), std::string::npos);  // the legend
+  EXPECT_NE(b.html.find(drawn("map-cells", cells)), std::string::npos);
+  EXPECT_NE(b.html.find(drawn("paths", 2)), std::string::npos);
 }
 
 }  // namespace

@@ -161,11 +161,16 @@ function accept(frame, now) {
 
 // The server inlines its latest full frame, so the map is drawn during page load; the
 // event stream then sends that frame again, the deltas since, and every new frame.
+// The static world is inlined the same way (else fetched from /api/environment).
+const inlinedEnvironment = document.getElementById('environment');
+if (inlinedEnvironment) setEnvironment(JSON.parse(inlinedEnvironment.textContent));
 const initial = document.getElementById('initial-snapshot');
 if (initial) accept(JSON.parse(initial.textContent), true);
 window.addEventListener('resize', () => { view = null; scheduleRender(); });
-fetch('/api/environment').then(r => r.json()).then(env => { setEnvironment(env); scheduleRender(); })
-  .catch(() => {});  // no environment: the open plane
+if (!inlinedEnvironment) {
+  fetch('/api/environment').then(r => r.json()).then(env => { setEnvironment(env); scheduleRender(); })
+    .catch(() => {});  // no environment: the open plane
+}
 const events = new EventSource('/events');
 events.onopen = () => showConnection(true);
 events.onerror = () => showConnection(false);
