@@ -120,8 +120,8 @@ publishes() {  # name
     coordinator) topics 'r*/task_sequence' mission/status mission/task_status mission/replan \
                    mission/task_request_reply sim/control ;;
     request) topics mission/task_request ;;
-    r*) topics "$1/cmd_vel" fleet/announce fleet/state mission/task_status poi/estimates \
-          poi/detections ;;
+    r*) topics "$1/cmd_vel" fleet/announce fleet/state fleet/path mission/task_status \
+          poi/estimates poi/detections ;;
   esac
 }
 subscribes() {  # name
