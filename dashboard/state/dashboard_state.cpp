@@ -173,6 +173,10 @@ std::vector<std::string> DashboardState::on(const TruthMsg& m) {
     r.usage_from_truth = true;
     r.travelled_m = t.travelled_m;
     if (t.lost && !r.lost) notes.push_back(fmt::format("r{} lost at step {}", t.robot_id, m.step));
+    if (t.lost && !r.path.empty()) {  // its agent is gone: the latched path is no plan any more
+      r.path.clear();
+      ++r.path_generation;
+    }
     r.lost = t.lost;
   }
   if (m.finished && !mission_.sim_finished) {
@@ -186,7 +190,8 @@ std::vector<std::string> DashboardState::on(const TruthMsg& m) {
 
 std::vector<std::string> DashboardState::on(const PathMsg& m) {
   RobotEntry& r = robot(m.robot_id);
-  if (m.step < r.path_step) return {};  // an older leg's path, overtaken
+  // An older leg's path, overtaken; or a lost robot's, latched after its agent stopped.
+  if (m.step < r.path_step || r.lost) return {};
   r.path.assign(m.waypoints.begin(), m.waypoints.end());
   r.path_step = m.step;
   r.path_task = m.task_id;

@@ -48,7 +48,7 @@ struct RobotEntry {
   int tasks_done = 0;         ///< as the agent reports it
   std::vector<Point2> trail;  ///< poses seen, at least trail spacing apart
   /// The global path of the current travel leg (fleet/path): where the robot stood when it
-  /// planned, the corners, the goal; empty when it follows none.
+  /// planned, the corners, the goal; empty when it follows none (and once it is lost).
   std::vector<Point2> path;
   long long path_step = -1;  ///< step it was planned from, -1 before one
   int path_task = -1;        ///< its leg's task, -1 home or none

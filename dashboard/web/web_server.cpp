@@ -137,6 +137,7 @@ void WebServer::install_routes() {
   server_->Get("/", serve_page);
   server_->Get("/index.html", serve_page);
   server_->Get("/map.js", serve_asset("map.js"));
+  server_->Get("/environment.js", serve_asset("environment.js"));
   server_->Get("/dashboard.js", serve_asset("dashboard.js"));
   server_->Get("/dashboard.css", serve_asset("dashboard.css"));
   server_->Get("/api/state", [this](const httplib::Request&, httplib::Response& res) {

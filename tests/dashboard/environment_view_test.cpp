@@ -119,6 +119,20 @@ TEST(DashboardPaths, StateKeepsTheNewestPathOfEachRobot) {
   EXPECT_EQ(notes[0], "r3: no global path to T4 at step 50 (drives straight)");
 }
 
+TEST(DashboardPaths, ALostRobotFollowsNoPath) {
+  DashboardState state = with_robot();
+  state.apply(path(3, 10, {{0, 0}, {3, 2}}));
+  TruthMsg truth;
+  truth.step = 12;
+  truth.dt_s = 0.1;
+  truth.robots.push_back(RobotTruthMsg{3, "beta", Pose{1, 1, 0, 0}, 0.3, 0.2, true});
+  state.apply(truth);
+  EXPECT_TRUE(state.robots().at(3).path.empty());
+  state.apply(path(3, 11, {{0, 0}, {3, 2}}));  // its latched path, read late
+  state.apply(path(3, 13, {{1, 1}, {3, 2}}));
+  EXPECT_TRUE(state.robots().at(3).path.empty());
+}
+
 TEST(DashboardPaths, WebFramesSendEachPathOnceAndClearIt) {
   DashboardState state = with_robot();
   state.apply(path(3, 10, {{0, 0}, {3, 2}, {6, 2}}));

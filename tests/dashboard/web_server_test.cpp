@@ -87,6 +87,29 @@ std::string listening_address(int port) {
   return "";
 }
 
+TEST(WebServer, ServesTheEnvironmentInlinedAndAtApiEnvironment) {
+  WebServer server({"127.0.0.1", 0});
+  httplib::Client client("127.0.0.1", server.port());
+  client.set_read_timeout(10, 0);
+  auto empty = client.Get("/api/environment");
+  ASSERT_TRUE(empty);
+  EXPECT_EQ(empty->body, R"({"obstacles":[],"map_cells":[],"bounds":null})");
+  const std::string env = R"({"obstacles":[{"blocks":"all"}],"map_cells":[[0,0,1,1]]})";
+  server.set_environment(env);
+  auto api = client.Get("/api/environment");
+  ASSERT_TRUE(api);
+  EXPECT_EQ(api->get_header_value("Content-Type"), "application/json");
+  EXPECT_EQ(api->body, env);
+  auto page = client.Get("/");
+  ASSERT_TRUE(page);
+  EXPECT_NE(page->body.find(R"(<script id="environment" type="application/json">)" + env),
+            std::string::npos);
+  auto script = client.Get("/environment.js");
+  ASSERT_TRUE(script);
+  EXPECT_EQ(script->status, 200);
+  EXPECT_NE(script->body.find("function drawEnvironment(g)"), std::string::npos);
+}
+
 TEST(WebServer, ServesPageSnapshotAndEventsOnLoopback) {
   WebServer server({"127.0.0.1", 0});
   ASSERT_GT(server.port(), 0);
