@@ -57,6 +57,28 @@ TEST(DashboardSampleCheck, AnnounceAndState) {
               {[](auto& m) { m.current_task = -2; }, "current_task: -2 < -1"}});
 }
 
+TEST(DashboardSampleCheck, Path) {
+  static std::vector<tcf_msg_Point2> corners{{0, 0}, {1, 2}, {3, 2}};
+  static std::vector<tcf_msg_Point2> one{{0, 0}};
+  static std::vector<tcf_msg_Point2> nan_corner{{0, 0}, {NAN, 2}};
+  tcf_msg_RobotPath path{};
+  path.robot_id = 1;
+  path.plan_id = 1;
+  path.step = 7;
+  path.task_id = -1;  // the way home
+  path.revision = 2;
+  dds::borrow(path.waypoints, corners);
+  expect_rejections<tcf_msg_RobotPath>(
+      path, {{[](auto& m) { m.robot_id = -2; }, "robot_id: negative (-2)"},
+             {[](auto& m) { m.step = -1; }, "step -1"},
+             {[](auto& m) { m.revision = -1; }, "revision -1"},
+             {[](auto& m) { m.task_id = -2; }, "task_id: -2 < -1"},
+             {[](auto& m) { dds::borrow(m.waypoints, one); }, "waypoints: a path of one point"},
+             {[](auto& m) { dds::borrow(m.waypoints, nan_corner); }, "waypoints: not finite"}});
+  path.waypoints._length = 0;  // the leg ended
+  EXPECT_EQ(check_sample(path), std::nullopt);
+}
+
 TEST(DashboardSampleCheck, SequenceTasks) {
   std::vector<int32_t> prerequisites = {0};
   std::vector<tcf_msg_TaskSpec> specs(2);

@@ -75,6 +75,28 @@ TEST(GlobalRoute, PushedOffThePathReplansFromWhereItStands) {
   EXPECT_EQ(route.replans(), 1);
 }
 
+TEST(GlobalRoute, PlannedPathRunsFromTheStartToTheGoalUntilAReplan) {
+  const auto planner = square_planner();
+  GlobalRoute route(planner, V3(-3, 0, 0), at(3, 0));
+  const std::vector<V> first = route.planned();
+  ASSERT_EQ(first.size(), route.corners().size() + 2);
+  EXPECT_EQ(first.front(), V(-3, 0));
+  EXPECT_EQ(first.back(), V(3, 0));
+  EXPECT_EQ(std::vector<V>(first.begin() + 1, first.end() - 1), route.corners());
+  // Driving along it (the first corner reached) leaves the planned path as it was.
+  route.update(V3(first[1].x(), first[1].y(), 0.0));
+  EXPECT_LT(route.corners().size(), first.size() - 2);
+  EXPECT_EQ(route.planned(), first);
+  // Pushed out of sight of its next corner: the re-plan starts where it stands.
+  const double side = first[1].y() > 0.0 ? 1.0 : -1.0;
+  GlobalRoute pushed_route(planner, V3(-3, 0, 0), at(3, 0));
+  const V3 pushed(0.0, -side * 1.8, 0.0);
+  pushed_route.update(pushed);
+  ASSERT_EQ(pushed_route.replans(), 1);
+  EXPECT_EQ(pushed_route.planned().front(), pushed.head<2>());
+  EXPECT_EQ(pushed_route.planned().back(), V(3, 0));
+}
+
 double remaining_m(const GlobalRoute& route, const V& from) {
   std::vector<V> path{from};
   path.insert(path.end(), route.corners().begin(), route.corners().end());
