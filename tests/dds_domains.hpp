@@ -61,6 +61,7 @@
   X(kPlotRb5, 186)                                               \
   X(kDashboardRb5Pois, 188)                                      \
   X(kDashboardReplanLive, 223)                                   \
+  X(kDashboardCampusPaths, 65)                                   \
   /* tests/online */                                             \
   X(kReplanLost0, 190)                                           \
   X(kReplanLost1, 191)                                           \
@@ -89,6 +90,7 @@
   X(kHostsNetem, 229)                                            \
   /* tests/record (mission_mcap_test.sh, foxglove_live_test.sh) */ \
   X(kRecordMission, 228)                                         \
+  X(kRecordMissionCampus, 70)                                    \
   X(kRecordFoxgloveLive, 225)                                    \
   X(kRecordFoxgloveStall, 207)                                   \
   /* tests/security: secure_mission_test, secure_clients_test */ \

@@ -18,6 +18,7 @@ void DashboardState::set_robot_types(const std::array<RobotTypeParams, kRobotTyp
 
 void DashboardState::set_scenario(const Scenario& scenario) {
   robot_types_ = scenario.robot_types;
+  environment_ = scenario.environment;
   for (const Robot& r : scenario.robots) {
     RobotEntry& entry = robot(r.id);
     entry.type = to_string(r.type);
@@ -172,6 +173,10 @@ std::vector<std::string> DashboardState::on(const TruthMsg& m) {
     r.usage_from_truth = true;
     r.travelled_m = t.travelled_m;
     if (t.lost && !r.lost) notes.push_back(fmt::format("r{} lost at step {}", t.robot_id, m.step));
+    if (t.lost && !r.path.empty()) {  // its agent is gone: the latched path is no plan any more
+      r.path.clear();
+      ++r.path_generation;
+    }
     r.lost = t.lost;
   }
   if (m.finished && !mission_.sim_finished) {
@@ -181,6 +186,21 @@ std::vector<std::string> DashboardState::on(const TruthMsg& m) {
   mission_.sim_finished = m.finished;
   mission_.end_reason = m.end_reason;
   return notes;
+}
+
+std::vector<std::string> DashboardState::on(const PathMsg& m) {
+  RobotEntry& r = robot(m.robot_id);
+  // An older leg's path, overtaken; or a lost robot's, latched after its agent stopped.
+  if (m.step < r.path_step || r.lost) return {};
+  r.path.assign(m.waypoints.begin(), m.waypoints.end());
+  r.path_step = m.step;
+  r.path_task = m.task_id;
+  r.path_found = m.found;
+  ++r.path_generation;
+  if (m.found) return {};
+  return {fmt::format("r{}: no global path to {} at step {} (drives straight)", m.robot_id,
+                      m.task_id >= 0 ? fmt::format("T{}", m.task_id) : std::string("its start"),
+                      m.step)};
 }
 
 int DashboardState::tasks_done() const {

@@ -1,7 +1,8 @@
 // TCF fleet dashboard page, the model and the map: keeps a model of the fleet from the
 // frames the dashboard process sends (a full frame, then deltas; dashboard/state/web_frames.hpp)
 // and draws it on one <canvas> (1000 robots are 1000 circles drawn, not 1000 DOM elements).
-// dashboard.js draws the tables and keeps the page live. No libraries.
+// environment.js draws the static world and the global paths; dashboard.js draws the tables
+// and keeps the page live. No libraries.
 'use strict';
 
 const PAD = 46;
@@ -17,7 +18,8 @@ function fmt(v, d) { return v === null || v === undefined || !isFinite(v) ? '-' 
 // ---- The model, from frames ----------------------------------------------------------
 const model = {version: -1, mission: null, robots: new Map(), info: new Map(),
                trails: new Map(), tasks: new Map(), taskPaths: new Map(), routes: new Map(),
-               pois: [], replans: [], replies: [], maxTrail: 600, bounds: null, replay: null};
+               paths: new Map(), pois: [], replans: [], replies: [], maxTrail: 600, bounds: null,
+               replay: null, env: null};
 let RF = {}, IF = {}, TF = {};  // field name -> column, from the full frame
 const index = names => Object.fromEntries(names.map((n, i) => [n, i]));
 // Rows as objects with the frame's field names, for the tables.
@@ -53,7 +55,7 @@ function appendTrail(flat) {
 function applyFrame(f) {
   if (f.full) {
     RF = index(f.robot_fields); IF = index(f.robot_info_fields); TF = index(f.task_fields);
-    for (const k of ['robots', 'info', 'trails', 'tasks', 'taskPaths', 'routes']) model[k].clear();
+    for (const k of ['robots', 'info', 'trails', 'tasks', 'taskPaths', 'routes', 'paths']) model[k].clear();
     model.maxTrail = f.max_trail_points;
     model.bounds = null;
     view = null;
@@ -69,6 +71,10 @@ function applyFrame(f) {
   for (const r of f.robots || []) { model.robots.set(r[RF.id], r); grow(r[RF.x], r[RF.y]); }
   for (const i of f.robot_info || []) model.info.set(i[IF.id], i);
   for (const t of f.trails || []) appendTrail(t);
+  // A robot's global path is replaced whole; [id] alone: it follows none now.
+  for (const p of f.paths || []) {
+    if (p.length > 1) { model.paths.set(p[0], p.slice(1)); growFlat(p); } else model.paths.delete(p[0]);
+  }
   for (const t of f.tasks || []) { model.tasks.set(t[TF.id], t); if (t[TF.type]) grow(t[TF.x], t[TF.y]); }
   if (f.pois) {
     model.pois = f.pois;
@@ -176,9 +182,10 @@ function drawMap() {
   const g = canvas.getContext('2d');
   g.setTransform(dpr, 0, 0, dpr, 0, 0);
   g.clearRect(0, 0, w, h);
-  updateView(model.bounds, w, h);
+  updateView(withEnvironment(model.bounds), w, h);
   if (!view) return;
   drawGrid(g);
+  const env = drawEnvironment(g);
   const many = model.robots.size > 100;  // labels and route arrows would cover the map
   g.setLineDash([4, 3]); g.lineWidth = 1.2; g.globalAlpha = 0.8;
   for (const [id, path] of model.taskPaths) {
@@ -187,6 +194,7 @@ function drawMap() {
   }
   g.setLineDash([]); g.lineWidth = 1.5; g.globalAlpha = 0.45;
   for (const [id, route] of model.routes) { g.strokeStyle = colourOf(id); polyline(g, route, 0); }
+  const pathsDrawn = drawPaths(g);
   g.globalAlpha = 1; g.lineWidth = many ? 1 : 2.2;
   for (const [id, trail] of model.trails) { g.strokeStyle = colourOf(id); polyline(g, trail, 0); }
   let tasksDrawn = 0;
@@ -253,4 +261,7 @@ function drawMap() {
   }
   canvas.dataset.robotsDrawn = robotsDrawn;
   canvas.dataset.tasksDrawn = tasksDrawn;
+  canvas.dataset.obstaclesDrawn = env.obstacles;
+  canvas.dataset.mapCellsDrawn = env.cells;
+  canvas.dataset.pathsDrawn = pathsDrawn;
 }
