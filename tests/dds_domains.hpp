@@ -71,7 +71,7 @@
   X(kRespawnKilled, 203)                                         \
   X(kRespawnNoRespawn, 204)                                      \
   X(kPoiTasks, 205)                                              \
-  X(kRequestBurst, 206)                                          \
+  X(kRequestBurst, 52)                                           \
   /* tests/hosts */                                              \
   X(kHosts6T2RLoopback, 210)                                     \
   X(kHosts6T2RLossy, 211)                                        \

@@ -2,7 +2,7 @@
 # Livelock sweep: generated fleets `tcf generate --tasks T --robots R --seed S`,
 # each run as a whole mission through scripts/launch.sh (K agents per process), one JSON
 # line per run (completed, tasks done, steps, wall and step rate, the agents' no-progress
-# events summed from their logs, end reason) and a summary line at the end. A benchmark,
+# events: the report's no_progress_events total, end reason) and a summary line at the end. A benchmark,
 # not a ctest: a 100 x 400 fleet takes 10-60 s on 2 cores.
 #
 #   bench/fleet/livelock_sweep.sh [--tasks T] [--robots R] [--seeds "1 2 3"] [--domain N]
@@ -39,17 +39,14 @@ for seed in $seeds; do
   bash "$repo/scripts/launch.sh" "$dir/fleet.yaml" --out "$dir/run" --domain "$domain" \
     --no-record --agents-per-process "$per_process" >"$dir/launch.log" 2>&1 || true
   end=$(date +%s.%N)
-  # Agents before the no-progress watch log no such count: 0.
-  events=$(cat "$dir"/run/logs/r*.log 2>/dev/null |
-    awk 'match($0, /[0-9]+ no-progress events/) {s += substr($0, RSTART, RLENGTH) + 0}
-         END {print s + 0}')
-  line=$(python3 - "$dir/run/report.json" "$seed" "$tasks" "$robots" "$start" "$end" "$events" <<'EOF'
+  line=$(python3 - "$dir/run/report.json" "$seed" "$tasks" "$robots" "$start" "$end" <<'EOF'
 import json, sys
-path, seed, tasks, robots, start, end, events = sys.argv[1:]
+path, seed, tasks, robots, start, end = sys.argv[1:]
 row = {"seed": int(seed), "tasks": int(tasks), "robots": int(robots),
-       "launcher_wall_s": round(float(end) - float(start), 2), "no_progress_events": int(events)}
+       "launcher_wall_s": round(float(end) - float(start), 2)}
 try:
     r = json.load(open(path))
+    row.update(no_progress_events=r["no_progress_events"]["total"])
     row.update(completed=bool(r["completed"]), tasks_done=r["tasks_done"], steps=r["steps"],
                mission_wall_s=round(r["wall_time_s"], 2), step_rate_hz=round(r["step_rate_hz"]),
                end_reason=r["end_reason"])

@@ -63,13 +63,19 @@ int run(const Options& o) {
   }
   std::map<std::string, Clock::time_point> written;
   const std::string prefix = fmt::format("bench-{}-", Clock::now().time_since_epoch().count());
+  const auto loop_start = Clock::now();
+  std::vector<double> write_s;
   for (int i = 0; i < o.requests; ++i) {
     const std::string id = prefix + std::to_string(i);
     const std::string yaml = fmt::format("{{id: {}, type: B, location: [{}, {}]}}",
                                          o.first_task_id + i, i % 20 - 10, i / 20 - 2);
+    const auto before = Clock::now();
     writer.write(request_of(i, o, id, yaml));
     written[id] = Clock::now();
+    write_s.push_back(std::chrono::duration<double>(written[id] - before).count());
   }
+  std::cerr << "write loop " << std::chrono::duration<double>(Clock::now() - loop_start).count()
+            << " s, max write " << quantile(write_s, 1.0) << " s\n";
   std::vector<double> answer_s;
   int accepted = 0;
   while (!written.empty() && Clock::now() < deadline) {

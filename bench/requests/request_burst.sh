@@ -6,7 +6,11 @@
 # accepted or, when it overtakes that add, rejected as unknown). Prints one JSON object:
 # how many were answered, accepted and rejected, and the answer time of each client (its
 # write of the request to its reply's arrival, the `answer_s` of `tcf request --json`):
-# p50, p99, max. Also the wall time from starting the clients to the last exit.
+# p50, p99, max. Also the wall time from starting the clients to the last exit, and where
+# the answer time goes, from the coordinator's report (its `requests` entries): write ->
+# taken by the coordinator (delivery, with the client's discovery), taken -> reply written
+# (the wait for the hold and its re-plan), and the rest (reply -> client), p50/p99 each;
+# how many holds answered the burst; the machine's load average when it ended.
 #
 #   bench/requests/request_burst.sh [--clients N] [--scenario FILE] [--domain D] [--out DIR]
 #                                   [--timeout-s S] [--one-process] [-- launch.sh options]
@@ -86,21 +90,37 @@ pids=()
 python3 - "$out" "$clients" "$answered" "$wall_s" <<'PY'
 import json, sys, pathlib
 out, clients, answered, wall = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4])
-times, accepted, rejected = [], 0, 0
+import os
+times, accepted, rejected, answer_of = [], 0, 0, {}
 for f in sorted(pathlib.Path(out, "clients").glob("*.json")):
     try:
         r = json.loads(f.read_text())
     except ValueError:
         continue
     times.append(r["answer_s"])
+    answer_of[r["request_id"]] = r["answer_s"]
     accepted += r["accepted"]
     rejected += not r["accepted"]
-times.sort()
-pick = lambda q: times[min(len(times) - 1, int(q * len(times)))] if times else None
+def pick(values, q):
+    values = sorted(v for v in values if v is not None)
+    return round(values[min(len(values) - 1, int(q * len(values)))], 4) if values else None
 report = json.loads(pathlib.Path(out, "mission", "report.json").read_text())
+seen = [r for r in report.get("requests", []) if r["request_id"] in answer_of]
+take = [r.get("taken_after_write_s") for r in seen]
+hold = [r.get("replied_after_take_s") for r in seen]
+back = [answer_of[r["request_id"]] - r["taken_after_write_s"] - r["replied_after_take_s"]
+        for r in seen if r.get("taken_after_write_s") is not None
+        and r.get("replied_after_take_s") is not None]
+holds = {r["step"] for r in seen if r.get("accepted")}
 print(json.dumps({"clients": clients, "answered": answered, "accepted": accepted,
-                  "rejected": rejected, "answer_p50_s": pick(0.5), "answer_p99_s": pick(0.99),
-                  "answer_max_s": times[-1] if times else None, "burst_wall_s": round(wall, 3),
+                  "rejected": rejected, "answer_p50_s": pick(times, 0.5),
+                  "answer_p99_s": pick(times, 0.99), "answer_max_s": pick(times, 1.0),
+                  "write_to_take_p50_s": pick(take, 0.5), "write_to_take_p99_s": pick(take, 0.99),
+                  "take_to_reply_p50_s": pick(hold, 0.5), "take_to_reply_p99_s": pick(hold, 0.99),
+                  "reply_to_client_p50_s": pick(back, 0.5),
+                  "reply_to_client_p99_s": pick(back, 0.99),
+                  "holds_with_accepted_requests": len(holds),
+                  "burst_wall_s": round(wall, 3), "load_1min": os.getloadavg()[0],
                   "mission_completed": report.get("completed"),
                   "tasks": len(report.get("tasks", []))}))
 PY

@@ -124,9 +124,9 @@ std::optional<std::string> check_sample(const tcf_msg_RobotAnnounce& m) {
 
 std::optional<std::string> check_sample(const tcf_msg_RobotState& m) {
   if (m.robot_id < 0) return fmt::format("robot_id: negative ({})", m.robot_id);
-  if (m.plan_id < 0 || m.step < 0 || m.tasks_done < 0) {
-    return fmt::format("plan_id {}, step {} or tasks_done {} negative", m.plan_id, m.step,
-                       m.tasks_done);
+  if (m.plan_id < 0 || m.step < 0 || m.tasks_done < 0 || m.no_progress_events < 0) {
+    return fmt::format("plan_id {}, step {}, tasks_done {} or no_progress_events {} negative",
+                       m.plan_id, m.step, m.tasks_done, m.no_progress_events);
   }
   if (!dds::finite(m.pose) || !dds::finite(m.velocity)) {
     return std::string("pose: non-finite pose or velocity");

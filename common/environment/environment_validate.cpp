@@ -13,7 +13,6 @@
 #include "common/geometry/polygon.hpp"
 
 namespace tcf::environment {
-namespace {
 
 /// One planner per robot type and flight height, built on first use.
 class PlannerCache {
@@ -30,6 +29,8 @@ class PlannerCache {
   const Scenario& scenario_;
   std::map<std::pair<int, double>, std::unique_ptr<PathPlanner>> planners_;
 };
+
+namespace {
 
 [[noreturn]] void fail(const Scenario& s, const std::vector<int>& lines, std::size_t index,
                        const std::string& key, const std::string& reason) {
@@ -84,11 +85,11 @@ struct Refusal {
 
 /// The key of a refusal: the task, its location when that is the waypoint inside, else the
 /// observation point (B) or the waypoint's number (C, D paths).
-std::string refusal_key(const Task& task, std::size_t j, const Refusal& refusal) {
-  if (!refusal.inside) return fmt::format("tasks[{}]", j);
-  if (refusal.point == task.location.head<2>()) return fmt::format("tasks[{}].location", j);
-  if (task.type == TaskType::kB) return fmt::format("tasks[{}]: observation point", j);
-  return fmt::format("tasks[{}]: waypoint {}", j, refusal.waypoint);
+std::string refusal_key(const Task& task, const std::string& key, const Refusal& refusal) {
+  if (!refusal.inside) return key;
+  if (refusal.point == task.location.head<2>()) return key + ".location";
+  if (task.type == TaskType::kB) return key + ": observation point";
+  return fmt::format("{}: waypoint {}", key, refusal.waypoint);
 }
 
 std::optional<Refusal> refusal(const Scenario& s, PlannerCache& planners, const Robot& robot,
@@ -133,26 +134,41 @@ std::vector<Eigen::Vector3d> location_only(const Scenario& scenario, const Task&
   return {point};
 }
 
+TaskReachability::TaskReachability(const Scenario& scenario)
+    : scenario_(scenario), planners_(std::make_unique<PlannerCache>(scenario)) {}
+
+TaskReachability::~TaskReachability() = default;
+
+std::optional<std::string> TaskReachability::refusal(const Task& task, const std::string& key,
+                                                     const std::vector<const Robot*>& robots,
+                                                     const TaskWaypoints& waypoints) const {
+  std::optional<Refusal> first;
+  for (const Robot* robot : robots) {
+    const auto points =
+        waypoints ? waypoints(task, *robot) : location_only(scenario_, task, *robot);
+    auto why = environment::refusal(scenario_, *planners_, *robot, points);
+    if (!why) return std::nullopt;
+    if (!first || (first->inside && !why->inside)) first = why;
+  }
+  if (!first) return std::nullopt;
+  return refusal_key(task, key, *first) + ": " + first->reason;
+}
+
 void validate_environment(const Scenario& s, const TaskWaypoints& waypoints) {
   if (s.environment.empty()) return;
   check_robot_starts(s);
-  PlannerCache planners(s);
+  const TaskReachability reachability(s);
   for (std::size_t j = 0; j < s.tasks.size(); ++j) {
     const Task& task = s.tasks[j];
-    std::optional<Refusal> first;
-    bool doable = false;
+    std::vector<const Robot*> may;
     for (const Robot& robot : s.robots) {
-      if (!may_take(s, robot, task)) continue;
-      const auto points = waypoints ? waypoints(task, robot) : location_only(s, task, robot);
-      auto why = refusal(s, planners, robot, points);
-      if (!why) {
-        doable = true;
-        break;
-      }
-      if (!first || (first->inside && !why->inside)) first = why;
+      if (may_take(s, robot, task)) may.push_back(&robot);
     }
-    if (doable || !first) continue;  // no robot may take it: the allocator reports that
-    fail(s, s.task_lines, j, refusal_key(task, j, *first), first->reason);
+    // No robot may take it: the allocator reports that.
+    if (auto why = reachability.refusal(task, fmt::format("tasks[{}]", j), may, waypoints)) {
+      const int line = j < s.task_lines.size() ? s.task_lines[j] : 0;
+      throw InputError(fmt::format("{}:{}: {}", s.source_path, line, *why));
+    }
   }
 }
 

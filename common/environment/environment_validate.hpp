@@ -5,6 +5,9 @@
 // Call after load_scenario wherever a scenario enters a process (tcf validate does).
 #include <Eigen/Core>
 #include <functional>
+#include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "common/scenario/scenario.hpp"
@@ -20,6 +23,30 @@ using TaskWaypoints = std::function<std::vector<Eigen::Vector3d>(const Task&, co
 /// its cruise_height_m when location.z is 0.
 std::vector<Eigen::Vector3d> location_only(const Scenario& scenario, const Task& task,
                                            const Robot& robot);
+
+class PlannerCache;  // environment_validate.cpp
+
+/// Whether some robot can do a task in the scenario's environment, with the planners it
+/// built for the question kept for the next (a run-time request is asked about the same
+/// world). `scenario` must outlive it.
+class TaskReachability {
+ public:
+  explicit TaskReachability(const Scenario& scenario);
+  ~TaskReachability();
+
+  /// Why none of `robots` (those that may take the task) can do it along its waypoints from
+  /// its start, as "key: reason" (`key` names the task: "tasks[3]"; the location or the
+  /// waypoint inside an obstacle is named after it), or nothing when one can or `robots` is
+  /// empty. A robot reaches from where it stands whatever it reaches from its start (it
+  /// moves only through free space), so the start stands for its current place.
+  std::optional<std::string> refusal(const Task& task, const std::string& key,
+                                     const std::vector<const Robot*>& robots,
+                                     const TaskWaypoints& waypoints) const;
+
+ private:
+  const Scenario& scenario_;
+  std::unique_ptr<PlannerCache> planners_;
+};
 
 /// Throws InputError "file:line: key: reason" (the source lines of Scenario::robot_lines,
 /// task_lines) on the first of:

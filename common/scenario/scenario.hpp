@@ -134,7 +134,11 @@ struct Scenario {
   std::vector<Robot> robots;
   std::vector<Task> tasks;
   std::vector<Poi> pois;
-  bool return_to_start = false;          ///< routes end at each robot's start (mTSP)
+  bool return_to_start = false;  ///< routes end at each robot's start (mTSP)
+  /// `mission: {time_limit_s: T}`: the mission ends T s of simulated time after its start,
+  /// done or not, and a run-time request no robot can finish by then is rejected. None:
+  /// no limit.
+  std::optional<double> time_limit_s;
   std::vector<ScenarioEvent> events;     ///< sorted by step (stable), from `events:`
   std::optional<PoiTaskRule> poi_tasks;  ///< from `poi_tasks:`
   SensingModel sensing;                  ///< from `sensing:` (default model if absent)

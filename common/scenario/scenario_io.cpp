@@ -83,9 +83,9 @@ fs::path default_config_dir() {
 Scenario parse_scenario(const std::string& yaml_text, const fs::path& origin) {
   const std::string file = origin.string();
   const YamlField root{parse_yaml_text(yaml_text, file), file, ""};
-  root.expect_map({"name", "robots"},
-                  {"min_suitability", "suitability", "robot_types", "tasks", "pois",
-                   "return_to_start", "events", "poi_tasks", "sensing", "obstacles", "map"});
+  root.expect_map({"name", "robots"}, {"min_suitability", "suitability", "robot_types", "tasks",
+                                       "pois", "return_to_start", "events", "poi_tasks", "sensing",
+                                       "obstacles", "map", "mission"});
   // A file without tasks: is more likely cut short than meant to be empty.
   if (!root.has("tasks")) {
     root.child("tasks").fail("missing key (an empty mission is written 'tasks: []')");
@@ -98,6 +98,13 @@ Scenario parse_scenario(const std::string& yaml_text, const fs::path& origin) {
   }
   if (root.has("return_to_start"))
     scenario.return_to_start = root.child("return_to_start").as_bool();
+  if (root.has("mission")) {
+    const YamlField mission = root.child("mission");
+    mission.expect_map({"time_limit_s"}, {});
+    const YamlField limit = mission.child("time_limit_s");
+    scenario.time_limit_s = limit.as_number();
+    if (!(*scenario.time_limit_s > 0.0)) limit.fail("must be > 0 (s of simulated time)");
+  }
   scenario.suitability = load_suitability(table_file(root, "suitability", origin));
   scenario.robot_types = load_robot_types(table_file(root, "robot_types", origin));
   scenario.sensing = read_sensing(root);

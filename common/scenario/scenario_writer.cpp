@@ -68,6 +68,8 @@ std::string to_yaml(const Scenario& scenario) {
   out << fmt::format("name: {}\n", yaml_string(scenario.name));
   out << fmt::format("min_suitability: {}\n", scenario.min_suitability);
   if (scenario.return_to_start) out << "return_to_start: true\n";
+  if (scenario.time_limit_s)
+    out << fmt::format("mission: {{time_limit_s: {}}}\n", *scenario.time_limit_s);
   out << "robots:\n";
   for (const Robot& r : scenario.robots) {
     out << fmt::format("  - {{id: {}, type: {}, start: {}", r.id, to_string(r.type),

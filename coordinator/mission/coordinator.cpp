@@ -271,6 +271,14 @@ struct Coordinator::Impl {
         watched_at_s = truth->time_s;
         watch_progress(progress, *truth);
       }
+      if (!aborted && truth && mission().time_limit_s && truth->time_s >= *mission().time_limit_s) {
+        aborted = true;  // the sim stops at this status and its last snapshot ends follow()
+        const std::string reason = fmt::format(
+            "time limit: the mission's time_limit_s of {:g} s of simulated time is reached",
+            *mission().time_limit_s);
+        log::error("{}", reason);
+        planner.publish_status({tcf_msg_MISSION_ABORTED, tracker.done_count(), reason});
+      }
       if (!aborted && truth && progress.stalled(truth->time_s)) {
         aborted = true;
         const std::string reason = fmt::format(
@@ -387,6 +395,7 @@ struct Coordinator::Impl {
     in.allocation = &planner.result();
     in.tracker = &tracker;
     in.online = &online;
+    in.request_timings = &channels.timings();
     in.truth = monitor.truth() ? &*monitor.truth() : nullptr;
     in.robots = &monitor.robots();
     if (in.truth != nullptr) in.lost_robots.assign(in.truth->lost.begin(), in.truth->lost.end());

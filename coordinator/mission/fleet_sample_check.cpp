@@ -100,9 +100,9 @@ std::optional<std::string> check_state(const tcf_msg_RobotState& msg, const Scen
   if (!dds::finite(msg.pose) || !std::isfinite(msg.usage_m) || !dds::finite(msg.velocity)) {
     return std::string("non-finite pose, velocity or usage_m");
   }
-  if (msg.step < 0 || msg.plan_id < 0 || msg.tasks_done < 0) {
-    return fmt::format("negative step {}, plan_id {} or tasks_done {}", msg.step, msg.plan_id,
-                       msg.tasks_done);
+  if (msg.step < 0 || msg.plan_id < 0 || msg.tasks_done < 0 || msg.no_progress_events < 0) {
+    return fmt::format("negative step {}, plan_id {}, tasks_done {} or no_progress_events {}",
+                       msg.step, msg.plan_id, msg.tasks_done, msg.no_progress_events);
   }
   if (msg.current_task < -1) return fmt::format("current_task {} < -1", msg.current_task);
   return std::nullopt;

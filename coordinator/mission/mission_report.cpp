@@ -1,6 +1,7 @@
 #include "coordinator/mission/mission_report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -49,7 +50,14 @@ json replans_to_json(const OnlineMission* online) {
   return out;
 }
 
-json requests_to_json(const OnlineMission* online) {
+// Wall-clock seconds from a to b, rounded to the microsecond (null when either is unknown).
+json wall_span_s(double a, double b) {
+  if (a <= 0.0 || b <= 0.0) return nullptr;
+  return std::round((b - a) * 1e6) / 1e6;
+}
+
+json requests_to_json(const OnlineMission* online,
+                      const std::map<std::string, RequestTiming>* timings) {
   json out = json::array();
   if (online == nullptr) return out;
   for (const auto& [id, r] : online->answered()) {
@@ -60,6 +68,13 @@ json requests_to_json(const OnlineMission* online) {
       entry["step"] = r.step;
     }
     if (!r.reason.empty()) entry["reason"] = r.reason;
+    // Where its answer's time went, as this coordinator saw it (a restarted one has no
+    // timing of requests its predecessor took).
+    if (timings != nullptr && timings->contains(id)) {
+      const RequestTiming& t = timings->at(id);
+      entry["taken_after_write_s"] = wall_span_s(t.written_unix_s, t.taken_unix_s);
+      entry["replied_after_take_s"] = wall_span_s(t.taken_unix_s, t.replied_unix_s);
+    }
     out.push_back(std::move(entry));
   }
   return out;
@@ -76,6 +91,8 @@ json make_report(const ReportInputs& in) {
   json robots = json::array();
   double actual_total = 0.0;
   double actual_max = 0.0;
+  int no_progress_total = 0;
+  json no_progress_of = json::object();  // robot id -> events
   for (const alloc::RobotPlan& plan : allocation.robots) {
     const Robot& robot =
         scenario.robots[static_cast<std::size_t>(scenario.robot_index(plan.robot_id))];
@@ -95,6 +112,10 @@ json make_report(const ReportInputs& in) {
     actual_max = std::max(actual_max, actual);
     const bool lost =
         std::binary_search(in.lost_robots.begin(), in.lost_robots.end(), plan.robot_id);
+    const auto seen = in.robots->find(plan.robot_id);
+    const int no_progress = seen != in.robots->end() ? seen->second.no_progress_events : 0;
+    no_progress_total += no_progress;
+    no_progress_of[std::to_string(plan.robot_id)] = no_progress;
     robots.push_back(
         {{"id", plan.robot_id},
          {"type", to_string(robot.type)},
@@ -105,6 +126,7 @@ json make_report(const ReportInputs& in) {
          {"travelled_m", travelled},
          {"tasks_done", done},
          {"lost", lost},
+         {"no_progress_events", no_progress},
          {"unfinished_tasks", tracker.unfinished_of(plan.robot_id)},
          {"final_sequence", tracker.sequence_of(plan.robot_id)},
          {"planned_finish_s", plan.finish_s}});
@@ -185,8 +207,11 @@ json make_report(const ReportInputs& in) {
       in.truth != nullptr ? in.truth->min_obstacle_clearance_m : 1e9;
   report["lost_robots"] = in.lost_robots;
   report["coordinator_restarts"] = in.coordinator_restarts;
+  // The agents' no-progress events (WaypointFollower::watch_progress), from their last
+  // fleet/state: each one a robot that got no closer to a waypoint for the watch's time.
+  report["no_progress_events"] = {{"total", no_progress_total}, {"robots", no_progress_of}};
   report["replans"] = replans_to_json(in.online);
-  report["requests"] = requests_to_json(in.online);
+  report["requests"] = requests_to_json(in.online, in.request_timings);
   report["tasks_cancelled"] = tracker.count(TaskPhase::kCancelled);
   report["tasks_unallocatable"] = tracker.count(TaskPhase::kUnallocatable);
   report["tasks_total"] = scenario.tasks.size();

@@ -23,6 +23,8 @@ struct ReportInputs {
   const alloc::AllocationResult* allocation = nullptr;
   const MissionTracker* tracker = nullptr;
   const OnlineMission* online = nullptr;  ///< re-plans and requests (may be null)
+  /// When each request was written, taken and answered (may be null).
+  const std::map<std::string, RequestTiming>* request_timings = nullptr;
   int coordinator_restarts = 0;
   const TruthView* truth = nullptr;                  ///< the sim's last snapshot; null if none came
   const std::map<int, RobotView>* robots = nullptr;  ///< latest fleet/state per robot

@@ -21,6 +21,15 @@ struct TaskRequestIn {
   int task_id = -1;       ///< cancel: the task to cancel
 };
 
+/// When a request was written (its sample's source timestamp), taken by the coordinator and
+/// first answered, wall-clock s since the epoch (0: not yet). For the report: where the
+/// time of a request's answer goes (delivery to the coordinator, its hold, delivery back).
+struct RequestTiming {
+  double written_unix_s = 0.0;
+  double taken_unix_s = 0.0;
+  double replied_unix_s = 0.0;
+};
+
 struct TaskRequestReplyOut {
   std::string request_id;
   bool accepted = false;
@@ -47,6 +56,7 @@ struct RobotView {
   double usage_m = 0.0;
   bool available = true;
   int current_task = -1;
+  int no_progress_events = 0;  ///< its follower's no-progress events so far
 };
 
 /// One robot in the latest truth snapshot.

@@ -1,11 +1,18 @@
 #include "coordinator/mission/online_channels.hpp"
 
+#include <chrono>
+
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/sequence.hpp"
 #include "common/dds/topic_names.hpp"
 
 namespace tcf::mission {
+namespace {
+double unix_now_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+}  // namespace
 
 OnlineChannels::OnlineChannels(const dds::Participant& participant)
     : request_topic_(participant, topics::kTaskRequest),
@@ -19,7 +26,13 @@ OnlineChannels::OnlineChannels(const dds::Participant& participant)
 
 std::vector<TaskRequestIn> OnlineChannels::take_requests() {
   std::vector<TaskRequestIn> out;
-  request_reader_.take_each([&](const tcf_msg_TaskRequest& msg) {
+  const double now_s = unix_now_s();
+  request_reader_.take_each([&](const tcf_msg_TaskRequest& msg, const dds_sample_info_t& info) {
+    if (has_usable_request_id(msg)) {
+      RequestTiming& t = timings_[dds::text(msg.request_id)];
+      if (t.taken_unix_s == 0.0)
+        t = {static_cast<double>(info.source_timestamp) * 1e-9, now_s, 0.0};
+    }
     Checked<TaskRequestIn> in = check_request(msg);
     if (const std::string* reason = rejection(in)) {
       if (has_usable_request_id(msg)) {
@@ -44,6 +57,10 @@ void OnlineChannels::reply(const TaskRequestReplyOut& r) {
   msg.step = r.step;
   msg.reason = dds::borrow(r.reason);
   reply_writer_.write(msg);
+  if (const auto it = timings_.find(r.request_id);
+      it != timings_.end() && it->second.replied_unix_s == 0.0) {
+    it->second.replied_unix_s = unix_now_s();
+  }
   if (r.accepted) {
     log::info("request {} accepted: task {} (plan {}, robot {}, step {}){}", r.request_id,
               r.task_id, r.plan_id, r.robot_id, r.step, r.reason.empty() ? "" : "; " + r.reason);

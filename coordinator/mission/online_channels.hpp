@@ -5,6 +5,7 @@
 // robots found lost, releases of holds under a plan) and each re-plan (mission/replan) for
 // the dashboard. QoS: requests latched with keep-all history (none may be lost), the rest
 // latched keep-last 1.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,9 @@ class OnlineChannels {
 
   void publish_replan(const ReplanRecord& record);
 
+  /// Per request id, the first sample's timing.
+  const std::map<std::string, RequestTiming>& timings() const { return timings_; }
+
  private:
   void write_control(int plan_id);
 
@@ -56,6 +60,7 @@ class OnlineChannels {
   long released_hold_counter_ = 0;  // hold_counter_ at the last release
   std::vector<int> lost_;
   std::vector<int> added_tasks_;
+  std::map<std::string, RequestTiming> timings_;
 };
 
 }  // namespace tcf::mission

@@ -20,7 +20,11 @@ bool contains(const std::vector<int>& ids, int id) {
 OnlineMission::OnlineMission(const Scenario& scenario,
                              const std::map<int, std::vector<int>>& first_plan,
                              const alloc::ProblemOptions& problem, std::uint64_t seed)
-    : mission_(scenario), tracker_(scenario, first_plan), problem_(problem), rng_(seed + 1) {}
+    : mission_(scenario),
+      tracker_(scenario, first_plan),
+      problem_(problem),
+      reach_(mission_, problem_),
+      rng_(seed + 1) {}
 
 // Whether one of the first `visible` queued requests adds (cancels) the task.
 bool OnlineMission::queued_add(int task_id, std::size_t visible) const {
@@ -53,18 +57,20 @@ std::optional<std::string> OnlineMission::check_add(const Task& task, std::size_
     }
   }
   const double s_min = problem_.min_suitability.value_or(mission_.min_suitability);
-  const bool any_suitable =
-      std::any_of(mission_.robots.begin(), mission_.robots.end(), [&](const Robot& robot) {
-        if (lost_.contains(robot.id)) return false;
-        if (!task.only_robots.empty() && !contains(task.only_robots, robot.id)) return false;
-        return !problem_.constraints.suitability ||
-               mission_.suitability_of(robot.type, task.type) >= s_min;
-      });
-  if (!any_suitable) {
+  std::vector<const Robot*> may_take;
+  for (const Robot& robot : mission_.robots) {
+    if (lost_.contains(robot.id)) continue;
+    if (!task.only_robots.empty() && !contains(task.only_robots, robot.id)) continue;
+    if (!problem_.constraints.suitability ||
+        mission_.suitability_of(robot.type, task.type) >= s_min) {
+      may_take.push_back(&robot);
+    }
+  }
+  if (may_take.empty()) {
     return fmt::format("task.type: no live robot is suitable for a type {} task (s_min {})",
                        to_string(task.type), s_min);
   }
-  return std::nullopt;
+  return reach_.refusal(task, may_take, fleet_at_hold_, hold_time_s_);
 }
 
 // A task whose add waits for the same hold can be cancelled: the queue applies in order.
@@ -159,6 +165,8 @@ void OnlineMission::restore(const Saved& saved) {
 HoldOutcome OnlineMission::on_hold(const TruthView& truth,
                                    const std::vector<perception::PoiEstimate>& fused_pois) {
   last_hold_step_ = truth.step;
+  fleet_at_hold_ = truth.robots;
+  hold_time_s_ = truth.time_s;
   HoldOutcome out;
   ReplanRecord& record = out.record;
   record.step = truth.step;

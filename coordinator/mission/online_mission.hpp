@@ -16,6 +16,7 @@
 #include "coordinator/allocation/problem.hpp"
 #include "coordinator/mission/mission_tracker.hpp"
 #include "coordinator/mission/mission_views.hpp"
+#include "coordinator/mission/task_reach.hpp"
 
 namespace tcf::mission {
 
@@ -39,9 +40,13 @@ class OnlineMission {
  public:
   OnlineMission(const Scenario& scenario, const std::map<int, std::vector<int>>& first_plan,
                 const alloc::ProblemOptions& problem, std::uint64_t seed);
+  // reach_ refers to mission_ and problem_: not copied or moved.
+  OnlineMission(const OnlineMission&) = delete;
+  OnlineMission& operator=(const OnlineMission&) = delete;
 
   /// Checks a request against the mission now; the reason ("key: reason") if it must be
-  /// rejected, else queues it for the next hold.
+  /// rejected, else queues it for the next hold. An add is also rejected when no live robot
+  /// can ever do it within the mission's limits (task_reach.hpp).
   std::optional<std::string> check_and_queue(const TaskRequestIn& request);
   bool has_queued() const { return !queued_.empty(); }
   /// True when a request with this id waits for the next hold.
@@ -91,6 +96,9 @@ class OnlineMission {
   Scenario mission_;
   MissionTracker tracker_;
   alloc::ProblemOptions problem_;
+  TaskReach reach_;                              // after mission_ and problem_, which it reads
+  std::map<int, RobotTruthView> fleet_at_hold_;  // the robots at the last hold
+  double hold_time_s_ = 0.0;                     // simulated time of the last hold
   Rng rng_;
   std::set<int> lost_;
   std::vector<QueuedRequest> queued_;

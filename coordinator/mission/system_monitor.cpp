@@ -96,6 +96,7 @@ void SystemMonitor::take_states() {
         view.usage_m = msg.usage_m;
         view.available = msg.available;
         view.current_task = msg.current_task;
+        view.no_progress_events = msg.no_progress_events;
         liveliness_lost_.erase(msg.robot_id);  // a state again: alive (e.g. a restarted agent)
       },
       lost);

@@ -85,7 +85,8 @@ void PoseReporter::publish_state(const Observation& observation, const StateRepo
   const bool changed = !state_written_ || observation.plan_id != last_plan_id_ ||
                        report.available != last_state_.available ||
                        report.current_task != last_state_.current_task ||
-                       report.tasks_done != last_state_.tasks_done;
+                       report.tasks_done != last_state_.tasks_done ||
+                       report.no_progress_events != last_state_.no_progress_events;
   if (!changed) return;
   state_written_ = true;
   last_plan_id_ = observation.plan_id;
@@ -106,6 +107,7 @@ void PoseReporter::publish_state(const Observation& observation, const StateRepo
   msg.available = report.available;
   msg.current_task = report.current_task;
   msg.tasks_done = report.tasks_done;
+  msg.no_progress_events = report.no_progress_events;
   state_writer_.write(msg);
 }
 

@@ -17,6 +17,7 @@ struct StateReport {
   bool available = true;
   int current_task = -1;
   int tasks_done = 0;
+  int no_progress_events = 0;  ///< the follower's no-progress watch fired this often
 };
 
 class PoseReporter {

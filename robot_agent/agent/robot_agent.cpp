@@ -109,8 +109,9 @@ struct RobotAgent::Impl {
     const motion::ControlInput input =
         velocity.to_input(obs, v_opt, target, planner.control_input());
     const Progress& progress = manager.progress();
-    reporter.publish_state(obs, {usage.usage_m(), manager.available(), progress.task_id,
-                                 static_cast<int>(progress.done_tasks.size())});
+    reporter.publish_state(
+        obs, {usage.usage_m(), manager.available(), progress.task_id,
+              static_cast<int>(progress.done_tasks.size()), progress.no_progress_events});
     const int revision = observer ? observer->revision() : 0;
     if (batch) {
       batch->push_back(

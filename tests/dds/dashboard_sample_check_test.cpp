@@ -52,6 +52,7 @@ TEST(DashboardSampleCheck, AnnounceAndState) {
               {[](auto& m) { m.step = -3; }, "step -3"},
               {[](auto& m) { m.plan_id = -3; }, "plan_id -3"},
               {[](auto& m) { m.tasks_done = -3; }, "tasks_done -3"},
+              {[](auto& m) { m.no_progress_events = -4; }, "no_progress_events -4"},
               {[](auto& m) { m.pose.yaw = INFINITY; }, "pose: non-finite"},
               {[](auto& m) { m.usage_m = NAN; }, "usage_m: not finite"},
               {[](auto& m) { m.current_task = -2; }, "current_task: -2 < -1"}});

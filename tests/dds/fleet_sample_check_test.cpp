@@ -72,6 +72,7 @@ TEST(FleetSampleCheck, StateNeedsAKnownRobotFiniteNumbersAndIdsInRange) {
        {[](auto& m) { m.step = -1; }, "negative step -1"},
        {[](auto& m) { m.plan_id = -3; }, "plan_id -3"},
        {[](auto& m) { m.tasks_done = -2; }, "tasks_done -2"},
+       {[](auto& m) { m.no_progress_events = -1; }, "no_progress_events -1"},
        {[](auto& m) { m.current_task = -5; }, "current_task -5 < -1"}});
 }
 

@@ -112,6 +112,19 @@ TEST_P(FullMission, CompletesSafelyWithPlannedUsageAndPrerequisiteOrder) {
     EXPECT_LE(e["mean_error_m"].get<double>(), 0.05);
     EXPECT_LE(e["max_error_m"].get<double>(), 0.15);
   }
+  // The agents' no-progress events reach the report over fleet/state: per robot as each
+  // agent counted them, and their sum.
+  const std::map<int, int> logged = logged_no_progress_events(out);
+  EXPECT_EQ(logged.size(), scenario.robots.size());
+  int logged_total = 0;
+  for (const auto& robot : report["robots"]) {
+    const int id = robot["id"];
+    const int events = logged.contains(id) ? logged.at(id) : -1;
+    EXPECT_EQ(robot["no_progress_events"].get<int>(), events) << "robot " << id;
+    EXPECT_EQ(report["no_progress_events"]["robots"][std::to_string(id)].get<int>(), events);
+    logged_total += events;
+  }
+  EXPECT_EQ(report["no_progress_events"]["total"].get<int>(), logged_total);
   if (c.check_total_cost) {
     const double planned_total = report["planned_total_cost_m"];
     EXPECT_NEAR(report["actual_total_cost_m"].get<double>(), planned_total, 0.10 * planned_total);

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -186,6 +187,22 @@ std::vector<std::string> prerequisite_violations(const Scenario& scenario,
     }
   }
   return out;
+}
+
+std::map<int, int> logged_no_progress_events(const std::string& out) {
+  static const std::regex line(R"(r(\d+): sim stopped at step .* (\d+) no-progress events)");
+  std::map<int, int> events;
+  for (const auto& entry : std::filesystem::directory_iterator(out + "/logs")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("r", 0) != 0 || entry.path().extension() != ".log") continue;
+    std::istringstream text(read_text(entry.path().string()));
+    std::string row;
+    std::smatch m;
+    while (std::getline(text, row)) {
+      if (std::regex_search(row, m, line)) events[std::stoi(m[1])] = std::stoi(m[2]);
+    }
+  }
+  return events;
 }
 
 }  // namespace tcf::test

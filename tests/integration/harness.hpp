@@ -57,6 +57,10 @@ struct TrajectoryFacts {
 /// Reads trajectory.jsonl; body radii from the scenario's robot types.
 TrajectoryFacts read_trajectory(const std::string& path, const Scenario& scenario);
 
+/// Robot id -> the no-progress events its agent logged when the sim stopped (the line
+/// "r<i>: sim stopped at step ...; ..., N no-progress events" in OUT/logs/r*.log).
+std::map<int, int> logged_no_progress_events(const std::string& out);
+
 /// Violations of the prerequisite order in the log: a dependant performed before its
 /// prerequisite's completion was reported (strictly after, across robots).
 std::vector<std::string> prerequisite_violations(const Scenario& scenario,

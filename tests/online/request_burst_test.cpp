@@ -122,6 +122,22 @@ TEST(RequestBurst, ThirtyConcurrentClientsAreAllAnsweredAndDoWhatTheySay) {
   int adds = 0;
   for (int i = 0; i < 28; ++i) adds += i % 6 != 5 && i % 10 != 9;
   EXPECT_EQ(report["tasks"].size(), 16u + 1u + adds);
+  // Every distinct request id is in the report once, with where its answer's time went.
+  EXPECT_EQ(report["requests"].size(), 29u);
+  for (const auto& r : report["requests"]) {
+    EXPECT_GE(r["taken_after_write_s"].get<double>(), 0.0) << r;
+    EXPECT_GE(r["replied_after_take_s"].get<double>(), 0.0) << r;
+  }
+  // The agents' no-progress events, carried to the report over fleet/state: per robot as
+  // each agent logged its count when the sim stopped, and their sum.
+  const std::map<int, int> logged = logged_no_progress_events(out);
+  ASSERT_EQ(logged.size(), 3u);
+  int total = 0;
+  for (const auto& [id, events] : logged) {
+    EXPECT_EQ(report["no_progress_events"]["robots"][std::to_string(id)].get<int>(), events);
+    total += events;
+  }
+  EXPECT_EQ(report["no_progress_events"]["total"].get<int>(), total);
 }
 
 }  // namespace
