@@ -4,7 +4,8 @@
 // check, the hold at the sim's next step, the re-plan, the reply) without N process
 // start-ups and N DDS participants. Every fifth request cancels the add before it (accepted,
 // or rejected when it overtakes that add). Prints JSON: answered, accepted, rejected, answer
-// time p50 / p99 / max (write to reply, s).
+// time p50 / p99 / max (from the start of a request's write to its reply's arrival, s) and
+// the time the 100 writes took (write_loop_s).
 //   bench_requests --domain D [--requests N] [--first-task-id ID] [--timeout-s S]
 #include <fmt/format.h>
 
@@ -57,28 +58,14 @@ int run(const Options& o) {
   auto& writer = client.writer;
   auto& reader = client.reader;
   auto& waitset = client.waitset;
-  const auto deadline = Clock::now() + std::chrono::duration<double>(o.timeout_s);
-  while (writer.matched_readers() == 0 && Clock::now() < deadline) {
-    waitset.wait(std::chrono::milliseconds(20));
-  }
-  std::map<std::string, Clock::time_point> written;
-  const std::string prefix = fmt::format("bench-{}-", Clock::now().time_since_epoch().count());
-  const auto loop_start = Clock::now();
-  std::vector<double> write_s;
-  for (int i = 0; i < o.requests; ++i) {
-    const std::string id = prefix + std::to_string(i);
-    const std::string yaml = fmt::format("{{id: {}, type: B, location: [{}, {}]}}",
-                                         o.first_task_id + i, i % 20 - 10, i / 20 - 2);
-    const auto before = Clock::now();
-    writer.write(request_of(i, o, id, yaml));
-    written[id] = Clock::now();
-    write_s.push_back(std::chrono::duration<double>(written[id] - before).count());
-  }
-  std::cerr << "write loop " << std::chrono::duration<double>(Clock::now() - loop_start).count()
-            << " s, max write " << quantile(write_s, 1.0) << " s\n";
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(o.timeout_s));
+  client.wait_for_coordinator<Clock>(deadline);
+  std::map<std::string, Clock::time_point> written;  // request id -> when its write began
   std::vector<double> answer_s;
   int accepted = 0;
-  while (!written.empty() && Clock::now() < deadline) {
+  const auto take_replies = [&] {
     reader.take_each([&](const tcf_msg_TaskRequestReply& reply) {
       const auto it = written.find(tcf::dds::text(reply.request_id));
       if (it == written.end()) return;
@@ -86,6 +73,20 @@ int run(const Options& o) {
       accepted += reply.accepted ? 1 : 0;
       written.erase(it);  // a reply sent twice counts once
     });
+  };
+  const std::string prefix = fmt::format("bench-{}-", Clock::now().time_since_epoch().count());
+  const auto loop_start = Clock::now();
+  for (int i = 0; i < o.requests; ++i) {
+    const std::string id = prefix + std::to_string(i);
+    const std::string yaml = fmt::format("{{id: {}, type: B, location: [{}, {}]}}",
+                                         o.first_task_id + i, i % 20 - 10, i / 20 - 2);
+    written[id] = Clock::now();  // the answer's time includes the write itself
+    writer.write(request_of(i, o, id, yaml));
+    take_replies();  // replies to the first requests may come before the last is written
+  }
+  const double write_loop_s = std::chrono::duration<double>(Clock::now() - loop_start).count();
+  while (!written.empty() && Clock::now() < deadline) {
+    take_replies();
     waitset.wait(std::chrono::milliseconds(100));
   }
   const nlohmann::json out = {{"requests", o.requests},
@@ -94,7 +95,8 @@ int run(const Options& o) {
                               {"rejected", static_cast<int>(answer_s.size()) - accepted},
                               {"answer_p50_s", quantile(answer_s, 0.5)},
                               {"answer_p99_s", quantile(answer_s, 0.99)},
-                              {"answer_max_s", quantile(answer_s, 1.0)}};
+                              {"answer_max_s", quantile(answer_s, 1.0)},
+                              {"write_loop_s", write_loop_s}};
   std::cout << out.dump() << "\n";
   return static_cast<int>(answer_s.size()) == o.requests ? 0 : 1;
 }

@@ -10,10 +10,16 @@
 # the answer time goes, from the coordinator's report (its `requests` entries): write ->
 # taken by the coordinator (delivery, with the client's discovery), taken -> reply written
 # (the wait for the hold and its re-plan), and the rest (reply -> client), p50/p99 each;
-# how many holds answered the burst; the machine's load average when it ended.
+# how many holds answered the burst; each client's discovery (its start to the write, once
+# the coordinator is matched both ways: `discovery_s`) p50/p99; the machine's load average
+# when it ended.
 #
 #   bench/requests/request_burst.sh [--clients N] [--scenario FILE] [--domain D] [--out DIR]
-#                                   [--timeout-s S] [--one-process] [-- launch.sh options]
+#                                   [--timeout-s S] [--one-process] [--client-nice N]
+#                                   [-- launch.sh options]
+# --client-nice N starts the clients with `nice -n N`: on a machine that also runs the
+# mission, 100 client start-ups (each a DDS participant) otherwise take the mission's CPU,
+# which clients on other hosts would not.
 set -euo pipefail
 
 repo="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -23,6 +29,7 @@ domain=211
 out=/tmp/tcf_request_burst
 timeout_s=60
 one_process=0
+client_nice=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --clients) clients="$2"; shift 2 ;;
@@ -31,6 +38,8 @@ while [[ $# -gt 0 ]]; do
     --out) out="$2"; shift 2 ;;
     --timeout-s) timeout_s="$2"; shift 2 ;;
     --one-process) one_process=1; shift ;;
+    --client-nice) client_nice="$2"; shift 2 ;;
+    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --) shift; break ;;
     *) echo "request_burst: unknown option $1" >&2; exit 2 ;;
   esac
@@ -73,7 +82,7 @@ for i in $(seq 0 $((clients - 1))); do
   else
     args=(add --task "{id: $((100000 + i)), type: B, location: [$((i % 20 - 10)), $((i / 20 - 2))]}")
   fi
-  CYCLONEDDS_URI="${CLIENT_DDS_URI:-$CYCLONEDDS_URI}" "$tcf" request "${args[@]}" --domain "$domain" --json --timeout-s "$timeout_s" \
+  CYCLONEDDS_URI="${CLIENT_DDS_URI:-$CYCLONEDDS_URI}" nice -n "$client_nice" "$tcf" request "${args[@]}" --domain "$domain" --json --timeout-s "$timeout_s" \
     >"$out/clients/$i.json" 2>"$out/clients/$i.err" &
   client_pids+=($!)
 done
@@ -87,17 +96,18 @@ wall_s=$(echo "$(date +%s.%N) - $start" | bc)
 wait "$launcher" || true
 pids=()
 
-python3 - "$out" "$clients" "$answered" "$wall_s" <<'PY'
+python3 - "$out" "$clients" "$answered" "$wall_s" "$client_nice" <<'PY'
 import json, sys, pathlib
 out, clients, answered, wall = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4])
 import os
-times, accepted, rejected, answer_of = [], 0, 0, {}
+times, discovery, accepted, rejected, answer_of = [], [], 0, 0, {}
 for f in sorted(pathlib.Path(out, "clients").glob("*.json")):
     try:
         r = json.loads(f.read_text())
     except ValueError:
         continue
     times.append(r["answer_s"])
+    discovery.append(r.get("discovery_s"))
     answer_of[r["request_id"]] = r["answer_s"]
     accepted += r["accepted"]
     rejected += not r["accepted"]
@@ -120,7 +130,9 @@ print(json.dumps({"clients": clients, "answered": answered, "accepted": accepted
                   "reply_to_client_p50_s": pick(back, 0.5),
                   "reply_to_client_p99_s": pick(back, 0.99),
                   "holds_with_accepted_requests": len(holds),
+                  "discovery_p50_s": pick(discovery, 0.5), "discovery_p99_s": pick(discovery, 0.99),
                   "burst_wall_s": round(wall, 3), "load_1min": os.getloadavg()[0],
+                  "client_nice": int(sys.argv[5]),
                   "mission_completed": report.get("completed"),
                   "tasks": len(report.get("tasks", []))}))
 PY

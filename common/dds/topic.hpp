@@ -137,6 +137,14 @@ class Reader {
     return take_each_noting_lost(std::forward<F>(fn), [](const T&) {});
   }
 
+  /// Writers currently matched with this reader.
+  int matched_writers() const {
+    dds_subscription_matched_status_t status{};
+    check(dds_get_subscription_matched_status(reader_.get(), &status),
+          "dds_get_subscription_matched_status");
+    return static_cast<int>(status.current_count);
+  }
+
   /// Condition that triggers while unread samples are present (for a WaitSet).
   dds_entity_t data_available() const { return data_available_; }
   dds_entity_t get() const { return reader_.get(); }

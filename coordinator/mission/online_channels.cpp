@@ -16,7 +16,7 @@ double unix_now_s() {
 
 OnlineChannels::OnlineChannels(const dds::Participant& participant)
     : request_topic_(participant, topics::kTaskRequest),
-      request_reader_(participant, request_topic_, dds::qos::latched_keep_all()),
+      request_reader_(participant, request_topic_, dds::qos::latched()),
       reply_topic_(participant, topics::kTaskRequestReply),
       reply_writer_(participant, reply_topic_, dds::qos::latched()),
       control_topic_(participant, topics::kSimControl),

@@ -42,8 +42,14 @@ std::string make_request_id() {
                      std::chrono::duration_cast<std::chrono::nanoseconds>(now).count());
 }
 
-// `answer_s`: seconds from the request's write to its reply's arrival.
-void print_reply(const tcf_msg_TaskRequestReply& reply, bool as_json, double answer_s) {
+/// `answer_s`: seconds from the request's write to its reply's arrival; `discovery_s`: from
+/// the client's start (its participant) to the write (the coordinator found).
+struct Timing {
+  double answer_s = 0.0;
+  double discovery_s = 0.0;
+};
+
+void print_reply(const tcf_msg_TaskRequestReply& reply, bool as_json, const Timing& timing) {
   const std::string reason = tcf::dds::text(reply.reason);
   if (!reply.accepted) {
     std::cerr << "tcf request: rejected: " << reason << "\n";
@@ -57,7 +63,8 @@ void print_reply(const tcf_msg_TaskRequestReply& reply, bool as_json, double ans
                           {"robot", reply.robot_id},
                           {"step", reply.step},
                           {"reason", reason},
-                          {"answer_s", answer_s}};
+                          {"answer_s", timing.answer_s},
+                          {"discovery_s", timing.discovery_s}};
     std::cout << out.dump(2) << "\n";
     return;
   }
@@ -94,15 +101,26 @@ void send(const RequestOptions& options, bool cancel) {
   }
   request.task_yaml = tcf::dds::borrow(yaml);
 
+  using Clock = std::chrono::steady_clock;
+  const auto started = Clock::now();
+  const auto deadline = started + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(options.timeout_s));
   tcf::dds::RequestClient client(options.dds, "tcf-request");
   auto& writer = client.writer;
   auto& reader = client.reader;
   auto& waitset = client.waitset;
-  writer.write(request);  // transient-local: a coordinator that matches later still gets it
-  const auto written = std::chrono::steady_clock::now();
-
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(options.timeout_s);
+  // Written once the coordinator is matched both ways, the request and its reply travel as
+  // live data (request_client.hpp); it is still latched for a coordinator that restarts.
+  if (!client.wait_for_coordinator<Clock>(deadline)) {
+    std::cerr << "tcf request: no coordinator answered within " << options.timeout_s
+              << " s (no coordinator found in DDS domain " << options.dds.domain_id
+              << "; is a mission running there?)\n";
+    tcf::cli::set_exit_code(1);
+    return;
+  }
+  const auto written = Clock::now();
+  writer.write(request);
+  const double discovery_s = std::chrono::duration<double>(written - started).count();
   for (;;) {
     bool answered = false;
     reader.take_each([&](const tcf_msg_TaskRequestReply& reply) {
@@ -112,19 +130,18 @@ void send(const RequestOptions& options, bool cancel) {
         return;
       }
       answered = true;
-      print_reply(
-          reply, options.json,
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - written).count());
+      print_reply(reply, options.json,
+                  {std::chrono::duration<double>(Clock::now() - written).count(), discovery_s});
       tcf::cli::set_exit_code(reply.accepted ? 0 : tcf::kExitBadInput);
     });
     if (answered) return;
-    if (std::chrono::steady_clock::now() >= deadline) {
+    if (Clock::now() >= deadline) {
       std::cerr << "tcf request: no coordinator answered within " << options.timeout_s
                 << " s (is a mission running in DDS domain " << options.dds.domain_id << "?)\n";
       tcf::cli::set_exit_code(1);
       return;
     }
-    waitset.wait(deadline - std::chrono::steady_clock::now());
+    waitset.wait(deadline - Clock::now());
   }
 }
 
@@ -147,7 +164,9 @@ void add_common(CLI::App* sub, RequestOptions& options, const char* task_help) {
   sub->add_option("--request-id", options.request_id,
                   "The request's id (1 to 200 characters; default: host-pid-nanoseconds). Sending "
                   "an id again gets the first answer again, so a client may retry safely");
-  sub->add_flag("--json", options.json, "Print the reply as JSON (answer_s: write to reply, s)");
+  sub->add_flag("--json", options.json,
+                "Print the reply as JSON (answer_s: write to reply, s; discovery_s: start to "
+                "write, the coordinator found)");
   tcf::dds::add_dds_options(*sub, options.dds);
 }
 
