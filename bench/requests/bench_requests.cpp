@@ -58,9 +58,8 @@ int run(const Options& o) {
   auto& writer = client.writer;
   auto& reader = client.reader;
   auto& waitset = client.waitset;
-  const auto deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                         std::chrono::duration<double>(o.timeout_s));
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(o.timeout_s));
   client.wait_for_coordinator<Clock>(deadline);
   std::map<std::string, Clock::time_point> written;  // request id -> when its write began
   std::vector<double> answer_s;

@@ -3,8 +3,8 @@
 // run-time requests in (mission/task_request) and their replies out
 // (mission/task_request_reply), the lockstep's control out (sim/control: hold requests,
 // robots found lost, releases of holds under a plan) and each re-plan (mission/replan) for
-// the dashboard. QoS: requests latched with keep-all history (none may be lost), the rest
-// latched keep-last 1.
+// the dashboard. QoS: all latched keep-last 1 (a request is an instance of its own, keyed by
+// its id, so none is lost).
 #include <map>
 #include <string>
 #include <vector>

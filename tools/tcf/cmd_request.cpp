@@ -104,7 +104,7 @@ void send(const RequestOptions& options, bool cancel) {
   using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
   const auto deadline = started + std::chrono::duration_cast<Clock::duration>(
-                                     std::chrono::duration<double>(options.timeout_s));
+                                      std::chrono::duration<double>(options.timeout_s));
   tcf::dds::RequestClient client(options.dds, "tcf-request");
   auto& writer = client.writer;
   auto& reader = client.reader;
