@@ -64,6 +64,7 @@
   X(kReplanKilledAgent, 195)                                     \
   X(kRequestClean, 196)                                          \
   X(kRequestRejected, 197)                                       \
+  X(kRequestTimeLimit, 53)                                       \
   X(kRequestAdded, 198)                                          \
   X(kRequestEventsFirst, 199)                                    \
   X(kRequestEventsSecond, 200)                                   \

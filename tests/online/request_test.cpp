@@ -184,5 +184,41 @@ TEST(Requests, ScriptedEventsHappenAtTheirStepsReproducibly) {
   EXPECT_TRUE(logs[0] == logs[1]) << "scripted events did not reproduce";
 }
 
+// mission: {time_limit_s: 30} on 6T-2R: the far task ([100000, 1], 384615 s away at
+// a UGV's 0.26 m/s) is rejected when it is requested, naming the limit; the mission ends
+// at the limit (its robots need longer), not done.
+TEST(Requests, FarTaskIsRejectedByTheTimeLimitAndTheMissionEndsThere) {
+  const std::string out = fresh_dir("request_time_limit");
+  const std::string path = out + "/6T-2R-timed.yaml";
+  std::string text = read_text(scenario_path("6T-2R"));
+  text.insert(text.find("robots:"), "mission: {time_limit_s: 30}\n");
+  std::ofstream(path) << text;
+  ProcessGroup group;
+  std::vector<std::string> argv = launcher_argv("6T-2R", out + "/run", domain::kRequestTimeLimit,
+                                                {"--camera", "off", "--rate-hz", "20"}, 120);
+  argv[2] = path;
+  const pid_t launcher = group.start(argv, out + "/launch.log", {dds_env()});
+  ASSERT_TRUE(wait_for_steps(out + "/run", 20)) << read_text(out + "/launch.log");
+  const std::string log = out + "/far.log";
+  EXPECT_EQ(run_tcf({"request", "add", "--domain", std::to_string(domain::kRequestTimeLimit),
+                     "--task", "{id: 100, type: F, location: [100000, 1]}"},
+                    log),
+            2)
+      << read_text(log);
+  EXPECT_NE(read_text(log).find("task: no live robot can do it within the mission's time limit "
+                                "of 30 s"),
+            std::string::npos)
+      << read_text(log);
+  const std::optional<int> code = group.wait(launcher, 150s);
+  ASSERT_TRUE(code.has_value());
+  const nlohmann::json report = read_json(out + "/run/report.json");
+  EXPECT_FALSE(report["completed"].get<bool>());
+  EXPECT_NE(report["end_reason"].get<std::string>().find("time limit"), std::string::npos)
+      << report["end_reason"];
+  EXPECT_GE(report["sim_time_s"].get<double>(), 30.0);
+  EXPECT_LE(report["sim_time_s"].get<double>(), 31.0);
+  EXPECT_TRUE(task_entry(report, 100).is_null());  // rejected: no trace
+}
+
 }  // namespace
 }  // namespace tcf::test
