@@ -65,6 +65,7 @@
   X(kRequestClean, 196)                                          \
   X(kRequestRejected, 197)                                       \
   X(kRequestTimeLimit, 53)                                       \
+  X(kNoProgressReport, 54)                                       \
   X(kRequestAdded, 198)                                          \
   X(kRequestEventsFirst, 199)                                    \
   X(kRequestEventsSecond, 200)                                   \

@@ -185,5 +185,35 @@ TEST(ScaleMission, GeneratedSeedSevenWithParkedRobotsOnCornersCompletes) {
   EXPECT_GT(report["min_clearance_m"].get<double>(), 0.0);
 }
 
+// The same fleet as bench/fleet/livelock_sweep.sh runs it (100 agents per process, the
+// default algorithm): one robot's no-progress watch fires (robot 62, held up next to a
+// standing robot, then on). The report carries every agent's count over fleet/state: per
+// robot as the agent logged it when the sim stopped, and the sum.
+TEST(ScaleMission, NoProgressEventsOfTheAgentsAreInTheReport) {
+  const std::string dir = fresh_dir("scale_no_progress");
+  const std::string path = dir + "/scenario.yaml";
+  const std::string cmd =
+      bin_dir() + "/tcf generate --tasks 400 --robots 100 --seed 7 --out " + path;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const std::string out = dir + "/out";
+  ASSERT_EQ(run_launcher(path, out, domain::kNoProgressReport,
+                         {"--no-record", "--agents-per-process", "100"}, 200.0),
+            0)
+      << read_text(out + ".launch.log");
+  const nlohmann::json report = read_json(out + "/report.json");
+  EXPECT_TRUE(report["completed"].get<bool>()) << report["end_reason"];
+  const std::map<int, int> logged = logged_no_progress_events(out);
+  ASSERT_EQ(logged.size(), 100u);
+  int total = 0;
+  for (const auto& robot : report["robots"]) {
+    const int id = robot["id"];
+    EXPECT_EQ(robot["no_progress_events"].get<int>(), logged.at(id)) << "robot " << id;
+    EXPECT_EQ(report["no_progress_events"]["robots"][std::to_string(id)].get<int>(), logged.at(id));
+    total += logged.at(id);
+  }
+  EXPECT_EQ(report["no_progress_events"]["total"].get<int>(), total);
+  EXPECT_GE(total, 1);  // this fleet provokes the watch
+}
+
 }  // namespace
 }  // namespace tcf::test
