@@ -102,6 +102,7 @@ tasks:
 TEST(RequestReach, ATaskNoRobotCanFinishBeforeTheTimeLimitIsRejected) {
   const Scenario scenario = parse_scenario(kTimed, "timed.yaml");
   ASSERT_EQ(scenario.time_limit_s, 100.0);
+  EXPECT_EQ(parse_scenario(to_yaml(scenario), "written.yaml").time_limit_s, 100.0);
   OnlineMission mission = make_mission(scenario);
   // The issue's [100000, 1]: robot 1 is 100000 m away, 100000 / 0.26 = 384615.4 s.
   EXPECT_EQ(mission.check_and_queue(add("far", "{id: 10, type: A1, location: [100000, 1]}")),
