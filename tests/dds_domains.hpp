@@ -71,6 +71,8 @@
   X(kReplanKilledAgent, 195)                                     \
   X(kRequestClean, 196)                                          \
   X(kRequestRejected, 197)                                       \
+  X(kRequestTimeLimit, 53)                                       \
+  X(kNoProgressReport, 54)                                       \
   X(kRequestAdded, 198)                                          \
   X(kRequestEventsFirst, 199)                                    \
   X(kRequestEventsSecond, 200)                                   \
@@ -78,7 +80,7 @@
   X(kRespawnKilled, 203)                                         \
   X(kRespawnNoRespawn, 204)                                      \
   X(kPoiTasks, 205)                                              \
-  X(kRequestBurst, 206)                                          \
+  X(kRequestBurst, 52)                                           \
   /* tests/hosts */                                              \
   X(kHosts6T2RLoopback, 210)                                     \
   X(kHosts6T2RLossy, 211)                                        \
