@@ -30,8 +30,12 @@
 # --rate-hz R          at most R sim steps per second (default: as fast as possible)
 # --max-steps N        the sim stops after N steps (benchmarks; the mission then ends
 #                      incomplete, exit 1)
-# --no-respawn         do not restart a coordinator that dies (default: up to 3 restarts;
-#                      the new one resumes the mission from DDS and its journal)
+# --no-respawn         do not restart a process that dies of a signal (default: the sim,
+#                      the coordinator and each agent process up to 3 times each; the new
+#                      one resumes from DDS and its own checkpoint or journal; the report's
+#                      `restarts` counts them). Without: a dead agent's robots are lost
+# --no-checkpoint      the sim and the agents write no checkpoints (to measure their cost);
+#                      then only the coordinator is restarted
 # --coordinator-first  start the coordinator before the agents (default: after)
 # --agents-per-process K  run the robots' agents K to a process (robot_agent --ids), for
 #                      fleets of hundreds; same trajectories as one process per robot
@@ -77,6 +81,7 @@ pose_noise_rad=""
 failures=()
 sim_extra=()
 respawn=1
+checkpoint=1
 max_restarts=3
 agents_per_process=1
 per_robot_lockstep=0
@@ -109,6 +114,7 @@ while [ $# -gt 0 ]; do
     --pose-noise-rad) pose_noise_rad="${2:?--pose-noise-rad needs a value}"; shift 2 ;;
     --fail) failures+=(--fail "${2:?--fail needs ROBOT@STEP}"); shift 2 ;;
     --no-respawn) respawn=0; shift ;;
+    --no-checkpoint) checkpoint=0; shift ;;
     --rate-hz) sim_extra+=(--rate-hz "${2:?--rate-hz needs a value}"); shift 2 ;;
     --max-steps) sim_extra+=(--max-steps "${2:?--max-steps needs a value}"); shift 2 ;;
     --coordinator-first) coordinator_first=1; shift ;;
@@ -151,7 +157,8 @@ name="$(basename "$scenario")"
 name="${name%.*}"
 [ -n "$out" ] || out="$repo/out/$name"
 mkdir -p "$out/logs"
-rm -f "$out/report.json" "$out/trajectory.jsonl" "$out/mission.mcap" "$out/pids" "$out/dds/agents.xml"
+rm -f "$out/report.json" "$out/trajectory.jsonl" "$out/mission.mcap" "$out/pids" "$out/dds/agents.xml" \
+  "$out/logs/restarts.json" "$out"/sim_checkpoint.? "$out"/agent_checkpoints/*
 
 pids=()
 wait_for_exit() {  # tenths of a second at most: returns once none of pids is alive
@@ -182,6 +189,7 @@ dds_args=(--domain "$domain")
 pdeathsig=()
 command -v setpriv >/dev/null && pdeathsig=(setpriv --pdeathsig TERM)
 labels=()
+declare -A command_of  # label -> its command line, quoted (to start it again)
 start_process() {  # [--append] name, command... (--append: add to the log, do not replace it)
   local append=0
   [ "$1" = --append ] && append=1 && shift
@@ -192,26 +200,8 @@ start_process() {  # [--append] name, command... (--append: add to the log, do n
   "${pdeathsig[@]}" "${PROCESS_PREFIX[@]}" "$@" >>"$out/logs/$label.log" 2>&1 &
   pids+=("$!")
   labels+=("$label")
+  [ "$append" -eq 1 ] || command_of[$label]="$(printf '%q ' "$@")"
   echo "$label $!" >>"$out/pids"
-}
-
-# A process that exited 2 was given bad input (named in its log): stop the mission now with
-# exit 2 rather than letting the others wait for it. Other exits (a killed agent) are the
-# sim's and the coordinator's to handle: they report the robot lost.
-check_bad_input() {
-  local i status
-  for i in "${!pids[@]}"; do
-    [ "${labels[$i]}" = tail ] && continue
-    [ "${labels[$i]}" = coordinator ] && continue  # its exit is read by the wait below
-    kill -0 "${pids[$i]}" 2>/dev/null && continue
-    status=0
-    wait "${pids[$i]}" 2>/dev/null || status=$?
-    if [ "$status" -eq 2 ]; then
-      echo "launch: ${labels[$i]} rejected its input (exit 2):" >&2
-      tail -n 5 "$out/logs/${labels[$i]}.log" >&2
-      exit 2
-    fi
-  done
 }
 
 # Agents talk only to the sim, the coordinator, the dashboard and tools, never to each other,
@@ -232,12 +222,14 @@ agent_config() {  # -> AGENT_ENV (after hosts_setup: emulated hosts have profile
   AGENT_ENV=(env "CYCLONEDDS_URI=file://$out/dds/agents.xml")
 }
 
+declare -A robots_of  # agent process label -> its robot ids, comma-separated
 start_agents() {
   if [ "$agents_per_process" -eq 1 ]; then
     for id in $robots; do
       agent_config
       start_process "r$id" "${AGENT_ENV[@]}" "$bin/robot_agent" --id "$id" "${scenario_args[@]}" \
         "${dds_args[@]}" "${agent_args[@]}"
+      robots_of[r$id]="$id"
     done
     return
   fi
@@ -251,6 +243,7 @@ start_agents() {
       agent_config
       start_process "r${group[0]}-${group[-1]}" "${AGENT_ENV[@]}" "$bin/robot_agent" --ids "$ids" \
         "${scenario_args[@]}" "${dds_args[@]}" "${agent_args[@]}"
+      robots_of[r${group[0]}-${group[-1]}]="$ids"
       group=()
     fi
   done
@@ -262,6 +255,7 @@ coordinator_args=("${scenario_args[@]}" "${dds_args[@]}" --out "$out" --seed "$s
 [ -n "$ignore" ] && coordinator_args+=(--ignore "$ignore")
 sim_args=("${scenario_args[@]}" "${dds_args[@]}" --out "$out" --dt "$dt" --step-timeout-s "$step_timeout"
   "${failures[@]}" "${sim_extra[@]}")
+[ "$checkpoint" -eq 1 ] || sim_args+=(--no-checkpoint)
 if [ -n "$pois" ]; then
   [ -f "$pois" ] || die "--pois: $pois: file not found"
   coordinator_args+=(--pois "$pois")
@@ -320,14 +314,15 @@ start_process coordinator "$bin/coordinator" "${coordinator_args[@]}"
 follow_coordinator +1
 [ "$coordinator_first" -eq 1 ] && start_agents
 
-# Wait for the coordinator (it ends when the sim sends its last snapshot), bounded. One
-# that dies of a signal (killed, crashed) is started again with --resume: it rebuilds the
-# mission from DDS and its journal while the sim and the agents go on.
+# Wait for the coordinator (it ends when the sim sends its last snapshot), bounded, and
+# watch every other process meanwhile (scripts/lib/launch_watch.sh): one that dies of a
+# signal is started again with --resume; one that exits 2 was given bad input and ends the
+# mission with exit 2.
+source "$repo/scripts/lib/launch_watch.sh"
 deadline=$((SECONDS + overall_timeout))
-restarts=0
 while :; do
   while kill -0 "$coordinator_pid" 2>/dev/null; do
-    check_bad_input
+    watch_processes
     if [ "$SECONDS" -ge "$deadline" ]; then
       echo "launch: no report after $overall_timeout s, stopping" >&2
       exit 1
@@ -337,12 +332,12 @@ while :; do
   coordinator_status=0
   wait "$coordinator_pid" || coordinator_status=$?
   wait "$tail_pid" 2>/dev/null || true
-  if [ "$coordinator_status" -le 2 ] || [ "$respawn" -eq 0 ] || [ "$restarts" -ge "$max_restarts" ] ||
-    [ -f "$out/report.json" ]; then
+  if [ "$coordinator_status" -le 2 ] || ! may_restart coordinator; then
     break
   fi
-  restarts=$((restarts + 1))
-  echo "launch: the coordinator died (exit $coordinator_status); restart $restarts of $max_restarts" >&2
+  restart_count[coordinator]=$((${restart_count[coordinator]:-0} + 1))
+  write_restarts
+  echo "launch: the coordinator died (exit $coordinator_status); restart ${restart_count[coordinator]} of $max_restarts" >&2
   start_process --append coordinator "$bin/coordinator" "${coordinator_args[@]}" --resume
   follow_coordinator 0
 done

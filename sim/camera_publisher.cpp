@@ -1,5 +1,7 @@
 #include "sim/camera_publisher.hpp"
 
+#include <sstream>
+
 #include "common/core/rng.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/sequence.hpp"
@@ -98,6 +100,30 @@ std::vector<bool> CameraPublisher::publish_due(const World& world) {
     ++frames_;
   }
   return published;
+}
+
+void CameraPublisher::save(ByteWriter& out) {
+  if (saved_frames_ != frames_) {
+    std::ostringstream text;
+    for (const auto& camera : cameras_) {
+      if (camera) text << camera->noise << '\n';
+    }
+    noise_text_ = text.str();
+    saved_frames_ = frames_;
+  }
+  out.put(frames_);
+  out.put_string(noise_text_);
+}
+
+void CameraPublisher::restore(ByteReader& in) {
+  frames_ = in.get<long>();
+  std::istringstream text(in.get_string());
+  for (const auto& camera : cameras_) {
+    if (camera && !(text >> camera->noise)) {
+      throw std::runtime_error("camera noise states do not fit the scenario's cameras");
+    }
+  }
+  saved_frames_ = -1;
 }
 
 }  // namespace tcf::sim

@@ -5,8 +5,10 @@
 // before the truth of that step. The truth flags which robots got a frame, and their
 // agents answer the step only after processing it (DESIGN.md, Lockstep time).
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "common/core/byte_codec.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/topic.hpp"
 #include "common/scenario/scenario.hpp"
@@ -35,10 +37,20 @@ class CameraPublisher {
 
   long frames_published() const { return frames_; }
 
+  /// Checkpoint (sim --resume): each camera's image-noise generator and the frame count,
+  /// so that a resumed sim draws the same frames. The generators change only with a frame:
+  /// their text is made again only then.
+  void save(ByteWriter& out);
+  /// Restores what save() wrote for the same scenario; throws std::runtime_error when the
+  /// checkpoint does not fit.
+  void restore(ByteReader& in);
+
  private:
   struct Camera;
   std::vector<std::unique_ptr<Camera>> cameras_;  // per body, null without a camera
   long frames_ = 0;
+  long saved_frames_ = -1;  // frames_ when noise_text_ was made
+  std::string noise_text_;  // the generators' states, as std::mt19937_64 prints them
 };
 
 }  // namespace tcf::sim

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include "common/core/clock.hpp"
@@ -35,11 +36,12 @@ constexpr double kFinalAckTimeoutS = 3.0;
 
 struct Lockstep::Impl {
   Impl(const dds::Participant& participant, const Scenario& scenario, World& world,
-       TrajectoryLog& log, const LockstepParams& params, StepHook hook)
+       TrajectoryLog& log, const LockstepParams& params, StepHook hook, Checkpointing checkpointing)
       : world(world),
         log(log),
         params(params),
         hook(std::move(hook)),
+        checkpointing(std::move(checkpointing)),
         participant(participant),
         inbox(participant, scenario),
         hosts(participant, scenario, inbox.readers()),
@@ -165,6 +167,7 @@ struct Lockstep::Impl {
         if (c->plan_id != plan_id) log::info("step {}: plan {} -> {}", k, plan_id, c->plan_id);
         plan_id = c->plan_id;
         inbox.add_task_ids(c->added_tasks);
+        added_task_ids.insert(c->added_tasks.begin(), c->added_tasks.end());
         // A request the coordinator took after this hold's re-plan asked for a hold that
         // may have come in the same sample as the release: it is the next step's hold.
         asked_again = c->hold_request != c->released_hold_request;
@@ -191,6 +194,70 @@ struct Lockstep::Impl {
   void poll_hosts() {
     for (const AgentHost& host : hosts.poll()) {
       truth.add_host(participant, host);
+      host_ids.push_back(host.host_id);
+    }
+  }
+
+  // The lockstep's part of a checkpoint, in `saved` (reused from step to step).
+  const LockstepState& capture(bool finished, const std::string& end_reason) {
+    LockstepState& s = saved;
+    s.reports = reports;
+    s.done = done;
+    s.failed = failed;
+    s.newly_done = newly_done;
+    s.newly_failed = newly_failed;
+    s.plan_id = plan_id;
+    s.replan_due = replan_due;
+    s.hold_requested = hold_requested;
+    s.last_hold_request = last_hold_request;
+    s.last_hold_step = last_hold_step;
+    s.revisions_at_hold = revisions_at_hold;
+    s.holds = holds;
+    s.added_task_ids.assign(added_task_ids.begin(), added_task_ids.end());
+    s.host_ids = host_ids;
+    s.finished = finished;
+    s.end_reason = end_reason;
+    return s;
+  }
+
+  void restore(const LockstepState& s) {
+    reports = s.reports;
+    done = s.done;
+    failed = s.failed;
+    newly_done = s.newly_done;
+    newly_failed = s.newly_failed;
+    plan_id = s.plan_id;
+    replan_due = s.replan_due;
+    hold_requested = s.hold_requested;
+    last_hold_request = s.last_hold_request;
+    last_hold_step = s.last_hold_step;
+    revisions_at_hold = s.revisions_at_hold;
+    holds = s.holds;
+    added_task_ids = std::set<int>(s.added_task_ids.begin(), s.added_task_ids.end());
+    inbox.add_task_ids(s.added_task_ids);
+    // The latched sim/control sample is read at the step's hold check, as it was: its hold
+    // request counts only when it is not last_hold_request's.
+    wait_for_hosts(s.host_ids);
+    log::info("resumed at step {} (plan {}): {} tasks done, {} holds so far", world.step(), plan_id,
+              done.size(), holds);
+  }
+
+  // A resumed sim batches the robots of the hosts it had before it steps on: their answer
+  // to this step may be latched in a batch, which only an accepted host's is taken from.
+  void wait_for_hosts(const std::vector<int>& ids) {
+    const auto deadline = Clock::now() + std::chrono::duration<double>(params.start_timeout_s);
+    auto missing = [&] {
+      return std::any_of(ids.begin(), ids.end(),
+                         [&](int id) { return hosts.claims().find(id) == nullptr; });
+    };
+    for (poll_hosts(); missing(); poll_hosts()) {
+      if (dds::stop_requested() || Clock::now() >= deadline) {
+        log::warn(
+            "resumed without every agent host of before: their robots use their own "
+            "topics until they say hello");
+        return;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
   }
 
@@ -327,12 +394,21 @@ struct Lockstep::Impl {
   }
 
   LockstepResult run() {
-    wait_for_start();
+    const LockstepState* resume = checkpointing.resume;
+    if (resume != nullptr) {
+      restore(*resume);
+    } else {
+      wait_for_start();
+    }
     const auto start = Clock::now();
+    const long long first_step = world.step();
     std::string reason;
     if (ended_before_start) reason = *ended_before_start;
-    while (!ended_before_start) {
+    const bool logged_end = resume != nullptr && resume->finished;
+    if (logged_end) reason = resume->end_reason;
+    while (!ended_before_start && !logged_end) {
       const long long k = world.step();
+      if (checkpointing.save) checkpointing.save(capture(false, ""));
       if (hold_due(k)) {
         if (auto ended = hold(k)) {
           reason = *ended;
@@ -363,11 +439,14 @@ struct Lockstep::Impl {
       if (params.max_rate_hz > 0.0) {
         std::this_thread::sleep_until(
             start + std::chrono::duration_cast<Clock::duration>(
-                        std::chrono::duration<double>((k + 1) / params.max_rate_hz)));
+                        std::chrono::duration<double>((k + 1 - first_step) / params.max_rate_hz)));
       }
     }
     // The log is complete on disk before anyone learns that the mission ended.
-    log.write_end(world, log_reports(), reason);
+    if (!logged_end) {
+      log.write_end(world, log_reports(), reason);
+      if (checkpointing.save) checkpointing.save(capture(true, reason));
+    }
     SnapshotContent last = snapshot(SnapshotKind::kFinal);
     last.end_reason = reason;
     truth.publish(world, last);
@@ -388,6 +467,7 @@ struct Lockstep::Impl {
   TrajectoryLog& log;
   LockstepParams params;
   StepHook hook;
+  Checkpointing checkpointing;
   const dds::Participant& participant;
   CommandInbox inbox;
   AgentHosts hosts;  // agent processes hosting several robots
@@ -410,6 +490,9 @@ struct Lockstep::Impl {
   long long last_hold_step = 0;
   std::vector<int> revisions_at_hold;  // per body: poi_revision at the last hold
   int holds = 0;
+  std::set<int> added_task_ids;              // released with holds (checkpoint)
+  std::vector<int> host_ids;                 // agent hosts accepted (checkpoint)
+  LockstepState saved;                       // the last checkpoint's state, reused
   std::vector<int> arrived;                  // robot indices of the last drain, reused
   int host_commands_index = 0;               // arrival index of sim/host_cmd_vel
   std::vector<char> host_waiting;            // per host: a robot of it still to answer
@@ -419,9 +502,10 @@ struct Lockstep::Impl {
 };
 
 Lockstep::Lockstep(const dds::Participant& participant, const Scenario& scenario, World& world,
-                   TrajectoryLog& log, const LockstepParams& params, StepHook before_truth)
+                   TrajectoryLog& log, const LockstepParams& params, StepHook before_truth,
+                   Checkpointing checkpointing)
     : impl_(std::make_unique<Impl>(participant, scenario, world, log, params,
-                                   std::move(before_truth))) {}
+                                   std::move(before_truth), std::move(checkpointing))) {}
 
 Lockstep::~Lockstep() = default;
 

@@ -15,6 +15,7 @@
 #include "common/dds/participant.hpp"
 #include "common/scenario/scenario.hpp"
 #include "sim/hold_schedule.hpp"
+#include "sim/lockstep_state.hpp"
 #include "sim/world/trajectory_log.hpp"
 #include "sim/world/world.hpp"
 
@@ -48,6 +49,14 @@ class StartTimeout : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Checkpoints (sim/sim_checkpoint.hpp): the lockstep hands its state to `save` at the
+/// start of every step and once more after the log's last line; `resume` is the state a
+/// killed sim saved last (with the world already restored), from which run() goes on.
+struct Checkpointing {
+  std::function<void(const LockstepState&)> save;  ///< empty: no checkpoints
+  const LockstepState* resume = nullptr;           ///< null: a fresh run
+};
+
 class Lockstep {
  public:
   /// Called before the truth of each step is published (camera frames); returns, per
@@ -55,7 +64,8 @@ class Lockstep {
   using StepHook = std::function<std::vector<bool>(const World& world)>;
 
   Lockstep(const dds::Participant& participant, const Scenario& scenario, World& world,
-           TrajectoryLog& log, const LockstepParams& params, StepHook before_truth = {});
+           TrajectoryLog& log, const LockstepParams& params, StepHook before_truth = {},
+           Checkpointing checkpointing = {});
   ~Lockstep();
 
   /// Runs the whole mission. Throws StartTimeout when the mission never starts.

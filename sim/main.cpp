@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "common/core/command_line.hpp"
 #include "common/core/error.hpp"
@@ -13,6 +14,7 @@
 #include "sim/camera_publisher.hpp"
 #include "sim/hold_schedule.hpp"
 #include "sim/lockstep.hpp"
+#include "sim/sim_checkpoint.hpp"
 #include "sim/world/trajectory_log.hpp"
 #include "sim/world/world.hpp"
 
@@ -76,6 +78,13 @@ int main(int argc, char** argv) {
                  "Wall-clock seconds a re-plan hold waits for the coordinator")
       ->check(CLI::Range(0.01, 86400.0))
       ->capture_default_str();
+  bool resume = false;
+  app.add_flag("--resume", resume,
+               "Go on from <out>/sim_checkpoint.{0,1}, at the step a killed sim was at (the "
+               "launcher restarts a sim that dies with this); a fresh run without a checkpoint");
+  bool no_checkpoint = false;
+  app.add_flag("--no-checkpoint", no_checkpoint,
+               "Write no checkpoint (then a killed sim cannot resume; for measuring its cost)");
   tcf::dds::add_dds_options(app, dds);
   if (const auto code = tcf::parse_command_line(app, argc, argv)) return *code;
 
@@ -84,7 +93,6 @@ int main(int argc, char** argv) {
     params.holds = tcf::sim::hold_schedule(scenario, failures);
     std::filesystem::create_directories(out_dir);
     tcf::sim::World world(scenario, dt_s);
-    tcf::sim::TrajectoryLog log(std::filesystem::path(out_dir) / "trajectory.jsonl");
     tcf::dds::Participant participant(dds, "sim");
     const std::vector<tcf::Poi> pois =
         pois_path.empty() ? scenario.pois : tcf::perception::load_ground_truth_pois(pois_path);
@@ -96,7 +104,28 @@ int main(int argc, char** argv) {
     }
     tcf::sim::Lockstep::StepHook hook;
     if (cameras) hook = [&](const tcf::sim::World& w) { return cameras->publish_due(w); };
-    tcf::sim::Lockstep lockstep(participant, scenario, world, log, params, hook);
+    // A resumed sim truncates the log where its checkpoint counted and does that step again.
+    std::unique_ptr<tcf::sim::SimCheckpoint> checkpoint;
+    std::optional<tcf::sim::SimCheckpoint::Loaded> loaded;
+    if (!no_checkpoint || resume) checkpoint = std::make_unique<tcf::sim::SimCheckpoint>(out_dir);
+    if (resume) {
+      loaded = checkpoint->load(world, cameras.get());
+      if (!loaded) tcf::log::info("--resume: no checkpoint in {}: a fresh run", out_dir);
+    }
+    if (!loaded && checkpoint) checkpoint->clear();
+    const std::filesystem::path log_path = std::filesystem::path(out_dir) / "trajectory.jsonl";
+    std::unique_ptr<tcf::sim::TrajectoryLog> log =
+        loaded ? std::make_unique<tcf::sim::TrajectoryLog>(log_path, loaded->trajectory_bytes)
+               : std::make_unique<tcf::sim::TrajectoryLog>(log_path);
+    tcf::sim::Checkpointing checkpointing;
+    if (loaded) checkpointing.resume = &loaded->state;
+    if (checkpoint && !no_checkpoint) {
+      checkpointing.save = [&](const tcf::sim::LockstepState& state) {
+        checkpoint->save(world, state, cameras.get(), *log);
+      };
+    }
+    tcf::sim::Lockstep lockstep(participant, scenario, world, *log, params, hook,
+                                std::move(checkpointing));
     tcf::log::info("scenario {}: {} robots, waiting for the mission on domain {}", scenario.name,
                    scenario.robots.size(), dds.domain_id);
     try {

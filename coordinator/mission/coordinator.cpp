@@ -392,6 +392,13 @@ struct Coordinator::Impl {
     if (in.truth != nullptr) in.lost_robots.assign(in.truth->lost.begin(), in.truth->lost.end());
     in.seed = config.seed;
     in.coordinator_restarts = header.restarts;
+    const std::string restarts_path =
+        (std::filesystem::path(config.out_dir) / "logs" / "restarts.json").string();
+    try {
+      in.restarts = read_process_restarts(restarts_path);
+    } catch (const InputError& e) {
+      log::error("{} (the report counts no sim or agent restart)", e.what());
+    }
     in.constraints = config.allocation.problem.constraints;
     in.legs = config.allocation.problem.legs.get();
     in.wall_time_s = wall_time_s;

@@ -185,6 +185,9 @@ json make_report(const ReportInputs& in) {
       in.truth != nullptr ? in.truth->min_obstacle_clearance_m : 1e9;
   report["lost_robots"] = in.lost_robots;
   report["coordinator_restarts"] = in.coordinator_restarts;
+  ProcessRestarts restarts = in.restarts;
+  restarts.coordinator = in.coordinator_restarts;  // its journal's count is the exact one
+  report["restarts"] = to_json(restarts);
   report["replans"] = replans_to_json(in.online);
   report["requests"] = requests_to_json(in.online);
   report["tasks_cancelled"] = tracker.count(TaskPhase::kCancelled);

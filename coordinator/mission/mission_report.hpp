@@ -13,6 +13,7 @@
 #include "coordinator/allocation/allocator.hpp"
 #include "coordinator/mission/mission_tracker.hpp"
 #include "coordinator/mission/online_mission.hpp"
+#include "coordinator/mission/process_restarts.hpp"
 #include "coordinator/mission/system_monitor.hpp"
 
 namespace tcf::mission {
@@ -24,6 +25,8 @@ struct ReportInputs {
   const MissionTracker* tracker = nullptr;
   const OnlineMission* online = nullptr;  ///< re-plans and requests (may be null)
   int coordinator_restarts = 0;
+  /// Every process's restarts (`restarts`); its coordinator count is coordinator_restarts.
+  ProcessRestarts restarts;
   const TruthView* truth = nullptr;                  ///< the sim's last snapshot; null if none came
   const std::map<int, RobotView>* robots = nullptr;  ///< latest fleet/state per robot
   std::vector<int> lost_robots;                      ///< ascending

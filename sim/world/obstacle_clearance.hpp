@@ -31,6 +31,8 @@ class ObstacleClearanceMonitor {
   /// Folds the poses of step `step` into the record. Nothing to do in an empty world.
   void observe(long long step, const std::vector<Body>& bodies);
   const ObstacleClearanceRecord& record() const { return record_; }
+  /// Checkpoint: the record only (the obstacle sets are a cache rebuilt when needed).
+  void restore(const ObstacleClearanceRecord& record) { record_ = record; }
 
  private:
   // The obstacle sets of one robot type: band b holds the altitudes in

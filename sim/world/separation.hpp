@@ -21,6 +21,7 @@ class SeparationMonitor {
   /// Folds the poses of step `step` into the record.
   void observe(long long step, const std::vector<Body>& bodies);
   const SeparationRecord& record() const { return record_; }
+  void restore(const SeparationRecord& record) { record_ = record; }  ///< checkpoint
 
  private:
   SeparationRecord record_;

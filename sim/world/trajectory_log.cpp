@@ -28,6 +28,22 @@ TrajectoryLog::TrajectoryLog(const std::filesystem::path& path) {
   if (file_ == nullptr) throw InputError(path.string() + ": cannot create trajectory log");
 }
 
+TrajectoryLog::TrajectoryLog(const std::filesystem::path& path, std::uint64_t resume_bytes) {
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (error || size < resume_bytes) {
+    throw InputError(fmt::format("{}: cannot resume the trajectory log at byte {}: {}",
+                                 path.string(), resume_bytes,
+                                 error ? error.message() : fmt::format("it has {} bytes", size)));
+  }
+  // What came after the checkpoint is written again, the same, by the resumed steps.
+  std::filesystem::resize_file(path, resume_bytes, error);
+  if (error) throw InputError(path.string() + ": cannot truncate: " + error.message());
+  file_ = std::fopen(path.c_str(), "a");
+  if (file_ == nullptr) throw InputError(path.string() + ": cannot open trajectory log");
+  bytes_ = resume_bytes;
+}
+
 TrajectoryLog::~TrajectoryLog() {
   if (file_ != nullptr) std::fclose(file_);
 }
@@ -63,6 +79,7 @@ void TrajectoryLog::write_step(const World& world, std::span<const AgentReport> 
   write_robots(line, world, reports);
   line += "}\n";
   std::fwrite(line.data(), 1, line.size(), file_);
+  bytes_ += line.size();
 }
 
 void TrajectoryLog::write_end(const World& world, std::span<const AgentReport> reports,
@@ -72,7 +89,10 @@ void TrajectoryLog::write_end(const World& world, std::span<const AgentReport> r
   write_robots(line, world, reports);
   line += "}\n";
   std::fwrite(line.data(), 1, line.size(), file_);
+  bytes_ += line.size();
   std::fflush(file_);
 }
+
+void TrajectoryLog::flush() { std::fflush(file_); }
 
 }  // namespace tcf::sim

@@ -74,4 +74,49 @@ void World::advance(std::span<const motion::ControlInput> inputs) {
   obstacle_clearance_.observe(step_, bodies_);
 }
 
+namespace {
+// Eigen vectors are not trivially copyable: their doubles one by one.
+void put_state(ByteWriter& out, const motion::RobotState& s) {
+  for (int a = 0; a < 3; ++a) out.put(s.position_m[a]);
+  out.put(s.yaw_rad);
+  for (int a = 0; a < 3; ++a) out.put(s.velocity_mps[a]);
+  out.put(s.yaw_rate_radps);
+}
+motion::RobotState get_state(ByteReader& in) {
+  motion::RobotState s;
+  for (int a = 0; a < 3; ++a) s.position_m[a] = in.get<double>();
+  s.yaw_rad = in.get<double>();
+  for (int a = 0; a < 3; ++a) s.velocity_mps[a] = in.get<double>();
+  s.yaw_rate_radps = in.get<double>();
+  return s;
+}
+}  // namespace
+
+void World::save(ByteWriter& out) const {
+  out.put(step_);
+  out.put<std::uint64_t>(bodies_.size());
+  for (const Body& body : bodies_) {
+    put_state(out, body.state);
+    out.put(body.lost);
+    out.put(body.travelled_m);
+  }
+  out.put(separation_.record());
+  out.put(obstacle_clearance_.record());
+}
+
+void World::restore(ByteReader& in) {
+  const auto step = in.get<long long>();
+  if (in.get<std::uint64_t>() != bodies_.size()) {
+    throw std::runtime_error("another number of robots than the scenario's");
+  }
+  step_ = step;
+  for (Body& body : bodies_) {
+    body.state = get_state(in);
+    body.lost = in.get<bool>();
+    body.travelled_m = in.get<double>();
+  }
+  separation_.restore(in.get<SeparationRecord>());
+  obstacle_clearance_.restore(in.get<ObstacleClearanceRecord>());
+}
+
 }  // namespace tcf::sim

@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "common/core/byte_codec.hpp"
 #include "common/motion/kinematics.hpp"
 #include "common/scenario/scenario.hpp"
 #include "sim/world/obstacle_clearance.hpp"
@@ -48,6 +49,12 @@ class World {
   /// bodies stop). Then updates travelled distances and the separation and obstacle
   /// clearance monitors.
   void advance(std::span<const motion::ControlInput> inputs);
+
+  /// Checkpoint of what advance() and set_lost() change (sim --resume), bit for bit.
+  void save(ByteWriter& out) const;
+  /// Restores what save() wrote for the same scenario; throws std::runtime_error when the
+  /// checkpoint does not fit it (another robot count, truncated).
+  void restore(ByteReader& in);
 
   const SeparationMonitor& separation() const { return separation_; }
   const ObstacleClearanceMonitor& obstacle_clearance() const { return obstacle_clearance_; }

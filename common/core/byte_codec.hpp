@@ -1,0 +1,90 @@
+#pragma once
+// Little binary codec for checkpoints of a process's own state (no DDS, no JSON): values are
+// appended as their bytes, so a double comes back bit for bit (a resumed run must continue
+// exactly). Not a file format for others: a checkpoint is read back by the same executable.
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+namespace tcf {
+
+class ByteWriter {
+ public:
+  template <typename T>
+  requires std::is_trivially_copyable_v<T>
+  void put(const T& value) {
+    const auto* p = reinterpret_cast<const char*>(&value);
+    bytes_.append(p, sizeof(T));
+  }
+  template <typename T>
+  void put_vector(const std::vector<T>& values) {
+    put<std::uint64_t>(values.size());
+    for (const T& v : values) put(v);
+  }
+  void put_string(std::string_view text) {
+    put<std::uint64_t>(text.size());
+    bytes_.append(text);
+  }
+  /// Raw bytes, no length (the reader must know where they end).
+  void append(std::string_view bytes) { bytes_.append(bytes); }
+  /// Forgets what was written, keeping the buffer (no allocation per checkpoint).
+  void clear() { bytes_.clear(); }
+  const std::string& bytes() const { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+/// Reads what a ByteWriter wrote; throws std::runtime_error("truncated") past the end.
+class ByteReader {
+ public:
+  explicit ByteReader(std::string_view bytes) : bytes_(bytes) {}
+
+  template <typename T>
+  requires std::is_trivially_copyable_v<T> T get() {
+    need(sizeof(T));
+    T value;
+    std::memcpy(&value, bytes_.data() + at_, sizeof(T));
+    at_ += sizeof(T);
+    return value;
+  }
+  template <typename T>
+  std::vector<T> get_vector() {
+    const auto n = get<std::uint64_t>();
+    need(n * sizeof(T));  // bounds a corrupt length before allocating
+    std::vector<T> values(n);
+    for (T& v : values) v = get<T>();
+    return values;
+  }
+  std::string get_string() {
+    const auto n = get<std::uint64_t>();
+    need(n);
+    std::string text(bytes_.substr(at_, n));
+    at_ += n;
+    return text;
+  }
+  bool at_end() const { return at_ == bytes_.size(); }
+
+ private:
+  void need(std::uint64_t n) const {
+    if (n > bytes_.size() - at_) throw std::runtime_error("truncated");
+  }
+  std::string_view bytes_;
+  std::size_t at_ = 0;
+};
+
+/// FNV-1a, 64 bits: tells a complete checkpoint from one a kill cut short.
+inline std::uint64_t fnv1a64(std::string_view bytes) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+}  // namespace tcf

@@ -1,0 +1,48 @@
+#pragma once
+// The sim's checkpoint (<out>/sim_checkpoint.0 and .1, common/core/checkpoint_file.hpp):
+// written at the start of every step, it holds the world (poses, velocities, lost flags,
+// travelled distances, separation and obstacle-clearance records), the lockstep's state
+// (sim/lockstep_state.hpp), the cameras' image-noise generators and how many bytes of
+// trajectory.jsonl belong to the steps before. `sim --resume` reads it back, truncates the
+// log there and goes on with the same step: the log comes out byte-identical to an
+// unkilled run's.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+
+#include "common/core/checkpoint_file.hpp"
+#include "sim/camera_publisher.hpp"
+#include "sim/lockstep_state.hpp"
+#include "sim/world/trajectory_log.hpp"
+#include "sim/world/world.hpp"
+
+namespace tcf::sim {
+
+class SimCheckpoint {
+ public:
+  /// The slot files in `out_dir`; throws InputError naming them when they cannot be opened.
+  explicit SimCheckpoint(const std::filesystem::path& out_dir);
+
+  /// Flushes `log` and writes the checkpoint of this moment.
+  void save(const World& world, const LockstepState& state, CameraPublisher* cameras,
+            TrajectoryLog& log);
+
+  struct Loaded {
+    LockstepState state;
+    std::uint64_t trajectory_bytes = 0;
+  };
+  /// Restores `world` and `cameras` from the newest complete checkpoint; nullopt when there
+  /// is none. Throws InputError naming the file when it does not fit this scenario, step
+  /// length or camera set.
+  std::optional<Loaded> load(World& world, CameraPublisher* cameras);
+
+  /// Forgets any checkpoint (a fresh run).
+  void clear() { file_.remove(); }
+
+ private:
+  std::filesystem::path base_;
+  CheckpointFile file_;
+  ByteWriter buffer_;  // reused: no allocation per step once warmed up
+};
+
+}  // namespace tcf::sim

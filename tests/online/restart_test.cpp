@@ -1,0 +1,125 @@
+// The sim may crash and come back: SIGKILL of the sim mid-mission (at the moment its log
+// reaches a chosen step, so somewhere inside that step or the next), the launcher restarts
+// it with --resume, the new one goes on from its checkpoint at the step the old one was
+// at. The trajectory log comes out byte-identical to the unkilled run's, and the report
+// counts restarts.sim. Also with agent hosts (batched lockstep) and with two kills.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <thread>
+
+#include "common/scenario/scenario_io.hpp"
+#include "tests/dds_domains.hpp"
+#include "tests/online/online_harness.hpp"
+
+namespace tcf::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+struct KilledRun {
+  int exit_code = -1;
+  nlohmann::json report;
+  std::string trajectory;
+  std::string log;
+};
+
+// Runs `scenario` with `extra` flags, SIGKILLs the sim once the log has each of
+// `kill_at_lines` lines (the restarted sim's pid is read again for the next kill).
+KilledRun run_killing_sim(const std::string& scenario, const std::string& out, int domain,
+                          const std::vector<std::string>& extra,
+                          const std::vector<long long>& kill_at_lines) {
+  KilledRun run;
+  ProcessGroup group;
+  const pid_t launcher = group.start(launcher_argv(scenario, out, domain, extra, 200),
+                                     out + ".launch.log", {dds_env()});
+  for (const long long lines : kill_at_lines) {
+    if (!wait_for_steps(out, lines)) {
+      ADD_FAILURE() << "no step " << lines << ": " << read_text(out + ".launch.log");
+      return run;
+    }
+    std::map<std::string, pid_t> pids = read_pids(out);
+    for (const auto& [label, pid] : pids) group.adopt(pid);
+    EXPECT_TRUE(pids.contains("sim"));
+    group.signal(pids["sim"], SIGKILL);
+  }
+  const std::optional<int> code = group.wait(launcher, 180s);
+  for (const auto& [label, pid] : read_pids(out)) group.adopt(pid);
+  if (!code) {
+    ADD_FAILURE() << "launcher did not end";
+    return run;
+  }
+  run.exit_code = *code;
+  run.log = read_text(out + ".launch.log");
+  run.report = read_json(out + "/report.json");
+  run.trajectory = read_text(out + "/trajectory.jsonl");
+  return run;
+}
+
+TEST(Restart, KilledSimResumesAndTheTrajectoryIsByteIdentical) {
+  // 16T-3R: UAV cameras with image noise (the generators' state is checkpointed), POI holds.
+  const std::vector<std::string> flags = {"--no-record", "--image-noise-gray", "4"};
+  const std::string clean = fresh_dir("restart_sim_clean");
+  ASSERT_EQ(run_launcher(scenario_path("16T-3R"), clean, domain::kRestartSimClean, flags), 0)
+      << read_text(clean + ".launch.log");
+  const std::string clean_trajectory = read_text(clean + "/trajectory.jsonl");
+
+  std::vector<std::string> paced = flags;
+  paced.insert(paced.end(), {"--rate-hz", "400"});
+  const std::string out = fresh_dir("restart_sim_kill");
+  const KilledRun run = run_killing_sim("16T-3R", out, domain::kRestartSimKilled, paced, {700});
+  ASSERT_EQ(run.exit_code, 0) << run.log;
+  EXPECT_NE(run.log.find("sim died"), std::string::npos) << run.log;
+  EXPECT_EQ(run.report["restarts"]["sim"], 1);
+  EXPECT_EQ(run.report["restarts"]["coordinator"], 0);
+  EXPECT_EQ(run.report["restarts"]["agents"], nlohmann::json::object());
+  EXPECT_TRUE(run.report["completed"].get<bool>());
+  EXPECT_EQ(run.report["lost_robots"], nlohmann::json::array());
+  // Lockstep-exact: the kill changed nothing, not a byte of the log.
+  EXPECT_EQ(count_lines(out + "/trajectory.jsonl"), count_lines(clean + "/trajectory.jsonl"));
+  EXPECT_TRUE(run.trajectory == clean_trajectory);
+  expect_sound_mission(load_scenario(scenario_path("16T-3R")), out, run.report);
+}
+
+TEST(Restart, KilledSimResumesWithAgentHostsTwice) {
+  // Two robots in one agent process (one truth and one command sample per step): the
+  // resumed sim takes the host's batch again before it steps.
+  const std::vector<std::string> flags = {"--no-record", "--agents-per-process", "2"};
+  const std::string clean = fresh_dir("restart_hosts_clean");
+  ASSERT_EQ(run_launcher(scenario_path("6T-2R"), clean, domain::kRestartHostsClean, flags), 0)
+      << read_text(clean + ".launch.log");
+  std::vector<std::string> paced = flags;
+  paced.insert(paced.end(), {"--rate-hz", "300"});
+  const std::string out = fresh_dir("restart_hosts_kill");
+  const KilledRun run =
+      run_killing_sim("6T-2R", out, domain::kRestartHostsSimKilled, paced, {150, 600});
+  ASSERT_EQ(run.exit_code, 0) << run.log;
+  EXPECT_EQ(run.report["restarts"]["sim"], 2);
+  EXPECT_TRUE(run.report["completed"].get<bool>());
+  EXPECT_TRUE(run.trajectory == read_text(clean + "/trajectory.jsonl"));
+}
+
+TEST(Restart, NoRespawnLeavesAKilledSimDead) {
+  const std::string out = fresh_dir("restart_sim_off");
+  ProcessGroup group;
+  const pid_t launcher =
+      group.start(launcher_argv("6T-2R", out, domain::kRestartSimNoRespawn,
+                                {"--no-record", "--rate-hz", "300", "--no-respawn"}, 200),
+                  out + ".launch.log", {dds_env()});
+  ASSERT_TRUE(wait_for_steps(out, 100)) << read_text(out + ".launch.log");
+  std::map<std::string, pid_t> pids = read_pids(out);
+  for (const auto& [label, pid] : pids) group.adopt(pid);
+  group.signal(pids["sim"], SIGKILL);
+  // Nobody steps any more: the launcher is stopped by its own --timeout or the
+  // coordinator's silence limit; what matters is that no sim came back.
+  std::this_thread::sleep_for(3s);
+  const std::map<std::string, pid_t> after = read_pids(out);
+  EXPECT_EQ(after.at("sim"), pids.at("sim"));
+  EXPECT_EQ(read_text(out + ".launch.log").find("sim died"), std::string::npos);
+  group.signal(launcher, SIGTERM);
+  EXPECT_TRUE(group.wait(launcher, 60s).has_value());
+}
+
+}  // namespace
+}  // namespace tcf::test
