@@ -93,7 +93,7 @@ TEST(Restart, KilledSimResumesWithAgentHostsTwice) {
   paced.insert(paced.end(), {"--rate-hz", "300"});
   const std::string out = fresh_dir("restart_hosts_kill");
   const KilledRun run =
-      run_killing_sim("6T-2R", out, domain::kRestartHostsSimKilled, paced, {150, 600});
+      run_killing_sim("6T-2R", out, domain::kRestartHostsSimKilled, paced, {120, 300});
   ASSERT_EQ(run.exit_code, 0) << run.log;
   EXPECT_EQ(run.report["restarts"]["sim"], 2);
   EXPECT_TRUE(run.report["completed"].get<bool>());
