@@ -30,12 +30,12 @@
 # --rate-hz R          at most R sim steps per second (default: as fast as possible)
 # --max-steps N        the sim stops after N steps (benchmarks; the mission then ends
 #                      incomplete, exit 1)
-# --no-respawn         do not restart a process that dies of a signal (default: the sim,
-#                      the coordinator and each agent process up to 3 times each; the new
-#                      one resumes from DDS and its own checkpoint or journal; the report's
-#                      `restarts` counts them). Without: a dead agent's robots are lost
-# --no-checkpoint      the sim and the agents write no checkpoints (to measure their cost);
-#                      then only the coordinator is restarted
+# --no-respawn         do not restart a process that dies of a signal (default: the sim
+#                      and the coordinator up to 3 times each; the new one resumes from
+#                      DDS and its own checkpoint or journal; the report's `restarts`
+#                      counts them). A dead agent's robots are lost either way
+# --no-checkpoint      the sim writes no checkpoint (to measure its cost); then only the
+#                      coordinator is restarted
 # --coordinator-first  start the coordinator before the agents (default: after)
 # --agents-per-process K  run the robots' agents K to a process (robot_agent --ids), for
 #                      fleets of hundreds; same trajectories as one process per robot

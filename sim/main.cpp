@@ -1,10 +1,12 @@
 // sim: owns time. Integrates every robot's kinematic model in lockstep with the agents
 // over Cyclone DDS (DESIGN.md, Lockstep time) and writes the trajectory log.
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <optional>
 
+#include "common/core/clock.hpp"
 #include "common/core/command_line.hpp"
 #include "common/core/error.hpp"
 #include "common/dds/log.hpp"
@@ -118,10 +120,15 @@ int main(int argc, char** argv) {
         loaded ? std::make_unique<tcf::sim::TrajectoryLog>(log_path, loaded->trajectory_bytes)
                : std::make_unique<tcf::sim::TrajectoryLog>(log_path);
     tcf::sim::Checkpointing checkpointing;
+    double checkpoint_s = 0.0;  // wall time spent writing checkpoints (their cost)
+    long long checkpoints = 0;
     if (loaded) checkpointing.resume = &loaded->state;
     if (checkpoint && !no_checkpoint) {
       checkpointing.save = [&](const tcf::sim::LockstepState& state) {
+        const auto begin = std::chrono::steady_clock::now();
         checkpoint->save(world, state, cameras.get(), *log);
+        checkpoint_s += tcf::seconds_since(begin);
+        ++checkpoints;
       };
     }
     tcf::sim::Lockstep lockstep(participant, scenario, world, *log, params, hook,
@@ -134,6 +141,11 @@ int main(int argc, char** argv) {
                      result.steps, world.time_s(), result.end_reason,
                      result.wall_time_s > 0 ? result.steps / result.wall_time_s : 0.0,
                      cameras ? cameras->frames_published() : 0);
+      if (checkpoints > 0) {
+        tcf::log::info("{} checkpoints, {:.1f} us each, {:.2f} % of the run's wall time",
+                       checkpoints, 1e6 * checkpoint_s / static_cast<double>(checkpoints),
+                       result.wall_time_s > 0 ? 100.0 * checkpoint_s / result.wall_time_s : 0.0);
+      }
     } catch (const tcf::sim::StartTimeout& e) {
       tcf::log::error("{}", e.what());
       return 1;  // no mission (a missing peer or a stop signal), not bad input

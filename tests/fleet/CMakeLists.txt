@@ -1,9 +1,10 @@
 # Unit tests of the fleet's process libraries without DDS traffic: the sim's world
-# (integration, separation, trajectory log), the coordinator's mission book and report
+# (integration, separation, trajectory log, checkpoints), the coordinator's mission book and report
 # pieces, the agent's usage measure.
 add_executable(test_fleet world_test.cpp obstacle_clearance_test.cpp trajectory_log_test.cpp
                           mission_tracker_test.cpp online_mission_test.cpp progress_watch_test.cpp
-                          path_usage_test.cpp robot_usage_test.cpp idle_yield_test.cpp)
+                          path_usage_test.cpp robot_usage_test.cpp idle_yield_test.cpp
+                          checkpoint_test.cpp)
 target_link_libraries(test_fleet PRIVATE tcf_sim_world tcf_mission tcf_agent GTest::gtest_main)
 gtest_discover_tests(test_fleet PROPERTIES TIMEOUT 60 LABELS "fleet")
 

@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Cost of the sim's checkpoint (docs/benchmarks/restart.md): whole missions through
+# scripts/launch.sh, in pairs, with the checkpoint (default) and with --no-checkpoint, A B
+# A B ..., so that a drift of the shared machine's speed hits both. One JSON line per run
+# (scenario, checkpoint on/off, steps, step rate from the report, and with the checkpoint
+# its count, mean write time and share of the sim's wall time from the sim's log), then a
+# summary line per scenario (median step rates and their ratio). A benchmark, not a ctest.
+#
+#   bench/fleet/checkpoint_cost.sh [--pairs N] [--domain N] [--out DIR] [SCENARIO ...]
+#
+# SCENARIO: a YAML file, or gen:T:R:SEED for `tcf generate --tasks T --robots R --seed SEED`
+# run with --agents-per-process 100 (default: configs/scenarios/16T-3R.yaml gen:400:100:1).
+# Defaults: 3 pairs, domain 100, DIR a fresh /tmp/tcf-checkpoint.XXXXXX.
+set -euo pipefail
+repo="$(cd "$(dirname "$0")/../.." && pwd)"
+pairs=3 domain=100 out="" scenarios=()
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --pairs) pairs="$2"; shift 2 ;;
+    --domain) domain="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -*) echo "checkpoint_cost.sh: unknown option $1" >&2; exit 2 ;;
+    *) scenarios+=("$1"); shift ;;
+  esac
+done
+[[ "$pairs" =~ ^[0-9]+$ ]] && [ "$pairs" -ge 1 ] || { echo "checkpoint_cost.sh: --pairs: $pairs is not a whole number >= 1" >&2; exit 2; }
+[ "${#scenarios[@]}" -gt 0 ] || scenarios=("$repo/configs/scenarios/16T-3R.yaml" gen:400:100:1)
+bin="${TCF_BIN_DIR:-$repo/build/bin}"
+out="${out:-$(mktemp -d /tmp/tcf-checkpoint.XXXXXX)}"
+mkdir -p "$out"
+export CYCLONEDDS_URI="${CYCLONEDDS_URI:-file://$repo/configs/dds/loopback.xml}"
+
+run_one() {  # scenario-file name extra... -> one JSON line; its rate in RATE
+  local file="$1" name="$2" mode="$3"
+  shift 3
+  local dir="$out/$name-$mode-$run"
+  bash "$repo/scripts/launch.sh" "$file" --out "$dir" --domain "$domain" --no-record "$@" \
+    >"$dir.log" 2>&1 || { echo "checkpoint_cost.sh: $name $mode failed: $dir.log" >&2; exit 1; }
+  python3 - "$dir" "$name" "$mode" <<'PY'
+import json, re, sys
+d, name, mode = sys.argv[1:4]
+r = json.load(open(d + "/report.json"))
+line = {"scenario": name, "checkpoint": mode == "on", "steps": r["steps"],
+        "step_rate_hz": round(r["step_rate_hz"], 1)}
+m = re.search(r"(\d+) checkpoints, ([\d.]+) us each, ([\d.]+) % of the run", open(d + "/logs/sim.log").read())
+if m:
+    line.update(checkpoints=int(m[1]), checkpoint_us=float(m[2]), checkpoint_share_pct=float(m[3]))
+print(json.dumps(line))
+PY
+}
+
+for scenario in "${scenarios[@]}"; do
+  extra=()
+  if [[ "$scenario" == gen:* ]]; then
+    IFS=: read -r _ tasks robots seed <<<"$scenario"
+    name="gen-${tasks}T-${robots}R-s$seed"
+    file="$out/$name.yaml"
+    "$bin/tcf" generate --tasks "$tasks" --robots "$robots" --seed "$seed" --out "$file"
+    extra=(--agents-per-process 100)
+  else
+    file="$scenario"
+    name="$(basename "$scenario" .yaml)"
+  fi
+  lines="$out/$name.jsonl"
+  : >"$lines"
+  for run in $(seq "$pairs"); do
+    run_one "$file" "$name" on "${extra[@]}" | tee -a "$lines"
+    run_one "$file" "$name" off "${extra[@]}" --no-checkpoint | tee -a "$lines"
+  done
+  python3 - "$lines" "$name" "$(uptime | sed 's/.*load average: //')" <<'PY'
+import json, statistics, sys
+rows = [json.loads(l) for l in open(sys.argv[1])]
+on = [r["step_rate_hz"] for r in rows if r["checkpoint"]]
+off = [r["step_rate_hz"] for r in rows if not r["checkpoint"]]
+share = [r["checkpoint_share_pct"] for r in rows if "checkpoint_share_pct" in r]
+us = [r["checkpoint_us"] for r in rows if "checkpoint_us" in r]
+print(json.dumps({"summary": sys.argv[2], "pairs": len(on),
+                  "median_rate_on_hz": statistics.median(on),
+                  "median_rate_off_hz": statistics.median(off),
+                  "rate_ratio_on_off": round(statistics.median(on) / statistics.median(off), 3),
+                  "median_checkpoint_us": statistics.median(us) if us else None,
+                  "median_checkpoint_share_pct": statistics.median(share) if share else None,
+                  "load_average": sys.argv[3]}))
+PY
+done
