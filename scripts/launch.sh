@@ -158,7 +158,7 @@ name="${name%.*}"
 [ -n "$out" ] || out="$repo/out/$name"
 mkdir -p "$out/logs"
 rm -f "$out/report.json" "$out/trajectory.jsonl" "$out/mission.mcap" "$out/pids" "$out/dds/agents.xml" \
-  "$out/logs/restarts.json" "$out"/sim_checkpoint.? "$out"/agent_checkpoints/*
+  "$out/logs/restarts.json" "$out"/sim_checkpoint.? "$out"/sim_cameras.?
 
 pids=()
 wait_for_exit() {  # tenths of a second at most: returns once none of pids is alive

@@ -52,18 +52,20 @@ void AgentHosts::take_hellos() {
   });
 }
 
-bool AgentHosts::from_the_agents_process(const Waiting& hello) const {
+bool AgentHosts::from_the_agents_process(const Waiting& hello,
+                                         const std::vector<char>& lost) const {
   return std::all_of(hello.robot_ids.begin(), hello.robot_ids.end(), [&](int id) {
-    const int index = claims_.index_of(id);
-    return dds::has_writer_of(command_readers_[static_cast<std::size_t>(index)], hello.participant);
+    const auto index = static_cast<std::size_t>(claims_.index_of(id));
+    if (index < lost.size() && lost[index]) return true;
+    return dds::has_writer_of(command_readers_[index], hello.participant);
   });
 }
 
-std::vector<AgentHost> AgentHosts::poll() {
+std::vector<AgentHost> AgentHosts::poll(const std::vector<char>& lost) {
   take_hellos();
   std::vector<AgentHost> accepted;
   for (auto it = waiting_.begin(); it != waiting_.end();) {
-    if (!from_the_agents_process(*it)) {
+    if (!from_the_agents_process(*it, lost)) {
       if (++it->tries == kPatientTries) {
         log::warn(
             "{} of host {}: not every robot's r<i>/cmd_vel writer is in its process yet; its "

@@ -24,7 +24,9 @@ class AgentHosts {
              std::vector<dds_entity_t> command_readers);
 
   /// Takes the hellos received, tries those still waiting; returns the hosts accepted now.
-  std::vector<AgentHost> poll();
+  /// `lost` (per robot index, scenario order; may be empty): a lost robot's agent may have
+  /// left its process, so its writer is not asked for (a sim resumed after a loss).
+  std::vector<AgentHost> poll(const std::vector<char>& lost = {});
 
   /// The hosts accepted so far and their robots.
   const HostClaims& claims() const { return claims_; }
@@ -37,7 +39,7 @@ class AgentHosts {
     int tries = 0;
   };
   void take_hellos();
-  bool from_the_agents_process(const Waiting& hello) const;
+  bool from_the_agents_process(const Waiting& hello, const std::vector<char>& lost) const;
 
   std::vector<int> sorted_ids_;  // the scenario's robot ids, ascending
   std::vector<dds_entity_t> command_readers_;

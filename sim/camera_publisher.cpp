@@ -103,16 +103,13 @@ std::vector<bool> CameraPublisher::publish_due(const World& world) {
 }
 
 void CameraPublisher::save(ByteWriter& out) {
-  if (saved_frames_ != frames_) {
-    std::ostringstream text;
-    for (const auto& camera : cameras_) {
-      if (camera) text << camera->noise << '\n';
-    }
-    noise_text_ = text.str();
-    saved_frames_ = frames_;
+  std::ostringstream text;
+  for (const auto& camera : cameras_) {
+    if (camera) text << camera->noise << '\n';
   }
+  saved_frames_ = frames_;
   out.put(frames_);
-  out.put_string(noise_text_);
+  out.put_string(text.str());
 }
 
 void CameraPublisher::restore(ByteReader& in) {

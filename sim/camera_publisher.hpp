@@ -38,8 +38,9 @@ class CameraPublisher {
   long frames_published() const { return frames_; }
 
   /// Checkpoint (sim --resume): each camera's image-noise generator and the frame count,
-  /// so that a resumed sim draws the same frames. The generators change only with a frame:
-  /// their text is made again only then.
+  /// so that a resumed sim draws the same frames. They change only with a frame: changed()
+  /// says whether one was drawn since the last save().
+  bool changed() const { return saved_frames_ != frames_; }
   void save(ByteWriter& out);
   /// Restores what save() wrote for the same scenario; throws std::runtime_error when the
   /// checkpoint does not fit.
@@ -49,8 +50,7 @@ class CameraPublisher {
   struct Camera;
   std::vector<std::unique_ptr<Camera>> cameras_;  // per body, null without a camera
   long frames_ = 0;
-  long saved_frames_ = -1;  // frames_ when noise_text_ was made
-  std::string noise_text_;  // the generators' states, as std::mt19937_64 prints them
+  long saved_frames_ = -1;  // frames_ at the last save()
 };
 
 }  // namespace tcf::sim

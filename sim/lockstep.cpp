@@ -192,7 +192,9 @@ struct Lockstep::Impl {
   // Agent processes that said hello since the last step get their robots' truth and
   // commands batched from this step on (the same contents: the trajectory does not change).
   void poll_hosts() {
-    for (const AgentHost& host : hosts.poll()) {
+    lost_flags.resize(world.bodies().size());
+    for (std::size_t i = 0; i < lost_flags.size(); ++i) lost_flags[i] = world.bodies()[i].lost;
+    for (const AgentHost& host : hosts.poll(lost_flags)) {
       truth.add_host(participant, host);
       host_ids.push_back(host.host_id);
     }
@@ -244,8 +246,9 @@ struct Lockstep::Impl {
 
   // A resumed sim batches the robots of the hosts it had before it steps on: their answer
   // to this step may be latched in a batch, which only an accepted host's is taken from.
+  // A host that is not back within a step timeout has its robots lost anyway.
   void wait_for_hosts(const std::vector<int>& ids) {
-    const auto deadline = Clock::now() + std::chrono::duration<double>(params.start_timeout_s);
+    const auto deadline = Clock::now() + std::chrono::duration<double>(params.step_timeout_s);
     auto missing = [&] {
       return std::any_of(ids.begin(), ids.end(),
                          [&](int id) { return hosts.claims().find(id) == nullptr; });
@@ -495,6 +498,7 @@ struct Lockstep::Impl {
   LockstepState saved;                       // the last checkpoint's state, reused
   std::vector<int> arrived;                  // robot indices of the last drain, reused
   int host_commands_index = 0;               // arrival index of sim/host_cmd_vel
+  std::vector<char> lost_flags;              // per body, for poll_hosts
   std::vector<char> host_waiting;            // per host: a robot of it still to answer
   std::vector<motion::ControlInput> inputs;  // per step, reused
   std::vector<AgentReport> rows;             // the log's rows of a step, reused

@@ -52,11 +52,16 @@ LockstepState get_state(ByteReader& in) {
 }  // namespace
 
 SimCheckpoint::SimCheckpoint(const std::filesystem::path& out_dir)
-    : base_(out_dir / "sim_checkpoint"), file_(base_) {}
+    : base_(out_dir / "sim_checkpoint"), file_(base_), camera_file_(out_dir / "sim_cameras") {}
 
 void SimCheckpoint::save(const World& world, const LockstepState& state, CameraPublisher* cameras,
                          TrajectoryLog& log) {
   log.flush();  // the bytes the checkpoint counts are the kernel's before it names them
+  if (cameras != nullptr && cameras->changed()) {
+    camera_buffer_.clear();
+    cameras->save(camera_buffer_);
+    camera_file_.save(camera_buffer_.bytes());
+  }
   buffer_.clear();
   buffer_.put(kVersion);
   buffer_.put(world.dt_s());
@@ -64,7 +69,7 @@ void SimCheckpoint::save(const World& world, const LockstepState& state, CameraP
   buffer_.put(log.bytes());
   world.save(buffer_);
   put_state(buffer_, state);
-  if (cameras != nullptr) cameras->save(buffer_);
+  buffer_.put(camera_file_.sequence());
   file_.save(buffer_.bytes());
 }
 
@@ -87,8 +92,14 @@ std::optional<SimCheckpoint::Loaded> SimCheckpoint::load(World& world, CameraPub
         loaded.state.revisions_at_hold.size() != world.bodies().size()) {
       throw std::runtime_error("another number of robots than the scenario's");
     }
-    if (cameras != nullptr) cameras->restore(in);
+    const auto camera_sequence = in.get<std::uint64_t>();
     if (!in.at_end()) throw std::runtime_error("bytes after the end");
+    if (cameras != nullptr) {
+      const std::optional<std::string> noise = camera_file_.load(camera_sequence);
+      if (!noise) throw std::runtime_error("no camera state of its sequence number in sim_cameras");
+      ByteReader camera_in(*noise);
+      cameras->restore(camera_in);
+    }
     return loaded;
   } catch (const std::runtime_error& e) {
     throw InputError(fmt::format("{}: the checkpoint does not fit this run: {}", name, e.what()));

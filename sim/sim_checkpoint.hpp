@@ -2,8 +2,11 @@
 // The sim's checkpoint (<out>/sim_checkpoint.0 and .1, common/core/checkpoint_file.hpp):
 // written at the start of every step, it holds the world (poses, velocities, lost flags,
 // travelled distances, separation and obstacle-clearance records), the lockstep's state
-// (sim/lockstep_state.hpp), the cameras' image-noise generators and how many bytes of
-// trajectory.jsonl belong to the steps before. `sim --resume` reads it back, truncates the
+// (sim/lockstep_state.hpp) and how many bytes of trajectory.jsonl belong to the steps
+// before. The cameras' image-noise generators (some 7 kB of text each) change only with a
+// frame: they go to <out>/sim_cameras.0 and .1 only then, and the step's checkpoint names
+// the sequence number of theirs (the other slot keeps the one before, so a checkpoint cut
+// short falls back to a matching pair). `sim --resume` reads it back, truncates the
 // log there and goes on with the same step: the log comes out byte-identical to an
 // unkilled run's.
 #include <cstdint>
@@ -37,12 +40,17 @@ class SimCheckpoint {
   std::optional<Loaded> load(World& world, CameraPublisher* cameras);
 
   /// Forgets any checkpoint (a fresh run).
-  void clear() { file_.remove(); }
+  void clear() {
+    file_.remove();
+    camera_file_.remove();
+  }
 
  private:
   std::filesystem::path base_;
   CheckpointFile file_;
-  ByteWriter buffer_;  // reused: no allocation per step once warmed up
+  CheckpointFile camera_file_;
+  ByteWriter buffer_;         // reused: no allocation per step once warmed up
+  ByteWriter camera_buffer_;  // likewise
 };
 
 }  // namespace tcf::sim

@@ -42,27 +42,14 @@ class CheckpointFile {
 
   /// The newest complete payload, nullopt when neither slot holds one (no checkpoint yet).
   /// Continues the sequence from it, so the next save() overwrites the older slot.
-  std::optional<std::string> load() {
-    std::optional<std::string> best;
-    std::uint64_t best_sequence = 0;
-    for (int s = 0; s < 2; ++s) {
-      std::ifstream in(paths_[s], std::ios::binary);
-      const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-      if (bytes.size() < kHeaderBytes) continue;
-      ByteReader header(std::string_view(bytes).substr(0, kHeaderBytes));
-      const auto magic = header.get<std::uint64_t>();
-      const auto sequence = header.get<std::uint64_t>();
-      const auto size = header.get<std::uint64_t>();
-      const auto checksum = header.get<std::uint64_t>();
-      if (magic != kMagic || size > bytes.size() - kHeaderBytes) continue;
-      const std::string_view payload = std::string_view(bytes).substr(kHeaderBytes, size);
-      if (fnv1a64(payload) != checksum || (best && sequence <= best_sequence)) continue;
-      best = std::string(payload);
-      best_sequence = sequence;
-    }
-    if (best) sequence_ = best_sequence;
-    return best;
-  }
+  std::optional<std::string> load() { return load_where(0); }
+
+  /// The payload saved with sequence number `sequence` (see sequence()), nullopt when
+  /// neither slot holds it whole; continues the sequence from it.
+  std::optional<std::string> load(std::uint64_t sequence) { return load_where(sequence); }
+
+  /// The sequence number of the last save() (or load()), 0 before any.
+  std::uint64_t sequence() const { return sequence_; }
 
   /// Writes `payload` over the older slot; throws InputError naming the file on failure.
   void save(const std::string& payload) {
@@ -90,6 +77,30 @@ class CheckpointFile {
   }
 
  private:
+  // The newest complete slot, or with `wanted` > 0 the one of that sequence number.
+  std::optional<std::string> load_where(std::uint64_t wanted) {
+    std::optional<std::string> best;
+    std::uint64_t best_sequence = 0;
+    for (int s = 0; s < 2; ++s) {
+      std::ifstream in(paths_[s], std::ios::binary);
+      const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+      if (bytes.size() < kHeaderBytes) continue;
+      ByteReader header(std::string_view(bytes).substr(0, kHeaderBytes));
+      const auto magic = header.get<std::uint64_t>();
+      const auto sequence = header.get<std::uint64_t>();
+      const auto size = header.get<std::uint64_t>();
+      const auto checksum = header.get<std::uint64_t>();
+      if (magic != kMagic || size > bytes.size() - kHeaderBytes) continue;
+      if (wanted > 0 ? sequence != wanted : (best && sequence <= best_sequence)) continue;
+      const std::string_view payload = std::string_view(bytes).substr(kHeaderBytes, size);
+      if (fnv1a64(payload) != checksum) continue;
+      best = std::string(payload);
+      best_sequence = sequence;
+    }
+    if (best) sequence_ = best_sequence;
+    return best;
+  }
+
   static constexpr std::size_t kHeaderBytes = 4 * sizeof(std::uint64_t);
   std::array<std::string, 2> paths_;
   std::array<int, 2> fds_{-1, -1};

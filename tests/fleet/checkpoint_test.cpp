@@ -65,6 +65,10 @@ TEST(CheckpointFile, NewestCompleteSlotWinsAndACutWriteFallsBack) {
     EXPECT_EQ(file.load(), "second");
     file.save("fourth");  // overwrites the older slot, the broken one
     EXPECT_EQ(file.load(), "fourth");
+    EXPECT_EQ(file.sequence(), 3u);
+    // By sequence number: the one before is still in the other slot, a later one is not.
+    EXPECT_EQ(file.load(2), "second");
+    EXPECT_FALSE(file.load(5).has_value());
   }
   std::filesystem::remove(base.string() + ".0");
   std::filesystem::remove(base.string() + ".1");

@@ -44,7 +44,7 @@ KilledRun run_killing_sim(const std::string& scenario, const std::string& out, i
     EXPECT_TRUE(pids.contains("sim"));
     group.signal(pids["sim"], SIGKILL);
   }
-  const std::optional<int> code = group.wait(launcher, 180s);
+  const std::optional<int> code = group.wait(launcher, 420s);
   for (const auto& [label, pid] : read_pids(out)) group.adopt(pid);
   if (!code) {
     ADD_FAILURE() << "launcher did not end";
@@ -61,7 +61,8 @@ TEST(Restart, KilledSimResumesAndTheTrajectoryIsByteIdentical) {
   // 16T-3R: UAV cameras with image noise (the generators' state is checkpointed), POI holds.
   const std::vector<std::string> flags = {"--no-record", "--image-noise-gray", "4"};
   const std::string clean = fresh_dir("restart_sim_clean");
-  ASSERT_EQ(run_launcher(scenario_path("16T-3R"), clean, domain::kRestartSimClean, flags), 0)
+  // 8 s on an idle machine; the bound is for a shared one.
+  ASSERT_EQ(run_launcher(scenario_path("16T-3R"), clean, domain::kRestartSimClean, flags, 400), 0)
       << read_text(clean + ".launch.log");
   const std::string clean_trajectory = read_text(clean + "/trajectory.jsonl");
 
@@ -84,8 +85,10 @@ TEST(Restart, KilledSimResumesAndTheTrajectoryIsByteIdentical) {
 
 TEST(Restart, KilledSimResumesWithAgentHostsTwice) {
   // Two robots in one agent process (one truth and one command sample per step): the
-  // resumed sim takes the host's batch again before it steps.
-  const std::vector<std::string> flags = {"--no-record", "--agents-per-process", "2"};
+  // resumed sim takes the host's batch again before it steps. Robot 1 is lost at step 200,
+  // where the sim holds for the re-plan: the second kill comes in that hold or just after.
+  const std::vector<std::string> flags = {"--no-record", "--agents-per-process", "2", "--fail",
+                                          "1@200"};
   const std::string clean = fresh_dir("restart_hosts_clean");
   ASSERT_EQ(run_launcher(scenario_path("6T-2R"), clean, domain::kRestartHostsClean, flags), 0)
       << read_text(clean + ".launch.log");
@@ -93,10 +96,13 @@ TEST(Restart, KilledSimResumesWithAgentHostsTwice) {
   paced.insert(paced.end(), {"--rate-hz", "300"});
   const std::string out = fresh_dir("restart_hosts_kill");
   const KilledRun run =
-      run_killing_sim("6T-2R", out, domain::kRestartHostsSimKilled, paced, {120, 300});
+      run_killing_sim("6T-2R", out, domain::kRestartHostsSimKilled, paced, {120, 200});
   ASSERT_EQ(run.exit_code, 0) << run.log;
   EXPECT_EQ(run.report["restarts"]["sim"], 2);
   EXPECT_TRUE(run.report["completed"].get<bool>());
+  EXPECT_EQ(run.report["lost_robots"], nlohmann::json::array({1}));
+  ASSERT_EQ(run.report["replans"].size(), 1u);  // the hold was answered once
+  EXPECT_EQ(run.report["replans"][0]["step"], 200);
   EXPECT_TRUE(run.trajectory == read_text(clean + "/trajectory.jsonl"));
 }
 
