@@ -8,6 +8,7 @@
 
 #include "common/core/clock.hpp"
 #include "common/core/command_line.hpp"
+#include "common/core/cpu_time.hpp"
 #include "common/core/error.hpp"
 #include "common/dds/log.hpp"
 #include "common/dds/participant.hpp"
@@ -120,14 +121,18 @@ int main(int argc, char** argv) {
         loaded ? std::make_unique<tcf::sim::TrajectoryLog>(log_path, loaded->trajectory_bytes)
                : std::make_unique<tcf::sim::TrajectoryLog>(log_path);
     tcf::sim::Checkpointing checkpointing;
-    double checkpoint_s = 0.0;  // wall time spent writing checkpoints (their cost)
+    double checkpoint_s = 0.0;      // wall time spent writing checkpoints (their cost)
+    double checkpoint_cpu_s = 0.0;  // CPU time of that (a shared machine inflates the wall)
     long long checkpoints = 0;
+    const double start_cpu_s = tcf::process_cpu_s();
     if (loaded) checkpointing.resume = &loaded->state;
     if (checkpoint && !no_checkpoint) {
       checkpointing.save = [&](const tcf::sim::LockstepState& state) {
         const auto begin = std::chrono::steady_clock::now();
+        const double begin_cpu_s = tcf::thread_cpu_s();
         checkpoint->save(world, state, cameras.get(), *log);
         checkpoint_s += tcf::seconds_since(begin);
+        checkpoint_cpu_s += tcf::thread_cpu_s() - begin_cpu_s;
         ++checkpoints;
       };
     }
@@ -141,10 +146,17 @@ int main(int argc, char** argv) {
                      result.steps, world.time_s(), result.end_reason,
                      result.wall_time_s > 0 ? result.steps / result.wall_time_s : 0.0,
                      cameras ? cameras->frames_published() : 0);
+      const double cpu_s = tcf::process_cpu_s() - start_cpu_s;
+      tcf::log::info("{:.3f} s CPU, {:.1f} us CPU per step", cpu_s,
+                     result.steps > 0 ? 1e6 * cpu_s / static_cast<double>(result.steps) : 0.0);
       if (checkpoints > 0) {
-        tcf::log::info("{} checkpoints, {:.1f} us each, {:.2f} % of the run's wall time",
-                       checkpoints, 1e6 * checkpoint_s / static_cast<double>(checkpoints),
-                       result.wall_time_s > 0 ? 100.0 * checkpoint_s / result.wall_time_s : 0.0);
+        const auto n = static_cast<double>(checkpoints);
+        tcf::log::info(
+            "{} checkpoints, {:.1f} us each ({:.1f} us CPU), {:.2f} % of the run's wall time, "
+            "{:.2f} % of the sim's CPU time",
+            checkpoints, 1e6 * checkpoint_s / n, 1e6 * checkpoint_cpu_s / n,
+            result.wall_time_s > 0 ? 100.0 * checkpoint_s / result.wall_time_s : 0.0,
+            cpu_s > 0 ? 100.0 * checkpoint_cpu_s / cpu_s : 0.0);
       }
     } catch (const tcf::sim::StartTimeout& e) {
       tcf::log::error("{}", e.what());

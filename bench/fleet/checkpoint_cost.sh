@@ -2,9 +2,10 @@
 # Cost of the sim's checkpoint (docs/benchmarks/restart.md): whole missions through
 # scripts/launch.sh, in pairs, with the checkpoint (default) and with --no-checkpoint, A B
 # A B ..., so that a drift of the shared machine's speed hits both. One JSON line per run
-# (scenario, checkpoint on/off, steps, step rate from the report, and with the checkpoint
-# its count, mean write time and share of the sim's wall time from the sim's log), then a
-# summary line per scenario (median step rates and their ratio). A benchmark, not a ctest.
+# (scenario, checkpoint on/off, steps, step rate from the report, the sim's CPU time per
+# step, and with the checkpoint its count, mean wall and CPU time per write and their shares
+# of the sim's wall and CPU time, from the sim's log), then a summary line per scenario
+# (medians, the step-rate ratio). A benchmark, not a ctest.
 #
 #   bench/fleet/checkpoint_cost.sh [--pairs N] [--domain N] [--out DIR] [SCENARIO ...]
 #
@@ -19,7 +20,7 @@ while [[ $# -gt 0 ]]; do
     --pairs) pairs="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
     -*) echo "checkpoint_cost.sh: unknown option $1" >&2; exit 2 ;;
     *) scenarios+=("$1"); shift ;;
   esac
@@ -43,9 +44,15 @@ d, name, mode = sys.argv[1:4]
 r = json.load(open(d + "/report.json"))
 line = {"scenario": name, "checkpoint": mode == "on", "steps": r["steps"],
         "step_rate_hz": round(r["step_rate_hz"], 1)}
-m = re.search(r"(\d+) checkpoints, ([\d.]+) us each, ([\d.]+) % of the run", open(d + "/logs/sim.log").read())
+log = open(d + "/logs/sim.log").read()
+m = re.search(r"([\d.]+) us CPU per step", log)
 if m:
-    line.update(checkpoints=int(m[1]), checkpoint_us=float(m[2]), checkpoint_share_pct=float(m[3]))
+    line.update(sim_cpu_us_per_step=float(m[1]))
+m = re.search(r"(\d+) checkpoints, ([\d.]+) us each \(([\d.]+) us CPU\), ([\d.]+) % of the run's wall "
+              r"time, ([\d.]+) % of the sim's CPU", log)
+if m:
+    line.update(checkpoints=int(m[1]), checkpoint_us=float(m[2]), checkpoint_cpu_us=float(m[3]),
+                checkpoint_share_pct=float(m[4]), checkpoint_cpu_share_pct=float(m[5]))
 print(json.dumps(line))
 PY
 }
@@ -74,13 +81,19 @@ rows = [json.loads(l) for l in open(sys.argv[1])]
 on = [r["step_rate_hz"] for r in rows if r["checkpoint"]]
 off = [r["step_rate_hz"] for r in rows if not r["checkpoint"]]
 share = [r["checkpoint_share_pct"] for r in rows if "checkpoint_share_pct" in r]
+cpu_share = [r["checkpoint_cpu_share_pct"] for r in rows if "checkpoint_cpu_share_pct" in r]
 us = [r["checkpoint_us"] for r in rows if "checkpoint_us" in r]
+cpu_on = [r["sim_cpu_us_per_step"] for r in rows if r["checkpoint"]]
+cpu_off = [r["sim_cpu_us_per_step"] for r in rows if not r["checkpoint"]]
 print(json.dumps({"summary": sys.argv[2], "pairs": len(on),
                   "median_rate_on_hz": statistics.median(on),
                   "median_rate_off_hz": statistics.median(off),
                   "rate_ratio_on_off": round(statistics.median(on) / statistics.median(off), 3),
                   "median_checkpoint_us": statistics.median(us) if us else None,
                   "median_checkpoint_share_pct": statistics.median(share) if share else None,
+                  "median_checkpoint_cpu_share_pct": statistics.median(cpu_share) if cpu_share else None,
+                  "median_sim_cpu_us_per_step_on": statistics.median(cpu_on),
+                  "median_sim_cpu_us_per_step_off": statistics.median(cpu_off),
                   "load_average": sys.argv[3]}))
 PY
 done

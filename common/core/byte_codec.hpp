@@ -77,13 +77,19 @@ class ByteReader {
   std::size_t at_ = 0;
 };
 
-/// FNV-1a, 64 bits: tells a complete checkpoint from one a kill cut short.
+/// FNV-1a over 64-bit words (then the tail bytes): tells a complete checkpoint from one a
+/// kill cut short, at about 1 ns per 8 bytes (a byte at a time would cost a 12 kB
+/// checkpoint of 100 robots 12 us a step).
 inline std::uint64_t fnv1a64(std::string_view bytes) {
+  constexpr std::uint64_t kPrime = 1099511628211ULL;
   std::uint64_t h = 1469598103934665603ULL;
-  for (const char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ULL;
+  std::size_t i = 0;
+  for (; i + 8 <= bytes.size(); i += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, bytes.data() + i, 8);
+    h = (h ^ word) * kPrime;
   }
+  for (; i < bytes.size(); ++i) h = (h ^ static_cast<unsigned char>(bytes[i])) * kPrime;
   return h;
 }
 
