@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
     if (!no_checkpoint || resume) checkpoint = std::make_unique<tcf::sim::SimCheckpoint>(out_dir);
     if (resume) {
       loaded = checkpoint->load(world, cameras.get());
-      if (!loaded) tcf::log::info("--resume: no checkpoint in {}: a fresh run", out_dir);
+      if (!loaded) tcf::log::info("--resume: no complete checkpoint in {}: a fresh run", out_dir);
     }
     if (!loaded && checkpoint) checkpoint->clear();
     const std::filesystem::path log_path = std::filesystem::path(out_dir) / "trajectory.jsonl";

@@ -75,8 +75,12 @@ void SimCheckpoint::save(const World& world, const LockstepState& state, CameraP
 
 std::optional<SimCheckpoint::Loaded> SimCheckpoint::load(World& world, CameraPublisher* cameras) {
   const std::optional<std::string> payload = file_.load();
-  if (!payload) return std::nullopt;
   const std::string name = base_.string() + ".{0,1}";
+  if (!payload && !file_.empty()) {
+    // A kill cuts at most one slot short: both broken is another program's doing.
+    throw InputError(name + ": neither slot holds a complete checkpoint (another version's?)");
+  }
+  if (!payload) return std::nullopt;
   try {
     ByteReader in(*payload);
     if (in.get<std::uint32_t>() != kVersion) throw std::runtime_error("another version");

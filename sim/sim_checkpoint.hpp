@@ -35,8 +35,8 @@ class SimCheckpoint {
     std::uint64_t trajectory_bytes = 0;
   };
   /// Restores `world` and `cameras` from the newest complete checkpoint; nullopt when there
-  /// is none. Throws InputError naming the file when it does not fit this scenario, step
-  /// length or camera set.
+  /// is none (empty slot files). Throws InputError naming the file when neither slot is
+  /// complete or it does not fit this scenario, step length or camera set.
   std::optional<Loaded> load(World& world, CameraPublisher* cameras);
 
   /// Forgets any checkpoint (a fresh run).

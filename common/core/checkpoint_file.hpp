@@ -48,6 +48,16 @@ class CheckpointFile {
   /// neither slot holds it whole; continues the sequence from it.
   std::optional<std::string> load(std::uint64_t sequence) { return load_where(sequence); }
 
+  /// Neither slot holds anything (never saved, or removed): load() returning nullopt then
+  /// means no checkpoint, not a broken one.
+  bool empty() const {
+    std::error_code error;
+    for (const auto& path : paths_) {
+      if (std::filesystem::file_size(path, error) > 0 && !error) return false;
+    }
+    return true;
+  }
+
   /// The sequence number of the last save() (or load()), 0 before any.
   std::uint64_t sequence() const { return sequence_; }
 

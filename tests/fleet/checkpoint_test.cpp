@@ -48,7 +48,9 @@ TEST(CheckpointFile, NewestCompleteSlotWinsAndACutWriteFallsBack) {
     CheckpointFile file(base);
     file.remove();
     EXPECT_FALSE(file.load().has_value());
-    file.save("first");   // slot 1
+    EXPECT_TRUE(file.empty());  // no checkpoint, rather than a broken one
+    file.save("first");         // slot 1
+    EXPECT_FALSE(file.empty());
     file.save("second");  // slot 0
     file.save("third");   // slot 1
   }
