@@ -1,6 +1,7 @@
 // The coordinator may crash and come back: SIGKILL of the coordinator mid-mission, the
 // launcher restarts it with --resume, the new one takes over from its journal and DDS
-// without re-planning what runs; the report is complete and says coordinator_restarts: 1,
+// without re-planning what runs; the report is complete and says coordinator_restarts: 1
+// (and restarts.coordinator: 1),
 // and the same task set is done as in a run without the kill. A loss while the coordinator
 // is away waits for the new one (the sim holds).
 #include <fmt/format.h>
@@ -48,6 +49,8 @@ TEST(Respawn, KilledCoordinatorIsRestartedAndTheReportIsComplete) {
 
   const nlohmann::json report = read_json(out + "/report.json");
   EXPECT_EQ(report["coordinator_restarts"], 1);
+  EXPECT_EQ(report["restarts"],
+            nlohmann::json::parse(R"({"sim": 0, "coordinator": 1, "agents": {}})"));
   EXPECT_TRUE(report["completed"].get<bool>());
   EXPECT_EQ(report["tasks"].size(), 16u);
   EXPECT_EQ(report["lost_robots"], nlohmann::json::array({2}));
