@@ -1,10 +1,14 @@
 // sim: owns time. Integrates every robot's kinematic model in lockstep with the agents
 // over Cyclone DDS (DESIGN.md, Lockstep time) and writes the trajectory log.
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
+#include "common/core/clock.hpp"
 #include "common/core/command_line.hpp"
+#include "common/core/cpu_time.hpp"
 #include "common/core/error.hpp"
 #include "common/dds/log.hpp"
 #include "common/dds/participant.hpp"
@@ -13,6 +17,7 @@
 #include "sim/camera_publisher.hpp"
 #include "sim/hold_schedule.hpp"
 #include "sim/lockstep.hpp"
+#include "sim/sim_checkpoint.hpp"
 #include "sim/world/trajectory_log.hpp"
 #include "sim/world/world.hpp"
 
@@ -82,6 +87,13 @@ int main(int argc, char** argv) {
                  "Wall-clock seconds a re-plan hold waits for the coordinator")
       ->check(CLI::Range(0.01, 86400.0))
       ->capture_default_str();
+  bool resume = false;
+  app.add_flag("--resume", resume,
+               "Go on from <out>/sim_checkpoint.{0,1}, at the step a killed sim was at (the "
+               "launcher restarts a sim that dies with this); a fresh run without a checkpoint");
+  bool no_checkpoint = false;
+  app.add_flag("--no-checkpoint", no_checkpoint,
+               "Write no checkpoint (then a killed sim cannot resume; for measuring its cost)");
   tcf::dds::add_dds_options(app, dds);
   if (const auto code = tcf::parse_command_line(app, argc, argv)) return *code;
 
@@ -90,10 +102,6 @@ int main(int argc, char** argv) {
     params.holds = tcf::sim::hold_schedule(scenario, failures);
     std::filesystem::create_directories(out_dir);
     tcf::sim::World world(scenario, dt_s);
-    const auto format = trajectory_format == "compact" ? tcf::sim::TrajectoryFormat::kCompact
-                                                       : tcf::sim::TrajectoryFormat::kJsonLines;
-    tcf::sim::TrajectoryLog log(
-        std::filesystem::path(out_dir) / tcf::sim::trajectory_file_name(format), format, dt_s);
     tcf::dds::Participant participant(dds, "sim");
     const std::vector<tcf::Poi> pois =
         pois_path.empty() ? scenario.pois : tcf::perception::load_ground_truth_pois(pois_path);
@@ -105,7 +113,41 @@ int main(int argc, char** argv) {
     }
     tcf::sim::Lockstep::StepHook hook;
     if (cameras) hook = [&](const tcf::sim::World& w) { return cameras->publish_due(w); };
-    tcf::sim::Lockstep lockstep(participant, scenario, world, log, params, hook);
+    // A resumed sim truncates the log where its checkpoint counted and does that step again.
+    std::unique_ptr<tcf::sim::SimCheckpoint> checkpoint;
+    std::optional<tcf::sim::SimCheckpoint::Loaded> loaded;
+    if (!no_checkpoint || resume) checkpoint = std::make_unique<tcf::sim::SimCheckpoint>(out_dir);
+    if (resume) {
+      loaded = checkpoint->load(world, cameras.get());
+      if (!loaded) tcf::log::info("--resume: no complete checkpoint in {}: a fresh run", out_dir);
+    }
+    if (!loaded && checkpoint) checkpoint->clear();
+    const auto format = trajectory_format == "compact" ? tcf::sim::TrajectoryFormat::kCompact
+                                                       : tcf::sim::TrajectoryFormat::kJsonLines;
+    const std::filesystem::path log_path =
+        std::filesystem::path(out_dir) / tcf::sim::trajectory_file_name(format);
+    std::unique_ptr<tcf::sim::TrajectoryLog> log =
+        loaded ? std::make_unique<tcf::sim::TrajectoryLog>(log_path, format, dt_s,
+                                                           loaded->trajectory_bytes)
+               : std::make_unique<tcf::sim::TrajectoryLog>(log_path, format, dt_s);
+    tcf::sim::Checkpointing checkpointing;
+    double checkpoint_s = 0.0;      // wall time spent writing checkpoints (their cost)
+    double checkpoint_cpu_s = 0.0;  // CPU time of that (a shared machine inflates the wall)
+    long long checkpoints = 0;
+    const double start_cpu_s = tcf::process_cpu_s();
+    if (loaded) checkpointing.resume = &loaded->state;
+    if (checkpoint && !no_checkpoint) {
+      checkpointing.save = [&](const tcf::sim::LockstepState& state) {
+        const auto begin = std::chrono::steady_clock::now();
+        const double begin_cpu_s = tcf::thread_cpu_s();
+        checkpoint->save(world, state, cameras.get(), *log);
+        checkpoint_s += tcf::seconds_since(begin);
+        checkpoint_cpu_s += tcf::thread_cpu_s() - begin_cpu_s;
+        ++checkpoints;
+      };
+    }
+    tcf::sim::Lockstep lockstep(participant, scenario, world, *log, params, hook,
+                                std::move(checkpointing));
     tcf::log::info("scenario {}: {} robots, waiting for the mission on domain {}", scenario.name,
                    scenario.robots.size(), dds.domain_id);
     try {
@@ -114,6 +156,18 @@ int main(int argc, char** argv) {
                      result.steps, world.time_s(), result.end_reason,
                      result.wall_time_s > 0 ? result.steps / result.wall_time_s : 0.0,
                      cameras ? cameras->frames_published() : 0);
+      const double cpu_s = tcf::process_cpu_s() - start_cpu_s;
+      tcf::log::info("{:.3f} s CPU, {:.1f} us CPU per step", cpu_s,
+                     result.steps > 0 ? 1e6 * cpu_s / static_cast<double>(result.steps) : 0.0);
+      if (checkpoints > 0) {
+        const auto n = static_cast<double>(checkpoints);
+        tcf::log::info(
+            "{} checkpoints, {:.1f} us each ({:.1f} us CPU), {:.2f} % of the run's wall time, "
+            "{:.2f} % of the sim's CPU time",
+            checkpoints, 1e6 * checkpoint_s / n, 1e6 * checkpoint_cpu_s / n,
+            result.wall_time_s > 0 ? 100.0 * checkpoint_s / result.wall_time_s : 0.0,
+            cpu_s > 0 ? 100.0 * checkpoint_cpu_s / cpu_s : 0.0);
+      }
     } catch (const tcf::sim::StartTimeout& e) {
       tcf::log::error("{}", e.what());
       return 1;  // no mission (a missing peer or a stop signal), not bad input

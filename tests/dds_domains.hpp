@@ -11,6 +11,12 @@
 
 // X(name, id) for every domain; the folder of the tests in each group.
 #define TCF_TEST_DDS_DOMAINS(X)                                  \
+  /* tests/online restart_test */                                \
+  X(kRestartSimClean, 20)                                        \
+  X(kRestartSimKilled, 21)                                       \
+  X(kRestartHostsClean, 22)                                      \
+  X(kRestartHostsSimKilled, 23)                                  \
+  X(kRestartSimNoRespawn, 24)                                    \
   /* tests/scale */                                              \
   X(kScaleOneProcess, 113)                                       \
   X(kScaleGrouped, 114)                                          \

@@ -26,6 +26,34 @@ CompactTrajectoryWriter::CompactTrajectoryWriter(const std::filesystem::path& pa
   if (file_ == nullptr) throw InputError(path.string() + ": cannot create trajectory log");
   std::fwrite(kMagic, 1, sizeof kMagic, file_);
   std::fwrite(&dt_s, sizeof dt_s, 1, file_);
+  bytes_ = sizeof kMagic + sizeof dt_s;
+}
+
+CompactTrajectoryWriter::CompactTrajectoryWriter(const std::filesystem::path& path, double dt_s,
+                                                 std::uint64_t resume_bytes)
+    : encoder_(dt_s), zstd_(std::make_unique<ZstdContext>()) {
+  {
+    CompactTrajectoryReader reader(path);
+    if (reader.dt_s() != dt_s) {
+      throw InputError(path.string() + ": cannot resume: written with dt " +
+                       std::to_string(reader.dt_s()) + " s, not " + std::to_string(dt_s));
+    }
+    StepRecord step;
+    bool any = false;
+    while (reader.offset() < resume_bytes && reader.next(step)) any = true;
+    if (reader.offset() != resume_bytes) {
+      throw InputError(path.string() + ": cannot resume: no step record ends at byte " +
+                       std::to_string(resume_bytes));
+    }
+    if (any) encoder_.prime(step);
+  }
+  // What came after the checkpoint is written again, the same, by the resumed steps.
+  std::error_code error;
+  std::filesystem::resize_file(path, resume_bytes, error);
+  if (error) throw InputError(path.string() + ": cannot truncate: " + error.message());
+  file_ = std::fopen(path.c_str(), "ab");
+  if (file_ == nullptr) throw InputError(path.string() + ": cannot open trajectory log");
+  bytes_ = resume_bytes;
 }
 
 CompactTrajectoryWriter::~CompactTrajectoryWriter() {
@@ -42,6 +70,7 @@ void CompactTrajectoryWriter::write(const StepRecord& step) {
                                   static_cast<std::uint32_t>(size)};
   std::fwrite(sizes, sizeof sizes, 1, file_);
   std::fwrite(compressed_.data(), 1, size, file_);
+  bytes_ += sizeof sizes + size;
 }
 
 void CompactTrajectoryWriter::flush() { std::fflush(file_); }
@@ -58,6 +87,7 @@ CompactTrajectoryReader::CompactTrajectoryReader(const std::filesystem::path& pa
     throw InputError(path.string() + ": header: dt is missing or not > 0");
   }
   decoder_ = std::make_unique<StepDecoder>(dt_s_);
+  offset_ = sizeof kMagic + sizeof dt_s_;
 }
 
 bool CompactTrajectoryReader::next(StepRecord& step) {
@@ -81,6 +111,7 @@ bool CompactTrajectoryReader::next(StepRecord& step) {
     throw InputError(where + ": " + e.what());
   }
   ++records_;
+  offset_ += sizeof sizes + sizes[1];
   return true;
 }
 

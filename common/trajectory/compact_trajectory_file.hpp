@@ -18,15 +18,24 @@ class CompactTrajectoryWriter {
  public:
   /// Creates (truncates) the file; throws tcf::InputError naming it if that fails.
   CompactTrajectoryWriter(const std::filesystem::path& path, double dt_s);
+  /// Resumes a file a killed sim wrote: keeps its first `resume_bytes` bytes, which must end
+  /// at a record (the sim's checkpoint counts them), and appends after them, predicting from
+  /// the last record kept. Throws tcf::InputError naming the file when they do not, when it
+  /// was written with another dt or is damaged before that byte.
+  CompactTrajectoryWriter(const std::filesystem::path& path, double dt_s,
+                          std::uint64_t resume_bytes);
   ~CompactTrajectoryWriter();
   CompactTrajectoryWriter(const CompactTrajectoryWriter&) = delete;
   CompactTrajectoryWriter& operator=(const CompactTrajectoryWriter&) = delete;
 
   void write(const StepRecord& step);
   void flush();
+  /// Bytes written to the file so far, the header included.
+  std::uint64_t bytes() const { return bytes_; }
 
  private:
   std::FILE* file_ = nullptr;
+  std::uint64_t bytes_ = 0;
   StepEncoder encoder_;
   std::string compressed_;
   struct ZstdContext;
@@ -41,6 +50,8 @@ class CompactTrajectoryReader {
   /// "<path>: step record <k>: <reason>" for a malformed record.
   bool next(StepRecord& step);
   double dt_s() const { return dt_s_; }
+  /// Bytes read so far: the end of the last record read (or of the header).
+  std::uint64_t offset() const { return offset_; }
 
  private:
   std::filesystem::path path_;
@@ -48,6 +59,7 @@ class CompactTrajectoryReader {
   double dt_s_ = 0;
   std::unique_ptr<StepDecoder> decoder_;
   long records_ = 0;
+  std::uint64_t offset_ = 0;
 };
 
 }  // namespace tcf::trajectory

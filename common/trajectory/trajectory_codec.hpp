@@ -24,6 +24,8 @@ class StepEncoder {
   explicit StepEncoder(double dt_s);
   /// The record of `step` (uncompressed); remembers it as the next step's prediction base.
   std::string encode(const StepRecord& step);
+  /// Takes `last` as the step before the next one encoded (a resumed log's last record).
+  void prime(const StepRecord& last) { previous_ = last.robots; }
 
  private:
   double dt_s_;

@@ -210,6 +210,9 @@ json make_report(const ReportInputs& in) {
   // The agents' no-progress events (WaypointFollower::watch_progress), from their last
   // fleet/state: each one a robot that got no closer to a waypoint for the watch's time.
   report["no_progress_events"] = {{"total", no_progress_total}, {"robots", no_progress_of}};
+  ProcessRestarts restarts = in.restarts;
+  restarts.coordinator = in.coordinator_restarts;  // its journal's count is the exact one
+  report["restarts"] = to_json(restarts);
   report["replans"] = replans_to_json(in.online);
   report["requests"] = requests_to_json(in.online, in.request_timings);
   report["tasks_cancelled"] = tracker.count(TaskPhase::kCancelled);

@@ -1,5 +1,7 @@
 #include "sim/world/trajectory_log.hpp"
 
+#include <fmt/format.h>
+
 #include "common/core/error.hpp"
 
 namespace tcf::sim {
@@ -48,6 +50,27 @@ TrajectoryLog::TrajectoryLog(const std::filesystem::path& path, TrajectoryFormat
   if (file_ == nullptr) throw InputError(path.string() + ": cannot create trajectory log");
 }
 
+TrajectoryLog::TrajectoryLog(const std::filesystem::path& path, TrajectoryFormat format,
+                             double dt_s, std::uint64_t resume_bytes) {
+  if (format == TrajectoryFormat::kCompact) {
+    compact_ = std::make_unique<trajectory::CompactTrajectoryWriter>(path, dt_s, resume_bytes);
+    return;
+  }
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (error || size < resume_bytes) {
+    throw InputError(fmt::format("{}: cannot resume the trajectory log at byte {}: {}",
+                                 path.string(), resume_bytes,
+                                 error ? error.message() : fmt::format("it has {} bytes", size)));
+  }
+  // What came after the checkpoint is written again, the same, by the resumed steps.
+  std::filesystem::resize_file(path, resume_bytes, error);
+  if (error) throw InputError(path.string() + ": cannot truncate: " + error.message());
+  file_ = std::fopen(path.c_str(), "a");
+  if (file_ == nullptr) throw InputError(path.string() + ": cannot open trajectory log");
+  bytes_ = resume_bytes;
+}
+
 TrajectoryLog::~TrajectoryLog() {
   if (file_ != nullptr) std::fclose(file_);
 }
@@ -60,6 +83,7 @@ void TrajectoryLog::write(const trajectory::StepRecord& step) {
   line_.clear();
   trajectory::append_json_line(line_, step);
   std::fwrite(line_.data(), 1, line_.size(), file_);
+  bytes_ += line_.size();
 }
 
 void TrajectoryLog::write_step(const World& world, std::span<const AgentReport> reports) {
@@ -72,8 +96,14 @@ void TrajectoryLog::write_end(const World& world, std::span<const AgentReport> r
   fill(record_, world, reports);
   record_.end_reason = reason;
   write(record_);
+  flush();
+}
+
+void TrajectoryLog::flush() {
   if (compact_) compact_->flush();
   if (file_ != nullptr) std::fflush(file_);
 }
+
+std::uint64_t TrajectoryLog::bytes() const { return compact_ ? compact_->bytes() : bytes_; }
 
 }  // namespace tcf::sim
