@@ -23,14 +23,16 @@
 # unallocatable, lost = the rest), the report's restarts, the requests answered, and
 # trajectory_equal: its trajectory.jsonl byte-compared with the run of the same scenario
 # and loss without kills and requests (null with a burst: when the requests reach the
-# coordinator depends on wall-clock time). Exit 0 when every run completed with no task
-# lost and every compared trajectory is equal, 1 otherwise, 2 on bad arguments.
+# coordinator depends on wall-clock time); trajectory_must_equal where no agent was killed
+# (a killed agent's robots are lost and re-planned: robot_agent does not resume yet). Exit 0
+# when every run completed with no task lost, every burst was answered as asked and every
+# trajectory that must equal does; 1 otherwise, 2 on bad arguments.
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
 source "$repo/scripts/lib/chaos_lib.sh"
 
 die() { echo "chaos: $*" >&2; exit 2; }
-[ "${1:-}" = -h ] || [ "${1:-}" = --help ] && { sed -n '2,27s/^# \{0,1\}//p' "$0"; exit 0; }
+[ "${1:-}" = -h ] || [ "${1:-}" = --help ] && { sed -n '2,30s/^# \{0,1\}//p' "$0"; exit 0; }
 [ $# -ge 1 ] || die "RUNS is missing (see --help)"
 runs="$1"; shift
 [[ "$runs" =~ ^[0-9]+$ ]] && [ "$runs" -ge 1 ] && [ "$runs" -le 1000 ] ||
@@ -118,4 +120,5 @@ chaos_summary "$out/runs.jsonl" | tee "$out/summary.json"
 python3 -c 'import json, sys
 s = json.load(open(sys.argv[1]))
 sys.exit(0 if s["completed"] == s["runs"] and s["tasks_lost"] == 0 and
+         s["requests_as_asked"] == s["bursts"] and
          s["trajectory_equal"] == s["trajectory_compared"] else 1)' "$out/summary.json"

@@ -59,12 +59,16 @@ def run_line(args):
     equal = None
     if args.burst_step < 0:
         equal = os.path.exists(trajectory) and filecmp.cmp(trajectory, reference, shallow=False)
+    kills = json.loads(args.kills)
+    # A killed agent's robots are lost (robot_agent does not resume yet, docs/online.md):
+    # its run re-plans, so only runs whose kills hit the sim or the coordinator must equal.
+    agent_hit = any(k["hit"] and k["process"].startswith("r") for k in kills)
     line = {
         "run": args.run,
         "scenario": args.scenario,
         "fail": args.fail or None,
         "burst_step": args.burst_step if args.burst_step >= 0 else None,
-        "kills": json.loads(args.kills),
+        "kills": kills,
         "kills_unapplied": args.unapplied,
         "exit": args.exit,
         "completed": report.get("completed") is True,
@@ -72,6 +76,7 @@ def run_line(args):
         "restarts": restarts_of(report),
         "requests": request_results(os.path.join(args.dir, "requests"), report),
         "trajectory_equal": equal,
+        "trajectory_must_equal": equal is not None and not agent_hit,
         "wall_s": args.wall_s,
         "out": args.dir,
     }
@@ -80,7 +85,7 @@ def run_line(args):
 
 def summary(args):
     lines = [json.loads(l) for l in open(args.runs) if l.strip()]
-    compared = [l for l in lines if l["trajectory_equal"] is not None]
+    compared = [l for l in lines if l["trajectory_must_equal"]]
     with_requests = [l["requests"] for l in lines if l["requests"]]
     kills_by_process = {}
     for l in lines:
