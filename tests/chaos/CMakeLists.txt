@@ -7,5 +7,5 @@
 add_test(NAME chaos_short
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/chaos.sh 3 7 --out ${CMAKE_BINARY_DIR}/chaos-short
     --domain 30 --bin ${CMAKE_BINARY_DIR}/bin --timeout 400 --targets sim,coordinator)
-set_tests_properties(chaos_short PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE
+set_tests_properties(chaos_short PROPERTIES TIMEOUT 1500 LABELS "chaos;integration"
   ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/configs/dds/loopback.xml")
