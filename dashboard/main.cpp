@@ -1,7 +1,7 @@
 // dashboard: watches a mission. Subscribes to every fleet topic over DDS (it never writes a
-// topic) or replays a recording, and shows robots, tasks, mission progress and POI
-// estimates in the terminal (80x24 screen, or plain lines for logs) and, with --http, as a
-// live web page with a canvas map served on 127.0.0.1. Records the mission as MCAP
+// topic) or replays an MCAP recording (--replay FILE.mcap), and shows robots, tasks, mission
+// progress and POI estimates in the terminal (80x24 screen, or plain lines for logs) and, with
+// --http, as a live web page with a canvas map served on 127.0.0.1. Records the mission as MCAP
 // (--record FILE.mcap) and serves the same channels live to Foxglove (--foxglove).
 #include <sys/resource.h>
 #include <unistd.h>
@@ -26,7 +26,6 @@
 #include "dashboard/foxglove/foxglove_server.hpp"
 #include "dashboard/record/mission_recorder.hpp"
 #include "dashboard/replay_source.hpp"
-#include "dashboard/state/recording.hpp"
 #include "dashboard/state/state_json.hpp"
 #include "dashboard/view_driver.hpp"
 
@@ -58,10 +57,6 @@ struct Flags {
   double refresh_hz = 10.0;
   double plain_period_s = 5.0;
 };
-
-bool is_mcap(const std::string& path) {
-  return path.size() >= 5 && path.compare(path.size() - 5, 5, ".mcap") == 0;
-}
 
 void write_file(const std::string& path, const std::string& text) {
   std::ofstream out(path);
@@ -98,9 +93,9 @@ int run(const Flags& flags) {
 
   // The Foxglove channels: built once, for the MCAP file and the live server alike.
   std::unique_ptr<tcf::dash::FoxgloveViews> fox_views;
-  if (is_mcap(flags.record) || !flags.foxglove.empty()) {
+  if (!flags.record.empty() || !flags.foxglove.empty()) {
     if (!flags.replay.empty()) {
-      throw tcf::InputError("--record FILE.mcap and --foxglove: only live from DDS");
+      throw tcf::InputError("--record and --foxglove: only live from DDS, not with --replay");
     }
     fox_views = std::make_unique<tcf::dash::FoxgloveViews>(
         tcf::dash::ViewsOptions{flags.record_camera_hz, 50});
@@ -128,18 +123,14 @@ int run(const Flags& flags) {
       server->publish(spec, views_ptr->ns(step), data);
     });
   }
-  std::unique_ptr<tcf::dash::Recorder> recorder;
   std::unique_ptr<tcf::dash::MissionRecorder> mcap;
-  if (is_mcap(flags.record)) {
+  if (!flags.record.empty()) {
     tcf::dash::RecordOptions options;
     options.compression = tcf::record::parse_compression(flags.record_compression);
     mcap = std::make_unique<tcf::dash::MissionRecorder>(flags.record, *fox_views, options);
-  } else if (!flags.record.empty()) {
-    recorder = std::make_unique<tcf::dash::Recorder>(flags.record);
   }
   const auto start = Clock::now();
   auto sink = [&](const tcf::dash::Message& m) {
-    if (recorder) recorder->write(m, seconds_since(start));
     const auto notes = state.apply(m);
     if (fox_views) fox_views->view(state, m, notes);
     for (const auto& text : notes) views.note(state, text);
@@ -262,8 +253,9 @@ int main(int argc, char** argv) {
   app.add_flag("--plain", flags.plain, "Plain log lines instead of the refreshing screen");
   app.add_flag("--quiet", flags.quiet, "No terminal output");
   app.add_option("--record", flags.record,
-                 "Record the mission: FILE.mcap (MCAP for Foxglove: raw DDS samples as CDR, "
-                 "transforms, scene, log) or any other name (JSON lines, for --replay)");
+                 "Record the mission as MCAP (FILE.mcap: raw DDS samples as CDR with ros2idl "
+                 "schemas, and Foxglove's transforms, scene, log, camera frames), for Foxglove, "
+                 "Lichtblick or --replay");
   app.add_option("--record-compression", flags.record_compression,
                  "MCAP chunk compression: zstd or none")
       ->check(CLI::IsMember({"zstd", "none"}))
@@ -272,10 +264,12 @@ int main(int argc, char** argv) {
                  "MCAP: UAV camera frames kept per second of sim time, as JPEG; 0: none")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  app.add_option("--replay", flags.replay, "Play a recording instead of joining DDS")
+  app.add_option("--replay", flags.replay,
+                 "Play an MCAP recording (--record's, launch.sh's mission.mcap) instead of "
+                 "joining DDS; a file that is not MCAP, truncated or corrupt exits 2")
       ->check(CLI::ExistingFile);
   app.add_option("--replay-speed", flags.replay_speed,
-                 "Replay pace: 1 as recorded, 2 twice as fast, 0 without waiting")
+                 "Replay pace: 1 the sim's time, 2 twice as fast, 0 without waiting")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--scenario", flags.scenario,

@@ -11,7 +11,7 @@ ReplaySource::ReplaySource(const std::string& path, double speed)
 
 double ReplaySource::due_s(std::size_t i) const {
   if (speed_ <= 0.0 || messages_.empty()) return 0.0;
-  return (messages_[i].wall_s - messages_.front().wall_s) / speed_;
+  return (messages_[i].time_s - messages_.front().time_s) / speed_;
 }
 
 int ReplaySource::deliver_due(const std::function<void(const Message&)>& sink) {

@@ -1,12 +1,12 @@
 #pragma once
-// Plays a recording (--replay FILE) into the dashboard without DDS, at the recorded
-// wall-clock pace times a speed factor (0: as fast as possible).
+// Plays an MCAP recording (--replay FILE.mcap) into the dashboard without DDS, at the sim's
+// pace (the messages' log times, step x dt) times a speed factor (0: as fast as possible).
 #include <chrono>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "dashboard/state/recording.hpp"
+#include "dashboard/dds/recording_reader.hpp"
 
 namespace tcf::dash {
 
@@ -14,7 +14,8 @@ class ReplaySource {
  public:
   using Clock = std::chrono::steady_clock;
 
-  /// Reads the whole recording (tcf::InputError "file:line: reason" if it is bad).
+  /// Reads the whole recording (tcf::InputError naming the file, offset or channel and the
+  /// reason if it is bad: not MCAP, truncated, a CRC mismatch, a sample that does not decode).
   /// speed: 1 replays in real time, 2 twice as fast, 0 without waiting; >= 0.
   ReplaySource(const std::string& path, double speed);
 

@@ -60,7 +60,7 @@ seed_all() {
   seed fuzz_reports "$repo"/tests/fuzz/seeds/reports/*
   seed fuzz_ground_truth "$repo"/configs/scenarios/*.yaml "$repo"/configs/pois/*.yaml
   seed fuzz_jsonl "$repo"/docs/benchmarks/*/*.jsonl "$repo"/tests/fuzz/seeds/jsonl/*
-  seed fuzz_recording "$repo"/tests/fuzz/seeds/recording/*
+  seed fuzz_mcap_recording "$repo"/tests/fuzz/seeds/mcap/*
   seed fuzz_occupancy_map "$repo"/tests/fuzz/seeds/occupancy_map/*
   # Each shipped map YAML, a NUL, its image.
   dir="$build/corpus/fuzz_occupancy_map"

@@ -54,6 +54,9 @@
 #                      it; not with --hosts or --secure)
 # --record-compression C  MCAP chunks: zstd (default) or none
 # --record-camera-hz HZ  UAV camera frames kept per second of sim time (default 2; 0: none)
+# --foxglove ADDR      the recording dashboard also serves the mission live to Foxglove /
+#                      Lichtblick (Foxglove WebSocket, ADDR = 127.0.0.1:PORT; also with
+#                      --no-record)
 set -euo pipefail
 
 repo="$(cd "$(dirname "$0")/.." && pwd)"
@@ -84,6 +87,7 @@ bin="${TCF_BIN_DIR:-$repo/build/bin}"
 record=1
 record_compression=zstd
 record_camera_hz=2
+foxglove=""
 
 usage() { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; }
 die() { echo "launch: $*" >&2; exit 2; }
@@ -118,6 +122,7 @@ while [ $# -gt 0 ]; do
     --no-record) record=0; shift ;;
     --record-compression) record_compression="${2:?--record-compression needs a value}"; shift 2 ;;
     --record-camera-hz) record_camera_hz="${2:?--record-camera-hz needs a value}"; shift 2 ;;
+    --foxglove) foxglove="${2:?--foxglove needs 127.0.0.1:PORT}"; shift 2 ;;
     --hosts|--loss|--netem|--dds-loss|--secure) hosts_parse_option "$@"; shift "$HOSTS_SHIFT" ;;
     -*) die "unknown option $1 (see --help)" ;;
     *) scenario="$1"; shift ;;
@@ -278,6 +283,9 @@ echo "launch: $name, robots [$robots], domain $domain, output $out"
 hosts_setup "$out" $robots
 # The recording dashboard first, so that it has joined before the sim's first snapshot.
 dashboard_pid=""
+if [ -n "$foxglove" ] && { [ "$hosts" -eq 1 ] || [ -n "$hosts_secure" ] || [ -n "$hosts_dds_loss" ]; }; then
+  die "--foxglove: not with --hosts, --secure or --dds-loss (no dashboard runs there)"
+fi
 if [ "$record" -eq 1 ] && { [ "$hosts" -eq 1 ] || [ -n "$hosts_secure" ] || [ -n "$hosts_dds_loss" ]; }; then
   echo "launch: not recording: --hosts, --secure and --dds-loss have no host, identity or DDS configuration for a dashboard"
   record=0
@@ -285,11 +293,13 @@ elif [ "$record" -eq 1 ] && [ ! -x "$bin/dashboard" ]; then
   echo "launch: not recording: no $bin/dashboard (scripts/build.sh dashboard, or --no-record)"
   record=0
 fi
-if [ "$record" -eq 1 ]; then
+if [ "$record" -eq 1 ] || [ -n "$foxglove" ]; then
   rm -f "$out/logs/dashboard.ready"
-  dashboard_args=(--quiet --exit-when-done --linger-s 1 --record "$out/mission.mcap"
-    --ready-file "$out/logs/dashboard.ready"
-    --record-compression "$record_compression" --record-camera-hz "$record_camera_hz" "${dds_args[@]}")
+  dashboard_args=(--quiet --exit-when-done --linger-s 1 --ready-file "$out/logs/dashboard.ready"
+    --record-camera-hz "$record_camera_hz" "${dds_args[@]}")
+  [ "$record" -eq 1 ] && dashboard_args+=(--record "$out/mission.mcap"
+    --record-compression "$record_compression")
+  [ -n "$foxglove" ] && dashboard_args+=(--foxglove "$foxglove")
   [ -z "$robots_csv" ] && dashboard_args+=(--scenario "$scenario")
   start_process dashboard "$bin/dashboard" "${dashboard_args[@]}"
   dashboard_pid="${pids[-1]}"

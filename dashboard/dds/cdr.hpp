@@ -5,6 +5,7 @@
 #include <dds/dds.h>
 
 #include <string>
+#include <string_view>
 
 #include "common/dds/messages.hpp"
 
@@ -16,6 +17,12 @@ template <class T>
 std::string to_cdr(const T& sample) {
   return serialise_cdr(&sample, dds::MessageTraits<T>::descriptor());
 }
+
+/// Decodes `cdr` (XCDR1 or XCDR2, either endianness, with its encapsulation header) into
+/// `sample`, a zero-initialised instance of the descriptor's type; Cyclone validates every
+/// length and enum first (the bytes are not trusted). False when malformed: `sample` is then
+/// untouched. A decoded sample owns heap memory: free it with dds_stream_free_sample.
+bool deserialise_cdr(std::string_view cdr, const dds_topic_descriptor_t* descriptor, void* sample);
 
 /// The IDL type name of T: "tcf::msg::RobotState".
 template <class T>

@@ -1,8 +1,8 @@
 # The dashboard's state model (no DDS): input messages mirroring the IDL topics, the state
 # they build (plan_state: sequences, re-plans, request replies), its tables and JSON views,
-# and JSON-lines recordings.
+# and their JSON forms.
 add_library(tcf_dashboard_state dashboard_state.cpp message_json.cpp messages.cpp plan_state.cpp
-                                recording.cpp state_json.cpp tables.cpp task_changes.cpp
+                                state_json.cpp tables.cpp task_changes.cpp
                                 web_frames.cpp)
 target_include_directories(tcf_dashboard_state PUBLIC ${TCF_SOURCE_DIR})
 target_link_libraries(tcf_dashboard_state PUBLIC tcf_scenario tcf_core Eigen3::Eigen

@@ -1,8 +1,8 @@
 #pragma once
 // What the dashboard is fed: plain C++ mirrors of the IDL topics it subscribes to
 // (idl/fleet.idl, mission.idl, perception.idl, sim.idl). The DDS layer (dashboard/dds)
-// converts received samples into these; a recording (recording.hpp) stores them as JSON
-// lines, so the state model and its tests never need DDS.
+// converts received samples into these (and a replay decodes recorded samples into them),
+// so the state model and its tests never need DDS.
 #include <string>
 #include <variant>
 #include <vector>
@@ -156,9 +156,14 @@ struct RequestReplyMsg {
   std::string reason;   ///< why it was rejected ("key: reason"), or what else changed
 };
 
-// New kinds go at the end: a recording names kinds, and old recordings must still replay.
 using Message = std::variant<AnnounceMsg, StateMsg, SequenceMsg, TaskStatusMsg, MissionStatusMsg,
                              PoiEstimateMsg, TruthMsg, ReplanMsg, RequestReplyMsg>;
+
+/// A message with the sim time it belongs to (a replay's pace: step x dt).
+struct RecordedMessage {
+  double time_s = 0.0;  ///< >= 0
+  Message message;
+};
 
 const char* to_string(TaskState state);     ///< "assigned", "travelling", ...
 const char* to_string(MissionState state);  ///< "allocating", "running", ...

@@ -33,7 +33,7 @@ SyntheticFleet make_synthetic_fleet(const SyntheticFleetOptions& o) {
   const char* kTypes[] = {"alpha", "delta", "rho", "beta"};
   const double kSpeeds[] = {0.8, 1.0, 1.2, 1.5};
   const char* kTaskTypes[] = {"A1", "B", "E"};
-  auto emit = [&](double wall_s, Message m) { out.messages.push_back({wall_s, std::move(m)}); };
+  auto emit = [&](double time_s, Message m) { out.messages.push_back({time_s, std::move(m)}); };
 
   MissionStatusMsg status;
   status.plan_id = 1;
@@ -83,18 +83,18 @@ SyntheticFleet make_synthetic_fleet(const SyntheticFleetOptions& o) {
   std::sort(out.expect.lost.begin(), out.expect.lost.end());
   const int lost_step = o.steps / 2;
 
-  auto task_status = [&](double wall_s, const SimRobot& r, TaskState state, long long start,
+  auto task_status = [&](double time_s, const SimRobot& r, TaskState state, long long start,
                          long long finish) {
-    emit(wall_s, TaskStatusMsg{r.tasks[r.next].id, r.id, 1, state, start, finish, r.usage_m});
+    emit(time_s, TaskStatusMsg{r.tasks[r.next].id, r.id, 1, state, start, finish, r.usage_m});
   };
   for (SimRobot& r : robots) {
     if (!r.tasks.empty()) task_status(0.0, r, TaskState::kTravelling, -1, -1);
   }
   for (int step = 1; step <= o.steps; ++step) {
-    const double wall_s = step * o.dt_s;
+    const double time_s = step * o.dt_s;
     TruthMsg truth;
     truth.step = step;
-    truth.time_s = wall_s;
+    truth.time_s = time_s;
     truth.dt_s = o.dt_s;
     truth.plan_id = 1;
     truth.min_separation_m = spacing_m;
@@ -119,15 +119,15 @@ SyntheticFleet make_synthetic_fleet(const SyntheticFleetOptions& o) {
           r.usage_m += move;
           if (move >= d) {
             r.active_steps_left = kPerformSteps;
-            task_status(wall_s, r, TaskState::kActive, step, -1);
+            task_status(time_s, r, TaskState::kActive, step, -1);
           }
         } else if (--r.active_steps_left <= 0) {
           phase = AgentPhase::kIdle;
-          task_status(wall_s, r, TaskState::kDone, step - kPerformSteps, step);
+          task_status(time_s, r, TaskState::kDone, step - kPerformSteps, step);
           ++out.expect.tasks_done;
           r.active_steps_left = -1;
           if (++r.next < r.tasks.size()) {
-            task_status(wall_s, r, TaskState::kTravelling, -1, -1);
+            task_status(time_s, r, TaskState::kTravelling, -1, -1);
             phase = AgentPhase::kTravelling;
           }
         } else {
@@ -147,7 +147,7 @@ SyntheticFleet make_synthetic_fleet(const SyntheticFleetOptions& o) {
       rt.travelled_m = r.usage_m;
       truth.robots.push_back(rt);
     }
-    emit(wall_s, std::move(truth));
+    emit(time_s, std::move(truth));
     ++out.expect.truth_messages;
   }
   for (const SimRobot& r : robots) {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "dashboard/state/recording.hpp"
+#include "dashboard/state/messages.hpp"
 
 namespace tcf::dash {
 
@@ -33,7 +33,7 @@ struct SyntheticFleetExpect {
 };
 
 struct SyntheticFleet {
-  std::vector<RecordedMessage> messages;  ///< in order, wall_s = step x dt
+  std::vector<RecordedMessage> messages;  ///< in order, time_s = step x dt
   SyntheticFleetExpect expect;
 };
 

@@ -28,7 +28,7 @@ foreach(name mission_test poi_mission_test browser_test subscriber_only_test)
                              PRIVATE TCF_DASHBOARD_BIN="$<TARGET_FILE:dashboard>")
   add_dependencies(dashboard_${name} dashboard sim robot_agent coordinator)
   if(name STREQUAL "browser_test")
-    target_link_libraries(dashboard_${name} PRIVATE tcf_dashboard_synthetic)
+    target_link_libraries(dashboard_${name} PRIVATE tcf_dashboard_synthetic tcf_dashboard_dds)
   endif()
   add_test(NAME dashboard_${name} COMMAND dashboard_${name})
   set_tests_properties(dashboard_${name} PROPERTIES

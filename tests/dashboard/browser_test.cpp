@@ -7,6 +7,7 @@
 // (scripts/setup.sh installs it).
 // The fleet fixture (Eigen, via the scenario model) comes before httplib.h: the OpenSSL
 // headers httplib pulls in define macros that break Eigen's headers included after them.
+#include "dashboard/dds/recording_writer.hpp"
 #include "dashboard/state/synthetic_fleet.hpp"
 #include "tests/dashboard/fleet_fixture.hpp"
 #include "tests/dds_domains.hpp"
@@ -69,7 +70,7 @@ TEST(DashboardBrowser, ReplayOf16T3RShowsEveryRobotAndTaskMarker) {
   // Serve the recording (no DDS) on a free loopback port.
   const std::string port_file = run.out + "/port";
   const pid_t server = group.start(
-      {test::dashboard_bin(), "--replay", run.out + "/dashboard.jsonl", "--replay-speed", "0",
+      {test::dashboard_bin(), "--replay", run.out + "/dashboard.mcap", "--replay-speed", "0",
        "--scenario", tcf::test::scenario_path("16T-3R"),  // POI ground truth beside estimates
        "--http", "127.0.0.1:0", "--port-file", port_file, "--quiet"},
       run.out + ".replay.log");
@@ -148,15 +149,14 @@ json replayed_frame(int port) {
 TEST(DashboardBrowser, ReplayOf1000RobotsIsDrawnOnTheCanvas) {
   const std::string out = tcf::test::fresh_dir("dashboard_browser_1000R");
   SyntheticFleetOptions options;
-  options.steps = 40;  // 10 MB of JSON lines
+  options.steps = 40;
   const SyntheticFleet fleet = make_synthetic_fleet(options);
-  {
-    Recorder recorder(out + "/fleet.jsonl");
-    for (const RecordedMessage& m : fleet.messages) recorder.write(m.message, m.wall_s);
-  }
+  std::vector<Message> messages;
+  for (const RecordedMessage& m : fleet.messages) messages.push_back(m.message);
+  write_recording(out + "/fleet.mcap", messages);
   tcf::test::ProcessGroup group;
   const pid_t server =
-      group.start({test::dashboard_bin(), "--replay", out + "/fleet.jsonl", "--replay-speed", "0",
+      group.start({test::dashboard_bin(), "--replay", out + "/fleet.mcap", "--replay-speed", "0",
                    "--http", "127.0.0.1:0", "--port-file", out + "/port", "--quiet"},
                   out + "/replay.log");
   const int port = test::read_port(out + "/port");

@@ -25,7 +25,7 @@ struct MissionRun {
 };
 
 /// Live mission of `scenario` in `domain` with the dashboard attached from the start:
-/// it records to out/dashboard.jsonl and writes its final state to out/dashboard_state.json.
+/// it records to out/dashboard.mcap and writes its final state to out/dashboard_state.json.
 inline MissionRun run_watched_mission(tcf::test::ProcessGroup& group, const std::string& scenario,
                                       const std::string& name, int domain) {
   MissionRun run;
@@ -33,7 +33,7 @@ inline MissionRun run_watched_mission(tcf::test::ProcessGroup& group, const std:
   const pid_t dashboard =
       group.start({dashboard_bin(), "--domain", std::to_string(domain), "--plain",
                    "--exit-when-done", "--timeout-s", "170", "--state-out",
-                   run.out + "/dashboard_state.json", "--record", run.out + "/dashboard.jsonl"},
+                   run.out + "/dashboard_state.json", "--record", run.out + "/dashboard.mcap"},
                   run.out + ".dashboard.log", {tcf::test::dds_env()});
   run.launcher_exit = tcf::test::run_launcher(tcf::test::scenario_path(scenario),
                                               run.out + "/mission", domain, {}, 150.0);

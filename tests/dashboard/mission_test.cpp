@@ -47,7 +47,7 @@ TEST(DashboardMission, FinalStateOf6T2REqualsTheCoordinatorsReport) {
   // The recording replays to the same final state without DDS.
   const std::string replayed = run.out + "/replayed_state.json";
   ASSERT_EQ(tcf::test::run_command(
-                {test::dashboard_bin(), "--replay", run.out + "/dashboard.jsonl", "--replay-speed",
+                {test::dashboard_bin(), "--replay", run.out + "/dashboard.mcap", "--replay-speed",
                  "0", "--exit-when-done", "--quiet", "--state-out", replayed},
                 run.out + ".replay.log", std::chrono::seconds(60)),
             0);

@@ -38,8 +38,7 @@ TEST(DashboardPoiMission, LivePoiTableOfRb5ReplicaEqualsTheReport) {
     EXPECT_NEAR(d.at("z").get<double>(), position[2].get<double>(), 1e-6) << "tag " << tag;
   }
   // What it saw came live over DDS: the recording holds the estimates it fused.
-  const std::string recording = tcf::test::read_text(run.out + "/dashboard.jsonl");
-  EXPECT_NE(recording.find("\"kind\":\"poi\""), std::string::npos);
+  EXPECT_GT(tcf::test::mcap_topic_counts(run.out + "/dashboard.mcap")["poi/estimates"], 0);
 }
 
 }  // namespace

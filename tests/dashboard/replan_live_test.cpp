@@ -187,7 +187,7 @@ TEST(DashboardReplanLive, ShowsMovedAddedCancelledTasksAndRequestReplies) {
   const pid_t dashboard =
       group.start({test::dashboard_bin(), "--domain", std::to_string(domain), "--quiet", "--http",
                    "127.0.0.1:0", "--port-file", out + "/port", "--timeout-s", "100", "--record",
-                   out + "/dashboard.jsonl", "--state-out", out + "/state.json"},
+                   out + "/dashboard.mcap", "--state-out", out + "/state.json"},
                   out + "/dashboard.log", {tcf::test::dds_env()});
   const int port = test::read_port(out + "/port");
   ASSERT_GT(port, 0) << "see " << out << "/dashboard.log";
@@ -227,18 +227,11 @@ TEST(DashboardReplanLive, ShowsMovedAddedCancelledTasksAndRequestReplies) {
   EXPECT_EQ(state["replans"].size(), 3u);
   EXPECT_EQ(state["requests"].size(), 2u);
   // The recording holds the re-plans and replies, and replays to the same final state.
-  int replans = 0;
-  int replies = 0;
-  std::ifstream recording(out + "/dashboard.jsonl");
-  for (std::string line; std::getline(recording, line);) {
-    const std::string kind = json::parse(line)["kind"];
-    replans += kind == "replan";
-    replies += kind == "request_reply";
-  }
-  EXPECT_EQ(replans, 3);
-  EXPECT_EQ(replies, 2);
+  auto counts = tcf::test::mcap_topic_counts(out + "/dashboard.mcap");
+  EXPECT_EQ(counts["mission/replan"], 3);
+  EXPECT_EQ(counts["mission/task_request_reply"], 2);
   ASSERT_EQ(tcf::test::run_command(
-                {test::dashboard_bin(), "--replay", out + "/dashboard.jsonl", "--replay-speed", "0",
+                {test::dashboard_bin(), "--replay", out + "/dashboard.mcap", "--replay-speed", "0",
                  "--exit-when-done", "--quiet", "--state-out", out + "/replayed.json"},
                 out + "/replay.log", std::chrono::seconds(60)),
             0);

@@ -38,8 +38,6 @@ add_library(tcf_fuzz_readers STATIC ${scenario_sources}
             ${TCF_SOURCE_DIR}/coordinator/allocation/tsplib.cpp
             ${TCF_SOURCE_DIR}/common/perception/poi_report.cpp
             ${TCF_SOURCE_DIR}/common/plot/mission_data.cpp
-            ${TCF_SOURCE_DIR}/dashboard/state/recording.cpp
-            ${TCF_SOURCE_DIR}/dashboard/state/message_json.cpp
             ${TCF_SOURCE_DIR}/dashboard/state/messages.cpp
             ${TCF_SOURCE_DIR}/common/geometry/transforms.cpp
             ${TCF_SOURCE_DIR}/common/geometry/polygon.cpp
@@ -64,8 +62,16 @@ add_library(tcf_fuzz_validators STATIC
             ${TCF_SOURCE_DIR}/coordinator/mission/fleet_sample_check.cpp
             ${TCF_SOURCE_DIR}/common/dds/sample_check.cpp
             ${TCF_SOURCE_DIR}/common/dds/host_check.cpp
-            ${TCF_SOURCE_DIR}/dashboard/dds/convert.cpp)
-target_link_libraries(tcf_fuzz_validators PUBLIC tcf_fuzz_readers tcf_idl)
+            ${TCF_SOURCE_DIR}/dashboard/dds/convert.cpp
+            ${TCF_SOURCE_DIR}/dashboard/dds/cdr.cpp
+            ${TCF_SOURCE_DIR}/dashboard/dds/recorded_sample.cpp
+            ${TCF_SOURCE_DIR}/dashboard/dds/recording_reader.cpp
+            ${TCF_SOURCE_DIR}/common/record/crc32.cpp
+            ${TCF_SOURCE_DIR}/common/record/mcap_records.cpp
+            ${TCF_SOURCE_DIR}/common/record/mcap_reader.cpp)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+target_link_libraries(tcf_fuzz_validators PUBLIC tcf_fuzz_readers tcf_idl PkgConfig::ZSTD)
 
 file(GLOB targets ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(source ${targets})

@@ -4,7 +4,7 @@
 add_library(tcf_integration_harness STATIC harness.cpp process_group.cpp)
 target_include_directories(tcf_integration_harness PUBLIC ${TCF_SOURCE_DIR})
 target_link_libraries(tcf_integration_harness PUBLIC tcf_scenario nlohmann_json::nlohmann_json fmt::fmt
-                                                     GTest::gtest)
+                                                     GTest::gtest PRIVATE tcf_record)
 target_compile_definitions(tcf_integration_harness PUBLIC
   TCF_TEST_BIN_DIR="$<TARGET_FILE_DIR:sim>"
   TCF_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")

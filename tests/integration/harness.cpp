@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "common/record/mcap_reader.hpp"
 #include "common/scenario/scenario_io.hpp"
 
 namespace tcf::test {
@@ -94,6 +95,13 @@ std::map<std::string, pid_t> read_pids(const std::string& out) {
   pid_t pid = 0;
   while (in >> label >> pid) pids[label] = pid;
   return pids;
+}
+
+std::map<std::string, long long> mcap_topic_counts(const std::string& path) {
+  const record::McapReader reader(path);
+  std::map<std::string, long long> counts;
+  reader.for_each_message([&](const record::McapMessage& m) { ++counts[m.channel->topic]; });
+  return counts;
 }
 
 long long count_lines(const std::string& path) {

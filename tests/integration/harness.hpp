@@ -38,6 +38,9 @@ std::vector<std::string> launcher_argv(const std::string& scenario, const std::s
 std::map<std::string, pid_t> read_pids(const std::string& out);
 
 long long count_lines(const std::string& path);
+/// Messages per topic of an MCAP recording (every chunk read, CRCs checked); throws
+/// std::runtime_error naming the file if it is not a valid MCAP file.
+std::map<std::string, long long> mcap_topic_counts(const std::string& path);
 
 /// Waits (bounded by `timeout_s`) until OUT/trajectory.jsonl has `lines` lines.
 bool wait_for_steps(const std::string& out, long long lines, double timeout_s = 90.0);

@@ -37,7 +37,7 @@ TEST(SecureClients, DashboardFollowsAMissionWithASecuredRequest) {
   const pid_t dashboard = group.start(
       {bin_dir() + "/dashboard", "--domain", std::to_string(domain::kSecureClientsDashboard),
        "--plain", "--exit-when-done", "--timeout-s", "100", "--state-out",
-       out + "/dashboard_state.json", "--record", out + "/dashboard.jsonl"},
+       out + "/dashboard_state.json", "--record", out + "/dashboard.mcap"},
       out + "/dashboard.log", {secure_env(certs, "dashboard", out + "/dashboard.xml")});
   const pid_t launcher =
       group.start(launcher_argv("6T-2R", out + "/mission", domain::kSecureClientsDashboard,

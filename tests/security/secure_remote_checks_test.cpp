@@ -86,7 +86,7 @@ TEST(SecureRemoteChecks, FleetRefusesEndpointsAPermissiveMiddlewareCreated) {
                   out + "/inject_permissive.log", {intruder_env});
   const pid_t eavesdropper =
       group.start({bin_dir() + "/dashboard", "--domain", std::to_string(domain::kSecureRemote),
-                   "--quiet", "--timeout-s", "90", "--record", out + "/eavesdropped.jsonl"},
+                   "--quiet", "--timeout-s", "90", "--record", out + "/eavesdropped.mcap"},
                   out + "/eavesdropper.log", {intruder_env});
   std::this_thread::sleep_for(1s);  // the injector's latched samples are waiting for readers
   // Paced (the trajectory does not depend on it): the fleet's handshakes with the intruders,
@@ -125,8 +125,7 @@ TEST(SecureRemoteChecks, FleetRefusesEndpointsAPermissiveMiddlewareCreated) {
   EXPECT_NE(eavesdropper_log.find("permissive_ac: allowed reader sim/truth "), std::string::npos)
       << eavesdropper_log;
   // ... and read nothing: the fleet's writers never matched its readers.
-  EXPECT_TRUE(std::filesystem::exists(out + "/eavesdropped.jsonl"));
-  EXPECT_EQ(count_lines(out + "/eavesdropped.jsonl"), 0) << read_text(out + "/eavesdropped.jsonl");
+  EXPECT_TRUE(mcap_topic_counts(out + "/eavesdropped.mcap").empty());
 
   // No sample reached a validator, and nothing changed.
   expect_injections_changed_nothing(plain_out, out);
