@@ -91,12 +91,12 @@ int run(const Flags& flags) {
                               : tcf::dash::TerminalMode::kScreen;
   tcf::dash::ViewDriver views(view_options, web.get(), stdout);
 
-  // The Foxglove channels: built once, for the MCAP file and the live server alike.
+  if ((!flags.record.empty() || !flags.foxglove.empty()) && !flags.replay.empty()) {
+    throw tcf::InputError("--record and --foxglove: only live from DDS, not with --replay");
+  }
+  // The live Foxglove channels, in arrival order (the recorder derives its own per step).
   std::unique_ptr<tcf::dash::FoxgloveViews> fox_views;
-  if (!flags.record.empty() || !flags.foxglove.empty()) {
-    if (!flags.replay.empty()) {
-      throw tcf::InputError("--record and --foxglove: only live from DDS, not with --replay");
-    }
+  if (!flags.foxglove.empty()) {
     fox_views = std::make_unique<tcf::dash::FoxgloveViews>(
         tcf::dash::ViewsOptions{flags.record_camera_hz, 50});
   }
@@ -127,7 +127,8 @@ int run(const Flags& flags) {
   if (!flags.record.empty()) {
     tcf::dash::RecordOptions options;
     options.compression = tcf::record::parse_compression(flags.record_compression);
-    mcap = std::make_unique<tcf::dash::MissionRecorder>(flags.record, *fox_views, options);
+    options.camera_hz = flags.record_camera_hz;
+    mcap = std::make_unique<tcf::dash::MissionRecorder>(flags.record, state, options);
   }
   const auto start = Clock::now();
   auto sink = [&](const tcf::dash::Message& m) {
@@ -142,13 +143,17 @@ int run(const Flags& flags) {
     replay = std::make_unique<tcf::dash::ReplaySource>(flags.replay, flags.replay_speed);
   } else {
     fleet = std::make_unique<tcf::dash::FleetSubscriber>(flags.dds);
-    if (fox_views) {
+    if (fox_views || mcap) {
       fleet->set_raw_sink([&](const std::string& topic, const char* type, std::string cdr,
-                              long long step) { fox_views->raw(topic, type, cdr, step); });
+                              long long step, const tcf::dash::Message& m) {
+        if (fox_views) fox_views->raw(topic, type, cdr, step);
+        if (mcap) mcap->sample(topic, type, std::move(cdr), step, m);
+      });
       if (flags.record_camera_hz > 0.0) {
         fleet->set_camera_sink(
             [&](int robot, long long step, int width, int height, const std::uint8_t* pixels) {
-              fox_views->camera(robot, step, width, height, pixels);
+              if (fox_views) fox_views->camera(robot, step, width, height, pixels);
+              if (mcap) mcap->camera(robot, step, width, height, pixels);
             });
       }
     }

@@ -85,6 +85,7 @@
   X(kRecordMission, 228)                                         \
   X(kRecordFoxgloveLive, 225)                                    \
   X(kRecordFoxgloveStall, 207)                                   \
+  X(kRecordIdentical, 209)                                       \
   /* tests/security: secure_mission_test, secure_clients_test */ \
   X(kSecurePlainCapture, 217)                                    \
   X(kSecureCapture, 218)                                         \

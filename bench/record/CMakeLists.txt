@@ -3,5 +3,5 @@
 # bench_record.sh measures a real mission with and without recording (docs/benchmarks.md).
 add_executable(bench_record_fleet bench_record_fleet.cpp)
 target_include_directories(bench_record_fleet PRIVATE ${TCF_SOURCE_DIR})
-target_link_libraries(bench_record_fleet PRIVATE tcf_dashboard_record tcf_dashboard_synthetic
-                      tcf_dashboard_state CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(bench_record_fleet PRIVATE tcf_dashboard_dds tcf_record
+                      tcf_dashboard_synthetic CLI11::CLI11 nlohmann_json::nlohmann_json)

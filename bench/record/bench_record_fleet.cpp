@@ -1,7 +1,8 @@
 // Can the recorder keep up with 1000 robots at 50 steps/s? A seeded synthetic mission
-// (dashboard/state/synthetic_fleet.hpp) goes through the dashboard state and the MCAP
-// recorder's views (one FrameTransform per robot and step, the scene when it changed, the
-// log), as `dashboard --record` does live; prints steps per second of CPU and wall time,
+// (dashboard/state/synthetic_fleet.hpp) goes through the MCAP recorder as `dashboard
+// --record` feeds it live (each message as its raw CDR sample; the recorder's own state and
+// views: one FrameTransform per robot and step, the scene when it changed, the log); prints
+// steps per second of CPU and wall time,
 // the file size and the message count as JSON.
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -10,8 +11,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "dashboard/record/mission_recorder.hpp"
-#include "dashboard/state/dashboard_state.hpp"
+#include "common/record/mcap_reader.hpp"
+#include "dashboard/dds/recording_writer.hpp"
 #include "dashboard/state/synthetic_fleet.hpp"
 
 namespace {
@@ -34,23 +35,16 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   const tcf::dash::SyntheticFleet mission = tcf::dash::make_synthetic_fleet(fleet);
-  tcf::dash::DashboardState state;
+  std::vector<tcf::dash::Message> input;
+  for (const tcf::dash::RecordedMessage& m : mission.messages) input.push_back(m.message);
   const double cpu0 = cpu_s();
   const auto wall0 = std::chrono::steady_clock::now();
-  std::uint64_t messages = 0;
-  {
-    tcf::dash::FoxgloveViews views;
-    tcf::dash::MissionRecorder recorder(out, views);
-    for (const tcf::dash::RecordedMessage& m : mission.messages) {
-      const auto notes = state.apply(m.message);
-      views.view(state, m.message, notes);
-    }
-    recorder.close();
-    messages = recorder.messages();
-  }
+  tcf::dash::write_recording(out, input);
   const double cpu = cpu_s() - cpu0;
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const std::uint64_t messages =
+      tcf::record::McapReader(out).summary().statistics.value().message_count;
   nlohmann::json result{{"robots", fleet.robots},
                         {"steps", fleet.steps},
                         {"input_messages", mission.messages.size()},

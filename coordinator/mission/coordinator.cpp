@@ -170,13 +170,16 @@ struct Coordinator::Impl {
     }
     const HoldOutcome outcome = online.on_hold(truth, fused);
     if (outcome.replanned) {
-      planner.publish_plan(online.plan_id(), outcome.sequences, outcome.planned_usage_m);
+      planner.publish_plan(online.plan_id(), outcome.sequences, outcome.planned_usage_m,
+                           truth.step);
       for (const int id : outcome.record.cancelled) {
-        planner.publish_task_state(id, online.tracker().find(id)->robot, tcf_msg_TASK_CANCELLED);
+        planner.publish_task_state(id, online.tracker().find(id)->robot, tcf_msg_TASK_CANCELLED,
+                                   truth.step);
       }
       channels.set_added_tasks(online.added_tasks());
       channels.publish_replan(outcome.record);
-      planner.publish_status({tcf_msg_MISSION_RUNNING, online.tracker().done_count(), ""});
+      planner.publish_status(
+          {tcf_msg_MISSION_RUNNING, online.tracker().done_count(), "", truth.step});
       log::info(
           "plan {} at step {} ({}): {} tasks moved, {} added, {} cancelled, {} "
           "unallocatable, {:.1f} ms",
@@ -278,7 +281,8 @@ struct Coordinator::Impl {
             "task done, no task phase changed, no robot closer to its next task)",
             config.stall_timeout_s);
         log::error("{}", reason);
-        planner.publish_status({tcf_msg_MISSION_ABORTED, tracker.done_count(), reason});
+        planner.publish_status(
+            {tcf_msg_MISSION_ABORTED, tracker.done_count(), reason, truth->step});
       }
       if (seconds_since(last_progress) >= config.progress_period_s) {
         print_progress(start);
@@ -351,8 +355,9 @@ struct Coordinator::Impl {
       }
     }
     for (const alloc::RobotPlan& p : planner.result().robots) usage[p.robot_id] = p.usage;
-    planner.publish_plan(online.plan_id(), sequences, usage);  // the same plan again
-    planner.publish_status({tcf_msg_MISSION_RUNNING, online.tracker().done_count(), ""});
+    const long long plan_step = std::max(online.last_hold_step(), 0LL);
+    planner.publish_plan(online.plan_id(), sequences, usage, plan_step);  // the same plan again
+    planner.publish_status({tcf_msg_MISSION_RUNNING, online.tracker().done_count(), "", plan_step});
     // A release written just before the crash may have died with its writer.
     if (online.last_hold_step() >= 0) channels.release(online.plan_id(), online.last_hold_step());
     save_journal();
@@ -409,7 +414,7 @@ struct Coordinator::Impl {
 
     const bool completed = tracker.completed();
     planner.publish_status({completed ? tcf_msg_MISSION_FINISHED : tcf_msg_MISSION_ABORTED,
-                            tracker.done_count(), reason});
+                            tracker.done_count(), reason, report["steps"].get<long long>()});
     print_progress(start);
     std::printf(
         "[coordinator] %s: %d/%zu tasks done, %lld steps in %.2f s (%.0f steps/s), "

@@ -72,7 +72,8 @@ MissionPlanner::MissionPlanner(const dds::Participant& participant, const Scenar
       status_topic_(participant, topics::kMissionStatus),
       status_writer_(participant, status_topic_, dds::qos::latched()),
       task_status_topic_(participant, topics::kTaskStatus),
-      task_status_writer_(participant, task_status_topic_, dds::qos::latched()) {
+      // Every cancel kept for a late reader (a recording), as the agents' statuses.
+      task_status_writer_(participant, task_status_topic_, dds::qos::latched_keep_all()) {
   sequence_topics_.reserve(scenario.robots.size());
   sequence_writers_.reserve(scenario.robots.size());
   for (const Robot& robot : scenario.robots) {
@@ -95,12 +96,12 @@ std::map<int, std::vector<int>> MissionPlanner::sequences() const {
 void MissionPlanner::publish_sequences() {
   std::map<int, double> usage;
   for (const alloc::RobotPlan& p : result_.robots) usage[p.robot_id] = p.usage;
-  publish_plan(plan_id_, sequences(), usage);
-  publish_status({tcf_msg_MISSION_RUNNING, 0, ""});
+  publish_plan(plan_id_, sequences(), usage, 0);
+  publish_status({tcf_msg_MISSION_RUNNING, 0, "", 0});
 }
 
 void MissionPlanner::publish_plan(int plan_id, const std::map<int, std::vector<int>>& sequences,
-                                  const std::map<int, double>& planned_usage_m) {
+                                  const std::map<int, double>& planned_usage_m, long long step) {
   plan_id_ = plan_id;
   const double margin = area_margin_m(scenario_);  // once a plan: O(T + R), not O(T R)
   for (std::size_t r = 0; r < scenario_.robots.size(); ++r) {
@@ -121,6 +122,7 @@ void MissionPlanner::publish_plan(int plan_id, const std::map<int, std::vector<i
     msg.planned_usage_m = usage != planned_usage_m.end() ? usage->second : 0.0;
     msg.return_to_start = scenario_.return_to_start;
     dds::borrow(msg.tasks, specs);
+    msg.step = step;
     sequence_writers_[r].write(msg);
   }
 }
@@ -138,6 +140,7 @@ void MissionPlanner::publish_status(const MissionProgress& progress) {
   msg.planned_makespan_s = result_.makespan_s;
   msg.total_cost_m = result_.total_cost;
   msg.reason = dds::borrow(progress.reason);
+  msg.step = progress.step;
   status_writer_.write(msg);
 }
 
@@ -145,7 +148,8 @@ void MissionPlanner::publish_status(const MissionProgress& progress) {
 
 namespace tcf::mission {
 
-void MissionPlanner::publish_task_state(int task_id, int robot_id, tcf_msg_TaskState state) {
+void MissionPlanner::publish_task_state(int task_id, int robot_id, tcf_msg_TaskState state,
+                                        long long step) {
   tcf_msg_TaskStatus msg{};
   msg.task_id = task_id;
   msg.robot_id = robot_id;
@@ -153,6 +157,7 @@ void MissionPlanner::publish_task_state(int task_id, int robot_id, tcf_msg_TaskS
   msg.state = state;
   msg.start_step = -1;
   msg.finish_step = -1;
+  msg.step = step;
   task_status_writer_.write(msg);
 }
 

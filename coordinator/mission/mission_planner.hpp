@@ -19,6 +19,7 @@ struct MissionProgress {
   tcf_msg_MissionState state = tcf_msg_MISSION_ALLOCATING;
   int tasks_done = 0;
   std::string reason;  ///< why the mission ended
+  long long step = 0;  ///< newest truth step (recordings stamp the status with it)
 };
 
 class MissionPlanner {
@@ -35,14 +36,15 @@ class MissionPlanner {
 
   /// Publishes a re-plan: `sequences` of every live robot (task ids in the scenario, which
   /// may have grown) under `plan_id`, which becomes the current plan.
+  /// `step`: the step the plan takes effect at (0: the first, else the re-plan's hold).
   void publish_plan(int plan_id, const std::map<int, std::vector<int>>& sequences,
-                    const std::map<int, double>& planned_usage_m);
+                    const std::map<int, double>& planned_usage_m, long long step);
 
   /// Publishes mission/status.
   void publish_status(const MissionProgress& progress);
 
   /// Publishes a task's state on behalf of the coordinator (a cancelled task).
-  void publish_task_state(int task_id, int robot_id, tcf_msg_TaskState state);
+  void publish_task_state(int task_id, int robot_id, tcf_msg_TaskState state, long long step);
 
   const alloc::AllocationResult& result() const { return result_; }
   /// The first plan's allocation, as journaled (a restarted coordinator does not allocate).

@@ -23,6 +23,10 @@ dds::Qos with_history(dds::Qos qos, int depth) {
 
 constexpr int kTruthHistory = 4096;  ///< snapshots buffered between two polls
 constexpr int kStateHistory = 256;   ///< robot states per robot between two polls
+/// Latched topics keep one sample per key for a late joiner, but a recording must not lose
+/// the updates of one key between two polls (a task's travelling, active, done within a few
+/// steps at thousands of steps per second): identical missions give identical files.
+constexpr int kLatchedHistory = 64;
 
 /// False (with one logged line) when `m` is malformed: the sample is then dropped, so that
 /// no NaN, unknown enum value or negative robot id reaches the views or a topic name.
@@ -36,21 +40,28 @@ bool valid(const T& m, std::string_view topic) {
 }  // namespace
 
 template <class T>
-void FleetSubscriber::to_raw(const std::string& topic, const T& sample, long long step) {
-  if (raw_) raw_(topic, type_name<T>(), to_cdr(sample), step >= 0 ? step : truth_step_);
+Message FleetSubscriber::to_raw(const std::string& topic, const T& sample, long long step) {
+  Message message = from_dds(sample);
+  if (step >= 0) newest_step_ = std::max(newest_step_, step);
+  if (raw_) raw_(topic, type_name<T>(), to_cdr(sample), step >= 0 ? step : newest_step_, message);
+  return message;
 }
 
 FleetSubscriber::FleetSubscriber(const dds::DdsOptions& options)
     : participant_(options, "dashboard"),
       waitset_(participant_),
-      announce_(participant_, topics::kAnnounce, dds::qos::latched()),
+      announce_(participant_, topics::kAnnounce,
+                with_history(dds::qos::latched(), kLatchedHistory)),
       state_(participant_, topics::kState, with_history(dds::qos::state(), kStateHistory)),
-      task_status_(participant_, topics::kTaskStatus, dds::qos::latched()),
-      mission_status_(participant_, topics::kMissionStatus, dds::qos::latched()),
+      task_status_(participant_, topics::kTaskStatus,
+                   with_history(dds::qos::latched(), kLatchedHistory)),
+      mission_status_(participant_, topics::kMissionStatus,
+                      with_history(dds::qos::latched(), kLatchedHistory)),
       truth_(participant_, topics::kTruth, with_history(dds::qos::lockstep(), kTruthHistory)),
-      poi_(participant_, topics::kPoiEstimates, dds::qos::latched()),
-      replan_(participant_, topics::kReplan, dds::qos::latched()),
-      reply_(participant_, topics::kTaskRequestReply, dds::qos::latched()) {
+      poi_(participant_, topics::kPoiEstimates, with_history(dds::qos::latched(), kLatchedHistory)),
+      replan_(participant_, topics::kReplan, with_history(dds::qos::latched(), kLatchedHistory)),
+      reply_(participant_, topics::kTaskRequestReply,
+             with_history(dds::qos::latched(), kLatchedHistory)) {
   waitset_.attach(announce_.reader.data_available());
   waitset_.attach(state_.reader.data_available());
   waitset_.attach(task_status_.reader.data_available());
@@ -72,7 +83,8 @@ int FleetSubscriber::truth_writers() const {
 void FleetSubscriber::watch_robot(int robot_id) {
   if (sequences_.count(robot_id) != 0) return;
   auto stream = std::make_unique<Stream<tcf_msg_TaskSequence>>(
-      participant_, topics::task_sequence(robot_id), dds::qos::latched());
+      participant_, topics::task_sequence(robot_id),
+      with_history(dds::qos::latched(), kLatchedHistory));
   waitset_.attach(stream->reader.data_available());
   sequences_[robot_id] = std::move(stream);
   if (camera_) {
@@ -93,57 +105,49 @@ int FleetSubscriber::poll(std::chrono::duration<double> timeout, const Sink& sin
   // Announcements first: they name the robots whose sequences to read.
   announce_.reader.take_each([&](const tcf_msg_RobotAnnounce& m) {
     if (!valid(m, topics::kAnnounce)) return;
-    to_raw(topics::kAnnounce, m, -1);
+    const Message message = to_raw(topics::kAnnounce, m, 0);  // before the first step
     watch_robot(m.robot_id);
-    deliver(from_dds(m));
+    deliver(message);
   });
   mission_status_.reader.take_each([&](const tcf_msg_MissionStatus& m) {
     if (!valid(m, topics::kMissionStatus)) return;
-    to_raw(topics::kMissionStatus, m, -1);
-    deliver(from_dds(m));
+    deliver(to_raw(topics::kMissionStatus, m, m.step));
   });
   for (auto& [id, stream] : sequences_) {
     stream->reader.take_each([&](const tcf_msg_TaskSequence& m) {
       if (!valid(m, stream->reader.topic_name())) return;
-      to_raw(stream->reader.topic_name(), m, -1);
-      deliver(from_dds(m));
+      deliver(to_raw(stream->reader.topic_name(), m, m.step));
     });
   }
   truth_.reader.take_each([&](const tcf_msg_TruthSnapshot& m) {
     if (!valid(m, topics::kTruth)) return;
-    truth_step_ = std::max(truth_step_, static_cast<long long>(m.step));
-    to_raw(topics::kTruth, m, m.step);
-    TruthMsg truth = from_dds(m);
-    for (const RobotTruthMsg& r : truth.robots) watch_robot(r.robot_id);
-    deliver(truth);
+    const Message message = to_raw(topics::kTruth, m, m.step);
+    for (const RobotTruthMsg& r : std::get<TruthMsg>(message).robots) watch_robot(r.robot_id);
+    deliver(message);
   });
   state_.reader.take_each([&](const tcf_msg_RobotState& m) {
     if (!valid(m, topics::kState)) return;
-    to_raw(topics::kState, m, m.step);
+    const Message message = to_raw(topics::kState, m, m.step);
     watch_robot(m.robot_id);
-    deliver(from_dds(m));
+    deliver(message);
   });
   // Re-plans after the sequences they explain, before the statuses (a cancelled state
   // then finds its re-plan).
   replan_.reader.take_each([&](const ReplanSample& m) {
     if (!valid(m, topics::kReplan)) return;
-    to_raw(topics::kReplan, m, m.step);
-    deliver(from_dds(m));
+    deliver(to_raw(topics::kReplan, m, m.step));
   });
   reply_.reader.take_each([&](const RequestReplySample& m) {
     if (!valid(m, topics::kTaskRequestReply)) return;
-    to_raw(topics::kTaskRequestReply, m, m.step);
-    deliver(from_dds(m));
+    deliver(to_raw(topics::kTaskRequestReply, m, m.step));
   });
   task_status_.reader.take_each([&](const tcf_msg_TaskStatus& m) {
     if (!valid(m, topics::kTaskStatus)) return;
-    to_raw(topics::kTaskStatus, m, -1);  // re-sent on re-plans: its steps are old
-    deliver(from_dds(m));
+    deliver(to_raw(topics::kTaskStatus, m, m.step));
   });
   poi_.reader.take_each([&](const tcf_msg_PoiEstimate& m) {
     if (!valid(m, topics::kPoiEstimates)) return;
-    to_raw(topics::kPoiEstimates, m, m.step);
-    deliver(from_dds(m));
+    deliver(to_raw(topics::kPoiEstimates, m, m.step));
   });
   for (auto& [id, stream] : cameras_) {
     stream->reader.take_each([&](const tcf_msg_CameraFrame& f) {

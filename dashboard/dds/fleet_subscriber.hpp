@@ -3,9 +3,9 @@
 // topic table (common/dds/topic_names.hpp) with the writers' QoS presets, and one
 // r<i>/task_sequence reader per robot id it learns of (announce, state, truth, scenario).
 // Each received sample is converted (convert.hpp) and handed to a callback; with a raw sink
-// each valid sample also goes there as CDR (cdr.hpp), stamped with a sim step: its own
-// (state, truth, POI estimate, re-plan, reply), else the newest
-// sim/truth step taken so far (0 before the first).
+// each valid sample also goes there as CDR (cdr.hpp), stamped with the sim step it carries
+// (every fleet type has one; announcements are step 0), else (a rejected request's reply)
+// the newest step of a sample taken so far (in a mission the newest sim/truth step).
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -26,8 +26,9 @@ class FleetSubscriber {
   using Sink = std::function<void(const Message&)>;
   /// (robot id, step, width, height, mono8 pixels row-major).
   using CameraSink = std::function<void(int, long long, int, int, const std::uint8_t*)>;
-  /// (topic, IDL type name, CDR bytes, sim step).
-  using RawSink = std::function<void(const std::string&, const char*, std::string, long long)>;
+  /// (topic, IDL type name, CDR bytes, sim step, the message it converts to).
+  using RawSink =
+      std::function<void(const std::string&, const char*, std::string, long long, const Message&)>;
 
   explicit FleetSubscriber(const dds::DdsOptions& options);
   ~FleetSubscriber();
@@ -49,8 +50,9 @@ class FleetSubscriber {
   void set_camera_sink(CameraSink camera) { camera_ = std::move(camera); }
 
  private:
+  /// Converts the sample, hands it to the raw sink, returns the message.
   template <class T>
-  void to_raw(const std::string& topic, const T& sample, long long step);
+  Message to_raw(const std::string& topic, const T& sample, long long step);
 
   template <class T>
   struct Stream {
@@ -74,7 +76,7 @@ class FleetSubscriber {
   RawSink raw_;
   CameraSink camera_;
   std::map<int, std::unique_ptr<Stream<tcf_msg_CameraFrame>>> cameras_;
-  long long truth_step_ = 0;  // newest sim/truth step taken
+  long long newest_step_ = 0;  // newest step of a sample taken (truth's, in a mission)
 };
 
 }  // namespace tcf::dash

@@ -41,7 +41,7 @@ RawSample raw(const AnnounceMsg& m) {
   s.type = text(m.type);
   s.start = pose(m.start);
   s.capacity_m = m.capacity_m;
-  return sample(topics::kAnnounce, s, -1);
+  return sample(topics::kAnnounce, s, 0);  // robots announce before the first step
 }
 
 RawSample raw(const StateMsg& m) {

@@ -2,7 +2,6 @@
 
 #include <dds/ddsi/ddsi_cdrstream.h>
 
-#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -56,14 +55,6 @@ std::optional<Message> decode_recorded(std::string_view schema, std::string_view
   if (!m) m = decode_as<ReplanSample>(schema, cdr);
   if (!m) m = decode_as<RequestReplySample>(schema, cdr);
   return m;
-}
-
-int poll_rank(const Message& message) {
-  // By Message's alternatives: announce, state, sequence, task status, mission status, POI,
-  // truth, re-plan, reply. A poll takes announcements, mission status and sequences, then
-  // truth, states, re-plans, replies, statuses and POI estimates.
-  static constexpr std::array<int, std::variant_size_v<Message>> kRank{0, 4, 2, 7, 1, 8, 3, 5, 6};
-  return kRank[message.index()];
 }
 
 }  // namespace tcf::dash

@@ -15,8 +15,4 @@ namespace tcf::dash {
 /// Throws std::invalid_argument with the reason when the bytes are not a valid sample.
 std::optional<Message> decode_recorded(std::string_view schema, std::string_view cdr);
 
-/// Where a live poll takes this message's topic (fleet_subscriber.cpp): a replay orders the
-/// samples of one step by it, so the state sees them as it would live.
-int poll_rank(const Message& message);
-
 }  // namespace tcf::dash

@@ -8,18 +8,13 @@
 namespace tcf::dash {
 
 void write_recording(const std::string& path, const std::vector<Message>& messages) {
-  DashboardState state;
-  FoxgloveViews views(ViewsOptions{0.0, 50});
-  MissionRecorder recorder(path, views);
-  long long truth_step = 0;
+  MissionRecorder recorder(path, DashboardState{});
+  long long newest_step = 0;
   for (const Message& m : messages) {
-    if (const auto* truth = std::get_if<TruthMsg>(&m)) {
-      truth_step = std::max(truth_step, truth->step);
-    }
-    const RawSample raw = raw_sample(m);
-    views.raw(raw.topic, raw.type, raw.cdr, raw.step >= 0 ? raw.step : truth_step);
-    const auto notes = state.apply(m);
-    views.view(state, m, notes);
+    RawSample raw = raw_sample(m);
+    if (raw.step >= 0) newest_step = std::max(newest_step, raw.step);
+    recorder.sample(raw.topic, raw.type, std::move(raw.cdr), raw.step >= 0 ? raw.step : newest_step,
+                    m);
   }
   recorder.close();
 }

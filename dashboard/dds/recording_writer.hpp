@@ -1,8 +1,8 @@
 #pragma once
 // Messages (a synthetic mission, a test's fixture) written as the recording a live
 // `dashboard --record` would have made of them: each as its raw DDS sample (message_cdr.hpp)
-// stamped with its own step or else the newest truth step before it (as FleetSubscriber
-// stamps), and the Foxglove views built from the state they make.
+// stamped with its own step or else the newest step before it (task statuses, sequences and
+// mission status keep no step in the dashboard's messages), through the MCAP recorder.
 #include <string>
 #include <vector>
 

@@ -12,10 +12,11 @@ add_custom_command(OUTPUT ${idl_texts_cpp}
   DEPENDS ${idl_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_idl.cmake
   COMMENT "Embedding idl/*.idl for MCAP ros2idl schemas" VERBATIM)
 find_package(JPEG REQUIRED)
+find_package(Threads REQUIRED)
 add_library(tcf_dashboard_record camera_image.cpp foxglove_json.cpp foxglove_views.cpp
-                                 mission_recorder.cpp
+                                 frame_encoder.cpp mission_recorder.cpp
                                  scene_view.cpp
                                  ${idl_texts_cpp})
 target_include_directories(tcf_dashboard_record PUBLIC ${TCF_SOURCE_DIR})
 target_link_libraries(tcf_dashboard_record PUBLIC tcf_record tcf_dashboard_state
-                      nlohmann_json::nlohmann_json PRIVATE JPEG::JPEG fmt::fmt)
+                      nlohmann_json::nlohmann_json PRIVATE JPEG::JPEG fmt::fmt Threads::Threads)

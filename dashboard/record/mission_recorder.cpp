@@ -1,10 +1,13 @@
 #include "dashboard/record/mission_recorder.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
 
 #include "common/core/error.hpp"
+#include "dashboard/record/camera_image.hpp"
 
 namespace tcf::dash {
 namespace {
@@ -19,11 +22,15 @@ record::McapWriter open_writer(const std::string& path, const RecordOptions& opt
 
 }  // namespace
 
-MissionRecorder::MissionRecorder(const std::string& path, FoxgloveViews& views,
+MissionRecorder::MissionRecorder(const std::string& path, DashboardState initial,
                                  RecordOptions options)
-    : writer_(open_writer(path, options)), options_(options), views_(views) {
-  views.add_sink([this](const ChannelSpec& spec, long long step, const std::string& data) {
-    add(spec, step, data);
+    : writer_(open_writer(path, options)),
+      options_(options),
+      state_(std::move(initial)),
+      views_(ViewsOptions{0.0, options.jpeg_quality}),
+      encoder_(options.jpeg_quality) {
+  views_.add_sink([this](const ChannelSpec& spec, long long, const std::string& data) {
+    out_.push_back({spec, data});
   });
 }
 
@@ -34,21 +41,39 @@ MissionRecorder::~MissionRecorder() {
   }
 }
 
-void MissionRecorder::add(const ChannelSpec& spec, long long step, const std::string& data) {
-  if (closed_) return;
-  if (specs_.count(spec.topic) == 0) specs_[spec.topic] = spec;
-  if (step < written_step_) {
-    ++late_;
-    step = written_step_;
-  }
-  pending_.insert({step, spec.topic, data});
-  if (views_.dt_s() > 0.0) flush(views_.newest_step() - options_.lag_steps);
+long long MissionRecorder::unwritten(long long step) {
+  if (step > written_) return step;
+  ++late_;
+  return written_ + 1;
 }
 
-std::uint16_t MissionRecorder::channel(const std::string& topic) {
-  const auto found = channels_.find(topic);
+void MissionRecorder::sample(const std::string& topic, const std::string& type, std::string cdr,
+                             long long step, Message message) {
+  if (closed_) return;
+  if (const auto* truth = std::get_if<TruthMsg>(&message)) {
+    if (dt_s_ == 0.0) dt_s_ = truth->dt_s;
+    newest_truth_ = std::max(newest_truth_, truth->step);
+  }
+  const int rank = poll_rank(message);
+  samples_[unwritten(step)].push_back({rank, topic, type, std::move(cdr), std::move(message)});
+  flush(newest_truth_ - options_.lag_steps);
+}
+
+void MissionRecorder::camera(int robot_id, long long step, int width, int height,
+                             const std::uint8_t* pixels) {
+  if (closed_ || options_.camera_hz <= 0.0 || dt_s_ <= 0.0) return;
+  const long long period_steps = std::max(1LL, std::llround(1.0 / (options_.camera_hz * dt_s_)));
+  const auto last = camera_step_.find(robot_id);
+  if (last != camera_step_.end() && step < last->second + period_steps) return;
+  camera_step_[robot_id] = step;
+  const auto ns = static_cast<std::uint64_t>(std::llround(static_cast<double>(step) * dt_s_ * 1e9));
+  const std::size_t size = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  encoder_.submit({unwritten(step), ns, robot_id, width, height, {pixels, pixels + size}});
+}
+
+std::uint16_t MissionRecorder::channel(const ChannelSpec& spec) {
+  const auto found = channels_.find(spec.topic);
   if (found != channels_.end()) return found->second;
-  const ChannelSpec& spec = specs_.at(topic);
   auto schema = schemas_.find(spec.schema_name);
   if (schema == schemas_.end()) {
     schema =
@@ -57,18 +82,54 @@ std::uint16_t MissionRecorder::channel(const std::string& topic) {
                      writer_.add_schema(spec.schema_name, spec.schema_encoding, spec.schema_data))
             .first;
   }
-  const auto id = writer_.add_channel(schema->second, topic, spec.message_encoding);
-  channels_[topic] = id;
+  const auto id = writer_.add_channel(schema->second, spec.topic, spec.message_encoding);
+  channels_[spec.topic] = id;
   return id;
 }
 
+void MissionRecorder::write_step(long long step) {
+  out_.clear();
+  if (auto it = samples_.find(step); it != samples_.end()) {
+    std::vector<Sample>& samples = it->second;
+    std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) {
+      return std::tie(a.rank, a.topic, a.cdr) < std::tie(b.rank, b.topic, b.cdr);
+    });
+    for (const Sample& s : samples) {
+      views_.raw(s.topic, s.type, s.cdr, step);
+      const auto notes = state_.apply(s.message);
+      views_.view(state_, s.message, notes);
+    }
+    samples_.erase(it);
+  }
+  if (auto it = frames_.find(step); it != frames_.end()) {
+    for (Built& b : it->second) out_.push_back(std::move(b));
+    frames_.erase(it);
+  }
+  std::sort(out_.begin(), out_.end(), [](const Built& a, const Built& b) {
+    return std::tie(a.spec.topic, a.data) < std::tie(b.spec.topic, b.data);
+  });
+  const std::uint64_t t = views_.ns(step);
+  for (const Built& b : out_) writer_.write(channel(b.spec), t, t, b.data);
+  written_ = step;
+}
+
 void MissionRecorder::flush(long long before_step) {
-  while (!pending_.empty() && pending_.begin()->step < before_step) {
-    auto node = pending_.extract(pending_.begin());
-    Pending& p = node.value();
-    written_step_ = p.step;
-    const std::uint64_t t = views_.ns(p.step);
-    writer_.write(channel(p.topic), t, t, p.data);
+  if (before_step <= written_ + 1) return;
+  for (FrameEncoder::Encoded& e : encoder_.take(before_step)) {
+    const std::string topic = "r" + std::to_string(e.robot_id) + "/camera/compressed";
+    frames_[e.step].push_back(
+        {{topic, "sensor_msgs/msg/CompressedImage", "ros2idl", compressed_image_schema(), "cdr"},
+         std::move(e.cdr)});
+  }
+  // Steps in order; a step with nothing held needs no write.
+  while (true) {
+    const long long next_sample =
+        samples_.empty() ? std::numeric_limits<long long>::max() : samples_.begin()->first;
+    const long long next_frame =
+        frames_.empty() ? std::numeric_limits<long long>::max() : frames_.begin()->first;
+    const long long step = std::min(next_sample, next_frame);
+    if (step == std::numeric_limits<long long>::max() || step >= before_step) return;
+    write_step(step);
   }
 }
 

@@ -5,8 +5,8 @@
 namespace tcf::dash {
 namespace {
 
-constexpr std::array<const char*, 7> kTaskStates = {
-    "assigned", "travelling", "waiting", "active", "done", "failed", "cancelled"};
+constexpr std::array<const char*, 7> kTaskStates = {"assigned", "travelling", "waiting",  "active",
+                                                    "done",     "failed",     "cancelled"};
 constexpr std::array<const char*, 4> kMissionStates = {"allocating", "running", "finished",
                                                        "aborted"};
 constexpr std::array<const char*, 4> kPhases = {"idle", "travelling", "waiting", "active"};
@@ -23,6 +23,13 @@ bool from_string(const std::array<const char*, N>& names, const std::string& nam
 }
 
 }  // namespace
+
+int poll_rank(const Message& message) {
+  // By Message's alternatives: announce, state, sequence, task status, mission status, POI,
+  // truth, re-plan, reply.
+  static constexpr std::array<int, std::variant_size_v<Message>> kRank{0, 4, 2, 7, 1, 8, 3, 5, 6};
+  return kRank[message.index()];
+}
 
 const char* to_string(TaskState state) { return kTaskStates[static_cast<int>(state)]; }
 const char* to_string(MissionState state) { return kMissionStates[static_cast<int>(state)]; }

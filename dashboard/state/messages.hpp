@@ -165,6 +165,12 @@ struct RecordedMessage {
   Message message;
 };
 
+/// Where a live poll (dashboard/dds/fleet_subscriber.cpp) takes the message's topic:
+/// announcements, mission status, sequences, truth, states, re-plans, replies, task
+/// statuses, POI estimates. The recorder applies the samples of one step in this order and a
+/// replay plays them so, so both build the state a live dashboard would.
+int poll_rank(const Message& message);
+
 const char* to_string(TaskState state);     ///< "assigned", "travelling", ...
 const char* to_string(MissionState state);  ///< "allocating", "running", ...
 const char* to_string(AgentPhase phase);    ///< "idle", "travelling", "waiting", "active"

@@ -40,7 +40,8 @@ PoiObserver::PoiObserver(const dds::Participant& participant, int robot_id,
       frame_reader_(participant, frame_topic_, dds::qos::lockstep()),
       waitset_(participant),
       estimate_topic_(participant, topics::kPoiEstimates),
-      estimate_writer_(participant, estimate_topic_, dds::qos::latched()),
+      // Every revision kept for a reader that matches late (a recording), not the newest only.
+      estimate_writer_(participant, estimate_topic_, dds::qos::latched_keep_all()),
       detection_topic_(participant, topics::kPoiDetections),
       detection_writer_(participant, detection_topic_, dds::qos::latched_keep_all()) {
   waitset_.attach(frame_reader_.data_available());

@@ -25,7 +25,9 @@ StatusTaskManager::StatusTaskManager(const dds::Participant& participant, int ro
       home_m_(home_m),
       tasks_(tasks),
       topic_(participant, topics::kTaskStatus),
-      writer_(participant, topic_, dds::qos::latched()),
+      // Every state kept for a reader that matches late (the recording dashboard gets the
+      // same statuses in every run), not only the newest; readers still keep their own depth.
+      writer_(participant, topic_, dds::qos::latched_keep_all()),
       planner_(planner) {}
 
 void StatusTaskManager::plan_route(const Observation& observation, const motion::Waypoint& goal) {
@@ -47,10 +49,12 @@ void StatusTaskManager::publish(int task_id, tcf_msg_TaskState state, long long 
   msg.start_step = start_step;
   msg.finish_step = finish_step;
   msg.usage_m = usage_m;
+  msg.step = step_;
   writer_.write(msg);
 }
 
 void StatusTaskManager::start_plan(const Observation& observation) {
+  step_ = observation.step;
   const TaskSequence& sequence = *tasks_.sequence();
   plan_id_ = sequence.plan_id;
   for (const Task& task : sequence.tasks) publish(task.id, tcf_msg_TASK_ASSIGNED, -1, -1, 0.0);
@@ -67,6 +71,7 @@ void StatusTaskManager::start_plan(const Observation& observation) {
 }
 
 void StatusTaskManager::switch_plan(const Observation& observation) {
+  step_ = observation.step;
   const TaskSequence& sequence = *tasks_.sequence();
   plan_id_ = sequence.plan_id;
   progress_.failed_tasks.clear();  // the sim has them: commands name the current plan's
@@ -240,6 +245,7 @@ void StatusTaskManager::watch_progress(const Observation& observation) {
 }
 
 void StatusTaskManager::update(const Observation& observation, RobotUsage& usage) {
+  step_ = observation.step;
   note_standing(observation);
   watch_progress(observation);
   // Every transition either consumes a task or moves one stage on, so this ends.

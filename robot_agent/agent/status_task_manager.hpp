@@ -104,6 +104,7 @@ class StatusTaskManager {
   std::optional<motion::GlobalRoute> route_;     ///< while travelling, with a planner
   std::vector<motion::StandingRobot> standing_;  ///< this step's, see note_standing()
   long long start_step_ = -1;
+  long long step_ = 0;  ///< the observation being handled: what each status is stamped with
   bool returned_ = false;
   std::set<int> own_done_;
   std::set<int> failed_;  // this robot's failed tasks (others' come with the truth)

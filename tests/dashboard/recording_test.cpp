@@ -121,15 +121,16 @@ TEST(Recording, SamplesOfOneStepComeInALivePollsOrder) {
   write_recording(path, messages);
   const auto read = read_recording(path);
   ASSERT_EQ(read.size(), 5u);
-  // The status has no step of its own: stamped with the newest truth before it (10). Step
-  // 10: truth, status; step 11: truth, state, POI (each sample's own step).
+  // The status keeps no step in the dashboard's message: stamped with the newest step before
+  // it (the POI estimate's, 11). Step 10: truth; step 11: truth, state, status, POI.
   EXPECT_EQ(read[0].message.index(), Message(TruthMsg{}).index());
-  EXPECT_EQ(read[1].message.index(), Message(TaskStatusMsg{}).index());  // stamped step 10
-  EXPECT_EQ(read[2].message.index(), Message(TruthMsg{}).index());
-  EXPECT_EQ(read[3].message.index(), Message(StateMsg{}).index());
+  EXPECT_EQ(read[1].message.index(), Message(TruthMsg{}).index());
+  EXPECT_EQ(read[2].message.index(), Message(StateMsg{}).index());
+  EXPECT_EQ(read[3].message.index(), Message(TaskStatusMsg{}).index());
   EXPECT_EQ(read[4].message.index(), Message(PoiEstimateMsg{}).index());
-  EXPECT_DOUBLE_EQ(read[0].time_s, read[1].time_s);
-  EXPECT_NEAR(read[2].time_s - read[0].time_s, truth.dt_s, 1e-12);
+  EXPECT_EQ(std::get<TruthMsg>(read[1].message).step, 11);
+  EXPECT_DOUBLE_EQ(read[1].time_s, read[4].time_s);
+  EXPECT_NEAR(read[1].time_s - read[0].time_s, truth.dt_s, 1e-12);
   std::filesystem::remove(path);
 }
 

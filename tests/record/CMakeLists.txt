@@ -19,6 +19,17 @@ add_test(NAME record_mission_mcap
                  ${TCF_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mission_work)
 set_tests_properties(record_mission_mcap PROPERTIES TIMEOUT 600 LABELS "record;integration")
 
+# Identical missions give identical recordings: 6T-2R twice, both mission.mcap compared
+# channel by channel and byte by byte (domain 209).
+add_executable(record_identical_test mission_identical_test.cpp)
+target_include_directories(record_identical_test PRIVATE ${TCF_SOURCE_DIR})
+target_link_libraries(record_identical_test PRIVATE tcf_integration_harness tcf_record
+                      GTest::gtest_main)
+add_dependencies(record_identical_test dashboard sim robot_agent coordinator)
+add_test(NAME record_identical COMMAND record_identical_test)
+set_tests_properties(record_identical PROPERTIES TIMEOUT 400 LABELS "record;integration"
+  ENVIRONMENT "CYCLONEDDS_URI=file://${TCF_SOURCE_DIR}/configs/dds/loopback.xml")
+
 # `dashboard --foxglove` during a real 16T-3R mission, read with Foxglove's own client from npm
 # (@foxglove/ws-protocol): what arrives equals trajectory.jsonl (domain 225), and a client that
 # stops reading neither stops the mission nor grows the dashboard (domain 207).
