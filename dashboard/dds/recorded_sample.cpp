@@ -27,7 +27,8 @@ std::optional<Message> decode_as(std::string_view schema, std::string_view cdr) 
   const dds_topic_descriptor_t* descriptor = dds::MessageTraits<T>::descriptor();
   T sample{};
   if (!deserialise_cdr(cdr, descriptor, &sample)) {
-    throw std::invalid_argument("not a valid " + kName + " sample in CDR");
+    throw std::invalid_argument("not a valid " + kName +
+                                " sample in CDR (or one of an older idl/*.idl)");
   }
   struct Free {
     T* s;

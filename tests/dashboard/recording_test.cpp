@@ -159,7 +159,8 @@ TEST(Recording, BadFilesAndSamplesNameFileChannelAndReason) {
       one_sample_file("dash_badcdr", "tcf/msg/RobotState", std::string("\x00\x01\x00\x00\x01", 5));
   EXPECT_EQ(error_of(bad_cdr), bad_cdr +
                                    ": channel 'fleet/state' message 0: not a valid "
-                                   "tcf/msg/RobotState sample in CDR");
+                                   "tcf/msg/RobotState sample in CDR (or one of an older "
+                                   "idl/*.idl)");
   tcf_msg_RobotState nan{};
   nan.pose.x = std::nan("");
   const std::string nan_file = one_sample_file("dash_nan", "tcf/msg/RobotState", to_cdr(nan));

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Runs every command of the README's ```sh blocks exactly as printed, in order, from the top
 # of a checkout, and checks what they promise: the main job completes, the mission picture
-# is SVG, evaluate-pois finds every tag of 16T-3R, the dashboard shows the run after it as
-# that run's report does.
+# is SVG, evaluate-pois finds every tag of 16T-3R, the replay of its mission.mcap ends at the
+# report's step and tasks done, the dashboard shows the run after it as that run's report
+# does and answers a Foxglove WebSocket handshake.
 #   readme_commands_test.sh BIN_DIR SOURCE_DIR WORK_DIR
 # The checkout is WORK_DIR/checkout: scripts/, configs/ and README.md of SOURCE_DIR, and
 # build/bin -> BIN_DIR, so out/ and mission.svg land in WORK_DIR. The commands use DDS domain
@@ -44,6 +45,15 @@ cleanup() {
 trap cleanup EXIT
 trap 'exit 143' TERM INT
 
+foxglove_handshake() {  # PORT: the status line of a foxglove.websocket.v1 upgrade on 127.0.0.1
+  exec 4<>"/dev/tcp/127.0.0.1/$1" || return 1
+  printf 'GET / HTTP/1.1\r\nHost: 127.0.0.1:%s\r\nUpgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\nSec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n' "$1" >&4
+  local line=""
+  read -r -t 5 line <&4 || true
+  exec 4<&-
+  printf '%s\n' "$line"
+}
+
 http_get() {  # PATH: the body of GET http://127.0.0.1:8080PATH
   exec 3<>/dev/tcp/127.0.0.1/8080 || return 1
   printf 'GET %s HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n' "$1" >&3
@@ -53,6 +63,7 @@ http_get() {  # PATH: the body of GET http://127.0.0.1:8080PATH
 
 n=0
 dashboard=0
+replay_log=""
 eval_log=""
 svg=""
 watched=""
@@ -61,6 +72,7 @@ while IFS= read -r cmd; do
   log="$work/command_$n.log"
   case "$cmd" in
     "bash scripts/test.sh") echo "[$n] not run here (it runs this test): $cmd"; continue ;;
+    build/bin/dashboard\ *--replay\ *) replay_log="$log" ;;  # bounded: runs as any command
     build/bin/dashboard\ *)
       # A server until stopped: started as printed; it watches the next command's run.
       echo "[$n] in the background: $cmd"
@@ -69,6 +81,10 @@ while IFS= read -r cmd; do
       dashboard=1
       for _ in $(seq 100); do http_get / >/dev/null 2>&1 && break; sleep 0.1; done
       http_get / | grep -qi '<html' || fail "[$n] $cmd: no page on 127.0.0.1:8080: $(cat "$log")"
+      if [[ "$cmd" == *"--foxglove 127.0.0.1:8765"* ]]; then
+        foxglove_handshake 8765 | grep -q '^HTTP/1.1 101' ||
+          fail "[$n] $cmd: no Foxglove WebSocket on 127.0.0.1:8765: $(cat "$log")"
+      fi
       continue
       ;;
   esac
@@ -98,6 +114,11 @@ grep -q '<svg' "$svg" || fail "$svg: no <svg> element"
 pois=$(sed -n '/^pois:/,$p' configs/scenarios/16T-3R.yaml | grep -c 'tag_id:')
 grep -Eq "\"found\": ?$pois[,}]" "$eval_log" || fail "evaluate-pois: not $pois found: $(cat "$eval_log")"
 grep -Eq '"missed": ?0[,}]' "$eval_log" || fail "evaluate-pois: tags missed: $(cat "$eval_log")"
+[ -n "$replay_log" ] || fail "README.md: no dashboard --replay command"
+steps=$(sed -n 's/^  "steps": \([0-9]*\),*$/\1/p' "$report")
+done_16=$(sed -n 's/^  "tasks_done": \([0-9]*\),*$/\1/p' "$report")
+tail -n 1 "$replay_log" | grep -q "^step $steps .* tasks $done_16/" ||
+  fail "dashboard --replay: the last line is not step $steps with $done_16 tasks done: $(tail -n 2 "$replay_log")"
 if [ "$dashboard" -eq 1 ]; then
   # The dashboard watched the run after it: its mission row counts that report's tasks done.
   last_report="$watched"
