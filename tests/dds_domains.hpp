@@ -101,6 +101,7 @@
   X(kRecordMissionCampus, 70)                                    \
   X(kRecordFoxgloveLive, 225)                                    \
   X(kRecordFoxgloveStall, 207)                                   \
+  X(kRecordIdentical, 209)                                       \
   /* tests/security: secure_mission_test, secure_clients_test */ \
   X(kSecurePlainCapture, 217)                                    \
   X(kSecureCapture, 218)                                         \

@@ -1,8 +1,8 @@
 #pragma once
 // What the dashboard is fed: plain C++ mirrors of the IDL topics it subscribes to
 // (idl/fleet.idl, mission.idl, perception.idl, sim.idl). The DDS layer (dashboard/dds)
-// converts received samples into these; a recording (recording.hpp) stores them as JSON
-// lines, so the state model and its tests never need DDS.
+// converts received samples into these (and a replay decodes recorded samples into them),
+// so the state model and its tests never need DDS.
 #include <array>
 #include <string>
 #include <variant>
@@ -168,9 +168,20 @@ struct PathMsg {
   std::vector<std::array<double, 2>> waypoints;  ///< start, corners, goal (m); empty: no leg
 };
 
-// New kinds go at the end: a recording names kinds, and old recordings must still replay.
 using Message = std::variant<AnnounceMsg, StateMsg, SequenceMsg, TaskStatusMsg, MissionStatusMsg,
                              PoiEstimateMsg, TruthMsg, ReplanMsg, RequestReplyMsg, PathMsg>;
+
+/// A message with the sim time it belongs to (a replay's pace: step x dt).
+struct RecordedMessage {
+  double time_s = 0.0;  ///< >= 0
+  Message message;
+};
+
+/// Where a live poll (dashboard/dds/fleet_subscriber.cpp) takes the message's topic:
+/// announcements, mission status, sequences, truth, states, re-plans, replies, task
+/// statuses, POI estimates. The recorder applies the samples of one step in this order and a
+/// replay plays them so, so both build the state a live dashboard would.
+int poll_rank(const Message& message);
 
 const char* to_string(TaskState state);     ///< "assigned", "travelling", ...
 const char* to_string(MissionState state);  ///< "allocating", "running", ...

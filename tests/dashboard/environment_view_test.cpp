@@ -5,7 +5,11 @@
 // terminal's character map cell by cell.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "common/core/error.hpp"
+#include "dashboard/dds/message_cdr.hpp"
+#include "dashboard/dds/recorded_sample.hpp"
 #include "dashboard/state/environment_json.hpp"
 #include "dashboard/state/message_json.hpp"
 #include "dashboard/state/state_json.hpp"
@@ -164,20 +168,22 @@ TEST(DashboardPaths, MapJsonHasEachRobotsPath) {
 
 TEST(DashboardPaths, RecordingRoundTripAndBadWaypoints) {
   const Message m = path(3, 10, {{0, 0}, {3.25, 2}});
-  const json line = to_json(m);
-  EXPECT_EQ(line["kind"], "path");
-  const Message back = message_from_json(line);
-  const auto& p = std::get<PathMsg>(back);
+  EXPECT_EQ(to_json(m)["kind"], "path");
+  // Recorded as the fleet/path sample's CDR and decoded back, as --replay reads it.
+  const RawSample raw = raw_sample(m);
+  EXPECT_EQ(raw.topic, "fleet/path");
+  EXPECT_EQ(raw.step, 10);
+  const auto back = decode_recorded("tcf/msg/RobotPath", raw.cdr);
+  ASSERT_TRUE(back.has_value());
+  const auto& p = std::get<PathMsg>(*back);
   EXPECT_EQ(p.waypoints, std::get<PathMsg>(m).waypoints);
   EXPECT_EQ(p.step, 10);
-  json bad = line;
-  bad["msg"]["waypoints"] = json::parse("[[0, 0], [1]]");
+  const RawSample bad = raw_sample(path(3, 10, {{0, 0}, {std::nan(""), 1}}));
   try {
-    message_from_json(bad);
-    FAIL() << "a waypoint of one coordinate was accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("waypoints: expected [x, y], got [1]", 0), 0u)
-        << e.what();
+    decode_recorded("tcf/msg/RobotPath", bad.cdr);
+    FAIL() << "a waypoint that is not a number was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("waypoints: not finite"), std::string::npos) << e.what();
   }
 }
 

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <map>
 
+#include "dashboard/dds/recording_reader.hpp"
+#include "dashboard/state/message_json.hpp"
 #include "tests/dashboard/fleet_fixture.hpp"
 #include "tests/dds_domains.hpp"
 
@@ -44,14 +46,11 @@ TEST(DashboardPaths, CampusPathsStartWhereTheRobotStood) {
   std::map<int, int> legs;        // robot -> non-empty paths
   std::map<int, json> last;       // robot -> its last path message
   std::map<int, long long> step;  // robot -> step of its last path
-  std::ifstream in(run.out + "/dashboard.jsonl");
-  std::string line;
   int paths = 0;
-  while (std::getline(in, line)) {
-    const json rec = json::parse(line);
-    if (rec.at("kind") != "path") continue;
+  for (const RecordedMessage& rec : read_recording(run.out + "/dashboard.mcap")) {
+    if (!std::holds_alternative<PathMsg>(rec.message)) continue;
     ++paths;
-    const json& m = rec.at("msg");
+    const json m = to_json(rec.message).at("msg");
     const int robot = m.at("robot_id");
     const long long planned = m.at("step");
     EXPECT_GE(planned, step[robot]) << "r" << robot << ": paths out of step order";
@@ -77,7 +76,7 @@ TEST(DashboardPaths, CampusPathsStartWhereTheRobotStood) {
   // The recording replays the paths: at the end no robot follows one.
   const std::string replayed = run.out + "/replayed_state.json";
   ASSERT_EQ(tcf::test::run_command(
-                {test::dashboard_bin(), "--replay", run.out + "/dashboard.jsonl", "--replay-speed",
+                {test::dashboard_bin(), "--replay", run.out + "/dashboard.mcap", "--replay-speed",
                  "0", "--exit-when-done", "--quiet", "--state-out", replayed},
                 run.out + ".replay.log", std::chrono::seconds(60)),
             0);
