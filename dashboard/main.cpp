@@ -52,6 +52,8 @@ struct Flags {
   std::string state_out;
   std::string port_file;
   std::string ready_file;
+  std::string fleet_ready_file;
+  int fleet_agents = 0;
   bool exit_when_done = false;
   double linger_s = 1.0;
   double timeout_s = 0.0;
@@ -170,6 +172,7 @@ int run(const Flags& flags) {
 
   int exit_code = 0;
   bool ready = false;
+  bool fleet_ready = false;
   std::optional<Clock::time_point> finished_at;
   while (!tcf::dds::stop_requested()) {
     if (replay) {
@@ -182,6 +185,11 @@ int run(const Flags& flags) {
       if (!ready && !flags.ready_file.empty() && fleet->truth_writers() > 0) {
         write_file(flags.ready_file, "sim/truth matched\n");
         ready = true;
+      }
+      if (!fleet_ready && !flags.fleet_ready_file.empty() &&
+          fleet->fleet_matched(flags.fleet_agents)) {
+        write_file(flags.fleet_ready_file, "fleet writers matched\n");
+        fleet_ready = true;
       }
     }
     views.update(state, progress());
@@ -289,6 +297,11 @@ int main(int argc, char** argv) {
   app.add_option("--ready-file", flags.ready_file,
                  "Write FILE once the sim's sim/truth writer is matched (launch.sh starts the "
                  "fleet after it, so a recording has every step)");
+  app.add_option("--fleet-ready-file", flags.fleet_ready_file,
+                 "Write FILE once the writers of --fleet-agents agent processes and the "
+                 "coordinator's are matched (the sim's --start-gate: no first sample is lost)");
+  app.add_option("--fleet-agents", flags.fleet_agents, "Agent processes of the mission")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--exit-when-done", flags.exit_when_done,
                "Exit when the mission ends (live: after --linger-s; replay: when played)");
   app.add_option("--linger-s", flags.linger_s, "Seconds to keep reading after the mission ends")

@@ -298,6 +298,16 @@ if [ "$record" -eq 1 ] || [ -n "$foxglove" ]; then
     --record-compression "$record_compression")
   [ -n "$foxglove" ] && dashboard_args+=(--foxglove "$foxglove")
   [ -z "$robots_csv" ] && dashboard_args+=(--scenario "$scenario")
+  # The sim's first step waits (at most 30 s) until the dashboard has matched the writers of
+  # every agent process and the coordinator, so a recording loses none of their first
+  # samples (a volatile robot state, a task status filed late): identical missions give
+  # identical files. It only delays the start; no step changes.
+  rm -f "$out/logs/dashboard.fleet_ready"
+  robot_count="$(wc -w <<<"$robots")"
+  agent_processes=$(((robot_count + agents_per_process - 1) / agents_per_process))
+  dashboard_args+=(--fleet-ready-file "$out/logs/dashboard.fleet_ready"
+    --fleet-agents "$agent_processes")
+  sim_args+=(--start-gate "$out/logs/dashboard.fleet_ready")
   start_process dashboard "$bin/dashboard" "${dashboard_args[@]}"
   dashboard_pid="${pids[-1]}"
 fi

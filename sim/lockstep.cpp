@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <optional>
 #include <set>
 #include <thread>
@@ -104,6 +105,21 @@ struct Lockstep::Impl {
     if (c.hold_request != last_hold_request) {
       last_hold_request = c.hold_request;
       hold_requested = true;
+    }
+  }
+
+  // Only delays the first step: what happens at each step does not change.
+  void wait_for_gate() const {
+    if (params.start_gate_file.empty()) return;
+    const auto deadline = Clock::now() + std::chrono::duration<double>(params.start_gate_timeout_s);
+    while (!std::filesystem::exists(params.start_gate_file)) {
+      if (dds::stop_requested()) return;
+      if (Clock::now() >= deadline) {
+        log::warn("no {} after {} s: stepping without it", params.start_gate_file,
+                  params.start_gate_timeout_s);
+        return;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
 
@@ -402,6 +418,7 @@ struct Lockstep::Impl {
       restore(*resume);
     } else {
       wait_for_start();
+      wait_for_gate();
     }
     const auto start = Clock::now();
     const long long first_step = world.step();

@@ -32,6 +32,10 @@ struct LockstepParams {
   /// At most this many steps per wall-clock second (0: as fast as the robots answer), so an
   /// operator can watch and send requests; pacing never changes what happens at a step.
   double max_rate_hz = 0.0;
+  /// When set, the first step waits (at most start_gate_timeout_s, then goes on) until this
+  /// file exists: the recording dashboard writes it once it has matched the fleet's writers.
+  std::string start_gate_file;
+  double start_gate_timeout_s = 30.0;  ///< > 0
 };
 
 /// How a run ended.

@@ -78,6 +78,9 @@ int main(int argc, char** argv) {
   app.add_option("--fail", failures,
                  "ROBOT@STEP: treat that robot as lost at that lockstep step (its agent stops, "
                  "the coordinator re-plans); repeatable");
+  app.add_option("--start-gate", params.start_gate_file,
+                 "Before the first step wait (at most 30 s) until FILE exists (launch.sh: the "
+                 "recording dashboard's fleet-ready file)");
   app.add_option("--rate-hz", params.max_rate_hz,
                  "At most this many steps per second (0: as fast as possible); for watching "
                  "and operator requests, never changes the trajectories")

@@ -82,6 +82,21 @@ int FleetSubscriber::truth_writers() const {
   return static_cast<int>(status.current_count);
 }
 
+namespace {
+int matched_writers(dds_entity_t reader) {
+  dds_subscription_matched_status_t status{};
+  if (dds_get_subscription_matched_status(reader, &status) != DDS_RETCODE_OK) return 0;
+  return static_cast<int>(status.current_count);
+}
+}  // namespace
+
+bool FleetSubscriber::fleet_matched(int agents) const {
+  // The coordinator writes task statuses too (cancels): agents + 1 writers.
+  return matched_writers(state_.reader.get()) >= agents &&
+         matched_writers(task_status_.reader.get()) >= agents + 1 &&
+         matched_writers(mission_status_.reader.get()) >= 1;
+}
+
 void FleetSubscriber::watch_robot(int robot_id) {
   if (sequences_.count(robot_id) != 0) return;
   auto stream = std::make_unique<Stream<tcf_msg_TaskSequence>>(

@@ -42,6 +42,10 @@ class FleetSubscriber {
 
   /// sim/truth writers matched (the sim is discovered: a recording then misses no step).
   int truth_writers() const;
+  /// Whether the writers of `agents` agent processes (fleet/state, mission/task_status) and
+  /// the coordinator's (mission/status) are matched: a recording that starts the mission
+  /// only then loses none of their first samples (launch.sh's start gate).
+  bool fleet_matched(int agents) const;
 
   /// Also hands every valid sample over as CDR (recordings).
   void set_raw_sink(RawSink raw) { raw_ = std::move(raw); }

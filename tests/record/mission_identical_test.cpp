@@ -4,7 +4,6 @@
 // byte (the same sha256). trajectory.jsonl is byte-identical for every rerun.
 #include <gtest/gtest.h>
 
-#include <iostream>
 #include <map>
 #include <string>
 #include <utility>
@@ -51,37 +50,28 @@ std::string differences(const std::map<std::string, Channel>& a,
   return out;
 }
 
-// Known defect (docs/architecture.md): on a loaded machine about one rerun in four records
-// step 0 differently (an announcement or a task status of step 0 taken in another order), so
-// a rerun is tried up to three times: one of them must give the identical file, and every
-// one the identical trajectory.
+// The recording dashboard matches every writer before the first step (launch.sh's start
+// gate): before it, about one rerun in four on a loaded machine filed robot 1's step-0
+// state as lost and its first task status late.
 TEST(RecordIdentical, ARerunOf6T2RGivesTheSameMissionMcap) {
-  const std::string first = fresh_dir("record_identical_a");
-  ASSERT_EQ(run_launcher(scenario_path("6T-2R"), first, domain::kRecordIdentical), 0)
-      << read_text(first + ".launch.log");
-  const auto a = channels(first + "/mission.mcap");
+  std::vector<std::string> outs;
+  for (const char* run : {"a", "b"}) {
+    const std::string out = fresh_dir(std::string("record_identical_") + run);
+    ASSERT_EQ(run_launcher(scenario_path("6T-2R"), out, domain::kRecordIdentical), 0)
+        << read_text(out + ".launch.log");
+    outs.push_back(out);
+  }
+  EXPECT_EQ(read_text(outs[0] + "/trajectory.jsonl"), read_text(outs[1] + "/trajectory.jsonl"));
+  const auto a = channels(outs[0] + "/mission.mcap");
   // Every channel of a mission: raw samples of each fleet topic, the Foxglove views.
   for (const char* topic :
        {"sim/truth", "fleet/announce", "fleet/state", "mission/status", "mission/task_status",
         "r0/task_sequence", "r1/task_sequence", "/tf", "/scene", "/log"}) {
     EXPECT_TRUE(a.contains(topic)) << topic;
   }
-  bool identical = false;
-  for (const char* run : {"b", "c", "d"}) {
-    const std::string out = fresh_dir(std::string("record_identical_") + run);
-    ASSERT_EQ(run_launcher(scenario_path("6T-2R"), out, domain::kRecordIdentical), 0)
-        << read_text(out + ".launch.log");
-    EXPECT_EQ(read_text(first + "/trajectory.jsonl"), read_text(out + "/trajectory.jsonl"));
-    const std::string diff = differences(a, channels(out + "/mission.mcap"));
-    if (diff.empty()) {
-      EXPECT_TRUE(read_text(first + "/mission.mcap") == read_text(out + "/mission.mcap"))
-          << "the files differ though every channel is the same (channel or schema order)";
-      identical = true;
-      break;
-    }
-    std::cout << "rerun " << run << " differs: " << diff << "\n";
-  }
-  EXPECT_TRUE(identical) << "no rerun of three gave the identical mission.mcap";
+  EXPECT_EQ(differences(a, channels(outs[1] + "/mission.mcap")), "");
+  EXPECT_TRUE(read_text(outs[0] + "/mission.mcap") == read_text(outs[1] + "/mission.mcap"))
+      << "the files differ though every channel is the same (channel or schema order)";
 }
 
 }  // namespace
