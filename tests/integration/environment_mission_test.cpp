@@ -91,7 +91,7 @@ TEST_P(EnvironmentMission, CompletesOutsideEveryObstacleAndRerunsIdentically) {
   const EnvironmentCase& c = GetParam();
   const Scenario scenario = load_scenario(scenario_path(c.scenario));
   ASSERT_FALSE(scenario.environment.empty());
-  const std::string out = fresh_dir("environment_" + c.scenario);
+  const std::string out = fresh_dir("environment_" + c.name);
   ASSERT_EQ(run_launcher(scenario_path(c.scenario), out, c.domain, c.extra, 100.0), 0)
       << read_text(out + ".launch.log");
 
@@ -119,7 +119,7 @@ TEST_P(EnvironmentMission, CompletesOutsideEveryObstacleAndRerunsIdentically) {
         << "robot " << robot["id"];
   }
 
-  const std::string rerun = fresh_dir("environment_" + c.scenario + "_rerun");
+  const std::string rerun = fresh_dir("environment_" + c.name + "_rerun");
   ASSERT_EQ(run_launcher(scenario_path(c.scenario), rerun, c.domain, c.extra, 100.0), 0)
       << read_text(rerun + ".launch.log");
   EXPECT_TRUE(read_text(out + "/trajectory.jsonl") == read_text(rerun + "/trajectory.jsonl"))
