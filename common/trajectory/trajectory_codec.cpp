@@ -112,11 +112,12 @@ std::string StepEncoder::encode(const StepRecord& step) {
   for (const RobotRecord& r : step.robots) {
     for (const int id : r.done_now) put<std::int32_t>(out, id);
   }
+  std::vector<std::array<double, kColumns>> now(n);
+  for (std::size_t i = 0; i < n; ++i) now[i] = values_of(step.robots[i]);
   std::vector<std::uint64_t> residual(n);
   for (const std::size_t c : kOrder) {
     for (std::size_t i = 0; i < n; ++i) {
-      const auto now = values_of(step.robots[i]);
-      residual[i] = bits(now[c]) ^ bits(predicted(c, previous_[i], now, dt_s_));
+      residual[i] = bits(now[i][c]) ^ bits(predicted(c, previous_[i], now[i], dt_s_));
     }
     for (int plane = 0; plane < 8; ++plane) {
       for (std::size_t i = 0; i < n; ++i) out += static_cast<char>(residual[i] >> (8 * plane));

@@ -28,11 +28,11 @@ void append_quoted(std::string& out, const std::string& text) {
 
 const char* phase_name(Phase phase) { return kPhaseNames.at(static_cast<std::size_t>(phase)); }
 
-Phase phase_from_name(const std::string& name) {
+Phase phase_from_name(std::string_view name) {
   for (std::size_t i = 0; i < kPhaseNames.size(); ++i) {
     if (name == kPhaseNames[i]) return static_cast<Phase>(i);
   }
-  throw InputError("trajectory: unknown phase '" + name + "'");
+  throw InputError("trajectory: unknown phase '" + std::string(name) + "'");
 }
 
 void append_json_line(std::string& line, const StepRecord& step) {

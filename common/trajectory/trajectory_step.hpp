@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace tcf::trajectory {
@@ -17,7 +18,7 @@ namespace tcf::trajectory {
 enum class Phase : std::uint8_t { kIdle, kTravelling, kWaiting, kActive };
 const char* phase_name(Phase phase);
 /// The phase named `name`; throws tcf::InputError for another name.
-Phase phase_from_name(const std::string& name);
+Phase phase_from_name(std::string_view name);
 
 struct RobotRecord {
   int id = 0;
