@@ -54,6 +54,7 @@ struct Flags {
   std::string ready_file;
   std::string fleet_ready_file;
   int fleet_agents = 0;
+  int fleet_robots = 0;
   bool exit_when_done = false;
   double linger_s = 1.0;
   double timeout_s = 0.0;
@@ -187,7 +188,7 @@ int run(const Flags& flags) {
         ready = true;
       }
       if (!fleet_ready && !flags.fleet_ready_file.empty() &&
-          fleet->fleet_matched(flags.fleet_agents)) {
+          fleet->fleet_matched(flags.fleet_agents, flags.fleet_robots)) {
         write_file(flags.fleet_ready_file, "fleet writers matched\n");
         fleet_ready = true;
       }
@@ -299,8 +300,12 @@ int main(int argc, char** argv) {
                  "fleet after it, so a recording has every step)");
   app.add_option("--fleet-ready-file", flags.fleet_ready_file,
                  "Write FILE once the writers of --fleet-agents agent processes and the "
-                 "coordinator's are matched (the sim's --start-gate: no first sample is lost)");
+                 "coordinator's are matched and --fleet-robots announcements taken (the sim's "
+                 "--start-gate: no first sample is lost)");
   app.add_option("--fleet-agents", flags.fleet_agents, "Agent processes of the mission")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--fleet-robots", flags.fleet_robots,
+                 "Robots whose fleet/announce must be taken before --fleet-ready-file")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--exit-when-done", flags.exit_when_done,
                "Exit when the mission ends (live: after --linger-s; replay: when played)");

@@ -306,7 +306,7 @@ if [ "$record" -eq 1 ] || [ -n "$foxglove" ]; then
   robot_count="$(wc -w <<<"$robots")"
   agent_processes=$(((robot_count + agents_per_process - 1) / agents_per_process))
   dashboard_args+=(--fleet-ready-file "$out/logs/dashboard.fleet_ready"
-    --fleet-agents "$agent_processes")
+    --fleet-agents "$agent_processes" --fleet-robots "$robot_count")
   sim_args+=(--start-gate "$out/logs/dashboard.fleet_ready")
   start_process dashboard "$bin/dashboard" "${dashboard_args[@]}"
   dashboard_pid="${pids[-1]}"

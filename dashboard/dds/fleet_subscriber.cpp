@@ -90,9 +90,10 @@ int matched_writers(dds_entity_t reader) {
 }
 }  // namespace
 
-bool FleetSubscriber::fleet_matched(int agents) const {
+bool FleetSubscriber::fleet_matched(int agents, int robots) const {
   // The coordinator writes task statuses too (cancels): agents + 1 writers.
-  return matched_writers(state_.reader.get()) >= agents &&
+  return static_cast<int>(announced_.size()) >= robots &&
+         matched_writers(state_.reader.get()) >= agents &&
          matched_writers(task_status_.reader.get()) >= agents + 1 &&
          matched_writers(mission_status_.reader.get()) >= 1;
 }
@@ -124,6 +125,7 @@ int FleetSubscriber::poll(std::chrono::duration<double> timeout, const Sink& sin
     if (!valid(m, topics::kAnnounce)) return;
     const Message message = to_raw(topics::kAnnounce, m, 0);  // before the first step
     watch_robot(m.robot_id);
+    announced_.insert(m.robot_id);
     deliver(message);
   });
   mission_status_.reader.take_each([&](const tcf_msg_MissionStatus& m) {

@@ -43,9 +43,12 @@ class FleetSubscriber {
   /// sim/truth writers matched (the sim is discovered: a recording then misses no step).
   int truth_writers() const;
   /// Whether the writers of `agents` agent processes (fleet/state, mission/task_status) and
-  /// the coordinator's (mission/status) are matched: a recording that starts the mission
-  /// only then loses none of their first samples (launch.sh's start gate).
-  bool fleet_matched(int agents) const;
+  /// the coordinator's (mission/status) are matched and `robots` robots' announcements have
+  /// been taken: a recording that starts the mission only then loses none of their first
+  /// samples (launch.sh's start gate). Matching alone is not enough for the latched
+  /// announcements: their historical samples come after the match, and on a loaded machine
+  /// once came more than the recorder's 200 steps later (filed with a later step).
+  bool fleet_matched(int agents, int robots) const;
 
   /// Also hands every valid sample over as CDR (recordings).
   void set_raw_sink(RawSink raw) { raw_ = std::move(raw); }
@@ -81,6 +84,7 @@ class FleetSubscriber {
   RawSink raw_;
   CameraSink camera_;
   std::map<int, std::unique_ptr<Stream<tcf_msg_CameraFrame>>> cameras_;
+  std::set<int> announced_;    // robots whose announcement was taken
   long long newest_step_ = 0;  // newest step of a sample taken (truth's, in a mission)
 };
 
