@@ -426,15 +426,23 @@ struct Lockstep::Impl {
     if (ended_before_start) reason = *ended_before_start;
     const bool logged_end = resume != nullptr && resume->finished;
     if (logged_end) reason = resume->end_reason;
+    // A resumed step's hold decision was made before its checkpoint: it is not made again.
+    bool hold_decided = resume != nullptr;
     while (!ended_before_start && !logged_end) {
       const long long k = world.step();
-      if (checkpointing.save) checkpointing.save(capture(false, ""));
-      if (hold_due(k)) {
+      if (!hold_decided && hold_due(k)) {
         if (auto ended = hold(k)) {
           reason = *ended;
           break;
         }
       }
+      hold_decided = false;
+      // After the hold decision, before the step's snapshot: whether step k held is in the
+      // checkpoint. Saved before the decision, a resumed sim decided again and held at k
+      // when the killed one had read the hold request only while gathering k (it would
+      // have held at k + 1); the coordinator ignores a hold of a step whose snapshot it
+      // already has, and the mission stalled (chaos: gen30, a request burst, a sim kill).
+      if (checkpointing.save) checkpointing.save(capture(false, ""));
       poll_hosts();
       const std::vector<bool> frames = hook ? hook(world) : std::vector<bool>();
       SnapshotContent step = snapshot(SnapshotKind::kStep);

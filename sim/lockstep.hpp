@@ -53,8 +53,9 @@ class StartTimeout : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Checkpoints (sim/sim_checkpoint.hpp): the lockstep hands its state to `save` at the
-/// start of every step and once more after the log's last line; `resume` is the state a
+/// Checkpoints (sim/sim_checkpoint.hpp): the lockstep hands its state to `save` at every
+/// step once its hold is decided (and held), before the step's snapshot, and once more
+/// after the log's last line; `resume` is the state a
 /// killed sim saved last (with the world already restored), from which run() goes on.
 struct Checkpointing {
   std::function<void(const LockstepState&)> save;  ///< empty: no checkpoints

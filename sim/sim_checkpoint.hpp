@@ -1,13 +1,13 @@
 #pragma once
 // The sim's checkpoint (<out>/sim_checkpoint.0 and .1, common/core/checkpoint_file.hpp):
-// written at the start of every step, it holds the world (poses, velocities, lost flags,
+// written at every step once its hold is decided, before its snapshot, it holds the world (poses, velocities, lost flags,
 // travelled distances, separation and obstacle-clearance records), the lockstep's state
 // (sim/lockstep_state.hpp) and how many bytes of trajectory.jsonl belong to the steps
 // before. The cameras' image-noise generators (some 7 kB of text each) change only with a
 // frame: they go to <out>/sim_cameras.0 and .1 only then, and the step's checkpoint names
 // the sequence number of theirs (the other slot keeps the one before, so a checkpoint cut
 // short falls back to a matching pair). `sim --resume` reads it back, truncates the
-// log there and goes on with the same step: the log comes out byte-identical to an
+// log there and goes on with the same step (its hold not decided again): the log comes out byte-identical to an
 // unkilled run's.
 #include <cstdint>
 #include <filesystem>
