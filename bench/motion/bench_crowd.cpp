@@ -22,17 +22,25 @@ int main(int argc, char** argv) {
   std::vector<int> threads{1, 2};
   std::vector<std::string> scenarios{"circle"};
   int steps_max = -1;
+  double skin_m = tcf::motion::CrowdParams{}.neighbor_skin_m;
   std::string out;
   app.add_option("--agents", agents, "agent counts (default 100 250 1000 5000)");
   app.add_option("--planners", planners, "orca and/or rvo (default orca)");
   app.add_option("--threads", threads, "thread counts (default 1 2)");
   app.add_option("--scenarios", scenarios, "circle, blocks, roadmap, ... (default circle)");
   app.add_option("--steps-max", steps_max, "cap on steps per run (default: the scenario's)");
+  app.add_option("--neighbor-skin-m", skin_m,
+                 "skin of the neighbour lists, >= 0.001 (0: k-d tree search every step; default "
+                 "the planner's)");
   app.add_option("--out", out, "write the results as a JSON array to this file");
   CLI11_PARSE(app, argc, argv);
 
   nlohmann::json all = nlohmann::json::array();
   try {
+    if (!(skin_m == 0.0 || skin_m >= 1e-3)) {
+      throw tcf::InputError("--neighbor-skin-m: must be 0 or >= 0.001 (got " +
+                            std::to_string(skin_m) + ")");
+    }
     for (const std::string& name : planners) {
       const auto planner = tcf::motion::planner_from_string(name);
       if (!planner) throw tcf::InputError("--planners: '" + name + "' is not rvo or orca");
@@ -43,10 +51,12 @@ int main(int argc, char** argv) {
             tcf::motion::CrowdRunOptions options;
             options.threads = t;
             options.steps_max = steps_max;
-            const auto r = tcf::motion::run_crowd(
-                tcf::motion::make_crowd_scenario(scenario, n, *planner), options);
+            auto s = tcf::motion::make_crowd_scenario(scenario, n, *planner);
+            s.crowd.neighbor_skin_m = skin_m;
+            const auto r = tcf::motion::run_crowd(s, options);
             nlohmann::json j = tcf::motion::to_json(r);
             j["hardware_threads"] = std::thread::hardware_concurrency();
+            j["neighbor_skin_m"] = skin_m;
             std::cout << j.dump() << std::endl;
             all.push_back(j);
           }

@@ -4,6 +4,7 @@ add_library(tcf_motion
   waypoint_follower.cpp
   global_route.cpp
   kd_tree.cpp
+  neighbor_lists.cpp
   linear_program.cpp
   obstacle_set.cpp
   orca_obstacle.cpp

@@ -27,6 +27,9 @@ CrowdPlanner::CrowdPlanner(const CrowdParams& params)
       scratch_(static_cast<std::size_t>(std::max(1, params.threads))),
       pool_(std::make_unique<WorkerPool>(std::max(1, params.threads))) {
   if (!(params.dt_s > 0.0)) throw std::invalid_argument("CrowdParams: dt_s must be > 0");
+  if (params.neighbor_skin_m != 0.0) {
+    lists_.emplace(params.neighbor_skin_m);  // throws for a skin below 1 mm
+  }
   bias_cos_ = std::cos(params.symmetry_bias_rad);
   bias_sin_ = std::sin(params.symmetry_bias_rad);
 }
@@ -122,14 +125,19 @@ bool CrowdPlanner::all_arrived() const {
   return std::all_of(arrived_.begin(), arrived_.end(), [](char a) { return a != 0; });
 }
 
-void CrowdPlanner::prepare() {
-  if (obstacles_.dirty()) obstacles_.process();
+void CrowdPlanner::update_tree() {
+  // computes_ was counted by prepare(): the same schedule as when prepare() did this.
   const int interval = std::max(1, params_crowd_.tree_rebuild_interval);
-  if (tree_.size() != pos_.size() || computes_ % interval == 0) {
+  if (tree_stale_ || tree_.size() != pos_.size() || (computes_ - 1) % interval == 0) {
     tree_.build(pos_);
   } else {
     tree_.refit(pos_);
   }
+  tree_stale_ = false;
+}
+
+void CrowdPlanner::prepare() {
+  if (obstacles_.dirty()) obstacles_.process();
   ++computes_;
   for (std::size_t i = 0; i < pos_.size(); ++i) {
     at_goal_[i] = has_goal_[i] && (goal_[i] - pos_[i]).squaredNorm() <=
@@ -153,6 +161,15 @@ void CrowdPlanner::prepare() {
 
 void CrowdPlanner::compute_velocities() {
   prepare();
+  if (lists_) {
+    compute_by_lists();
+  } else {
+    update_tree();
+    compute_by_leaves();
+  }
+}
+
+void CrowdPlanner::compute_by_leaves() {
   // Work items are k-d tree leaves: their agents are neighbours of each other, so they share
   // one search for the leaves they can see (KdTree::leaf_candidates).
   const std::vector<int>& order = tree_.order();
@@ -170,15 +187,36 @@ void CrowdPlanner::compute_velocities() {
           tree_.leaf_candidates(l, reach, s.leaves);
           tree_.gather(s.leaves, s.candidates);
           for (int k = first; k < last; ++k) {
-            compute_one(static_cast<std::size_t>(order[static_cast<std::size_t>(k)]), s, true);
+            compute_one(static_cast<std::size_t>(order[static_cast<std::size_t>(k)]), s,
+                        Search::kGathered);
           }
         }
       });
 }
 
+void CrowdPlanner::compute_by_lists() {
+  const int n = size();
+  if (lists_->stale(pos_)) {
+    // The tree is needed only here; its order does not matter to the lists' queries.
+    tree_.build(pos_);
+    lists_->begin_rebuild(pos_);
+    pool_->parallel_for(n, kChunk, [&](int begin, int end, int) {
+      for (int i = begin; i < end; ++i) {
+        lists_->rebuild(i, tree_, pos_, params_[static_cast<std::size_t>(i)].neighbor_dist_m);
+      }
+    });
+  }
+  tree_stale_ = true;  // positions move on; compute_velocity() rebuilds it first
+  pool_->parallel_for(n, kChunk, [&](int begin, int end, int thread) {
+    Scratch& s = scratch_[static_cast<std::size_t>(thread)];
+    for (int i = begin; i < end; ++i) compute_one(static_cast<std::size_t>(i), s, Search::kLists);
+  });
+}
+
 Eigen::Vector2d CrowdPlanner::compute_velocity(int id) {
   prepare();
-  compute_one(at(id), scratch_[0], false);
+  update_tree();
+  compute_one(at(id), scratch_[0], Search::kTree);
   return new_vel_[at(id)];
 }
 

@@ -15,6 +15,7 @@
 #include "common/motion/kinematics.hpp"
 #include "robot_agent/motion/kd_tree.hpp"
 #include "robot_agent/motion/linear_program.hpp"
+#include "robot_agent/motion/neighbor_lists.hpp"
 #include "robot_agent/motion/obstacle_set.hpp"
 #include "robot_agent/motion/rvo.hpp"
 
@@ -48,6 +49,9 @@ struct CrowdParams {
   RvoParams rvo;                       ///< sampling of the thesis RVO
   int tree_rebuild_interval = 4;       ///< rebuild the k-d tree every this many computes, refit its
                                        ///< boxes in between (results identical), >= 1
+  double neighbor_skin_m = 4.0;        ///< compute_velocities(): Verlet neighbour lists with this
+                                       ///< skin (neighbor_lists.hpp; results identical for any
+                                       ///< skin), >= 1e-3; 0: a k-d tree search every step
   double symmetry_bias_rad = 0.6;      ///< rotate the preferred velocity right (clockwise) by this
                                        ///< while on a collision course, [0, pi/4]; 0 disables
   double orca_buffer_ratio = 0.05;     ///< ORCA: soft half-planes use (r_i + r_j)(1 + this), >= 0
@@ -141,9 +145,12 @@ class CrowdPlanner {
     std::vector<RvoNeighbor> rvo;
     std::vector<ObstacleSet::Neighbor> obstacle_near;  ///< edges in range, nearest first
     std::vector<HalfPlane> obstacle_lines;             ///< for the RVO projection
-    std::vector<int> leaves;        ///< candidate k-d tree leaves of the current work item
-    KdTree::Candidates candidates;  ///< their points
+    std::vector<int> leaves;               ///< candidate k-d tree leaves of the current work item
+    KdTree::Candidates candidates;         ///< their points
+    std::vector<KdTree::Neighbor> sorted;  ///< a neighbour list by distance
   };
+  /// Where compute_one() finds an agent's neighbours.
+  enum class Search { kTree, kGathered, kLists };
   /// Inline: the steering calls position() and set_preferred_velocity() for every agent
   /// every step.
   std::size_t at(int id) const {
@@ -153,10 +160,15 @@ class CrowdPlanner {
   [[noreturn]] static void throw_no_agent(int id);
   /// R_i as the planners keep it clear (Body::radius).
   double planning_radius(const AgentParams& params) const;
+  /// The snapshot of every agent (Body, goal states) for phase 1.
   void prepare();
-  /// Phase 1 for agent i; with `gathered` its neighbours are searched among
-  /// s.candidates only, else in the whole tree.
-  void compute_one(std::size_t i, Scratch& s, bool gathered);
+  /// Rebuilds or refits the k-d tree on its schedule (compute_velocity's search).
+  void update_tree();
+  /// compute_velocities() by k-d tree leaves (neighbour_skin_m 0) or by neighbour lists.
+  void compute_by_leaves();
+  void compute_by_lists();
+  /// Phase 1 for agent i; kGathered searches its neighbours among s.candidates only.
+  void compute_one(std::size_t i, Scratch& s, Search search);
   Eigen::Vector2d preferred(std::size_t i) const;
   bool blocked(std::size_t i, const Scratch& s, int count) const;
   /// i is anchored on its goal and covers k's goal: k yields fully, i does not yield to k.
@@ -179,8 +191,10 @@ class CrowdPlanner {
   std::vector<double> yaw_;
   std::vector<char> has_goal_, at_goal_, settled_, blocked_, arrived_;
   double bias_cos_ = 1.0, bias_sin_ = 0.0;
-  long computes_ = 0;  ///< calls of prepare(), for the tree rebuild schedule
+  long computes_ = 0;       ///< calls of prepare(), for the tree rebuild schedule
+  bool tree_stale_ = true;  ///< not maintained since the last compute (the lists' step)
   KdTree tree_;
+  std::optional<NeighborLists> lists_;
   ObstacleSet obstacles_;
   std::vector<Body> body_;  ///< radius set by add_agent(), the rest by prepare()
   std::vector<Scratch> scratch_;

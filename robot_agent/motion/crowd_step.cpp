@@ -27,7 +27,7 @@ bool closing_within(const Eigen::Vector2d& rel, double dist_sq, const Eigen::Vec
 
 }  // namespace
 
-void CrowdPlanner::compute_one(std::size_t i, Scratch& s, bool gathered) {
+void CrowdPlanner::compute_one(std::size_t i, Scratch& s, Search search) {
   const AgentParams& a = params_[i];
   Eigen::Vector2d pref = preferred(i);
   if (!a.cooperative) {
@@ -37,10 +37,20 @@ void CrowdPlanner::compute_one(std::size_t i, Scratch& s, bool gathered) {
   }
   int count = 0;
   if (a.max_neighbors > 0) {
-    count = gathered ? tree_.nearest_among(s.candidates, pos_[i], static_cast<int>(i),
-                                           a.neighbor_dist_m, a.max_neighbors, s.neighbors.data())
-                     : tree_.nearest(pos_[i], static_cast<int>(i), a.neighbor_dist_m,
-                                     a.max_neighbors, s.neighbors.data());
+    const int self = static_cast<int>(i);
+    KdTree::Neighbor* out = s.neighbors.data();
+    switch (search) {
+      case Search::kLists:
+        count = lists_->nearest(self, pos_, a.neighbor_dist_m, a.max_neighbors, out, s.sorted);
+        break;
+      case Search::kGathered:
+        count = tree_.nearest_among(s.candidates, pos_[i], self, a.neighbor_dist_m, a.max_neighbors,
+                                    out);
+        break;
+      case Search::kTree:
+        count = tree_.nearest(pos_[i], self, a.neighbor_dist_m, a.max_neighbors, out);
+        break;
+    }
   }
   bool arrived = !has_goal_[i] || settled_[i];  // settled: at the goal, with hysteresis
   const bool is_blocked = !arrived && blocked(i, s, count);

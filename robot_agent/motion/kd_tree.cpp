@@ -14,10 +14,6 @@ double worst_of(const KdTree::Neighbor* out, int k, int& worst) {
   }
   return out[worst].dist_sq;
 }
-// The order of sort_neighbors: by distance, then index.
-bool precedes(const KdTree::Neighbor& a, const KdTree::Neighbor& b) {
-  return a.dist_sq < b.dist_sq || (a.dist_sq == b.dist_sq && a.index < b.index);
-}
 }  // namespace
 
 KdTree::Box KdTree::bounds(const int* begin, const int* end,

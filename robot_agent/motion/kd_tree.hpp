@@ -113,6 +113,11 @@ class KdTree {
   std::vector<double> xs_, ys_;
 };
 
+/// The order of query results: by squared distance, then index.
+inline bool precedes(const KdTree::Neighbor& a, const KdTree::Neighbor& b) {
+  return a.dist_sq < b.dist_sq || (a.dist_sq == b.dist_sq && a.index < b.index);
+}
+
 template <typename Visit>
 void KdTree::within(const Eigen::Vector2d& query, double radius_m, Visit&& visit) const {
   if (index_.empty()) return;

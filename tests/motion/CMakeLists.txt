@@ -15,6 +15,7 @@ add_executable(tcf_motion_tests
   global_route_test.cpp
   task_path_environment_test.cpp
   parked_robot_test.cpp
-  crowd_trajectory_pin_test.cpp)
+  crowd_trajectory_pin_test.cpp
+  neighbor_lists_test.cpp)
 target_link_libraries(tcf_motion_tests PRIVATE tcf_motion tcf_environment tcf_geometry tcf_scenario GTest::gtest_main)
 gtest_discover_tests(tcf_motion_tests PROPERTIES TIMEOUT 120 LABELS "motion;unit")
