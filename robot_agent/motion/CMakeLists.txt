@@ -19,3 +19,5 @@ target_include_directories(tcf_motion PUBLIC ${TCF_SOURCE_DIR})
 target_link_libraries(tcf_motion PUBLIC tcf_motion_model tcf_environment tcf_scenario tcf_geometry tcf_core Eigen3::Eigen
                                         Threads::Threads nlohmann_json::nlohmann_json)
 set_property(GLOBAL APPEND PROPERTY TCF_CLI_LIBS tcf_motion)
+# sqrt without the errno branch (the value is the same correctly rounded one).
+target_compile_options(tcf_motion PRIVATE -fno-math-errno)

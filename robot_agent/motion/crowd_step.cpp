@@ -130,7 +130,8 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
   const double inv_dt = 1.0 / dt;
   const double buffer = 1.0 + cp.orca_buffer_ratio;
   const double barrier_reach = 4.0 * dt * a.max_speed_mps;
-  const double skew = cp.priority_skew;
+  // The lower id's share offset first: indexed by (i > k), not branched on (data-dependent).
+  const double skew_by_order[2] = {-cp.priority_skew, cp.priority_skew};
   const double max_speed = a.max_speed_mps;
   const bool use_barrier = cp.step_barrier;
   const bool bias = cp.symmetry_bias_rad > 0.0 && pref_in.squaredNorm() > kTiny;
@@ -175,7 +176,8 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
     const bool cooperative = (other.flags & kCooperative) && !k_holds;
     // Right of way by id breaks symmetric standoffs: the lower id takes less of the
     // avoidance (the responsibilities of a pair still add up to 1).
-    const double responsibility = cooperative ? 0.5 + (i < k ? -skew : skew) : 1.0;
+    const double responsibility =
+        cooperative ? 0.5 + skew_by_order[static_cast<std::size_t>(i > k)] : 1.0;
     const double reach = r + barrier_reach;
     if (use_barrier && nbr.dist_sq < reach * reach &&
         step_barrier(rel, r, v_k, cooperative, 1.0 - responsibility, dt, max_speed, lines[hard])) {
