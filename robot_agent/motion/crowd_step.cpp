@@ -122,7 +122,11 @@ bool CrowdPlanner::on_collision_course(std::size_t i, const Eigen::Vector2d& pre
 Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in, Scratch& s,
                                    int count, Eigen::Vector2d* in_strip) const {
   const AgentParams& a = params_[i];
-  const Body& me = body_[i];
+  // Copies and raw pointers: Eigen stores the half-planes through may-alias vector types, so
+  // anything read through a member or reference would be reloaded after every store.
+  const Body me = body_[i];
+  const Body* const bodies = body_.data();
+  const KdTree::Neighbor* const neighbors = s.neighbors.data();
   // Locals, so that writing half-planes does not force the compiler to reload them.
   const CrowdParams& cp = params_crowd_;
   const double dt = cp.dt_s;
@@ -156,9 +160,9 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
   }
   bool conflict = false;
   for (int n = 0; n < count; ++n) {
-    const KdTree::Neighbor& nbr = s.neighbors[static_cast<std::size_t>(n)];
+    const KdTree::Neighbor nbr = neighbors[n];
     const auto k = static_cast<std::size_t>(nbr.index);
-    const Body& other = body_[k];
+    const Body other = bodies[k];
     const Eigen::Vector2d rel(other.x - me.x, other.y - me.y);
     const Eigen::Vector2d v_k(other.vx, other.vy);
     const double r = me.radius + other.radius;
