@@ -27,9 +27,10 @@ CrowdPlanner::CrowdPlanner(const CrowdParams& params)
       scratch_(static_cast<std::size_t>(std::max(1, params.threads))),
       pool_(std::make_unique<WorkerPool>(std::max(1, params.threads))) {
   if (!(params.dt_s > 0.0)) throw std::invalid_argument("CrowdParams: dt_s must be > 0");
-  if (params.neighbor_skin_m != 0.0) {
-    lists_.emplace(params.neighbor_skin_m);  // throws for a skin below 1 mm
+  if (!(params.neighbor_skin_m == 0.0 || params.neighbor_skin_m >= 1e-3)) {
+    throw std::invalid_argument("CrowdParams: neighbor_skin_m must be 0 or >= 0.001");
   }
+  if (params.neighbor_skin_m != 0.0) lists_.emplace(params.neighbor_skin_m);
   bias_cos_ = std::cos(params.symmetry_bias_rad);
   bias_sin_ = std::sin(params.symmetry_bias_rad);
 }

@@ -147,7 +147,8 @@ class CrowdPlanner {
     std::vector<HalfPlane> obstacle_lines;             ///< for the RVO projection
     std::vector<int> leaves;               ///< candidate k-d tree leaves of the current work item
     KdTree::Candidates candidates;         ///< their points
-    std::vector<KdTree::Neighbor> sorted;  ///< a neighbour list by distance
+    std::vector<KdTree::Neighbor> sorted;  ///< a neighbour list by distance (grows to the
+                                           ///< longest list once, then is reused)
   };
   /// Where compute_one() finds an agent's neighbours.
   enum class Search { kTree, kGathered, kLists };

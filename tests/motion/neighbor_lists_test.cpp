@@ -96,6 +96,11 @@ TEST(NeighborLists, StaleExactlyWhenAPointMovedMoreThanHalfTheSkin) {
   EXPECT_TRUE(lists.stale(pts));
   EXPECT_THROW(NeighborLists(0.0), std::invalid_argument);
   EXPECT_THROW(NeighborLists(1e-4), std::invalid_argument);
+  CrowdParams params;
+  params.neighbor_skin_m = -1.0;
+  EXPECT_THROW(CrowdPlanner{params}, std::invalid_argument);
+  params.neighbor_skin_m = 0.0;  // the k-d tree search
+  EXPECT_NO_THROW(CrowdPlanner{params});
 }
 
 // FNV-1a over the bit pattern of every position of every step.
