@@ -27,7 +27,7 @@ bool closing_within(const Eigen::Vector2d& rel, double dist_sq, const Eigen::Vec
 
 }  // namespace
 
-void CrowdPlanner::compute_one(std::size_t i, Scratch& s, bool gathered) {
+void CrowdPlanner::compute_one(std::size_t i, Scratch& s, Search search) {
   const AgentParams& a = params_[i];
   Eigen::Vector2d pref = preferred(i);
   if (!a.cooperative) {
@@ -37,10 +37,20 @@ void CrowdPlanner::compute_one(std::size_t i, Scratch& s, bool gathered) {
   }
   int count = 0;
   if (a.max_neighbors > 0) {
-    count = gathered ? tree_.nearest_among(s.candidates, pos_[i], static_cast<int>(i),
-                                           a.neighbor_dist_m, a.max_neighbors, s.neighbors.data())
-                     : tree_.nearest(pos_[i], static_cast<int>(i), a.neighbor_dist_m,
-                                     a.max_neighbors, s.neighbors.data());
+    const int self = static_cast<int>(i);
+    KdTree::Neighbor* out = s.neighbors.data();
+    switch (search) {
+      case Search::kLists:
+        count = lists_->nearest(self, pos_, a.neighbor_dist_m, a.max_neighbors, out, s.sorted);
+        break;
+      case Search::kGathered:
+        count = tree_.nearest_among(s.candidates, pos_[i], self, a.neighbor_dist_m, a.max_neighbors,
+                                    out);
+        break;
+      case Search::kTree:
+        count = tree_.nearest(pos_[i], self, a.neighbor_dist_m, a.max_neighbors, out);
+        break;
+    }
   }
   bool arrived = !has_goal_[i] || settled_[i];  // settled: at the goal, with hysteresis
   const bool is_blocked = !arrived && blocked(i, s, count);
@@ -112,7 +122,11 @@ bool CrowdPlanner::on_collision_course(std::size_t i, const Eigen::Vector2d& pre
 Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in, Scratch& s,
                                    int count, Eigen::Vector2d* in_strip) const {
   const AgentParams& a = params_[i];
-  const Body& me = body_[i];
+  // Copies and raw pointers: Eigen stores the half-planes through may-alias vector types, so
+  // anything read through a member or reference would be reloaded after every store.
+  const Body me = body_[i];
+  const Body* const bodies = body_.data();
+  const KdTree::Neighbor* const neighbors = s.neighbors.data();
   // Locals, so that writing half-planes does not force the compiler to reload them.
   const CrowdParams& cp = params_crowd_;
   const double dt = cp.dt_s;
@@ -120,7 +134,8 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
   const double inv_dt = 1.0 / dt;
   const double buffer = 1.0 + cp.orca_buffer_ratio;
   const double barrier_reach = 4.0 * dt * a.max_speed_mps;
-  const double skew = cp.priority_skew;
+  // The lower id's share offset first: indexed by (i > k), not branched on (data-dependent).
+  const double skew_by_order[2] = {-cp.priority_skew, cp.priority_skew};
   const double max_speed = a.max_speed_mps;
   const bool use_barrier = cp.step_barrier;
   const bool bias = cp.symmetry_bias_rad > 0.0 && pref_in.squaredNorm() > kTiny;
@@ -145,9 +160,9 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
   }
   bool conflict = false;
   for (int n = 0; n < count; ++n) {
-    const KdTree::Neighbor& nbr = s.neighbors[static_cast<std::size_t>(n)];
+    const KdTree::Neighbor nbr = neighbors[n];
     const auto k = static_cast<std::size_t>(nbr.index);
-    const Body& other = body_[k];
+    const Body other = bodies[k];
     const Eigen::Vector2d rel(other.x - me.x, other.y - me.y);
     const Eigen::Vector2d v_k(other.vx, other.vy);
     const double r = me.radius + other.radius;
@@ -165,7 +180,8 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
     const bool cooperative = (other.flags & kCooperative) && !k_holds;
     // Right of way by id breaks symmetric standoffs: the lower id takes less of the
     // avoidance (the responsibilities of a pair still add up to 1).
-    const double responsibility = cooperative ? 0.5 + (i < k ? -skew : skew) : 1.0;
+    const double responsibility =
+        cooperative ? 0.5 + skew_by_order[static_cast<std::size_t>(i > k)] : 1.0;
     const double reach = r + barrier_reach;
     if (use_barrier && nbr.dist_sq < reach * reach &&
         step_barrier(rel, r, v_k, cooperative, 1.0 - responsibility, dt, max_speed, lines[hard])) {
