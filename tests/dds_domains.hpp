@@ -28,6 +28,7 @@
   X(kDdsLatched, 140)                                            \
   X(kDdsKeepLast, 141)                                           \
   X(kDdsWaitTimeout, 142)                                        \
+  X(kDdsTaskStatusHistory, 100)                                  \
   X(kDdsArrivalGate, 143)                                        \
   /* tests/security: secure_remote_checks_test */                \
   X(kSecureRemotePlain, 150)                                     \

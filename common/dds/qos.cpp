@@ -47,6 +47,10 @@ Qos latched_keep_all() {
   return reliable_keep_last(kLatchedHistoryDepth, DDS_DURABILITY_TRANSIENT_LOCAL);
 }
 
+Qos task_status() {
+  return reliable_keep_last(kTaskStatusHistoryDepth, DDS_DURABILITY_TRANSIENT_LOCAL);
+}
+
 Qos state(double lease_s) {
   Qos qos = reliable_keep_last(1, DDS_DURABILITY_VOLATILE);
   dds_qset_liveliness(qos.get(), DDS_LIVELINESS_AUTOMATIC,

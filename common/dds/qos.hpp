@@ -45,8 +45,22 @@ inline constexpr int kLatchedHistoryDepth = 100000;
 
 /// A stream of which no sample may be lost, also for late joiners: reliable,
 /// transient-local, the whole history (keep last kLatchedHistoryDepth, so a writer never
-/// blocks on a dead reader). poi/detections, mission/task_request.
+/// blocks on a dead reader). poi/detections, POI estimates: topics with few instances.
+/// Not for topics keyed by task or request: Cyclone's writer history gives each new
+/// instance an index of `depth` slots, allocated and cleared on its first write (800 kB,
+/// 1-5 ms on a loaded machine, per new key).
 Qos latched_keep_all();
+
+/// Statuses per task a mission/task_status writer keeps: more than the deepest reader of the
+/// topic holds (the recording dashboard: 64 per task). A reader that matches late gets the
+/// newest status of each task, as from latched_keep_all() (Cyclone's durability service
+/// keeps 1 per key by default, whatever the history depth); a new task costs a 2 kB index
+/// instead of 800 kB (docs/benchmarks/requests.md).
+inline constexpr int kTaskStatusHistoryDepth = 256;
+
+/// mission/task_status (keyed by task; the agents' statuses, the coordinator's cancels):
+/// reliable, transient-local, keep last kTaskStatusHistoryDepth.
+Qos task_status();
 
 /// Periodic state: reliable, volatile, keep last 1, automatic liveliness with a lease of
 /// `lease_s` seconds so readers notice a robot that went silent. fleet/state.

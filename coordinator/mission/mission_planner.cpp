@@ -73,7 +73,7 @@ MissionPlanner::MissionPlanner(const dds::Participant& participant, const Scenar
       status_writer_(participant, status_topic_, dds::qos::latched()),
       task_status_topic_(participant, topics::kTaskStatus),
       // Every cancel kept for a late reader (a recording), as the agents' statuses.
-      task_status_writer_(participant, task_status_topic_, dds::qos::latched_keep_all()) {
+      task_status_writer_(participant, task_status_topic_, dds::qos::task_status()) {
   sequence_topics_.reserve(scenario.robots.size());
   sequence_writers_.reserve(scenario.robots.size());
   for (const Robot& robot : scenario.robots) {

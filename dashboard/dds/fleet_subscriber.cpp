@@ -27,6 +27,8 @@ constexpr int kStateHistory = 256;   ///< robot states per robot between two pol
 /// the updates of one key between two polls (a task's travelling, active, done within a few
 /// steps at thousands of steps per second): identical missions give identical files.
 constexpr int kLatchedHistory = 64;
+// The statuses writers keep per task, not lost before this reader takes them (qos.hpp).
+static_assert(kLatchedHistory <= dds::qos::kTaskStatusHistoryDepth);
 
 /// False (with one logged line) when `m` is malformed: the sample is then dropped, so that
 /// no NaN, unknown enum value or negative robot id reaches the views or a topic name.

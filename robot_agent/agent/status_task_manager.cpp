@@ -25,9 +25,9 @@ StatusTaskManager::StatusTaskManager(const dds::Participant& participant, int ro
       home_m_(home_m),
       tasks_(tasks),
       topic_(participant, topics::kTaskStatus),
-      // Every state kept for a reader that matches late (the recording dashboard gets the
-      // same statuses in every run), not only the newest; readers still keep their own depth.
-      writer_(participant, topic_, dds::qos::latched_keep_all()),
+      // Not latched_keep_all(): each task is a new key, and a plan that adds tasks is
+      // published here on the lockstep's path (qos.hpp).
+      writer_(participant, topic_, dds::qos::task_status()),
       planner_(planner) {}
 
 void StatusTaskManager::plan_route(const Observation& observation, const motion::Waypoint& goal) {

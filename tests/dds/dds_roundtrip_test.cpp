@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "common/dds/participant.hpp"
@@ -88,6 +90,59 @@ TEST(DdsRoundTrip, KeepLastOnePerKeyDeliversNewestOnly) {
   reader.take_each([&](const tcf_msg_TaskStatus& s) { states.push_back(s.state); });
   ASSERT_EQ(states.size(), 1u);
   EXPECT_EQ(states[0], tcf_msg_TASK_DONE);
+}
+
+// Statuses of a task, as task_status() and the latched_keep_all() it replaced deliver them: a
+// reader matched before the writes gets every one in order; one that matches late gets the
+// newest of each task only (Cyclone's durability service keeps 1 per key by default, whatever
+// the writer's history depth).
+std::map<int, std::vector<int>> plans_taken(Reader<tcf_msg_TaskStatus>& reader, WaitSet& waitset,
+                                            std::size_t per_task) {
+  std::map<int, std::vector<int>> plans;  // task -> plan ids, in arrival order
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while ((plans[4].size() < per_task || plans[5].size() < per_task) &&
+         std::chrono::steady_clock::now() < deadline) {
+    waitset.wait(std::chrono::milliseconds(100));
+    reader.take_each([&](const tcf_msg_TaskStatus& s) { plans[s.task_id].push_back(s.plan_id); });
+  }
+  waitset.wait(std::chrono::milliseconds(200));  // nothing more may come
+  reader.take_each([&](const tcf_msg_TaskStatus& s) { plans[s.task_id].push_back(s.plan_id); });
+  return plans;
+}
+
+TEST(DdsRoundTrip, TaskStatusDeliversLikeTheKeepAllPresetItReplaced) {
+  const DdsOptions options = options_for(tcf::test::domain::kDdsTaskStatusHistory);
+  constexpr int kWritten = 300;  // more than kTaskStatusHistoryDepth
+  static_assert(kWritten > qos::kTaskStatusHistoryDepth);
+  int round = 0;
+  for (const Qos& preset : {qos::task_status(), qos::latched_keep_all()}) {
+    Participant participant(options, "test_task_status");
+    Topic<tcf_msg_TaskStatus> topic(participant, "mission/task_status_" + std::to_string(round++));
+    Qos deep = qos::task_status();
+    dds_qset_history(deep.get(), DDS_HISTORY_KEEP_LAST, 2 * kWritten);
+    Reader<tcf_msg_TaskStatus> live(participant, topic, deep);
+    WaitSet live_wait(participant);
+    live_wait.attach(live.data_available());
+    Writer<tcf_msg_TaskStatus> writer(participant, topic, preset);
+    for (int plan = 1; plan <= kWritten; ++plan) {
+      for (int task = 4; task <= 5; ++task) {
+        tcf_msg_TaskStatus status{};
+        status.task_id = task;
+        status.plan_id = plan;
+        writer.write(status);
+      }
+    }
+    const auto got = plans_taken(live, live_wait, kWritten);
+    for (const int task : {4, 5}) {
+      ASSERT_EQ(got.at(task).size(), static_cast<std::size_t>(kWritten)) << "task " << task;
+      for (int i = 0; i < kWritten; ++i) EXPECT_EQ(got.at(task)[i], i + 1);
+    }
+    Reader<tcf_msg_TaskStatus> late(participant, topic, deep);
+    WaitSet late_wait(participant);
+    late_wait.attach(late.data_available());
+    const auto newest = plans_taken(late, late_wait, 1);
+    for (const int task : {4, 5}) EXPECT_EQ(newest.at(task), std::vector<int>{kWritten});
+  }
 }
 
 TEST(DdsRoundTrip, WaitTimesOutWithoutData) {
