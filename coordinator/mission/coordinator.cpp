@@ -97,7 +97,12 @@ struct Coordinator::Impl {
 
   // Run-time requests: checked at once; a bad one is answered now and changes nothing, a
   // good one waits for the hold the sim makes at its next step.
-  // A burst costs one hold request and one journal write, whatever its size.
+  // A burst costs one hold request, whatever its size, and a journal write only when it
+  // rejected one (the rejection is journaled before it is sent, so a restarted coordinator
+  // gives a repeated id the same answer). Queued requests are not journaled: a restarted
+  // coordinator takes them again from the latched topic, and the hold counter is journaled
+  // at the hold; if the journal's counter is older, the sim sees it change and holds once
+  // more for nothing.
   void take_requests() {
     std::vector<TaskRequestReplyOut> replies;
     bool queued = false;
@@ -124,7 +129,7 @@ struct Coordinator::Impl {
       channels.request_hold(planner.plan_id());
       hold_requested_at = monitor.truth() ? monitor.truth()->step : 0;
     }
-    if (queued || rejected) save_journal();
+    if (rejected) save_journal();
     for (const TaskRequestReplyOut& reply : replies) channels.reply(reply);
     // A request sample can be overtaken by a release the sim had not read yet (it keeps the
     // newest control sample only): ask again when no hold came within a few steps.
@@ -161,6 +166,9 @@ struct Coordinator::Impl {
   }
 
   void answer_hold(const TruthView& truth) {
+    // Requests delivered while the sim came to this hold are answered by it too: one re-plan
+    // for all of them, instead of a hold of their own at the next step.
+    take_requests();
     std::vector<perception::PoiEstimate> fused;
     if (mission().poi_tasks) {
       wait_for_estimates(truth);
