@@ -155,11 +155,11 @@ int run(const Flags& flags) {
         if (mcap) mcap->sample(topic, type, std::move(cdr), step, m);
       });
       if (flags.record_camera_hz > 0.0) {
-        fleet->set_camera_sink(
-            [&](int robot, long long step, int width, int height, const std::uint8_t* pixels) {
-              if (fox_views) fox_views->camera(robot, step, width, height, pixels);
-              if (mcap) mcap->camera(robot, step, width, height, pixels);
-            });
+        fleet->set_camera_sink([&](int robot, long long step, int width, int height,
+                                   std::shared_ptr<const std::uint8_t> pixels) {
+          if (fox_views) fox_views->camera(robot, step, width, height, pixels.get());
+          if (mcap) mcap->camera(robot, step, width, height, std::move(pixels));
+        });
       }
     }
     if (scenario) {

@@ -1,12 +1,16 @@
 #include "dashboard/dds/fleet_subscriber.hpp"
 
+#include <dds/ddsi/ddsi_serdata.h>
+
 #include <algorithm>
+#include <array>
 #include <string_view>
 
 #include "common/dds/log.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/sample_check.hpp"
 #include "common/dds/topic_names.hpp"
+#include "dashboard/dds/camera_cdr.hpp"
 #include "dashboard/dds/cdr.hpp"
 #include "dashboard/dds/convert.hpp"
 
@@ -23,6 +27,10 @@ dds::Qos with_history(dds::Qos qos, int depth) {
 
 constexpr int kTruthHistory = 4096;  ///< snapshots buffered between two polls
 constexpr int kStateHistory = 256;   ///< robot states per robot between two polls
+/// Camera frames per UAV between two polls: the writer keeps one, but a frame the
+/// recorder does not take before the next one arrives must not be overwritten (the same
+/// frames in every run), also when the encoder holds the poll up for a moment.
+constexpr int kCameraHistory = 8;
 /// Latched topics keep one sample per key for a late joiner, but a recording must not lose
 /// the updates of one key between two polls (a task's travelling, active, done within a few
 /// steps at thousands of steps per second): identical missions give identical files.
@@ -107,7 +115,8 @@ void FleetSubscriber::watch_robot(int robot_id) {
   sequences_[robot_id] = std::move(stream);
   if (camera_) {
     auto camera = std::make_unique<Stream<tcf_msg_CameraFrame>>(
-        participant_, topics::camera_image(robot_id), dds::qos::lockstep());
+        participant_, topics::camera_image(robot_id),
+        with_history(dds::qos::lockstep(), kCameraHistory));
     waitset_.attach(camera->reader.data_available());
     cameras_[robot_id] = std::move(camera);
   }
@@ -174,18 +183,41 @@ int FleetSubscriber::poll(std::chrono::duration<double> timeout, const Sink& sin
     if (!valid(m, topics::kPoiEstimates)) return;
     deliver(to_raw(topics::kPoiEstimates, m, m.step));
   });
-  for (auto& [id, stream] : cameras_) {
-    stream->reader.take_each([&](const tcf_msg_CameraFrame& f) {
-      const bool mono8 = f.encoding != nullptr && std::string_view(f.encoding) == "mono8";
-      if (!mono8 || f.width <= 0 || f.height <= 0 ||
-          f.pixels._length != static_cast<std::uint32_t>(f.width) * f.height) {
-        log::error("dashboard rejected {}: not a mono8 frame", stream->reader.topic_name());
-        return;
-      }
-      camera_(f.robot_id, f.step, f.width, f.height, f.pixels._buffer);
-    });
-  }
+  for (auto& [id, stream] : cameras_) take_frames(stream->reader);
   return delivered;
+}
+
+void FleetSubscriber::take_frames(const dds::Reader<tcf_msg_CameraFrame>& reader) {
+  constexpr std::uint32_t kBatch = 8;
+  for (;;) {
+    std::array<ddsi_serdata*, kBatch> data{};
+    std::array<dds_sample_info_t, kBatch> infos{};
+    const dds_return_t n = dds_takecdr(reader.get(), data.data(), kBatch, infos.data(), 0);
+    if (n < 0) {
+      log::error("dashboard: dds_takecdr {}: {}", reader.topic_name(), dds_strretcode(n));
+      return;
+    }
+    for (dds_return_t i = 0; i < n; ++i) {
+      // Each serdata is ours to release; the frame's pixels keep their own reference.
+      const std::shared_ptr<ddsi_serdata> held(data[i],
+                                               [](ddsi_serdata* d) { ddsi_serdata_unref(d); });
+      if (!infos[i].valid_data) continue;
+      const std::uint32_t size = ddsi_serdata_size(held.get());
+      ddsrt_iovec_t ref{};
+      ddsi_serdata* mapped = ddsi_serdata_to_ser_ref(held.get(), 0, size, &ref);
+      const std::shared_ptr<const void> bytes(
+          ref.iov_base, [mapped, ref](const void*) { ddsi_serdata_to_ser_unref(mapped, &ref); });
+      const std::string_view cdr(static_cast<const char*>(ref.iov_base), ref.iov_len);
+      auto frame = camera_frame_in_place(cdr, bytes);
+      if (!frame) frame = camera_frame_decoded(cdr);
+      if (!frame || !is_mono8_frame(*frame)) {
+        log::error("dashboard rejected {}: not a mono8 frame", reader.topic_name());
+        continue;
+      }
+      camera_(frame->robot_id, frame->step, frame->width, frame->height, std::move(frame->pixels));
+    }
+    if (n < static_cast<dds_return_t>(kBatch)) return;
+  }
 }
 
 }  // namespace tcf::dash

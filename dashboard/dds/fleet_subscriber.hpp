@@ -24,8 +24,10 @@ namespace tcf::dash {
 class FleetSubscriber {
  public:
   using Sink = std::function<void(const Message&)>;
-  /// (robot id, step, width, height, mono8 pixels row-major).
-  using CameraSink = std::function<void(int, long long, int, int, const std::uint8_t*)>;
+  /// (robot id, step, width, height, mono8 pixels row-major): the pixels stay in the received
+  /// sample's serialised data, alive while someone holds the pointer (no copy of the frame).
+  using CameraSink =
+      std::function<void(int, long long, int, int, std::shared_ptr<const std::uint8_t>)>;
   /// (topic, IDL type name, CDR bytes, sim step, the message it converts to).
   using RawSink =
       std::function<void(const std::string&, const char*, std::string, long long, const Message&)>;
@@ -57,6 +59,8 @@ class FleetSubscriber {
   void set_camera_sink(CameraSink camera) { camera_ = std::move(camera); }
 
  private:
+  /// Takes every frame of a camera reader as serialised CDR and hands the valid ones over.
+  void take_frames(const dds::Reader<tcf_msg_CameraFrame>& reader);
   /// Converts the sample, hands it to the raw sink, returns the message.
   template <class T>
   Message to_raw(const std::string& topic, const T& sample, long long step);

@@ -1,5 +1,7 @@
 #include "dashboard/record/foxglove_json.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace tcf::dash::fox {
@@ -135,6 +137,62 @@ json frame_transform(std::uint64_t ns, const std::string& parent, const std::str
           {"child_frame_id", child},
           {"translation", vector3(x, y, z)},
           {"rotation", yaw_quaternion(yaw_rad)}};
+}
+
+namespace {
+
+/// A double as nlohmann's serializer writes it (its own shortest round-trip Grisu2
+/// formatting: "0.0", "1.5", "1e-05"; null when not finite).
+void append_number(std::string& out, double value) {
+  if (!std::isfinite(value)) {
+    out += "null";
+    return;
+  }
+  std::array<char, 64> buffer{};
+  char* end = nlohmann::detail::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  out.append(buffer.data(), static_cast<std::size_t>(end - buffer.data()));
+}
+
+/// A JSON string; names with characters to escape go through nlohmann.
+void append_string(std::string& out, std::string_view s) {
+  const bool plain = std::all_of(s.begin(), s.end(), [](char c) {
+    return c != '"' && c != '\\' && static_cast<unsigned char>(c) >= 0x20;
+  });
+  if (plain) {
+    out += '"';
+    out += s;
+    out += '"';
+  } else {
+    out += json(std::string(s)).dump();
+  }
+}
+
+}  // namespace
+
+std::string frame_transform_text(std::uint64_t ns, std::string_view parent, std::string_view child,
+                                 double x, double y, double z, double yaw_rad) {
+  std::string out;
+  out.reserve(224);
+  out += "{\"child_frame_id\":";
+  append_string(out, child);
+  out += ",\"parent_frame_id\":";
+  append_string(out, parent);
+  out += ",\"rotation\":{\"w\":";
+  append_number(out, std::cos(yaw_rad / 2));
+  out += ",\"x\":0.0,\"y\":0.0,\"z\":";
+  append_number(out, std::sin(yaw_rad / 2));
+  out += "},\"timestamp\":{\"nsec\":";
+  out += std::to_string(ns % 1000000000u);
+  out += ",\"sec\":";
+  out += std::to_string(ns / 1000000000u);
+  out += "},\"translation\":{\"x\":";
+  append_number(out, x);
+  out += ",\"y\":";
+  append_number(out, y);
+  out += ",\"z\":";
+  append_number(out, z);
+  out += "}}";
+  return out;
 }
 
 json log(std::uint64_t ns, LogLevel level, const std::string& message, const std::string& name) {

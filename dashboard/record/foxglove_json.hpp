@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 namespace tcf::dash::fox {
 
@@ -25,6 +26,12 @@ nlohmann::json color(double r, double g, double b, double a = 1.0);
 nlohmann::json frame_transform(std::uint64_t ns, const std::string& parent,
                                const std::string& child, double x, double y, double z,
                                double yaw_rad);
+/// frame_transform(...).dump() written directly, the same bytes (keys sorted, numbers as
+/// nlohmann writes them): the recorder writes one per robot and step, and building the json
+/// tree cost most of the time of 1000 robots' transforms. Frame ids are plain names (r<id>,
+/// world: nothing to escape).
+std::string frame_transform_text(std::uint64_t ns, std::string_view parent, std::string_view child,
+                                 double x, double y, double z, double yaw_rad);
 
 /// foxglove.Log levels.
 enum class LogLevel { kDebug = 1, kInfo = 2, kWarning = 3, kError = 4, kFatal = 5 };

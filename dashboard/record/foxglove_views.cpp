@@ -66,11 +66,11 @@ void FoxgloveViews::view(const DashboardState& state, const Message& message,
     const bool new_step = truth->step > tf_step_;
     tf_step_ = std::max(tf_step_, truth->step);
     newest_step_ = std::max(newest_step_, truth->step);
-    for (const RobotTruthMsg& r : new_step ? truth->robots : std::vector<RobotTruthMsg>{}) {
-      const auto tf =
-          fox::frame_transform(ns(truth->step), "world", "r" + std::to_string(r.robot_id), r.pose.x,
-                               r.pose.y, r.pose.z, r.pose.yaw_rad);
-      emit(spec(kTf), truth->step, tf.dump());
+    for (const RobotTruthMsg& r : truth->robots) {
+      if (!new_step) break;
+      emit(spec(kTf), truth->step,
+           fox::frame_transform_text(ns(truth->step), "world", "r" + std::to_string(r.robot_id),
+                                     r.pose.x, r.pose.y, r.pose.z, r.pose.yaw_rad));
     }
     // The entities of the scene that changed, if any.
     if (auto scene = scene_.update(state, truth->step, ns(truth->step))) {

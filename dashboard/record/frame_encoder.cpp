@@ -36,7 +36,7 @@ std::vector<FrameEncoder::Encoded> FrameEncoder::take(long long before_step) {
 
 void FrameEncoder::run() {
   while (true) {
-    Frame frame;
+    Frame frame{};
     {
       std::unique_lock lock(mutex_);
       changed_.wait(lock, [&] { return stop_ || !queue_.empty(); });
@@ -47,9 +47,9 @@ void FrameEncoder::run() {
     changed_.notify_all();  // room in the queue
     const std::string id = "r" + std::to_string(frame.robot_id);
     Encoded encoded{frame.step, frame.robot_id,
-                    compressed_image_cdr(frame.stamp_ns, id, "jpeg",
-                                         encode_jpeg_gray(frame.pixels.data(), frame.width,
-                                                          frame.height, quality_))};
+                    compressed_image_cdr(
+                        frame.stamp_ns, id, "jpeg",
+                        encode_jpeg_gray(frame.pixels.get(), frame.width, frame.height, quality_))};
     {
       std::lock_guard lock(mutex_);
       done_.emplace(frame.step, std::move(encoded));

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <string>
@@ -22,7 +23,9 @@ class FrameEncoder {
     long long step;
     std::uint64_t stamp_ns;
     int robot_id, width, height;
-    std::vector<std::uint8_t> pixels;  ///< mono8, row-major
+    /// mono8, row-major, width x height bytes; shared, not copied (a received frame's own
+    /// memory, released once encoded).
+    std::shared_ptr<const std::uint8_t> pixels;
   };
   struct Encoded {
     long long step;

@@ -60,15 +60,14 @@ void MissionRecorder::sample(const std::string& topic, const std::string& type, 
 }
 
 void MissionRecorder::camera(int robot_id, long long step, int width, int height,
-                             const std::uint8_t* pixels) {
+                             std::shared_ptr<const std::uint8_t> pixels) {
   if (closed_ || options_.camera_hz <= 0.0 || dt_s_ <= 0.0) return;
   const long long period_steps = std::max(1LL, std::llround(1.0 / (options_.camera_hz * dt_s_)));
   const auto last = camera_step_.find(robot_id);
   if (last != camera_step_.end() && step < last->second + period_steps) return;
   camera_step_[robot_id] = step;
   const auto ns = static_cast<std::uint64_t>(std::llround(static_cast<double>(step) * dt_s_ * 1e9));
-  const std::size_t size = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-  encoder_.submit({unwritten(step), ns, robot_id, width, height, {pixels, pixels + size}});
+  encoder_.submit({unwritten(step), ns, robot_id, width, height, std::move(pixels)});
 }
 
 std::uint16_t MissionRecorder::channel(const ChannelSpec& spec) {

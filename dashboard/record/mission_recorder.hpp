@@ -11,6 +11,7 @@
 // replay (dashboard --replay) rebuilds the same state in the same order.
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -44,7 +45,9 @@ class MissionRecorder {
   /// A UAV camera frame (mono8, row-major) of sim step `step`: kept at most `camera_hz`
   /// per second of sim time (by step, so the same frames in every run), as JPEG encoded on
   /// a worker thread (frame_encoder.hpp).
-  void camera(int robot_id, long long step, int width, int height, const std::uint8_t* pixels);
+  /// The pixels are held, not copied, until encoded.
+  void camera(int robot_id, long long step, int width, int height,
+              std::shared_ptr<const std::uint8_t> pixels);
 
   /// Writes what is held back and closes the file. Idempotent.
   void close();

@@ -3,7 +3,8 @@
 # schemas, the camera frames' CDR and JPEG, and the Foxglove WebSocket protocol's frames.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
-add_executable(record_tests camera_image_test.cpp mcap_reader_test.cpp mcap_writer_test.cpp
+add_executable(record_tests camera_image_test.cpp foxglove_json_test.cpp mcap_reader_test.cpp
+                            mcap_writer_test.cpp
                             ros2idl_test.cpp scene_view_test.cpp
                             ws_protocol_test.cpp)
 target_include_directories(record_tests PRIVATE ${TCF_SOURCE_DIR})
