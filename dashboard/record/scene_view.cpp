@@ -201,17 +201,33 @@ json map_entity(const std::vector<CellBox>& cells, std::uint64_t ns) {
   return e;
 }
 
-std::string robot_key(const RobotEntry& r) {
-  return r.type + (r.lost ? "/lost/" : "/") + std::to_string(r.body_radius_m);
+/// An entity's JSON text without its closing timestamp and triangles: "{...,"texts":[...]".
+/// Keys are sorted, and "timestamp" and "triangles" (always empty) are the last two.
+std::string entity_head(json entity) {
+  entity.erase("timestamp");
+  entity.erase("triangles");
+  std::string text = entity.dump();
+  text.pop_back();  // the closing brace
+  return text;
+}
+
+/// The rest of an entity's text after its head, at time `ns` (as the json dump writes it).
+void append_entity_tail(std::string& out, std::uint64_t ns) {
+  out += ",\"timestamp\":{\"nsec\":";
+  out += std::to_string(ns % 1000000000u);
+  out += ",\"sec\":";
+  out += std::to_string(ns / 1000000000u);
+  out += "},\"triangles\":[]}";
 }
 
 }  // namespace
 
-void SceneTracker::consider(const std::string& id, json entity) {
+void SceneTracker::consider(const std::string& id, const json& entity) {
+  std::string head = entity_head(entity);
   auto& shown = shown_[id];
-  if (shown != entity) {
-    shown = entity;
-    changed_[id] = std::move(entity);
+  if (shown != head) {
+    shown = std::move(head);
+    changed_[id] = &shown;
   }
 }
 
@@ -242,10 +258,10 @@ std::optional<std::string> SceneTracker::update(const DashboardState& state, lon
   for (const int id : robots) {
     const auto r = state.robots().find(id);
     if (r == state.robots().end()) continue;
-    std::string key = robot_key(r->second);
-    auto& known = robot_keys_[id];
-    if (known != key) {
-      known = std::move(key);
+    RobotLook look{r->second.type, r->second.lost, r->second.body_radius_m};
+    auto& known = robot_looks_[id];
+    if (known != look) {
+      known = std::move(look);
       consider("robot/" + std::to_string(id), robot_entity(r->second, 0));
     }
     if (structure) consider("route/" + std::to_string(id), route_entity(state, r->second, 0));
@@ -266,12 +282,22 @@ std::optional<std::string> SceneTracker::update(const DashboardState& state, lon
   if (changed_.empty()) return std::nullopt;
   const bool full = last_full_step_ < 0 || step - last_full_step_ >= full_every_;
   if (full) last_full_step_ = step;
-  json entities = json::array();
-  for (const auto& [id, e] : full ? shown_ : changed_) {
-    entities.push_back(e);
-    entities.back()["timestamp"] = fox::time(ns);
+  // What json{{"deletions", []}, {"entities", [...]}}.dump() writes, each entity stamped ns.
+  std::string out = "{\"deletions\":[],\"entities\":[";
+  bool first = true;
+  auto append = [&](const std::string& head) {
+    if (!first) out += ',';
+    first = false;
+    out += head;
+    append_entity_tail(out, ns);
+  };
+  if (full) {
+    for (const auto& [id, head] : shown_) append(head);
+  } else {
+    for (const auto& [id, head] : changed_) append(*head);
   }
-  return json{{"deletions", json::array()}, {"entities", entities}}.dump();
+  out += "]}";
+  return out;
 }
 
 }  // namespace tcf::dash

@@ -29,16 +29,27 @@ class SceneTracker {
   std::optional<std::string> update(const DashboardState& state, long long step, std::uint64_t ns);
 
  private:
-  void consider(const std::string& id, nlohmann::json entity);
+  /// What a robot's own entity shows (its cube and label).
+  struct RobotLook {
+    std::string type;
+    bool lost = false;
+    double body_radius_m = 0.0;
+    bool operator==(const RobotLook&) const = default;
+  };
+
+  void consider(const std::string& id, const nlohmann::json& entity);
 
   long long full_every_;
   long long last_full_step_ = -1;
   long version_ = -1, structure_ = -1, pois_ = -1;
-  std::map<int, std::string> robot_keys_;          // robot id -> what its entity shows
-  std::map<int, int> path_generations_;            // robot id -> path generation shown
+  std::map<int, std::optional<RobotLook>> robot_looks_;  // robot id -> what its entity shows
+  std::map<int, int> path_generations_;                  // robot id -> path generation shown
   bool environment_shown_ = false;
-  std::map<std::string, nlohmann::json> shown_;    // entity id -> entity (timestamp 0)
-  std::map<std::string, nlohmann::json> changed_;  // of this call
+  // Entity id -> the entity's JSON text up to its timestamp (keys sorted: every key before
+  // "timestamp"), kept as text: a full scene at 1000 robots and 4000 tasks is then a
+  // concatenation, not a json tree copied and dumped again.
+  std::map<std::string, std::string> shown_;
+  std::map<std::string, const std::string*> changed_;  // of this call, into shown_
 };
 
 }  // namespace tcf::dash
