@@ -4,6 +4,7 @@
 #include "common/record/mcap_writer.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <zstd.h>
 
 #include <cstdint>
@@ -33,8 +34,13 @@ std::uint64_t le(const std::string& b, std::size_t at, int bytes) {
   return v;
 }
 
+// Per process: ctest runs each parameterised case as its own process, in parallel, and other
+// checkouts run the same tests (two writers of one path made EveryChunkAndCrcChecks read an
+// empty file).
 std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("tcf_record_" + name)).string();
+  return (std::filesystem::temp_directory_path() /
+          ("tcf_record_" + std::to_string(::getpid()) + "_" + name))
+      .string();
 }
 
 TEST(Crc32, CheckValueOf123456789) {
@@ -231,6 +237,8 @@ TEST_P(ChunkedFile, SameCallsSameBytes) {
   make(temp_path("same1.mcap"));
   make(temp_path("same2.mcap"));
   EXPECT_EQ(slurp(temp_path("same1.mcap")), slurp(temp_path("same2.mcap")));
+  std::filesystem::remove(temp_path("same1.mcap"));
+  std::filesystem::remove(temp_path("same2.mcap"));
 }
 
 INSTANTIATE_TEST_SUITE_P(Compressions, ChunkedFile,
