@@ -30,7 +30,7 @@ MissionRecorder::MissionRecorder(const std::string& path, DashboardState initial
       views_(ViewsOptions{0.0, options.jpeg_quality}),
       encoder_(options.jpeg_quality) {
   views_.add_sink([this](const ChannelSpec& spec, long long, const std::string& data) {
-    out_.push_back({spec, data});
+    out_.push_back({&spec, data});
   });
 }
 
@@ -105,20 +105,25 @@ void MissionRecorder::write_step(long long step) {
     frames_.erase(it);
   }
   std::sort(out_.begin(), out_.end(), [](const Built& a, const Built& b) {
-    return std::tie(a.spec.topic, a.data) < std::tie(b.spec.topic, b.data);
+    return std::tie(a.spec->topic, a.data) < std::tie(b.spec->topic, b.data);
   });
   const std::uint64_t t = views_.ns(step);
-  for (const Built& b : out_) writer_.write(channel(b.spec), t, t, b.data);
+  for (const Built& b : out_) writer_.write(channel(*b.spec), t, t, b.data);
   written_ = step;
 }
 
 void MissionRecorder::flush(long long before_step) {
   if (before_step <= written_ + 1) return;
   for (FrameEncoder::Encoded& e : encoder_.take(before_step)) {
-    const std::string topic = "r" + std::to_string(e.robot_id) + "/camera/compressed";
-    frames_[e.step].push_back(
-        {{topic, "sensor_msgs/msg/CompressedImage", "ros2idl", compressed_image_schema(), "cdr"},
-         std::move(e.cdr)});
+    auto spec = camera_specs_.find(e.robot_id);
+    if (spec == camera_specs_.end()) {
+      const std::string topic = "r" + std::to_string(e.robot_id) + "/camera/compressed";
+      spec = camera_specs_
+                 .emplace(e.robot_id, ChannelSpec{topic, "sensor_msgs/msg/CompressedImage",
+                                                  "ros2idl", compressed_image_schema(), "cdr"})
+                 .first;
+    }
+    frames_[e.step].push_back({&spec->second, std::move(e.cdr)});
   }
   // Steps in order; a step with nothing held needs no write.
   while (true) {

@@ -64,7 +64,9 @@ class MissionRecorder {
     Message message;
   };
   struct Built {
-    ChannelSpec spec;
+    /// The views' own (their map keeps it) or camera_specs_': not copied per message (a
+    /// ros2idl schema is kilobytes, and 1000 robots write 1000 transforms a step).
+    const ChannelSpec* spec;
     std::string data;
   };
 
@@ -81,6 +83,7 @@ class MissionRecorder {
   std::map<long long, std::vector<Sample>> samples_;  // by step
   FrameEncoder encoder_;
   std::map<long long, std::vector<Built>> frames_;  // encoded camera frames by step
+  std::map<int, ChannelSpec> camera_specs_;         // robot -> its camera channel
   std::map<std::string, std::uint16_t> schemas_;
   std::map<std::string, std::uint16_t> channels_;
   std::map<int, long long> camera_step_;  // robot -> step of the last frame kept
