@@ -197,10 +197,14 @@ void FleetSubscriber::take_frames(const dds::Reader<tcf_msg_CameraFrame>& reader
       log::error("dashboard: dds_takecdr {}: {}", reader.topic_name(), dds_strretcode(n));
       return;
     }
+    // Each serdata is ours to release (also if a sink throws); a frame's pixels keep their
+    // own reference.
+    std::array<std::shared_ptr<ddsi_serdata>, kBatch> held_all;
     for (dds_return_t i = 0; i < n; ++i) {
-      // Each serdata is ours to release; the frame's pixels keep their own reference.
-      const std::shared_ptr<ddsi_serdata> held(data[i],
-                                               [](ddsi_serdata* d) { ddsi_serdata_unref(d); });
+      held_all[i].reset(data[i], [](ddsi_serdata* d) { ddsi_serdata_unref(d); });
+    }
+    for (dds_return_t i = 0; i < n; ++i) {
+      const std::shared_ptr<ddsi_serdata>& held = held_all[i];
       if (!infos[i].valid_data) continue;
       const std::uint32_t size = ddsi_serdata_size(held.get());
       ddsrt_iovec_t ref{};
