@@ -30,7 +30,7 @@ MissionRecorder::MissionRecorder(const std::string& path, DashboardState initial
       views_(ViewsOptions{0.0, options.jpeg_quality}),
       encoder_(options.jpeg_quality) {
   views_.add_sink([this](const ChannelSpec& spec, long long, const std::string& data) {
-    out_.push_back({spec, data});
+    out_.push_back({&spec, data});
   });
 }
 
@@ -60,15 +60,14 @@ void MissionRecorder::sample(const std::string& topic, const std::string& type, 
 }
 
 void MissionRecorder::camera(int robot_id, long long step, int width, int height,
-                             const std::uint8_t* pixels) {
+                             std::shared_ptr<const std::uint8_t> pixels) {
   if (closed_ || options_.camera_hz <= 0.0 || dt_s_ <= 0.0) return;
   const long long period_steps = std::max(1LL, std::llround(1.0 / (options_.camera_hz * dt_s_)));
   const auto last = camera_step_.find(robot_id);
   if (last != camera_step_.end() && step < last->second + period_steps) return;
   camera_step_[robot_id] = step;
   const auto ns = static_cast<std::uint64_t>(std::llround(static_cast<double>(step) * dt_s_ * 1e9));
-  const std::size_t size = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-  encoder_.submit({unwritten(step), ns, robot_id, width, height, {pixels, pixels + size}});
+  encoder_.submit({unwritten(step), ns, robot_id, width, height, std::move(pixels)});
 }
 
 std::uint16_t MissionRecorder::channel(const ChannelSpec& spec) {
@@ -106,20 +105,25 @@ void MissionRecorder::write_step(long long step) {
     frames_.erase(it);
   }
   std::sort(out_.begin(), out_.end(), [](const Built& a, const Built& b) {
-    return std::tie(a.spec.topic, a.data) < std::tie(b.spec.topic, b.data);
+    return std::tie(a.spec->topic, a.data) < std::tie(b.spec->topic, b.data);
   });
   const std::uint64_t t = views_.ns(step);
-  for (const Built& b : out_) writer_.write(channel(b.spec), t, t, b.data);
+  for (const Built& b : out_) writer_.write(channel(*b.spec), t, t, b.data);
   written_ = step;
 }
 
 void MissionRecorder::flush(long long before_step) {
   if (before_step <= written_ + 1) return;
   for (FrameEncoder::Encoded& e : encoder_.take(before_step)) {
-    const std::string topic = "r" + std::to_string(e.robot_id) + "/camera/compressed";
-    frames_[e.step].push_back(
-        {{topic, "sensor_msgs/msg/CompressedImage", "ros2idl", compressed_image_schema(), "cdr"},
-         std::move(e.cdr)});
+    auto spec = camera_specs_.find(e.robot_id);
+    if (spec == camera_specs_.end()) {
+      const std::string topic = "r" + std::to_string(e.robot_id) + "/camera/compressed";
+      spec = camera_specs_
+                 .emplace(e.robot_id, ChannelSpec{topic, "sensor_msgs/msg/CompressedImage",
+                                                  "ros2idl", compressed_image_schema(), "cdr"})
+                 .first;
+    }
+    frames_[e.step].push_back({&spec->second, std::move(e.cdr)});
   }
   // Steps in order; a step with nothing held needs no write.
   while (true) {

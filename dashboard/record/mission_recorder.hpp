@@ -11,6 +11,7 @@
 // replay (dashboard --replay) rebuilds the same state in the same order.
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -44,7 +45,9 @@ class MissionRecorder {
   /// A UAV camera frame (mono8, row-major) of sim step `step`: kept at most `camera_hz`
   /// per second of sim time (by step, so the same frames in every run), as JPEG encoded on
   /// a worker thread (frame_encoder.hpp).
-  void camera(int robot_id, long long step, int width, int height, const std::uint8_t* pixels);
+  /// The pixels are held, not copied, until encoded.
+  void camera(int robot_id, long long step, int width, int height,
+              std::shared_ptr<const std::uint8_t> pixels);
 
   /// Writes what is held back and closes the file. Idempotent.
   void close();
@@ -61,7 +64,9 @@ class MissionRecorder {
     Message message;
   };
   struct Built {
-    ChannelSpec spec;
+    /// The views' own (their map keeps it) or camera_specs_': not copied per message (a
+    /// ros2idl schema is kilobytes, and 1000 robots write 1000 transforms a step).
+    const ChannelSpec* spec;
     std::string data;
   };
 
@@ -78,6 +83,7 @@ class MissionRecorder {
   std::map<long long, std::vector<Sample>> samples_;  // by step
   FrameEncoder encoder_;
   std::map<long long, std::vector<Built>> frames_;  // encoded camera frames by step
+  std::map<int, ChannelSpec> camera_specs_;         // robot -> its camera channel
   std::map<std::string, std::uint16_t> schemas_;
   std::map<std::string, std::uint16_t> channels_;
   std::map<int, long long> camera_step_;  // robot -> step of the last frame kept
