@@ -72,6 +72,11 @@ int main(int argc, char** argv) {
                  "changed, a robot closer to its next task) for this much simulated time")
       ->check(CLI::Range(1.0, 1e9))
       ->capture_default_str();
+  app.add_option("--liveliness-grace-s", config.liveliness_grace_s,
+                 "Report a robot whose fleet/state liveliness ended lost only after it stayed "
+                 "silent this long (its agent may be restarted); 0: at once")
+      ->check(CLI::Range(0.0, 3600.0))
+      ->capture_default_str();
   app.add_option("--progress-period-s", config.progress_period_s, "Progress line period")
       ->check(CLI::Range(0.05, 3600.0))
       ->capture_default_str();

@@ -59,6 +59,15 @@ int main(int argc, char** argv) {
   app.add_flag("--per-robot-lockstep", per_robot_lockstep,
                "With several --ids: keep each robot's own r<i>/truth and r<i>/cmd_vel instead of "
                "one batch per step each way for the process (same results, slower)");
+  tcf::agent::JournalOptions journal;
+  app.add_option("--journal", journal.path,
+                 "Journal every answered step of this process's robots to FILE (written before "
+                 "each answer goes out), so that a restarted process can --resume");
+  app.add_flag("--resume", journal.resume,
+               "Restarted after a crash: replay the --journal FILE (same arguments as before) and "
+               "carry on from the step after it; no journal yet: start afresh. A journal that "
+               "does not hold is bad input (exit 2, naming the file)")
+      ->needs("--journal");
   tcf::dds::add_dds_options(app, dds);
   if (const auto code = tcf::parse_command_line(app, argc, argv)) return *code;
   config.planner = *tcf::motion::planner_from_string(planner);
@@ -74,7 +83,7 @@ int main(int argc, char** argv) {
                                      : tcf::agent::parse_robot_ids(ids_text, "--ids");
     const tcf::Scenario scenario = tcf::process::load_scenario_arg(scenario_path, robots_csv);
     tcf::dds::Participant participant(dds, "robot_agent " + label);
-    tcf::agent::AgentHost host(participant, scenario, ids, config, !per_robot_lockstep);
+    tcf::agent::AgentHost host(participant, scenario, ids, config, !per_robot_lockstep, journal);
     return host.run();
   });
 }

@@ -32,12 +32,13 @@
 #                      incomplete, exit 1)
 # --compact-trajectory DIR/trajectory.tcft instead of trajectory.jsonl: the same lines
 #                      (`tcf trajectory cat`) in about 7 % of the size at 100-1000 robots
-# --no-respawn         do not restart a process that dies of a signal (default: the sim
-#                      and the coordinator up to 3 times each; the new one resumes from
-#                      DDS and its own checkpoint or journal; the report's `restarts`
-#                      counts them). A dead agent's robots are lost either way
-# --no-checkpoint      the sim writes no checkpoint (to measure its cost); then only the
-#                      coordinator is restarted
+# --no-respawn         do not restart a process that dies of a signal (default: the sim,
+#                      the coordinator and each agent process up to 3 times each; the new
+#                      one resumes from DDS and its own checkpoint or journal, an agent's
+#                      robots where they stood; the report's `restarts` counts them). Then
+#                      a dead agent's robots are lost
+# --no-checkpoint      neither the sim nor the agents write a checkpoint or journal (to
+#                      measure their cost); then only the coordinator is restarted
 # --coordinator-first  start the coordinator before the agents (default: after)
 # --agents-per-process K  run the robots' agents K to a process (robot_agent --ids), for
 #                      fleets of hundreds; same trajectories as one process per robot
@@ -167,6 +168,8 @@ name="${name%.*}"
 mkdir -p "$out/logs"
 rm -f "$out/report.json" "$out/trajectory.jsonl" "$out/trajectory.tcft" "$out/mission.mcap" "$out/pids" "$out/dds/agents.xml" \
   "$out/logs/restarts.json" "$out"/sim_checkpoint.? "$out"/sim_cameras.?
+rm -rf "$out/journals"
+[ "$checkpoint" -eq 0 ] || mkdir -p "$out/journals"
 
 pids=()
 wait_for_exit() {  # tenths of a second at most: returns once none of pids is alive
@@ -231,12 +234,18 @@ agent_config() {  # -> AGENT_ENV (after hosts_setup: emulated hosts have profile
 }
 
 declare -A robots_of  # agent process label -> its robot ids, comma-separated
+# The agent process labelled $1 journals its steps there (to be restarted with --resume).
+journal_of() {
+  [ "$checkpoint" -eq 1 ] && printf '%s\n' --journal "$out/journals/$1.journal"
+  return 0
+}
 start_agents() {
   if [ "$agents_per_process" -eq 1 ]; then
     for id in $robots; do
       agent_config
+      mapfile -t journal < <(journal_of "r$id")
       start_process "r$id" "${AGENT_ENV[@]}" "$bin/robot_agent" --id "$id" "${scenario_args[@]}" \
-        "${dds_args[@]}" "${agent_args[@]}"
+        "${dds_args[@]}" "${agent_args[@]}" "${journal[@]}"
       robots_of[r$id]="$id"
     done
     return
@@ -249,8 +258,9 @@ start_agents() {
       local ids
       ids="$(IFS=,; echo "${group[*]}")"
       agent_config
+      mapfile -t journal < <(journal_of "r${group[0]}-${group[-1]}")
       start_process "r${group[0]}-${group[-1]}" "${AGENT_ENV[@]}" "$bin/robot_agent" --ids "$ids" \
-        "${scenario_args[@]}" "${dds_args[@]}" "${agent_args[@]}"
+        "${scenario_args[@]}" "${dds_args[@]}" "${agent_args[@]}" "${journal[@]}"
       robots_of[r${group[0]}-${group[-1]}]="$ids"
       group=()
     fi
@@ -261,6 +271,9 @@ coordinator_args=("${scenario_args[@]}" "${dds_args[@]}" --out "$out" --seed "$s
 [ -n "$algorithm" ] && coordinator_args+=(--algorithm "$algorithm")
 [ -n "$iterations" ] && coordinator_args+=(--iterations "$iterations")
 [ -n "$ignore" ] && coordinator_args+=(--ignore "$ignore")
+# A dead agent is restarted: its robot's silence is not a loss until the sim's step timeout
+# (by then the sim has it lost, or its agent is back).
+[ "$respawn" -eq 1 ] && [ "$checkpoint" -eq 1 ] && coordinator_args+=(--liveliness-grace-s "$step_timeout")
 sim_args=("${scenario_args[@]}" "${dds_args[@]}" --out "$out" --dt "$dt" --step-timeout-s "$step_timeout"
   "${failures[@]}" "${sim_extra[@]}")
 [ "$checkpoint" -eq 1 ] || sim_args+=(--no-checkpoint)

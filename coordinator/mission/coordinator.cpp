@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "common/core/clock.hpp"
@@ -203,8 +204,17 @@ struct Coordinator::Impl {
   void declare_silent_robots() {
     const auto& truth = monitor.truth();
     std::vector<int> silent;
+    const auto now = Clock::now();
+    std::erase_if(silent_since, [&](const auto& entry) {
+      return !monitor.liveliness_lost().contains(entry.first);
+    });
     for (const int id : monitor.liveliness_lost()) {
-      if (!truth || !truth->lost.contains(id)) silent.push_back(id);
+      if (truth && truth->lost.contains(id)) continue;
+      // A restarted agent's first state ends the silence (the monitor forgets the robot).
+      const auto since = silent_since.try_emplace(id, now).first->second;
+      if (std::chrono::duration<double>(now - since).count() >= config.liveliness_grace_s) {
+        silent.push_back(id);
+      }
     }
     if (silent.empty() || silent == declared_lost) return;
     declared_lost = silent;
@@ -449,9 +459,10 @@ struct Coordinator::Impl {
   OnlineChannels channels;
   dds::WaitSet waitset;
   JournalHeader header;
-  std::vector<int> declared_lost;   // robots reported lost on sim/control
-  long long hold_requested_at = 0;  // truth step when the last hold was requested
-  double announce_wall_s = 0.0;     // coordinator start -> every robot announced, s
+  std::vector<int> declared_lost;                 // robots reported lost on sim/control
+  std::map<int, Clock::time_point> silent_since;  // liveliness lost, not declared yet
+  long long hold_requested_at = 0;                // truth step when the last hold was requested
+  double announce_wall_s = 0.0;                   // coordinator start -> every robot announced, s
 };
 
 Coordinator::Coordinator(const dds::Participant& participant, const Scenario& scenario,

@@ -28,6 +28,11 @@ struct CoordinatorConfig {
   /// Abort when no task is completed for this much simulated time (robots stuck), s, > 0.
   double stall_timeout_s = 600.0;
   double progress_period_s = 1.0;  ///< progress line period on stdout, > 0
+  /// A robot whose fleet/state liveliness ended is reported lost only once it has stayed
+  /// silent this long, s, >= 0 (0: at once). The launcher gives the sim's step timeout when it
+  /// restarts dead agents: one that comes back in time keeps its robot, and one that does
+  /// not loses it to the sim's step timeout, as before.
+  double liveliness_grace_s = 0.0;
   /// Take over a running mission from <out_dir>/coordinator_journal.json and DDS instead
   /// of allocating (the launcher restarts a coordinator that died with this).
   bool resume = false;

@@ -18,6 +18,7 @@
 #include "common/dds/topic.hpp"
 #include "common/dds/topic_names.hpp"
 #include "common/dds/waitset.hpp"
+#include "robot_agent/agent/agent_journal.hpp"
 
 namespace tcf::agent {
 namespace {
@@ -81,7 +82,7 @@ struct AgentHost::Batched {
 
 AgentHost::AgentHost(const dds::Participant& participant, const Scenario& scenario,
                      const std::vector<int>& robot_ids, const AgentConfig& config,
-                     bool batch_lockstep)
+                     bool batch_lockstep, const JournalOptions& journal)
     : participant_(participant), robot_ids_(robot_ids) {
   // The batches pair entries with agents by ascending id (parse_robot_ids gives them so).
   if (std::adjacent_find(robot_ids.begin(), robot_ids.end(), std::greater_equal<>()) !=
@@ -99,6 +100,38 @@ AgentHost::AgentHost(const dds::Participant& participant, const Scenario& scenar
     own.robot_id = id;
     agents_.push_back(std::make_unique<RobotAgent>(participant, scenario, own));
   }
+  if (!journal.path.empty()) {
+    journal_ = std::make_unique<AgentJournal>(journal.path, robot_ids_, journal.resume);
+    for (const auto& agent : agents_) agent->set_journal(journal_.get());
+  }
+}
+
+void AgentHost::replay_journal() {
+  if (!journal_ || journal_->records().empty()) return;
+  const auto by_robot = records_by_robot(journal_->records(), robot_ids_, journal_->path());
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    for (const JournalRecord* record : by_robot[i]) agents_[i]->replay(*record);
+    agents_[i]->finish_replay(!batched_);
+  }
+  log::info("replayed {} journaled steps of {} robots from {}", journal_->records().size(),
+            agents_.size(), journal_->path());
+  journal_->forget_records();
+}
+
+void AgentHost::resend_batch() {
+  long long step = -1;
+  for (const auto& agent : agents_) step = std::max(step, agent->last_step());
+  if (step < 0) return;
+  // The agents that answered the last batch (one whose robot was lost before stopped earlier).
+  Batched& b = *batched_;
+  b.commands.clear();
+  for (const auto& agent : agents_) {
+    if (agent->last_step() == step) b.commands.push_back(agent->last_command());
+  }
+  tcf_msg_HostCommands answers{};
+  answers.host_id = b.host_id;
+  dds::borrow(answers.commands, b.commands);
+  b.command_writer.write(answers);
 }
 
 AgentHost::~AgentHost() = default;
@@ -121,6 +154,7 @@ void AgentHost::answer_batches(std::vector<std::pair<std::size_t, AgentStatus>>*
       if (status != AgentStatus::kRunning) ended->emplace_back(i, status);
     }
     if (b.commands.empty()) return;
+    if (journal_) journal_->flush();  // journaled before the answers leave
     tcf_msg_HostCommands answers{};
     answers.host_id = b.host_id;
     dds::borrow(answers.commands, b.commands);
@@ -151,8 +185,10 @@ int AgentHost::run() {
   dds::ArrivalGate truth_arrived(participant_);
   dds::WaitSet waitset(participant_);
   const int batch_index = static_cast<int>(agents_.size());  // arrival index of the batches
+  replay_journal();
   if (batched_) {
     say_hello();
+    resend_batch();
     // A batch is every robot's truth at once, as much as all their own readers' samples.
     truth_arrived.watch(batched_->truth_reader.get(), batch_index, agents_.size());
   }

@@ -22,15 +22,25 @@ namespace tcf::agent {
 /// `flag` and the reason for anything else.
 std::vector<int> parse_robot_ids(const std::string& text, const std::string& flag);
 
+/// Where an agent process journals its steps, and whether it resumes from them.
+struct JournalOptions {
+  std::string path;  ///< empty: no journal
+  bool resume = false;
+};
+
+class AgentJournal;
+
 class AgentHost {
  public:
   /// One agent per id (each id must be in the scenario: InputError otherwise); `config`'s
   /// robot_id is replaced by each id; ids ascend (InputError otherwise). `batch_lockstep`: with
   /// several ids, one truth and one command sample per step for all of them (false: each robot's
   /// own topics).
+  /// `journal`: with a path, every step answered is journaled there (agent_journal.hpp);
+  /// with `resume` too, the agents first replay what it holds and carry on from there.
   AgentHost(const dds::Participant& participant, const Scenario& scenario,
             const std::vector<int>& robot_ids, const AgentConfig& config,
-            bool batch_lockstep = true);
+            bool batch_lockstep = true, const JournalOptions& journal = {});
   ~AgentHost();
 
   /// Runs until every agent finished or failed: 0 when all finished, 1 when one failed (it
@@ -43,11 +53,16 @@ class AgentHost {
   void say_hello();
   // Answers the batches that came; notes in `ended` each agent that finished or failed.
   void answer_batches(std::vector<std::pair<std::size_t, AgentStatus>>* ended);
+  // A resumed process: every agent replays its journaled steps; the batch of the last step
+  // goes out again (after the hello) from `resend_batch`.
+  void replay_journal();
+  void resend_batch();
 
   const dds::Participant& participant_;
   std::vector<int> robot_ids_;  // ascending, one per agent
   std::vector<std::unique_ptr<RobotAgent>> agents_;
-  std::unique_ptr<Batched> batched_;  // null for one robot
+  std::unique_ptr<Batched> batched_;       // null for one robot
+  std::unique_ptr<AgentJournal> journal_;  // null: none
 };
 
 }  // namespace tcf::agent

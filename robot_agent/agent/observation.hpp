@@ -32,9 +32,11 @@ struct Observation {
   bool self_lost = false;     ///< the sim has given up on this robot
   bool camera_frame = false;  ///< a camera frame of step k was published for this robot
   std::vector<Neighbour> neighbours;
-  std::set<int> done_tasks;    ///< tasks reported done by any robot before step k
-  std::set<int> failed_tasks;  ///< tasks reported failed (in their plan) before step k
-  bool finished = false;       ///< the sim has stopped
+  std::set<int> done_tasks;       ///< tasks reported done by any robot before step k
+  std::set<int> failed_tasks;     ///< tasks reported failed (in their plan) before step k
+  std::vector<int> newly_done;    ///< what step k's snapshot added to done_tasks (journal)
+  std::vector<int> newly_failed;  ///< what it added to failed_tasks
+  bool finished = false;          ///< the sim has stopped
   std::string end_reason;
 };
 

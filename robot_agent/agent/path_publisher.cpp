@@ -17,19 +17,24 @@ bool PathPublisher::update(long long step, int plan_id, int task_id,
   const std::vector<Eigen::Vector2d>& path = route ? route->planned() : kNone;
   if (path == written_) return false;
   written_ = path;
-  std::vector<tcf_msg_Point2> points;
-  points.reserve(path.size());
-  for (const Eigen::Vector2d& p : path) points.push_back({p.x(), p.y()});
-  tcf_msg_RobotPath msg{};
-  msg.robot_id = robot_id_;
-  msg.plan_id = plan_id;
-  msg.step = step;
-  msg.task_id = route ? task_id : -1;
-  msg.revision = ++revision_;
-  msg.found = route == nullptr || route->found();
-  dds::borrow(msg.waypoints, points);
-  writer_.write(msg);
+  last_points_.clear();
+  for (const Eigen::Vector2d& p : path) last_points_.push_back({p.x(), p.y()});
+  last_ = tcf_msg_RobotPath{};
+  last_.robot_id = robot_id_;
+  last_.plan_id = plan_id;
+  last_.step = step;
+  last_.task_id = route ? task_id : -1;
+  last_.revision = ++revision_;
+  last_.found = route == nullptr || route->found();
+  dds::borrow(last_.waypoints, last_points_);
+  if (!muted_) writer_.write(last_);
   return true;
+}
+
+void PathPublisher::set_muted(bool muted) {
+  const bool unmuted = muted_ && !muted;
+  muted_ = muted;
+  if (unmuted && revision_ > 0) writer_.write(last_);
 }
 
 }  // namespace tcf::agent

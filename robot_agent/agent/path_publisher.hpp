@@ -23,6 +23,11 @@ class PathPublisher {
   /// Returns whether it wrote.
   bool update(long long step, int plan_id, int task_id, const motion::GlobalRoute* route);
 
+  /// While muted, update() keeps what it would write without writing it (a journal replay);
+  /// unmuting writes the current path once when there is one (the new writer's latched
+  /// sample for the dashboard).
+  void set_muted(bool muted);
+
   /// Paths written so far (the revision of the last one).
   int revision() const { return revision_; }
 
@@ -32,6 +37,9 @@ class PathPublisher {
   dds::Writer<tcf_msg_RobotPath> writer_;
   std::vector<Eigen::Vector2d> written_;  // the path written last, empty: none or no leg
   int revision_ = 0;
+  bool muted_ = false;
+  tcf_msg_RobotPath last_{};                 // the last path update() decided on
+  std::vector<tcf_msg_Point2> last_points_;  // its points
 };
 
 }  // namespace tcf::agent

@@ -55,7 +55,23 @@ bool PoiObserver::valid(const tcf_msg_CameraFrame& frame) const {
   return true;
 }
 
-bool PoiObserver::process(const Observation& observation, std::chrono::duration<double> timeout) {
+perception::BodyPose PoiObserver::believed_pose(const Observation& observation) {
+  perception::BodyPose body;
+  body.position_m = observation.self.position_m;
+  body.yaw_rad = observation.self.yaw_rad;
+  return pose_error_.believed(body, observation.time_s, pose_rng_);  // the pose it believes
+}
+
+void PoiObserver::replay(const Observation& observation,
+                         const std::vector<perception::RawObservation>& seen, int poi_revision) {
+  believed_pose(observation);  // the same draws from the pose-error generator
+  localizer_.add_frame(seen);
+  revision_ = poi_revision;
+}
+
+bool PoiObserver::process(const Observation& observation, std::chrono::duration<double> timeout,
+                          std::vector<perception::RawObservation>* seen_out) {
+  seen_out->clear();
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     bool processed = false;
@@ -64,12 +80,10 @@ bool PoiObserver::process(const Observation& observation, std::chrono::duration<
       // The lent pixels, viewed as an 8-bit image without a copy.
       const cv::Mat gray(frame.height, frame.width, CV_8UC1,
                          const_cast<std::uint8_t*>(frame.pixels._buffer));
-      perception::BodyPose body;
-      body.position_m = observation.self.position_m;
-      body.yaw_rad = observation.self.yaw_rad;
-      body = pose_error_.believed(body, observation.time_s, pose_rng_);  // the pose it believes
+      const perception::BodyPose body = believed_pose(observation);
       const std::vector<perception::RawObservation> seen = localizer_.process(
           gray, perception::camera_pose_in_world(body, camera_), observation.step, robot_id_);
+      *seen_out = seen;
       publish_detections(seen, observation.step);
       std::vector<int> tags;
       for (const auto& o : seen) tags.push_back(o.tag_id);

@@ -32,8 +32,15 @@ class PoiObserver {
               const perception::PoseNoise& pose_noise = {}, std::uint64_t pose_noise_seed = 13);
 
   /// Waits (at most `timeout`) for the frame of observation.step, processes it and publishes
-  /// the estimates of the tags it saw. False when no valid frame came in time.
-  bool process(const Observation& observation, std::chrono::duration<double> timeout);
+  /// the estimates of the tags it saw. False when no valid frame came in time. `seen` gets
+  /// the frame's raw estimates (for the agent's journal).
+  bool process(const Observation& observation, std::chrono::duration<double> timeout,
+               std::vector<perception::RawObservation>* seen);
+  /// A journaled frame of `observation` replayed: the pose error is drawn as process() drew
+  /// it, `seen` (what process() returned then) is kept, the revision set to
+  /// `poi_revision`; nothing is published (that was done by the process that journaled it).
+  void replay(const Observation& observation, const std::vector<perception::RawObservation>& seen,
+              int poi_revision);
 
   long frames() const { return localizer_.frames(); }
   /// PoiEstimate samples written so far (each carries its number as `revision`).
@@ -41,6 +48,8 @@ class PoiObserver {
 
  private:
   bool valid(const tcf_msg_CameraFrame& frame) const;
+  /// The camera's body pose as the UAV believes it at `observation` (draws the pose error).
+  perception::BodyPose believed_pose(const Observation& observation);
   void publish_detections(const std::vector<perception::RawObservation>& seen, long long step);
   void publish_estimates(const std::vector<int>& tag_ids, long long step);
 

@@ -38,8 +38,12 @@ void update(Observation& obs, const tcf_msg_LocalTruth& msg) {
   for (const tcf_msg_RobotTruth& n : dds::view(msg.neighbours)) {
     obs.neighbours.push_back(neighbour_of(n));
   }
-  for (const int32_t id : dds::view(msg.newly_done_tasks)) obs.done_tasks.insert(id);
-  for (const int32_t id : dds::view(msg.newly_failed_tasks)) obs.failed_tasks.insert(id);
+  const auto done = dds::view(msg.newly_done_tasks);
+  const auto failed = dds::view(msg.newly_failed_tasks);
+  obs.newly_done.assign(done.begin(), done.end());
+  obs.newly_failed.assign(failed.begin(), failed.end());
+  obs.done_tasks.insert(obs.newly_done.begin(), obs.newly_done.end());
+  obs.failed_tasks.insert(obs.newly_failed.begin(), obs.newly_failed.end());
 }
 }  // namespace
 
@@ -73,12 +77,25 @@ bool PoseReporter::accept(const tcf_msg_LocalTruth& msg, long long after_step,
   // Lockstep: the sim starts at step 0 and after step k only k + 1 can come; anything
   // further ahead is not from the sim this agent follows, and taking it would make the
   // agent ignore the real next steps (and miss their done tasks).
-  if (msg.step > after_step + 1 && !msg.finished) {
+  // A snapshot saying this robot is lost is taken whatever its step (an agent restarted
+  // while its robot was declared lost resumes at an older step).
+  if (msg.step > after_step + 1 && !msg.finished && !msg.self.lost) {
     log::error("rejected {} step {}: the next step is {}", topic, msg.step, after_step + 1);
     return false;
   }
   update(observation_, msg);
   return true;
+}
+
+const Observation& PoseReporter::restore(const Observation& journaled) {
+  std::set<int> done = std::move(observation_.done_tasks);
+  std::set<int> failed = std::move(observation_.failed_tasks);
+  observation_ = journaled;
+  done.insert(journaled.newly_done.begin(), journaled.newly_done.end());
+  failed.insert(journaled.newly_failed.begin(), journaled.newly_failed.end());
+  observation_.done_tasks = std::move(done);
+  observation_.failed_tasks = std::move(failed);
+  return observation_;
 }
 
 void PoseReporter::publish_state(const Observation& observation, const StateReport& report) {

@@ -37,6 +37,12 @@ class PoseReporter {
   const Observation* offer(const tcf_msg_LocalTruth& msg, long long after_step,
                            const std::string& topic);
 
+  /// A journaled step (journal_record.hpp) taken as if its snapshot had come: the
+  /// observation becomes it, with its newly done and failed tasks added to the sets.
+  const Observation& restore(const Observation& journaled);
+  /// The observation of the last step taken (or restored).
+  const Observation& observation() const { return observation_; }
+
   /// Publishes fleet/state for the observation when the robot's plan, availability, task or
   /// count of done tasks changed (the pose and usage of a step are in sim/truth).
   void publish_state(const Observation& observation, const StateReport& report);

@@ -10,6 +10,7 @@
 #include "common/dds/topic_names.hpp"
 #include "common/environment/path_planner.hpp"
 #include "common/environment/robot_class.hpp"
+#include "robot_agent/agent/agent_journal.hpp"
 #include "robot_agent/agent/avoidance_planner.hpp"
 #include "robot_agent/agent/path_publisher.hpp"
 #include "robot_agent/agent/poi_observer.hpp"
@@ -86,15 +87,33 @@ struct RobotAgent::Impl {
     log::info("announced robot {} ({})", robot.id, to_string(robot.type));
   }
 
-  // Answers one snapshot; false when the agent must stop with a failure.
-  bool answer(const Observation& obs) {
-    tasks.poll();  // sequences that arrive mid-mission are checked (and logged) at once
-    if (obs.plan_id != plan_id) {
-      if (!tasks.wait_for_plan(obs.plan_id, config.plan_timeout_s)) {
-        log::error("r{}: no task sequence for plan {} within {} s", robot.id, obs.plan_id,
-                   config.plan_timeout_s);
-        return false;
+  // The sequence of the plan `obs` names becomes the current one: from the journal when
+  // `replayed`, else as it arrives. False when it does not come in time.
+  bool adopt_plan(const Observation& obs, const JournalRecord* replayed) {
+    if (replayed) {
+      if (!replayed->adopted || replayed->adopted->plan_id != obs.plan_id) {
+        throw InputError(fmt::format("{}: robot {} step {}: plan {} begins without its sequence",
+                                     journal->path(), robot.id, obs.step, obs.plan_id));
       }
+      tasks.adopt(*replayed->adopted);
+    } else if (!tasks.wait_for_plan(obs.plan_id, config.plan_timeout_s)) {
+      log::error("r{}: no task sequence for plan {} within {} s", robot.id, obs.plan_id,
+                 config.plan_timeout_s);
+      return false;
+    }
+    return true;
+  }
+
+  // Answers one snapshot; false when the agent must stop with a failure. `replayed`: the
+  // journaled step it replays (nothing is published but the path and the state kept for
+  // after the replay, nothing waited for), nullptr for a live step, which is journaled
+  // before its answer goes out.
+  bool answer(const Observation& obs, const JournalRecord* replayed = nullptr) {
+    const TaskSequence* adopted = nullptr;
+    if (!replayed) tasks.poll();  // sequences that arrive mid-mission are checked at once
+    if (obs.plan_id != plan_id) {
+      if (!adopt_plan(obs, replayed)) return false;
+      adopted = &*tasks.sequence();
       if (plan_id == 0) {
         manager.start_plan(obs);
       } else {
@@ -103,8 +122,15 @@ struct RobotAgent::Impl {
       plan_id = obs.plan_id;
     }
     // The frame of step k is processed before step k is answered (lockstep).
+    bool frame_processed = false;
+    seen.clear();
     if (obs.camera_frame && observer) {
-      observer->process(obs, std::chrono::duration<double>(config.frame_timeout_s));
+      if (!replayed) {
+        frame_processed =
+            observer->process(obs, std::chrono::duration<double>(config.frame_timeout_s), &seen);
+      } else if (replayed->frame_processed) {
+        observer->replay(obs, replayed->seen, replayed->poi_revision);
+      }
     }
     usage.update(obs.self.position_m);
     manager.update(obs, usage);
@@ -114,17 +140,47 @@ struct RobotAgent::Impl {
     const motion::ControlInput input =
         velocity.to_input(obs, v_opt, target, planner.control_input());
     const Progress& progress = manager.progress();
-    reporter.publish_state(
-        obs, {usage.usage_m(), manager.available(), progress.task_id,
-              static_cast<int>(progress.done_tasks.size()), progress.no_progress_events});
+    state = {usage.usage_m(), manager.available(), progress.task_id,
+             static_cast<int>(progress.done_tasks.size()), progress.no_progress_events};
     const int revision = observer ? observer->revision() : 0;
+    if (replayed) {
+      velocity.compose(obs.step, plan_id, input, progress, usage.usage_m(), revision);
+      return true;
+    }
+    reporter.publish_state(obs, state);
+    if (journal) journal->add(robot.id, obs, adopted, frame_processed, seen, revision);
     if (batch) {
       batch->push_back(
           velocity.compose(obs.step, plan_id, input, progress, usage.usage_m(), revision));
     } else {
+      if (journal) journal->flush();  // journaled before the answer leaves
       velocity.publish(obs.step, plan_id, input, progress, usage.usage_m(), revision);
     }
     return true;
+  }
+
+  // Replays one journaled step (they come in order, from step 0 on).
+  void replay(const JournalRecord& record) {
+    if (record.observation.step != last_step + 1) {
+      throw InputError(fmt::format("{}: robot {}: step {} follows step {}", journal->path(),
+                                   robot.id, record.observation.step, last_step));
+    }
+    manager.set_muted(true);
+    if (paths) paths->set_muted(true);
+    answer(reporter.restore(record.observation), &record);
+    last_step = record.observation.step;
+  }
+
+  // After the replay: the robot's state and path go out again (from this process's new
+  // writers), and with `publish_command` its answer to the last step replayed.
+  void finish_replay(bool publish_command) {
+    manager.set_muted(false);
+    if (paths) paths->set_muted(false);
+    if (last_step < 0) return;
+    reporter.publish_state(reporter.observation(), state);
+    if (publish_command) velocity.publish_composed();
+    log::info("r{}: resumed from the journal at step {}: plan {}, task {}, {} tasks done", robot.id,
+              last_step, plan_id, manager.progress().task_id, manager.progress().done_tasks.size());
   }
 
   AgentStatus poll() { return handle(reporter.poll(last_step)); }
@@ -183,6 +239,9 @@ struct RobotAgent::Impl {
   std::unique_ptr<PathPublisher> paths;   // fleet/path, with a global planner
   int plan_id = 0;
   long long last_step = -1;
+  AgentJournal* journal = nullptr;               // the process's, or none
+  std::vector<perception::RawObservation> seen;  // this step's raw tag estimates, reused
+  StateReport state;                             // as of the last step answered
   // While answering an agent host's batch: where the command goes instead of r<i>/cmd_vel.
   std::vector<tcf_msg_VelocityCommand>* batch = nullptr;
   std::chrono::steady_clock::time_point last_truth = std::chrono::steady_clock::now();
@@ -201,6 +260,13 @@ void RobotAgent::announce() {
 }
 dds_entity_t RobotAgent::truth_reader() const { return impl_->reporter.truth_reader(); }
 AgentStatus RobotAgent::poll() { return impl_->poll(); }
+void RobotAgent::set_journal(AgentJournal* journal) { impl_->journal = journal; }
+void RobotAgent::replay(const JournalRecord& record) { impl_->replay(record); }
+void RobotAgent::finish_replay(bool publish_command) { impl_->finish_replay(publish_command); }
+long long RobotAgent::last_step() const { return impl_->last_step; }
+const tcf_msg_VelocityCommand& RobotAgent::last_command() const {
+  return impl_->velocity.composed();
+}
 AgentStatus RobotAgent::answer_batched(const tcf_msg_LocalTruth& msg, const std::string& topic,
                                        std::vector<tcf_msg_VelocityCommand>* commands) {
   return impl_->answer_batched(msg, topic, commands);

@@ -40,6 +40,9 @@ enum class AgentStatus {
   kFailed     ///< lost, no plan, no truth for too long (exit code 1)
 };
 
+class AgentJournal;
+struct JournalRecord;
+
 class RobotAgent {
  public:
   /// Throws InputError when the robot id is not in the scenario.
@@ -59,6 +62,22 @@ class RobotAgent {
   /// instead of writing it (valid until this agent answers again).
   AgentStatus answer_batched(const tcf_msg_LocalTruth& msg, const std::string& topic,
                              std::vector<tcf_msg_VelocityCommand>* commands);
+
+  /// Every live step answered is journaled in `journal` (owned by the host, outlives the
+  /// agent) before its answer goes out: written at once for a command of its own, at the
+  /// host's flush for a batch.
+  void set_journal(AgentJournal* journal);
+  /// A restarted agent replays its journaled steps in order (step 0, 1, ...) before it takes
+  /// any snapshot: the same decisions, nothing published. Throws InputError naming the
+  /// journal for a record out of order or a plan without its sequence.
+  void replay(const JournalRecord& record);
+  /// Ends the replay: publishes the robot's state (and path), and with `publish_command` its
+  /// answer to the last step replayed on r<i>/cmd_vel (an agent host re-sends its batch).
+  void finish_replay(bool publish_command);
+  /// The last step answered or replayed, -1 before the first.
+  long long last_step() const;
+  /// The command of that step (valid until the agent answers again).
+  const tcf_msg_VelocityCommand& last_command() const;
 
  private:
   struct Impl;

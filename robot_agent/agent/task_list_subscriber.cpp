@@ -55,6 +55,12 @@ bool TaskListSubscriber::wait_for_plan(int plan_id, double timeout_s) {
   }
 }
 
+void TaskListSubscriber::adopt(const TaskSequence& sequence) {
+  sequence_ = sequence;
+  cursor_ = 0;
+  received_.erase(sequence.plan_id);
+}
+
 std::optional<Task> TaskListSubscriber::next_task() {
   if (!sequence_ || cursor_ >= sequence_->tasks.size()) return std::nullopt;
   return sequence_->tasks[cursor_++];

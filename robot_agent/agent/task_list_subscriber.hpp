@@ -31,6 +31,10 @@ class TaskListSubscriber {
   /// names is the one adopted, not whatever arrived last.
   bool wait_for_plan(int plan_id, double timeout_s);
 
+  /// Makes `sequence` the current one with the cursor at its start, as wait_for_plan() does
+  /// when it arrives (a journaled step replayed, agent_journal.hpp).
+  void adopt(const TaskSequence& sequence);
+
   const std::optional<TaskSequence>& sequence() const { return sequence_; }
 
   /// The next task of the sequence, advancing the cursor; nullopt when none is left.

@@ -30,6 +30,11 @@ class VelocityPublisher {
   /// written so far (the sim relays it so the coordinator knows when it has them all).
   void publish(long long step, int plan_id, const motion::ControlInput& input,
                const Progress& progress, double usage_m, int poi_revision);
+  /// Writes the command compose() made last (a restarted agent's answer to the step it
+  /// replayed last: the one of the process that died may not have reached the sim).
+  void publish_composed() { writer_.write(msg_); }
+  /// The command compose() made last.
+  const tcf_msg_VelocityCommand& composed() const { return msg_; }
   /// The same command, not written: for the batch of an agent host. Its task lists borrow
   /// this publisher's storage, valid until the next compose() or publish().
   const tcf_msg_VelocityCommand& compose(long long step, int plan_id,

@@ -13,7 +13,6 @@ PoiLocalizer::PoiLocalizer(const CameraConfig& camera, const PoiLocalizerParams&
 std::vector<RawObservation> PoiLocalizer::process(const cv::Mat& gray,
                                                   const Eigen::Isometry3d& world_from_camera,
                                                   long step, int robot_id) {
-  ++frames_;
   std::vector<RawObservation> frame;
   const bool undistort = params_.undistort && has_distortion(camera_);
   for (TagDetection d : detector_.detect(gray)) {
@@ -29,9 +28,14 @@ std::vector<RawObservation> PoiLocalizer::process(const cv::Mat& gray,
     obs->robot_id = robot_id;
     frame.push_back(*obs);
   }
+  add_frame(frame);  // counts the frame
+  return frame;
+}
+
+void PoiLocalizer::add_frame(const std::vector<RawObservation>& frame) {
+  ++frames_;
   observations_.insert(observations_.end(), frame.begin(), frame.end());
   for (const RawObservation& o : frame) by_tag_[o.tag_id].push_back(o);
-  return frame;
 }
 
 std::vector<RawObservation> PoiLocalizer::process(const cv::Mat& gray, const BodyPose& body,

@@ -45,6 +45,10 @@ class PoiLocalizer {
   std::vector<RawObservation> process(const cv::Mat& gray, const BodyPose& body, long step = 0,
                                       int robot_id = -1);
 
+  /// Keeps the raw estimates of one frame that process() returned before, as if that frame
+  /// came again (an agent resumed from its journal, which keeps them and not the pixels).
+  void add_frame(const std::vector<RawObservation>& frame);
+
   /// Filtered estimates, one per tag id seen often enough (group_by_tag_id).
   std::vector<PoiEstimate> estimates() const;
   /// The same for the given tag ids only (those seen often enough), at the cost of their own

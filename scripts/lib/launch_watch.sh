@@ -1,9 +1,8 @@
 # Sourced by scripts/launch.sh: watches the mission's processes while the coordinator runs.
-# The sim or the coordinator dying of a signal (killed, crashed) is started again with
-# --resume, at most max_restarts times each, unless --no-respawn, the report is written (the
-# mission is over) or, for the sim, --no-checkpoint (nothing to resume from). An agent
-# process is not restarted (robot_agent cannot resume yet, docs/online.md): its robots are
-# lost, as before. Every restart is counted in DIR/logs/restarts.json, written whole (temporary file
+# The sim, the coordinator or an agent process dying of a signal (killed, crashed) is started
+# again with --resume, at most max_restarts times each, unless --no-respawn, the report is
+# written (the mission is over) or, for the sim and the agents, --no-checkpoint (nothing to
+# resume from: then a dead agent's robots are lost, as before). Every restart is counted in DIR/logs/restarts.json, written whole (temporary file
 # and rename), which the coordinator puts into the report as `restarts`.
 # Uses launch.sh's pids, labels, command_of, robots_of, respawn, checkpoint, max_restarts, out.
 
@@ -15,7 +14,6 @@ may_restart() {
   [ "$respawn" -eq 1 ] || return 1
   [ "${restart_count[$1]:-0}" -lt "$max_restarts" ] || return 1
   [ ! -f "$out/report.json" ] || return 1
-  [ -z "${robots_of[$1]:-}" ] || return 1  # an agent process
   [ "$1" = coordinator ] || [ "$checkpoint" -eq 1 ]
 }
 

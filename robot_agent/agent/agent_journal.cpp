@@ -1,0 +1,144 @@
+#include "robot_agent/agent/agent_journal.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+
+#include "common/core/error.hpp"
+
+namespace tcf::agent {
+namespace {
+constexpr std::uint64_t kMagic = 0x314e524a41464354ULL;         // "TCFAJRN1"
+constexpr std::size_t kFrameBytes = sizeof(std::uint64_t) * 2;  // size, checksum
+
+// Frames `payload` onto `out`: its size, its checksum, the bytes.
+void frame(ByteWriter& out, const std::string& payload) {
+  out.put<std::uint64_t>(payload.size());
+  out.put<std::uint64_t>(fnv1a64(payload));
+  out.append(payload);
+}
+
+std::string header_payload(const std::vector<int>& robot_ids) {
+  ByteWriter w;
+  w.put(kMagic);
+  w.put<std::uint64_t>(robot_ids.size());
+  for (const int id : robot_ids) w.put<std::int32_t>(id);
+  return w.bytes();
+}
+}  // namespace
+
+AgentJournal::AgentJournal(const std::filesystem::path& path, const std::vector<int>& robot_ids,
+                           bool resume)
+    : path_(path.string()) {
+  std::error_code error;
+  const bool exists = std::filesystem::exists(path, error);
+  if (resume && exists && std::filesystem::file_size(path, error) > 0) {
+    read_existing(robot_ids);  // sets size_bytes_ to the whole records' end
+  } else {
+    size_bytes_ = 0;
+  }
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw InputError(path_ + ": cannot open the agent journal");
+  // A fresh journal starts empty; a resumed one loses a torn last record.
+  if (::ftruncate(fd_, static_cast<off_t>(size_bytes_)) != 0 ||
+      ::lseek(fd_, static_cast<off_t>(size_bytes_), SEEK_SET) < 0) {
+    throw InputError(path_ + ": cannot truncate the agent journal");
+  }
+  if (size_bytes_ == 0) {
+    ByteWriter header;
+    frame(header, header_payload(robot_ids));
+    write_all(header.bytes());
+  }
+}
+
+AgentJournal::~AgentJournal() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void AgentJournal::read_existing(const std::vector<int>& robot_ids) {
+  std::ifstream in(path_, std::ios::binary);
+  if (!in) throw InputError(path_ + ": cannot read the agent journal");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  const std::string_view all(bytes);
+  std::size_t at = 0;
+  bool header = true;
+  while (at < all.size()) {
+    // Whatever is cut short or fails its checksum at the very end is the record a kill
+    // interrupted: dropped. Anywhere else the journal is broken.
+    if (all.size() - at < kFrameBytes) break;
+    ByteReader frame_reader(all.substr(at, kFrameBytes));
+    const auto size = frame_reader.get<std::uint64_t>();
+    const auto checksum = frame_reader.get<std::uint64_t>();
+    if (size > all.size() - at - kFrameBytes) break;
+    const std::string_view payload = all.substr(at + kFrameBytes, size);
+    const bool last = at + kFrameBytes + size == all.size();
+    if (fnv1a64(payload) != checksum) {
+      if (last) break;
+      throw InputError(fmt::format("{}: record at byte {}: checksum does not hold", path_, at));
+    }
+    if (header) {
+      if (payload != header_payload(robot_ids)) {
+        throw InputError(
+            fmt::format("{}: not the journal of robots [{}] (another process's, or not an agent "
+                        "journal)",
+                        path_, fmt::join(robot_ids, ",")));
+      }
+      header = false;
+    } else {
+      try {
+        records_.push_back(decode_record(payload));
+      } catch (const std::exception& e) {
+        throw InputError(fmt::format("{}: record at byte {}: {}", path_, at, e.what()));
+      }
+    }
+    at += kFrameBytes + size;
+  }
+  // No whole header: nothing to resume, a fresh start.
+  size_bytes_ = header ? 0 : at;
+}
+
+void AgentJournal::add(int robot_id, const Observation& observation, const TaskSequence* adopted,
+                       bool frame_processed, const std::vector<perception::RawObservation>& seen,
+                       int poi_revision) {
+  record_.clear();
+  encode_record(record_, robot_id, observation, adopted, frame_processed, seen, poi_revision);
+  frame(pending_, record_.bytes());
+}
+
+void AgentJournal::flush() {
+  if (pending_.bytes().empty()) return;
+  write_all(pending_.bytes());
+  pending_.clear();
+}
+
+void AgentJournal::write_all(const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+    if (n <= 0) throw InputError(path_ + ": cannot write the agent journal");
+    done += static_cast<std::size_t>(n);
+  }
+  size_bytes_ += bytes.size();
+}
+
+std::vector<std::vector<const JournalRecord*>> records_by_robot(
+    const std::vector<JournalRecord>& records, const std::vector<int>& robot_ids,
+    const std::string& path) {
+  std::vector<std::vector<const JournalRecord*>> out(robot_ids.size());
+  for (const JournalRecord& r : records) {
+    const auto it = std::lower_bound(robot_ids.begin(), robot_ids.end(), r.robot_id);
+    if (it == robot_ids.end() || *it != r.robot_id) {
+      throw InputError(
+          fmt::format("{}: a record of robot {}, not one of this process", path, r.robot_id));
+    }
+    out[static_cast<std::size_t>(it - robot_ids.begin())].push_back(&r);
+  }
+  return out;
+}
+
+}  // namespace tcf::agent

@@ -1,0 +1,64 @@
+#pragma once
+// The journal of an agent process (robot_agent --journal FILE): one record per robot and
+// answered step (journal_record.hpp), appended before the step's answer is published, so a
+// restarted process (--resume) replays its agents to exactly where they stood. One write()
+// per step for the whole process (an agent host batches its robots' records); no fsync:
+// the page cache outlives a killed process. Each record is framed with its size and an
+// FNV-1a checksum: a kill can cut only the last one short, which a resume drops (that step
+// is answered again); anything else that does not hold is a bad journal.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/core/byte_codec.hpp"
+#include "robot_agent/agent/journal_record.hpp"
+
+namespace tcf::agent {
+
+class AgentJournal {
+ public:
+  /// Opens `path` for the agents of `robot_ids` (ascending). Fresh (`resume` false): starts
+  /// an empty journal. `resume`: reads every whole record (records()), drops a torn last one
+  /// and appends after them; a missing or empty file is a fresh start. Throws InputError
+  /// naming the file and the reason: cannot open or write it, a journal of other robots, a
+  /// record that is broken before the end or does not decode.
+  AgentJournal(const std::filesystem::path& path, const std::vector<int>& robot_ids, bool resume);
+  ~AgentJournal();
+  AgentJournal(const AgentJournal&) = delete;
+  AgentJournal& operator=(const AgentJournal&) = delete;
+
+  /// The records read at a resume, in the order written (empty for a fresh start).
+  const std::vector<JournalRecord>& records() const { return records_; }
+  /// Frees them once replayed.
+  void forget_records() { records_ = {}; }
+
+  /// Queues the record of one robot's step (see encode_record) for the next flush().
+  void add(int robot_id, const Observation& observation, const TaskSequence* adopted,
+           bool frame_processed, const std::vector<perception::RawObservation>& seen,
+           int poi_revision);
+  /// Writes what was queued, in one write(); throws InputError naming the file on failure.
+  void flush();
+
+  const std::string& path() const { return path_; }
+  /// Bytes in the file (after the resume's truncation, plus what was flushed since).
+  std::uint64_t size_bytes() const { return size_bytes_; }
+
+ private:
+  void read_existing(const std::vector<int>& robot_ids);
+  void write_all(const std::string& bytes);
+
+  std::string path_;
+  int fd_ = -1;
+  std::vector<JournalRecord> records_;
+  ByteWriter record_;   // one record, before framing
+  ByteWriter pending_;  // framed records not written yet
+  std::uint64_t size_bytes_ = 0;
+};
+
+/// Splits a resume's records by robot: those of robot_ids[i] go to the i-th list, in order.
+/// Throws InputError naming `path` for a record of a robot not in robot_ids.
+std::vector<std::vector<const JournalRecord*>> records_by_robot(
+    const std::vector<JournalRecord>& records, const std::vector<int>& robot_ids,
+    const std::string& path);
+
+}  // namespace tcf::agent

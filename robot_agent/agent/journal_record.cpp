@@ -1,0 +1,206 @@
+#include "robot_agent/agent/journal_record.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+namespace tcf::agent {
+namespace {
+// Bounds of what a record may hold, so that a corrupt count fails instead of allocating.
+constexpr std::uint64_t kMaxItems = 1u << 20;
+
+void put_vec3(ByteWriter& out, const Eigen::Vector3d& v) {
+  for (int k = 0; k < 3; ++k) out.put(v[k]);
+}
+Eigen::Vector3d get_vec3(ByteReader& in) {
+  Eigen::Vector3d v;
+  for (int k = 0; k < 3; ++k) v[k] = in.get<double>();
+  return v;
+}
+void put_optional(ByteWriter& out, const std::optional<double>& value) {
+  out.put<std::uint8_t>(value ? 1 : 0);
+  if (value) out.put(*value);
+}
+std::optional<double> get_optional(ByteReader& in) {
+  if (in.get<std::uint8_t>() == 0) return std::nullopt;
+  return in.get<double>();
+}
+bool get_bool(ByteReader& in, const char* what) {
+  const auto b = in.get<std::uint8_t>();
+  if (b > 1) throw std::runtime_error(fmt::format("{}: {} is not a flag", what, b));
+  return b == 1;
+}
+std::uint64_t get_count(ByteReader& in, const char* what) {
+  const auto n = in.get<std::uint64_t>();
+  if (n > kMaxItems) throw std::runtime_error(fmt::format("{}: count {} too large", what, n));
+  return n;
+}
+template <typename Ints>
+void put_ints(ByteWriter& out, const Ints& values) {
+  out.put<std::uint64_t>(values.size());
+  for (const int v : values) out.put<std::int32_t>(v);
+}
+std::vector<int> get_ints(ByteReader& in, const char* what) {
+  std::vector<int> values(get_count(in, what));
+  for (int& v : values) v = in.get<std::int32_t>();
+  return values;
+}
+
+void put_task(ByteWriter& out, const Task& task) {
+  out.put<std::int32_t>(task.id);
+  out.put<std::int32_t>(static_cast<int>(task.type));
+  put_vec3(out, task.location);
+  out.put(task.cost);
+  put_ints(out, task.prerequisites);
+  const TaskGeometry& g = task.geometry;
+  put_optional(out, g.height_m);
+  put_optional(out, g.width_m);
+  put_optional(out, g.side_m);
+  put_optional(out, g.heading_rad);
+  put_optional(out, g.swath_m);
+  put_ints(out, task.only_robots);
+}
+Task get_task(ByteReader& in) {
+  Task task;
+  task.id = in.get<std::int32_t>();
+  const int type = in.get<std::int32_t>();
+  if (type < 0 || type >= kTaskTypeCount) {
+    throw std::runtime_error(fmt::format("task {}: type {} unknown", task.id, type));
+  }
+  task.type = static_cast<TaskType>(type);
+  task.location = get_vec3(in);
+  task.cost = in.get<double>();
+  task.prerequisites = get_ints(in, "prerequisites");
+  TaskGeometry& g = task.geometry;
+  g.height_m = get_optional(in);
+  g.width_m = get_optional(in);
+  g.side_m = get_optional(in);
+  g.heading_rad = get_optional(in);
+  g.swath_m = get_optional(in);
+  task.only_robots = get_ints(in, "only_robots");
+  return task;
+}
+
+void put_sequence(ByteWriter& out, const TaskSequence& s) {
+  out.put<std::int32_t>(s.plan_id);
+  out.put(s.planned_usage_m);
+  out.put<std::uint8_t>(s.return_to_start ? 1 : 0);
+  out.put<std::uint64_t>(s.tasks.size());
+  for (const Task& task : s.tasks) put_task(out, task);
+  put_ints(out, s.wait_before_travel);
+}
+TaskSequence get_sequence(ByteReader& in) {
+  TaskSequence s;
+  s.plan_id = in.get<std::int32_t>();
+  s.planned_usage_m = in.get<double>();
+  s.return_to_start = get_bool(in, "return_to_start");
+  s.tasks.resize(get_count(in, "tasks"));
+  for (Task& task : s.tasks) task = get_task(in);
+  for (const int id : get_ints(in, "wait_before_travel")) s.wait_before_travel.insert(id);
+  return s;
+}
+
+void put_neighbour(ByteWriter& out, const Neighbour& n) {
+  out.put<std::int32_t>(n.id);
+  put_vec3(out, n.position_m);
+  put_vec3(out, n.velocity_mps);
+  out.put(n.yaw_rad);
+  out.put(n.radius_m);
+  out.put(n.body_radius_m);
+  out.put<std::uint8_t>((n.lost ? 1 : 0) | (n.standing ? 2 : 0));
+}
+Neighbour get_neighbour(ByteReader& in) {
+  Neighbour n;
+  n.id = in.get<std::int32_t>();
+  n.position_m = get_vec3(in);
+  n.velocity_mps = get_vec3(in);
+  n.yaw_rad = in.get<double>();
+  n.radius_m = in.get<double>();
+  n.body_radius_m = in.get<double>();
+  const auto flags = in.get<std::uint8_t>();
+  if (flags > 3) throw std::runtime_error(fmt::format("neighbour {}: flags {}", n.id, flags));
+  n.lost = (flags & 1) != 0;
+  n.standing = (flags & 2) != 0;
+  return n;
+}
+
+void put_seen(ByteWriter& out, const perception::RawObservation& o) {
+  out.put<std::int32_t>(o.tag_id);
+  put_vec3(out, o.position_m);
+  put_vec3(out, o.camera_m);
+  out.put(o.range_m);
+  out.put<std::int64_t>(o.step);
+  out.put<std::int32_t>(o.robot_id);
+}
+perception::RawObservation get_seen(ByteReader& in) {
+  perception::RawObservation o;
+  o.tag_id = in.get<std::int32_t>();
+  o.position_m = get_vec3(in);
+  o.camera_m = get_vec3(in);
+  o.range_m = in.get<double>();
+  o.step = static_cast<long>(in.get<std::int64_t>());
+  o.robot_id = in.get<std::int32_t>();
+  return o;
+}
+}  // namespace
+
+void encode_record(ByteWriter& out, int robot_id, const Observation& obs,
+                   const TaskSequence* adopted, bool frame_processed,
+                   const std::vector<perception::RawObservation>& seen, int poi_revision) {
+  out.put<std::int32_t>(robot_id);
+  out.put<std::int64_t>(obs.step);
+  out.put(obs.time_s);
+  out.put(obs.dt_s);
+  out.put<std::int32_t>(obs.plan_id);
+  put_vec3(out, obs.self.position_m);
+  out.put(obs.self.yaw_rad);
+  put_vec3(out, obs.self.velocity_mps);
+  out.put(obs.self.yaw_rate_radps);
+  out.put<std::uint8_t>((obs.self_lost ? 1 : 0) | (obs.camera_frame ? 2 : 0) |
+                        (obs.finished ? 4 : 0));
+  out.put_string(obs.end_reason);
+  out.put<std::uint64_t>(obs.neighbours.size());
+  for (const Neighbour& n : obs.neighbours) put_neighbour(out, n);
+  put_ints(out, obs.newly_done);
+  put_ints(out, obs.newly_failed);
+  out.put<std::uint8_t>(adopted ? 1 : 0);
+  if (adopted) put_sequence(out, *adopted);
+  out.put<std::uint8_t>(frame_processed ? 1 : 0);
+  out.put<std::uint64_t>(seen.size());
+  for (const perception::RawObservation& o : seen) put_seen(out, o);
+  out.put<std::int32_t>(poi_revision);
+}
+
+JournalRecord decode_record(std::string_view bytes) {
+  ByteReader in(bytes);
+  JournalRecord r;
+  r.robot_id = in.get<std::int32_t>();
+  Observation& obs = r.observation;
+  obs.step = in.get<std::int64_t>();
+  obs.time_s = in.get<double>();
+  obs.dt_s = in.get<double>();
+  obs.plan_id = in.get<std::int32_t>();
+  obs.self.position_m = get_vec3(in);
+  obs.self.yaw_rad = in.get<double>();
+  obs.self.velocity_mps = get_vec3(in);
+  obs.self.yaw_rate_radps = in.get<double>();
+  const auto flags = in.get<std::uint8_t>();
+  if (flags > 7) throw std::runtime_error(fmt::format("step {}: flags {}", obs.step, flags));
+  obs.self_lost = (flags & 1) != 0;
+  obs.camera_frame = (flags & 2) != 0;
+  obs.finished = (flags & 4) != 0;
+  obs.end_reason = in.get_string();
+  obs.neighbours.resize(get_count(in, "neighbours"));
+  for (Neighbour& n : obs.neighbours) n = get_neighbour(in);
+  obs.newly_done = get_ints(in, "newly done tasks");
+  obs.newly_failed = get_ints(in, "newly failed tasks");
+  if (get_bool(in, "adopted")) r.adopted = get_sequence(in);
+  r.frame_processed = get_bool(in, "frame processed");
+  r.seen.resize(get_count(in, "raw estimates"));
+  for (perception::RawObservation& o : r.seen) o = get_seen(in);
+  r.poi_revision = in.get<std::int32_t>();
+  if (!in.at_end()) throw std::runtime_error("bytes left after the record");
+  return r;
+}
+
+}  // namespace tcf::agent
