@@ -59,11 +59,12 @@ int main(int argc, char** argv) {
   app.add_flag("--per-robot-lockstep", per_robot_lockstep,
                "With several --ids: keep each robot's own r<i>/truth and r<i>/cmd_vel instead of "
                "one batch per step each way for the process (same results, slower)");
-  tcf::agent::JournalOptions journal;
-  app.add_option("--journal", journal.path,
+  std::string journal_path;
+  bool resume = false;
+  app.add_option("--journal", journal_path,
                  "Journal every answered step of this process's robots to FILE (written before "
                  "each answer goes out), so that a restarted process can --resume");
-  app.add_flag("--resume", journal.resume,
+  app.add_flag("--resume", resume,
                "Restarted after a crash: replay the --journal FILE (same arguments as before) and "
                "carry on from the step after it; no journal yet: start afresh. A journal that "
                "does not hold is bad input (exit 2, naming the file)")
@@ -82,8 +83,14 @@ int main(int argc, char** argv) {
                                      ? std::vector<int>{config.robot_id}
                                      : tcf::agent::parse_robot_ids(ids_text, "--ids");
     const tcf::Scenario scenario = tcf::process::load_scenario_arg(scenario_path, robots_csv);
+    // Read (or started) before joining DDS: a bad journal is bad input, found at once.
+    std::unique_ptr<tcf::agent::AgentJournal> journal;
+    if (!journal_path.empty()) {
+      journal = std::make_unique<tcf::agent::AgentJournal>(journal_path, ids, resume);
+    }
     tcf::dds::Participant participant(dds, "robot_agent " + label);
-    tcf::agent::AgentHost host(participant, scenario, ids, config, !per_robot_lockstep, journal);
+    tcf::agent::AgentHost host(participant, scenario, ids, config, !per_robot_lockstep,
+                               std::move(journal));
     return host.run();
   });
 }

@@ -23,8 +23,8 @@
 # unallocatable, lost = the rest), the report's restarts, the requests answered, and
 # trajectory_equal: its trajectory.jsonl byte-compared with the run of the same scenario
 # and loss without kills and requests (null with a burst: when the requests reach the
-# coordinator depends on wall-clock time); trajectory_must_equal where no agent was killed
-# (a killed agent's robots are lost and re-planned: robot_agent does not resume yet). Exit 0
+# coordinator depends on wall-clock time); trajectory_must_equal for every run without a
+# burst (a killed sim, coordinator or agent resumes exactly where it was). Exit 0
 # when every run completed with no task lost, every burst was answered as asked and every
 # trajectory that must equal does; 1 otherwise, 2 on bad arguments.
 set -euo pipefail

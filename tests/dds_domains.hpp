@@ -17,6 +17,11 @@
   X(kRestartHostsClean, 22)                                      \
   X(kRestartHostsSimKilled, 23)                                  \
   X(kRestartSimNoRespawn, 24)                                    \
+  /* tests/online agent_restart_test */                          \
+  X(kAgentRestartUavClean, 130)                                  \
+  X(kAgentRestartUavKilled, 131)                                 \
+  X(kAgentRestartHostClean, 132)                                 \
+  X(kAgentRestartHostKilled, 133)                                \
   /* tests/scale */                                              \
   X(kScaleOneProcess, 113)                                       \
   X(kScaleGrouped, 114)                                          \

@@ -48,6 +48,9 @@ void SystemMonitor::take_poi_detections() {
       log::error("rejected poi/detections: {}", *reason);
       return;
     }
+    // One sample per robot and frame: a restarted agent may send a frame's again (it
+    // answers that step anew, or rebuilds its writer's history from its journal).
+    if (!detection_frames_.emplace(msg.robot_id, msg.step).second) return;
     for (const perception::RawObservation& o : std::get<0>(checked)) {
       poi_detections_.push_back(o);
       ++detection_counts_[{o.robot_id, o.tag_id}];
@@ -62,6 +65,11 @@ void SystemMonitor::take_poi_estimates() {
       log::error("rejected poi/estimates: {}", *reason);
       return;
     }
+    // The newest revision of each robot's estimate of a tag wins, also over an older one a
+    // restarted agent sends again.
+    int& newest = estimate_revisions_[{msg.robot_id, msg.tag_id}];
+    if (msg.revision < newest) return;
+    newest = msg.revision;
     poi_estimates_[{msg.robot_id, msg.tag_id}] = std::get<0>(checked);
     int& revision = poi_revisions_[msg.robot_id];
     revision = std::max(revision, static_cast<int>(msg.revision));

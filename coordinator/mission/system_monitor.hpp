@@ -76,6 +76,8 @@ class SystemMonitor {
   std::map<std::pair<int, int>, perception::PoiEstimate> poi_estimates_;
   std::vector<perception::RawObservation> poi_detections_;
   std::map<std::pair<int, int>, int> detection_counts_;
+  std::set<std::pair<int, long long>> detection_frames_;   // (robot, step) taken
+  std::map<std::pair<int, int>, int> estimate_revisions_;  // (robot, tag) -> newest
   std::map<int, int> poi_revisions_;
   std::set<int> liveliness_lost_;
 };

@@ -8,6 +8,8 @@
 #include <functional>
 #include <thread>
 
+#include "common/core/clock.hpp"
+#include "common/core/cpu_time.hpp"
 #include "common/core/error.hpp"
 #include "common/dds/arrival_gate.hpp"
 #include "common/dds/host_check.hpp"
@@ -18,7 +20,6 @@
 #include "common/dds/topic.hpp"
 #include "common/dds/topic_names.hpp"
 #include "common/dds/waitset.hpp"
-#include "robot_agent/agent/agent_journal.hpp"
 
 namespace tcf::agent {
 namespace {
@@ -82,8 +83,8 @@ struct AgentHost::Batched {
 
 AgentHost::AgentHost(const dds::Participant& participant, const Scenario& scenario,
                      const std::vector<int>& robot_ids, const AgentConfig& config,
-                     bool batch_lockstep, const JournalOptions& journal)
-    : participant_(participant), robot_ids_(robot_ids) {
+                     bool batch_lockstep, std::unique_ptr<AgentJournal> journal)
+    : participant_(participant), robot_ids_(robot_ids), journal_(std::move(journal)) {
   // The batches pair entries with agents by ascending id (parse_robot_ids gives them so).
   if (std::adjacent_find(robot_ids.begin(), robot_ids.end(), std::greater_equal<>()) !=
       robot_ids.end()) {
@@ -100,8 +101,7 @@ AgentHost::AgentHost(const dds::Participant& participant, const Scenario& scenar
     own.robot_id = id;
     agents_.push_back(std::make_unique<RobotAgent>(participant, scenario, own));
   }
-  if (!journal.path.empty()) {
-    journal_ = std::make_unique<AgentJournal>(journal.path, robot_ids_, journal.resume);
+  if (journal_) {
     for (const auto& agent : agents_) agent->set_journal(journal_.get());
   }
 }
@@ -179,7 +179,25 @@ void AgentHost::say_hello() {
   }
 }
 
+void AgentHost::log_journal_cost(std::chrono::steady_clock::time_point start,
+                                 double start_cpu_s) const {
+  if (!journal_) return;
+  const AgentJournal::Cost& c = journal_->cost();
+  const double wall_s = seconds_since(start);
+  const double cpu_s = process_cpu_s() - start_cpu_s;
+  const double n = std::max(1L, c.writes);
+  log::info(
+      "journal: {} writes, {} bytes, {:.1f} us each (encode {:.1f} us, write {:.1f} us, {:.1f} "
+      "us CPU), {:.2f} % of the process's wall time, {:.2f} % of its CPU time",
+      c.writes, journal_->size_bytes(), 1e6 * (c.encode_s + c.write_s) / n, 1e6 * c.encode_s / n,
+      1e6 * c.write_s / n, 1e6 * c.write_cpu_s / n,
+      wall_s > 0 ? 100.0 * (c.encode_s + c.write_s) / wall_s : 0.0,
+      cpu_s > 0 ? 100.0 * (c.encode_s + c.write_cpu_s) / cpu_s : 0.0);
+}
+
 int AgentHost::run() {
+  const auto start = std::chrono::steady_clock::now();
+  const double start_cpu_s = process_cpu_s();
   // The process wakes once every agent's truth of a step has come, not once per robot
   // (ArrivalGate); the sweep below still polls each agent at least every second.
   dds::ArrivalGate truth_arrived(participant_);
@@ -218,6 +236,7 @@ int AgentHost::run() {
   while (active > 0) {
     if (dds::stop_requested()) {
       log::info("stopped by a signal");
+      log_journal_cost(start, start_cpu_s);
       return 0;
     }
     if (batched_) {
@@ -241,6 +260,7 @@ int AgentHost::run() {
     waitset.wait(kSweep);
     truth_arrived.drain(&arrived);
   }
+  log_journal_cost(start, start_cpu_s);
   return exit_code;
 }
 

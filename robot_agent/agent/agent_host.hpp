@@ -7,6 +7,7 @@
 // says hello on sim/agent_hosts: the sim then sends their truth of a step as one sample
 // (h<host>/truth) and the host answers with one (sim/host_cmd_vel), since DDS costs about
 // as much per sample as per robot's worth of data (docs/benchmarks/fleet.md).
+#include <chrono>
 #include <memory>
 #include <string>
 #include <utility>
@@ -14,6 +15,7 @@
 
 #include "common/dds/participant.hpp"
 #include "common/scenario/scenario.hpp"
+#include "robot_agent/agent/agent_journal.hpp"
 #include "robot_agent/agent/robot_agent.hpp"
 
 namespace tcf::agent {
@@ -22,25 +24,17 @@ namespace tcf::agent {
 /// `flag` and the reason for anything else.
 std::vector<int> parse_robot_ids(const std::string& text, const std::string& flag);
 
-/// Where an agent process journals its steps, and whether it resumes from them.
-struct JournalOptions {
-  std::string path;  ///< empty: no journal
-  bool resume = false;
-};
-
-class AgentJournal;
-
 class AgentHost {
  public:
   /// One agent per id (each id must be in the scenario: InputError otherwise); `config`'s
   /// robot_id is replaced by each id; ids ascend (InputError otherwise). `batch_lockstep`: with
   /// several ids, one truth and one command sample per step for all of them (false: each robot's
   /// own topics).
-  /// `journal`: with a path, every step answered is journaled there (agent_journal.hpp);
-  /// with `resume` too, the agents first replay what it holds and carry on from there.
+  /// `journal` (of these robot ids, or null: none): every step answered is journaled there;
+  /// the agents first replay the records it read at a resume and carry on from there.
   AgentHost(const dds::Participant& participant, const Scenario& scenario,
             const std::vector<int>& robot_ids, const AgentConfig& config,
-            bool batch_lockstep = true, const JournalOptions& journal = {});
+            bool batch_lockstep = true, std::unique_ptr<AgentJournal> journal = nullptr);
   ~AgentHost();
 
   /// Runs until every agent finished or failed: 0 when all finished, 1 when one failed (it
@@ -57,6 +51,8 @@ class AgentHost {
   // goes out again (after the hello) from `resend_batch`.
   void replay_journal();
   void resend_batch();
+  // Logs what the journal cost since `start` (benchmarks read the line).
+  void log_journal_cost(std::chrono::steady_clock::time_point start, double start_cpu_s) const;
 
   const dds::Participant& participant_;
   std::vector<int> robot_ids_;  // ascending, one per agent

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "common/core/clock.hpp"
+#include "common/core/cpu_time.hpp"
 #include "common/core/error.hpp"
 
 namespace tcf::agent {
@@ -69,16 +71,25 @@ void AgentJournal::read_existing(const std::vector<int>& robot_ids) {
   bool header = true;
   while (at < all.size()) {
     // Whatever is cut short or fails its checksum at the very end is the record a kill
-    // interrupted: dropped. Anywhere else the journal is broken.
+    // interrupted: dropped. Anywhere else the journal is broken, and so is a header that
+    // does not hold (it is written alone, before anything else happens).
+    if (header && all.size() < kFrameBytes + header_payload(robot_ids).size()) {
+      throw InputError(path_ + ": no whole header: not an agent journal");
+    }
     if (all.size() - at < kFrameBytes) break;
     ByteReader frame_reader(all.substr(at, kFrameBytes));
     const auto size = frame_reader.get<std::uint64_t>();
     const auto checksum = frame_reader.get<std::uint64_t>();
-    if (size > all.size() - at - kFrameBytes) break;
+    if (size > all.size() - at - kFrameBytes) {
+      if (header)
+        throw InputError(path_ + ": not an agent journal (header size " + std::to_string(size) +
+                         ")");
+      break;
+    }
     const std::string_view payload = all.substr(at + kFrameBytes, size);
     const bool last = at + kFrameBytes + size == all.size();
     if (fnv1a64(payload) != checksum) {
-      if (last) break;
+      if (last && !header) break;
       throw InputError(fmt::format("{}: record at byte {}: checksum does not hold", path_, at));
     }
     if (header) {
@@ -98,22 +109,28 @@ void AgentJournal::read_existing(const std::vector<int>& robot_ids) {
     }
     at += kFrameBytes + size;
   }
-  // No whole header: nothing to resume, a fresh start.
-  size_bytes_ = header ? 0 : at;
+  size_bytes_ = at;
 }
 
 void AgentJournal::add(int robot_id, const Observation& observation, const TaskSequence* adopted,
                        bool frame_processed, const std::vector<perception::RawObservation>& seen,
                        int poi_revision) {
+  const auto start = std::chrono::steady_clock::now();
   record_.clear();
   encode_record(record_, robot_id, observation, adopted, frame_processed, seen, poi_revision);
   frame(pending_, record_.bytes());
+  cost_.encode_s += seconds_since(start);
 }
 
 void AgentJournal::flush() {
   if (pending_.bytes().empty()) return;
+  const auto start = std::chrono::steady_clock::now();
+  const double start_cpu_s = thread_cpu_s();
   write_all(pending_.bytes());
   pending_.clear();
+  cost_.write_cpu_s += thread_cpu_s() - start_cpu_s;
+  cost_.write_s += seconds_since(start);
+  ++cost_.writes;
 }
 
 void AgentJournal::write_all(const std::string& bytes) {

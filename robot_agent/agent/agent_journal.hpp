@@ -43,6 +43,15 @@ class AgentJournal {
   /// Bytes in the file (after the resume's truncation, plus what was flushed since).
   std::uint64_t size_bytes() const { return size_bytes_; }
 
+  /// What journaling cost this process so far (docs/benchmarks/restart.md).
+  struct Cost {
+    long writes = 0;           ///< flush() calls that wrote
+    double encode_s = 0.0;     ///< wall time in add()
+    double write_s = 0.0;      ///< wall time in those writes
+    double write_cpu_s = 0.0;  ///< this thread's CPU time in them
+  };
+  const Cost& cost() const { return cost_; }
+
  private:
   void read_existing(const std::vector<int>& robot_ids);
   void write_all(const std::string& bytes);
@@ -53,6 +62,7 @@ class AgentJournal {
   ByteWriter record_;   // one record, before framing
   ByteWriter pending_;  // framed records not written yet
   std::uint64_t size_bytes_ = 0;
+  Cost cost_;
 };
 
 /// Splits a resume's records by robot: those of robot_ids[i] go to the i-th list, in order.

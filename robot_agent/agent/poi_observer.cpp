@@ -63,10 +63,20 @@ perception::BodyPose PoiObserver::believed_pose(const Observation& observation) 
 }
 
 void PoiObserver::replay(const Observation& observation,
-                         const std::vector<perception::RawObservation>& seen, int poi_revision) {
+                         const std::vector<perception::RawObservation>& seen) {
   believed_pose(observation);  // the same draws from the pose-error generator
   localizer_.add_frame(seen);
-  revision_ = poi_revision;
+  publish_frame(seen, observation.step);
+}
+
+void PoiObserver::publish_frame(const std::vector<perception::RawObservation>& seen,
+                                long long step) {
+  publish_detections(seen, step);
+  std::vector<int> tags;
+  for (const auto& o : seen) tags.push_back(o.tag_id);
+  std::sort(tags.begin(), tags.end());
+  tags.erase(std::unique(tags.begin(), tags.end()), tags.end());
+  publish_estimates(tags, step);
 }
 
 bool PoiObserver::process(const Observation& observation, std::chrono::duration<double> timeout,
@@ -84,12 +94,7 @@ bool PoiObserver::process(const Observation& observation, std::chrono::duration<
       const std::vector<perception::RawObservation> seen = localizer_.process(
           gray, perception::camera_pose_in_world(body, camera_), observation.step, robot_id_);
       *seen_out = seen;
-      publish_detections(seen, observation.step);
-      std::vector<int> tags;
-      for (const auto& o : seen) tags.push_back(o.tag_id);
-      std::sort(tags.begin(), tags.end());
-      tags.erase(std::unique(tags.begin(), tags.end()), tags.end());
-      publish_estimates(tags, observation.step);
+      publish_frame(seen, observation.step);
       processed = true;
     });
     if (processed) return true;

@@ -37,10 +37,10 @@ class PoiObserver {
   bool process(const Observation& observation, std::chrono::duration<double> timeout,
                std::vector<perception::RawObservation>* seen);
   /// A journaled frame of `observation` replayed: the pose error is drawn as process() drew
-  /// it, `seen` (what process() returned then) is kept, the revision set to
-  /// `poi_revision`; nothing is published (that was done by the process that journaled it).
-  void replay(const Observation& observation, const std::vector<perception::RawObservation>& seen,
-              int poi_revision);
+  /// it, `seen` (what process() returned then) is kept and published again as process()
+  /// did, so that this process's writers hold the whole history (the dead one's went with
+  /// it); the coordinator takes a frame's detections once and the newest estimate revision.
+  void replay(const Observation& observation, const std::vector<perception::RawObservation>& seen);
 
   long frames() const { return localizer_.frames(); }
   /// PoiEstimate samples written so far (each carries its number as `revision`).
@@ -50,6 +50,8 @@ class PoiObserver {
   bool valid(const tcf_msg_CameraFrame& frame) const;
   /// The camera's body pose as the UAV believes it at `observation` (draws the pose error).
   perception::BodyPose believed_pose(const Observation& observation);
+  /// The detections of a frame, then the estimates of its tags.
+  void publish_frame(const std::vector<perception::RawObservation>& seen, long long step);
   void publish_detections(const std::vector<perception::RawObservation>& seen, long long step);
   void publish_estimates(const std::vector<int>& tag_ids, long long step);
 

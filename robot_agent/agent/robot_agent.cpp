@@ -105,9 +105,10 @@ struct RobotAgent::Impl {
   }
 
   // Answers one snapshot; false when the agent must stop with a failure. `replayed`: the
-  // journaled step it replays (nothing is published but the path and the state kept for
-  // after the replay, nothing waited for), nullptr for a live step, which is journaled
-  // before its answer goes out.
+  // journaled step it replays (nothing waited for; its task statuses and POI samples go out
+  // again, rebuilding this process's writers' history, which the coordinator takes
+  // idempotently; command, state and path are kept for after the replay), nullptr for a
+  // live step, which is journaled before its answer goes out.
   bool answer(const Observation& obs, const JournalRecord* replayed = nullptr) {
     const TaskSequence* adopted = nullptr;
     if (!replayed) tasks.poll();  // sequences that arrive mid-mission are checked at once
@@ -129,7 +130,13 @@ struct RobotAgent::Impl {
         frame_processed =
             observer->process(obs, std::chrono::duration<double>(config.frame_timeout_s), &seen);
       } else if (replayed->frame_processed) {
-        observer->replay(obs, replayed->seen, replayed->poi_revision);
+        observer->replay(obs, replayed->seen);
+        if (observer->revision() != replayed->poi_revision) {
+          throw InputError(fmt::format(
+              "{}: robot {} step {}: POI revision {} where the journal has {} (a journal of "
+              "another scenario or sensing?)",
+              journal->path(), robot.id, obs.step, observer->revision(), replayed->poi_revision));
+        }
       }
     }
     usage.update(obs.self.position_m);
@@ -165,7 +172,6 @@ struct RobotAgent::Impl {
       throw InputError(fmt::format("{}: robot {}: step {} follows step {}", journal->path(),
                                    robot.id, record.observation.step, last_step));
     }
-    manager.set_muted(true);
     if (paths) paths->set_muted(true);
     answer(reporter.restore(record.observation), &record);
     last_step = record.observation.step;
@@ -174,7 +180,6 @@ struct RobotAgent::Impl {
   // After the replay: the robot's state and path go out again (from this process's new
   // writers), and with `publish_command` its answer to the last step replayed.
   void finish_replay(bool publish_command) {
-    manager.set_muted(false);
     if (paths) paths->set_muted(false);
     if (last_step < 0) return;
     reporter.publish_state(reporter.observation(), state);

@@ -41,7 +41,6 @@ void StatusTaskManager::plan_route(const Observation& observation, const motion:
 
 void StatusTaskManager::publish(int task_id, tcf_msg_TaskState state, long long start_step,
                                 long long finish_step, double usage_m) {
-  if (muted_) return;
   tcf_msg_TaskStatus msg{};
   msg.task_id = task_id;
   msg.robot_id = robot_id_;

@@ -67,9 +67,6 @@ class StatusTaskManager {
   /// travelling).
   const motion::GlobalRoute* route() const { return route_ ? &*route_ : nullptr; }
   bool available() const { return stage_ == Stage::kIdle; }  ///< a_i
-  /// While muted nothing is published: a restarted agent replays its journal (its statuses
-  /// reached the coordinator from the process that died).
-  void set_muted(bool muted) { muted_ = muted; }
 
  private:
   enum class Stage { kIdle, kWaitingInPlace, kTravel, kWaitingAtTask, kActive, kReturning };
@@ -112,7 +109,6 @@ class StatusTaskManager {
   std::set<int> own_done_;
   std::set<int> failed_;  // this robot's failed tasks (others' come with the truth)
   Progress progress_;
-  bool muted_ = false;
 };
 
 }  // namespace tcf::agent

@@ -60,9 +60,6 @@ def run_line(args):
     if args.burst_step < 0:
         equal = os.path.exists(trajectory) and filecmp.cmp(trajectory, reference, shallow=False)
     kills = json.loads(args.kills)
-    # A killed agent's robots are lost (robot_agent does not resume yet, docs/online.md):
-    # its run re-plans, so only runs whose kills hit the sim or the coordinator must equal.
-    agent_hit = any(k["hit"] and k["process"].startswith("r") for k in kills)
     line = {
         "run": args.run,
         "scenario": args.scenario,
@@ -76,7 +73,9 @@ def run_line(args):
         "restarts": restarts_of(report),
         "requests": request_results(os.path.join(args.dir, "requests"), report),
         "trajectory_equal": equal,
-        "trajectory_must_equal": equal is not None and not agent_hit,
+        # Every kill (sim, coordinator, agent: each resumes exactly, docs/online.md) must
+        # leave the trajectory as it was; only a burst's timing may change it.
+        "trajectory_must_equal": equal is not None,
         "wall_s": args.wall_s,
         "out": args.dir,
     }

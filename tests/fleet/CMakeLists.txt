@@ -4,7 +4,7 @@
 add_executable(test_fleet world_test.cpp obstacle_clearance_test.cpp trajectory_log_test.cpp
                           mission_tracker_test.cpp online_mission_test.cpp progress_watch_test.cpp
                           path_usage_test.cpp robot_usage_test.cpp idle_yield_test.cpp
-                          request_reach_test.cpp checkpoint_test.cpp)
+                          request_reach_test.cpp checkpoint_test.cpp agent_journal_test.cpp)
 target_link_libraries(test_fleet PRIVATE tcf_sim_world tcf_mission tcf_agent GTest::gtest_main)
 gtest_discover_tests(test_fleet PROPERTIES TIMEOUT 60 LABELS "fleet")
 
@@ -26,6 +26,14 @@ foreach(exe sim robot_agent coordinator)
                        TIMEOUT 20)
 endforeach()
 set_tests_properties(robot_agent_bad_id_exits_2 PROPERTIES LABELS "fleet" TIMEOUT 20)
+# A restarted agent whose journal does not hold: exit 2 naming the file, before joining DDS.
+set(not_a_journal ${CMAKE_CURRENT_BINARY_DIR}/not_a_journal.bin)
+file(WRITE ${not_a_journal} "not a journal\n")
+add_test(NAME robot_agent_bad_journal_exits_2
+         COMMAND bash ${bad_input} "${not_a_journal}: no whole header: not an agent journal"
+                 $<TARGET_FILE:robot_agent> --id 0 --journal ${not_a_journal} --resume
+                 --scenario ${TCF_SOURCE_DIR}/configs/scenarios/6T-2R.yaml)
+set_tests_properties(robot_agent_bad_journal_exits_2 PROPERTIES LABELS "fleet" TIMEOUT 20)
 
 # The launcher passes a process's bad-input exit on at once (exit 2, the flag named) instead
 # of leaving the others to time out: an agent's flag (domain 178) and the sim's (domain 179).

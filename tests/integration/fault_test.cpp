@@ -21,7 +21,9 @@ TEST(Faults, KilledAgentIsReportedLostAndItsTasksAreDoneBySurvivors) {
   const std::string out = fresh_dir("fault_kill");
   ProcessGroup group;
   const pid_t launcher = group.start(
-      launcher_argv("31T-6R50", out, domain::kFaultKilledAgent, {"--step-timeout-s", "2"}),
+      // --no-respawn: the agent stays dead (with respawn it comes back, agent_restart_test).
+      launcher_argv("31T-6R50", out, domain::kFaultKilledAgent,
+                    {"--step-timeout-s", "2", "--no-respawn"}),
       out + ".launch.log", {dds_env()});
   // Mid-mission: wait for a few hundred steps in the log.
   const bool started = wait_for_steps(out, 400, 60.0);

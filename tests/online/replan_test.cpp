@@ -89,7 +89,7 @@ TEST(Replan, KilledAgentIsReplannedAroundAndTheMissionCompletes) {
   ProcessGroup group;
   const pid_t launcher =
       group.start(launcher_argv("16T-3R", out, domain::kReplanKilledAgent,
-                                {"--camera", "off", "--step-timeout-s", "2"}, 200),
+                                {"--camera", "off", "--step-timeout-s", "2", "--no-respawn"}, 200),
                   out + ".launch.log", {dds_env()});
   ASSERT_TRUE(wait_for_steps(out, 600)) << read_text(out + ".launch.log");
   std::map<std::string, pid_t> pids = read_pids(out);

@@ -114,9 +114,9 @@ TEST(ScaleMission, TwelveRobotsSameTrajectoryInOneOrThreeProcesses) {
 TEST(ScaleMission, KilledAgentHostLosesItsRobotsAndTheOthersFinish) {
   const std::string dir = fresh_dir("scale_kill_host");
   const std::string out = dir + "/out";
-  std::vector<std::string> argv =
-      launcher_argv("6T-2R", out, domain::kScaleKilledHost,
-                    {"--camera", "off", "--agents-per-process", "4", "--step-timeout-s", "2"});
+  std::vector<std::string> argv = launcher_argv(
+      "6T-2R", out, domain::kScaleKilledHost,
+      {"--camera", "off", "--agents-per-process", "4", "--step-timeout-s", "2", "--no-respawn"});
   argv[2] = generated(dir, 24, 12, 3, 30);  // the scenario argument
   ProcessGroup group;
   const pid_t launcher = group.start(argv, out + ".launch.log", {dds_env()});
