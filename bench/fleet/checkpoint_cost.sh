@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Cost of the sim's checkpoint (docs/benchmarks/restart.md): whole missions through
-# scripts/launch.sh, in pairs, with the checkpoint (default) and with --no-checkpoint, A B
-# A B ..., so that a drift of the shared machine's speed hits both. One JSON line per run
+# Cost of the sim's checkpoint and the agents' journals (docs/benchmarks/restart.md): whole
+# missions through scripts/launch.sh, in pairs, with them (default) and with --no-checkpoint,
+# A B A B ..., so that a drift of the shared machine's speed hits both. One JSON line per run
 # (scenario, checkpoint on/off, steps, step rate from the report, the sim's CPU time per
 # step, and with the checkpoint its count, mean wall and CPU time per write and their shares
-# of the sim's wall and CPU time, from the sim's log), then a summary line per scenario
-# (medians, the step-rate ratio). A benchmark, not a ctest.
+# of the sim's wall and CPU time, from the sim's log; the agent processes' journal writes,
+# time per write and the largest share of an agent process's wall and CPU time, bytes per
+# robot and step, from their logs), then a summary line per scenario (medians, the step-rate
+# ratio). A benchmark, not a ctest.
 #
 #   bench/fleet/checkpoint_cost.sh [--pairs N] [--domain N] [--out DIR] [SCENARIO ...]
 #
@@ -53,6 +55,23 @@ m = re.search(r"(\d+) checkpoints, ([\d.]+) us each \(([\d.]+) us CPU\), ([\d.]+
 if m:
     line.update(checkpoints=int(m[1]), checkpoint_us=float(m[2]), checkpoint_cpu_us=float(m[3]),
                 checkpoint_share_pct=float(m[4]), checkpoint_cpu_share_pct=float(m[5]))
+# Each agent process's journal (robot_agent logs it at its end).
+import glob
+journals = []
+for path in glob.glob(d + "/logs/r*.log"):
+    m = re.search(r"journal: (\d+) writes, (\d+) bytes, ([\d.]+) us each \(encode ([\d.]+) us, "
+                  r"write ([\d.]+) us, ([\d.]+) us CPU\), ([\d.]+) % of the process's wall time, "
+                  r"([\d.]+) % of its CPU time", open(path).read())
+    if m:
+        journals.append([float(x) for x in m.groups()])
+if journals:
+    robots = len(r["robots"])
+    line.update(journal_processes=len(journals),
+                journal_us=round(max(j[2] for j in journals), 1),
+                journal_share_pct=max(j[6] for j in journals),
+                journal_cpu_share_pct=max(j[7] for j in journals),
+                journal_bytes_per_robot_step=round(sum(j[1] for j in journals) /
+                                                   max(1, robots * r["steps"]), 1))
 print(json.dumps(line))
 PY
 }
@@ -85,6 +104,9 @@ cpu_share = [r["checkpoint_cpu_share_pct"] for r in rows if "checkpoint_cpu_shar
 us = [r["checkpoint_us"] for r in rows if "checkpoint_us" in r]
 cpu_on = [r["sim_cpu_us_per_step"] for r in rows if r["checkpoint"]]
 cpu_off = [r["sim_cpu_us_per_step"] for r in rows if not r["checkpoint"]]
+journal_share = [r["journal_share_pct"] for r in rows if "journal_share_pct" in r]
+journal_cpu_share = [r["journal_cpu_share_pct"] for r in rows if "journal_cpu_share_pct" in r]
+journal_us = [r["journal_us"] for r in rows if "journal_us" in r]
 print(json.dumps({"summary": sys.argv[2], "pairs": len(on),
                   "median_rate_on_hz": statistics.median(on),
                   "median_rate_off_hz": statistics.median(off),
@@ -94,6 +116,11 @@ print(json.dumps({"summary": sys.argv[2], "pairs": len(on),
                   "median_checkpoint_cpu_share_pct": statistics.median(cpu_share) if cpu_share else None,
                   "median_sim_cpu_us_per_step_on": statistics.median(cpu_on),
                   "median_sim_cpu_us_per_step_off": statistics.median(cpu_off),
+                  "median_journal_us": statistics.median(journal_us) if journal_us else None,
+                  "median_journal_share_pct":
+                      statistics.median(journal_share) if journal_share else None,
+                  "median_journal_cpu_share_pct":
+                      statistics.median(journal_cpu_share) if journal_cpu_share else None,
                   "load_average": sys.argv[3]}))
 PY
 done

@@ -108,13 +108,14 @@ AgentHost::AgentHost(const dds::Participant& participant, const Scenario& scenar
 
 void AgentHost::replay_journal() {
   if (!journal_ || journal_->records().empty()) return;
+  const auto start = std::chrono::steady_clock::now();
   const auto by_robot = records_by_robot(journal_->records(), robot_ids_, journal_->path());
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     for (const JournalRecord* record : by_robot[i]) agents_[i]->replay(*record);
     agents_[i]->finish_replay(!batched_);
   }
-  log::info("replayed {} journaled steps of {} robots from {}", journal_->records().size(),
-            agents_.size(), journal_->path());
+  log::info("replayed {} journaled robot steps of {} robots from {} in {:.3f} s",
+            journal_->records().size(), agents_.size(), journal_->path(), seconds_since(start));
   journal_->forget_records();
 }
 
