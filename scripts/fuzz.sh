@@ -63,6 +63,7 @@ seed_all() {
   seed fuzz_mcap_recording "$repo"/tests/fuzz/seeds/mcap/*
   seed fuzz_occupancy_map "$repo"/tests/fuzz/seeds/occupancy_map/*
   seed fuzz_trajectory "$repo"/tests/fuzz/seeds/trajectory/*
+  seed fuzz_agent_journal "$repo"/tests/fuzz/seeds/agent_journal/*
   # Each shipped map YAML, a NUL, its image.
   dir="$build/corpus/fuzz_occupancy_map"
   for map in "$repo"/configs/maps/*.yaml; do

@@ -69,6 +69,7 @@ void AgentJournal::read_existing(const std::vector<int>& robot_ids) {
   const std::string_view all(bytes);
   std::size_t at = 0;
   bool header = true;
+  std::vector<Neighbour> table;  // of the records that follow it
   while (at < all.size()) {
     // Whatever is cut short or fails its checksum at the very end is the record a kill
     // interrupted: dropped. Anywhere else the journal is broken, and so is a header that
@@ -102,7 +103,11 @@ void AgentJournal::read_existing(const std::vector<int>& robot_ids) {
       header = false;
     } else {
       try {
-        records_.push_back(decode_record(payload));
+        if (payload_kind(payload) == JournalPayload::kTable) {
+          table = decode_table(payload);
+        } else {
+          records_.push_back(decode_record(payload, table));
+        }
       } catch (const std::exception& e) {
         throw InputError(fmt::format("{}: record at byte {}: {}", path_, at, e.what()));
       }
@@ -117,7 +122,8 @@ void AgentJournal::add(int robot_id, const Observation& observation, const TaskS
                        int poi_revision) {
   const auto start = std::chrono::steady_clock::now();
   record_.clear();
-  encode_record(record_, robot_id, observation, adopted, frame_processed, seen, poi_revision);
+  encode_record(record_, table_, robot_id, observation, adopted, frame_processed, seen,
+                poi_revision);
   frame(pending_, record_.bytes());
   cost_.encode_s += seconds_since(start);
 }
@@ -126,8 +132,15 @@ void AgentJournal::flush() {
   if (pending_.bytes().empty()) return;
   const auto start = std::chrono::steady_clock::now();
   const double start_cpu_s = thread_cpu_s();
-  write_all(pending_.bytes());
+  // The step's neighbour table first, then the records that name its entries: one write.
+  record_.clear();
+  encode_table(record_, table_.entries());
+  out_.clear();
+  frame(out_, record_.bytes());
+  out_.append(pending_.bytes());
+  write_all(out_.bytes());
   pending_.clear();
+  table_.clear();
   cost_.write_cpu_s += thread_cpu_s() - start_cpu_s;
   cost_.write_s += seconds_since(start);
   ++cost_.writes;

@@ -1,8 +1,9 @@
 #pragma once
 // The journal of an agent process (robot_agent --journal FILE): one record per robot and
-// answered step (journal_record.hpp), appended before the step's answer is published, so a
-// restarted process (--resume) replays its agents to exactly where they stood. One write()
-// per step for the whole process (an agent host batches its robots' records); no fsync:
+// answered step (journal_record.hpp), after the step's neighbour table, appended before the
+// step's answer is published, so a restarted process (--resume) replays its agents to
+// exactly where they stood. One write() per step for the whole process (an agent host
+// batches its robots' records); no fsync:
 // the page cache outlives a killed process. Each record is framed with its size and an
 // FNV-1a checksum: a kill can cut only the last one short, which a resume drops (that step
 // is answered again); anything else that does not hold is a bad journal.
@@ -59,8 +60,10 @@ class AgentJournal {
   std::string path_;
   int fd_ = -1;
   std::vector<JournalRecord> records_;
-  ByteWriter record_;   // one record, before framing
-  ByteWriter pending_;  // framed records not written yet
+  ByteWriter record_;     // one record, before framing
+  ByteWriter pending_;    // framed records not written yet
+  NeighbourTable table_;  // their neighbours
+  ByteWriter out_;        // the table and the records, as written
   std::uint64_t size_bytes_ = 0;
   Cost cost_;
 };

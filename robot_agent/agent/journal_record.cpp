@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstring>
 #include <stdexcept>
 
 namespace tcf::agent {
@@ -21,14 +22,14 @@ void put_optional(ByteWriter& out, const std::optional<double>& value) {
   out.put<std::uint8_t>(value ? 1 : 0);
   if (value) out.put(*value);
 }
-std::optional<double> get_optional(ByteReader& in) {
-  if (in.get<std::uint8_t>() == 0) return std::nullopt;
-  return in.get<double>();
-}
 bool get_bool(ByteReader& in, const char* what) {
   const auto b = in.get<std::uint8_t>();
   if (b > 1) throw std::runtime_error(fmt::format("{}: {} is not a flag", what, b));
   return b == 1;
+}
+std::optional<double> get_optional(ByteReader& in) {
+  if (!get_bool(in, "optional value")) return std::nullopt;
+  return in.get<double>();
 }
 std::uint64_t get_count(ByteReader& in, const char* what) {
   const auto n = in.get<std::uint64_t>();
@@ -96,7 +97,13 @@ TaskSequence get_sequence(ByteReader& in) {
   s.return_to_start = get_bool(in, "return_to_start");
   s.tasks.resize(get_count(in, "tasks"));
   for (Task& task : s.tasks) task = get_task(in);
-  for (const int id : get_ints(in, "wait_before_travel")) s.wait_before_travel.insert(id);
+  for (const int id : get_ints(in, "wait_before_travel")) {
+    // Written from a set: ascending, no repeats.
+    if (!s.wait_before_travel.empty() && id <= *s.wait_before_travel.rbegin()) {
+      throw std::runtime_error(fmt::format("wait_before_travel: {} out of order", id));
+    }
+    s.wait_before_travel.insert(id);
+  }
   return s;
 }
 
@@ -124,6 +131,24 @@ Neighbour get_neighbour(ByteReader& in) {
   return n;
 }
 
+bool same_bits(const Neighbour& a, const Neighbour& b) {
+  const auto same = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+  for (int k = 0; k < 3; ++k) {
+    if (!same(a.position_m[k], b.position_m[k]) || !same(a.velocity_mps[k], b.velocity_mps[k])) {
+      return false;
+    }
+  }
+  return a.id == b.id && same(a.yaw_rad, b.yaw_rad) && same(a.radius_m, b.radius_m) &&
+         same(a.body_radius_m, b.body_radius_m) && a.lost == b.lost && a.standing == b.standing;
+}
+
+void expect_kind(ByteReader& in, JournalPayload kind) {
+  if (in.get<std::uint8_t>() != static_cast<std::uint8_t>(kind)) {
+    throw std::runtime_error(fmt::format(
+        "not a {}", kind == JournalPayload::kTable ? "neighbour table" : "robot record"));
+  }
+}
+
 void put_seen(ByteWriter& out, const perception::RawObservation& o) {
   out.put<std::int32_t>(o.tag_id);
   put_vec3(out, o.position_m);
@@ -144,9 +169,51 @@ perception::RawObservation get_seen(ByteReader& in) {
 }
 }  // namespace
 
-void encode_record(ByteWriter& out, int robot_id, const Observation& obs,
+std::uint32_t NeighbourTable::ref(const Neighbour& n) {
+  const auto [first, last] = by_id_.equal_range(n.id);
+  for (auto it = first; it != last; ++it) {
+    if (same_bits(entries_[it->second], n)) return it->second;
+  }
+  const auto place = static_cast<std::uint32_t>(entries_.size());
+  entries_.push_back(n);
+  by_id_.emplace(n.id, place);
+  return place;
+}
+
+void NeighbourTable::clear() {
+  entries_.clear();
+  by_id_.clear();
+}
+
+JournalPayload payload_kind(std::string_view bytes) {
+  if (bytes.empty()) throw std::runtime_error("empty payload");
+  const auto kind = static_cast<std::uint8_t>(bytes[0]);
+  if (kind != static_cast<std::uint8_t>(JournalPayload::kTable) &&
+      kind != static_cast<std::uint8_t>(JournalPayload::kRecord)) {
+    throw std::runtime_error(fmt::format("unknown payload kind {}", kind));
+  }
+  return static_cast<JournalPayload>(kind);
+}
+
+void encode_table(ByteWriter& out, const std::vector<Neighbour>& entries) {
+  out.put(static_cast<std::uint8_t>(JournalPayload::kTable));
+  out.put<std::uint64_t>(entries.size());
+  for (const Neighbour& n : entries) put_neighbour(out, n);
+}
+
+std::vector<Neighbour> decode_table(std::string_view bytes) {
+  ByteReader in(bytes);
+  expect_kind(in, JournalPayload::kTable);
+  std::vector<Neighbour> entries(get_count(in, "neighbour table"));
+  for (Neighbour& n : entries) n = get_neighbour(in);
+  if (!in.at_end()) throw std::runtime_error("bytes left after the neighbour table");
+  return entries;
+}
+
+void encode_record(ByteWriter& out, NeighbourTable& table, int robot_id, const Observation& obs,
                    const TaskSequence* adopted, bool frame_processed,
                    const std::vector<perception::RawObservation>& seen, int poi_revision) {
+  out.put(static_cast<std::uint8_t>(JournalPayload::kRecord));
   out.put<std::int32_t>(robot_id);
   out.put<std::int64_t>(obs.step);
   out.put(obs.time_s);
@@ -160,7 +227,7 @@ void encode_record(ByteWriter& out, int robot_id, const Observation& obs,
                         (obs.finished ? 4 : 0));
   out.put_string(obs.end_reason);
   out.put<std::uint64_t>(obs.neighbours.size());
-  for (const Neighbour& n : obs.neighbours) put_neighbour(out, n);
+  for (const Neighbour& n : obs.neighbours) out.put(table.ref(n));
   put_ints(out, obs.newly_done);
   put_ints(out, obs.newly_failed);
   out.put<std::uint8_t>(adopted ? 1 : 0);
@@ -171,8 +238,9 @@ void encode_record(ByteWriter& out, int robot_id, const Observation& obs,
   out.put<std::int32_t>(poi_revision);
 }
 
-JournalRecord decode_record(std::string_view bytes) {
+JournalRecord decode_record(std::string_view bytes, const std::vector<Neighbour>& table) {
   ByteReader in(bytes);
+  expect_kind(in, JournalPayload::kRecord);
   JournalRecord r;
   r.robot_id = in.get<std::int32_t>();
   Observation& obs = r.observation;
@@ -191,7 +259,13 @@ JournalRecord decode_record(std::string_view bytes) {
   obs.finished = (flags & 4) != 0;
   obs.end_reason = in.get_string();
   obs.neighbours.resize(get_count(in, "neighbours"));
-  for (Neighbour& n : obs.neighbours) n = get_neighbour(in);
+  for (Neighbour& n : obs.neighbours) {
+    const auto place = in.get<std::uint32_t>();
+    if (place >= table.size()) {
+      throw std::runtime_error(fmt::format("neighbour {} of a table of {}", place, table.size()));
+    }
+    n = table[place];
+  }
   obs.newly_done = get_ints(in, "newly done tasks");
   obs.newly_failed = get_ints(in, "newly failed tasks");
   if (get_bool(in, "adopted")) r.adopted = get_sequence(in);

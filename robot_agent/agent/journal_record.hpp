@@ -11,10 +11,15 @@
 //   - the camera frame's outcome: whether one was processed and its raw tag estimates (the
 //     pixels are not kept: the tag detection is replaced by its result, while the pose-error
 //     generator is drawn from again the same way), and the POI revision after the step.
+// The neighbours are the bulk: robots of one agent host see each other, so each distinct
+// neighbour of a step goes once into the step's NeighbourTable (written before the step's
+// records) and a record names its neighbours by their place in it.
 // Pure (no DDS, no files), so the codec is fuzzed and round-trip tested on its own.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "common/core/byte_codec.hpp"
@@ -35,14 +40,43 @@ struct JournalRecord {
   int poi_revision = 0;                          ///< PoiEstimate samples written after the step
 };
 
-/// Appends the record of one step to `out` (no framing: agent_journal.hpp frames it).
-/// `observation.newly_done`/`newly_failed` are the step's changes; `adopted` nullptr: none.
-void encode_record(ByteWriter& out, int robot_id, const Observation& observation,
-                   const TaskSequence* adopted, bool frame_processed,
-                   const std::vector<perception::RawObservation>& seen, int poi_revision);
+/// The distinct neighbours of the records of one write, in the order first met.
+class NeighbourTable {
+ public:
+  /// The place of an entry equal to `n` bit for bit, added when there is none.
+  std::uint32_t ref(const Neighbour& n);
+  const std::vector<Neighbour>& entries() const { return entries_; }
+  void clear();
 
-/// The record `bytes` hold; throws std::runtime_error naming what is wrong (truncated, a
-/// count or enum out of range, bytes left over).
-JournalRecord decode_record(std::string_view bytes);
+ private:
+  std::vector<Neighbour> entries_;
+  std::unordered_multimap<int, std::uint32_t> by_id_;
+};
+
+/// What a journal frame holds (its payload's first byte).
+enum class JournalPayload : std::uint8_t { kTable = 'T', kRecord = 'R' };
+
+/// Appends the payload of a table (its kind byte first; no framing: agent_journal.hpp frames
+/// it).
+void encode_table(ByteWriter& out, const std::vector<Neighbour>& entries);
+/// The entries a table payload (its kind byte included) holds; throws std::runtime_error
+/// naming what is wrong.
+std::vector<Neighbour> decode_table(std::string_view bytes);
+
+/// Appends the payload of one robot's step (its kind byte first), its neighbours as places in
+/// `table` (added there when new). `observation.newly_done`/`newly_failed` are the step's
+/// changes; `adopted` nullptr: none.
+void encode_record(ByteWriter& out, NeighbourTable& table, int robot_id,
+                   const Observation& observation, const TaskSequence* adopted,
+                   bool frame_processed, const std::vector<perception::RawObservation>& seen,
+                   int poi_revision);
+
+/// The record a payload (its kind byte included) holds, its neighbours taken from `table`;
+/// throws std::runtime_error naming what is wrong (truncated, a count, place or enum out of
+/// range, bytes left over).
+JournalRecord decode_record(std::string_view bytes, const std::vector<Neighbour>& table);
+
+/// The payload's kind; throws std::runtime_error for an empty or unknown one.
+JournalPayload payload_kind(std::string_view bytes);
 
 }  // namespace tcf::agent

@@ -94,8 +94,15 @@ TEST(JournalRecord, RoundTripsEveryFieldBitForBit) {
   const TaskSequence sequence = sample_sequence();
   const std::vector<perception::RawObservation> seen = sample_seen();
   ByteWriter out;
-  encode_record(out, 1, obs, &sequence, true, seen, 17);
-  const JournalRecord r = decode_record(out.bytes());
+  NeighbourTable table;
+  encode_record(out, table, 1, obs, &sequence, true, seen, 17);
+  ASSERT_EQ(table.entries().size(), 2u);
+  // The table travels as a payload of its own.
+  ByteWriter table_bytes;
+  encode_table(table_bytes, table.entries());
+  EXPECT_EQ(payload_kind(table_bytes.bytes()), JournalPayload::kTable);
+  EXPECT_EQ(payload_kind(out.bytes()), JournalPayload::kRecord);
+  const JournalRecord r = decode_record(out.bytes(), decode_table(table_bytes.bytes()));
   EXPECT_EQ(r.robot_id, 1);
   const Observation& got = r.observation;
   EXPECT_EQ(got.step, 41);
@@ -143,26 +150,51 @@ TEST(JournalRecord, RoundTripsEveryFieldBitForBit) {
 
   // Without a sequence or a frame.
   ByteWriter plain;
-  encode_record(plain, 0, sample_observation(3), nullptr, false, {}, 0);
-  const JournalRecord p = decode_record(plain.bytes());
+  encode_record(plain, table, 0, sample_observation(3), nullptr, false, {}, 0);
+  const JournalRecord p = decode_record(plain.bytes(), table.entries());
   EXPECT_FALSE(p.adopted.has_value());
   EXPECT_FALSE(p.frame_processed);
   EXPECT_TRUE(p.seen.empty());
 }
 
+TEST(JournalRecord, NeighboursSeenByTwoRobotsGoOnceIntoTheTable) {
+  NeighbourTable table;
+  ByteWriter a, b;
+  Observation moved = sample_observation(5);
+  encode_record(a, table, 0, sample_observation(5), nullptr, false, {}, 0);
+  encode_record(b, table, 2, moved, nullptr, false, {}, 0);
+  EXPECT_EQ(table.entries().size(), 2u);        // the same two neighbours for both
+  moved.neighbours[0].position_m.x() += 1e-15;  // one bit differs: an entry of its own
+  encode_record(b, table, 2, moved, nullptr, false, {}, 0);
+  ASSERT_EQ(table.entries().size(), 3u);
+  EXPECT_EQ(table.entries()[2].position_m.x(), moved.neighbours[0].position_m.x());
+  // A place beyond the table is refused.
+  ByteWriter c;
+  NeighbourTable other;
+  encode_record(c, other, 0, sample_observation(5), nullptr, false, {}, 0);
+  EXPECT_THROW(decode_record(c.bytes(), {other.entries()[0]}), std::runtime_error);
+}
+
 TEST(JournalRecord, RefusesTruncatedPaddedAndOutOfRangeBytes) {
   ByteWriter out;
+  NeighbourTable table;
   const TaskSequence sequence = sample_sequence();
-  encode_record(out, 1, sample_observation(1), &sequence, true, sample_seen(), 3);
+  encode_record(out, table, 1, sample_observation(1), &sequence, true, sample_seen(), 3);
+  const std::vector<Neighbour>& entries = table.entries();
   const std::string& bytes = out.bytes();
   for (const std::size_t cut :
        {std::size_t{0}, std::size_t{5}, bytes.size() / 2, bytes.size() - 1}) {
-    EXPECT_THROW(decode_record(std::string_view(bytes).substr(0, cut)), std::runtime_error) << cut;
+    EXPECT_THROW(decode_record(std::string_view(bytes).substr(0, cut), entries), std::runtime_error)
+        << cut;
   }
-  EXPECT_THROW(decode_record(bytes + "x"), std::runtime_error);
+  EXPECT_THROW(decode_record(bytes + "x", entries), std::runtime_error);
   std::string bad_flags = bytes;
-  bad_flags[4 + 8 + 8 + 8 + 4 + 8 * 8] = 9;  // the self flags byte: only 0..7 are flags
-  EXPECT_THROW(decode_record(bad_flags), std::runtime_error);
+  bad_flags[1 + 4 + 8 + 8 + 8 + 4 + 8 * 8] = 9;  // the self flags byte: only 0..7 are flags
+  EXPECT_THROW(decode_record(bad_flags, entries), std::runtime_error);
+  std::string bad_kind = bytes;
+  bad_kind[0] = 'X';
+  EXPECT_THROW(payload_kind(bad_kind), std::runtime_error);
+  EXPECT_THROW(decode_record(bad_kind, entries), std::runtime_error);
 }
 
 void write_steps(AgentJournal& journal, long long from, long long to) {
@@ -199,8 +231,8 @@ TEST(AgentJournal, ResumesWhatWasWrittenAndDropsOnlyATornLastRecord) {
     EXPECT_EQ(journal.records().back().robot_id, 0);
     EXPECT_LT(journal.size_bytes(), whole - 5);
     journal.add(2, sample_observation(2), nullptr, false, {}, 0);
-    journal.flush();
-    EXPECT_EQ(journal.size_bytes(), whole);
+    journal.flush();  // the record again, after a neighbour table of its own
+    EXPECT_GT(journal.size_bytes(), whole);
   }
   EXPECT_EQ(AgentJournal(path, {0, 2}, true).records().size(), 6u);
   // A fresh start forgets an old journal.

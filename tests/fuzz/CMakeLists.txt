@@ -4,7 +4,7 @@
 # into build-fuzz/, builds the targets and runs each for a bounded time.
 if(NOT CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   add_test(NAME fuzz_readers COMMAND bash ${TCF_SOURCE_DIR}/scripts/fuzz.sh 10)
-  # Builds build-fuzz/ on a clean clone (~2 min on 2 cores), then 12 targets x 10 s (the
+  # Builds build-fuzz/ on a clean clone (~2 min on 2 cores), then 13 targets x 10 s (the
   # 108 s of 9 targets x 12 s before fuzz_dds_samples came).
   set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 900 LABELS fuzz)
   return()
@@ -61,6 +61,8 @@ add_library(tcf_fuzz_validators STATIC
             ${TCF_SOURCE_DIR}/robot_agent/agent/sequence_check.cpp
             ${TCF_SOURCE_DIR}/robot_agent/agent/frame_check.cpp
             ${TCF_SOURCE_DIR}/robot_agent/agent/local_truth_check.cpp
+            ${TCF_SOURCE_DIR}/robot_agent/agent/journal_record.cpp
+            ${TCF_SOURCE_DIR}/robot_agent/agent/agent_journal.cpp
             ${TCF_SOURCE_DIR}/coordinator/mission/request_check.cpp
             ${TCF_SOURCE_DIR}/coordinator/mission/poi_sample_check.cpp
             ${TCF_SOURCE_DIR}/common/perception/poi_messages.cpp
