@@ -170,19 +170,28 @@ perception::RawObservation get_seen(ByteReader& in) {
 }  // namespace
 
 std::uint32_t NeighbourTable::ref(const Neighbour& n) {
-  const auto [first, last] = by_id_.equal_range(n.id);
-  for (auto it = first; it != last; ++it) {
-    if (same_bits(entries_[it->second], n)) return it->second;
+  const bool direct = n.id >= 0 && n.id < kDirectIds;
+  if (direct && static_cast<std::size_t>(n.id) >= place_of_.size()) {
+    place_of_.resize(static_cast<std::size_t>(n.id) + 1, 0);
+  }
+  std::uint32_t* first = direct ? &place_of_[static_cast<std::size_t>(n.id)] : nullptr;
+  if (first && *first > 0 && same_bits(entries_[*first - 1], n)) return *first - 1;
+  if (!first || *first > 0) {  // another entry of this id, or an id beyond the direct ones
+    for (std::size_t i = 0; i < entries_.size(); ++i) {
+      if (same_bits(entries_[i], n)) return static_cast<std::uint32_t>(i);
+    }
   }
   const auto place = static_cast<std::uint32_t>(entries_.size());
   entries_.push_back(n);
-  by_id_.emplace(n.id, place);
+  if (first && *first == 0) *first = place + 1;
   return place;
 }
 
 void NeighbourTable::clear() {
+  for (const Neighbour& n : entries_) {
+    if (n.id >= 0 && n.id < kDirectIds) place_of_[static_cast<std::size_t>(n.id)] = 0;
+  }
   entries_.clear();
-  by_id_.clear();
 }
 
 JournalPayload payload_kind(std::string_view bytes) {

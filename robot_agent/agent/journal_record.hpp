@@ -19,7 +19,6 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "common/core/byte_codec.hpp"
@@ -49,8 +48,11 @@ class NeighbourTable {
   void clear();
 
  private:
+  // Ids below this are looked up in place_of_ (most steps: every neighbour found at once);
+  // others, and a second entry of one id, by a scan.
+  static constexpr int kDirectIds = 1 << 20;
   std::vector<Neighbour> entries_;
-  std::unordered_multimap<int, std::uint32_t> by_id_;
+  std::vector<std::uint32_t> place_of_;  // by id: place + 1 of its first entry, 0: none
 };
 
 /// What a journal frame holds (its payload's first byte).
