@@ -114,8 +114,9 @@ void AgentHost::replay_journal() {
     for (const JournalRecord* record : by_robot[i]) agents_[i]->replay(*record);
     agents_[i]->finish_replay(!batched_);
   }
-  log::info("replayed {} journaled robot steps of {} robots from {} in {:.3f} s",
-            journal_->records().size(), agents_.size(), journal_->path(), seconds_since(start));
+  log::info("replayed {} journaled robot steps of {} robots from {} in {:.3f} s (read in {:.3f} s)",
+            journal_->records().size(), agents_.size(), journal_->path(), seconds_since(start),
+            journal_->read_s());
   journal_->forget_records();
 }
 

@@ -63,9 +63,14 @@ AgentJournal::~AgentJournal() {
 }
 
 void AgentJournal::read_existing(const std::vector<int>& robot_ids) {
+  const auto start = std::chrono::steady_clock::now();
   std::ifstream in(path_, std::ios::binary);
   if (!in) throw InputError(path_ + ": cannot read the agent journal");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  // In one read (a character iterator takes seconds for the 80 MB of a host of 100 robots).
+  std::string bytes(std::filesystem::file_size(path_), '\0');
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) {
+    throw InputError(path_ + ": cannot read the agent journal");
+  }
   const std::string_view all(bytes);
   std::size_t at = 0;
   bool header = true;
@@ -115,6 +120,7 @@ void AgentJournal::read_existing(const std::vector<int>& robot_ids) {
     at += kFrameBytes + size;
   }
   size_bytes_ = at;
+  read_s_ = seconds_since(start);
 }
 
 void AgentJournal::add(int robot_id, const Observation& observation, const TaskSequence* adopted,

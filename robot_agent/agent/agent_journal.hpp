@@ -30,6 +30,8 @@ class AgentJournal {
 
   /// The records read at a resume, in the order written (empty for a fresh start).
   const std::vector<JournalRecord>& records() const { return records_; }
+  /// Wall time the resume took to read and decode them, s.
+  double read_s() const { return read_s_; }
   /// Frees them once replayed.
   void forget_records() { records_ = {}; }
 
@@ -65,6 +67,7 @@ class AgentJournal {
   NeighbourTable table_;  // their neighbours
   ByteWriter out_;        // the table and the records, as written
   std::uint64_t size_bytes_ = 0;
+  double read_s_ = 0.0;
   Cost cost_;
 };
 
