@@ -17,7 +17,9 @@
 #                      capacity (the thesis ran 6T-2R and 11T-2R without suitability)
 # --iterations N       metaheuristic iterations (coordinator default if omitted)
 # --dt S               sim step in seconds (default 0.1)
-# --step-timeout-s S   wall-clock seconds a robot has to answer a step (default 5)
+# --step-timeout-s S   wall-clock seconds a robot has to answer a step (default 5); also
+#                      how long a restarted agent process has to come back (a long
+#                      mission of many robots per process replays longer: raise it)
 # --timeout S          give up (and stop everything) after S seconds (default 900)
 # --pois FILE          POIs for the UAV cameras to see and the report to be scored
 #                      against (YAML with a pois: list; default: the scenario's)
