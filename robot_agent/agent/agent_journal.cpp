@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <iterator>
 
 #include "common/core/clock.hpp"
 #include "common/core/cpu_time.hpp"
