@@ -4,7 +4,8 @@
 # reaches STEP, and times the kill to the restarted process's "replayed ..." line (launcher
 # poll, process start, scenario, journal read, replay) and to its first step answered after
 # it (DDS discovery included: the next line of the sim's log). The sim waits for the robot up
-# to --step-timeout-s (default 5 s), which this must stay below. Prints one JSON line.
+# to --step-timeout-s (default 5 s), which this must stay below. Prints one JSON line
+# ("back": false and the robots lost when it did not come back in time).
 # A benchmark, not a ctest.
 #
 #   bench/fleet/agent_restart_time.sh SCENARIO LABEL STEP [--domain N] [--out DIR] [launch args...]
@@ -55,18 +56,28 @@ pid="$(awk -v l="$label" '$1 == l { p = $2 } END { print p }' "$run/pids")"
 killed_at_lines="$(lines)"
 kill -KILL "$pid"
 t0=$(date +%s.%N)
-until grep -q "replayed" "$run/logs/$label.log" 2>/dev/null; do sleep 0.005; done
+# Bounded: a process not back before the mission ends (its robots lost at the step
+# timeout) never logs the replay; then "back" is false.
+back=true
+until grep -q "replayed" "$run/logs/$label.log" 2>/dev/null; do
+  kill -0 "$launcher" 2>/dev/null || { back=false; break; }
+  sleep 0.005
+done
 t1=$(date +%s.%N)
-until [ "$(lines)" -gt "$((killed_at_lines + 1))" ]; do sleep 0.005; done
+until [ "$(lines)" -gt "$((killed_at_lines + 1))" ] || ! kill -0 "$launcher" 2>/dev/null; do
+  sleep 0.005
+done
 t2=$(date +%s.%N)
-replay="$(sed -n 's/.*replayed \([0-9]*\) journaled robot steps .* in \([0-9.]*\) s/\1 \2/p' "$run/logs/$label.log" | tail -1)"
-wait "$launcher" || { echo "agent_restart_time.sh: mission failed: $run.log" >&2; exit 1; }
+replay="$(sed -n 's/.*replayed \([0-9]*\) journaled robot steps .* in \([0-9.]*\) s (read.*/\1 \2/p' "$run/logs/$label.log" | tail -1)"
+wait "$launcher" || [ "$back" = false ] || { echo "agent_restart_time.sh: mission failed: $run.log" >&2; exit 1; }
 trap - EXIT
-python3 - "$t0" "$t1" "$t2" "$killed_at_lines" "$replay" "$label" "$(uptime | sed 's/.*load average: //')" <<'PY'
+python3 - "$t0" "$t1" "$t2" "$killed_at_lines" "$replay" "$label" "$(uptime | sed 's/.*load average: //')" "$back" "$run/report.json" <<'PY'
 import json, sys
 t0, t1, t2 = map(float, sys.argv[1:4])
 steps, replay_s = (sys.argv[5].split() + ["0", "0"])[:2]
+report = json.load(open(sys.argv[9]))
 print(json.dumps({"process": sys.argv[6], "killed_at_step": int(sys.argv[4]),
+                  "back": sys.argv[8] == "true", "lost_robots": len(report["lost_robots"]),
                   "replayed_robot_steps": int(steps), "replay_s": float(replay_s),
                   "kill_to_replayed_s": round(t1 - t0, 3), "kill_to_next_step_s": round(t2 - t0, 3),
                   "load_average": sys.argv[7]}))
