@@ -8,6 +8,8 @@
 #include <functional>
 #include <thread>
 
+#include "common/core/clock.hpp"
+#include "common/core/cpu_time.hpp"
 #include "common/core/error.hpp"
 #include "common/dds/arrival_gate.hpp"
 #include "common/dds/host_check.hpp"
@@ -81,8 +83,8 @@ struct AgentHost::Batched {
 
 AgentHost::AgentHost(const dds::Participant& participant, const Scenario& scenario,
                      const std::vector<int>& robot_ids, const AgentConfig& config,
-                     bool batch_lockstep)
-    : participant_(participant), robot_ids_(robot_ids) {
+                     bool batch_lockstep, std::unique_ptr<AgentJournal> journal)
+    : participant_(participant), robot_ids_(robot_ids), journal_(std::move(journal)) {
   // The batches pair entries with agents by ascending id (parse_robot_ids gives them so).
   if (std::adjacent_find(robot_ids.begin(), robot_ids.end(), std::greater_equal<>()) !=
       robot_ids.end()) {
@@ -99,6 +101,39 @@ AgentHost::AgentHost(const dds::Participant& participant, const Scenario& scenar
     own.robot_id = id;
     agents_.push_back(std::make_unique<RobotAgent>(participant, scenario, own));
   }
+  if (journal_) {
+    for (const auto& agent : agents_) agent->set_journal(journal_.get());
+  }
+}
+
+void AgentHost::replay_journal() {
+  if (!journal_ || journal_->records().empty()) return;
+  const auto start = std::chrono::steady_clock::now();
+  const auto by_robot = records_by_robot(journal_->records(), robot_ids_, journal_->path());
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    for (const JournalRecord* record : by_robot[i]) agents_[i]->replay(*record);
+    agents_[i]->finish_replay(!batched_);
+  }
+  log::info("replayed {} journaled robot steps of {} robots from {} in {:.3f} s (read in {:.3f} s)",
+            journal_->records().size(), agents_.size(), journal_->path(), seconds_since(start),
+            journal_->read_s());
+  journal_->forget_records();
+}
+
+void AgentHost::resend_batch() {
+  long long step = -1;
+  for (const auto& agent : agents_) step = std::max(step, agent->last_step());
+  if (step < 0) return;
+  // The agents that answered the last batch (one whose robot was lost before stopped earlier).
+  Batched& b = *batched_;
+  b.commands.clear();
+  for (const auto& agent : agents_) {
+    if (agent->last_step() == step) b.commands.push_back(agent->last_command());
+  }
+  tcf_msg_HostCommands answers{};
+  answers.host_id = b.host_id;
+  dds::borrow(answers.commands, b.commands);
+  b.command_writer.write(answers);
 }
 
 AgentHost::~AgentHost() = default;
@@ -121,6 +156,7 @@ void AgentHost::answer_batches(std::vector<std::pair<std::size_t, AgentStatus>>*
       if (status != AgentStatus::kRunning) ended->emplace_back(i, status);
     }
     if (b.commands.empty()) return;
+    if (journal_) journal_->flush();  // journaled before the answers leave
     tcf_msg_HostCommands answers{};
     answers.host_id = b.host_id;
     dds::borrow(answers.commands, b.commands);
@@ -145,14 +181,34 @@ void AgentHost::say_hello() {
   }
 }
 
+void AgentHost::log_journal_cost(std::chrono::steady_clock::time_point start,
+                                 double start_cpu_s) const {
+  if (!journal_) return;
+  const AgentJournal::Cost& c = journal_->cost();
+  const double wall_s = seconds_since(start);
+  const double cpu_s = process_cpu_s() - start_cpu_s;
+  const double n = std::max(1L, c.writes);
+  log::info(
+      "journal: {} writes, {} bytes, {:.1f} us each (encode {:.1f} us, write {:.1f} us, {:.1f} "
+      "us CPU), {:.2f} % of the process's wall time, {:.2f} % of its CPU time",
+      c.writes, journal_->size_bytes(), 1e6 * (c.encode_s + c.write_s) / n, 1e6 * c.encode_s / n,
+      1e6 * c.write_s / n, 1e6 * c.write_cpu_s / n,
+      wall_s > 0 ? 100.0 * (c.encode_s + c.write_s) / wall_s : 0.0,
+      cpu_s > 0 ? 100.0 * (c.encode_s + c.write_cpu_s) / cpu_s : 0.0);
+}
+
 int AgentHost::run() {
+  const auto start = std::chrono::steady_clock::now();
+  const double start_cpu_s = process_cpu_s();
   // The process wakes once every agent's truth of a step has come, not once per robot
   // (ArrivalGate); the sweep below still polls each agent at least every second.
   dds::ArrivalGate truth_arrived(participant_);
   dds::WaitSet waitset(participant_);
   const int batch_index = static_cast<int>(agents_.size());  // arrival index of the batches
+  replay_journal();
   if (batched_) {
     say_hello();
+    resend_batch();
     // A batch is every robot's truth at once, as much as all their own readers' samples.
     truth_arrived.watch(batched_->truth_reader.get(), batch_index, agents_.size());
   }
@@ -182,6 +238,7 @@ int AgentHost::run() {
   while (active > 0) {
     if (dds::stop_requested()) {
       log::info("stopped by a signal");
+      log_journal_cost(start, start_cpu_s);
       return 0;
     }
     if (batched_) {
@@ -205,6 +262,7 @@ int AgentHost::run() {
     waitset.wait(kSweep);
     truth_arrived.drain(&arrived);
   }
+  log_journal_cost(start, start_cpu_s);
   return exit_code;
 }
 
