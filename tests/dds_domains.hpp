@@ -91,6 +91,8 @@
   X(kRespawnClean, 202)                                          \
   X(kRespawnKilled, 203)                                         \
   X(kRespawnNoRespawn, 204)                                      \
+  X(kRespawnReplansClean, 185)                                   \
+  X(kRespawnReplansKilled, 187)                                  \
   X(kPoiTasks, 205)                                              \
   X(kRequestBurst, 52)                                           \
   /* tests/hosts */                                              \

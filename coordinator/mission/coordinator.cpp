@@ -369,6 +369,8 @@ struct Coordinator::Impl {
       planner.set_result(allocation_from_json(journal.at("allocation")));
     } catch (const nlohmann::json::exception& e) {
       throw InputError(fmt::format("{}: malformed journal: {}", path, e.what()));
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: malformed journal: {}", path, e.what()));
     }
     ++header.restarts;
     channels.set_hold_counter(header.hold_counter);

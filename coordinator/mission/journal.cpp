@@ -182,6 +182,7 @@ json journal_to_json(const JournalHeader& header, const OnlineMission& online,
           {"added", added},
           {"replans", replans},
           {"answered", answered},
+          {"rng", online.rng_state()},
           {"tracker", tracker_to_json(online.tracker())},
           {"allocation", allocation_to_json(allocation)}};
 }
@@ -210,6 +211,7 @@ JournalHeader restore_journal(const json& j, OnlineMission& online) {
                           a.at("reason").get<std::string>()};
     saved.answered[r.request_id] = r;
   }
+  saved.rng_state = j.value("rng", std::string());  // journals before it have none
   online.restore(saved);
   tracker_from_json(j.at("tracker"), online.tracker());
   return header;

@@ -34,7 +34,8 @@ nlohmann::json journal_to_json(const JournalHeader& header, const OnlineMission&
                                const alloc::AllocationResult& allocation);
 
 /// Restores `online` (built from the scenario) from a journal; returns its header.
-/// Throws nlohmann::json exceptions on a malformed journal (the caller names the file).
+/// Throws nlohmann::json exceptions or InputError on a malformed journal (the caller names
+/// the file).
 JournalHeader restore_journal(const nlohmann::json& journal, OnlineMission& online);
 
 /// Reads <out>/coordinator_journal.json; throws InputError naming the file and the key.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <sstream>
 
 #include "common/core/clock.hpp"
 #include "common/core/error.hpp"
@@ -160,6 +161,17 @@ void OnlineMission::restore(const Saved& saved) {
   for (const auto& [task, source] : saved.added) add_task(task, source, -1, -1);
   replans_ = saved.replans;
   answered_ = saved.answered;
+  if (!saved.rng_state.empty()) {
+    std::istringstream in(saved.rng_state);
+    in >> rng_;
+    if (!in) throw InputError("rng: not a std::mt19937_64 state");
+  }
+}
+
+std::string OnlineMission::rng_state() const {
+  std::ostringstream out;
+  out << rng_;
+  return out.str();
 }
 
 HoldOutcome OnlineMission::on_hold(const TruthView& truth,

@@ -79,7 +79,13 @@ class OnlineMission {
     std::vector<std::pair<Task, TaskSource>> added;  ///< in order
     std::vector<ReplanRecord> replans;
     std::map<std::string, TaskRequestReplyOut> answered;
+    /// The re-plans' generator (std::mt19937_64 as text); empty: as seeded. Without it a
+    /// restarted coordinator re-planned from the seed's first draws, and its plans after a
+    /// kill differed from the unkilled run's (chaos: 16T-3R-2UGV, coordinator kills).
+    std::string rng_state;
   };
+  /// The re-plans' generator state as text (Saved::rng_state).
+  std::string rng_state() const;
   /// Restores the state after a restart; the tracker is restored separately.
   void restore(const Saved& saved);
 

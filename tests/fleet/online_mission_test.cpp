@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include "common/core/error.hpp"
 #include "common/scenario/scenario_io.hpp"
+#include "coordinator/mission/journal.hpp"
 
 namespace tcf::mission {
 namespace {
@@ -84,6 +86,26 @@ TEST(OnlineMission, QueuedRequestsMayNameTasksAddedBeforeThemInTheSameHold) {
   EXPECT_EQ(out.replies[1].request_id, "b");
   EXPECT_EQ(mission.tracker().find(70)->phase, TaskPhase::kCancelled);
   EXPECT_FALSE(mission.has_queued());
+}
+
+// A restarted coordinator re-plans with the generator where the killed one left it: the
+// journal carries its state (without it the plans after a coordinator kill differed from
+// the unkilled run's: chaos, 16T-3R-2UGV).
+TEST(OnlineMission, JournalCarriesTheReplanGenerator) {
+  const Scenario scenario = parse_scenario(kScenario, "events.yaml");
+  OnlineMission killed = make_mission(scenario);
+  ASSERT_TRUE(killed.on_hold(truth_at(5), {}).replanned);
+  const std::string fresh_state = make_mission(scenario).rng_state();
+  ASSERT_NE(killed.rng_state(), fresh_state) << "the re-plan drew nothing from the generator";
+  const nlohmann::json journal = journal_to_json({}, killed, alloc::AllocationResult{});
+  EXPECT_EQ(journal.at("rng").get<std::string>(), killed.rng_state());
+  OnlineMission restarted = make_mission(scenario);
+  restore_journal(journal, restarted);
+  EXPECT_EQ(restarted.rng_state(), killed.rng_state());
+  nlohmann::json broken = journal;
+  broken["rng"] = "12 not a generator";
+  OnlineMission other = make_mission(scenario);
+  EXPECT_THROW(restore_journal(broken, other), InputError);
 }
 
 }  // namespace

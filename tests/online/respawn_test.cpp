@@ -64,6 +64,44 @@ TEST(Respawn, KilledCoordinatorIsRestartedAndTheReportIsComplete) {
   expect_sound_mission(load_scenario(scenario_path("16T-3R")), out, report);
 }
 
+// 16T-3R-2UGV re-plans at every tag its UAVs find (a ground task each), drawing from the
+// re-plan generator. A coordinator killed after 15 of them re-plans the rest exactly as the
+// unkilled run: the journal carries the generator (before it, the first re-plan after the
+// restart ordered r3's tasks differently, and from step 1289 on the robots did too).
+TEST(Respawn, CoordinatorKilledAfterReplansPlansLikeTheUnkilledRun) {
+  const std::string clean = fresh_dir("respawn_replans_clean");
+  ASSERT_EQ(run_launcher(scenario_path("16T-3R-2UGV"), clean, domain::kRespawnReplansClean), 0)
+      << read_text(clean + ".launch.log");
+  const nlohmann::json clean_report = read_json(clean + "/report.json");
+  ASSERT_GE(clean_report["replans"].size(), 20u);
+
+  const std::string out = fresh_dir("respawn_replans_kill");
+  ProcessGroup group;
+  const pid_t launcher =
+      group.start(launcher_argv("16T-3R-2UGV", out, domain::kRespawnReplansKilled,
+                                {"--rate-hz", "400"}, 200),
+                  out + ".launch.log", {dds_env()});
+  ASSERT_TRUE(wait_for_steps(out, 1000)) << read_text(out + ".launch.log");
+  std::map<std::string, pid_t> pids = read_pids(out);
+  for (const auto& [label, pid] : pids) group.adopt(pid);
+  ASSERT_TRUE(pids.contains("coordinator"));
+  group.signal(pids["coordinator"], SIGKILL);
+  const std::optional<int> code = group.wait(launcher, 180s);
+  for (const auto& [label, pid] : read_pids(out)) group.adopt(pid);
+  ASSERT_TRUE(code.has_value()) << "launcher did not end";
+  EXPECT_EQ(*code, 0) << read_text(out + ".launch.log");
+
+  const nlohmann::json report = read_json(out + "/report.json");
+  EXPECT_EQ(report["coordinator_restarts"], 1);
+  ASSERT_EQ(report["replans"].size(), clean_report["replans"].size());
+  for (std::size_t i = 0; i < report["replans"].size(); ++i) {
+    EXPECT_EQ(report["replans"][i]["step"], clean_report["replans"][i]["step"]) << i;
+    EXPECT_EQ(report["replans"][i]["tasks_moved"], clean_report["replans"][i]["tasks_moved"])
+        << i;
+  }
+  EXPECT_TRUE(read_text(clean + "/trajectory.jsonl") == read_text(out + "/trajectory.jsonl"));
+}
+
 TEST(Respawn, NoRespawnEndsWithoutAReport) {
   const std::string out = fresh_dir("respawn_off");
   ProcessGroup group;
