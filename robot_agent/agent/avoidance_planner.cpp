@@ -1,5 +1,6 @@
 #include "robot_agent/agent/avoidance_planner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -15,7 +16,14 @@ const Eigen::Vector2d kFarAway(1e7, 1e7);
 // apart (CrowdParams: (r_i + E + r_j) x 1.05), so a worker held off a waypoint next to an
 // idle robot always triggers it.
 constexpr double kYieldMarginM = 0.3;
+// The least radius of a lost neighbour's disc (CrowdPlanner needs one > 0).
+constexpr double kLeastLostRadiusM = 1e-3;
 }  // namespace
+
+double lost_reach_m(const Neighbour& lost, double own_body_radius_m, double own_planning_radius_m) {
+  return std::max(lost.body_radius_m + own_body_radius_m,
+                  own_planning_radius_m + kLeastLostRadiusM);
+}
 
 Eigen::Vector2d AvoidancePlanner::yield_velocity(const Observation& observation) const {
   const motion::RobotState& self = observation.self;
@@ -51,13 +59,27 @@ AvoidancePlanner::AvoidancePlanner(RobotType type, const RobotTypeParams& params
 // would depend on the neighbourhood radius.
 static_assert(motion::AgentParams{}.neighbor_dist_m <= motion::kNeighbourhoodRadiusM);
 
+double AvoidancePlanner::planning_radius_m() const {
+  motion::AgentParams agent;
+  agent.planner = planner_kind_;
+  agent.model = motion::model_for(type_);
+  agent.radius_m = params_.radius_m;
+  return motion::CrowdPlanner::planning_radius(agent, motion::CrowdParams{});
+}
+
+double AvoidancePlanner::neighbour_radius_m(const Neighbour& n) const {
+  if (!n.lost) return n.radius_m;
+  const double own_planning_m = planning_radius_m();
+  return lost_reach_m(n, params_.body_radius_m, own_planning_m) - own_planning_m;
+}
+
 int AvoidancePlanner::planner_id(const Neighbour& neighbour) {
   const auto it = neighbour_ids_.find(neighbour.id);
   if (it != neighbour_ids_.end()) return it->second;
   if (!free_ids_.empty()) {
     const int id = free_ids_.back();
     free_ids_.pop_back();
-    crowd_->set_radius(id, neighbour.radius_m);
+    crowd_->set_radius(id, neighbour_radius_m(neighbour));
     neighbour_ids_[neighbour.id] = id;
     slot_robot_[static_cast<std::size_t>(id)] = neighbour.id;
     return id;
@@ -65,7 +87,7 @@ int AvoidancePlanner::planner_id(const Neighbour& neighbour) {
   motion::AgentParams agent;
   agent.planner = planner_kind_;
   agent.model = motion::KinematicModel::kHolonomic;  // only its position and velocity matter
-  agent.radius_m = neighbour.radius_m;
+  agent.radius_m = neighbour_radius_m(neighbour);
   agent.max_speed_mps = std::max(params_.max_speed_mps, 1e-3);
   agent.pref_speed_mps = agent.max_speed_mps;
   agent.time_horizon_s = time_horizon_s_;
@@ -115,6 +137,8 @@ Eigen::Vector2d AvoidancePlanner::compute(const Observation& observation,
   for (const Neighbour& n : observation.neighbours) {
     const int id = planner_id(n);
     seen_step_[static_cast<std::size_t>(id)] = observation.step;
+    // A robot in view may be lost since the last step: its disc shrinks to its body.
+    if (n.lost) crowd_->set_radius(id, neighbour_radius_m(n));
     // A lost robot stands still where the sim knows it exactly (a UAV landed): only the
     // bodies must not meet, so a UAV may hover above one to observe the task it had.
     const double reach =

@@ -20,6 +20,12 @@
 
 namespace tcf::agent {
 
+/// How close, centre to centre in the plane, ORCA lets a robot come to a lost neighbour: a
+/// lost robot stands where the sim knows it exactly (a UAV landed, a UGV stopped), so only
+/// the two bodies must not meet; a neighbour's disc cannot shrink below a point, so never
+/// less than the robot's own planning radius (AvoidancePlanner::planning_radius_m()).
+double lost_reach_m(const Neighbour& lost, double own_body_radius_m, double own_planning_radius_m);
+
 class AvoidancePlanner {
  public:
   /// `time_horizon_s` is ORCA's tau (how far ahead collisions are avoided), > 0.
@@ -36,8 +42,14 @@ class AvoidancePlanner {
   /// The planner's control input for the last v_opt (ground robots).
   motion::ControlInput control_input() const;
 
+  /// The radius this robot keeps clear in its planner (CrowdPlanner::planning_radius()).
+  double planning_radius_m() const;
+
  private:
   int planner_id(const Neighbour& neighbour);
+  /// The radius the planner gives neighbour `n`: its inflated radius, or for a lost one what
+  /// makes the two radii lost_reach_m().
+  double neighbour_radius_m(const Neighbour& n) const;
   /// Idle: the velocity that steps away from the nearest working robot within
   /// the two radii plus kYieldMarginM (zero when none), so that it reaches a waypoint next
   /// to this robot instead of circling it.

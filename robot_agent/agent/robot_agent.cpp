@@ -64,6 +64,7 @@ struct RobotAgent::Impl {
         planner(robot.type, params, config.planner, config.time_horizon_s,
                 blocking_polygons(global_planner.get())),
         velocity(participant, robot.id, robot.type, params) {
+    manager.set_planning_radius_m(planner.planning_radius_m());
     // Only robots that plan around obstacles have a path worth drawing (an open-world leg
     // is the straight line the dashboard's route already shows).
     if (global_planner) paths = std::make_unique<PathPublisher>(participant, robot.id);

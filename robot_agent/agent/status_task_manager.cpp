@@ -5,6 +5,7 @@
 #include "common/dds/qos.hpp"
 #include "common/dds/topic_names.hpp"
 #include "common/motion/task_path_environment.hpp"
+#include "robot_agent/agent/avoidance_planner.hpp"
 
 namespace tcf::agent {
 namespace {
@@ -28,7 +29,8 @@ StatusTaskManager::StatusTaskManager(const dds::Participant& participant, int ro
       // Not latched_keep_all(): each task is a new key, and a plan that adds tasks is
       // published here on the lockstep's path (qos.hpp).
       writer_(participant, topic_, dds::qos::task_status()),
-      planner_(planner) {}
+      planner_(planner),
+      planning_radius_m_(params.radius_m) {}
 
 void StatusTaskManager::plan_route(const Observation& observation, const motion::Waypoint& goal) {
   route_.reset();
@@ -225,8 +227,8 @@ void StatusTaskManager::note_standing(const Observation& observation) {
   for (const Neighbour& n : observation.neighbours) {
     if (!n.standing) continue;
     // A lost robot only keeps its body clear (AvoidancePlanner), so it covers only that much.
-    const double reach =
-        n.lost ? n.body_radius_m + params_.body_radius_m : n.radius_m + params_.radius_m;
+    const double reach = n.lost ? lost_reach_m(n, params_.body_radius_m, planning_radius_m_)
+                                : n.radius_m + params_.radius_m;
     standing_.push_back({n.position_m, reach});
   }
 }

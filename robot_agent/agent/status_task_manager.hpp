@@ -47,6 +47,10 @@ class StatusTaskManager {
                     const RobotTypeParams& params, const Eigen::Vector3d& home_m,
                     TaskListSubscriber& tasks, const environment::PathPlanner* planner = nullptr);
 
+  /// The radius the robot's avoidance planner keeps clear (AvoidancePlanner::planning_radius_m();
+  /// before this is set: the type's radius): how close it can come to a lost robot.
+  void set_planning_radius_m(double radius_m) { planning_radius_m_ = radius_m; }
+
   /// The first plan arrived: reports every task ASSIGNED and starts from its first task.
   void start_plan(const Observation& observation);
 
@@ -103,6 +107,7 @@ class StatusTaskManager {
   const environment::PathPlanner* planner_;
   std::optional<motion::GlobalRoute> route_;     ///< while travelling, with a planner
   std::vector<motion::StandingRobot> standing_;  ///< this step's, see note_standing()
+  double planning_radius_m_;                     ///< set_planning_radius_m()
   long long start_step_ = -1;
   long long step_ = 0;  ///< the observation being handled: what each status is stamped with
   bool returned_ = false;

@@ -37,12 +37,10 @@ CrowdPlanner::CrowdPlanner(const CrowdParams& params)
 
 CrowdPlanner::~CrowdPlanner() = default;
 
-double CrowdPlanner::planning_radius(const AgentParams& params) const {
-  // A differential-drive ORCA agent keeps clear by its radius plus its tracking error bound
-  // (it may be that far off the holonomic path).
+double CrowdPlanner::planning_radius(const AgentParams& params, const CrowdParams& crowd) {
   const bool ddr =
       params.planner == Planner::kOrca && params.model == KinematicModel::kDifferentialDrive;
-  return params.radius_m + (ddr ? params_crowd_.ddr_tracking_error_m : 0.0);
+  return params.radius_m + (ddr ? crowd.ddr_tracking_error_m : 0.0);
 }
 
 void CrowdPlanner::throw_no_agent(int id) {

@@ -67,6 +67,9 @@ struct CrowdParams {
 class CrowdPlanner {
  public:
   explicit CrowdPlanner(const CrowdParams& params = {});
+  /// The radius an agent of `params` keeps clear in `crowd`: its radius plus, for an ORCA
+  /// differential drive, its tracking error bound (it may be that far off the holonomic path).
+  static double planning_radius(const AgentParams& params, const CrowdParams& crowd);
   ~CrowdPlanner();
   CrowdPlanner(const CrowdPlanner&) = delete;
   CrowdPlanner& operator=(const CrowdPlanner&) = delete;
@@ -160,7 +163,9 @@ class CrowdPlanner {
   }
   [[noreturn]] static void throw_no_agent(int id);
   /// R_i as the planners keep it clear (Body::radius).
-  double planning_radius(const AgentParams& params) const;
+  double planning_radius(const AgentParams& params) const {
+    return planning_radius(params, params_crowd_);
+  }
   /// The snapshot of every agent (Body, goal states) for phase 1.
   void prepare();
   /// Rebuilds or refits the k-d tree on its schedule (compute_velocity's search).
