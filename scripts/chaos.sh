@@ -24,7 +24,9 @@
 # trajectory_equal: its trajectory.jsonl byte-compared with the run of the same scenario
 # and loss without kills and requests (null with a burst: when the requests reach the
 # coordinator depends on wall-clock time); trajectory_must_equal for every run without a
-# burst (a killed sim, coordinator or agent resumes exactly where it was). Exit 0
+# burst (a killed sim, coordinator or agent resumes exactly where it was). A run whose
+# reference (the run without kills) fails is not killed: its line says reference_failed,
+# not completed, the reference's tasks not done as lost; the next runs go on. Exit 0
 # when every run completed with no task lost, every burst was answered as asked and every
 # trajectory that must equal does; 1 otherwise, 2 on bad arguments.
 set -euo pipefail
@@ -93,8 +95,11 @@ for ((run = 0; run < runs; run++)); do
     chaos_draw 500
     fail+="@$((100 + DRAW))"
   fi
-  reference="$(chaos_reference "$name" "$scenario_file" "$fail" "$out" "${extra[@]}")"
-  ref_steps="$(wc -l <"$reference/trajectory.jsonl")"
+  reference_ok=1
+  reference="$(chaos_reference "$name" "$scenario_file" "$fail" "$out" "${extra[@]}")" ||
+    reference_ok=0
+  ref_steps="$(chaos_step "$reference")"
+  [ "$ref_steps" -ge 100 ] || ref_steps=100
   burst_step=-1
   chaos_draw 3
   if [ "$DRAW" -eq 0 ]; then
@@ -112,6 +117,12 @@ for ((run = 0; run < runs; run++)); do
     chaos_draw 1000
     kills+=("$step:$target:$DRAW")
   done
+  # The draws above happen either way, so a failed reference does not shift later runs.
+  if [ "$reference_ok" -eq 0 ]; then
+    python3 "$repo/scripts/lib/chaos_report.py" reference-failed --dir "$reference" \
+      --run "$run" --scenario "$name" --fail "$fail" | tee -a "$out/runs.jsonl"
+    continue
+  fi
   line="$(chaos_run "$run" "$name" "$scenario_file" "$fail" "$burst_step" "$reference" \
     "${kills[*]}" "${extra[@]}")"
   echo "$line" | tee -a "$out/runs.jsonl"

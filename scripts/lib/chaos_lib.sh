@@ -34,15 +34,20 @@ chaos_reference() {  # name scenario-file fail dir [launch options...]
   local name="$1" file="$2" fail="$3" dir="$4/ref/$1-${3:-none}"
   shift 4
   mkdir -p "$(dirname "$dir")"
-  if [ ! -f "$dir/report.json" ]; then
+  echo "$dir"
+  # Run once per mission and loss; "$dir.rc" keeps how it ended for the runs that reuse it.
+  if [ ! -f "$dir.rc" ]; then
     local args=("$file" --out "$dir" --domain "$domain" --bin "$bin" --no-record --timeout "$timeout" "$@")
     [ -n "$fail" ] && args+=(--fail "$fail")
-    bash "$repo/scripts/launch.sh" "${args[@]}" >"$dir.log" 2>&1 || {
-      echo "chaos: the reference run of $name (loss ${fail:-none}) failed: $dir.log" >&2
-      exit 1
-    }
+    local rc=0
+    bash "$repo/scripts/launch.sh" "${args[@]}" >"$dir.log" 2>&1 || rc=$?
+    echo "$rc" >"$dir.rc"
   fi
-  echo "$dir"
+  [ "$(cat "$dir.rc")" = 0 ] && return 0
+  # A mission that fails without any kill is a defect of its own: the run counts as not
+  # completed (its tasks not done as lost) and the benchmark goes on.
+  echo "chaos: the reference run of $name (loss ${fail:-none}) failed: $dir.log" >&2
+  return 1
 }
 
 chaos_step() {  # run folder: the last step the sim has logged (0 before the first)

@@ -82,6 +82,31 @@ def run_line(args):
     print(json.dumps(line, sort_keys=True))
 
 
+def reference_failed_line(args):
+    """A run whose unkilled reference mission failed: nothing was killed, it counts as not
+    completed, its tasks not done as lost."""
+    report_file = os.path.join(args.dir, "report.json")
+    report = json.load(open(report_file)) if os.path.exists(report_file) else {}
+    print(json.dumps({
+        "run": args.run,
+        "scenario": args.scenario,
+        "fail": args.fail or None,
+        "burst_step": None,
+        "kills": [],
+        "kills_unapplied": 0,
+        "exit": None,
+        "completed": False,
+        "reference_failed": True,
+        "tasks": task_counts(report),
+        "restarts": restarts_of(report),
+        "requests": None,
+        "trajectory_equal": None,
+        "trajectory_must_equal": False,
+        "wall_s": None,
+        "out": args.dir,
+    }, sort_keys=True))
+
+
 def summary(args):
     lines = [json.loads(l) for l in open(args.runs) if l.strip()]
     compared = [l for l in lines if l["trajectory_must_equal"]]
@@ -97,6 +122,7 @@ def summary(args):
         "kills": sum(kills_by_process.values()),
         "kills_by_process": kills_by_process,
         "completed": sum(l["completed"] for l in lines),
+        "reference_failed": sum(l.get("reference_failed", False) for l in lines),
         "tasks_lost": sum(l["tasks"]["lost"] for l in lines),
         "trajectory_compared": len(compared),
         "trajectory_equal": sum(l["trajectory_equal"] for l in compared),
@@ -121,10 +147,15 @@ def main():
     run.add_argument("--unapplied", type=int, default=0)
     run.add_argument("--exit", type=int, default=0)
     run.add_argument("--wall-s", type=int, default=0)
+    failed = sub.add_parser("reference-failed")
+    failed.add_argument("--dir", required=True)
+    failed.add_argument("--run", type=int, required=True)
+    failed.add_argument("--scenario", required=True)
+    failed.add_argument("--fail", default="")
     total = sub.add_parser("summary")
     total.add_argument("--runs", required=True)
     args = parser.parse_args()
-    run_line(args) if args.mode == "run" else summary(args)
+    {"run": run_line, "reference-failed": reference_failed_line, "summary": summary}[args.mode](args)
 
 
 if __name__ == "__main__":
