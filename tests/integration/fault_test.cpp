@@ -76,8 +76,10 @@ TEST(Faults, MalformedMessagesAreRejectedAndChangeNothing) {
   EXPECT_NE(
       r0.find("rejected r0/truth step 1000000: its own pose, velocity or radius is not valid"),
       std::string::npos);
+  // Once in a CI run of 35f0d98 this line was missing; the log says what the coordinator saw.
   EXPECT_NE(coordinator.find("rejected sim/truth step 1000000: robot 0 has a non-finite pose"),
-            std::string::npos);
+            std::string::npos)
+      << coordinator;
   EXPECT_NE(coordinator.find("rejected poi/estimates: robot 0 tag 3: non-finite"),
             std::string::npos);
   EXPECT_NE(coordinator.find("rejected poi/detections: unknown robot id 77"), std::string::npos);
