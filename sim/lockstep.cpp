@@ -28,9 +28,9 @@ Lockstep::Impl::Impl(const dds::Participant& participant, const Scenario& scenar
       mission_topic(participant, topics::kMissionStatus),
       mission_reader(participant, mission_topic, dds::qos::latched()),
       waitset(participant),
-      commands_arrived(participant),
-      reports(world.bodies().size()),
-      revisions_at_hold(world.bodies().size(), 0) {
+      commands_arrived(participant) {
+  state.reports.resize(world.bodies().size());
+  state.revisions_at_hold.assign(world.bodies().size(), 0);
   // Commands wake the sim once all that it waits for have come (not once per command),
   // and name their robots' indices, so a step takes only what came.
   const std::vector<dds_entity_t> commands = inbox.readers();
@@ -64,9 +64,9 @@ Lockstep::Impl::Pending Lockstep::Impl::count_pending() {
 void Lockstep::Impl::collect_arrived(long long k) {
   for (const int index : arrived) {
     if (index == host_commands_index) {
-      inbox.collect_hosts(k, plan_id, hosts.claims());
+      inbox.collect_hosts(k, state.plan_id, hosts.claims());
     } else {
-      inbox.collect_one(static_cast<std::size_t>(index), k, plan_id);
+      inbox.collect_one(static_cast<std::size_t>(index), k, state.plan_id);
     }
   }
 }
@@ -80,9 +80,9 @@ std::optional<std::string> Lockstep::Impl::gather(long long k, double timeout_s)
   // Hosted robots answer in their host's batch: their own readers get nothing to take
   // (what does come is noted by the gate and taken below).
   for (std::size_t i = 0; i < world.bodies().size(); ++i) {
-    if (hosts.claims().host_of(i) < 0) inbox.collect_one(i, k, plan_id);
+    if (hosts.claims().host_of(i) < 0) inbox.collect_one(i, k, state.plan_id);
   }
-  inbox.collect_hosts(k, plan_id, hosts.claims());
+  inbox.collect_hosts(k, state.plan_id, hosts.claims());
   for (;;) {
     if (auto ended = poll_mission()) return ended;
     poll_control();  // a robot the coordinator found lost is not waited for
@@ -115,42 +115,42 @@ void Lockstep::Impl::apply_answers() {
     const auto& answer = inbox.answer(static_cast<int>(i));
     if (!answer || world.bodies()[i].lost) continue;
     inputs[i] = answer->input;
-    reports[i] = {answer->task_id, answer->phase, answer->usage_m, answer->sequence_complete,
-                  answer->poi_revision};
+    state.reports[i] = {answer->task_id, answer->phase, answer->usage_m, answer->sequence_complete,
+                        answer->poi_revision};
     for (const int id : answer->done_tasks) {
-      if (!std::binary_search(done.begin(), done.end(), id)) done_now[i].push_back(id);
+      if (!std::binary_search(state.done.begin(), state.done.end(), id)) done_now[i].push_back(id);
     }
   }
-  newly_done.clear();
-  newly_failed.clear();
+  state.newly_done.clear();
+  state.newly_failed.clear();
   for (std::size_t i = 0; i < n; ++i) {
     for (const int id : done_now[i]) {
-      if (!std::binary_search(done.begin(), done.end(), id)) {
-        done.insert(std::upper_bound(done.begin(), done.end(), id), id);
-        newly_done.push_back(id);
+      if (!std::binary_search(state.done.begin(), state.done.end(), id)) {
+        state.done.insert(std::upper_bound(state.done.begin(), state.done.end(), id), id);
+        state.newly_done.push_back(id);
       }
     }
     const auto& answer = inbox.answer(static_cast<int>(i));
     if (!answer || world.bodies()[i].lost) continue;
     for (const int id : answer->failed_tasks) {
-      if (!std::binary_search(failed.begin(), failed.end(), id)) {
-        failed.insert(std::upper_bound(failed.begin(), failed.end(), id), id);
-        newly_failed.push_back(id);
+      if (!std::binary_search(state.failed.begin(), state.failed.end(), id)) {
+        state.failed.insert(std::upper_bound(state.failed.begin(), state.failed.end(), id), id);
+        state.newly_failed.push_back(id);
       }
     }
   }
-  std::sort(newly_done.begin(), newly_done.end());
-  std::sort(newly_failed.begin(), newly_failed.end());
+  std::sort(state.newly_done.begin(), state.newly_done.end());
+  std::sort(state.newly_failed.begin(), state.newly_failed.end());
   log.write_step(world, log_reports(&done_now));
 }
 
 // The log's rows of this step, in rows_ (reused: no allocation per step once warmed up).
 const std::vector<AgentReport>& Lockstep::Impl::log_reports(
     std::vector<std::vector<int>>* done_ids) {
-  rows.resize(reports.size());
-  for (std::size_t i = 0; i < reports.size(); ++i) {
-    rows[i].task_id = reports[i].task_id;
-    rows[i].phase = phase_name(reports[i].phase);
+  rows.resize(state.reports.size());
+  for (std::size_t i = 0; i < state.reports.size(); ++i) {
+    rows[i].task_id = state.reports[i].task_id;
+    rows[i].phase = phase_name(state.reports[i].phase);
     rows[i].done_now.clear();
     if (done_ids != nullptr && i < done_ids->size()) rows[i].done_now.swap((*done_ids)[i]);
   }
@@ -159,13 +159,14 @@ const std::vector<AgentReport>& Lockstep::Impl::log_reports(
 
 std::optional<std::string> Lockstep::Impl::finished_reason(long long k) const {
   // A re-plan, a request or a scripted event still to come may give the robots work.
-  if (replan_due || hold_requested || params.holds.pending_after(k)) return std::nullopt;
+  if (state.replan_due || state.hold_requested || params.holds.pending_after(k))
+    return std::nullopt;
   if (params.holds.poi_period_steps > 0 && new_estimates()) return std::nullopt;
   bool any_live = false;
-  for (std::size_t i = 0; i < reports.size(); ++i) {
+  for (std::size_t i = 0; i < state.reports.size(); ++i) {
     if (world.bodies()[i].lost) continue;
     any_live = true;
-    if (!reports[i].sequence_complete) return std::nullopt;
+    if (!state.reports[i].sequence_complete) return std::nullopt;
   }
   return any_live ? "every live robot completed its sequence" : "every robot is lost";
 }
@@ -206,7 +207,7 @@ LockstepResult Lockstep::Impl::run() {
     SnapshotContent step = snapshot(SnapshotKind::kStep);
     step.camera_frames = &frames;
     truth.publish(world, step);
-    truth.publish_local(world, {SnapshotKind::kStep, newly_done, newly_failed, ""});
+    truth.publish_local(world, {SnapshotKind::kStep, state.newly_done, state.newly_failed, ""});
     const double timeout = k == 0 ? params.start_timeout_s : params.step_timeout_s;
     if (auto ended = gather(k, timeout)) {
       reason = *ended;
@@ -236,12 +237,12 @@ LockstepResult Lockstep::Impl::run() {
   SnapshotContent last = snapshot(SnapshotKind::kFinal);
   last.end_reason = reason;
   truth.publish(world, last);
-  truth.publish_local(world, {SnapshotKind::kFinal, newly_done, newly_failed, reason});
+  truth.publish_local(world, {SnapshotKind::kFinal, state.newly_done, state.newly_failed, reason});
   LockstepResult result;
   result.steps = world.step();
   result.end_reason = reason;
   result.wall_time_s = seconds_since(start);
-  result.holds = holds;
+  result.holds = state.holds;
   for (const Body& body : world.bodies()) {
     if (body.lost) result.lost_robots.push_back(body.id);
   }

@@ -1,4 +1,5 @@
 // The lockstep's mission, sim/control, holds and agent hosts (sim/lockstep_impl.hpp).
+#include <algorithm>
 #include <filesystem>
 #include <thread>
 
@@ -19,10 +20,10 @@ std::optional<std::string> Lockstep::Impl::poll_mission() {
       log::error("rejected mission/status: {}", *reason);
       return;
     }
-    if (msg.state == tcf_msg_MISSION_RUNNING && plan_id == 0 && msg.plan_id > 0) {
-      plan_id = msg.plan_id;
+    if (msg.state == tcf_msg_MISSION_RUNNING && state.plan_id == 0 && msg.plan_id > 0) {
+      state.plan_id = msg.plan_id;
     }
-    if (plan_id != 0 && msg.plan_id >= plan_id &&
+    if (state.plan_id != 0 && msg.plan_id >= state.plan_id &&
         (msg.state == tcf_msg_MISSION_FINISHED || msg.state == tcf_msg_MISSION_ABORTED)) {
       ended = "coordinator ended the mission: " + dds::text(msg.reason);
     }
@@ -35,8 +36,8 @@ void Lockstep::Impl::mark_lost(int robot_id, const char* why) {
     if (world.bodies()[i].id != robot_id || world.bodies()[i].lost) continue;
     log::error("robot {} lost at step {}: {}", robot_id, world.step(), why);
     world.set_lost(static_cast<int>(i));
-    reports[i].phase = tcf_msg_PHASE_IDLE;
-    replan_due = true;
+    state.reports[i].phase = tcf_msg_PHASE_IDLE;
+    state.replan_due = true;
   }
 }
 
@@ -45,9 +46,9 @@ void Lockstep::Impl::poll_control() {
   if (!control.poll()) return;
   const ControlState& c = *control.state();
   for (const int id : c.lost_robots) mark_lost(id, "its fleet/state liveliness ended");
-  if (c.hold_request != last_hold_request) {
-    last_hold_request = c.hold_request;
-    hold_requested = true;
+  if (c.hold_request != state.last_hold_request) {
+    state.last_hold_request = c.hold_request;
+    state.hold_requested = true;
   }
 }
 
@@ -68,11 +69,11 @@ void Lockstep::Impl::wait_for_gate() const {
 
 void Lockstep::Impl::wait_for_start() {
   const auto deadline = Clock::now() + std::chrono::duration<double>(params.start_timeout_s);
-  while (plan_id == 0) {
+  while (state.plan_id == 0) {
     // RUNNING and ABORTED may come in one batch: keep the end, or the sim would run a
     // mission its coordinator has already given up.
     ended_before_start = poll_mission();
-    if (plan_id != 0) break;
+    if (state.plan_id != 0) break;
     if (dds::stop_requested()) throw StartTimeout("stopped before a mission started");
     if (Clock::now() >= deadline) {
       throw StartTimeout(fmt::format(
@@ -83,13 +84,13 @@ void Lockstep::Impl::wait_for_start() {
     waitset.wait(deadline - Clock::now());
   }
   // A hold request written before the start was for the start itself.
-  if (control.poll()) last_hold_request = control.state()->hold_request;
-  log::info("mission plan {} running: stepping with dt = {} s", plan_id, world.dt_s());
+  if (control.poll()) state.last_hold_request = control.state()->hold_request;
+  log::info("mission plan {} running: stepping with dt = {} s", state.plan_id, world.dt_s());
 }
 
 bool Lockstep::Impl::new_estimates() const {
-  for (std::size_t i = 0; i < reports.size(); ++i) {
-    if (reports[i].poi_revision != revisions_at_hold[i]) return true;
+  for (std::size_t i = 0; i < state.reports.size(); ++i) {
+    if (state.reports[i].poi_revision != state.revisions_at_hold[i]) return true;
   }
   return false;
 }
@@ -98,17 +99,17 @@ bool Lockstep::Impl::new_estimates() const {
 bool Lockstep::Impl::hold_due(long long k) {
   for (const int id : params.holds.failures(k)) mark_lost(id, "fault injected");
   poll_control();
-  return replan_due || hold_requested || params.holds.events_at.contains(k) ||
-         params.holds.poi_due(k, last_hold_step, new_estimates());
+  return state.replan_due || state.hold_requested || params.holds.events_at.contains(k) ||
+         params.holds.poi_due(k, state.last_hold_step, new_estimates());
 }
 
 // The sim/truth snapshot of this step, without camera frames.
 SnapshotContent Lockstep::Impl::snapshot(SnapshotKind kind) const {
   SnapshotContent content;
   content.kind = kind;
-  content.plan_id = plan_id;
-  content.reports = reports;
-  content.done_tasks = done;
+  content.plan_id = state.plan_id;
+  content.reports = state.reports;
+  content.done_tasks = state.done;
   return content;
 }
 
@@ -122,11 +123,16 @@ std::optional<std::string> Lockstep::Impl::hold(long long k) {
     poll_control();
     if (auto ended = poll_mission()) return ended;
     const auto& c = control.state();
-    if (c && c->release_step == k && c->plan_id >= plan_id) {
-      if (c->plan_id != plan_id) log::info("step {}: plan {} -> {}", k, plan_id, c->plan_id);
-      plan_id = c->plan_id;
+    if (c && c->release_step == k && c->plan_id >= state.plan_id) {
+      if (c->plan_id != state.plan_id)
+        log::info("step {}: plan {} -> {}", k, state.plan_id, c->plan_id);
+      state.plan_id = c->plan_id;
       inbox.add_task_ids(c->added_tasks);
-      added_task_ids.insert(c->added_tasks.begin(), c->added_tasks.end());
+      for (const int id : c->added_tasks) {
+        auto& ids = state.added_task_ids;  // ascending, each once
+        const auto at = std::lower_bound(ids.begin(), ids.end(), id);
+        if (at == ids.end() || *at != id) ids.insert(at, id);
+      }
       // A request the coordinator took after this hold's re-plan asked for a hold that
       // may have come in the same sample as the release: it is the next step's hold.
       asked_again = c->hold_request != c->released_hold_request;
@@ -135,16 +141,17 @@ std::optional<std::string> Lockstep::Impl::hold(long long k) {
     if (dds::stop_requested()) return "interrupted by a stop signal";
     if (Clock::now() >= deadline) {
       log::error("no answer to the hold at step {} within {} s: going on with plan {}", k,
-                 params.hold_timeout_s, plan_id);
+                 params.hold_timeout_s, state.plan_id);
       break;
     }
     waitset.wait(deadline - Clock::now());
   }
-  replan_due = false;
-  hold_requested = asked_again;
-  last_hold_step = k;
-  for (std::size_t i = 0; i < reports.size(); ++i) revisions_at_hold[i] = reports[i].poi_revision;
-  ++holds;
+  state.replan_due = false;
+  state.hold_requested = asked_again;
+  state.last_hold_step = k;
+  for (std::size_t i = 0; i < state.reports.size(); ++i)
+    state.revisions_at_hold[i] = state.reports[i].poi_revision;
+  ++state.holds;
   return std::nullopt;
 }
 
@@ -155,7 +162,7 @@ void Lockstep::Impl::poll_hosts() {
   for (std::size_t i = 0; i < lost_flags.size(); ++i) lost_flags[i] = world.bodies()[i].lost;
   for (const AgentHost& host : hosts.poll(lost_flags)) {
     truth.add_host(participant, host);
-    host_ids.push_back(host.host_id);
+    state.host_ids.push_back(host.host_id);
   }
 }
 

@@ -15,6 +15,7 @@
 #include "sim/command_inbox.hpp"
 #include "sim/control_inbox.hpp"
 #include "sim/lockstep.hpp"
+#include "sim/lockstep_state.hpp"
 #include "sim/truth_publisher.hpp"
 
 namespace tcf::sim {
@@ -80,29 +81,18 @@ struct Lockstep::Impl {
   dds::Reader<tcf_msg_MissionStatus> mission_reader;
   dds::WaitSet waitset;
   dds::ArrivalGate commands_arrived;  // after inbox: stops its listeners before the readers go
-  std::vector<RobotReport> reports;   // per body index
-  std::vector<int> done;              // sorted task ids reported done
-  std::vector<int> failed;            // sorted task ids reported failed
-  // Found in the answers of the last step, sorted: what r<i>/truth of the next step carries.
-  std::vector<int> newly_done, newly_failed;
-  int plan_id = 0;
+  // Everything a checkpoint keeps (its finished and end_reason only in `saved`), one member
+  // so that capture() and restore() cannot miss a field.
+  LockstepState state;
   std::optional<std::string> ended_before_start;  // the mission ended as it started
-  bool replan_due = false;                        // a robot was lost since the last hold
-  bool hold_requested = false;                    // the coordinator asked for a hold
-  long last_hold_request = 0;
-  long long last_hold_step = 0;
-  std::vector<int> revisions_at_hold;  // per body: poi_revision at the last hold
-  int holds = 0;
-  std::set<int> added_task_ids;              // released with holds (checkpoint)
-  std::vector<int> host_ids;                 // agent hosts accepted (checkpoint)
-  LockstepState saved;                       // the last checkpoint's state, reused
-  std::vector<int> arrived;                  // robot indices of the last drain, reused
-  int host_commands_index = 0;               // arrival index of sim/host_cmd_vel
-  std::vector<char> lost_flags;              // per body, for poll_hosts
-  std::vector<char> host_waiting;            // per host: a robot of it still to answer
-  std::vector<motion::ControlInput> inputs;  // per step, reused
-  std::vector<AgentReport> rows;             // the log's rows of a step, reused
-  std::vector<std::vector<int>> done_now;    // per step, reused
+  LockstepState saved;                            // the last checkpoint's state, reused
+  std::vector<int> arrived;                       // robot indices of the last drain, reused
+  int host_commands_index = 0;                    // arrival index of sim/host_cmd_vel
+  std::vector<char> lost_flags;                   // per body, for poll_hosts
+  std::vector<char> host_waiting;                 // per host: a robot of it still to answer
+  std::vector<motion::ControlInput> inputs;       // per step, reused
+  std::vector<AgentReport> rows;                  // the log's rows of a step, reused
+  std::vector<std::vector<int>> done_now;         // per step, reused
 };
 
 }  // namespace tcf::sim
