@@ -17,48 +17,6 @@ namespace {
 
 using namespace std::chrono_literals;
 
-struct Kill {
-  long long at_lines;  // when the trajectory log has this many lines
-  std::string label;   // of the agent process (its newest pid)
-};
-
-struct KilledRun {
-  int exit_code = -1;
-  nlohmann::json report;
-  std::string trajectory;
-  std::string log;
-};
-
-KilledRun run_killing_agents(const std::string& scenario, const std::string& out, int domain,
-                             const std::vector<std::string>& extra,
-                             const std::vector<Kill>& kills) {
-  KilledRun run;
-  ProcessGroup group;
-  const pid_t launcher = group.start(launcher_argv(scenario, out, domain, extra, 300),
-                                     out + ".launch.log", {dds_env()});
-  for (const Kill& kill : kills) {
-    if (!wait_for_steps(out, kill.at_lines, 180.0)) {
-      ADD_FAILURE() << "no step " << kill.at_lines << ": " << read_text(out + ".launch.log");
-      return run;
-    }
-    std::map<std::string, pid_t> pids = read_pids(out);
-    for (const auto& [label, pid] : pids) group.adopt(pid);
-    EXPECT_TRUE(pids.contains(kill.label)) << kill.label;
-    group.signal(pids[kill.label], SIGKILL);
-  }
-  const std::optional<int> code = group.wait(launcher, 420s);
-  for (const auto& [label, pid] : read_pids(out)) group.adopt(pid);
-  if (!code) {
-    ADD_FAILURE() << "launcher did not end";
-    return run;
-  }
-  run.exit_code = *code;
-  run.log = read_text(out + ".launch.log");
-  run.report = read_json(out + "/report.json");
-  run.trajectory = read_text(out + "/trajectory.jsonl");
-  return run;
-}
-
 TEST(AgentRestart, KilledUavAgentsResumeAndTheTrajectoryIsByteIdentical) {
   // 16T-3R: three UAVs with cameras, image noise and pose noise (the localiser's filters and
   // the pose-error generator come back from the journal). Robot 2 is lost at step 1500, where
@@ -78,8 +36,8 @@ TEST(AgentRestart, KilledUavAgentsResumeAndTheTrajectoryIsByteIdentical) {
   std::vector<std::string> paced = flags;
   paced.insert(paced.end(), {"--rate-hz", "400"});
   const std::string out = fresh_dir("agent_restart_uav_kill");
-  const KilledRun run = run_killing_agents("16T-3R", out, domain::kAgentRestartUavKilled, paced,
-                                           {{700, "r1"}, {1100, "coordinator"}, {1500, "r0"}});
+  const KilledRun run = run_killing("16T-3R", out, domain::kAgentRestartUavKilled, paced,
+                                    {{700, "r1"}, {1100, "coordinator"}, {1500, "r0"}});
   ASSERT_EQ(run.exit_code, 0) << run.log;
   EXPECT_NE(run.log.find("launch: r1 died"), std::string::npos) << run.log;
   EXPECT_EQ(run.report["restarts"],
@@ -108,8 +66,8 @@ TEST(AgentRestart, KilledAgentHostResumesTwice) {
   std::vector<std::string> paced = flags;
   paced.insert(paced.end(), {"--rate-hz", "300"});
   const std::string out = fresh_dir("agent_restart_host_kill");
-  const KilledRun run = run_killing_agents("6T-2R", out, domain::kAgentRestartHostKilled, paced,
-                                           {{120, "r0-1"}, {300, "r0-1"}});
+  const KilledRun run = run_killing("6T-2R", out, domain::kAgentRestartHostKilled, paced,
+                                    {{120, "r0-1"}, {300, "r0-1"}});
   ASSERT_EQ(run.exit_code, 0) << run.log;
   EXPECT_EQ(run.report["restarts"]["agents"], nlohmann::json::parse(R"({"0": 2, "1": 2})"));
   EXPECT_TRUE(run.report["completed"].get<bool>());

@@ -25,24 +25,6 @@ std::set<int> done_tasks(const nlohmann::json& report) {
   return done;
 }
 
-// Runs `scenario` through the launcher with `args`, SIGKILLs its coordinator once the sim has
-// logged `kill_at` steps, and returns the launcher's exit code (nullopt: it did not end).
-std::optional<int> run_killing_coordinator(const std::string& scenario, const std::string& out,
-                                           int domain_id, const std::vector<std::string>& args,
-                                           int kill_at) {
-  ProcessGroup group;
-  const pid_t launcher = group.start(launcher_argv(scenario, out, domain_id, args, 200),
-                                     out + ".launch.log", {dds_env()});
-  if (!wait_for_steps(out, kill_at)) return std::nullopt;
-  std::map<std::string, pid_t> pids = read_pids(out);
-  for (const auto& [label, pid] : pids) group.adopt(pid);
-  if (!pids.contains("coordinator")) return std::nullopt;
-  group.signal(pids["coordinator"], SIGKILL);
-  const std::optional<int> code = group.wait(launcher, 180s);
-  for (const auto& [label, pid] : read_pids(out)) group.adopt(pid);
-  return code;
-}
-
 TEST(Respawn, KilledCoordinatorIsRestartedAndTheReportIsComplete) {
   const std::string clean = fresh_dir("respawn_clean");
   ASSERT_EQ(
@@ -51,12 +33,11 @@ TEST(Respawn, KilledCoordinatorIsRestartedAndTheReportIsComplete) {
   const nlohmann::json clean_report = read_json(clean + "/report.json");
 
   const std::string out = fresh_dir("respawn_kill");
-  const std::optional<int> code = run_killing_coordinator(
-      "16T-3R", out, domain::kRespawnKilled, {"--fail", "2@1200", "--rate-hz", "400"}, 400);
-  ASSERT_TRUE(code.has_value()) << read_text(out + ".launch.log");
-  EXPECT_EQ(*code, 0) << read_text(out + ".launch.log");
-
-  const nlohmann::json report = read_json(out + "/report.json");
+  const KilledRun run =
+      run_killing("16T-3R", out, domain::kRespawnKilled, {"--fail", "2@1200", "--rate-hz", "400"},
+                  {{400, "coordinator"}}, 200);
+  ASSERT_EQ(run.exit_code, 0) << run.log;
+  const nlohmann::json& report = run.report;
   EXPECT_EQ(report["coordinator_restarts"], 1);
   EXPECT_EQ(report["restarts"],
             nlohmann::json::parse(R"({"sim": 0, "coordinator": 1, "agents": {}})"));
@@ -85,12 +66,10 @@ TEST(Respawn, CoordinatorKilledAfterReplansPlansLikeTheUnkilledRun) {
   ASSERT_GE(clean_report["replans"].size(), 20u);
 
   const std::string out = fresh_dir("respawn_replans_kill");
-  const std::optional<int> code = run_killing_coordinator(
-      "16T-3R-2UGV", out, domain::kRespawnReplansKilled, {"--rate-hz", "400"}, 1000);
-  ASSERT_TRUE(code.has_value()) << read_text(out + ".launch.log");
-  EXPECT_EQ(*code, 0) << read_text(out + ".launch.log");
-
-  const nlohmann::json report = read_json(out + "/report.json");
+  const KilledRun run = run_killing("16T-3R-2UGV", out, domain::kRespawnReplansKilled,
+                                    {"--rate-hz", "400"}, {{1000, "coordinator"}}, 200);
+  ASSERT_EQ(run.exit_code, 0) << run.log;
+  const nlohmann::json& report = run.report;
   EXPECT_EQ(report["coordinator_restarts"], 1);
   ASSERT_EQ(report["replans"].size(), clean_report["replans"].size());
   for (std::size_t i = 0; i < report["replans"].size(); ++i) {

@@ -18,45 +18,6 @@ namespace {
 
 using namespace std::chrono_literals;
 
-struct KilledRun {
-  int exit_code = -1;
-  nlohmann::json report;
-  std::string trajectory;
-  std::string log;
-};
-
-// Runs `scenario` with `extra` flags, SIGKILLs the sim once the log has each of
-// `kill_at_lines` lines (the restarted sim's pid is read again for the next kill).
-KilledRun run_killing_sim(const std::string& scenario, const std::string& out, int domain,
-                          const std::vector<std::string>& extra,
-                          const std::vector<long long>& kill_at_lines) {
-  KilledRun run;
-  ProcessGroup group;
-  const pid_t launcher = group.start(launcher_argv(scenario, out, domain, extra, 200),
-                                     out + ".launch.log", {dds_env()});
-  for (const long long lines : kill_at_lines) {
-    if (!wait_for_steps(out, lines)) {
-      ADD_FAILURE() << "no step " << lines << ": " << read_text(out + ".launch.log");
-      return run;
-    }
-    std::map<std::string, pid_t> pids = read_pids(out);
-    for (const auto& [label, pid] : pids) group.adopt(pid);
-    EXPECT_TRUE(pids.contains("sim"));
-    group.signal(pids["sim"], SIGKILL);
-  }
-  const std::optional<int> code = group.wait(launcher, 420s);
-  for (const auto& [label, pid] : read_pids(out)) group.adopt(pid);
-  if (!code) {
-    ADD_FAILURE() << "launcher did not end";
-    return run;
-  }
-  run.exit_code = *code;
-  run.log = read_text(out + ".launch.log");
-  run.report = read_json(out + "/report.json");
-  run.trajectory = read_text(out + "/trajectory.jsonl");
-  return run;
-}
-
 TEST(Restart, KilledSimResumesAndTheTrajectoryIsByteIdentical) {
   // 16T-3R: UAV cameras with image noise (the generators' state is checkpointed), POI holds.
   const std::vector<std::string> flags = {"--no-record", "--image-noise-gray", "4"};
@@ -69,7 +30,8 @@ TEST(Restart, KilledSimResumesAndTheTrajectoryIsByteIdentical) {
   std::vector<std::string> paced = flags;
   paced.insert(paced.end(), {"--rate-hz", "400"});
   const std::string out = fresh_dir("restart_sim_kill");
-  const KilledRun run = run_killing_sim("16T-3R", out, domain::kRestartSimKilled, paced, {700});
+  const KilledRun run =
+      run_killing("16T-3R", out, domain::kRestartSimKilled, paced, {{700, "sim"}}, 200);
   ASSERT_EQ(run.exit_code, 0) << run.log;
   EXPECT_NE(run.log.find("sim died"), std::string::npos) << run.log;
   EXPECT_EQ(run.report["restarts"]["sim"], 1);
@@ -95,8 +57,8 @@ TEST(Restart, KilledSimResumesWithAgentHostsTwice) {
   std::vector<std::string> paced = flags;
   paced.insert(paced.end(), {"--rate-hz", "300"});
   const std::string out = fresh_dir("restart_hosts_kill");
-  const KilledRun run =
-      run_killing_sim("6T-2R", out, domain::kRestartHostsSimKilled, paced, {120, 200});
+  const KilledRun run = run_killing("6T-2R", out, domain::kRestartHostsSimKilled, paced,
+                                    {{120, "sim"}, {200, "sim"}}, 200);
   ASSERT_EQ(run.exit_code, 0) << run.log;
   EXPECT_EQ(run.report["restarts"]["sim"], 2);
   EXPECT_TRUE(run.report["completed"].get<bool>());
