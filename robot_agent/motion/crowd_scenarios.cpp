@@ -173,15 +173,13 @@ void measure_pairs(const CrowdScenario& s, KdTree& tree, const std::vector<Eigen
   }
 }
 
-// Collisions and the smallest centre distance of the current positions; clearance from the
-// obstacles.
-void measure(const CrowdPlanner& planner, const CrowdScenario& s, KdTree& tree,
-             const std::vector<PolygonBox>& boxes, std::vector<Eigen::Vector2d>& pos,
-             CrowdRunResult& r) {
-  const int n = planner.size();
+// Collisions and the smallest centre distance of the positions `pos` of one step; clearance
+// from the obstacles.
+void measure(const CrowdScenario& s, KdTree& tree, const std::vector<PolygonBox>& boxes,
+             const std::vector<Eigen::Vector2d>& pos, CrowdRunResult& r) {
+  const int n = static_cast<int>(pos.size());
   double max_body = 0.0;
   for (int i = 0; i < n; ++i) {
-    pos[static_cast<std::size_t>(i)] = planner.position(i);
     max_body = std::max(max_body, s.agents[static_cast<std::size_t>(i)].body_radius_m);
   }
   measure_pairs(s, tree, pos, max_body, r);
@@ -235,18 +233,55 @@ CrowdRunResult run_crowd(const CrowdScenario& scenario, const CrowdRunOptions& o
   const int steps_max = options.steps_max >= 0 ? options.steps_max : scenario.default_steps_max;
   KdTree metric_tree;
   const std::vector<PolygonBox> boxes = polygon_boxes(scenario);
-  std::vector<Eigen::Vector2d> pos(scenario.agents.size());
-  measure(planner, scenario, metric_tree, boxes, pos, r);
+  const std::size_t n = scenario.agents.size();
+  std::vector<Eigen::Vector2d> pos(n);
+  const auto snapshot = [&planner](std::vector<Eigen::Vector2d>& out) {
+    for (int i = 0; i < planner.size(); ++i) out[static_cast<std::size_t>(i)] = planner.position(i);
+  };
+  snapshot(pos);
+  measure(scenario, metric_tree, boxes, pos, r);
   if (options.record) r.trajectory.push_back(pos);
 
+  // The clocks run over batches of steps and stop for the audit of the batch's positions:
+  // reading the process CPU clock is a system call (about 2 us on a virtual machine, 4 % of
+  // a 100-agent step), so it is read once per batch, not twice per step. The timed part of
+  // a step is the steering, the compute, the arrival check, the apply and the copy of the
+  // positions for the audit.
+  constexpr std::size_t kBatchSteps = 64;
+  std::vector<std::vector<Eigen::Vector2d>> batch(kBatchSteps, std::vector<Eigen::Vector2d>(n));
+  std::size_t batched = 0;
   using Clock = std::chrono::steady_clock;
   Clock::duration busy{};
   double cpu_ms = 0.0;
-  int settle_left = -1;  // counts down once everyone arrived
+  bool timing = false;
+  Clock::time_point t0;
+  double c0 = 0.0;
+  const auto stop_clocks = [&] {
+    if (!timing) return;
+    busy += Clock::now() - t0;
+    cpu_ms += (process_cpu_s() - c0) * 1e3;
+    timing = false;
+  };
   std::vector<Eigen::Vector2d> settled_at;
+  const auto audit = [&](bool settling) {
+    for (std::size_t b = 0; b < batched; ++b) {
+      measure(scenario, metric_tree, boxes, batch[b], r);
+      if (options.record) r.trajectory.push_back(batch[b]);
+      if (settling) {
+        for (std::size_t i = 0; i < n; ++i) {
+          r.settle_motion_m = std::max(r.settle_motion_m, (batch[b][i] - settled_at[i]).norm());
+        }
+      }
+    }
+    batched = 0;
+  };
+  int settle_left = -1;  // counts down once everyone arrived
   for (int step = 0;; ++step) {
-    const auto t0 = Clock::now();
-    const double c0 = process_cpu_s();
+    if (!timing && settle_left < 0) {
+      timing = true;
+      c0 = process_cpu_s();
+      t0 = Clock::now();
+    }
     if (steering) steering->steer(planner);
     planner.compute_velocities();
     bool all_reached = true;
@@ -258,30 +293,30 @@ CrowdRunResult run_crowd(const CrowdScenario& scenario, const CrowdRunOptions& o
       }
     }
     if (settle_left < 0 && all_reached) {
+      // The timed steps end here (this step's compute, part of no timed step, is counted
+      // too: a slight overcount).
+      stop_clocks();
+      audit(false);
       r.all_arrived = true;
       r.steps = step;
       settle_left = options.settle_steps;
-      settled_at = pos;
+      settled_at.resize(n);
+      snapshot(settled_at);
     }
     if (settle_left == 0 || (settle_left < 0 && step >= steps_max)) {
       if (settle_left < 0) r.steps = step;
+      stop_clocks();
       break;
     }
     if (settle_left > 0) --settle_left;
     planner.apply();
-    const auto t2 = Clock::now();
-    if (settle_left < 0) {
-      busy += (t2 - t0);
-      cpu_ms += (process_cpu_s() - c0) * 1e3;
-    }
-    measure(planner, scenario, metric_tree, boxes, pos, r);
-    if (options.record) r.trajectory.push_back(pos);
-    if (settle_left >= 0) {
-      for (std::size_t i = 0; i < pos.size(); ++i) {
-        r.settle_motion_m = std::max(r.settle_motion_m, (pos[i] - settled_at[i]).norm());
-      }
+    snapshot(batch[batched++]);
+    if (batched == kBatchSteps || settle_left >= 0) {
+      stop_clocks();
+      audit(settle_left >= 0);
     }
   }
+  audit(settle_left >= 0);
   for (int i = 0; i < planner.size(); ++i) {
     const auto ui = static_cast<std::size_t>(i);
     r.max_goal_error_m =
