@@ -134,8 +134,12 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
   const double inv_dt = 1.0 / dt;
   const double buffer = 1.0 + cp.orca_buffer_ratio;
   const double barrier_reach = 4.0 * dt * a.max_speed_mps;
-  // The lower id's share offset first: indexed by (i > k), not branched on (data-dependent).
-  const double skew_by_order[2] = {-cp.priority_skew, cp.priority_skew};
+  // Responsibility by (cooperative, i > k), the lower id's first: read from a table, not
+  // branched on (data-dependent); and the barrier's share, 1 - responsibility.
+  const double skew = cp.priority_skew;
+  const double responsibility_of[2][2] = {{1.0, 1.0}, {0.5 + -skew, 0.5 + skew}};
+  const double barrier_share_of[2][2] = {{1.0 - responsibility_of[0][0], 1.0 - responsibility_of[0][1]},
+                                         {1.0 - responsibility_of[1][0], 1.0 - responsibility_of[1][1]}};
   const double max_speed = a.max_speed_mps;
   const bool use_barrier = cp.step_barrier;
   const bool bias = cp.symmetry_bias_rad > 0.0 && pref_in.squaredNorm() > kTiny;
@@ -172,19 +176,19 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
     // An agent anchored on a goal that the other one also wants holds it: the other takes
     // all of the avoidance (and then stops next to it), the anchored one keeps only its
     // barrier, so it is not pushed off its goal.
-    bool k_holds = false, i_holds = false;
+    bool cooperative = (other.flags & kCooperative) != 0, i_holds = false;
     if ((me.flags | other.flags) & kAnchored) {
-      k_holds = holds_goal_against(k, i);
+      cooperative = cooperative && !holds_goal_against(k, i);
       i_holds = (other.flags & kCooperative) && holds_goal_against(i, k);
     }
-    const bool cooperative = (other.flags & kCooperative) && !k_holds;
     // Right of way by id breaks symmetric standoffs: the lower id takes less of the
     // avoidance (the responsibilities of a pair still add up to 1).
-    const double responsibility =
-        cooperative ? 0.5 + skew_by_order[static_cast<std::size_t>(i > k)] : 1.0;
+    const auto coop = static_cast<std::size_t>(cooperative), order = static_cast<std::size_t>(i > k);
+    const double responsibility = responsibility_of[coop][order];
     const double reach = r + barrier_reach;
     if (use_barrier && nbr.dist_sq < reach * reach &&
-        step_barrier(rel, r, v_k, cooperative, 1.0 - responsibility, dt, max_speed, lines[hard])) {
+        step_barrier(rel, r, v_k, cooperative, barrier_share_of[coop][order], dt, max_speed,
+                     lines[hard])) {
       ++hard;
     }
     if (i_holds) continue;
