@@ -198,14 +198,20 @@ void CrowdPlanner::compute_by_leaves() {
 void CrowdPlanner::compute_by_lists() {
   const int n = size();
   if (lists_->stale(pos_)) {
-    // The tree is needed only here; its order does not matter to the lists' queries.
-    tree_.build(pos_);
     lists_->begin_rebuild(pos_);
-    pool_->parallel_for(n, kChunk, [&](int begin, int end, int) {
-      for (int i = begin; i < end; ++i) {
-        lists_->rebuild(i, tree_, pos_, params_[static_cast<std::size_t>(i)].neighbor_dist_m);
-      }
-    });
+    if (n <= kAllPairsLists) {
+      list_radius_.resize(pos_.size());
+      for (std::size_t i = 0; i < pos_.size(); ++i) list_radius_[i] = params_[i].neighbor_dist_m;
+      lists_->rebuild_all_pairs(pos_, list_radius_);
+    } else {
+      // The tree is needed only here; its order does not matter to the lists' queries.
+      tree_.build(pos_);
+      pool_->parallel_for(n, kChunk, [&](int begin, int end, int) {
+        for (int i = begin; i < end; ++i) {
+          lists_->rebuild(i, tree_, pos_, params_[static_cast<std::size_t>(i)].neighbor_dist_m);
+        }
+      });
+    }
   }
   tree_stale_ = true;  // positions move on; compute_velocity() rebuilds it first
   pool_->parallel_for(n, kChunk, [&](int begin, int end, int thread) {

@@ -196,6 +196,10 @@ class CrowdPlanner {
   bool tree_stale_ = true;  ///< not maintained since the last compute (the lists' step)
   KdTree tree_;
   std::optional<NeighborLists> lists_;
+  /// Up to this many agents the lists are rebuilt by all pairs (one thread), more by a tree
+  /// query per agent (in parallel).
+  static constexpr int kAllPairsLists = 256;
+  std::vector<double> list_radius_;  ///< neighbour distance of each agent, for the rebuild
   ObstacleSet obstacles_;
   std::vector<Body> body_;  ///< radius set by add_agent(), the rest by prepare()
   std::vector<Scratch> scratch_;

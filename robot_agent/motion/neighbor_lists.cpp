@@ -42,6 +42,36 @@ void NeighborLists::rebuild(int i, const KdTree& tree, std::span<const Eigen::Ve
   });
 }
 
+void NeighborLists::rebuild_all_pairs(std::span<const Eigen::Vector2d> points,
+                                      std::span<const double> radii_m) {
+  const std::size_t n = points.size();
+  std::vector<double> reach_sq(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double reach = radii_m[i] + skin_m_;
+    reach_sq[i] = reach * reach;  // KdTree::within's bound
+    lists_[i].resize(n);          // room for every point; cut to the count below
+  }
+  std::vector<std::size_t> count(n, 0);
+  // Each pair once, its squared distance as KdTree::within computes it (the same bits both
+  // ways round); appended without a branch: the slot is written, the count moves on or not.
+  for (std::size_t i = 0; i < n; ++i) {
+    const double qx = points[i].x(), qy = points[i].y();
+    int* const list_i = lists_[i].data();
+    std::size_t m = count[i];
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const double dx = points[j].x() - qx;
+      const double dy = points[j].y() - qy;
+      const double d2 = dx * dx + dy * dy;
+      list_i[m] = static_cast<int>(j);
+      m += static_cast<std::size_t>(d2 < reach_sq[i]);
+      lists_[j][count[j]] = static_cast<int>(i);
+      count[j] += static_cast<std::size_t>(d2 < reach_sq[j]);
+    }
+    count[i] = m;
+    lists_[i].resize(m);
+  }
+}
+
 int NeighborLists::nearest(int i, std::span<const Eigen::Vector2d> points, double radius_m,
                            int max_k, KdTree::Neighbor* out,
                            std::vector<KdTree::Neighbor>& scratch) {

@@ -27,6 +27,11 @@ class NeighborLists {
   /// Point i's list: every other point closer than radius_m + skin (tree built over `points`,
   /// the positions given to begin_rebuild). Safe in parallel for distinct i.
   void rebuild(int i, const KdTree& tree, std::span<const Eigen::Vector2d> points, double radius_m);
+  /// Every point's list at once (after begin_rebuild), point i's with radius radii_m[i], by
+  /// comparing all pairs: for a few hundred points cheaper than a tree query per point and
+  /// free of its data-dependent branches. The same lists as rebuild() (in ascending index
+  /// order instead of the tree's; the order of a list changes no query result).
+  void rebuild_all_pairs(std::span<const Eigen::Vector2d> points, std::span<const double> radii_m);
   /// The up to max_k points nearest to points[i] with distance < radius_m (radius_m at most
   /// the one of its rebuild), the least by (squared distance, index), sorted so: exactly
   /// KdTree::nearest_among over all points. `scratch` holds at least the list's length.

@@ -44,9 +44,11 @@ TEST_P(ListsVsTree, SameNeighboursInTheSameOrderEveryQuery) {
   for (int i = 0; i < c.points; ++i) {
     pts.emplace_back(c.extent_m * uniform01(rng), c.extent_m * uniform01(rng));
   }
-  NeighborLists lists(c.skin_m);
+  // Lists rebuilt by a tree query per point and by all pairs, both against the tree.
+  NeighborLists lists(c.skin_m), pair_lists(c.skin_m);
   KdTree tree;
   std::vector<KdTree::Neighbor> got(static_cast<std::size_t>(c.k)), want(got.size()), scratch;
+  const std::vector<double> radii(pts.size(), radius);
   int rebuilds = 0, compared = 0;
   for (int step = 0; step < 60; ++step) {
     if (lists.stale(pts)) {
@@ -55,17 +57,24 @@ TEST_P(ListsVsTree, SameNeighboursInTheSameOrderEveryQuery) {
       lists.begin_rebuild(pts);
       for (int i = 0; i < c.points; ++i) lists.rebuild(i, tree, pts, radius);
     }
+    if (pair_lists.stale(pts)) {
+      pair_lists.begin_rebuild(pts);
+      pair_lists.rebuild_all_pairs(pts, radii);
+    }
     tree.build(pts);  // the reference sees the current positions
     for (int i = 0; i < c.points; ++i) {
-      const int n_got = lists.nearest(i, pts, radius, c.k, got.data(), scratch);
       const int n_want = tree_nearest(tree, i, pts, radius, c.k, want.data());
-      ASSERT_EQ(n_got, n_want) << "step " << step << " point " << i;
-      for (int n = 0; n < n_got; ++n) {
-        ASSERT_EQ(got[static_cast<std::size_t>(n)].index, want[static_cast<std::size_t>(n)].index);
-        ASSERT_EQ(got[static_cast<std::size_t>(n)].dist_sq,
-                  want[static_cast<std::size_t>(n)].dist_sq);
+      for (NeighborLists* l : {&lists, &pair_lists}) {
+        const int n_got = l->nearest(i, pts, radius, c.k, got.data(), scratch);
+        ASSERT_EQ(n_got, n_want) << "step " << step << " point " << i;
+        for (int n = 0; n < n_got; ++n) {
+          ASSERT_EQ(got[static_cast<std::size_t>(n)].index,
+                    want[static_cast<std::size_t>(n)].index);
+          ASSERT_EQ(got[static_cast<std::size_t>(n)].dist_sq,
+                    want[static_cast<std::size_t>(n)].dist_sq);
+        }
       }
-      compared += n_got;
+      compared += n_want;
     }
     for (Eigen::Vector2d& p : pts) {  // a random walk, some points at the largest step
       p += c.step_m * Eigen::Vector2d(2.0 * uniform01(rng) - 1.0, 2.0 * uniform01(rng) - 1.0);
@@ -80,6 +89,42 @@ INSTANTIATE_TEST_SUITE_P(Crowds, ListsVsTree,
                                            Case{300, 300.0, 0.9, 4.0, 10},    // sparse
                                            Case{150, 40.0, 0.05, 0.5, 4},     // small skin
                                            Case{120, 80.0, 2.0, 20.0, 30}));  // big steps
+
+TEST(NeighborLists, AllPairsRebuildKeepsEveryPointWithinItsOwnRadiusPlusSkin) {
+  Rng rng(11);
+  std::vector<Eigen::Vector2d> pts;
+  std::vector<double> radii;
+  for (int i = 0; i < 90; ++i) {
+    pts.emplace_back(60.0 * uniform01(rng), 60.0 * uniform01(rng));
+    radii.push_back(3.0 + 12.0 * uniform01(rng));  // each point its own neighbour distance
+  }
+  const double skin = 2.0;
+  NeighborLists lists(skin);
+  lists.begin_rebuild(pts);
+  lists.rebuild_all_pairs(pts, radii);
+  std::vector<KdTree::Neighbor> got(pts.size()), scratch;
+  int total = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    // Querying with radius + skin returns the whole list: it must be every other point
+    // strictly within it, nearest first.
+    const double reach = radii[i] + skin;
+    const int n = lists.nearest(static_cast<int>(i), pts, reach, static_cast<int>(pts.size()),
+                                got.data(), scratch);
+    std::vector<KdTree::Neighbor> want;
+    for (std::size_t j = 0; j < pts.size(); ++j) {
+      const double dx = pts[j].x() - pts[i].x(), dy = pts[j].y() - pts[i].y();
+      const double d2 = dx * dx + dy * dy;
+      if (j != i && d2 < reach * reach) want.push_back({d2, static_cast<int>(j)});
+    }
+    std::sort(want.begin(), want.end(), precedes);
+    ASSERT_EQ(n, static_cast<int>(want.size())) << "point " << i;
+    for (int k = 0; k < n; ++k) {
+      EXPECT_EQ(got[static_cast<std::size_t>(k)].index, want[static_cast<std::size_t>(k)].index);
+    }
+    total += n;
+  }
+  EXPECT_GT(total, 600);  // about 9 per point; the radii differ, so asymmetric pairs occur
+}
 
 TEST(NeighborLists, StaleExactlyWhenAPointMovedMoreThanHalfTheSkin) {
   std::vector<Eigen::Vector2d> pts = {{0, 0}, {10, 0}, {20, 5}};
