@@ -10,8 +10,11 @@ namespace {
 constexpr double kParallel = 1e-9;  // |det| below this: lines treated as parallel
 
 // 1-D LP on line `no`, subject to the disc and half-planes [0, no) (eq. of Section 5.2).
+// The objective is a template parameter: the 3-D fallback's calls (direction) interleave
+// with the others (closest point), so a run-time flag is a mispredicted branch.
+template <bool kDirectionOpt>
 bool solve_lp1(std::span<const HalfPlane> lines, std::size_t no, double radius,
-               const Eigen::Vector2d& preferred, bool direction_opt, Eigen::Vector2d& result) {
+               const Eigen::Vector2d& preferred, Eigen::Vector2d& result) {
   const HalfPlane& line = lines[no];
   const double dot = line.point.dot(line.direction);
   const double disc = dot * dot + radius * radius - line.point.squaredNorm();
@@ -34,7 +37,7 @@ bool solve_lp1(std::span<const HalfPlane> lines, std::size_t no, double radius,
     }
     if (t_left > t_right) return false;
   }
-  if (direction_opt) {
+  if constexpr (kDirectionOpt) {
     result = line.point + (preferred.dot(line.direction) > 0.0 ? t_right : t_left) * line.direction;
   } else {
     const double t = std::clamp(line.direction.dot(preferred - line.point), t_left, t_right);
@@ -43,12 +46,10 @@ bool solve_lp1(std::span<const HalfPlane> lines, std::size_t no, double radius,
   return true;
 }
 
-}  // namespace
-
-std::size_t solve_lp2(std::span<const HalfPlane> lines, double radius,
-                      const Eigen::Vector2d& preferred, bool direction_opt,
-                      Eigen::Vector2d& result) {
-  if (direction_opt) {
+template <bool kDirectionOpt>
+std::size_t solve_lp2_as(std::span<const HalfPlane> lines, double radius,
+                         const Eigen::Vector2d& preferred, Eigen::Vector2d& result) {
+  if constexpr (kDirectionOpt) {
     result = preferred * radius;
   } else if (preferred.squaredNorm() > radius * radius) {
     result = preferred.normalized() * radius;
@@ -58,13 +59,22 @@ std::size_t solve_lp2(std::span<const HalfPlane> lines, double radius,
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (det2(lines[i].direction, lines[i].point - result) > 0.0) {
       const Eigen::Vector2d previous = result;
-      if (!solve_lp1(lines, i, radius, preferred, direction_opt, result)) {
+      if (!solve_lp1<kDirectionOpt>(lines, i, radius, preferred, result)) {
         result = previous;
         return i;
       }
     }
   }
   return lines.size();
+}
+
+}  // namespace
+
+std::size_t solve_lp2(std::span<const HalfPlane> lines, double radius,
+                      const Eigen::Vector2d& preferred, bool direction_opt,
+                      Eigen::Vector2d& result) {
+  return direction_opt ? solve_lp2_as<true>(lines, radius, preferred, result)
+                       : solve_lp2_as<false>(lines, radius, preferred, result);
 }
 
 void solve_lp3(std::span<const HalfPlane> lines, std::size_t hard_count, std::size_t begin,
@@ -94,7 +104,7 @@ void solve_lp3(std::span<const HalfPlane> lines, std::size_t hard_count, std::si
     }
     const Eigen::Vector2d previous = result;
     const Eigen::Vector2d outward(-lines[i].direction.y(), lines[i].direction.x());
-    if (solve_lp2(scratch, radius, outward, true, result) < scratch.size()) {
+    if (solve_lp2_as<true>(scratch, radius, outward, result) < scratch.size()) {
       result = previous;  // only numerical error can get here; keep the last result
     }
     distance = det2(lines[i].direction, lines[i].point - result);
@@ -105,7 +115,7 @@ Eigen::Vector2d solve_velocity(std::span<const HalfPlane> lines, std::size_t har
                                double radius, const Eigen::Vector2d& preferred,
                                double fallback_slack, std::vector<HalfPlane>& scratch) {
   Eigen::Vector2d result;
-  const std::size_t failed = solve_lp2(lines, radius, preferred, false, result);
+  const std::size_t failed = solve_lp2_as<false>(lines, radius, preferred, result);
   if (failed == lines.size()) return result;
   solve_lp3(lines, hard_count, failed, radius, result, scratch);
   if (fallback_slack <= 0.0) return result;
@@ -122,7 +132,9 @@ Eigen::Vector2d solve_velocity(std::span<const HalfPlane> lines, std::size_t har
     scratch[i].point -= shift * Eigen::Vector2d(-d.y(), d.x());
   }
   Eigen::Vector2d relaxed;
-  if (solve_lp2(scratch, radius, preferred, false, relaxed) == scratch.size()) result = relaxed;
+  if (solve_lp2_as<false>(scratch, radius, preferred, relaxed) == scratch.size()) {
+    result = relaxed;
+  }
   return result;
 }
 
