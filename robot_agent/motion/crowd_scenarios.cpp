@@ -243,10 +243,10 @@ CrowdRunResult run_crowd(const CrowdScenario& scenario, const CrowdRunOptions& o
   if (options.record) r.trajectory.push_back(pos);
 
   // The clocks run over batches of steps and stop for the audit of the batch's positions:
-  // reading the process CPU clock is a system call (about 2 us on a virtual machine, 4 % of
-  // a 100-agent step), so it is read once per batch, not twice per step. The timed part of
-  // a step is the steering, the compute, the arrival check, the apply and the copy of the
-  // positions for the audit.
+  // reading the process CPU clock is a system call (about 2 us on a virtual machine, against
+  // some 40 us for a 100-agent step), so it is read once per batch, not twice per step. The
+  // timed part of a step is the steering, the compute, the arrival check, the apply and the
+  // copy of the positions for the audit.
   constexpr std::size_t kBatchSteps = 64;
   std::vector<std::vector<Eigen::Vector2d>> batch(kBatchSteps, std::vector<Eigen::Vector2d>(n));
   std::size_t batched = 0;

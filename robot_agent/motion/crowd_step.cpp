@@ -138,8 +138,9 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
   // branched on (data-dependent); and the barrier's share, 1 - responsibility.
   const double skew = cp.priority_skew;
   const double responsibility_of[2][2] = {{1.0, 1.0}, {0.5 + -skew, 0.5 + skew}};
-  const double barrier_share_of[2][2] = {{1.0 - responsibility_of[0][0], 1.0 - responsibility_of[0][1]},
-                                         {1.0 - responsibility_of[1][0], 1.0 - responsibility_of[1][1]}};
+  const double barrier_share_of[2][2] = {
+      {1.0 - responsibility_of[0][0], 1.0 - responsibility_of[0][1]},
+      {1.0 - responsibility_of[1][0], 1.0 - responsibility_of[1][1]}};
   const double max_speed = a.max_speed_mps;
   const bool use_barrier = cp.step_barrier;
   const bool bias = cp.symmetry_bias_rad > 0.0 && pref_in.squaredNorm() > kTiny;
@@ -183,7 +184,8 @@ Eigen::Vector2d CrowdPlanner::orca(std::size_t i, const Eigen::Vector2d& pref_in
     }
     // Right of way by id breaks symmetric standoffs: the lower id takes less of the
     // avoidance (the responsibilities of a pair still add up to 1).
-    const auto coop = static_cast<std::size_t>(cooperative), order = static_cast<std::size_t>(i > k);
+    const auto coop = static_cast<std::size_t>(cooperative),
+               order = static_cast<std::size_t>(i > k);
     const double responsibility = responsibility_of[coop][order];
     const double reach = r + barrier_reach;
     if (use_barrier && nbr.dist_sq < reach * reach &&
