@@ -93,6 +93,9 @@
   X(kRespawnNoRespawn, 204)                                      \
   X(kRespawnReplansClean, 185)                                   \
   X(kRespawnReplansKilled, 187)                                  \
+  X(kRespawnLostPoisClean, 105)                                  \
+  X(kRespawnLostPoisKilled, 106)                                 \
+  X(kDdsLatchedHistory, 107)                                     \
   X(kPoiTasks, 205)                                              \
   X(kRequestBurst, 52)                                           \
   /* tests/hosts */                                              \

@@ -47,6 +47,13 @@ Qos latched_keep_all() {
   return reliable_keep_last(kLatchedHistoryDepth, DDS_DURABILITY_TRANSIENT_LOCAL);
 }
 
+Qos latched_history() {
+  Qos qos = latched_keep_all();
+  dds_qset_durability_service(qos.get(), 0, DDS_HISTORY_KEEP_LAST, kLatchedHistoryDepth,
+                              DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  return qos;
+}
+
 Qos task_status() {
   return reliable_keep_last(kTaskStatusHistoryDepth, DDS_DURABILITY_TRANSIENT_LOCAL);
 }

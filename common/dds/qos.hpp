@@ -51,6 +51,12 @@ inline constexpr int kLatchedHistoryDepth = 100000;
 /// 1-5 ms on a loaded machine, per new key).
 Qos latched_keep_all();
 
+/// latched_keep_all() whose late joiners get the whole history too, not only the newest
+/// sample of each instance (what Cyclone's durability service keeps by default): a
+/// coordinator restarted mid-mission gets every frame's poi/detections (keyed by robot).
+/// For writers of few instances only, as latched_keep_all().
+Qos latched_history();
+
 /// Statuses per task a mission/task_status writer keeps: more than the deepest reader of the
 /// topic holds (the recording dashboard: 64 per task). A reader that matches late gets the
 /// newest status of each task, as from latched_keep_all() (Cyclone's durability service

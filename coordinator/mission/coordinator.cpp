@@ -148,17 +148,25 @@ struct Coordinator::Impl {
   void wait_for_estimates(const TruthView& truth) {
     const auto start = Clock::now();
     for (;;) {
-      bool missing = false;
+      std::vector<int> missing;
       for (const auto& [id, robot] : truth.robots) {
         const auto it = monitor.poi_revisions().find(id);
-        if (robot.poi_revision > (it == monitor.poi_revisions().end() ? 0 : it->second)) {
-          missing = true;
+        if (robot.poi_revision > (it == monitor.poi_revisions().end() ? 0 : it->second) &&
+            !estimates_given_up.contains(id)) {
+          missing.push_back(id);
         }
       }
-      if (!missing) return;
+      if (missing.empty()) return;
       if (seconds_since(start) > kEstimatesTimeoutS || dds::stop_requested()) {
-        log::error("step {}: POI estimates still missing after {} s; going on without them",
-                   truth.step, kEstimatesTimeoutS);
+        log::error(
+            "step {}: POI estimates of robots {} still missing after {} s; going on "
+            "without them",
+            truth.step, fmt::join(missing, ", "), kEstimatesTimeoutS);
+        // A lost robot's agent has stopped: what did not come will not (its samples are
+        // kept in coordinator_lost_pois.json once seen, so this is a journal that lost them).
+        for (const int id : missing) {
+          if (online.lost().contains(id)) estimates_given_up.insert(id);
+        }
         return;
       }
       waitset.wait(std::chrono::duration<double>(0.05));
@@ -357,7 +365,31 @@ struct Coordinator::Impl {
   void save_journal() {
     header.hold_counter = channels.hold_counter();
     std::filesystem::create_directories(config.out_dir);
+    // First the POI samples of robots newly lost (their agents stop, and their latched
+    // samples with them; a hold has waited for every estimate they wrote): the journal that
+    // names them lost then never comes without them.
+    if (online.lost() != lost_pois_saved) {
+      write_report(lost_pois_to_json(monitor.pois(), online.lost()), lost_pois_path());
+      lost_pois_saved = online.lost();
+    }
     write_report(journal_to_json(header, online, planner.result()), journal_path());
+  }
+
+  std::string lost_pois_path() const {
+    return (std::filesystem::path(config.out_dir) / "coordinator_lost_pois.json").string();
+  }
+
+  // The lost robots' POI samples, as save_journal() kept them.
+  void restore_lost_robots_pois() {
+    const std::string path = lost_pois_path();
+    if (!std::filesystem::exists(path)) return;
+    try {
+      const nlohmann::json json = read_journal(path);
+      restore_lost_pois(json, monitor.pois());
+      lost_pois_saved = json.at("robots").get<std::set<int>>();
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(fmt::format("{}: malformed: {}", path, e.what()));
+    }
   }
 
   // --resume: the mission as the journal and DDS have it; nothing running is re-planned.
@@ -372,6 +404,7 @@ struct Coordinator::Impl {
     } catch (const InputError& e) {
       throw InputError(fmt::format("{}: malformed journal: {}", path, e.what()));
     }
+    restore_lost_robots_pois();
     ++header.restarts;
     channels.set_hold_counter(header.hold_counter);
     channels.set_added_tasks(online.added_tasks());
@@ -406,6 +439,7 @@ struct Coordinator::Impl {
       allocate();
       planner.publish_sequences();
       header.started_unix_s = unix_now_s();
+      std::filesystem::remove(lost_pois_path());  // an earlier mission's in this folder
       save_journal();
       log::info("plan {} published; mission running", planner.plan_id());
     }
@@ -472,7 +506,9 @@ struct Coordinator::Impl {
   std::vector<int> declared_lost;                 // robots reported lost on sim/control
   std::map<int, Clock::time_point> silent_since;  // liveliness lost, not declared yet
   long long hold_requested_at = 0;                // truth step when the last hold was requested
-  double announce_wall_s = 0.0;                   // coordinator start -> every robot announced, s
+  std::set<int> lost_pois_saved;                  // lost robots in coordinator_lost_pois.json
+  std::set<int> estimates_given_up;  // lost robots whose missing estimates will not come
+  double announce_wall_s = 0.0;      // coordinator start -> every robot announced, s
 };
 
 Coordinator::Coordinator(const dds::Participant& participant, const Scenario& scenario,

@@ -50,11 +50,7 @@ void SystemMonitor::take_poi_detections() {
     }
     // One sample per robot and frame: a restarted agent may send a frame's again (it
     // answers that step anew, or rebuilds its writer's history from its journal).
-    if (!detection_frames_.emplace(msg.robot_id, msg.step).second) return;
-    for (const perception::RawObservation& o : std::get<0>(checked)) {
-      poi_detections_.push_back(o);
-      ++detection_counts_[{o.robot_id, o.tag_id}];
-    }
+    pois_.add_frame(msg.robot_id, msg.step, std::get<0>(checked));
   });
 }
 
@@ -67,12 +63,7 @@ void SystemMonitor::take_poi_estimates() {
     }
     // The newest revision of each robot's estimate of a tag wins, also over an older one a
     // restarted agent sends again.
-    int& newest = estimate_revisions_[{msg.robot_id, msg.tag_id}];
-    if (msg.revision < newest) return;
-    newest = msg.revision;
-    poi_estimates_[{msg.robot_id, msg.tag_id}] = std::get<0>(checked);
-    int& revision = poi_revisions_[msg.robot_id];
-    revision = std::max(revision, static_cast<int>(msg.revision));
+    pois_.add_estimate(msg.robot_id, static_cast<int>(msg.revision), std::get<0>(checked));
   });
 }
 

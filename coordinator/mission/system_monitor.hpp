@@ -17,6 +17,7 @@
 #include "common/scenario/scenario.hpp"
 #include "coordinator/mission/mission_tracker.hpp"
 #include "coordinator/mission/mission_views.hpp"
+#include "coordinator/mission/poi_book.hpp"
 
 namespace tcf::mission {
 
@@ -35,17 +36,24 @@ class SystemMonitor {
   const std::optional<TruthView>& truth() const { return truth_; }
   /// Each robot's latest estimate of each tag it saw, keyed (robot id, tag id).
   const std::map<std::pair<int, int>, perception::PoiEstimate>& poi_estimates() const {
-    return poi_estimates_;
+    return pois_.estimates();
   }
   /// Every raw detection received (poi/detections), in arrival order; each robot's in step
   /// order.
-  const std::vector<perception::RawObservation>& poi_detections() const { return poi_detections_; }
+  const std::vector<perception::RawObservation>& poi_detections() const {
+    return pois_.detections();
+  }
   /// Robots whose fleet/state liveliness ended (their agent died or hung), ascending.
   const std::set<int>& liveliness_lost() const { return liveliness_lost_; }
   /// Highest PoiEstimate revision received per robot id.
-  const std::map<int, int>& poi_revisions() const { return poi_revisions_; }
+  const std::map<int, int>& poi_revisions() const { return pois_.revisions(); }
   /// Raw detections received per (robot id, tag id).
-  const std::map<std::pair<int, int>, int>& detection_counts() const { return detection_counts_; }
+  const std::map<std::pair<int, int>, int>& detection_counts() const {
+    return pois_.detection_counts();
+  }
+  /// All of the above, as journaled for lost robots (poi_book.hpp).
+  const PoiBook& pois() const { return pois_; }
+  PoiBook& pois() { return pois_; }
 
  private:
   void take_announces();
@@ -73,12 +81,7 @@ class SystemMonitor {
   std::set<int> announced_;
   std::map<int, RobotView> robots_;
   std::optional<TruthView> truth_;
-  std::map<std::pair<int, int>, perception::PoiEstimate> poi_estimates_;
-  std::vector<perception::RawObservation> poi_detections_;
-  std::map<std::pair<int, int>, int> detection_counts_;
-  std::set<std::pair<int, long long>> detection_frames_;   // (robot, step) taken
-  std::map<std::pair<int, int>, int> estimate_revisions_;  // (robot, tag) -> newest
-  std::map<int, int> poi_revisions_;
+  PoiBook pois_;
   std::set<int> liveliness_lost_;
 };
 

@@ -43,7 +43,8 @@ PoiObserver::PoiObserver(const dds::Participant& participant, int robot_id,
       // Every revision kept for a reader that matches late (a recording), not the newest only.
       estimate_writer_(participant, estimate_topic_, dds::qos::latched_keep_all()),
       detection_topic_(participant, topics::kPoiDetections),
-      detection_writer_(participant, detection_topic_, dds::qos::latched_keep_all()) {
+      // Every frame also for a coordinator restarted mid-mission (its report lists them).
+      detection_writer_(participant, detection_topic_, dds::qos::latched_history()) {
   waitset_.attach(frame_reader_.data_available());
 }
 

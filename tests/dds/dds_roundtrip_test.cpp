@@ -145,6 +145,33 @@ TEST(DdsRoundTrip, TaskStatusDeliversLikeTheKeepAllPresetItReplaced) {
   }
 }
 
+// latched_history(): a reader that matches after the writes gets every sample of each
+// instance, in order, where latched_keep_all() gives it the newest only (above).
+TEST(DdsRoundTrip, LatchedHistoryGivesALateReaderEverySample) {
+  const DdsOptions options = options_for(tcf::test::domain::kDdsLatchedHistory);
+  constexpr int kWritten = 300;
+  Participant participant(options, "test_latched_history");
+  Topic<tcf_msg_TaskStatus> topic(participant, "test/latched_history");
+  Writer<tcf_msg_TaskStatus> writer(participant, topic, qos::latched_history());
+  for (int plan = 1; plan <= kWritten; ++plan) {
+    for (int task = 4; task <= 5; ++task) {
+      tcf_msg_TaskStatus status{};
+      status.task_id = task;
+      status.plan_id = plan;
+      writer.write(status);
+    }
+  }
+  Qos deep = qos::latched_keep_all();
+  Reader<tcf_msg_TaskStatus> late(participant, topic, deep);
+  WaitSet late_wait(participant);
+  late_wait.attach(late.data_available());
+  const auto got = plans_taken(late, late_wait, kWritten);
+  for (const int task : {4, 5}) {
+    ASSERT_EQ(got.at(task).size(), static_cast<std::size_t>(kWritten)) << "task " << task;
+    for (int i = 0; i < kWritten; ++i) EXPECT_EQ(got.at(task)[i], i + 1);
+  }
+}
+
 TEST(DdsRoundTrip, WaitTimesOutWithoutData) {
   const DdsOptions options = options_for(tcf::test::domain::kDdsWaitTimeout);
   Participant participant(options, "test_timeout");

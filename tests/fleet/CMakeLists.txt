@@ -5,7 +5,7 @@ add_executable(test_fleet world_test.cpp obstacle_clearance_test.cpp trajectory_
                           mission_tracker_test.cpp online_mission_test.cpp progress_watch_test.cpp
                           path_usage_test.cpp robot_usage_test.cpp idle_yield_test.cpp
                           request_reach_test.cpp checkpoint_test.cpp agent_journal_test.cpp
-                          lost_neighbour_test.cpp)
+                          lost_neighbour_test.cpp poi_book_test.cpp)
 target_link_libraries(test_fleet PRIVATE tcf_sim_world tcf_mission tcf_agent GTest::gtest_main)
 gtest_discover_tests(test_fleet PROPERTIES TIMEOUT 60 LABELS "fleet")
 

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
+
 #include "common/scenario/scenario_io.hpp"
 #include "tests/dds_domains.hpp"
 #include "tests/online/online_harness.hpp"
@@ -77,6 +79,43 @@ TEST(Respawn, CoordinatorKilledAfterReplansPlansLikeTheUnkilledRun) {
     EXPECT_EQ(report["replans"][i]["tasks_moved"], clean_report["replans"][i]["tasks_moved"]) << i;
   }
   EXPECT_TRUE(read_text(clean + "/trajectory.jsonl") == read_text(out + "/trajectory.jsonl"));
+}
+
+// The detections as a sorted list of their JSON texts (a restarted coordinator takes them in
+// another order).
+std::vector<std::string> sorted_detections(const nlohmann::json& report) {
+  std::vector<std::string> texts;
+  for (const auto& d : report["poi_detections"]) texts.push_back(d.dump());
+  std::sort(texts.begin(), texts.end());
+  return texts;
+}
+
+// A robot lost, then the coordinator killed: the lost robot's agent has stopped, and its POI
+// samples with its writers. 50-run chaos, run 22 (16T-3R-2UGV --fail 2@413, coordinator
+// killed at step 880): the new coordinator waited 10 s at every hold for UAV 2's 6 estimates
+// and the mission crawled at 3 steps/s. Now they come from coordinator_lost_pois.json: the
+// same trajectory, the same detections (every frame, also the live robots' older ones).
+TEST(Respawn, CoordinatorKilledAfterALossKeepsTheLostRobotsPois) {
+  const std::vector<std::string> fail = {"--fail", "2@413"};
+  const std::string clean = fresh_dir("respawn_lost_pois_clean");
+  ASSERT_EQ(run_launcher(scenario_path("16T-3R-2UGV"), clean, domain::kRespawnLostPoisClean, fail),
+            0)
+      << read_text(clean + ".launch.log");
+  const nlohmann::json clean_report = read_json(clean + "/report.json");
+
+  std::vector<std::string> paced = fail;
+  paced.insert(paced.end(), {"--rate-hz", "400"});
+  const std::string out = fresh_dir("respawn_lost_pois_kill");
+  const KilledRun run = run_killing("16T-3R-2UGV", out, domain::kRespawnLostPoisKilled, paced,
+                                    {{880, "coordinator"}}, 200);
+  ASSERT_EQ(run.exit_code, 0) << run.log;
+  EXPECT_EQ(run.report["coordinator_restarts"], 1);
+  EXPECT_EQ(run.report["lost_robots"], nlohmann::json::array({2}));
+  EXPECT_EQ(run.log.find("still missing"), std::string::npos) << run.log;
+  EXPECT_EQ(run.report["tasks_done"], 46);
+  EXPECT_EQ(run.report["pois"], clean_report["pois"]);
+  EXPECT_EQ(sorted_detections(run.report), sorted_detections(clean_report));
+  EXPECT_TRUE(read_text(clean + "/trajectory.jsonl") == run.trajectory);
 }
 
 TEST(Respawn, NoRespawnEndsWithoutAReport) {
