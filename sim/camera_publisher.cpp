@@ -7,6 +7,7 @@
 #include "common/dds/sequence.hpp"
 #include "common/dds/topic_names.hpp"
 #include "common/perception/camera_model.hpp"
+#include "sim/camera/preview_image.hpp"
 
 namespace tcf::sim {
 namespace {
@@ -28,7 +29,9 @@ struct CameraPublisher::Camera {
         renderer(config, pois, render),
         noise(seed),
         topic(participant, topics::camera_image(robot_id)),
-        writer(participant, topic, dds::qos::lockstep()) {
+        writer(participant, topic, dds::qos::lockstep()),
+        preview_topic(participant, topics::camera_preview(robot_id)),
+        preview_writer(participant, preview_topic, dds::qos::lockstep()) {
     renderer.set_environment(environment);  // roofs hide the tags under them
   }
 
@@ -37,6 +40,8 @@ struct CameraPublisher::Camera {
   Rng noise;
   dds::Topic<tcf_msg_CameraFrame> topic;
   dds::Writer<tcf_msg_CameraFrame> writer;
+  dds::Topic<tcf_msg_CameraFrame> preview_topic;
+  dds::Writer<tcf_msg_CameraFrame> preview_writer;
 };
 
 CameraPublisher::CameraPublisher(const dds::Participant& participant, const Scenario& scenario,
@@ -96,6 +101,15 @@ std::vector<bool> CameraPublisher::publish_due(const World& world) {
     // The message borrows the image's buffer for the write: no copy of the frame.
     dds::borrow(frame.pixels, std::span<std::uint8_t>(image.data, image.total()));
     camera->writer.write(frame);
+    // The half-size preview only for a view that reads it: without one it costs nothing.
+    if (camera->preview_writer.matched_readers() > 0) {
+      const cv::Mat preview = half_resolution(image);
+      frame.width = preview.cols;
+      frame.height = preview.rows;
+      dds::borrow(frame.pixels, std::span<std::uint8_t>(preview.data, preview.total()));
+      camera->preview_writer.write(frame);
+      ++previews_;
+    }
     published[i] = true;
     ++frames_;
   }

@@ -2,8 +2,9 @@
 // The sim's synthetic cameras in the lockstep: at each step, for every UAV whose camera is
 // due (every period_steps steps) and that can see at least one marker, render the frame
 // (sim/camera CameraRenderer) and publish it on r<i>/camera/image stamped with the step,
-// before the truth of that step. The truth flags which robots got a frame, and their
-// agents answer the step only after processing it (DESIGN.md, Lockstep time).
+// before the truth of that step, and its half-size preview on r<i>/camera/preview while a
+// view (the recording dashboard) reads that topic. The truth flags which robots got a frame, and
+// their agents answer the step only after processing it (DESIGN.md, Lockstep time).
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,6 +37,8 @@ class CameraPublisher {
   std::vector<bool> publish_due(const World& world);
 
   long frames_published() const { return frames_; }
+  /// Of those, the frames whose preview was published (a preview reader was matched).
+  long previews_published() const { return previews_; }
 
   /// Checkpoint (sim --resume): each camera's image-noise generator and the frame count,
   /// so that a resumed sim draws the same frames. They change only with a frame: changed()
@@ -50,6 +53,7 @@ class CameraPublisher {
   struct Camera;
   std::vector<std::unique_ptr<Camera>> cameras_;  // per body, null without a camera
   long frames_ = 0;
+  long previews_ = 0;       // not checkpointed: a count for the log, not the lockstep's state
   long saved_frames_ = -1;  // frames_ at the last save()
 };
 

@@ -155,10 +155,11 @@ int main(int argc, char** argv) {
                    scenario.robots.size(), dds.domain_id);
     try {
       const tcf::sim::LockstepResult result = lockstep.run();
-      tcf::log::info("stopped at step {} (t = {} s): {}; {:.1f} steps/s, {} camera frames",
-                     result.steps, world.time_s(), result.end_reason,
-                     result.wall_time_s > 0 ? result.steps / result.wall_time_s : 0.0,
-                     cameras ? cameras->frames_published() : 0);
+      tcf::log::info(
+          "stopped at step {} (t = {} s): {}; {:.1f} steps/s, {} camera frames ({} previews)",
+          result.steps, world.time_s(), result.end_reason,
+          result.wall_time_s > 0 ? result.steps / result.wall_time_s : 0.0,
+          cameras ? cameras->frames_published() : 0, cameras ? cameras->previews_published() : 0);
       const double cpu_s = tcf::process_cpu_s() - start_cpu_s;
       tcf::log::info("{:.3f} s CPU, {:.1f} us CPU per step", cpu_s,
                      result.steps > 0 ? 1e6 * cpu_s / static_cast<double>(result.steps) : 0.0);

@@ -32,5 +32,8 @@ std::string truth(int robot_id);
 std::string host_truth(int host_id);
 /// "r<id>/camera/image": CameraFrame, sim -> UAV agent.
 std::string camera_image(int robot_id);
+/// "r<id>/camera/preview": CameraFrame at half resolution, sim -> views (dashboard), written
+/// only while a reader is matched.
+std::string camera_preview(int robot_id);
 
 }  // namespace tcf::topics

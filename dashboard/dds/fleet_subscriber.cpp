@@ -117,7 +117,7 @@ void FleetSubscriber::watch_robot(int robot_id) {
   sequences_[robot_id] = std::move(stream);
   if (camera_) {
     auto camera = std::make_unique<Stream<tcf_msg_CameraFrame>>(
-        participant_, topics::camera_image(robot_id),
+        participant_, topics::camera_preview(robot_id),
         with_history(dds::qos::lockstep(), kCameraHistory));
     waitset_.attach(camera->reader.data_available());
     cameras_[robot_id] = std::move(camera);

@@ -54,8 +54,9 @@ class FleetSubscriber {
 
   /// Also hands every valid sample over as CDR (recordings).
   void set_raw_sink(RawSink raw) { raw_ = std::move(raw); }
-  /// Also reads r<id>/camera/image of every robot watched from now on (call before
-  /// watch_robot) and hands each mono8 frame over.
+  /// Also reads r<id>/camera/preview (the sim's half-size frames, written only while a
+  /// reader is matched; the full r<id>/camera/image goes to the agent alone) of every robot
+  /// watched from now on (call before watch_robot) and hands each mono8 frame over.
   void set_camera_sink(CameraSink camera) { camera_ = std::move(camera); }
 
  private:

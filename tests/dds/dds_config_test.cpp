@@ -102,6 +102,7 @@ TEST(TopicNames, Ros2StyleNamespaces) {
   EXPECT_EQ(topics::task_sequence(0), "r0/task_sequence");
   EXPECT_EQ(topics::cmd_vel(12), "r12/cmd_vel");
   EXPECT_EQ(topics::camera_image(3), "r3/camera/image");
+  EXPECT_EQ(topics::camera_preview(3), "r3/camera/preview");
   EXPECT_STREQ(topics::kAnnounce, "fleet/announce");
   EXPECT_STREQ(topics::kTruth, "sim/truth");
 }
