@@ -245,7 +245,16 @@ std::optional<std::string> SceneTracker::update(const DashboardState& state, lon
     if (env.map) consider("map", map_entity(map_cell_boxes(*env.map), 0));
   }
   const bool structure = state.structure_version() != structure_;
-  const bool pois = state.poi_version() != pois_;
+  // Only the POIs estimated since the last call (every estimate of 16T-3R's 2300 rebuilt all
+  // 30 entities before); all of them the first time (the scenario's ground truth).
+  std::vector<int> pois;
+  if (state.poi_version() != pois_) {
+    if (pois_ < 0) {
+      for (const auto& [tag, p] : state.pois()) pois.push_back(tag);
+    } else {
+      pois = state.pois_changed_since(version_);
+    }
+  }
   std::vector<int> robots = structure ? std::vector<int>{} : state.robots_changed_since(version_);
   std::vector<int> tasks = structure ? std::vector<int>{} : state.tasks_changed_since(version_);
   if (structure) {
@@ -275,9 +284,9 @@ std::optional<std::string> SceneTracker::update(const DashboardState& state, lon
     const auto t = state.tasks().find(id);
     if (t != state.tasks().end()) consider("task/" + std::to_string(id), task_entity(t->second, 0));
   }
-  if (pois) {
-    for (const auto& [tag, p] : state.pois())
-      consider("poi/" + std::to_string(tag), poi_entity(p, 0));
+  for (const int tag : pois) {
+    const auto p = state.pois().find(tag);
+    if (p != state.pois().end()) consider("poi/" + std::to_string(tag), poi_entity(p->second, 0));
   }
   if (changed_.empty()) return std::nullopt;
   const bool full = last_full_step_ < 0 || step - last_full_step_ >= full_every_;

@@ -43,6 +43,7 @@ void DashboardState::set_scenario(const Scenario& scenario) {
     PoiEntry& entry = pois_[p.tag_id];
     entry.tag_id = p.tag_id;
     entry.truth = p.position;
+    poi_changes_.touch(p.tag_id, version_);
   }
   ++version_;
   structure_version_ = version_;
@@ -142,6 +143,7 @@ std::vector<std::string> DashboardState::on(const PoiEstimateMsg& m) {
   PoiEntry& p = pois_[m.tag_id];
   p.tag_id = m.tag_id;
   poi_version_ = version_;
+  poi_changes_.touch(m.tag_id, version_);
   const bool first = p.by_robot.empty();
   p.by_robot[m.robot_id] = m;
   if (!first) return {};

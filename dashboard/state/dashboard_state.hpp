@@ -147,6 +147,8 @@ class DashboardState {
   long structure_version() const { return structure_version_; }
   /// Version of the last POI estimate.
   long poi_version() const { return poi_version_; }
+  /// POIs (tag ids) with an estimate (or, from the scenario, their truth) after version `v`.
+  std::vector<int> pois_changed_since(long v) const { return poi_changes_.since(v); }
 
   /// Tasks reported done.
   int tasks_done() const;
@@ -193,6 +195,7 @@ class DashboardState {
   long poi_version_ = 0;
   ChangeIndex robot_changes_;
   ChangeIndex task_changes_;
+  ChangeIndex poi_changes_;
 };
 
 }  // namespace tcf::dash
