@@ -35,6 +35,9 @@ namespace {
 using tcf::seconds_since;
 
 using Clock = std::chrono::steady_clock;
+/// The live loop's shortest poll period: the sample histories are deep enough for it (a
+/// 2000 steps/s mission writes 100 truths meanwhile, 4096 kept; camera frames: 32 per UAV).
+constexpr std::chrono::milliseconds kPollPeriod{50};
 
 struct Flags {
   tcf::dds::DdsOptions dds;
@@ -175,6 +178,7 @@ int run(const Flags& flags) {
   bool ready = false;
   bool fleet_ready = false;
   std::optional<Clock::time_point> finished_at;
+  Clock::time_point last_poll{};
   while (!tcf::dds::stop_requested()) {
     if (replay) {
       replay->deliver_due(sink);
@@ -182,6 +186,13 @@ int run(const Flags& flags) {
       if (replay->done() && flags.exit_when_done) break;
       std::this_thread::sleep_for(replay->done() ? std::chrono::duration<double>(0.05) : wait);
     } else {
+      // At most one poll per kPollPeriod: the waitset would wake the loop for every sample
+      // (frames, truth and estimates of one step apart), each wake-up and its takes on
+      // every reader costing more than the few samples it finds; the readers' histories
+      // hold the samples meanwhile.
+      const auto since_poll = Clock::now() - last_poll;
+      if (since_poll < kPollPeriod) std::this_thread::sleep_for(kPollPeriod - since_poll);
+      last_poll = Clock::now();
       fleet->poll(std::chrono::milliseconds(50), sink);
       if (!ready && !flags.ready_file.empty() && fleet->truth_writers() > 0) {
         write_file(flags.ready_file, "sim/truth matched\n");

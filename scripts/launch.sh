@@ -323,7 +323,11 @@ if [ "$record" -eq 1 ] || [ -n "$foxglove" ]; then
   dashboard_args+=(--fleet-ready-file "$out/logs/dashboard.fleet_ready"
     --fleet-agents "$agent_processes" --fleet-robots "$robot_count")
   sim_args+=(--start-gate "$out/logs/dashboard.fleet_ready")
-  start_process dashboard "$bin/dashboard" "${dashboard_args[@]}"
+  # The agents' profile (peers: indices 0-4): started first, the dashboard has index 0, where
+  # every agent announces itself, and the sim and coordinator reach every index; its own
+  # announcements to 121 ports a second were a tenth of its CPU.
+  agent_config
+  start_process dashboard "${AGENT_ENV[@]}" "$bin/dashboard" "${dashboard_args[@]}"
   dashboard_pid="${pids[-1]}"
 fi
 start_process sim "$bin/sim" "${sim_args[@]}"

@@ -29,8 +29,9 @@ constexpr int kTruthHistory = 4096;  ///< snapshots buffered between two polls
 constexpr int kStateHistory = 256;   ///< robot states per robot between two polls
 /// Camera frames per UAV between two polls: the writer keeps one, but a frame the
 /// recorder does not take before the next one arrives must not be overwritten (the same
-/// frames in every run), also when the encoder holds the poll up for a moment.
-constexpr int kCameraHistory = 8;
+/// frames in every run), also when the encoder holds the poll up for a moment and between
+/// two polls (50 ms apart at most: main.cpp). A preview is 77 KB.
+constexpr int kCameraHistory = 32;
 /// Latched topics keep one sample per key for a late joiner, but a recording must not lose
 /// the updates of one key between two polls (a task's travelling, active, done within a few
 /// steps at thousands of steps per second): identical missions give identical files.
