@@ -188,6 +188,14 @@ FoxgloveServer::FoxgloveServer(FoxgloveServerOptions options) : impl_(std::make_
     }
     return false;  // the protocol requires the subprotocol
   });
+  // A fixed kernel send buffer per client (Linux grows it to tcp_wmem's 4 MB otherwise):
+  // what waits for a slow client stays in the queue this server bounds and counts.
+  m.server.set_socket_init_handler([&m](Hdl, asio::ip::tcp::socket& socket) {
+    asio::error_code ignored;  // best effort: the queue's bound holds anyway
+    socket.set_option(
+        asio::socket_base::send_buffer_size(static_cast<int>(m.options.socket_send_buffer_bytes)),
+        ignored);
+  });
   m.server.set_open_handler([&m](Hdl hdl) { m.on_open(hdl); });
   m.server.set_close_handler([&m](Hdl hdl) { m.on_close(hdl); });
   m.server.set_fail_handler([&m](Hdl hdl) { m.on_close(hdl); });

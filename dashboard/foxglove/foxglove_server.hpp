@@ -21,6 +21,8 @@ struct FoxgloveServerOptions {
   std::string name = "tcf dashboard";
   /// Bytes that may wait in one client's send queue before its frames are dropped.
   std::size_t max_buffered_bytes = 4u << 20;
+  /// The kernel's send buffer of each client's socket (SO_SNDBUF), fixed.
+  std::size_t socket_send_buffer_bytes = 256u << 10;
   /// Messages that may wait for the server thread (all clients), beyond: dropped.
   std::size_t max_queued = 16384;
 };

@@ -14,9 +14,10 @@ set -euo pipefail
 bin="$1" src="$2" work="$3" mode="$4" domain="$5"
 # The bound on the dashboard's peak memory with a stuck client: alone it peaks near 20 MB on
 # 16T-3R (measured, 19.5 MB), the stuck client's queue is bounded at 4 MB
-# (FoxgloveServerOptions) plus websocketpp's per-message overhead; 48 MB leaves 24 MB of
-# slack and still fails an unbounded queue, which would hold the UAVs' camera frames the
-# client does not read (about 1500 of 30 KB, 45 MB, less the kernel's socket buffers).
+# (FoxgloveServerOptions, the socket's kernel send buffer fixed at 256 KB) plus websocketpp's
+# per-message overhead; 48 MB leaves 24 MB of slack. The stuck client misses some 10 MB of
+# messages (camera previews of about 3 KB, transforms, scenes, raw samples): without the
+# bounds nothing would be dropped (Linux grows a socket's send buffer to 4 MB).
 rss_bound_kb=49152
 here="$src/tests/record/js"
 js="$work/js"

@@ -35,7 +35,7 @@ let stalled = false;
 let received = 0;
 client.on("message", ({ subscriptionId, timestamp, data }) => {
   if (mode === "stall") {
-    // Stop reading once a camera channel (30 KB frames) is subscribed and flowing: the
+    // Stop reading once a camera channel (3 KB previews) is subscribed and flowing: the
     // kernel's socket buffers fill, then the server's queue for this client.
     received++;
     if (!stalled && received >= 50 && subscriptions.get(subscriptionId).endsWith("/camera/compressed")) {
