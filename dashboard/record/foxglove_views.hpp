@@ -26,7 +26,7 @@ namespace tcf::dash {
 struct ViewsOptions {
   /// Camera frames kept per UAV and second of sim time; 0: none.
   double camera_hz = 2.0;
-  int jpeg_quality = 50;  // 16T-3R: about 30 KB a frame at 640 x 480
+  int jpeg_quality = 50;  // 16T-3R: about 2-3 KB a 320 x 240 preview
 };
 
 class FoxgloveViews {
