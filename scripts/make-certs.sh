@@ -116,7 +116,7 @@ everything=('*' '*/*' '*/*/*')
 # Topics of each identity: what it publishes | what it reads.
 publishes() {  # name
   case "$1" in
-    sim) topics sim/truth 'r*/truth' 'h*/truth' 'r*/camera/image' ;;
+    sim) topics sim/truth 'r*/truth' 'h*/truth' 'r*/camera/image' 'r*/camera/preview' ;;
     coordinator) topics 'r*/task_sequence' mission/status mission/task_status mission/replan \
                    mission/task_request_reply sim/control ;;
     request) topics mission/task_request ;;
