@@ -29,6 +29,17 @@ class ByteWriter {
     put<std::uint64_t>(text.size());
     bytes_.append(text);
   }
+  /// `value` in LEB128: 7 bits a byte, low first (one byte below 128, at most ten).
+  void put_varint(std::uint64_t value) {
+    char bytes[10];
+    std::size_t n = 0;
+    while (value >= 0x80) {
+      bytes[n++] = static_cast<char>((value & 0x7f) | 0x80);
+      value >>= 7;
+    }
+    bytes[n++] = static_cast<char>(value);
+    bytes_.append(bytes, n);
+  }
   /// Raw bytes, no length (the reader must know where they end).
   void append(std::string_view bytes) { bytes_.append(bytes); }
   /// Forgets what was written, keeping the buffer (no allocation per checkpoint).
@@ -67,7 +78,22 @@ class ByteReader {
     at_ += n;
     return text;
   }
+  /// What ByteWriter::put_varint wrote; throws std::runtime_error when it is cut short or
+  /// longer than 64 bits.
+  std::uint64_t get_varint() {
+    std::uint64_t value = 0;
+    for (int shift = 0; shift < 64; shift += 7) {
+      need(1);
+      const auto byte = static_cast<unsigned char>(bytes_[at_++]);
+      if (shift == 63 && byte > 1) break;
+      value |= static_cast<std::uint64_t>(byte & 0x7f) << shift;
+      if ((byte & 0x80) == 0) return value;
+    }
+    throw std::runtime_error("varint longer than 64 bits");
+  }
   bool at_end() const { return at_ == bytes_.size(); }
+  /// Bytes not read yet.
+  std::size_t remaining() const { return bytes_.size() - at_; }
 
  private:
   void need(std::uint64_t n) const {

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstring>
 #include <fstream>
 
 #include "common/core/clock.hpp"
@@ -14,7 +15,11 @@
 
 namespace tcf::agent {
 namespace {
-constexpr std::uint64_t kMagic = 0x314e524a41464354ULL;         // "TCFAJRN1"
+// The format's version is the magic's last character: "TCFAJRN2" (format 1, "TCFAJRN1",
+// wrote each robot's record in full; a journal is read back only by the build that wrote it
+// after a crash, but an old one is named as such rather than as garbage).
+constexpr std::uint64_t kMagic = 0x324e524a41464354ULL;         // "TCFAJRN2"
+constexpr std::uint64_t kMagicV1 = 0x314e524a41464354ULL;       // "TCFAJRN1"
 constexpr std::size_t kFrameBytes = sizeof(std::uint64_t) * 2;  // size, checksum
 
 // Frames `payload` onto `out`: its size, its checksum, the bytes.
@@ -35,7 +40,7 @@ std::string header_payload(const std::vector<int>& robot_ids) {
 
 AgentJournal::AgentJournal(const std::filesystem::path& path, const std::vector<int>& robot_ids,
                            bool resume)
-    : path_(path.string()) {
+    : path_(path.string()), codec_(robot_ids) {
   std::error_code error;
   const bool exists = std::filesystem::exists(path, error);
   if (resume && exists && std::filesystem::file_size(path, error) > 0) {
@@ -73,7 +78,6 @@ void AgentJournal::read_existing(const std::vector<int>& robot_ids) {
   const std::string_view all(bytes);
   std::size_t at = 0;
   bool header = true;
-  std::vector<Neighbour> table;  // of the records that follow it
   while (at < all.size()) {
     // Whatever is cut short or fails its checksum at the very end is the record a kill
     // interrupted: dropped. Anywhere else the journal is broken, and so is a header that
@@ -98,6 +102,13 @@ void AgentJournal::read_existing(const std::vector<int>& robot_ids) {
       throw InputError(fmt::format("{}: record at byte {}: checksum does not hold", path_, at));
     }
     if (header) {
+      std::uint64_t magic = 0;
+      if (payload.size() >= sizeof magic) std::memcpy(&magic, payload.data(), sizeof magic);
+      if (magic == kMagicV1) {
+        throw InputError(path_ +
+                         ": an agent journal of format 1 (an older robot_agent); this "
+                         "one reads format 2: start afresh without --resume");
+      }
       if (payload != header_payload(robot_ids)) {
         throw InputError(
             fmt::format("{}: not the journal of robots [{}] (another process's, or not an agent "
@@ -107,11 +118,7 @@ void AgentJournal::read_existing(const std::vector<int>& robot_ids) {
       header = false;
     } else {
       try {
-        if (payload_kind(payload) == JournalPayload::kTable) {
-          table = decode_table(payload);
-        } else {
-          records_.push_back(decode_record(payload, table));
-        }
+        codec_.decode(payload, &records_);
       } catch (const std::exception& e) {
         throw InputError(fmt::format("{}: record at byte {}: {}", path_, at, e.what()));
       }
@@ -125,29 +132,23 @@ void AgentJournal::read_existing(const std::vector<int>& robot_ids) {
 void AgentJournal::add(int robot_id, const Observation& observation, const TaskSequence* adopted,
                        bool frame_processed, const std::vector<perception::RawObservation>& seen,
                        int poi_revision) {
-  const auto start = std::chrono::steady_clock::now();
-  record_.clear();
-  encode_record(record_, table_, robot_id, observation, adopted, frame_processed, seen,
-                poi_revision);
-  frame(pending_, record_.bytes());
-  cost_.encode_s += seconds_since(start);
+  pending_.push_back({robot_id, &observation, adopted, frame_processed, &seen, poi_revision});
 }
 
 void AgentJournal::flush() {
-  if (pending_.bytes().empty()) return;
+  if (pending_.empty()) return;
   const auto start = std::chrono::steady_clock::now();
-  const double start_cpu_s = thread_cpu_s();
-  // The step's neighbour table first, then the records that name its entries: one write.
-  record_.clear();
-  encode_table(record_, table_.entries());
+  payload_.clear();
+  codec_.encode(payload_, pending_);
   out_.clear();
-  frame(out_, record_.bytes());
-  out_.append(pending_.bytes());
-  write_all(out_.bytes());
+  frame(out_, payload_.bytes());
   pending_.clear();
-  table_.clear();
+  const auto encoded = std::chrono::steady_clock::now();
+  const double start_cpu_s = thread_cpu_s();
+  write_all(out_.bytes());
   cost_.write_cpu_s += thread_cpu_s() - start_cpu_s;
-  cost_.write_s += seconds_since(start);
+  cost_.encode_s += std::chrono::duration<double>(encoded - start).count();
+  cost_.write_s += seconds_since(encoded);
   ++cost_.writes;
 }
 

@@ -1,12 +1,13 @@
 #pragma once
 // The journal of an agent process (robot_agent --journal FILE): one record per robot and
-// answered step (journal_record.hpp), after the step's neighbour table, appended before the
-// step's answer is published, so a restarted process (--resume) replays its agents to
-// exactly where they stood. One write() per step for the whole process (an agent host
-// batches its robots' records); no fsync:
-// the page cache outlives a killed process. Each record is framed with its size and an
-// FNV-1a checksum: a kill can cut only the last one short, which a resume drops (that step
-// is answered again); anything else that does not hold is a bad journal.
+// answered step (journal_record.hpp), appended before the step's answer is published, so a
+// restarted process (--resume) replays its agents to exactly where they stood. One frame and
+// one write() per step for the whole process (an agent host batches its robots' records);
+// no fsync: the page cache outlives a killed process. The file: a header frame (format
+// version, the process's robot ids), then the step frames (JournalCodec, each encoded
+// against the ones before), each framed with its size and an FNV-1a checksum: a kill can cut
+// only the last one short, which a resume drops (that step is answered again); anything else
+// that does not hold is a bad journal.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -35,11 +36,13 @@ class AgentJournal {
   /// Frees them once replayed.
   void forget_records() { records_ = {}; }
 
-  /// Queues the record of one robot's step (see encode_record) for the next flush().
+  /// Queues the record of one robot's step for the next flush(). It keeps references to
+  /// the arguments (no copy per robot and step): they must stay unchanged until then.
   void add(int robot_id, const Observation& observation, const TaskSequence* adopted,
            bool frame_processed, const std::vector<perception::RawObservation>& seen,
            int poi_revision);
-  /// Writes what was queued, in one write(); throws InputError naming the file on failure.
+  /// Encodes what was queued as one frame and writes it in one write(); throws InputError
+  /// naming the file on failure.
   void flush();
 
   const std::string& path() const { return path_; }
@@ -49,7 +52,7 @@ class AgentJournal {
   /// What journaling cost this process so far (docs/benchmarks/restart.md).
   struct Cost {
     long writes = 0;           ///< flush() calls that wrote
-    double encode_s = 0.0;     ///< wall time in add()
+    double encode_s = 0.0;     ///< wall time encoding the frames
     double write_s = 0.0;      ///< wall time in those writes
     double write_cpu_s = 0.0;  ///< this thread's CPU time in them
   };
@@ -62,10 +65,10 @@ class AgentJournal {
   std::string path_;
   int fd_ = -1;
   std::vector<JournalRecord> records_;
-  ByteWriter record_;     // one record, before framing
-  ByteWriter pending_;    // framed records not written yet
-  NeighbourTable table_;  // their neighbours
-  ByteWriter out_;        // the table and the records, as written
+  JournalCodec codec_;
+  std::vector<JournalEntry> pending_;  // queued for the next frame
+  ByteWriter payload_;                 // one frame, before framing
+  ByteWriter out_;                     // the framed frame, as written
   std::uint64_t size_bytes_ = 0;
   double read_s_ = 0.0;
   Cost cost_;

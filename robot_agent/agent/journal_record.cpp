@@ -82,6 +82,8 @@ Task get_task(ByteReader& in) {
   return task;
 }
 
+}  // namespace
+
 void put_sequence(ByteWriter& out, const TaskSequence& s) {
   out.put<std::int32_t>(s.plan_id);
   out.put(s.planned_usage_m);
@@ -107,48 +109,6 @@ TaskSequence get_sequence(ByteReader& in) {
   return s;
 }
 
-void put_neighbour(ByteWriter& out, const Neighbour& n) {
-  out.put<std::int32_t>(n.id);
-  put_vec3(out, n.position_m);
-  put_vec3(out, n.velocity_mps);
-  out.put(n.yaw_rad);
-  out.put(n.radius_m);
-  out.put(n.body_radius_m);
-  out.put<std::uint8_t>((n.lost ? 1 : 0) | (n.standing ? 2 : 0));
-}
-Neighbour get_neighbour(ByteReader& in) {
-  Neighbour n;
-  n.id = in.get<std::int32_t>();
-  n.position_m = get_vec3(in);
-  n.velocity_mps = get_vec3(in);
-  n.yaw_rad = in.get<double>();
-  n.radius_m = in.get<double>();
-  n.body_radius_m = in.get<double>();
-  const auto flags = in.get<std::uint8_t>();
-  if (flags > 3) throw std::runtime_error(fmt::format("neighbour {}: flags {}", n.id, flags));
-  n.lost = (flags & 1) != 0;
-  n.standing = (flags & 2) != 0;
-  return n;
-}
-
-bool same_bits(const Neighbour& a, const Neighbour& b) {
-  const auto same = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
-  for (int k = 0; k < 3; ++k) {
-    if (!same(a.position_m[k], b.position_m[k]) || !same(a.velocity_mps[k], b.velocity_mps[k])) {
-      return false;
-    }
-  }
-  return a.id == b.id && same(a.yaw_rad, b.yaw_rad) && same(a.radius_m, b.radius_m) &&
-         same(a.body_radius_m, b.body_radius_m) && a.lost == b.lost && a.standing == b.standing;
-}
-
-void expect_kind(ByteReader& in, JournalPayload kind) {
-  if (in.get<std::uint8_t>() != static_cast<std::uint8_t>(kind)) {
-    throw std::runtime_error(fmt::format(
-        "not a {}", kind == JournalPayload::kTable ? "neighbour table" : "robot record"));
-  }
-}
-
 void put_seen(ByteWriter& out, const perception::RawObservation& o) {
   out.put<std::int32_t>(o.tag_id);
   put_vec3(out, o.position_m);
@@ -167,9 +127,8 @@ perception::RawObservation get_seen(ByteReader& in) {
   o.robot_id = in.get<std::int32_t>();
   return o;
 }
-}  // namespace
 
-std::uint32_t NeighbourTable::ref(const Neighbour& n) {
+std::uint32_t NeighbourTable::add(const Neighbour& n) {
   const bool direct = n.id >= 0 && n.id < kDirectIds;
   if (direct && static_cast<std::size_t>(n.id) >= place_of_.size()) {
     place_of_.resize(static_cast<std::size_t>(n.id) + 1, 0);
@@ -192,98 +151,6 @@ void NeighbourTable::clear() {
     if (n.id >= 0 && n.id < kDirectIds) place_of_[static_cast<std::size_t>(n.id)] = 0;
   }
   entries_.clear();
-}
-
-JournalPayload payload_kind(std::string_view bytes) {
-  if (bytes.empty()) throw std::runtime_error("empty payload");
-  const auto kind = static_cast<std::uint8_t>(bytes[0]);
-  if (kind != static_cast<std::uint8_t>(JournalPayload::kTable) &&
-      kind != static_cast<std::uint8_t>(JournalPayload::kRecord)) {
-    throw std::runtime_error(fmt::format("unknown payload kind {}", kind));
-  }
-  return static_cast<JournalPayload>(kind);
-}
-
-void encode_table(ByteWriter& out, const std::vector<Neighbour>& entries) {
-  out.put(static_cast<std::uint8_t>(JournalPayload::kTable));
-  out.put<std::uint64_t>(entries.size());
-  for (const Neighbour& n : entries) put_neighbour(out, n);
-}
-
-std::vector<Neighbour> decode_table(std::string_view bytes) {
-  ByteReader in(bytes);
-  expect_kind(in, JournalPayload::kTable);
-  std::vector<Neighbour> entries(get_count(in, "neighbour table"));
-  for (Neighbour& n : entries) n = get_neighbour(in);
-  if (!in.at_end()) throw std::runtime_error("bytes left after the neighbour table");
-  return entries;
-}
-
-void encode_record(ByteWriter& out, NeighbourTable& table, int robot_id, const Observation& obs,
-                   const TaskSequence* adopted, bool frame_processed,
-                   const std::vector<perception::RawObservation>& seen, int poi_revision) {
-  out.put(static_cast<std::uint8_t>(JournalPayload::kRecord));
-  out.put<std::int32_t>(robot_id);
-  out.put<std::int64_t>(obs.step);
-  out.put(obs.time_s);
-  out.put(obs.dt_s);
-  out.put<std::int32_t>(obs.plan_id);
-  put_vec3(out, obs.self.position_m);
-  out.put(obs.self.yaw_rad);
-  put_vec3(out, obs.self.velocity_mps);
-  out.put(obs.self.yaw_rate_radps);
-  out.put<std::uint8_t>((obs.self_lost ? 1 : 0) | (obs.camera_frame ? 2 : 0) |
-                        (obs.finished ? 4 : 0));
-  out.put_string(obs.end_reason);
-  out.put<std::uint64_t>(obs.neighbours.size());
-  for (const Neighbour& n : obs.neighbours) out.put(table.ref(n));
-  put_ints(out, obs.newly_done);
-  put_ints(out, obs.newly_failed);
-  out.put<std::uint8_t>(adopted ? 1 : 0);
-  if (adopted) put_sequence(out, *adopted);
-  out.put<std::uint8_t>(frame_processed ? 1 : 0);
-  out.put<std::uint64_t>(seen.size());
-  for (const perception::RawObservation& o : seen) put_seen(out, o);
-  out.put<std::int32_t>(poi_revision);
-}
-
-JournalRecord decode_record(std::string_view bytes, const std::vector<Neighbour>& table) {
-  ByteReader in(bytes);
-  expect_kind(in, JournalPayload::kRecord);
-  JournalRecord r;
-  r.robot_id = in.get<std::int32_t>();
-  Observation& obs = r.observation;
-  obs.step = in.get<std::int64_t>();
-  obs.time_s = in.get<double>();
-  obs.dt_s = in.get<double>();
-  obs.plan_id = in.get<std::int32_t>();
-  obs.self.position_m = get_vec3(in);
-  obs.self.yaw_rad = in.get<double>();
-  obs.self.velocity_mps = get_vec3(in);
-  obs.self.yaw_rate_radps = in.get<double>();
-  const auto flags = in.get<std::uint8_t>();
-  if (flags > 7) throw std::runtime_error(fmt::format("step {}: flags {}", obs.step, flags));
-  obs.self_lost = (flags & 1) != 0;
-  obs.camera_frame = (flags & 2) != 0;
-  obs.finished = (flags & 4) != 0;
-  obs.end_reason = in.get_string();
-  obs.neighbours.resize(get_count(in, "neighbours"));
-  for (Neighbour& n : obs.neighbours) {
-    const auto place = in.get<std::uint32_t>();
-    if (place >= table.size()) {
-      throw std::runtime_error(fmt::format("neighbour {} of a table of {}", place, table.size()));
-    }
-    n = table[place];
-  }
-  obs.newly_done = get_ints(in, "newly done tasks");
-  obs.newly_failed = get_ints(in, "newly failed tasks");
-  if (get_bool(in, "adopted")) r.adopted = get_sequence(in);
-  r.frame_processed = get_bool(in, "frame processed");
-  r.seen.resize(get_count(in, "raw estimates"));
-  for (perception::RawObservation& o : r.seen) o = get_seen(in);
-  r.poi_revision = in.get<std::int32_t>();
-  if (!in.at_end()) throw std::runtime_error("bytes left after the record");
-  return r;
 }
 
 }  // namespace tcf::agent

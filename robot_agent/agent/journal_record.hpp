@@ -11,10 +11,18 @@
 //   - the camera frame's outcome: whether one was processed and its raw tag estimates (the
 //     pixels are not kept: the tag detection is replaced by its result, while the pose-error
 //     generator is drawn from again the same way), and the POI revision after the step.
-// The neighbours are the bulk: robots of one agent host see each other, so each distinct
-// neighbour of a step goes once into the step's NeighbourTable (written before the step's
-// records) and a record names its neighbours by their place in it.
+//
+// The records of one write (the robots of a process at one step) form one frame, encoded by
+// JournalCodec against the frames before it (format 2, docs/online.md): every double is the
+// XOR of its bits with a prediction (a velocity: the robot's last one; a position: the last
+// one advanced by this velocity, as the sim integrates: mostly zero), written as a varint
+// with a bit of the record's mask telling which are not zero; what did not change (plan,
+// neighbour list, POI revision) costs a bit. The neighbours are the bulk: each distinct one
+// of a frame goes once into the frame's table, predicted from that robot's own record of
+// the frame when the process has it (the robots of an agent host see each other), else from
+// its last entry, and a record names its neighbours by their place in the table.
 // Pure (no DDS, no files), so the codec is fuzzed and round-trip tested on its own.
+#include <bit>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -28,6 +36,8 @@
 
 namespace tcf::agent {
 
+class FrameSink;  // journal_codec.cpp: the frame's bytes as they are encoded
+
 struct JournalRecord {
   int robot_id = -1;
   /// The step's observation with its newly_done and newly_failed; its done and failed sets
@@ -39,11 +49,43 @@ struct JournalRecord {
   int poi_revision = 0;                          ///< PoiEstimate samples written after the step
 };
 
-/// The distinct neighbours of the records of one write, in the order first met.
+/// One robot's step as the codec encodes it: the same fields by reference (valid until the
+/// frame is encoded), so that an agent host queues its robots' steps without copying them.
+struct JournalEntry {
+  int robot_id = -1;
+  const Observation* observation = nullptr;
+  const TaskSequence* adopted = nullptr;  ///< null: none adopted at this step
+  bool frame_processed = false;
+  const std::vector<perception::RawObservation>* seen = nullptr;  ///< null: none
+  int poi_revision = 0;
+};
+
+/// Equal bit for bit (a -0.0 is not a 0.0, and a NaN equals its own bits). Inline and without
+/// branches: every neighbour of every record is compared so.
+inline bool same_bits(const Neighbour& a, const Neighbour& b) {
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  std::uint64_t differ = 0;
+  for (int k = 0; k < 3; ++k) {
+    differ |= (bits(a.position_m[k]) ^ bits(b.position_m[k])) |
+              (bits(a.velocity_mps[k]) ^ bits(b.velocity_mps[k]));
+  }
+  differ |= (bits(a.yaw_rad) ^ bits(b.yaw_rad)) | (bits(a.radius_m) ^ bits(b.radius_m)) |
+            (bits(a.body_radius_m) ^ bits(b.body_radius_m));
+  return differ == 0 && a.id == b.id && a.lost == b.lost && a.standing == b.standing;
+}
+
+/// The distinct neighbours of the records of one frame, in the order first met.
 class NeighbourTable {
  public:
   /// The place of an entry equal to `n` bit for bit, added when there is none.
-  std::uint32_t ref(const Neighbour& n);
+  std::uint32_t ref(const Neighbour& n) {
+    // Most calls: a neighbour another robot of the frame saw already.
+    if (n.id >= 0 && static_cast<std::size_t>(n.id) < place_of_.size()) {
+      const std::uint32_t first = place_of_[static_cast<std::size_t>(n.id)];
+      if (first > 0 && same_bits(entries_[first - 1], n)) return first - 1;
+    }
+    return add(n);
+  }
   const std::vector<Neighbour>& entries() const { return entries_; }
   void clear();
 
@@ -51,34 +93,62 @@ class NeighbourTable {
   // Ids below this are looked up in place_of_ (most steps: every neighbour found at once);
   // others, and a second entry of one id, by a scan.
   static constexpr int kDirectIds = 1 << 20;
+  std::uint32_t add(const Neighbour& n);  // ref() when the first entry of its id is not it
   std::vector<Neighbour> entries_;
   std::vector<std::uint32_t> place_of_;  // by id: place + 1 of its first entry, 0: none
 };
 
-/// What a journal frame holds (its payload's first byte).
-enum class JournalPayload : std::uint8_t { kTable = 'T', kRecord = 'R' };
+/// Encodes and decodes the frames of one process's journal, each against the ones before
+/// (so a journal is read from its start, and a resumed one goes on encoding from the state
+/// its reading left). One instance per journal; no allocation per frame once warmed up.
+class JournalCodec {
+ public:
+  /// The robots of the process (ascending); records name them by their place here.
+  explicit JournalCodec(std::vector<int> robot_ids);
 
-/// Appends the payload of a table (its kind byte first; no framing: agent_journal.hpp frames
-/// it).
-void encode_table(ByteWriter& out, const std::vector<Neighbour>& entries);
-/// The entries a table payload (its kind byte included) holds; throws std::runtime_error
-/// naming what is wrong.
-std::vector<Neighbour> decode_table(std::string_view bytes);
+  /// Appends the payload of the frame of `entries` (robots of robot_ids: std::invalid_argument
+  /// otherwise) and takes it as the base of the next frame's predictions.
+  void encode(ByteWriter& out, const std::vector<JournalEntry>& entries);
+  /// Appends the records of a frame's payload to `out`, and takes it as the base of the next
+  /// frame's; throws std::runtime_error naming what is wrong (cut short, a count, place,
+  /// robot or flag out of range, bytes left over), after which the codec is unusable.
+  void decode(std::string_view payload, std::vector<JournalRecord>* out);
 
-/// Appends the payload of one robot's step (its kind byte first), its neighbours as places in
-/// `table` (added there when new). `observation.newly_done`/`newly_failed` are the step's
-/// changes; `adopted` nullptr: none.
-void encode_record(ByteWriter& out, NeighbourTable& table, int robot_id,
-                   const Observation& observation, const TaskSequence* adopted,
-                   bool frame_processed, const std::vector<perception::RawObservation>& seen,
-                   int poi_revision);
+ private:
+  struct Memo {  // what a robot's last record left for the predictions
+    motion::RobotState self;
+    int plan_id = 0;
+    int poi_revision = 0;
+    std::vector<std::uint32_t> places;  // of its neighbours in its frame's table
+  };
+  std::size_t index_of(int robot_id) const;
+  void encode_record(FrameSink& out, const JournalEntry& e, long long frame_step);
+  void decode_record(ByteReader& in, long long frame_step, JournalRecord* r,
+                     std::vector<std::uint32_t>* places);
+  Neighbour predicted_entry(int id) const;
+  void remember_entry(const Neighbour& n);
 
-/// The record a payload (its kind byte included) holds, its neighbours taken from `table`;
-/// throws std::runtime_error naming what is wrong (truncated, a count, place or enum out of
-/// range, bytes left over).
-JournalRecord decode_record(std::string_view bytes, const std::vector<Neighbour>& table);
+  std::vector<int> robot_ids_;
+  std::vector<int> index_by_id_;         // robot index + 1 by id (below kIndexedIds), 0: none
+  std::size_t next_index_ = 0;           // where encoding looks first (records ascend)
+  std::string frame_bytes_;              // encoding: the frame, reused
+  std::vector<Memo> memo_;               // by robot index
+  std::vector<motion::RobotState> own_;  // by robot index: its self in the current frame
+  std::vector<long> own_frame_;          // by robot index: the frame of own_, -1: none
+  std::vector<Neighbour> last_entry_;    // by id (below kPredictedIds): last table entry
+  long frame_ = -1;                      // frames encoded or decoded - 1
+  long long step_ = -1;                  // the last frame's step
+  double dt_s_ = 0.0;                    // and its step length
+  NeighbourTable table_;                 // encoding: the current frame's
+  std::vector<std::uint32_t> places_;    // encoding: the current record's
+  std::vector<std::vector<std::uint32_t>> frame_places_;  // decoding: each record's
+};
 
-/// The payload's kind; throws std::runtime_error for an empty or unknown one.
-JournalPayload payload_kind(std::string_view bytes);
+/// The fixed-width codecs of what a record rarely holds (an adopted sequence, raw tag
+/// estimates); the get_ functions throw std::runtime_error naming what is wrong.
+void put_sequence(ByteWriter& out, const TaskSequence& s);
+TaskSequence get_sequence(ByteReader& in);
+void put_seen(ByteWriter& out, const perception::RawObservation& o);
+perception::RawObservation get_seen(ByteReader& in);
 
 }  // namespace tcf::agent
