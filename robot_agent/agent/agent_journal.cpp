@@ -29,6 +29,23 @@ void frame(ByteWriter& out, const std::string& payload) {
   out.append(payload);
 }
 
+// How many records the frames after the header say they hold (a first look, unchecked: it
+// only sizes the list that decoding fills, which the hundreds of thousands of records of a
+// long mission of an agent host would otherwise move again and again as it grows).
+std::size_t count_records(std::string_view all) {
+  std::size_t count = 0;
+  bool header = true;
+  for (std::size_t at = 0; all.size() - at >= kFrameBytes;) {
+    std::uint64_t size = 0;
+    std::memcpy(&size, all.data() + at, sizeof size);
+    if (size > all.size() - at - kFrameBytes) break;
+    if (!header) count += JournalCodec::record_count(all.substr(at + kFrameBytes, size));
+    header = false;
+    at += kFrameBytes + size;
+  }
+  return std::min<std::size_t>(count, all.size());  // a record takes two bytes at least
+}
+
 std::string header_payload(const std::vector<int>& robot_ids) {
   ByteWriter w;
   w.put(kMagic);
@@ -76,6 +93,7 @@ void AgentJournal::read_existing(const std::vector<int>& robot_ids) {
     throw InputError(path_ + ": cannot read the agent journal");
   }
   const std::string_view all(bytes);
+  records_.reserve(count_records(all));
   std::size_t at = 0;
   bool header = true;
   while (at < all.size()) {

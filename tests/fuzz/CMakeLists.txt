@@ -62,7 +62,8 @@ add_library(tcf_fuzz_validators STATIC
             ${TCF_SOURCE_DIR}/robot_agent/agent/frame_check.cpp
             ${TCF_SOURCE_DIR}/robot_agent/agent/local_truth_check.cpp
             ${TCF_SOURCE_DIR}/robot_agent/agent/journal_record.cpp
-            ${TCF_SOURCE_DIR}/robot_agent/agent/journal_codec.cpp
+            ${TCF_SOURCE_DIR}/robot_agent/agent/journal_decode.cpp
+            ${TCF_SOURCE_DIR}/robot_agent/agent/journal_encode.cpp
             ${TCF_SOURCE_DIR}/robot_agent/agent/agent_journal.cpp
             ${TCF_SOURCE_DIR}/coordinator/mission/request_check.cpp
             ${TCF_SOURCE_DIR}/coordinator/mission/poi_sample_check.cpp
