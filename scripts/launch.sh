@@ -382,7 +382,8 @@ done
 # The sim and the agents stop by themselves after the last snapshot; give them a moment.
 wait_for_exit 30
 # The agents' journals serve only a restart during the mission, and grow with it (some
-# 260 bytes per robot and step: gigabytes for 1000 robots over 10 000 steps): gone now.
+# 11 bytes per robot and step in an agent host of 100: 110 MB for 1000 robots over 10 000
+# steps): gone now.
 rm -rf "$out/journals"
 
 # The recording dashboard exits by itself a second after the mission's end, once its file

@@ -154,7 +154,6 @@ void JournalCodec::decode_record(ByteReader& in, long long frame_step, JournalRe
   m.self = o.self;
   m.plan_id = o.plan_id;
   m.poi_revision = r->poi_revision;
-  own_[i] = o.self;
   own_frame_[i] = frame_;
 }
 

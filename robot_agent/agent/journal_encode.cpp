@@ -28,7 +28,6 @@ void put_ids(FrameSink& out, const std::vector<int>& ids) {
 JournalCodec::JournalCodec(std::vector<int> robot_ids)
     : robot_ids_(std::move(robot_ids)),
       memo_(robot_ids_.size()),
-      own_(robot_ids_.size()),
       own_frame_(robot_ids_.size(), -1) {
   for (std::size_t i = 0; i < robot_ids_.size(); ++i) {
     const int id = robot_ids_[i];
@@ -55,9 +54,10 @@ Neighbour JournalCodec::predicted_entry(int id) const {
   const std::size_t i = index_of(id);
   if (i < robot_ids_.size() && own_frame_[i] == frame_) {
     // A robot of this process: its neighbour entry is its own truth of this frame.
-    n.position_m = own_[i].position_m;
-    n.velocity_mps = own_[i].velocity_mps;
-    n.yaw_rad = own_[i].yaw_rad;
+    const motion::RobotState& own = memo_[i].self;
+    n.position_m = own.position_m;
+    n.velocity_mps = own.velocity_mps;
+    n.yaw_rad = own.yaw_rad;
   } else {
     for (int k = 0; k < 3; ++k)
       n.position_m[k] = advance(n.position_m[k], n.velocity_mps[k], dt_s_);
@@ -178,7 +178,6 @@ void JournalCodec::encode_record(FrameSink& out, const JournalEntry& e, long lon
   m.self = o.self;
   m.plan_id = o.plan_id;
   m.poi_revision = e.poi_revision;
-  own_[i] = o.self;
   own_frame_[i] = frame_;
 }
 

@@ -131,18 +131,17 @@ class JournalCodec {
   void remember_entry(const Neighbour& n);
 
   std::vector<int> robot_ids_;
-  std::vector<int> index_by_id_;         // robot index + 1 by id (below kIndexedIds), 0: none
-  std::size_t next_index_ = 0;           // where encoding looks first (records ascend)
-  std::string frame_bytes_;              // encoding: the frame, reused
-  std::vector<Memo> memo_;               // by robot index
-  std::vector<motion::RobotState> own_;  // by robot index: its self in the current frame
-  std::vector<long> own_frame_;          // by robot index: the frame of own_, -1: none
-  std::vector<Neighbour> last_entry_;    // by id (below kPredictedIds): last table entry
-  long frame_ = -1;                      // frames encoded or decoded - 1
-  long long step_ = -1;                  // the last frame's step
-  double dt_s_ = 0.0;                    // and its step length
-  NeighbourTable table_;                 // encoding: the current frame's
-  std::vector<std::uint32_t> places_;    // encoding: the current record's
+  std::vector<int> index_by_id_;       // robot index + 1 by id (below kIndexedIds), 0: none
+  std::size_t next_index_ = 0;         // where encoding looks first (records ascend)
+  std::string frame_bytes_;            // encoding: the frame, reused
+  std::vector<Memo> memo_;             // by robot index
+  std::vector<long> own_frame_;        // by robot index: the frame of its last record, -1: none
+  std::vector<Neighbour> last_entry_;  // by id (below kPredictedIds): last table entry
+  long frame_ = -1;                    // frames encoded or decoded - 1
+  long long step_ = -1;                // the last frame's step
+  double dt_s_ = 0.0;                  // and its step length
+  NeighbourTable table_;               // encoding: the current frame's
+  std::vector<std::uint32_t> places_;  // encoding: the current record's
   std::vector<std::vector<std::uint32_t>> frame_places_;  // decoding: each record's
 };
 
