@@ -72,16 +72,16 @@ void JournalCodec::decode(std::string_view payload, std::vector<JournalRecord>* 
     const std::uint64_t mask = in.get_varint();
     if (mask > kEntryBits)
       throw std::runtime_error(fmt::format("neighbour {}: mask {}", last_id, mask));
-    n = predicted_entry(static_cast<int>(last_id));
+    n.id = static_cast<int>(last_id);
     double v[kEntryValues];
-    entry_values(n, v);
+    predicted_entry(n.id, v);
     for (int c = 0; c < kEntryValues; ++c) {
       if (mask & (1u << c)) v[c] = from_bits(bits(v[c]) ^ in.get_varint());
     }
     set_entry(n, v);
     n.lost = (mask & kLost) != 0;
     n.standing = (mask & kStanding) != 0;
-    remember_entry(n);
+    remember_entry(n.id, v);
   }
   if (!in.at_end()) throw std::runtime_error("bytes left after the frame");
   for (std::size_t r = 0; r < count; ++r) {

@@ -47,28 +47,29 @@ std::size_t JournalCodec::index_of(int robot_id) const {
   return static_cast<std::size_t>(it - robot_ids_.begin());
 }
 
-Neighbour JournalCodec::predicted_entry(int id) const {
-  Neighbour n;
-  if (id >= 0 && static_cast<std::size_t>(id) < last_entry_.size()) n = last_entry_[id];
-  n.id = id;
+void JournalCodec::predicted_entry(int id, double* pred) const {
+  const bool seen = id >= 0 && static_cast<std::size_t>(id) < last_entry_.size();
+  std::memcpy(pred, (seen ? last_entry_[id] : kNoEntry).data(), sizeof(double) * kEntryValues);
   const std::size_t i = index_of(id);
   if (i < robot_ids_.size() && own_frame_[i] == frame_) {
     // A robot of this process: its neighbour entry is its own truth of this frame.
     const motion::RobotState& own = memo_[i].self;
-    n.position_m = own.position_m;
-    n.velocity_mps = own.velocity_mps;
-    n.yaw_rad = own.yaw_rad;
+    for (int k = 0; k < 3; ++k) {
+      pred[k] = own.velocity_mps[k];
+      pred[3 + k] = own.position_m[k];
+    }
+    pred[6] = own.yaw_rad;
   } else {
-    for (int k = 0; k < 3; ++k)
-      n.position_m[k] = advance(n.position_m[k], n.velocity_mps[k], dt_s_);
+    for (int k = 0; k < 3; ++k) pred[3 + k] = advance(pred[3 + k], pred[k], dt_s_);
   }
-  return n;
 }
 
-void JournalCodec::remember_entry(const Neighbour& n) {
-  if (n.id < 0 || n.id >= kPredictedIds) return;
-  if (static_cast<std::size_t>(n.id) >= last_entry_.size()) last_entry_.resize(n.id + 1);
-  last_entry_[n.id] = n;
+void JournalCodec::remember_entry(int id, const double* values) {
+  if (id < 0 || id >= kPredictedIds) return;
+  if (static_cast<std::size_t>(id) >= last_entry_.size()) {
+    last_entry_.resize(id + 1, kNoEntry);
+  }
+  std::memcpy(last_entry_[id].data(), values, sizeof(double) * kEntryValues);
 }
 
 void JournalCodec::encode(ByteWriter& out, const std::vector<JournalEntry>& entries) {
@@ -94,7 +95,7 @@ void JournalCodec::encode(ByteWriter& out, const std::vector<JournalEntry>& entr
     last_id = n.id;
     double now[kEntryValues], pred[kEntryValues];
     entry_values(n, now);
-    entry_values(predicted_entry(n.id), pred);
+    predicted_entry(n.id, pred);
     std::uint64_t residual[kEntryValues];
     std::uint32_t mask = (n.lost ? kLost : 0) | (n.standing ? kStanding : 0);
     for (int c = 0; c < kEntryValues; ++c) {
@@ -105,7 +106,7 @@ void JournalCodec::encode(ByteWriter& out, const std::vector<JournalEntry>& entr
     for (int c = 0; c < kEntryValues; ++c) {
       if (residual[c] != 0) sink.varint(residual[c]);
     }
-    remember_entry(n);
+    remember_entry(n.id, now);
   }
   out.append(sink.bytes());
 }

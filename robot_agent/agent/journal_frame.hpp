@@ -14,6 +14,7 @@
 // Table entry: zigzag(id - previous entry's id), mask (residuals not zero: velocity x y z,
 // position x y z, yaw, radius, body radius; then the lost and standing flags), residuals.
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -52,6 +53,8 @@ constexpr std::uint32_t kLost = 1u << 9;
 constexpr std::uint32_t kStanding = 1u << 10;
 constexpr std::uint32_t kEntryBits = (1u << 11) - 1;
 constexpr int kEntryValues = 9;
+// What a table entry of an id not met before is predicted from: a default Neighbour's values.
+constexpr std::array<double, kEntryValues> kNoEntry = {0, 0, 0, 0, 0, 0, 0, 0.3, 0.16};
 constexpr std::size_t kMaxVarint = 10;
 
 inline std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }

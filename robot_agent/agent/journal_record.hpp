@@ -22,8 +22,10 @@
 // the frame when the process has it (the robots of an agent host see each other), else from
 // its last entry, and a record names its neighbours by their place in the table.
 // Pure (no DDS, no files), so the codec is fuzzed and round-trip tested on its own.
+#include <array>
 #include <bit>
 #include <cstdint>
+#include <cstring>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -60,18 +62,17 @@ struct JournalEntry {
   int poi_revision = 0;
 };
 
-/// Equal bit for bit (a -0.0 is not a 0.0, and a NaN equals its own bits). Inline and without
-/// branches: every neighbour of every record is compared so.
+/// Equal bit for bit (a -0.0 is not a 0.0, and a NaN equals its own bits). Inline: every
+/// neighbour of every record is compared so.
 inline bool same_bits(const Neighbour& a, const Neighbour& b) {
   const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
-  std::uint64_t differ = 0;
-  for (int k = 0; k < 3; ++k) {
-    differ |= (bits(a.position_m[k]) ^ bits(b.position_m[k])) |
-              (bits(a.velocity_mps[k]) ^ bits(b.velocity_mps[k]));
-  }
-  differ |= (bits(a.yaw_rad) ^ bits(b.yaw_rad)) | (bits(a.radius_m) ^ bits(b.radius_m)) |
-            (bits(a.body_radius_m) ^ bits(b.body_radius_m));
-  return differ == 0 && a.id == b.id && a.lost == b.lost && a.standing == b.standing;
+  // A vector's three doubles are contiguous: one compare of 24 bytes each (two loads).
+  constexpr std::size_t kVector = 3 * sizeof(double);
+  return std::memcmp(a.position_m.data(), b.position_m.data(), kVector) == 0 &&
+         std::memcmp(a.velocity_mps.data(), b.velocity_mps.data(), kVector) == 0 &&
+         ((bits(a.yaw_rad) ^ bits(b.yaw_rad)) | (bits(a.radius_m) ^ bits(b.radius_m)) |
+          (bits(a.body_radius_m) ^ bits(b.body_radius_m))) == 0 &&
+         a.id == b.id && a.lost == b.lost && a.standing == b.standing;
 }
 
 /// The distinct neighbours of the records of one frame, in the order first met.
@@ -127,21 +128,23 @@ class JournalCodec {
   void encode_record(FrameSink& out, const JournalEntry& e, long long frame_step);
   void decode_record(ByteReader& in, long long frame_step, JournalRecord* r,
                      std::vector<std::uint32_t>* places);
-  Neighbour predicted_entry(int id) const;
-  void remember_entry(const Neighbour& n);
+  // The nine values (journal_frame.hpp's entry_values order) predicted for a table entry of
+  // `id`, and what a table entry leaves for the next frame's.
+  void predicted_entry(int id, double* pred) const;
+  void remember_entry(int id, const double* values);
 
   std::vector<int> robot_ids_;
-  std::vector<int> index_by_id_;       // robot index + 1 by id (below kIndexedIds), 0: none
-  std::size_t next_index_ = 0;         // where encoding looks first (records ascend)
-  std::string frame_bytes_;            // encoding: the frame, reused
-  std::vector<Memo> memo_;             // by robot index
-  std::vector<long> own_frame_;        // by robot index: the frame of its last record, -1: none
-  std::vector<Neighbour> last_entry_;  // by id (below kPredictedIds): last table entry
-  long frame_ = -1;                    // frames encoded or decoded - 1
-  long long step_ = -1;                // the last frame's step
-  double dt_s_ = 0.0;                  // and its step length
-  NeighbourTable table_;               // encoding: the current frame's
-  std::vector<std::uint32_t> places_;  // encoding: the current record's
+  std::vector<int> index_by_id_;  // robot index + 1 by id (below kIndexedIds), 0: none
+  std::size_t next_index_ = 0;    // where encoding looks first (records ascend)
+  std::string frame_bytes_;       // encoding: the frame, reused
+  std::vector<Memo> memo_;        // by robot index
+  std::vector<long> own_frame_;   // by robot index: the frame of its last record, -1: none
+  std::vector<std::array<double, 9>> last_entry_;         // by id (below kPredictedIds): last entry
+  long frame_ = -1;                                       // frames encoded or decoded - 1
+  long long step_ = -1;                                   // the last frame's step
+  double dt_s_ = 0.0;                                     // and its step length
+  NeighbourTable table_;                                  // encoding: the current frame's
+  std::vector<std::uint32_t> places_;                     // encoding: the current record's
   std::vector<std::vector<std::uint32_t>> frame_places_;  // decoding: each record's
 };
 
