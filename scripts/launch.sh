@@ -171,7 +171,17 @@ mkdir -p "$out/logs"
 rm -f "$out/report.json" "$out/trajectory.jsonl" "$out/trajectory.tcft" "$out/mission.mcap" "$out/pids" "$out/dds/agents.xml" \
   "$out/logs/restarts.json" "$out"/sim_checkpoint.? "$out"/sim_cameras.?
 rm -rf "$out/journals"
-[ "$checkpoint" -eq 0 ] || mkdir -p "$out/journals"
+# The agents' journals only have to outlive a killed agent process, not the machine: in
+# memory (a tmpfs) where there is one, so that an agent's write() per step never waits on
+# the disk's writeback throttling (docs/benchmarks/restart.md); else in the out folder.
+journals="$out/journals"
+if [ "$checkpoint" -eq 1 ]; then
+  if [ -d /dev/shm ] && [ -w /dev/shm ]; then
+    journals="$(mktemp -d /dev/shm/tcf-journals.XXXXXX)"
+  else
+    mkdir -p "$journals"
+  fi
+fi
 
 pids=()
 wait_for_exit() {  # tenths of a second at most: returns once none of pids is alive
@@ -191,6 +201,7 @@ cleanup() {
   for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
   wait 2>/dev/null || true
   hosts_cleanup
+  [ -z "${journals:-}" ] || rm -rf "$journals"
   exit "$status"
 }
 trap cleanup EXIT
@@ -238,7 +249,7 @@ agent_config() {  # -> AGENT_ENV (after hosts_setup: emulated hosts have profile
 declare -A robots_of  # agent process label -> its robot ids, comma-separated
 # The agent process labelled $1 journals its steps there (to be restarted with --resume).
 journal_of() {
-  [ "$checkpoint" -eq 1 ] && printf '%s\n' --journal "$out/journals/$1.journal"
+  [ "$checkpoint" -eq 1 ] && printf '%s\n' --journal "$journals/$1.journal"
   return 0
 }
 start_agents() {
@@ -384,7 +395,7 @@ wait_for_exit 30
 # The agents' journals serve only a restart during the mission, and grow with it (some
 # 11 bytes per robot and step in an agent host of 100: 110 MB for 1000 robots over 10 000
 # steps): gone now.
-rm -rf "$out/journals"
+rm -rf "$journals"
 
 # The recording dashboard exits by itself a second after the mission's end, once its file
 # is flushed; stop it (by pid, SIGTERM also flushes) if it has not after 30 s.
