@@ -135,17 +135,17 @@ int main(int argc, char** argv) {
                : std::make_unique<tcf::sim::TrajectoryLog>(log_path, format, dt_s);
     tcf::sim::Checkpointing checkpointing;
     double checkpoint_s = 0.0;      // wall time spent writing checkpoints (their cost)
-    double checkpoint_cpu_s = 0.0;  // CPU time of that (a shared machine inflates the wall)
+    tcf::SampledCpuTime checkpoint_cpu;  // CPU time of that (a shared machine inflates the wall)
     long long checkpoints = 0;
     const double start_cpu_s = tcf::process_cpu_s();
     if (loaded) checkpointing.resume = &loaded->state;
     if (checkpoint && !no_checkpoint) {
       checkpointing.save = [&](const tcf::sim::LockstepState& state) {
         const auto begin = std::chrono::steady_clock::now();
-        const double begin_cpu_s = tcf::thread_cpu_s();
+        checkpoint_cpu.begin();
         checkpoint->save(world, state, cameras.get(), *log);
+        checkpoint_cpu.end();
         checkpoint_s += tcf::seconds_since(begin);
-        checkpoint_cpu_s += tcf::thread_cpu_s() - begin_cpu_s;
         ++checkpoints;
       };
     }
@@ -167,9 +167,9 @@ int main(int argc, char** argv) {
         tcf::log::info(
             "{} checkpoints, {:.1f} us each ({:.1f} us CPU), {:.2f} % of the run's wall time, "
             "{:.2f} % of the sim's CPU time",
-            checkpoints, 1e6 * checkpoint_s / n, 1e6 * checkpoint_cpu_s / n,
+            checkpoints, 1e6 * checkpoint_s / n, 1e6 * checkpoint_cpu.total_s() / n,
             result.wall_time_s > 0 ? 100.0 * checkpoint_s / result.wall_time_s : 0.0,
-            cpu_s > 0 ? 100.0 * checkpoint_cpu_s / cpu_s : 0.0);
+            cpu_s > 0 ? 100.0 * checkpoint_cpu.total_s() / cpu_s : 0.0);
       }
     } catch (const tcf::sim::StartTimeout& e) {
       tcf::log::error("{}", e.what());

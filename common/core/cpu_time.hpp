@@ -19,4 +19,30 @@ inline double thread_cpu_s() {
   return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
 }
 
+/// The calling thread's CPU time in a section that runs once per step, measured in one call
+/// of kEvery and counted kEvery times: reading a thread's CPU clock is a system call (1.5 us
+/// on a virtual machine, more than a small section itself), which a figure of the section's
+/// cost must not add to every step.
+class SampledCpuTime {
+ public:
+  static constexpr int kEvery = 16;
+  /// At the section's start.
+  void begin() {
+    sampled_ = (calls_++ % kEvery) == 0;
+    if (sampled_) begin_s_ = thread_cpu_s();
+  }
+  /// At its end.
+  void end() {
+    if (sampled_) total_s_ += kEvery * (thread_cpu_s() - begin_s_);
+  }
+  /// The estimate of all the sections' CPU seconds so far.
+  double total_s() const { return total_s_; }
+
+ private:
+  long calls_ = 0;
+  bool sampled_ = false;
+  double begin_s_ = 0.0;
+  double total_s_ = 0.0;
+};
+
 }  // namespace tcf

@@ -162,9 +162,10 @@ void AgentJournal::flush() {
   frame(out_, payload_.bytes());
   pending_.clear();
   const auto encoded = std::chrono::steady_clock::now();
-  const double start_cpu_s = thread_cpu_s();
+  write_cpu_.begin();
   write_all(out_.bytes());
-  cost_.write_cpu_s += thread_cpu_s() - start_cpu_s;
+  write_cpu_.end();
+  cost_.write_cpu_s = write_cpu_.total_s();
   cost_.encode_s += std::chrono::duration<double>(encoded - start).count();
   cost_.write_s += seconds_since(encoded);
   ++cost_.writes;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common/core/byte_codec.hpp"
+#include "common/core/cpu_time.hpp"
 #include "robot_agent/agent/journal_record.hpp"
 
 namespace tcf::agent {
@@ -54,7 +55,7 @@ class AgentJournal {
     long writes = 0;           ///< flush() calls that wrote
     double encode_s = 0.0;     ///< wall time encoding the frames
     double write_s = 0.0;      ///< wall time in those writes
-    double write_cpu_s = 0.0;  ///< this thread's CPU time in them
+    double write_cpu_s = 0.0;  ///< this thread's CPU time in them (sampled: SampledCpuTime)
   };
   const Cost& cost() const { return cost_; }
 
@@ -72,6 +73,7 @@ class AgentJournal {
   std::uint64_t size_bytes_ = 0;
   double read_s_ = 0.0;
   Cost cost_;
+  SampledCpuTime write_cpu_;
 };
 
 /// Splits a resume's records by robot: those of robot_ids[i] go to the i-th list, in order.
