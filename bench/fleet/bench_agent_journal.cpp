@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(dir);
     std::filesystem::copy_file(source, dir / "read.journal");
     agent::AgentJournal read(dir / "read.journal", ids, true);
-    const std::vector<agent::JournalRecord>& records = read.records();
+    const std::vector<agent::JournalRecord> records = read.records();
     // The frames as written: a process journals all its robots of one step together.
     std::vector<std::pair<std::size_t, std::size_t>> frames;
     for (std::size_t i = 0; i < records.size(); ++i) {

@@ -107,15 +107,21 @@ AgentHost::AgentHost(const dds::Participant& participant, const Scenario& scenar
 }
 
 void AgentHost::replay_journal() {
-  if (!journal_ || journal_->records().empty()) return;
+  if (!journal_ || journal_->record_count() == 0) return;
   const auto start = std::chrono::steady_clock::now();
-  const auto by_robot = records_by_robot(journal_->records(), robot_ids_, journal_->path());
-  for (std::size_t i = 0; i < agents_.size(); ++i) {
-    for (const JournalRecord* record : by_robot[i]) agents_[i]->replay(*record);
-    agents_[i]->finish_replay(!batched_);
-  }
+  // Frame by frame, each record to its robot's agent (the agents are independent: each
+  // sees its own records in the order written, as if it replayed alone).
+  journal_->replay([&](const JournalRecord& record) {
+    const auto it = std::lower_bound(robot_ids_.begin(), robot_ids_.end(), record.robot_id);
+    if (it == robot_ids_.end() || *it != record.robot_id) {  // the codec names only these
+      throw InputError(fmt::format("{}: a record of robot {}, not one of this process",
+                                   journal_->path(), record.robot_id));
+    }
+    agents_[static_cast<std::size_t>(it - robot_ids_.begin())]->replay(record);
+  });
+  for (const auto& agent : agents_) agent->finish_replay(!batched_);
   log::info("replayed {} journaled robot steps of {} robots from {} in {:.3f} s (read in {:.3f} s)",
-            journal_->records().size(), agents_.size(), journal_->path(), seconds_since(start),
+            journal_->record_count(), agents_.size(), journal_->path(), seconds_since(start),
             journal_->read_s());
   journal_->forget_records();
 }

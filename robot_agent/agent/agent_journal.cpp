@@ -29,23 +29,6 @@ void frame(ByteWriter& out, const std::string& payload) {
   out.append(payload);
 }
 
-// How many records the frames after the header say they hold (a first look, unchecked: it
-// only sizes the list that decoding fills, which the hundreds of thousands of records of a
-// long mission of an agent host would otherwise move again and again as it grows).
-std::size_t count_records(std::string_view all) {
-  std::size_t count = 0;
-  bool header = true;
-  for (std::size_t at = 0; all.size() - at >= kFrameBytes;) {
-    std::uint64_t size = 0;
-    std::memcpy(&size, all.data() + at, sizeof size);
-    if (size > all.size() - at - kFrameBytes) break;
-    if (!header) count += JournalCodec::record_count(all.substr(at + kFrameBytes, size));
-    header = false;
-    at += kFrameBytes + size;
-  }
-  return std::min<std::size_t>(count, all.size());  // a record takes two bytes at least
-}
-
 std::string header_payload(const std::vector<int>& robot_ids) {
   ByteWriter w;
   w.put(kMagic);
@@ -57,7 +40,7 @@ std::string header_payload(const std::vector<int>& robot_ids) {
 
 AgentJournal::AgentJournal(const std::filesystem::path& path, const std::vector<int>& robot_ids,
                            bool resume)
-    : path_(path.string()), codec_(robot_ids) {
+    : path_(path.string()), robot_ids_(robot_ids), codec_(robot_ids) {
   std::error_code error;
   const bool exists = std::filesystem::exists(path, error);
   if (resume && exists && std::filesystem::file_size(path, error) > 0) {
@@ -93,7 +76,7 @@ void AgentJournal::read_existing(const std::vector<int>& robot_ids) {
     throw InputError(path_ + ": cannot read the agent journal");
   }
   const std::string_view all(bytes);
-  records_.reserve(count_records(all));
+  std::vector<JournalRecord> frame;  // one frame's records, reused: checked, then forgotten
   std::size_t at = 0;
   bool header = true;
   while (at < all.size()) {
@@ -136,15 +119,41 @@ void AgentJournal::read_existing(const std::vector<int>& robot_ids) {
       header = false;
     } else {
       try {
-        codec_.decode(payload, &records_);
+        frame.clear();
+        codec_.decode(payload, &frame);
       } catch (const std::exception& e) {
         throw InputError(fmt::format("{}: record at byte {}: {}", path_, at, e.what()));
       }
+      frames_.emplace_back(at + kFrameBytes, size);
+      record_count_ += frame.size();
     }
     at += kFrameBytes + size;
   }
   size_bytes_ = at;
+  bytes.resize(at);
+  read_bytes_ = std::move(bytes);
   read_s_ = seconds_since(start);
+}
+
+void AgentJournal::replay(const std::function<void(const JournalRecord&)>& each) const {
+  JournalCodec codec(robot_ids_);  // from the start again: codec_ goes on from the end
+  std::vector<JournalRecord> frame;
+  for (const auto& [at, size] : frames_) {
+    frame.clear();
+    try {
+      codec.decode(std::string_view(read_bytes_).substr(at, size), &frame);
+    } catch (const std::exception& e) {
+      throw InputError(fmt::format("{}: record at byte {}: {}", path_, at - kFrameBytes, e.what()));
+    }
+    for (const JournalRecord& r : frame) each(r);
+  }
+}
+
+std::vector<JournalRecord> AgentJournal::records() const {
+  std::vector<JournalRecord> all;
+  all.reserve(record_count_);
+  replay([&](const JournalRecord& r) { all.push_back(r); });
+  return all;
 }
 
 void AgentJournal::add(int robot_id, const Observation& observation, const TaskSequence* adopted,
@@ -179,21 +188,6 @@ void AgentJournal::write_all(const std::string& bytes) {
     done += static_cast<std::size_t>(n);
   }
   size_bytes_ += bytes.size();
-}
-
-std::vector<std::vector<const JournalRecord*>> records_by_robot(
-    const std::vector<JournalRecord>& records, const std::vector<int>& robot_ids,
-    const std::string& path) {
-  std::vector<std::vector<const JournalRecord*>> out(robot_ids.size());
-  for (const JournalRecord& r : records) {
-    const auto it = std::lower_bound(robot_ids.begin(), robot_ids.end(), r.robot_id);
-    if (it == robot_ids.end() || *it != r.robot_id) {
-      throw InputError(
-          fmt::format("{}: a record of robot {}, not one of this process", path, r.robot_id));
-    }
-    out[static_cast<std::size_t>(it - robot_ids.begin())].push_back(&r);
-  }
-  return out;
 }
 
 }  // namespace tcf::agent

@@ -9,6 +9,7 @@
 // only the last one short, which a resume drops (that step is answered again); anything else
 // that does not hold is a bad journal.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,21 +22,28 @@ namespace tcf::agent {
 class AgentJournal {
  public:
   /// Opens `path` for the agents of `robot_ids` (ascending). Fresh (`resume` false): starts
-  /// an empty journal. `resume`: reads every whole record (records()), drops a torn last one
-  /// and appends after them; a missing or empty file is a fresh start. Throws InputError
-  /// naming the file and the reason: cannot open or write it, a journal of other robots, a
-  /// record that is broken before the end or does not decode.
+  /// an empty journal. `resume`: reads and decodes every whole frame (their records: replay()),
+  /// drops a torn last one and appends after them; a missing or empty file is a fresh start.
+  /// Throws InputError naming the file and the reason: cannot open or write it, a journal of
+  /// other robots or of format 1, a frame that is broken before the end or does not decode.
   AgentJournal(const std::filesystem::path& path, const std::vector<int>& robot_ids, bool resume);
   ~AgentJournal();
   AgentJournal(const AgentJournal&) = delete;
   AgentJournal& operator=(const AgentJournal&) = delete;
 
-  /// The records read at a resume, in the order written (empty for a fresh start).
-  const std::vector<JournalRecord>& records() const { return records_; }
-  /// Wall time the resume took to read and decode them, s.
+  /// How many records a resume read (0 for a fresh start).
+  std::size_t record_count() const { return record_count_; }
+  /// Decodes the records read at a resume again, frame by frame, and gives each to `each`
+  /// in the order written (valid only during the call): a long mission's hundreds of
+  /// thousands of records are never all in memory at once (each holds its neighbours in
+  /// full). Throws InputError naming the file if one does not decode (it did when read).
+  void replay(const std::function<void(const JournalRecord&)>& each) const;
+  /// Every record read, in order (tests and benchmarks; an agent host replays instead).
+  std::vector<JournalRecord> records() const;
+  /// Wall time the resume took to read and check them (decoding each frame), s.
   double read_s() const { return read_s_; }
-  /// Frees them once replayed.
-  void forget_records() { records_ = {}; }
+  /// Frees what was read once replayed.
+  void forget_records() { read_bytes_ = {}, frames_ = {}; }
 
   /// Queues the record of one robot's step for the next flush(). It keeps references to
   /// the arguments (no copy per robot and step): they must stay unchanged until then.
@@ -65,7 +73,10 @@ class AgentJournal {
 
   std::string path_;
   int fd_ = -1;
-  std::vector<JournalRecord> records_;
+  std::vector<int> robot_ids_;
+  std::string read_bytes_;                                   // the file as a resume read it
+  std::vector<std::pair<std::size_t, std::size_t>> frames_;  // its frames' payloads: at, size
+  std::size_t record_count_ = 0;
   JournalCodec codec_;
   std::vector<JournalEntry> pending_;  // queued for the next frame
   ByteWriter payload_;                 // one frame, before framing
@@ -75,11 +86,5 @@ class AgentJournal {
   Cost cost_;
   SampledCpuTime write_cpu_;
 };
-
-/// Splits a resume's records by robot: those of robot_ids[i] go to the i-th list, in order.
-/// Throws InputError naming `path` for a record of a robot not in robot_ids.
-std::vector<std::vector<const JournalRecord*>> records_by_robot(
-    const std::vector<JournalRecord>& records, const std::vector<int>& robot_ids,
-    const std::string& path);
 
 }  // namespace tcf::agent

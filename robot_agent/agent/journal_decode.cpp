@@ -36,18 +36,6 @@ std::vector<int> get_ids(ByteReader& in, const char* what) {
 }
 }  // namespace
 
-std::size_t JournalCodec::record_count(std::string_view payload) {
-  try {
-    ByteReader in(payload);
-    if (in.get<std::uint8_t>() != kFrameKind) return 0;
-    in.get_varint();  // step
-    in.get_varint();  // dt
-    return static_cast<std::size_t>(std::min<std::uint64_t>(in.get_varint(), kMaxFrameItems));
-  } catch (const std::runtime_error&) {
-    return 0;
-  }
-}
-
 void JournalCodec::decode(std::string_view payload, std::vector<JournalRecord>* out) {
   ByteReader in(payload);
   if (payload.empty() || in.get<std::uint8_t>() != kFrameKind) {

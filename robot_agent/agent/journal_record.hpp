@@ -114,8 +114,6 @@ class JournalCodec {
   /// frame's; throws std::runtime_error naming what is wrong (cut short, a count, place,
   /// robot or flag out of range, bytes left over), after which the codec is unusable.
   void decode(std::string_view payload, std::vector<JournalRecord>* out);
-  /// The record count a frame's payload states (0 when it does not parse that far).
-  static std::size_t record_count(std::string_view payload);
 
  private:
   struct Memo {  // what a robot's last record left for the predictions

@@ -313,17 +313,21 @@ TEST(AgentJournal, ResumesWhatWasWrittenAndDropsOnlyATornLastFrame) {
   std::filesystem::remove(path);
   {
     AgentJournal journal(path, {0, 2}, false);
-    EXPECT_TRUE(journal.records().empty());
+    EXPECT_EQ(journal.record_count(), 0u);
     write_steps(journal, 0, 3);
   }
   const auto whole = std::filesystem::file_size(path);
   {
     AgentJournal journal(path, {0, 2}, true);
-    ASSERT_EQ(journal.records().size(), 6u);
-    const auto by_robot = records_by_robot(journal.records(), {0, 2}, path.string());
-    ASSERT_EQ(by_robot[1].size(), 3u);
-    EXPECT_EQ(by_robot[1][2]->robot_id, 2);
-    EXPECT_EQ(by_robot[1][2]->observation.step, 2);
+    EXPECT_EQ(journal.record_count(), 6u);
+    const std::vector<JournalRecord> records = journal.records();
+    ASSERT_EQ(records.size(), 6u);
+    EXPECT_EQ(records[5].robot_id, 2);
+    EXPECT_EQ(records[5].observation.step, 2);
+    // replay() gives them again, in the order written, as often as asked.
+    std::vector<int> robots;
+    journal.replay([&](const JournalRecord& r) { robots.push_back(r.robot_id); });
+    EXPECT_EQ(robots, (std::vector<int>{0, 2, 0, 2, 0, 2}));
     EXPECT_EQ(journal.size_bytes(), whole);
   }
   // A kill in the middle of the last write: that step's frame is gone, the others stay, and
@@ -331,19 +335,21 @@ TEST(AgentJournal, ResumesWhatWasWrittenAndDropsOnlyATornLastFrame) {
   std::filesystem::resize_file(path, whole - 5);
   {
     AgentJournal journal(path, {0, 2}, true);
-    ASSERT_EQ(journal.records().size(), 4u);
-    EXPECT_EQ(journal.records().back().robot_id, 2);
-    EXPECT_EQ(journal.records().back().observation.step, 1);
+    const std::vector<JournalRecord> records = journal.records();
+    ASSERT_EQ(records.size(), 4u);
+    EXPECT_EQ(records.back().robot_id, 2);
+    EXPECT_EQ(records.back().observation.step, 1);
     EXPECT_LT(journal.size_bytes(), whole - 5);
     write_steps(journal, 2, 5);  // the step again, and two more
     EXPECT_GT(journal.size_bytes(), whole);
   }
   AgentJournal resumed(path, {0, 2}, true);
-  ASSERT_EQ(resumed.records().size(), 10u);
+  const std::vector<JournalRecord> all = resumed.records();
+  ASSERT_EQ(all.size(), 10u);
   // Every step as written, the ones after the resume too (their predictions went on from
   // the frames read).
   for (std::size_t i = 0; i < 10; ++i) {
-    const JournalRecord& r = resumed.records()[i];
+    const JournalRecord& r = all[i];
     const long long k = static_cast<long long>(i / 2);
     Observation expected = sample_observation(k);
     if (i % 2 == 1) expected.self.position_m.x() += 1.0;
@@ -352,8 +358,8 @@ TEST(AgentJournal, ResumesWhatWasWrittenAndDropsOnlyATornLastFrame) {
     expect_same_observation(r.observation, expected);
   }
   // A fresh start forgets an old journal.
-  EXPECT_TRUE(AgentJournal(path, {0, 2}, false).records().empty());
-  EXPECT_TRUE(AgentJournal(path, {0, 2}, true).records().empty());
+  EXPECT_EQ(AgentJournal(path, {0, 2}, false).record_count(), 0u);
+  EXPECT_EQ(AgentJournal(path, {0, 2}, true).record_count(), 0u);
   std::filesystem::remove(path);
 }
 
