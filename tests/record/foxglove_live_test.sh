@@ -64,7 +64,9 @@ node "$js/foxglove_client.cjs" collect "$url" "$work/collected.json" 2>"$work/co
 collector=$!
 pids+=("$collector")
 if [ "$mode" = stall ]; then
-  node "$js/foxglove_client.cjs" stall "$url" "$work/stalled" 2>"$work/stall.log" &
+  # A stuck client with a fixed 4 KB receive buffer: a paused Node client's kernel buffer
+  # grew to megabytes and could take the whole stream, so that nothing was ever dropped.
+  python3 "$here/stall_client.py" "$url" "$work/stalled" 2>"$work/stall.log" &
   pids+=("$!")
 fi
 

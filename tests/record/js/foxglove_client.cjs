@@ -4,9 +4,8 @@
 //     subscribes to /tf and /scene once advertised and, when the server closes, writes
 //     every /tf message (log time, child frame, translation, rotation), the /scene log times,
 //     the Time frames and the advertised channels to OUT.json;
-//   node foxglove_client.cjs stall URL READY_FILE
-//     subscribes to every channel, then stops reading its socket once camera frames flow
-//     (writes READY_FILE then) and waits to be killed: a stuck client.
+//   (the stuck client of the slow-client test is stall_client.py: its receive buffer must be
+//   fixed, which Node cannot do for a TCP socket)
 "use strict";
 const fs = require("fs");
 const WebSocket = require("ws");
@@ -25,27 +24,13 @@ client.on("advertise", (added) => {
   for (const c of added) {
     channels.set(c.id, c);
     result.channels.push({ id: c.id, topic: c.topic, encoding: c.encoding, schemaName: c.schemaName });
-    if (mode === "stall" || c.topic === "/tf" || c.topic === "/scene") {
+    if (c.topic === "/tf" || c.topic === "/scene") {
       subscriptions.set(client.subscribe(c.id), c.topic);
     }
   }
 });
 client.on("time", (t) => result.times.push(t.timestamp.toString()));
-let stalled = false;
-let received = 0;
 client.on("message", ({ subscriptionId, timestamp, data }) => {
-  if (mode === "stall") {
-    // Stop reading once a camera channel (3 KB previews) is subscribed and flowing: the
-    // kernel's socket buffers fill, then the server's queue for this client.
-    received++;
-    if (!stalled && received >= 50 && subscriptions.get(subscriptionId).endsWith("/camera/compressed")) {
-      stalled = true;
-      socket._socket.pause();
-      setInterval(() => {}, 1000); // a paused socket alone does not keep node running
-      fs.writeFileSync(out, `stalled after ${received} messages\n`);
-    }
-    return;
-  }
   const topic = subscriptions.get(subscriptionId);
   const json = JSON.parse(decoder.decode(data));
   if (topic === "/tf") {
