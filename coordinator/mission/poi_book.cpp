@@ -48,20 +48,13 @@ nlohmann::json lost_pois_to_json(const PoiBook& book, const std::set<int>& robot
                          {"observations", estimate.observations},
                          {"inlier_weight", estimate.inlier_weight}});
   }
-  nlohmann::json revisions = nlohmann::json::object();
-  for (const auto& [robot, revision] : book.revisions_) {
-    if (robots.contains(robot)) revisions[std::to_string(robot)] = revision;
-  }
   nlohmann::json detections = nlohmann::json::array();
   for (const perception::RawObservation& o : book.detections_) {
     if (!robots.contains(o.robot_id)) continue;
     detections.push_back(
         {o.robot_id, o.step, o.tag_id, vec(o.position_m), vec(o.camera_m), o.range_m});
   }
-  return {{"robots", robots},
-          {"estimates", estimates},
-          {"revisions", revisions},
-          {"detections", detections}};
+  return {{"robots", robots}, {"estimates", estimates}, {"detections", detections}};
 }
 
 void restore_lost_pois(const nlohmann::json& json, PoiBook& book) {
@@ -76,11 +69,7 @@ void restore_lost_pois(const nlohmann::json& json, PoiBook& book) {
     estimate.inlier_weight = e.at("inlier_weight").get<double>();
     book.add_estimate(e.at("robot").get<int>(), e.at("revision").get<int>(), estimate);
   }
-  // A robot's revision counts every estimate it wrote, also of tags since re-estimated.
-  for (const auto& [robot, revision] : json.at("revisions").items()) {
-    int& held = book.revisions_[std::stoi(robot)];
-    held = std::max(held, revision.get<int>());
-  }
+  // A robot's revision (its estimate count) is the newest kept one: add_estimate() made it.
   // Frame by frame, in the order they were received.
   std::vector<perception::RawObservation> frame;
   const nlohmann::json& detections = json.at("detections");

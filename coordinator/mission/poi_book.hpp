@@ -42,7 +42,6 @@ class PoiBook {
   std::set<std::pair<int, long long>> frames_;  // (robot, step) taken
 
   friend nlohmann::json lost_pois_to_json(const PoiBook& book, const std::set<int>& robots);
-  friend void restore_lost_pois(const nlohmann::json& json, PoiBook& book);
 };
 
 /// The estimates (with their revisions) and the detections of `robots`.

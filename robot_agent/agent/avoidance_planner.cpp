@@ -46,6 +46,17 @@ Eigen::Vector2d AvoidancePlanner::yield_velocity(const Observation& observation)
   return away * (params_.max_speed_mps / norm);
 }
 
+namespace {
+double own_planning_radius_m(RobotType type, const RobotTypeParams& params,
+                             motion::Planner planner) {
+  motion::AgentParams agent;
+  agent.planner = planner;
+  agent.model = motion::model_for(type);
+  agent.radius_m = params.radius_m;
+  return motion::CrowdPlanner::planning_radius(agent, motion::CrowdParams{});
+}
+}  // namespace
+
 AvoidancePlanner::AvoidancePlanner(RobotType type, const RobotTypeParams& params,
                                    motion::Planner planner, double time_horizon_s,
                                    std::vector<geometry::Polygon> obstacles)
@@ -53,24 +64,16 @@ AvoidancePlanner::AvoidancePlanner(RobotType type, const RobotTypeParams& params
       params_(params),
       planner_kind_(planner),
       time_horizon_s_(time_horizon_s),
+      planning_radius_m_(own_planning_radius_m(type, params, planner)),
       obstacles_(std::move(obstacles)) {}
 
 // The sim sends only robots this close (planar); ORCA must not look farther, or results
 // would depend on the neighbourhood radius.
 static_assert(motion::AgentParams{}.neighbor_dist_m <= motion::kNeighbourhoodRadiusM);
 
-double AvoidancePlanner::planning_radius_m() const {
-  motion::AgentParams agent;
-  agent.planner = planner_kind_;
-  agent.model = motion::model_for(type_);
-  agent.radius_m = params_.radius_m;
-  return motion::CrowdPlanner::planning_radius(agent, motion::CrowdParams{});
-}
-
 double AvoidancePlanner::neighbour_radius_m(const Neighbour& n) const {
   if (!n.lost) return n.radius_m;
-  const double own_planning_m = planning_radius_m();
-  return lost_reach_m(n, params_.body_radius_m, own_planning_m) - own_planning_m;
+  return lost_reach_m(n, params_.body_radius_m, planning_radius_m_) - planning_radius_m_;
 }
 
 int AvoidancePlanner::planner_id(const Neighbour& neighbour) {

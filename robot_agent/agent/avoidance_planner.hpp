@@ -43,7 +43,7 @@ class AvoidancePlanner {
   motion::ControlInput control_input() const;
 
   /// The radius this robot keeps clear in its planner (CrowdPlanner::planning_radius()).
-  double planning_radius_m() const;
+  double planning_radius_m() const { return planning_radius_m_; }
 
  private:
   int planner_id(const Neighbour& neighbour);
@@ -61,6 +61,7 @@ class AvoidancePlanner {
   RobotTypeParams params_;
   motion::Planner planner_kind_;
   double time_horizon_s_;
+  double planning_radius_m_;  // this robot's, computed once (neighbour_radius_m() each step)
   std::vector<geometry::Polygon> obstacles_;     // added to the crowd when it is made
   std::unique_ptr<motion::CrowdPlanner> crowd_;  // made at the first step (needs dt)
   int self_ = -1;

@@ -110,6 +110,18 @@ std::map<int, std::vector<int>> plans_taken(Reader<tcf_msg_TaskStatus>& reader, 
   return plans;
 }
 
+// Statuses of tasks 4 and 5 for plans 1..plans, in that order.
+void write_plans(Writer<tcf_msg_TaskStatus>& writer, int plans) {
+  for (int plan = 1; plan <= plans; ++plan) {
+    for (int task = 4; task <= 5; ++task) {
+      tcf_msg_TaskStatus status{};
+      status.task_id = task;
+      status.plan_id = plan;
+      writer.write(status);
+    }
+  }
+}
+
 TEST(DdsRoundTrip, TaskStatusDeliversLikeTheKeepAllPresetItReplaced) {
   const DdsOptions options = options_for(tcf::test::domain::kDdsTaskStatusHistory);
   constexpr int kWritten = 300;  // more than kTaskStatusHistoryDepth
@@ -124,14 +136,7 @@ TEST(DdsRoundTrip, TaskStatusDeliversLikeTheKeepAllPresetItReplaced) {
     WaitSet live_wait(participant);
     live_wait.attach(live.data_available());
     Writer<tcf_msg_TaskStatus> writer(participant, topic, preset);
-    for (int plan = 1; plan <= kWritten; ++plan) {
-      for (int task = 4; task <= 5; ++task) {
-        tcf_msg_TaskStatus status{};
-        status.task_id = task;
-        status.plan_id = plan;
-        writer.write(status);
-      }
-    }
+    write_plans(writer, kWritten);
     const auto got = plans_taken(live, live_wait, kWritten);
     for (const int task : {4, 5}) {
       ASSERT_EQ(got.at(task).size(), static_cast<std::size_t>(kWritten)) << "task " << task;
@@ -153,14 +158,7 @@ TEST(DdsRoundTrip, LatchedHistoryGivesALateReaderEverySample) {
   Participant participant(options, "test_latched_history");
   Topic<tcf_msg_TaskStatus> topic(participant, "test/latched_history");
   Writer<tcf_msg_TaskStatus> writer(participant, topic, qos::latched_history());
-  for (int plan = 1; plan <= kWritten; ++plan) {
-    for (int task = 4; task <= 5; ++task) {
-      tcf_msg_TaskStatus status{};
-      status.task_id = task;
-      status.plan_id = plan;
-      writer.write(status);
-    }
-  }
+  write_plans(writer, kWritten);
   Qos deep = qos::latched_keep_all();
   Reader<tcf_msg_TaskStatus> late(participant, topic, deep);
   WaitSet late_wait(participant);

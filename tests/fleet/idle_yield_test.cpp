@@ -13,6 +13,7 @@
 #include "common/motion/task_path.hpp"
 #include "robot_agent/agent/avoidance_planner.hpp"
 #include "robot_agent/motion/waypoint_follower.hpp"
+#include "tests/fleet/agent_observation.hpp"
 
 namespace tcf::agent {
 namespace {
@@ -36,14 +37,7 @@ Neighbour as_neighbour(int id, const motion::RobotState& s, const RobotTypeParam
 }
 
 Observation observe(long long k, const motion::RobotState& self, const Neighbour& other) {
-  Observation obs;
-  obs.step = k;
-  obs.time_s = k * kDt_s;
-  obs.dt_s = kDt_s;
-  obs.plan_id = 1;
-  obs.self = self;
-  obs.neighbours = {other};
-  return obs;
+  return agent::observe(k, kDt_s, self, other);
 }
 
 TEST(IdleYield, GroundedUavStepsAsideForAPatrol) {

@@ -15,6 +15,7 @@
 #include "common/motion/task_path.hpp"
 #include "robot_agent/agent/avoidance_planner.hpp"
 #include "robot_agent/motion/waypoint_follower.hpp"
+#include "tests/fleet/agent_observation.hpp"
 
 namespace tcf::agent {
 namespace {
@@ -62,14 +63,7 @@ Drive drive_past_lost(const Eigen::Vector2d& start, double yaw_rad, const Eigen:
       out.steps = k;
       return out;
     }
-    Observation obs;
-    obs.step = k;
-    obs.time_s = k * kDt_s;
-    obs.dt_s = kDt_s;
-    obs.plan_id = 1;
-    obs.self = self;
-    obs.neighbours = {lost};
-    planner.compute(obs, follower.target());
+    planner.compute(observe(k, kDt_s, self, lost), follower.target());
     const motion::ControlInput input = motion::clamp_input(
         motion::KinematicModel::kDifferentialDrive, planner.control_input(), limits);
     self = motion::integrate(motion::KinematicModel::kDifferentialDrive, self, input, kDt_s);
